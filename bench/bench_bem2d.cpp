@@ -1,0 +1,46 @@
+// Cost of the 2D section solver: one section-frequency (radiation of all modes + diffraction),
+// symmetric section, default panels + lid; and the kernels it is made of. Report ratios against
+// BM_ScaledE1 run in the same process (scripts/bench.sh).
+#include <benchmark/benchmark.h>
+
+#include <complex>
+
+#include "seastrip/bem2d/exponential_integral.hpp"
+#include "seastrip/bem2d/section_solver.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+void BM_ScaledE1(benchmark::State& state) {
+  std::complex<double> z(-3.0, 2.0);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(bem2d::scaled_exponential_integral(z));
+    z += std::complex<double>(1e-9, 1e-9);
+  }
+}
+BENCHMARK(BM_ScaledE1);
+
+void BM_SectionFrequency(benchmark::State& state) {
+  bem2d::SolverOptions options;
+  options.panelling.panel_count = static_cast<int>(state.range(0));
+  const bem2d::SectionSolver solver(geometry::Section::lewis(20.0, 8.0, 0.95), options);
+  double omega = 0.6;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve({omega, {90.0}, {}}));
+    omega += 1e-6;
+  }
+  state.counters["hull_panels"] = static_cast<double>(solver.hull_panels().size());
+  state.counters["lid_panels"] = static_cast<double>(solver.lid_panels().size());
+}
+BENCHMARK(BM_SectionFrequency)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+
+void BM_SolverSetup(benchmark::State& state) {
+  const auto section = geometry::Section::lewis(20.0, 8.0, 0.95);
+  for (auto _ : state) benchmark::DoNotOptimize(bem2d::SectionSolver(section));
+}
+BENCHMARK(BM_SolverSetup)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,35 @@
+#pragma once
+/// \file
+/// Complex exponential integral E1(z) for the 2D free-surface Green function.
+///
+/// Principal branch, cut along the negative real axis. On the cut the sign of a signed-zero
+/// imaginary part selects the side: E1(x + i0) = -Ei(-x) - i pi, E1(x - i0) = -Ei(-x) + i pi for
+/// x < 0 (DLMF 6.2, 6.7). Accuracy: better than 1e-12 relative over the whole plane (tested
+/// against DLMF/Zhang & Jin values and independent quadrature).
+///
+/// Algorithm (numerics brief section 1.3; Zhang & Jin 1996, DLMF 6.6.2, 6.9.1, 6.12.1), chosen by
+/// region so that no branch loses more than ~3 significant digits to cancellation:
+///  - power series -gamma - ln z - sum (-z)^k/(k k!) where |z| + Re z <= 6 (the series cancels by
+///    about e^{|z| + Re z}, which is small near the negative real axis even for large |z|);
+///  - asymptotic series (1/z) sum (-1)^k k!/z^k for |z| >= 40;
+///  - the even (contracted) continued fraction 1/(z+1- 1/(z+3- 4/(z+5- ...))) elsewhere.
+
+#include <complex>
+
+namespace seastrip::bem2d {
+
+/// The scaled exponential integral e^z E1(z). Returns +inf at z = 0.
+[[nodiscard]] std::complex<double> scaled_exponential_integral(std::complex<double> z);
+
+/// The exponential integral E1(z) = e^{-z} * scaled_exponential_integral(z).
+[[nodiscard]] std::complex<double> exponential_integral(std::complex<double> z);
+
+/// F(w) = e^w E1(w) + ln w, the antiderivative of e^w E1(w) (d/dw F = e^w E1(w)). Regular at
+/// w = 0 with F(0) = -gamma; used for the analytic panel integral of the wave term
+/// (numerics brief 1.2). Across the negative real axis F jumps by 2 pi i (1 - e^w).
+[[nodiscard]] std::complex<double> scaled_exponential_integral_antiderivative(std::complex<double> w);
+
+/// e^z - 1 without cancellation for small |z|.
+[[nodiscard]] std::complex<double> complex_expm1(std::complex<double> z);
+
+}  // namespace seastrip::bem2d

@@ -1,0 +1,167 @@
+#pragma once
+/// \file
+/// Frank close-fit source method for a ship cross-section in deep water.
+///
+/// Radiation (sway 2, heave 3, roll 4), diffraction and Froude-Krylov excitation for any wave
+/// heading, infinite-frequency added mass, far-field wave amplitudes and free-surface elevations.
+/// Irregular frequencies are removed by an interior-waterline lid (extended boundary condition,
+/// Ohmatsu 1975): source panels on the interior waterplane z = 0 with phi = 0 imposed there.
+/// Symmetric half-sections are solved as one symmetric and one antisymmetric problem of half the
+/// size (method of images in y = 0).
+///
+/// Public results follow seastrip's conventions (docs/conventions.md): time factor e^{+i omega t},
+/// wave crest at the origin at t = 0, roll positive starboard-down (rotation about +x, from +y
+/// towards +z), moments about `SolverOptions::reference_point`. All quantities per unit length.
+/// Indices 0, 1, 2 of vectors and matrices are the modes sway (2), heave (3), roll (4).
+
+#include <Eigen/Core>
+#include <array>
+#include <complex>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seastrip/core/constants.hpp"
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip::bem2d {
+
+/// Index of each mode in the 3-vectors and 3x3 matrices.
+enum Mode : int { sway = 0, heave = 1, roll = 2 };
+
+using Matrix3 = Eigen::Matrix3d;
+using ComplexVector3 = Eigen::Vector3cd;
+
+/// Options of the section solver; `validate()` reports every invalid value at once.
+struct SolverOptions {
+  geometry::PanellingOptions panelling{};
+  /// Remove irregular frequencies with the interior-waterline lid (default on).
+  bool remove_irregular_frequencies = true;
+  /// Lid panels on the stored contour's waterline (half for symmetric sections); 0 = automatic,
+  /// sized like the mean hull panel.
+  int lid_panel_count = 0;
+  double water_density = default_water_density;  ///< rho [kg/m^3]
+  double gravity = default_gravity;              ///< g [m/s^2]
+  /// Reference point (y, z) [m] for roll and for moments; default the centreline at the waterline.
+  Point2 reference_point{0.0, 0.0};
+  /// Richardson extrapolation in the panel size (default on): every result is 2 R(N) - R(N/2),
+  /// from the mesh of N panels and the mesh of N/2 of which it is an exact refinement. The
+  /// flat-panel method's error is proportional to 1/N, so this removes the leading error term
+  /// for about 1.25 times the cost of the fine mesh alone. N is rounded up to an even number.
+  bool richardson_extrapolation = true;
+
+  /// Throws InputError listing every invalid option (`source` names where they came from).
+  void validate(const std::string& source = "solver options") const;
+};
+
+/// Exciting force for one wave heading, per unit wave amplitude and unit length
+/// (N/m per m for sway and heave, N m/m per m for roll).
+struct WaveExcitation {
+  double heading_deg = 90.0;
+  ComplexVector3 froude_krylov = ComplexVector3::Zero();
+  ComplexVector3 diffraction = ComplexVector3::Zero();          ///< by direct diffraction
+  ComplexVector3 diffraction_haskind = ComplexVector3::Zero();  ///< by the Haskind relation
+  ComplexVector3 total = ComplexVector3::Zero();                ///< froude_krylov + diffraction
+  ComplexVector3 total_haskind = ComplexVector3::Zero();
+  /// Diffracted-wave elevation per unit incident amplitude at the requested free-surface points.
+  std::vector<std::complex<double>> diffracted_elevation;
+};
+
+/// Result at one wave frequency.
+struct FrequencyResult {
+  double omega = 0.0;        ///< wave frequency [rad/s]
+  double wave_number = 0.0;  ///< deep-water wave number omega^2/g [rad/m]
+  Matrix3 added_mass = Matrix3::Zero();  ///< a_kj [kg/m, kg m/m, kg m^2/m]
+  Matrix3 damping = Matrix3::Zero();     ///< b_kj [kg/(m s), ...]
+  /// Radiated far-field wave amplitude per unit motion amplitude (A-bar) on the port side
+  /// (y -> +inf) and starboard side (y -> -inf): elevation ~ A e^{i(omega t - K|y|)}.
+  ComplexVector3 far_field_port = ComplexVector3::Zero();
+  ComplexVector3 far_field_starboard = ComplexVector3::Zero();
+  /// Radiated-wave elevation per unit motion amplitude, one row per requested point, column = mode.
+  Eigen::MatrixX3cd radiated_elevation;
+  std::vector<WaveExcitation> excitation;  ///< one per requested heading
+  std::vector<std::string> warnings;       ///< physics warnings (panel size vs wavelength, ...)
+};
+
+/// What to compute at one frequency.
+struct FrequencyRequest {
+  double omega = 1.0;                        ///< wave frequency [rad/s], > 0
+  std::vector<double> headings_deg{90.0};    ///< wave headings relative to the section [deg]
+  /// y [m] of free-surface points (z = 0) outside the body for the elevation outputs.
+  std::vector<double> elevation_points_y;
+};
+
+/// Solves the 2D radiation-diffraction problem of one section. Construction panels the section
+/// and precomputes the frequency-independent (Rankine) influence matrices; `solve` is const and
+/// thread-safe, so frequencies can be solved in parallel.
+class SectionSolver {
+ public:
+  explicit SectionSolver(const geometry::Section& section, const SolverOptions& options = {});
+
+  /// Infinite-frequency added mass, computed directly with phi = 0 on z = 0 (G = ln r1 - ln r2).
+  [[nodiscard]] Matrix3 infinite_frequency_added_mass() const;
+
+  /// Radiation, diffraction and excitation at one frequency. Throws NumericalError if the
+  /// system is singular (names the frequency).
+  [[nodiscard]] FrequencyResult solve(const FrequencyRequest& request) const;
+
+  /// Solves many frequencies in parallel (OpenMP). `progress(done, total)` is called after each.
+  [[nodiscard]] std::vector<FrequencyResult> solve_all(
+      const std::vector<double>& omegas, const std::vector<double>& headings_deg,
+      const std::vector<double>& elevation_points_y = {},
+      const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
+
+  /// First `count` irregular frequencies [rad/s] of the section without the lid, estimated from
+  /// the rectangle of the same waterline beam B and draft T: K_n = (n pi/B) coth(n pi T/B)
+  /// (John 1950; exact for a rectangle).
+  [[nodiscard]] std::vector<double> estimated_irregular_frequencies(int count = 3) const;
+
+  [[nodiscard]] const std::vector<geometry::Panel>& hull_panels() const noexcept { return hull_; }
+  [[nodiscard]] const std::vector<geometry::Panel>& lid_panels() const noexcept { return lid_; }
+  /// Hull panels of the full contour (mirrored for symmetric sections).
+  [[nodiscard]] const std::vector<geometry::Panel>& full_hull_panels() const noexcept {
+    return full_hull_;
+  }
+  [[nodiscard]] const SolverOptions& options() const noexcept { return options_; }
+  [[nodiscard]] const geometry::SectionProperties& section_properties() const noexcept {
+    return properties_;
+  }
+  [[nodiscard]] bool symmetric() const noexcept { return symmetric_; }
+  /// The N/2-panel solver used for Richardson extrapolation (null when it is off).
+  [[nodiscard]] const SectionSolver* coarse_mesh_solver() const noexcept { return coarse_.get(); }
+
+ private:
+  struct ParityBlock {
+    int parity = 0;                  ///< +1 symmetric, -1 antisymmetric, 0 no symmetry used
+    Eigen::MatrixXd rankine_potential;   ///< (hull+lid) x (hull+lid)
+    Eigen::MatrixXd rankine_derivative;  ///< hull x (hull+lid), principal value
+  };
+  struct FullContourIndex {
+    int half_index = 0;
+    bool mirrored = false;
+  };
+
+  void build(const geometry::Section& section);
+  void precompute_rankine();
+  [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
+  [[nodiscard]] Matrix3 infinite_frequency_added_mass_single_mesh() const;
+  [[nodiscard]] Eigen::Matrix3d reference_transform() const;
+
+  SolverOptions options_;
+  geometry::SectionProperties properties_;
+  bool symmetric_ = false;
+  std::vector<geometry::Panel> hull_;        ///< stored contour (starboard half if symmetric)
+  std::vector<geometry::Panel> lid_;         ///< lid panels on the stored contour's waterline
+  std::vector<geometry::Panel> full_hull_;   ///< full contour hull panels
+  std::vector<geometry::Panel> full_lid_;    ///< full lid
+  std::vector<FullContourIndex> full_hull_index_;
+  std::vector<FullContourIndex> full_lid_index_;
+  std::vector<Point2> nodes_;                ///< hull nodes then lid nodes
+  std::vector<std::array<int, 2>> panel_nodes_;  ///< node indices of each unknown's panel
+  std::vector<ParityBlock> blocks_;
+  double max_panel_length_ = 0.0;
+  std::shared_ptr<const SectionSolver> coarse_;  ///< mesh of N/2 for Richardson extrapolation
+};
+
+}  // namespace seastrip::bem2d

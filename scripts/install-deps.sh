@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages seastrip needs to build, test, benchmark and plot.
+# Usage: scripts/install-deps.sh   (as root, or with sudo available)
+set -euo pipefail
+packages=(
+  g++ cmake make pkg-config          # toolchain (CMake >= 3.25)
+  libeigen3-dev                      # dense linear algebra
+  libfmt-dev libcli11-dev            # formatting, command line
+  libtomlplusplus-dev                # TOML case files
+  libnetcdf-dev                      # netCDF output
+  libboost-dev                       # Boost.Math (reference values in tests), odeint later
+  libgtest-dev libgmock-dev          # tests
+  libbenchmark-dev                   # benchmarks
+  python3 python3-numpy python3-matplotlib  # validation plots (scripts/plot_validation.py)
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install-deps: installed ${missing[*]}"

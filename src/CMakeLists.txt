@@ -1,0 +1,29 @@
+# One library per module; links express the one-way dependencies
+# (core <- geometry, waves <- bem2d <- io).
+function(seastrip_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(seastrip_${name} ${ARG_SOURCES})
+  add_library(seastrip::${name} ALIAS seastrip_${name})
+  target_include_directories(seastrip_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(seastrip_${name} PUBLIC ${ARG_DEPENDS})
+endfunction()
+
+seastrip_module(core SOURCES core/error.cpp DEPENDS fmt::fmt)
+
+add_library(seastrip_waves INTERFACE)
+add_library(seastrip::waves ALIAS seastrip_waves)
+target_include_directories(seastrip_waves INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(seastrip_waves INTERFACE seastrip::core)
+
+seastrip_module(geometry SOURCES geometry/section.cpp DEPENDS seastrip::core)
+
+seastrip_module(bem2d
+  SOURCES bem2d/exponential_integral.cpp bem2d/green_function.cpp bem2d/section_solver.cpp
+  DEPENDS seastrip::geometry seastrip::waves Eigen3::Eigen)
+if(SEASTRIP_OPENMP)
+  target_link_libraries(seastrip_bem2d PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+seastrip_module(io
+  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp
+  DEPENDS seastrip::bem2d netCDF::netcdf)

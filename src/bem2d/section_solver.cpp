@@ -1,0 +1,622 @@
+#include "seastrip/bem2d/section_solver.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "seastrip/bem2d/green_function.hpp"
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::bem2d {
+namespace {
+
+using complex = std::complex<double>;
+using geometry::Panel;
+constexpr complex imaginary_unit{0.0, 1.0};
+
+Point2 mirror(Point2 p) { return {-p.y, p.z}; }
+
+// Generalised normals (n_y, n_z, y n_z - z n_y) at the panel midpoint, roll about the origin.
+Eigen::Vector3d generalised_normal(const Panel& panel) {
+  const Point2 m = panel.midpoint;
+  const Point2 n = panel.normal;
+  return {n.y, n.z, m.y * n.z - m.z * n.y};
+}
+
+// (e^x - 1)/x
+complex exprel(complex x) {
+  if (x.real() * x.real() + x.imag() * x.imag() < 1e-16) return 1.0 + 0.5 * x;
+  const double half_sin = std::sin(0.5 * x.imag());
+  const complex expm1(std::expm1(x.real()) * std::cos(x.imag()) - 2.0 * half_sin * half_sin,
+                      std::exp(x.real()) * std::sin(x.imag()));
+  return expm1 / x;
+}
+
+// Integral over the panel of e^{K zeta - i side K eta} ds (far-field Kochin integrand).
+complex far_field_panel_integral(const Panel& panel, double wave_number, double side) {
+  const Point2 chord = panel.end - panel.start;
+  const complex start = wave_number * complex(panel.start.z, -side * panel.start.y);
+  const complex slope = wave_number * complex(chord.z, -side * chord.y) / panel.length;
+  return panel.length * std::exp(start) * exprel(panel.length * slope);
+}
+
+}  // namespace
+
+void SolverOptions::validate(const std::string& source) const {
+  IssueList issues;
+  if (!(water_density > 0.0) || !std::isfinite(water_density)) {
+    issues.add({source, 0, "rho", fmt::format("{}", water_density), "water density must be > 0"});
+  }
+  if (!(gravity > 0.0) || !std::isfinite(gravity)) {
+    issues.add({source, 0, "g", fmt::format("{}", gravity), "gravity must be > 0"});
+  }
+  if (panelling.panel_count < 0 || (panelling.panel_count > 0 && panelling.panel_count < 4)) {
+    issues.add({source, 0, "panels", fmt::format("{}", panelling.panel_count),
+                "panel count must be >= 4 (or 0 for the default)"});
+  }
+  if (panelling.panel_count > 4000) {
+    issues.add({source, 0, "panels", fmt::format("{}", panelling.panel_count),
+                "panel count must be <= 4000 (dense O(N^3) solver)"});
+  }
+  if (lid_panel_count < 0) {
+    issues.add({source, 0, "lid_panels", fmt::format("{}", lid_panel_count),
+                "lid panel count must be >= 0 (0 = automatic)"});
+  }
+  if (!std::isfinite(reference_point.y) || !std::isfinite(reference_point.z)) {
+    issues.add({source, 0, "reference_point", "", "reference point must be finite"});
+  }
+  issues.throw_if_any();
+}
+
+SectionSolver::SectionSolver(const geometry::Section& section, const SolverOptions& options)
+    : options_(options), properties_(section.properties()), symmetric_(section.symmetric()) {
+  options_.validate();
+  if (options_.richardson_extrapolation) {
+    int count = options_.panelling.panel_count > 0
+                    ? options_.panelling.panel_count
+                    : (symmetric_ ? geometry::default_half_section_panels : geometry::default_full_contour_panels);
+    count += count % 2;
+    SolverOptions coarse_options = options_;
+    coarse_options.richardson_extrapolation = false;
+    coarse_options.panelling.panel_count = count / 2;
+    coarse_options.panelling.allocation_multiple = 1;
+    if (options_.lid_panel_count > 0) coarse_options.lid_panel_count = std::max(1, (options_.lid_panel_count + 1) / 2);
+    coarse_ = std::make_shared<const SectionSolver>(section, coarse_options);
+    options_.panelling.panel_count = count;
+    options_.panelling.allocation_multiple = 2;
+    if (options_.remove_irregular_frequencies) {
+      options_.lid_panel_count = 2 * static_cast<int>(coarse_->lid_panels().size());
+    }
+  }
+  build(section);
+}
+
+void SectionSolver::build(const geometry::Section& section) {
+  hull_ = section.panels(options_.panelling);
+  double mean_length = 0.0;
+  for (const auto& p : hull_) {
+    mean_length += p.length;
+    max_panel_length_ = std::max(max_panel_length_, p.length);
+  }
+  mean_length /= static_cast<double>(hull_.size());
+
+  if (options_.remove_irregular_frequencies) {
+    const double y_start = properties_.starboard_waterline_y;
+    const double y_end = symmetric_ ? 0.0 : properties_.port_waterline_y;
+    int count = options_.lid_panel_count;
+    if (count == 0) count = std::max(2, static_cast<int>(std::lround((y_end - y_start) / mean_length)));
+    for (int k = 0; k < count; ++k) {
+      const Point2 a{y_start + (y_end - y_start) * k / count, 0.0};
+      const Point2 b{y_start + (y_end - y_start) * (k + 1) / count, 0.0};
+      lid_.push_back(geometry::make_panel(a, b));
+    }
+  }
+
+  // Node table: hull nodes, then lid nodes; each unknown's panel refers to two of them.
+  for (const auto& p : hull_) {
+    if (nodes_.empty()) nodes_.push_back(p.start);
+    nodes_.push_back(p.end);
+    const int end = static_cast<int>(nodes_.size()) - 1;
+    panel_nodes_.push_back({end - 1, end});
+  }
+  for (const auto& p : lid_) {
+    if (&p == &lid_.front()) nodes_.push_back(p.start);
+    nodes_.push_back(p.end);
+    const int end = static_cast<int>(nodes_.size()) - 1;
+    panel_nodes_.push_back({end - 1, end});
+  }
+
+  // Full contour: starboard half then its mirror image in reverse order (contour order).
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n_lid = static_cast<int>(lid_.size());
+  for (int i = 0; i < n_hull; ++i) {
+    full_hull_.push_back(hull_[i]);
+    full_hull_index_.push_back({i, false});
+  }
+  for (int i = 0; i < n_lid; ++i) {
+    full_lid_.push_back(lid_[i]);
+    full_lid_index_.push_back({n_hull + i, false});
+  }
+  if (symmetric_) {
+    for (int i = n_hull - 1; i >= 0; --i) {
+      full_hull_.push_back(geometry::make_panel(mirror(hull_[i].end), mirror(hull_[i].start)));
+      full_hull_index_.push_back({i, true});
+    }
+    for (int i = n_lid - 1; i >= 0; --i) {
+      full_lid_.push_back(geometry::make_panel(mirror(lid_[i].end), mirror(lid_[i].start)));
+      full_lid_index_.push_back({n_hull + i, true});
+    }
+  }
+  precompute_rankine();
+}
+
+void SectionSolver::precompute_rankine() {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const auto panel = [&](int j) -> const Panel& { return j < n_hull ? hull_[j] : lid_[j - n_hull]; };
+  const std::vector<int> parities = symmetric_ ? std::vector<int>{1, -1} : std::vector<int>{0};
+  for (int parity : parities) {
+    ParityBlock block;
+    block.parity = parity;
+    block.rankine_potential.resize(n, n);
+    block.rankine_derivative.resize(n_hull, n);
+    for (int i = 0; i < n; ++i) {
+      const Panel& target = panel(i);
+      for (int j = 0; j < n; ++j) {
+        const Panel& source = panel(j);
+        const auto direct =
+            rankine_panel_integrals(target.midpoint, target.normal, source.start, source.end, i == j);
+        double potential = direct.potential;
+        double derivative = direct.normal_derivative;
+        if (parity != 0) {
+          const auto image = rankine_panel_integrals(target.midpoint, target.normal,
+                                                     mirror(source.start), mirror(source.end), false);
+          potential += parity * image.potential;
+          derivative += parity * image.normal_derivative;
+        }
+        block.rankine_potential(i, j) = potential;
+        if (i < n_hull) block.rankine_derivative(i, j) = derivative;
+      }
+    }
+    blocks_.push_back(std::move(block));
+  }
+}
+
+Eigen::Matrix3d SectionSolver::reference_transform() const {
+  // n4' = (y - y_r) n_z - (z - z_r) n_y = n4 - y_r n3 + z_r n2
+  Eigen::Matrix3d transform = Eigen::Matrix3d::Identity();
+  transform(roll, sway) = options_.reference_point.z;
+  transform(roll, heave) = -options_.reference_point.y;
+  return transform;
+}
+
+Matrix3 SectionSolver::infinite_frequency_added_mass() const {
+  const Matrix3 fine = infinite_frequency_added_mass_single_mesh();
+  if (!coarse_) return fine;
+  return 2.0 * fine - coarse_->infinite_frequency_added_mass_single_mesh();
+}
+
+namespace {
+// Richardson extrapolation 2 fine - coarse of every linear result.
+FrequencyResult extrapolate(FrequencyResult fine, const FrequencyResult& coarse) {
+  fine.added_mass = 2.0 * fine.added_mass - coarse.added_mass;
+  fine.damping = 2.0 * fine.damping - coarse.damping;
+  fine.far_field_port = 2.0 * fine.far_field_port - coarse.far_field_port;
+  fine.far_field_starboard = 2.0 * fine.far_field_starboard - coarse.far_field_starboard;
+  fine.radiated_elevation = 2.0 * fine.radiated_elevation - coarse.radiated_elevation;
+  for (std::size_t h = 0; h < fine.excitation.size(); ++h) {
+    auto& f = fine.excitation[h];
+    const auto& c = coarse.excitation[h];
+    f.froude_krylov = 2.0 * f.froude_krylov - c.froude_krylov;
+    f.diffraction = 2.0 * f.diffraction - c.diffraction;
+    f.diffraction_haskind = 2.0 * f.diffraction_haskind - c.diffraction_haskind;
+    f.total = f.froude_krylov + f.diffraction;
+    f.total_haskind = f.froude_krylov + f.diffraction_haskind;
+    for (std::size_t q = 0; q < f.diffracted_elevation.size(); ++q) {
+      f.diffracted_elevation[q] = 2.0 * f.diffracted_elevation[q] - c.diffracted_elevation[q];
+    }
+  }
+  return fine;
+}
+}  // namespace
+
+FrequencyResult SectionSolver::solve(const FrequencyRequest& request) const {
+  FrequencyResult fine = solve_single_mesh(request);
+  if (!coarse_) return fine;
+  const FrequencyResult coarse = coarse_->solve_single_mesh(request);
+  FrequencyResult result = extrapolate(std::move(fine), coarse);
+  for (const auto& warning : coarse.warnings) {
+    if (warning.find("longest panel") != std::string::npos) {
+      result.warnings.push_back(warning + " (coarse mesh of the Richardson pair)");
+    }
+  }
+  return result;
+}
+
+Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
+  const int n_hull = static_cast<int>(hull_.size());
+  // Potentials of the three unit-velocity modes on the full contour.
+  std::array<Eigen::VectorXd, 3> mode_potential;
+  for (auto& v : mode_potential) v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(full_hull_.size()));
+  for (const auto& block : blocks_) {
+    Eigen::MatrixXd system = block.rankine_derivative.leftCols(n_hull);
+    system.diagonal().array() += pi;
+    std::vector<int> modes;
+    if (block.parity == 0) modes = {sway, heave, roll};
+    if (block.parity == 1) modes = {heave};
+    if (block.parity == -1) modes = {sway, roll};
+    Eigen::MatrixXd rhs(n_hull, static_cast<Eigen::Index>(modes.size()));
+    for (int i = 0; i < n_hull; ++i) {
+      const auto normal = generalised_normal(hull_[i]);
+      for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
+    const Eigen::MatrixXd sigma = lu.solve(rhs);
+    const Eigen::MatrixXd potential = block.rankine_potential.topLeftCorner(n_hull, n_hull) * sigma;
+    for (std::size_t c = 0; c < modes.size(); ++c) {
+      const int parity = block.parity == 0 ? 1 : block.parity;
+      for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+        const auto& index = full_hull_index_[k];
+        mode_potential[modes[c]](static_cast<Eigen::Index>(k)) =
+            potential(index.half_index, static_cast<Eigen::Index>(c)) * (index.mirrored ? parity : 1);
+      }
+    }
+  }
+  Matrix3 added_mass = Matrix3::Zero();
+  for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+    const auto normal = generalised_normal(full_hull_[k]);
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        added_mass(row, col) -= options_.water_density * mode_potential[col](static_cast<Eigen::Index>(k)) *
+                                normal(row) * full_hull_[k].length;
+      }
+    }
+  }
+  if (symmetric_) {
+    for (const auto [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
+      added_mass(i, j) = 0.0;
+      added_mass(j, i) = 0.0;
+    }
+  }
+  const auto transform = reference_transform();
+  return transform * added_mass * transform.transpose();
+}
+
+FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
+  const double omega = request.omega;
+  if (!(omega > 0.0) || !std::isfinite(omega)) {
+    throw InputError({{"frequency", 0, "omega", fmt::format("{}", omega), "omega must be > 0"}});
+  }
+  {
+    IssueList issues;
+    for (double y : request.elevation_points_y) {
+      if (!std::isfinite(y) || (y > properties_.starboard_waterline_y && y < properties_.port_waterline_y)) {
+        issues.add({"elevation points", 0, "y", fmt::format("{}", y),
+                    fmt::format("free-surface points must lie outside the body (y <= {:g} or y >= "
+                                "{:g})",
+                                properties_.starboard_waterline_y, properties_.port_waterline_y)});
+      }
+    }
+    issues.throw_if_any();
+  }
+  const double rho = options_.water_density;
+  const double g = options_.gravity;
+  const double wave_number = omega * omega / g;
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n_lid = static_cast<int>(lid_.size());
+  const int n = n_hull + n_lid;
+  const std::size_t n_headings = request.headings_deg.size();
+  const auto panel = [&](int j) -> const Panel& { return j < n_hull ? hull_[j] : lid_[j - n_hull]; };
+
+  FrequencyResult result;
+  result.omega = omega;
+  result.wave_number = wave_number;
+
+  // Wave part of the influence coefficients (direct panels and, for symmetric sections, mirror).
+  Eigen::MatrixXcd wave_potential(n, n), wave_derivative(n_hull, n);
+  Eigen::MatrixXcd mirror_potential, mirror_derivative;
+  if (symmetric_) {
+    mirror_potential.resize(n, n);
+    mirror_derivative.resize(n_hull, n);
+  }
+  std::vector<NodeWaveTerms> terms(nodes_.size());
+  std::vector<NodeWaveTerms> mirror_terms(symmetric_ ? nodes_.size() : 0);
+  for (int i = 0; i < n; ++i) {
+    const Panel& target = panel(i);
+    const bool hull_row = i < n_hull;
+    for (std::size_t m = 0; m < nodes_.size(); ++m) {
+      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, hull_row);
+      if (symmetric_) {
+        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, hull_row);
+      }
+    }
+    for (int j = 0; j < n; ++j) {
+      const auto [a, b] = panel_nodes_[j];
+      const auto direct = wave_panel_integrals(target.midpoint, target.normal, nodes_[a], nodes_[b],
+                                               terms[a], terms[b], wave_number);
+      wave_potential(i, j) = direct.potential();
+      if (hull_row) wave_derivative(i, j) = direct.normal_derivative();
+      if (symmetric_) {
+        const auto image =
+            wave_panel_integrals(target.midpoint, target.normal, mirror(nodes_[a]), mirror(nodes_[b]),
+                                 mirror_terms[a], mirror_terms[b], wave_number);
+        mirror_potential(i, j) = image.potential();
+        if (hull_row) mirror_derivative(i, j) = image.normal_derivative();
+      }
+    }
+  }
+
+  // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) e^{Kz} e^{i K y sin(beta)}.
+  std::vector<double> sin_heading(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) sin_heading[h] = std::sin(request.headings_deg[h] * pi / 180.0);
+  const auto incident_potential = [&](Point2 p, std::size_t h) {
+    return -imaginary_unit * (g / omega) * std::exp(wave_number * p.z) *
+           std::polar(1.0, wave_number * p.y * sin_heading[h]);
+  };
+  const auto incident_normal_velocity = [&](const Panel& p, std::size_t h) {
+    return incident_potential(p.midpoint, h) * wave_number *
+           complex(p.normal.z, sin_heading[h] * p.normal.y);
+  };
+
+  // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.
+  const std::size_t full_hull_count = full_hull_.size();
+  const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
+  std::array<Eigen::VectorXcd, 3> mode_potential, mode_sigma;
+  for (int k = 0; k < 3; ++k) {
+    mode_potential[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count));
+    mode_sigma[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count));
+  }
+  std::vector<Eigen::VectorXcd> diffraction_potential(n_headings,
+                                                      Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
+  std::vector<Eigen::VectorXcd> diffraction_sigma(n_headings,
+                                                  Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count)));
+
+  for (const auto& block : blocks_) {
+    const int parity = block.parity;
+    Eigen::MatrixXcd system(n, n);
+    Eigen::MatrixXcd potential_map(n_hull, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        complex potential = block.rankine_potential(i, j) + wave_potential(i, j);
+        if (parity != 0) potential += static_cast<double>(parity) * mirror_potential(i, j);
+        if (i < n_hull) {
+          complex derivative = block.rankine_derivative(i, j) + wave_derivative(i, j);
+          if (parity != 0) derivative += static_cast<double>(parity) * mirror_derivative(i, j);
+          if (i == j) derivative += pi;
+          system(i, j) = derivative;
+          potential_map(i, j) = potential;
+        } else {
+          // Lid row: d(phi)/dz = 0 approached from inside the body. For field points on z = 0,
+          // G_z = K G for every source below z = 0, and a lid source adds the jump -2 pi sigma
+          // (its 2z/(z^2 + r^2) term): phi_z(0-) = K phi - 2 pi sigma. Imposing phi = 0 instead
+          // makes the interior Dirichlet data jump at the waterline and the source strengths
+          // singular there, which spoils convergence (see docs/theory/bem2d.md).
+          system(i, j) = wave_number * potential - (i == j ? 2.0 * pi : 0.0);
+        }
+      }
+    }
+    std::vector<int> modes;
+    if (parity == 0) modes = {sway, heave, roll};
+    if (parity == 1) modes = {heave};
+    if (parity == -1) modes = {sway, roll};
+    const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
+    Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, columns);
+    for (int i = 0; i < n_hull; ++i) {
+      const auto normal = generalised_normal(hull_[i]);
+      for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
+      for (std::size_t h = 0; h < n_headings; ++h) {
+        const complex here = incident_normal_velocity(hull_[i], h);
+        complex data = -here;
+        if (parity != 0) {
+          const Panel mirrored = geometry::make_panel(mirror(hull_[i].end), mirror(hull_[i].start));
+          const complex there = incident_normal_velocity(mirrored, h);
+          data = -0.5 * (here + static_cast<double>(parity) * there);
+        }
+        rhs(i, static_cast<Eigen::Index>(modes.size() + h)) = data;
+      }
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
+    const double reciprocal_condition = lu.rcond();
+    if (!(reciprocal_condition > 1e-14)) {
+      throw NumericalError(fmt::format(
+          "bem2d: singular influence matrix at omega = {:g} rad/s (reciprocal condition {:.2e}); "
+          "check the section for overlapping or degenerate panels, or change --panels",
+          omega, reciprocal_condition));
+    }
+    const Eigen::MatrixXcd sigma = lu.solve(rhs);
+    const Eigen::MatrixXcd potential = potential_map * sigma;
+
+    const int mode_parity = parity == 0 ? 1 : parity;
+    const auto expand_sigma = [&](Eigen::VectorXcd& target, Eigen::Index column, double factor_if_mirrored,
+                                  bool accumulate) {
+      for (std::size_t k = 0; k < full_source_count; ++k) {
+        const auto& index = k < full_hull_count ? full_hull_index_[k] : full_lid_index_[k - full_hull_count];
+        const complex value = sigma(index.half_index, column) * (index.mirrored ? factor_if_mirrored : 1.0);
+        if (accumulate) target(static_cast<Eigen::Index>(k)) += value;
+        else target(static_cast<Eigen::Index>(k)) = value;
+      }
+    };
+    const auto expand_potential = [&](Eigen::VectorXcd& target, Eigen::Index column, double factor_if_mirrored,
+                                      bool accumulate) {
+      for (std::size_t k = 0; k < full_hull_count; ++k) {
+        const auto& index = full_hull_index_[k];
+        const complex value = potential(index.half_index, column) * (index.mirrored ? factor_if_mirrored : 1.0);
+        if (accumulate) target(static_cast<Eigen::Index>(k)) += value;
+        else target(static_cast<Eigen::Index>(k)) = value;
+      }
+    };
+    for (std::size_t c = 0; c < modes.size(); ++c) {
+      expand_potential(mode_potential[modes[c]], static_cast<Eigen::Index>(c), mode_parity, false);
+      expand_sigma(mode_sigma[modes[c]], static_cast<Eigen::Index>(c), mode_parity, false);
+    }
+    for (std::size_t h = 0; h < n_headings; ++h) {
+      const auto column = static_cast<Eigen::Index>(modes.size() + h);
+      expand_potential(diffraction_potential[h], column, mode_parity, true);
+      expand_sigma(diffraction_sigma[h], column, mode_parity, true);
+    }
+  }
+
+  // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
+  Eigen::Matrix3cd pressure_integral = Eigen::Matrix3cd::Zero();
+  for (std::size_t k = 0; k < full_hull_count; ++k) {
+    const auto normal = generalised_normal(full_hull_[k]);
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        pressure_integral(row, col) += mode_potential[col](static_cast<Eigen::Index>(k)) * normal(row) *
+                                       full_hull_[k].length;
+      }
+    }
+  }
+  if (symmetric_) {
+    // Sway-heave and heave-roll couplings vanish by symmetry about the origin; remove round-off.
+    for (const auto [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
+      pressure_integral(i, j) = 0.0;
+      pressure_integral(j, i) = 0.0;
+    }
+  }
+  const auto transform = reference_transform();
+  result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
+  result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
+
+  // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-); elevation per unit motion (omega^2/g) phi.
+  const complex far_field_factor = (omega * omega / g) * complex(0.0, -2.0 * pi);
+  ComplexVector3 port = ComplexVector3::Zero();
+  ComplexVector3 starboard = ComplexVector3::Zero();
+  std::vector<complex> kochin_port(full_source_count), kochin_starboard(full_source_count);
+  for (std::size_t k = 0; k < full_source_count; ++k) {
+    const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
+    kochin_port[k] = far_field_panel_integral(source, wave_number, +1.0);
+    kochin_starboard[k] = far_field_panel_integral(source, wave_number, -1.0);
+  }
+  for (int mode = 0; mode < 3; ++mode) {
+    for (std::size_t k = 0; k < full_source_count; ++k) {
+      port(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_port[k];
+      starboard(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
+    }
+  }
+  // Convert to e^{+i omega t} (complex conjugate) and to the reference point.
+  result.far_field_port = (transform.cast<complex>() * (far_field_factor * port)).conjugate();
+  result.far_field_starboard = (transform.cast<complex>() * (far_field_factor * starboard)).conjugate();
+
+  // Exciting forces.
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    WaveExcitation excitation;
+    excitation.heading_deg = request.headings_deg[h];
+    ComplexVector3 froude_krylov = ComplexVector3::Zero();
+    ComplexVector3 diffraction = ComplexVector3::Zero();
+    ComplexVector3 haskind = ComplexVector3::Zero();
+    for (std::size_t k = 0; k < full_hull_count; ++k) {
+      const Panel& p = full_hull_[k];
+      const auto normal = generalised_normal(p);
+      const complex incident = incident_potential(p.midpoint, h);
+      const complex pressure = imaginary_unit * omega * rho * incident;  // p = i omega rho phi_I
+      const complex normal_velocity = incident_normal_velocity(p, h);
+      for (int mode = 0; mode < 3; ++mode) {
+        froude_krylov(mode) -= pressure * normal(mode) * p.length;
+        // direct: F_D = -i omega rho int phi_D n_k ds
+        diffraction(mode) -= imaginary_unit * omega * rho *
+                             diffraction_potential[h](static_cast<Eigen::Index>(k)) * normal(mode) * p.length;
+        // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
+        haskind(mode) += imaginary_unit * omega * rho * mode_potential[mode](static_cast<Eigen::Index>(k)) *
+                         normal_velocity * p.length;
+      }
+    }
+    const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 {
+      return (transform.cast<complex>() * v).conjugate();
+    };
+    excitation.froude_krylov = to_public(froude_krylov);
+    excitation.diffraction = to_public(diffraction);
+    excitation.diffraction_haskind = to_public(haskind);
+    excitation.total = excitation.froude_krylov + excitation.diffraction;
+    excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
+    result.excitation.push_back(std::move(excitation));
+  }
+
+  // Free-surface elevations at the requested points (z = 0).
+  const std::size_t n_points = request.elevation_points_y.size();
+  result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
+  for (std::size_t q = 0; q < n_points; ++q) {
+    const Point2 point{request.elevation_points_y[q], 0.0};
+    std::vector<complex> influence(full_source_count);
+    for (std::size_t k = 0; k < full_source_count; ++k) {
+      const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
+      influence[k] = panel_integrals(point, {0.0, 1.0}, source.start, source.end, wave_number).potential;
+    }
+    ComplexVector3 radiated = ComplexVector3::Zero();
+    for (int mode = 0; mode < 3; ++mode) {
+      complex phi = 0.0;
+      for (std::size_t k = 0; k < full_source_count; ++k) phi += mode_sigma[mode](static_cast<Eigen::Index>(k)) * influence[k];
+      radiated(mode) = (omega * omega / g) * phi;  // per unit motion amplitude
+    }
+    result.radiated_elevation.row(static_cast<Eigen::Index>(q)) =
+        (transform.cast<complex>() * radiated).conjugate().transpose();
+    for (std::size_t h = 0; h < n_headings; ++h) {
+      complex phi = 0.0;
+      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * influence[k];
+      result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
+    }
+  }
+
+  // Physics warnings.
+  const double wavelength = 2.0 * pi / wave_number;
+  if (max_panel_length_ > wavelength / 8.0) {
+    result.warnings.push_back(fmt::format(
+        "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
+        "results are inaccurate, increase --panels",
+        omega, max_panel_length_, wavelength));
+  }
+  if (!options_.remove_irregular_frequencies) {
+    for (double irregular : estimated_irregular_frequencies(3)) {
+      if (std::abs(omega - irregular) < 0.03 * irregular) {
+        result.warnings.push_back(fmt::format(
+            "omega = {:g} rad/s is within 3 % of an estimated irregular frequency ({:.4g} rad/s) "
+            "and the lid is off: expect a spurious spike",
+            omega, irregular));
+      }
+    }
+  }
+  return result;
+}
+
+std::vector<FrequencyResult> SectionSolver::solve_all(
+    const std::vector<double>& omegas, const std::vector<double>& headings_deg,
+    const std::vector<double>& elevation_points_y,
+    const std::function<void(std::size_t, std::size_t)>& progress) const {
+  std::vector<FrequencyResult> results(omegas.size());
+  std::vector<std::string> errors(omegas.size());
+  std::size_t done = 0;
+  const auto count = static_cast<long>(omegas.size());
+#pragma omp parallel for schedule(dynamic)
+  for (long f = 0; f < count; ++f) {
+    const auto index = static_cast<std::size_t>(f);
+    try {
+      results[index] = solve({omegas[index], headings_deg, elevation_points_y});
+    } catch (const std::exception& error) {
+      errors[index] = error.what();
+    }
+#pragma omp critical(seastrip_progress)
+    {
+      ++done;
+      if (progress) progress(done, omegas.size());
+    }
+  }
+  for (const auto& error : errors) {
+    if (!error.empty()) throw NumericalError(error);
+  }
+  return results;
+}
+
+std::vector<double> SectionSolver::estimated_irregular_frequencies(int count) const {
+  std::vector<double> frequencies;
+  const double beam = properties_.waterline_beam;
+  const double draft = properties_.draft;
+  for (int mode = 1; mode <= count; ++mode) {
+    const double k = mode * pi / beam / std::tanh(mode * pi * draft / beam);
+    frequencies.push_back(std::sqrt(options_.gravity * k));
+  }
+  return frequencies;
+}
+
+}  // namespace seastrip::bem2d

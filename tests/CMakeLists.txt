@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: fast (seconds), label "unit". Validation tests: against published data and
+# analytic limits, label "validation". Both run by `ctest --preset release`.
+function(seastrip_test name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE seastrip::io seastrip::bem2d GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SEASTRIP_BINARY="$<TARGET_FILE:seastrip>")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+seastrip_test(unit_core unit unit/core/error_test.cpp)
+seastrip_test(unit_geometry unit unit/geometry/section_test.cpp)
+seastrip_test(unit_bem2d unit
+  unit/bem2d/exponential_integral_test.cpp
+  unit/bem2d/green_function_test.cpp
+  unit/bem2d/section_solver_test.cpp)
+seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/cli_test.cpp)
+add_dependencies(unit_io seastrip)
+
+seastrip_test(validation_bem2d validation
+  validation/bem2d_vugts1968_test.cpp
+  validation/bem2d_identities_test.cpp
+  validation/bem2d_irregular_frequency_test.cpp)

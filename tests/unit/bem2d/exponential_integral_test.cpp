@@ -1,0 +1,132 @@
+// Complex exponential integral: published values, independent quadrature, branch-cut sides.
+// References: numerics brief 1.3 (values checked there against quadrature to 3e-13);
+// DLMF 6.2.1 (integral definition), 6.7 (values on the cut); Boost.Math expint for real Ei.
+#include "seastrip/bem2d/exponential_integral.hpp"
+
+#include <gtest/gtest.h>
+
+#include <boost/math/quadrature/exp_sinh.hpp>
+#include <boost/math/special_functions/expint.hpp>
+#include <cmath>
+#include <complex>
+
+#include "seastrip/core/constants.hpp"
+
+namespace {
+
+using seastrip::pi;
+using seastrip::bem2d::exponential_integral;
+using seastrip::bem2d::scaled_exponential_integral;
+using seastrip::bem2d::scaled_exponential_integral_antiderivative;
+using complex = std::complex<double>;
+
+double relative_error(complex value, complex reference) {
+  return std::abs(value - reference) / std::abs(reference);
+}
+
+TEST(ExponentialIntegral, PublishedValues) {
+  EXPECT_LT(relative_error(exponential_integral(1.0), 0.21938393439552), 1e-12);
+  EXPECT_LT(relative_error(exponential_integral(complex(-1.0, 0.0)), complex(-1.8951178163559, -pi)), 1e-12);
+  EXPECT_LT(relative_error(exponential_integral(complex(-3.0, 2.0)),
+                           complex(-2.807489082166907, 5.960335304796997)),
+            1e-12);
+  EXPECT_LT(relative_error(exponential_integral(complex(0.5, 10.0)),
+                           complex(0.024822497963316, 0.054070327275356)),
+            1e-12);
+  EXPECT_LT(relative_error(scaled_exponential_integral(complex(-10.0, 1.0)),
+                           complex(-0.111476027215753, -0.013035448428732)),
+            1e-12);
+}
+
+// e^z E1(z) = integral_0^inf e^{-t} / (z + t) dt (DLMF 6.2.2 after t -> t - z), valid off the
+// negative real axis; evaluated in long double by double-exponential quadrature.
+complex quadrature_reference(complex z) {
+  boost::math::quadrature::exp_sinh<long double> integrator;
+  const std::complex<long double> zl(z.real(), z.imag());
+  const auto part = [&](bool imaginary) {
+    return integrator.integrate(
+        [&](long double t) {
+          const auto value = std::exp(-t) / (zl + t);
+          return imaginary ? value.imag() : value.real();
+        },
+        1e-18L);
+  };
+  return {static_cast<double>(part(false)), static_cast<double>(part(true))};
+}
+
+TEST(ExponentialIntegral, MatchesQuadratureOverThePlane) {
+  // A grid through every algorithm region (series, continued fraction, asymptotic) and across
+  // their boundaries |z| + Re z = 6 and |z| = 40.
+  double worst = 0.0;
+  for (double re : {-45.0, -38.0, -20.0, -9.0, -5.0, -3.0, -1.0, -0.2, 0.0, 0.3, 1.0, 2.9, 3.1, 6.0, 15.0, 39.0, 41.0}) {
+    for (double im : {-41.0, -12.0, -3.0, 3.0, 5.5, 6.5, 12.0, 25.0, 41.0}) {
+      const complex z(re, im);
+      const double error = relative_error(scaled_exponential_integral(z), quadrature_reference(z));
+      worst = std::max(worst, error);
+      EXPECT_LT(error, 1e-12) << "z = " << z;
+    }
+  }
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+TEST(ExponentialIntegral, RealAxisAgainstBoost) {
+  for (double x : {1e-6, 0.01, 0.5, 1.0, 2.5, 5.0, 10.0, 30.0, 45.0, 80.0}) {
+    // E1(x) = -Ei(-x) for x > 0
+    const double reference = -boost::math::expint(-x);
+    EXPECT_LT(relative_error(exponential_integral(x), reference), 1e-12) << x;
+    // E1(-x +- i0) = -Ei(x) -+ i pi (DLMF 6.7.1 / numerics brief 1.3)
+    const complex above = exponential_integral(complex(-x, 0.0));
+    const complex below = exponential_integral(complex(-x, -0.0));
+    const double ei = boost::math::expint(x);
+    if (x < 40.0) {
+      EXPECT_LT(std::abs(above.real() + ei) / ei, 1e-12) << x;
+      EXPECT_NEAR(above.imag(), -pi, 1e-12) << x;
+      EXPECT_NEAR(below.imag(), pi, 1e-12) << x;
+    }
+    const complex scaled = scaled_exponential_integral(complex(-x, 0.0));
+    EXPECT_LT(std::abs(scaled.real() + std::exp(-x) * ei) / (std::exp(-x) * ei), 1e-12) << x;
+  }
+}
+
+TEST(ExponentialIntegral, NearTheCutAgainstLongDoubleSeries) {
+  // The quadrature has a near-pole here; use the convergent series in long double instead.
+  for (double re : {-35.0, -20.0, -8.0, -2.0}) {
+    for (double im : {1e-8, 0.1, 1.0}) {
+      const std::complex<long double> z(re, im);
+      std::complex<long double> term = -z, sum = -z;
+      for (int k = 2; k < 600; ++k) {
+        term *= -z / static_cast<long double>(k);
+        sum += term / static_cast<long double>(k);
+      }
+      const auto e1 = -static_cast<long double>(seastrip::euler_gamma) - std::log(z) - sum;
+      const auto reference = std::exp(z) * e1;
+      const complex ref(static_cast<double>(reference.real()), static_cast<double>(reference.imag()));
+      EXPECT_LT(relative_error(scaled_exponential_integral(complex(re, im)), ref), 1e-12) << re << " " << im;
+    }
+  }
+}
+
+TEST(ExponentialIntegral, ConjugateSymmetry) {
+  for (const complex z : {complex(-4.0, 2.0), complex(3.0, 7.0), complex(-30.0, 10.0), complex(0.1, 0.2)}) {
+    EXPECT_LT(relative_error(scaled_exponential_integral(std::conj(z)), std::conj(scaled_exponential_integral(z))),
+              1e-15);
+  }
+}
+
+TEST(ExponentialIntegral, AntiderivativeIsRegularAndDifferentiates) {
+  EXPECT_NEAR(scaled_exponential_integral_antiderivative(0.0).real(), -seastrip::euler_gamma, 1e-15);
+  for (const complex w : {complex(-0.3, 0.2), complex(-2.0, -1.0), complex(-0.49, 0.0), complex(-0.51, 0.01),
+                          complex(-7.0, 3.0), complex(-0.01, -0.02)}) {
+    const double h = 1e-5;
+    const complex derivative = (scaled_exponential_integral_antiderivative(w + h) -
+                                scaled_exponential_integral_antiderivative(w - h)) /
+                               (2.0 * h);
+    EXPECT_LT(relative_error(derivative, scaled_exponential_integral(w)), 1e-7) << w;
+  }
+  // Continuity across the internal switch at |w| = 0.5
+  const complex inside = scaled_exponential_integral_antiderivative(std::polar(0.4999999999, 2.0));
+  const complex outside = scaled_exponential_integral_antiderivative(std::polar(0.5000000001, 2.0));
+  EXPECT_LT(std::abs(inside - outside), 1e-9);
+}
+
+}  // namespace

@@ -1,0 +1,174 @@
+// Section solver: conventions, symmetry use, reference point, far field. Coarse panels (fast);
+// accuracy against published data is in tests/validation.
+#include "seastrip/bem2d/section_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "seastrip/core/error.hpp"
+
+namespace {
+
+using namespace seastrip;
+using bem2d::heave;
+using bem2d::roll;
+using bem2d::SectionSolver;
+using bem2d::SolverOptions;
+using bem2d::sway;
+
+SolverOptions coarse(int panels) {
+  SolverOptions options;
+  options.panelling.panel_count = panels;
+  options.water_density = 1025.0;
+  options.gravity = 9.81;
+  return options;
+}
+
+geometry::Section asymmetric_chine() {
+  geometry::SectionInput input;
+  input.points = {{-1.0, 0.0}, {-1.0, -0.4}, {-0.2, -0.8}, {1.2, -0.5}, {1.3, 0.0}};
+  input.source = "asymmetric chine";
+  return geometry::Section(input);
+}
+
+TEST(SectionSolver, SymmetricHalfAgreesWithFullContour) {
+  // A V-section: the keel is a corner, so the full contour is panelled exactly as the mirrored
+  // half-section and the two solutions (images vs full contour) must agree to round-off.
+  geometry::SectionInput half_input;
+  half_input.symmetric_half = true;
+  half_input.points = {{-1.0, 0.0}, {-0.5, -0.7}, {0.0, -0.9}};
+  const geometry::Section half(half_input);
+  geometry::SectionInput full_input;
+  full_input.points = half.full_contour();
+  const geometry::Section full(full_input);
+  const SectionSolver half_solver(half, coarse(20));
+  SolverOptions full_options = coarse(40);
+  full_options.lid_panel_count = 2 * static_cast<int>(half_solver.lid_panels().size());
+  const SectionSolver full_solver(full, full_options);
+  ASSERT_EQ(full_solver.full_hull_panels().size(), half_solver.full_hull_panels().size());
+  const auto a_half = half_solver.infinite_frequency_added_mass();
+  const auto a_full = full_solver.infinite_frequency_added_mass();
+  EXPECT_NEAR(a_half(heave, heave), a_full(heave, heave), 1e-9 * a_full(heave, heave));
+  EXPECT_NEAR(a_half(roll, roll), a_full(roll, roll), 1e-9 * a_full(roll, roll));
+  const auto r_half = half_solver.solve({2.5, {90.0, 30.0}, {}});
+  const auto r_full = full_solver.solve({2.5, {90.0, 30.0}, {}});
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(r_half.added_mass(k, k), r_full.added_mass(k, k), 1e-8 * std::abs(r_full.added_mass(k, k))) << k;
+    EXPECT_NEAR(r_half.damping(k, k), r_full.damping(k, k), 1e-8 * r_full.damping(k, k)) << k;
+    for (std::size_t h = 0; h < 2; ++h) {
+      const auto expected = r_full.excitation[h].total(k);
+      EXPECT_LT(std::abs(r_half.excitation[h].total(k) - expected), 1e-8 * std::abs(expected)) << k << " " << h;
+    }
+  }
+  // Couplings that vanish by symmetry are exactly zero for the half-section.
+  EXPECT_EQ(r_half.added_mass(sway, heave), 0.0);
+  EXPECT_EQ(r_half.damping(heave, roll), 0.0);
+}
+
+TEST(SectionSolver, LowFrequencyExcitationFollowsTheConventions) {
+  // Long beam waves: heave force -> rho g B in phase with the crest at the origin; sway
+  // Froude-Krylov force -> i rho g k A (leads the elevation by 90 deg, e^{+i omega t}).
+  const auto section = geometry::Section::rectangle(2.0, 1.0);
+  const SectionSolver solver(section, coarse(24));
+  const double omega = 0.05;  // k B = 5e-4: inertia and diffraction are negligible
+  const double k = omega * omega / 9.81;
+  const auto r = solver.solve({omega, {90.0}, {}});
+  const auto& f = r.excitation[0];
+  EXPECT_NEAR(std::abs(f.total(heave)), 1025.0 * 9.81 * 2.0, 0.01 * 1025.0 * 9.81 * 2.0);
+  EXPECT_NEAR(std::arg(f.total(heave)), 0.0, 0.02);
+  const double expected_sway = 1025.0 * 9.81 * k * 2.0;  // area 2 m^2
+  EXPECT_NEAR(std::abs(f.froude_krylov(sway)), expected_sway, 0.02 * expected_sway);
+  EXPECT_NEAR(std::arg(f.froude_krylov(sway)), pi / 2.0, 0.02);
+}
+
+TEST(SectionSolver, ShiftedSectionAboutShiftedReferenceGivesTheSameCoefficients) {
+  // The roll reference point must move with the body: results about (dy, 0) for the section
+  // shifted by dy equal results about (0, 0) for the original; only the excitation phase
+  // changes by the incident-wave phase e^{-i k dy sin(beta)}.
+  const auto base = asymmetric_chine();
+  geometry::SectionInput shifted_input;
+  const double dy = 0.37;
+  for (auto p : base.offsets()) shifted_input.points.push_back({p.y + dy, p.z});
+  const geometry::Section shifted(shifted_input);
+  SolverOptions options = coarse(36);
+  const SectionSolver base_solver(base, options);
+  options.reference_point = {dy, 0.0};
+  const SectionSolver shifted_solver(shifted, options);
+  const double omega = 3.0;
+  const double k = omega * omega / 9.81;
+  const auto r0 = base_solver.solve({omega, {90.0}, {}});
+  const auto r1 = shifted_solver.solve({omega, {90.0}, {}});
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double scale = std::sqrt(std::abs(r0.added_mass(i, i) * r0.added_mass(j, j)));
+      EXPECT_NEAR(r0.added_mass(i, j), r1.added_mass(i, j), 1e-6 * scale) << i << j;
+      const double damping_scale = std::sqrt(std::abs(r0.damping(i, i) * r0.damping(j, j)));
+      EXPECT_NEAR(r0.damping(i, j), r1.damping(i, j), 1e-6 * damping_scale) << i << j;
+    }
+    const auto expected = r0.excitation[0].total(i) * std::polar(1.0, -k * dy);
+    EXPECT_LT(std::abs(r1.excitation[0].total(i) - expected), 1e-6 * std::abs(expected)) << i;
+  }
+}
+
+TEST(SectionSolver, DampingMatrixIsPositiveSemiDefiniteAndSymmetric) {
+  const SectionSolver solver(asymmetric_chine(), coarse(48));
+  for (double omega : {1.0, 3.0, 6.0}) {
+    const auto r = solver.solve({omega, {90.0}, {}});
+    const Eigen::Matrix3d symmetric_part = 0.5 * (r.damping + r.damping.transpose());
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(symmetric_part);
+    EXPECT_GE(eigen.eigenvalues().minCoeff(), -1e-6 * eigen.eigenvalues().maxCoeff()) << omega;
+    // Reciprocity: b_kj = b_jk for all couplings (asymmetric section has all of them).
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < i; ++j) {
+        const double scale = std::sqrt(r.damping(i, i) * r.damping(j, j));
+        EXPECT_NEAR(r.damping(i, j), r.damping(j, i), 0.02 * scale) << omega << " " << i << j;
+      }
+    }
+  }
+}
+
+TEST(SectionSolver, RadiatedElevationTendsToTheFarFieldWave) {
+  const auto section = geometry::Section::lewis(2.0, 1.0, 0.8, 181);
+  const SectionSolver solver(section, coarse(24));
+  const double omega = 3.0;
+  const double k = omega * omega / 9.81;
+  const double y = 40.0;
+  const auto r = solver.solve({omega, {90.0}, {y, -y}});
+  for (int mode : {sway, heave}) {
+    // e^{+i omega t}: elevation ~ A e^{-i k |y|}
+    const auto port = r.radiated_elevation(0, mode) * std::polar(1.0, k * y);
+    EXPECT_LT(std::abs(port - r.far_field_port(mode)), 1e-3 * std::abs(r.far_field_port(mode))) << mode;
+    const auto starboard = r.radiated_elevation(1, mode) * std::polar(1.0, k * y);
+    EXPECT_LT(std::abs(starboard - r.far_field_starboard(mode)), 1e-3 * std::abs(r.far_field_starboard(mode)));
+  }
+  // Symmetric section: heave waves equal on both sides, sway waves opposite.
+  EXPECT_LT(std::abs(r.far_field_port(heave) - r.far_field_starboard(heave)), 1e-9 * std::abs(r.far_field_port(heave)));
+  EXPECT_LT(std::abs(r.far_field_port(sway) + r.far_field_starboard(sway)), 1e-9 * std::abs(r.far_field_port(sway)));
+}
+
+TEST(SectionSolver, RejectsBadRequestsClearly) {
+  const SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), coarse(12));
+  EXPECT_THROW((void)solver.solve({0.0, {90.0}, {}}), InputError);
+  EXPECT_THROW((void)solver.solve({-1.0, {90.0}, {}}), InputError);
+  EXPECT_THROW((void)solver.solve({1.0, {90.0}, {0.5}}), InputError);  // inside the body
+  SolverOptions bad;
+  bad.water_density = -1.0;
+  bad.gravity = 0.0;
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.issues().size(), 2u);  // both reported at once
+  }
+}
+
+TEST(SectionSolver, IrregularFrequencyEstimateOfARectangle) {
+  // B/T = 2: omega_1 sqrt(B/2g) = 1.3087 (numerics brief 2.1)
+  const SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), coarse(12));
+  const double omega1 = solver.estimated_irregular_frequencies(1).front();
+  EXPECT_NEAR(omega1 * std::sqrt(1.0 / 9.81), 1.3087, 1e-4);
+}
+
+}  // namespace

@@ -1,0 +1,98 @@
+// The hydro2d command-line contract: columns, files, exit codes and one-line errors.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int status = 0;
+  std::string output;
+};
+
+Run run(const std::string& arguments) {
+  const std::string command = std::string(SEASTRIP_BINARY) + " " + arguments + " 2>&1";
+  Run result;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream file(path);
+  std::stringstream buffer;
+  buffer << file.rdbuf();
+  return buffer.str();
+}
+
+fs::path scratch(const std::string& name) {
+  const auto dir = fs::temp_directory_path() / ("seastrip_cli_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
+  const auto out = scratch("semi.csv");
+  const std::string section = std::string(SEASTRIP_SOURCE_DIR) + "/examples/sections/semicircle.csv";
+  const auto r = run("hydro2d --section " + section + " --symmetric --omega 0.5:2.0:4 --panels 16 --quiet --out " +
+                     out.string() + " --out " + scratch("semi.nc").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto text = read(out);
+  const std::string contract = "omega,a22,a24,a42,a33,a44,a23,a34,b22,b24,b42,b33,b44,b23,b34,absF2,absF3,absF4";
+  EXPECT_EQ(text.substr(0, contract.size()), contract);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);  // header + 4 frequencies
+  const auto inf = read(scratch("semi_inf.csv"));
+  EXPECT_EQ(inf.substr(0, 15), "a22,a24,a42,a33");
+  EXPECT_TRUE(fs::exists(scratch("semi.nc")));
+}
+
+TEST(Hydro2dCli, EmbeddedExampleEqualsTheBundledFile) {
+  const auto embedded = scratch("embedded.csv");
+  const auto bundled = scratch("bundled.csv");
+  const std::string section = std::string(SEASTRIP_SOURCE_DIR) + "/examples/sections/midship.csv";
+  ASSERT_EQ(run("hydro2d --omega 0.5:0.5:1 --panels 16 --quiet --out " + embedded.string()).status, 0);
+  ASSERT_EQ(run("hydro2d --section " + section + " --symmetric --omega 0.5:0.5:1 --panels 16 --quiet --out " +
+                bundled.string())
+                .status,
+            0);
+  EXPECT_EQ(read(embedded), read(bundled));
+}
+
+TEST(Hydro2dCli, BadInputGivesOneLineErrorsAndNonZeroExit) {
+  const auto bad = scratch("bad.csv");
+  std::ofstream(bad) << "y,z\n1.0,0.0\n1.0,abc\n0.0,-0.5\n";
+  auto r = run("hydro2d --section " + bad.string() + " --symmetric --omega 0.5:1:3 --out " + scratch("x.csv").string());
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find(bad.string() + ":3: field 'z' = 'abc': not a number"), std::string::npos) << r.output;
+
+  r = run("hydro2d --section /does/not/exist.csv --omega 0.5:1:3");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("/does/not/exist.csv"), std::string::npos);
+
+  r = run("hydro2d --omega 0:1:3 --quiet");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("--omega: field 'START' = '0': frequencies must be > 0 rad/s"), std::string::npos) << r.output;
+
+  r = run("hydro2d --omega 0.5:1:0 --quiet");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("COUNT must be >= 1"), std::string::npos) << r.output;
+
+  const auto above = scratch("above.csv");
+  std::ofstream(above) << "1.0,0.0\n1.0,0.3\n0.0,-0.5\n";
+  r = run("hydro2d --section " + above.string() + " --symmetric --quiet");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find(above.string() + ":2:"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("below the waterline"), std::string::npos);
+}
+
+}  // namespace
