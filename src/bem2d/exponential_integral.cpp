@@ -1,5 +1,6 @@
 #include "seastrip/bem2d/exponential_integral.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,17 +16,57 @@ constexpr double series_tolerance_squared = series_tolerance * series_tolerance;
 // |z|^2 without the overflow-safe (and slow) hypot that std::abs and std::norm use.
 inline double magnitude_squared(complex z) { return z.real() * z.real() + z.imag() * z.imag(); }
 
-// sum_{k>=1} (-z)^k / (k k!)   (DLMF 6.6.2 without -gamma - ln z)
-complex power_series_tail(complex z) {
-  complex term = -z;  // (-z)^k / k!
-  complex sum = term;
-  for (int k = 2; k < 400; ++k) {
-    term *= -z / static_cast<double>(k);
-    const complex contribution = term / static_cast<double>(k);
-    sum += contribution;
-    if (magnitude_squared(contribution) <= series_tolerance_squared * magnitude_squared(sum)) break;
+// Coefficients 1/(k k!) of the power series, k = 0..max_series_terms (index 0 unused).
+constexpr int max_series_terms = 200;
+struct SeriesCoefficients {
+  double value[max_series_terms + 1]{};
+  constexpr SeriesCoefficients() {
+    double reciprocal_factorial = 1.0;
+    for (int k = 1; k <= max_series_terms; ++k) {
+      reciprocal_factorial /= k;
+      value[k] = reciprocal_factorial / k;
+    }
   }
-  return sum;
+};
+constexpr SeriesCoefficients series_coefficients{};
+
+// Terms needed so that the first omitted term |z|^{n+1}/((n+1)(n+1)!) is below 1e-17 relative
+// to the result for every |z| up to the bound (computed once; the series is used for |z| < 40).
+struct SeriesLengths {
+  static constexpr int buckets = 41;  // |z| in [0, 0.5), [0.5, 1), ... by halves up to 20, then 40
+  int terms[buckets]{};
+  SeriesLengths() {
+    for (int b = 0; b < buckets; ++b) {
+      const double bound = b + 1 < buckets ? 0.5 * (b + 1) : 40.0;
+      double term = 1.0;  // bound^k / k!
+      int k = 0;
+      while (k < max_series_terms) {
+        ++k;
+        term *= bound / k;
+        if (term / (k + 1) * bound / (k + 1) < 1e-18) break;
+      }
+      terms[b] = std::min(k + 1, max_series_terms);
+    }
+  }
+};
+const SeriesLengths series_lengths{};
+
+// sum_{k>=1} (-z)^k / (k k!)   (DLMF 6.6.2 without -gamma - ln z), by Horner's rule.
+complex power_series_tail(complex z) {
+  const double modulus_squared = z.real() * z.real() + z.imag() * z.imag();
+  const double modulus = std::sqrt(modulus_squared);
+  const int bucket = std::min(static_cast<int>(2.0 * modulus), SeriesLengths::buckets - 1);
+  const int terms = series_lengths.terms[bucket];
+  const complex minus_z = -z;
+  complex sum = series_coefficients.value[terms];
+  for (int k = terms - 1; k >= 1; --k) sum = series_coefficients.value[k] + minus_z * sum;
+  return minus_z * sum;
+}
+
+// Principal complex logarithm honouring the sign of a zero imaginary part (the side of the
+// cut); avoids glibc's clog, which is exact but slow near |z| = 1.
+complex principal_log(complex z) {
+  return {0.5 * std::log(z.real() * z.real() + z.imag() * z.imag()), std::atan2(z.imag(), z.real())};
 }
 
 // e^z E1(z) ~ (1/z) sum_k (-1)^k k! / z^k, stopped at the smallest term (DLMF 6.12.1).
@@ -82,6 +123,37 @@ complex complex_expm1(complex z) {
           std::exp(z.real()) * std::sin(z.imag())};
 }
 
+namespace {
+complex scaled_with_exp(complex z, complex exp_z) {
+  if (magnitude_squared(z) >= 1600.0) {  // |z| >= 40
+    complex value = asymptotic_scaled(z);
+    if (z.imag() == 0.0 && z.real() < 0.0) {
+      value -= complex(0.0, std::copysign(pi, z.imag())) * exp_z.real();
+    }
+    return value;
+  }
+  if (use_power_series(z)) return exp_z * (-euler_gamma - principal_log(z) - power_series_tail(z));
+  return continued_fraction_scaled(z);
+}
+}  // namespace
+
+ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w,
+                                                                         bool need_scaled) {
+  if (w == 0.0) return {{std::numeric_limits<double>::infinity(), 0.0}, {-euler_gamma, 0.0}};
+  const double modulus_squared = magnitude_squared(w);
+  if (modulus_squared < 0.25) {  // |w| < 0.5: cancel the logarithms analytically
+    const complex tail = power_series_tail(w);
+    const complex log_w = principal_log(w);
+    const complex exp_minus_one = modulus_squared < 0.0025 ? complex_expm1(w) : exp_w - 1.0;
+    ScaledE1AndAntiderivative result;
+    result.antiderivative = exp_w * (-euler_gamma - tail) - exp_minus_one * log_w;
+    if (need_scaled) result.scaled_e1 = exp_w * (-euler_gamma - log_w - tail);
+    return result;
+  }
+  const complex scaled = scaled_with_exp(w, exp_w);
+  return {need_scaled ? scaled : complex(0.0), scaled + principal_log(w)};
+}
+
 complex scaled_exponential_integral(complex z) {
   if (z == 0.0) return {std::numeric_limits<double>::infinity(), 0.0};
   if (magnitude_squared(z) >= 1600.0) {  // |z| >= 40
@@ -93,8 +165,8 @@ complex scaled_exponential_integral(complex z) {
     return value;
   }
   if (use_power_series(z)) {
-    // std::log honours the sign of a zero imaginary part, which selects the side of the cut.
-    const complex e1 = -euler_gamma - std::log(z) - power_series_tail(z);
+    // The logarithm honours the sign of a zero imaginary part, which selects the side of the cut.
+    const complex e1 = -euler_gamma - principal_log(z) - power_series_tail(z);
     return std::exp(z) * e1;
   }
   return continued_fraction_scaled(z);
@@ -103,7 +175,7 @@ complex scaled_exponential_integral(complex z) {
 complex exponential_integral(complex z) {
   if (z == 0.0) return {std::numeric_limits<double>::infinity(), 0.0};
   if (magnitude_squared(z) < 1600.0 && use_power_series(z)) {
-    return -euler_gamma - std::log(z) - power_series_tail(z);
+    return -euler_gamma - principal_log(z) - power_series_tail(z);
   }
   return std::exp(-z) * scaled_exponential_integral(z);
 }
@@ -112,9 +184,9 @@ complex scaled_exponential_integral_antiderivative(complex w) {
   if (w == 0.0) return {-euler_gamma, 0.0};
   if (magnitude_squared(w) < 0.25) {  // |w| < 0.5
     // F = e^w (-gamma - sum) - (e^w - 1) ln w : the logarithms cancel analytically.
-    return std::exp(w) * (-euler_gamma - power_series_tail(w)) - complex_expm1(w) * std::log(w);
+    return std::exp(w) * (-euler_gamma - power_series_tail(w)) - complex_expm1(w) * principal_log(w);
   }
-  return scaled_exponential_integral(w) + std::log(w);
+  return scaled_exponential_integral(w) + principal_log(w);
 }
 
 }  // namespace seastrip::bem2d

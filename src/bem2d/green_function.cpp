@@ -48,10 +48,12 @@ NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, boo
   // Im(w_hat) = -K dy, with dy == 0 giving -0.0 (the side eta < y).
   const double imag_part = dy == 0.0 ? -0.0 : -wave_number * dy;
   const complex w_hat(real_part, imag_part);
-  terms.antiderivative = scaled_exponential_integral_antiderivative(w_hat);
-  if (need_derivative && w_hat != 0.0) terms.scaled_e1 = scaled_exponential_integral(w_hat);
+  const complex exp_w_hat = std::polar(std::exp(real_part), imag_part);
+  const auto e1 = scaled_exponential_integral_and_antiderivative(w_hat, exp_w_hat, need_derivative);
+  terms.antiderivative = e1.antiderivative;
+  if (need_derivative && w_hat != 0.0) terms.scaled_e1 = e1.scaled_e1;
   // w = K(z+zeta) + i K|dy| is w_hat itself (side -1) or its conjugate (side +1).
-  terms.exp_w = std::polar(std::exp(real_part), wave_number * std::abs(dy));
+  terms.exp_w = terms.side > 0.0 ? std::conj(exp_w_hat) : exp_w_hat;
   return terms;
 }
 

@@ -106,7 +106,9 @@ void SectionSolver::build(const geometry::Section& section) {
     const double y_start = properties_.starboard_waterline_y;
     const double y_end = symmetric_ ? 0.0 : properties_.port_waterline_y;
     int count = options_.lid_panel_count;
-    if (count == 0) count = std::max(2, static_cast<int>(std::lround((y_end - y_start) / mean_length)));
+    // The lid only has to suppress the interior resonances: panels twice the mean hull panel
+    // are enough (the exterior solution does not depend on the lid; see docs/theory/bem2d.md).
+    if (count == 0) count = std::max(2, static_cast<int>(std::lround((y_end - y_start) / (2.0 * mean_length))));
     for (int k = 0; k < count; ++k) {
       const Point2 a{y_start + (y_end - y_start) * k / count, 0.0};
       const Point2 b{y_start + (y_end - y_start) * (k + 1) / count, 0.0};

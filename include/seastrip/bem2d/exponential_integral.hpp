@@ -29,6 +29,15 @@ namespace seastrip::bem2d {
 /// (numerics brief 1.2). Across the negative real axis F jumps by 2 pi i (1 - e^w).
 [[nodiscard]] std::complex<double> scaled_exponential_integral_antiderivative(std::complex<double> w);
 
+/// e^w E1(w) and F(w) from one evaluation, for the panel-integral kernel. `exp_w` must be e^w
+/// (the caller has it already); `need_scaled` = false skips e^w E1(w) where only F is used.
+struct ScaledE1AndAntiderivative {
+  std::complex<double> scaled_e1;       ///< e^w E1(w) (+inf at w = 0; 0 if not requested)
+  std::complex<double> antiderivative;  ///< F(w)
+};
+[[nodiscard]] ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(
+    std::complex<double> w, std::complex<double> exp_w, bool need_scaled);
+
 /// e^z - 1 without cancellation for small |z|.
 [[nodiscard]] std::complex<double> complex_expm1(std::complex<double> z);
 

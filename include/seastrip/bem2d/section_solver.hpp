@@ -39,7 +39,7 @@ struct SolverOptions {
   /// Remove irregular frequencies with the interior-waterline lid (default on).
   bool remove_irregular_frequencies = true;
   /// Lid panels on the stored contour's waterline (half for symmetric sections); 0 = automatic,
-  /// sized like the mean hull panel.
+  /// sized as twice the mean hull panel.
   int lid_panel_count = 0;
   double water_density = default_water_density;  ///< rho [kg/m^3]
   double gravity = default_gravity;              ///< g [m/s^2]

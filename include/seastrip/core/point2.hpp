@@ -19,6 +19,7 @@ struct Point2 {
 [[nodiscard]] constexpr double dot(Point2 a, Point2 b) { return a.y * b.y + a.z * b.z; }
 /// z-component of the 2D cross product a x b (positive when b is anticlockwise from a).
 [[nodiscard]] constexpr double cross(Point2 a, Point2 b) { return a.y * b.z - a.z * b.y; }
-[[nodiscard]] inline double norm(Point2 a) { return std::hypot(a.y, a.z); }
+/// Euclidean length (plain sqrt: section coordinates never approach overflow, and hypot is slow).
+[[nodiscard]] inline double norm(Point2 a) { return std::sqrt(a.y * a.y + a.z * a.z); }
 
 }  // namespace seastrip
