@@ -18,6 +18,8 @@ find_package(CLI11 REQUIRED)
 find_package(netCDF REQUIRED)
 if(SEASTRIP_OPENMP)
   find_package(OpenMP REQUIRED)
+else()
+  add_compile_options(-Wno-unknown-pragmas)  # the OpenMP pragmas are simply serial then
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

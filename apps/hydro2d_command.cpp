@@ -52,6 +52,7 @@ struct Hydro2dArguments {
   bool no_lid = false;
   std::vector<double> reference_point{0.0, 0.0};
   std::vector<std::string> outputs;
+  std::vector<double> elevation_points;
   bool progress = false;
   bool quiet = false;
 };
@@ -165,7 +166,8 @@ int run_hydro2d(const Hydro2dArguments& args) {
   run.irregular_frequencies = solver.estimated_irregular_frequencies(3);
   run.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
   const bool show_progress = args.progress || (!args.quiet && ::isatty(STDERR_FILENO) && omegas.size() > 20);
-  run.results = solver.solve_all(omegas, {args.heading_deg}, {}, [&](std::size_t done, std::size_t total) {
+  run.elevation_points_y = args.elevation_points;
+  run.results = solver.solve_all(omegas, {args.heading_deg}, args.elevation_points, [&](std::size_t done, std::size_t total) {
     if (show_progress) {
       fmt::print(stderr, "\rhydro2d: {:4d}/{} frequencies", done, total);
       if (done == total) fmt::print(stderr, "\n");
@@ -186,6 +188,11 @@ int run_hydro2d(const Hydro2dArguments& args) {
       const auto infinite = io::infinite_frequency_csv_path(path);
       io::write_hydro2d_infinite_csv(infinite, run);
       if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), infinite.string());
+      if (!run.elevation_points_y.empty()) {
+        const auto elevation = io::elevation_csv_path(path);
+        io::write_hydro2d_elevation_csv(elevation, run);
+        if (!args.quiet) fmt::print("wrote {}\n", elevation.string());
+      }
     }
   }
   return 0;
@@ -253,6 +260,10 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", args->outputs,
                   "result file(s): RESULT.csv (also writes RESULT_inf.csv) and/or RESULT.nc; repeatable (default hydro2d.csv)");
+  cmd->add_option("--elevation", args->elevation_points,
+                  "free-surface points y (m, outside the body, comma-separated) for the radiated and diffracted "
+                  "wave elevation; written to RESULT_elevation.csv")
+      ->delimiter(',');
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no table");
   cmd->callback([args, &exit_code]() {

@@ -1,5 +1,6 @@
 // Cost of the 2D section solver: one section-frequency (radiation of all modes + diffraction),
-// symmetric section, default panels + lid; and the kernels it is made of. Report ratios against
+// symmetric section, panels 20..80 (default 60, Richardson pair N and N/2) + lid; and the
+// kernels it is made of. Report ratios against
 // BM_ScaledE1 run in the same process (scripts/bench.sh).
 #include <benchmark/benchmark.h>
 
@@ -33,7 +34,7 @@ void BM_SectionFrequency(benchmark::State& state) {
   state.counters["hull_panels"] = static_cast<double>(solver.hull_panels().size());
   state.counters["lid_panels"] = static_cast<double>(solver.lid_panels().size());
 }
-BENCHMARK(BM_SectionFrequency)->Arg(20)->Arg(40)->Arg(80)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SectionFrequency)->Arg(20)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMillisecond);
 
 void BM_SolverSetup(benchmark::State& state) {
   const auto section = geometry::Section::lewis(20.0, 8.0, 0.95);

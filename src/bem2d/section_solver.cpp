@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <exception>
 
 #include "seastrip/bem2d/green_function.hpp"
 #include "seastrip/core/error.hpp"
@@ -277,7 +278,7 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
     }
   }
   if (symmetric_) {
-    for (const auto [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
+    for (const auto& [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
       added_mass(i, j) = 0.0;
       added_mass(j, i) = 0.0;
     }
@@ -473,7 +474,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   if (symmetric_) {
     // Sway-heave and heave-roll couplings vanish by symmetry about the origin; remove round-off.
-    for (const auto [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
+    for (const auto& [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
       pressure_integral(i, j) = 0.0;
       pressure_integral(j, i) = 0.0;
     }
@@ -587,7 +588,7 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
     const std::vector<double>& elevation_points_y,
     const std::function<void(std::size_t, std::size_t)>& progress) const {
   std::vector<FrequencyResult> results(omegas.size());
-  std::vector<std::string> errors(omegas.size());
+  std::vector<std::exception_ptr> errors(omegas.size());
   std::size_t done = 0;
   const auto count = static_cast<long>(omegas.size());
 #pragma omp parallel for schedule(dynamic)
@@ -595,8 +596,8 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
     const auto index = static_cast<std::size_t>(f);
     try {
       results[index] = solve({omegas[index], headings_deg, elevation_points_y});
-    } catch (const std::exception& error) {
-      errors[index] = error.what();
+    } catch (...) {
+      errors[index] = std::current_exception();  // rethrown below, outside the parallel region
     }
 #pragma omp critical(seastrip_progress)
     {
@@ -605,7 +606,7 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
     }
   }
   for (const auto& error : errors) {
-    if (!error.empty()) throw NumericalError(error);
+    if (error) std::rethrow_exception(error);  // the lowest frequency that failed
   }
   return results;
 }

@@ -102,6 +102,29 @@ void write_hydro2d_infinite_csv(const std::filesystem::path& path, const Hydro2d
   });
 }
 
+std::filesystem::path elevation_csv_path(const std::filesystem::path& result) {
+  std::filesystem::path path = result;
+  path.replace_filename(result.stem().string() + "_elevation.csv");
+  return path;
+}
+
+void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2dRun& run) {
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    out << "omega,y,eta2_re,eta2_im,eta3_re,eta3_im,eta4_re,eta4_im,etaD_re,etaD_im\n";
+    for (const auto& r : run.results) {
+      for (std::size_t q = 0; q < run.elevation_points_y.size(); ++q) {
+        out << fmt::format("{:.10g},{:.10g}", r.omega, run.elevation_points_y[q]);
+        for (int m = 0; m < 3; ++m) {
+          const auto eta = r.radiated_elevation(static_cast<Eigen::Index>(q), m);
+          out << fmt::format(",{:.10g},{:.10g}", eta.real(), eta.imag());
+        }
+        const auto diffracted = r.excitation.front().diffracted_elevation[q];
+        out << fmt::format(",{:.10g},{:.10g}\n", diffracted.real(), diffracted.imag());
+      }
+    }
+  });
+}
+
 void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& run) {
   AtomicPath atomic(path);
   const std::string file = atomic.temporary().string();

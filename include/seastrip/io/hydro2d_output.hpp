@@ -26,6 +26,7 @@ struct Hydro2dRun {
   geometry::SectionProperties properties;
   bem2d::Matrix3 infinite_frequency_added_mass = bem2d::Matrix3::Zero();
   std::vector<double> irregular_frequencies;  ///< estimated, rad/s
+  std::vector<double> elevation_points_y;     ///< free-surface points of the elevation output [m]
   std::vector<bem2d::FrequencyResult> results;
 };
 
@@ -40,6 +41,13 @@ void write_hydro2d_csv(const std::filesystem::path& path, const Hydro2dRun& run)
 
 /// Writes the infinite-frequency added mass (`a22,a24,a42,a33,a44,a23,a34,a32,a43`) atomically.
 void write_hydro2d_infinite_csv(const std::filesystem::path& path, const Hydro2dRun& run);
+
+/// `RESULT.csv` -> `RESULT_elevation.csv`.
+[[nodiscard]] std::filesystem::path elevation_csv_path(const std::filesystem::path& result);
+
+/// Writes the radiated (per unit motion amplitude) and diffracted (per unit wave amplitude)
+/// free-surface elevations, one row per (omega, y), atomically.
+void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2dRun& run);
 
 /// Writes all results to netCDF-4 classic atomically.
 void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& run);
