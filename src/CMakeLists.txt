@@ -27,3 +27,7 @@ endif()
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp
   DEPENDS seastrip::bem2d netCDF::netcdf)
+
+# Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
+# the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.
+target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)

@@ -154,6 +154,11 @@ ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex
   return {need_scaled ? scaled : complex(0.0), scaled + principal_log(w)};
 }
 
+complex complex_exprel(complex z) {
+  if (magnitude_squared(z) < 1e-16) return 1.0 + 0.5 * z;
+  return complex_expm1(z) / z;
+}
+
 complex scaled_exponential_integral(complex z) {
   if (z == 0.0) return {std::numeric_limits<double>::infinity(), 0.0};
   if (magnitude_squared(z) >= 1600.0) {  // |z| >= 40

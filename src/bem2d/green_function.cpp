@@ -11,11 +11,6 @@ namespace {
 using complex = std::complex<double>;
 constexpr complex two_pi_i{0.0, 2.0 * pi};
 
-// (e^x - 1)/x, exact as x -> 0.
-complex exprel(complex x) {
-  if (x.real() * x.real() + x.imag() * x.imag() < 1e-16) return 1.0 + 0.5 * x;
-  return complex_expm1(x) / x;
-}
 
 }  // namespace
 
@@ -86,7 +81,7 @@ PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, 
   };
 
   if (t1.side == t2.side) {
-    const complex integral = length * t1.exp_w * exprel(length * slope(t1.side));
+    const complex integral = length * t1.exp_w * complex_exprel(length * slope(t1.side));
     result.radiating = integral;
     result.radiating_normal_derivative = radiating_normal_factor(t1.side) * integral;
   } else {
@@ -100,8 +95,8 @@ PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, 
     jump_scaled_e1 = complex(0.0, s1 * 2.0 * pi * exp_crossing);
     const double first_length = fraction * length;
     const double second_length = length - first_length;
-    const complex first = first_length * t1.exp_w * exprel(first_length * slope(t1.side));
-    const complex second = second_length * exp_crossing * exprel(second_length * slope(t2.side));
+    const complex first = first_length * t1.exp_w * complex_exprel(first_length * slope(t1.side));
+    const complex second = second_length * exp_crossing * complex_exprel(second_length * slope(t2.side));
     result.radiating = first + second;
     result.radiating_normal_derivative =
         radiating_normal_factor(t1.side) * first + radiating_normal_factor(t2.side) * second;

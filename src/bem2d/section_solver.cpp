@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 
+#include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/green_function.hpp"
 #include "seastrip/core/error.hpp"
 
@@ -26,21 +27,12 @@ Eigen::Vector3d generalised_normal(const Panel& panel) {
   return {n.y, n.z, m.y * n.z - m.z * n.y};
 }
 
-// (e^x - 1)/x
-complex exprel(complex x) {
-  if (x.real() * x.real() + x.imag() * x.imag() < 1e-16) return 1.0 + 0.5 * x;
-  const double half_sin = std::sin(0.5 * x.imag());
-  const complex expm1(std::expm1(x.real()) * std::cos(x.imag()) - 2.0 * half_sin * half_sin,
-                      std::exp(x.real()) * std::sin(x.imag()));
-  return expm1 / x;
-}
-
 // Integral over the panel of e^{K zeta - i side K eta} ds (far-field Kochin integrand).
 complex far_field_panel_integral(const Panel& panel, double wave_number, double side) {
   const Point2 chord = panel.end - panel.start;
   const complex start = wave_number * complex(panel.start.z, -side * panel.start.y);
   const complex slope = wave_number * complex(chord.z, -side * chord.y) / panel.length;
-  return panel.length * std::exp(start) * exprel(panel.length * slope);
+  return panel.length * std::exp(start) * complex_exprel(panel.length * slope);
 }
 
 }  // namespace

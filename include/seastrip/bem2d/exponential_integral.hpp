@@ -41,4 +41,7 @@ struct ScaledE1AndAntiderivative {
 /// e^z - 1 without cancellation for small |z|.
 [[nodiscard]] std::complex<double> complex_expm1(std::complex<double> z);
 
+/// (e^z - 1) / z, exact as z -> 0 (integral of e^{z s} over s in [0, 1]).
+[[nodiscard]] std::complex<double> complex_exprel(std::complex<double> z);
+
 }  // namespace seastrip::bem2d
