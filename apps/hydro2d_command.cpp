@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <optional>
 
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/io/hydro2d_case.hpp"
 #include "seastrip/io/hydro2d_output.hpp"
 #include "seastrip/io/section_csv.hpp"
 
@@ -41,6 +43,7 @@ y,z
 )";
 
 struct Hydro2dArguments {
+  std::string case_file;
   std::string section_file;
   bool symmetric = false;
   std::string omega = "0.2:2.0:46";
@@ -55,6 +58,12 @@ struct Hydro2dArguments {
   std::vector<double> elevation_points;
   bool progress = false;
   bool quiet = false;
+  /// Options the user gave explicitly (they override the case file).
+  std::map<std::string, const CLI::Option*> given;
+  [[nodiscard]] bool explicitly(const std::string& name) const {
+    const auto it = given.find(name);
+    return it != given.end() && it->second->count() > 0;
+  }
 };
 
 bool parse_double(const std::string& text, double& value) {
@@ -98,17 +107,38 @@ void print_summary(const io::Hydro2dRun& run, const bem2d::SectionSolver& solver
 
 int run_hydro2d(const Hydro2dArguments& args) {
   IssueList issues;
+  // A case file supplies defaults; options given on the command line override it.
+  std::optional<io::Hydro2dCase> case_file;
+  if (!args.case_file.empty()) {
+    try {
+      case_file = io::read_hydro2d_case(args.case_file);
+    } catch (const InputError& error) {
+      for (const auto& issue : error.issues()) issues.add(issue);
+    }
+  }
+  const bool from_case = case_file.has_value();
+
   std::vector<double> omegas;
   try {
-    omegas = parse_frequency_range(args.omega, "--omega");
+    if (from_case && !args.explicitly("--omega") && !case_file->omega_values.empty()) {
+      omegas = case_file->omega_values;
+    } else if (from_case && !args.explicitly("--omega") && case_file->omega_range) {
+      omegas = parse_frequency_range(*case_file->omega_range, args.case_file + ": frequencies.omega");
+    } else {
+      omegas = parse_frequency_range(args.omega, "--omega");
+    }
   } catch (const InputError& error) {
     for (const auto& issue : error.issues()) issues.add(issue);
   }
-  if (!std::isfinite(args.heading_deg)) {
-    issues.add({"--heading", 0, "DEG", fmt::format("{}", args.heading_deg), "heading must be finite"});
+  double heading_deg = args.heading_deg;
+  if (from_case && !args.explicitly("--heading") && case_file->heading_deg) heading_deg = *case_file->heading_deg;
+  if (!std::isfinite(heading_deg)) {
+    issues.add({"--heading", 0, "DEG", fmt::format("{}", heading_deg), "heading must be finite"});
   }
+  std::vector<std::string> output_names = args.outputs;
+  if (from_case && !args.explicitly("--out")) output_names = case_file->output_files;
   std::vector<std::filesystem::path> outputs;
-  for (const auto& out : args.outputs) {
+  for (const auto& out : output_names) {
     const auto extension = std::filesystem::path(out).extension().string();
     if (extension != ".csv" && extension != ".nc") {
       issues.add({"--out", 0, "RESULT", out, "output files must end in .csv or .nc"});
@@ -116,14 +146,18 @@ int run_hydro2d(const Hydro2dArguments& args) {
     outputs.emplace_back(out);
   }
   if (outputs.empty()) outputs.emplace_back("hydro2d.csv");
+  std::vector<double> elevation_points = args.elevation_points;
+  if (from_case && !args.explicitly("--elevation")) elevation_points = case_file->elevation_points_y;
 
-  bem2d::SolverOptions options;
-  options.panelling.panel_count = args.panels;
-  options.lid_panel_count = args.lid_panels;
-  options.water_density = args.rho;
-  options.gravity = args.g;
-  options.remove_irregular_frequencies = !args.no_lid;
-  options.reference_point = {args.reference_point[0], args.reference_point[1]};
+  bem2d::SolverOptions options = from_case ? case_file->options : bem2d::SolverOptions{};
+  if (!from_case || args.explicitly("--panels")) options.panelling.panel_count = args.panels;
+  if (!from_case || args.explicitly("--lid-panels")) options.lid_panel_count = args.lid_panels;
+  if (!from_case || args.explicitly("--rho")) options.water_density = args.rho;
+  if (!from_case || args.explicitly("--g")) options.gravity = args.g;
+  if (!from_case || args.explicitly("--no-lid")) options.remove_irregular_frequencies = !args.no_lid;
+  if (!from_case || args.explicitly("--reference-point")) {
+    options.reference_point = {args.reference_point[0], args.reference_point[1]};
+  }
   try {
     options.validate("command line");
   } catch (const InputError& error) {
@@ -133,12 +167,16 @@ int run_hydro2d(const Hydro2dArguments& args) {
   geometry::SectionInput input;
   bool have_section = false;
   try {
-    if (args.section_file.empty()) {
-      input = io::parse_section_csv(embedded_example_section, "embedded example (examples/sections/midship.csv)", true);
-    } else {
+    if (!args.section_file.empty()) {
       input = io::read_section_csv(args.section_file, args.symmetric);
+      have_section = true;
+    } else if (from_case) {
+      input = case_file->section;
+      have_section = true;
+    } else if (args.case_file.empty()) {
+      input = io::parse_section_csv(embedded_example_section, "embedded example (examples/sections/midship.csv)", true);
+      have_section = true;
     }
-    have_section = true;
   } catch (const InputError& error) {
     for (const auto& issue : error.issues()) issues.add(issue);
   }
@@ -161,13 +199,13 @@ int run_hydro2d(const Hydro2dArguments& args) {
   run.water_density = options.water_density;
   run.gravity = options.gravity;
   run.reference_point = options.reference_point;
-  run.heading_deg = args.heading_deg;
+  run.heading_deg = heading_deg;
   run.properties = solver.section_properties();
   run.irregular_frequencies = solver.estimated_irregular_frequencies(3);
   run.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
   const bool show_progress = args.progress || (!args.quiet && ::isatty(STDERR_FILENO) && omegas.size() > 20);
-  run.elevation_points_y = args.elevation_points;
-  run.results = solver.solve_all(omegas, {args.heading_deg}, args.elevation_points, [&](std::size_t done, std::size_t total) {
+  run.elevation_points_y = elevation_points;
+  run.results = solver.solve_all(omegas, {heading_deg}, elevation_points, [&](std::size_t done, std::size_t total) {
     if (show_progress) {
       fmt::print(stderr, "\rhydro2d: {:4d}/{} frequencies", done, total);
       if (done == total) fmt::print(stderr, "\n");
@@ -241,6 +279,9 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
       "hydro2d",
       "2D added mass, damping and wave exciting forces of a cross-section (Frank close-fit, deep water). "
       "Without --section, runs the bundled example midship section.");
+  cmd->add_option("--case", args->case_file,
+                  "TOML case file with the section, frequencies, numerics and outputs (see docs/user-guide.md); "
+                  "options given on the command line override it");
   cmd->add_option("--section", args->section_file,
                   "section offsets, two columns y,z in metres (z up, z = 0 the waterline); full contour "
                   "starboard WL -> keel -> port WL, or a half-section with --symmetric");
@@ -266,6 +307,10 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no table");
+  for (const char* name : {"--omega", "--heading", "--panels", "--lid-panels", "--rho", "--g", "--no-lid",
+                           "--reference-point", "--out", "--elevation"}) {
+    args->given[name] = cmd->get_option(name);
+  }
   cmd->callback([args, &exit_code]() {
     try {
       exit_code = run_hydro2d(*args);

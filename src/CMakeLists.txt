@@ -25,8 +25,9 @@ if(SEASTRIP_OPENMP)
 endif()
 
 seastrip_module(io
-  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp
+  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp
   DEPENDS seastrip::bem2d netCDF::netcdf)
+target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.

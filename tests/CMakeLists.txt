@@ -19,7 +19,7 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp
   unit/bem2d/green_function_test.cpp
   unit/bem2d/section_solver_test.cpp)
-seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/cli_test.cpp)
+seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

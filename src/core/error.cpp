@@ -14,6 +14,7 @@ std::string InputIssue::to_string() const {
   } else if (!value.empty()) {
     what = fmt::format(" value '{}'", value);
   }
+  if (what.empty()) return fmt::format("{}: {}", where, rule);
   return fmt::format("{}:{}: {}", where, what, rule);
 }
 

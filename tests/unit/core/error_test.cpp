@@ -9,6 +9,11 @@ TEST(InputIssue, NamesFileLineFieldValueAndRule) {
   EXPECT_EQ(issue.to_string(), "hull.csv:12: field 'z' = '0.3': points must lie on or below the waterline");
 }
 
+TEST(InputIssue, WithoutFieldOrLine) {
+  const seastrip::InputIssue issue{"hull.csv", 0, "", "", "cannot open the section file"};
+  EXPECT_EQ(issue.to_string(), "hull.csv: cannot open the section file");
+}
+
 TEST(IssueList, ThrowsAllIssuesAtOnce) {
   seastrip::IssueList list;
   EXPECT_NO_THROW(list.throw_if_any());

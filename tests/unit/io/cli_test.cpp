@@ -68,6 +68,27 @@ TEST(Hydro2dCli, EmbeddedExampleEqualsTheBundledFile) {
   EXPECT_EQ(read(embedded), read(bundled));
 }
 
+TEST(Hydro2dCli, CaseFileGivesTheSameResultAsTheFlags) {
+  const auto case_path = scratch("case.toml");
+  const std::string section = std::string(SEASTRIP_SOURCE_DIR) + "/examples/sections/semicircle.csv";
+  std::ofstream(case_path) << "[section]\nfile = \"" << section << "\"\nsymmetric = true\n"
+                           << "[frequencies]\nomega = \"0.5:1.5:3\"\n[numerics]\npanels = 16\n"
+                           << "[output]\nfiles = [\"" << scratch("from_case.csv").string() << "\"]\n";
+  ASSERT_EQ(run("hydro2d --quiet --case " + case_path.string()).status, 0);
+  ASSERT_EQ(run("hydro2d --quiet --section " + section + " --symmetric --omega 0.5:1.5:3 --panels 16 --out " +
+                scratch("from_flags.csv").string())
+                .status,
+            0);
+  EXPECT_EQ(read(scratch("from_case.csv")), read(scratch("from_flags.csv")));
+  // A flag overrides the case file.
+  ASSERT_EQ(run("hydro2d --quiet --case " + case_path.string() + " --omega 0.5:0.5:1 --out " +
+                scratch("override.csv").string())
+                .status,
+            0);
+  const auto text = read(scratch("override.csv"));
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
+}
+
 TEST(Hydro2dCli, BadInputGivesOneLineErrorsAndNonZeroExit) {
   const auto bad = scratch("bad.csv");
   std::ofstream(bad) << "y,z\n1.0,0.0\n1.0,abc\n0.0,-0.5\n";

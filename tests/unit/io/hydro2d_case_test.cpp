@@ -1,0 +1,84 @@
+#include "seastrip/io/hydro2d_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "seastrip/core/error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path write_case(const std::string& name, const std::string& text) {
+  const auto dir = fs::temp_directory_path() / ("seastrip_case_test_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir / name;
+}
+
+TEST(Hydro2dCase, ReadsInlinePointsAndSettings) {
+  const auto path = write_case("ok.toml", R"(
+[section]
+points = [[1.0, 0.0], [1.0, -0.5], [0.0, -0.5]]
+symmetric = true
+[frequencies]
+values = [0.5, 1.0]
+[numerics]
+panels = 24
+lid = false
+[environment]
+rho = 1000.0
+reference_point = [0.0, -0.2]
+[output]
+files = ["a.csv"]
+)");
+  const auto c = seastrip::io::read_hydro2d_case(path);
+  EXPECT_EQ(c.section.points.size(), 3u);
+  EXPECT_TRUE(c.section.symmetric_half);
+  EXPECT_EQ(c.section.source_lines.front(), 3);
+  EXPECT_EQ(c.omega_values, (std::vector<double>{0.5, 1.0}));
+  EXPECT_EQ(c.options.panelling.panel_count, 24);
+  EXPECT_FALSE(c.options.remove_irregular_frequencies);
+  EXPECT_DOUBLE_EQ(c.options.water_density, 1000.0);
+  EXPECT_DOUBLE_EQ(c.options.reference_point.z, -0.2);
+}
+
+TEST(Hydro2dCase, ReportsEveryProblemWithLineAndKey) {
+  const auto path = write_case("bad.toml", R"(
+[section]
+points = [[1.0, 0.0], [1.0], [0.0, -0.5]]
+[numerics]
+panles = 24
+lid = "yes"
+[environment]
+rho = -3.0
+)");
+  try {
+    (void)seastrip::io::read_hydro2d_case(path);
+    FAIL() << "expected InputError";
+  } catch (const seastrip::InputError& error) {
+    const std::string text = error.what();
+    EXPECT_NE(text.find(":3: field 'section.points'"), std::string::npos) << text;
+    EXPECT_NE(text.find(":5: field 'numerics.panles'"), std::string::npos) << text;  // the typo
+    EXPECT_NE(text.find("unknown key"), std::string::npos);
+    EXPECT_NE(text.find(":6: field 'numerics.lid'"), std::string::npos) << text;
+    EXPECT_NE(text.find("water density must be > 0"), std::string::npos) << text;
+    EXPECT_EQ(error.issues().size(), 4u) << text;
+  }
+}
+
+TEST(Hydro2dCase, SyntaxErrorsAndMissingFilesAreClear) {
+  const auto path = write_case("syntax.toml", "[section\nfile = 1\n");
+  try {
+    (void)seastrip::io::read_hydro2d_case(path);
+    FAIL();
+  } catch (const seastrip::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("TOML syntax error"), std::string::npos);
+    EXPECT_EQ(error.issues().front().line, 1);
+  }
+  EXPECT_THROW((void)seastrip::io::read_hydro2d_case("/no/such/case.toml"), seastrip::InputError);
+}
+
+}  // namespace
