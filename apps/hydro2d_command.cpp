@@ -53,6 +53,7 @@ struct Hydro2dArguments {
   double rho = default_water_density;
   double g = default_gravity;
   bool no_lid = false;
+  bool no_richardson = false;
   std::vector<double> reference_point{0.0, 0.0};
   std::vector<std::string> outputs;
   std::vector<double> elevation_points;
@@ -81,9 +82,12 @@ void print_summary(const io::Hydro2dRun& run, const bem2d::SectionSolver& solver
   fmt::print("            beam {:.4g} m, draft {:.4g} m, area {:.4g} m^2, area coefficient {:.4f}, "
              "centroid z {:.4g} m\n",
              p.waterline_beam, p.draft, p.area, p.area_coefficient, p.centroid_z);
-  fmt::print("panels      {} hull{}, {}\n", run.hull_panels, run.symmetric ? " (half)" : "",
+  const auto* coarse = solver.coarse_mesh_solver();
+  fmt::print("panels      {} hull{}, {}; {}\n", run.hull_panels, run.symmetric ? " (half)" : "",
              run.lid_panels > 0 ? fmt::format("{} lid (irregular frequencies removed)", run.lid_panels)
-                                : std::string("no lid (irregular frequencies NOT removed)"));
+                                : std::string("no lid (irregular frequencies NOT removed)"),
+             coarse != nullptr ? fmt::format("Richardson extrapolation with the {}-panel mesh", coarse->hull_panels().size())
+                               : std::string("no Richardson extrapolation"));
   fmt::print("reference   roll and moments about (y, z) = ({:g}, {:g}) m; rho = {:g} kg/m^3, g = {:g} m/s^2; "
              "heading {:g} deg\n",
              run.reference_point.y, run.reference_point.z, run.water_density, run.gravity, run.heading_deg);
@@ -94,7 +98,6 @@ void print_summary(const io::Hydro2dRun& run, const bem2d::SectionSolver& solver
   const auto& a = run.infinite_frequency_added_mass;
   fmt::print("a_inf       a22 = {:.6g}  a33 = {:.6g}  a44 = {:.6g}  a24 = {:.6g}  a23 = {:.6g}  a34 = {:.6g}\n",
              a(0, 0), a(1, 1), a(2, 2), a(0, 2), a(0, 1), a(1, 2));
-  (void)solver;
   fmt::print("\n{:>8} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11}\n", "omega", "a22", "b22",
              "a33", "b33", "a44", "b44", "|F2|", "|F3|", "|F4|");
   for (const auto& r : run.results) {
@@ -155,6 +158,7 @@ int run_hydro2d(const Hydro2dArguments& args) {
   if (!from_case || args.explicitly("--rho")) options.water_density = args.rho;
   if (!from_case || args.explicitly("--g")) options.gravity = args.g;
   if (!from_case || args.explicitly("--no-lid")) options.remove_irregular_frequencies = !args.no_lid;
+  if (!from_case || args.explicitly("--no-richardson")) options.richardson_extrapolation = !args.no_richardson;
   if (!from_case || args.explicitly("--reference-point")) {
     options.reference_point = {args.reference_point[0], args.reference_point[1]};
   }
@@ -291,11 +295,17 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--heading", args->heading_deg, "wave heading relative to the section in degrees (90 = beam "
                                                   "waves travelling towards +y, port)")
       ->capture_default_str();
-  cmd->add_option("--panels", args->panels, "hull panels on the given contour (default 80 on a half-section, 160 on a full contour)");
-  cmd->add_option("--lid-panels", args->lid_panels, "panels on the interior-waterline lid (default: sized like the hull panels)");
+  cmd->add_option("--panels", args->panels,
+                  fmt::format("hull panels on the given contour, rounded up to even (default {} on a half-section, {} on a "
+                              "full contour)",
+                              geometry::default_half_section_panels, geometry::default_full_contour_panels));
+  cmd->add_option("--lid-panels", args->lid_panels,
+                  "panels on the interior-waterline lid (default: panels twice the mean hull panel)");
   cmd->add_option("--rho", args->rho, "water density in kg/m^3")->capture_default_str();
   cmd->add_option("--g", args->g, "gravitational acceleration in m/s^2")->capture_default_str();
   cmd->add_flag("--no-lid", args->no_lid, "do not remove irregular frequencies (for comparison)");
+  cmd->add_flag("--no-richardson", args->no_richardson,
+                "report the single-mesh result instead of the Richardson extrapolation 2 R(N) - R(N/2)");
   cmd->add_option("--reference-point", args->reference_point, "roll axis / moment reference Y Z in metres")
       ->expected(2)
       ->capture_default_str();
@@ -307,7 +317,7 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no table");
-  for (const char* name : {"--omega", "--heading", "--panels", "--lid-panels", "--rho", "--g", "--no-lid",
+  for (const char* name : {"--omega", "--heading", "--panels", "--lid-panels", "--rho", "--g", "--no-lid", "--no-richardson",
                            "--reference-point", "--out", "--elevation"}) {
     args->given[name] = cmd->get_option(name);
   }
