@@ -45,9 +45,11 @@ void SolverOptions::validate(const std::string& source) const {
   if (!(gravity > 0.0) || !std::isfinite(gravity)) {
     issues.add({source, 0, "g", fmt::format("{}", gravity), "gravity must be > 0"});
   }
-  if (panelling.panel_count < 0 || (panelling.panel_count > 0 && panelling.panel_count < 4)) {
+  const int minimum_panels = richardson_extrapolation ? 8 : 4;  // the N/2 mesh needs 4
+  if (panelling.panel_count < 0 || (panelling.panel_count > 0 && panelling.panel_count < minimum_panels)) {
     issues.add({source, 0, "panels", fmt::format("{}", panelling.panel_count),
-                "panel count must be >= 4 (or 0 for the default)"});
+                fmt::format("panel count must be >= {} (or 0 for the default){}", minimum_panels,
+                            richardson_extrapolation ? " with Richardson extrapolation" : "")});
   }
   if (panelling.panel_count > 4000) {
     issues.add({source, 0, "panels", fmt::format("{}", panelling.panel_count),
@@ -552,6 +554,11 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * influence[k];
       result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
     }
+  }
+
+  if (!result.added_mass.allFinite() || !result.damping.allFinite()) {
+    throw NumericalError(fmt::format(
+        "bem2d: non-finite coefficients at omega = {:g} rad/s; check the section for degenerate panels", omega));
   }
 
   // Physics warnings.
