@@ -10,6 +10,7 @@
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/green_function.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/waves/deep_water.hpp"
 
 namespace seastrip::bem2d {
 namespace {
@@ -300,7 +301,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   const double rho = options_.water_density;
   const double g = options_.gravity;
-  const double wave_number = omega * omega / g;
+  const double wave_number = waves::deep_water_wave_number(omega, g);
   const int n_hull = static_cast<int>(hull_.size());
   const int n_lid = static_cast<int>(lid_.size());
   const int n = n_hull + n_lid;
@@ -562,7 +563,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
 
   // Physics warnings.
-  const double wavelength = 2.0 * pi / wave_number;
+  const double wavelength = waves::deep_water_wavelength(omega, g);
   if (max_panel_length_ > wavelength / 8.0) {
     result.warnings.push_back(fmt::format(
         "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
