@@ -9,6 +9,7 @@
 #include <boost/math/special_functions/expint.hpp>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 
 #include "seastrip/core/constants.hpp"
 
@@ -66,7 +67,10 @@ TEST(ExponentialIntegral, MatchesQuadratureOverThePlane) {
       EXPECT_LT(error, 1e-12) << "z = " << z;
     }
   }
-  RecordProperty("worst_relative_error", std::to_string(worst));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", worst);
+  RecordProperty("worst_relative_error", text);
+  std::printf("e^z E1(z): worst relative error against quadrature %s\n", text);
 }
 
 TEST(ExponentialIntegral, RealAxisAgainstBoost) {
