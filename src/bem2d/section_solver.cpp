@@ -138,8 +138,9 @@ void SectionSolver::build(const geometry::Section& section) {
     full_lid_index_.push_back({n_hull + i, false});
   }
   if (symmetric_) {
+    for (const auto& p : hull_) mirrored_hull_.push_back(geometry::make_panel(mirror(p.end), mirror(p.start)));
     for (int i = n_hull - 1; i >= 0; --i) {
-      full_hull_.push_back(geometry::make_panel(mirror(hull_[i].end), mirror(hull_[i].start)));
+      full_hull_.push_back(mirrored_hull_[i]);
       full_hull_index_.push_back({i, true});
     }
     for (int i = n_lid - 1; i >= 0; --i) {
@@ -154,31 +155,36 @@ void SectionSolver::precompute_rankine() {
   const int n_hull = static_cast<int>(hull_.size());
   const int n = n_hull + static_cast<int>(lid_.size());
   const auto panel = [&](int j) -> const Panel& { return j < n_hull ? hull_[j] : lid_[j - n_hull]; };
-  const std::vector<int> parities = symmetric_ ? std::vector<int>{1, -1} : std::vector<int>{0};
-  for (int parity : parities) {
-    ParityBlock block;
-    block.parity = parity;
-    block.rankine_potential.resize(n, n);
-    block.rankine_derivative.resize(n_hull, n);
-    for (int i = 0; i < n; ++i) {
-      const Panel& target = panel(i);
-      for (int j = 0; j < n; ++j) {
-        const Panel& source = panel(j);
-        const auto direct =
-            rankine_panel_integrals(target.midpoint, target.normal, source.start, source.end, i == j);
-        double potential = direct.potential;
-        double derivative = direct.normal_derivative;
-        if (parity != 0) {
-          const auto image = rankine_panel_integrals(target.midpoint, target.normal,
-                                                     mirror(source.start), mirror(source.end), false);
-          potential += parity * image.potential;
-          derivative += parity * image.normal_derivative;
-        }
-        block.rankine_potential(i, j) = potential;
-        if (i < n_hull) block.rankine_derivative(i, j) = derivative;
+  // Direct panels, and for symmetric sections their images in y = 0, each computed once; the
+  // symmetric and antisymmetric blocks are direct +- image.
+  Eigen::MatrixXd direct_potential(n, n), direct_derivative(n_hull, n);
+  Eigen::MatrixXd image_potential, image_derivative;
+  if (symmetric_) {
+    image_potential.resize(n, n);
+    image_derivative.resize(n_hull, n);
+  }
+  for (int i = 0; i < n; ++i) {
+    const Panel& target = panel(i);
+    for (int j = 0; j < n; ++j) {
+      const Panel& source = panel(j);
+      const auto direct = rankine_panel_integrals(target.midpoint, target.normal, source.start, source.end, i == j);
+      direct_potential(i, j) = direct.potential;
+      if (i < n_hull) direct_derivative(i, j) = direct.normal_derivative;
+      if (symmetric_) {
+        const auto image = rankine_panel_integrals(target.midpoint, target.normal, mirror(source.start),
+                                                   mirror(source.end), false);
+        image_potential(i, j) = image.potential;
+        if (i < n_hull) image_derivative(i, j) = image.normal_derivative;
       }
     }
-    blocks_.push_back(std::move(block));
+  }
+  if (!symmetric_) {
+    blocks_.push_back({0, std::move(direct_potential), std::move(direct_derivative)});
+    return;
+  }
+  for (int parity : {1, -1}) {
+    blocks_.push_back({parity, direct_potential + parity * image_potential,
+                       direct_derivative + parity * image_derivative});
   }
 }
 
@@ -358,6 +364,17 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
            complex(p.normal.z, sin_heading[h] * p.normal.y);
   };
 
+  // Diffraction data -d(phi_I)/dn on the stored contour and, for symmetric sections, on its
+  // mirror image (split into symmetric and antisymmetric parts per block below).
+  std::vector<Eigen::VectorXcd> incident_here(n_headings, Eigen::VectorXcd(n_hull));
+  std::vector<Eigen::VectorXcd> incident_there(symmetric_ ? n_headings : 0, Eigen::VectorXcd(n_hull));
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    for (int i = 0; i < n_hull; ++i) {
+      incident_here[h](i) = incident_normal_velocity(hull_[i], h);
+      if (symmetric_) incident_there[h](i) = incident_normal_velocity(mirrored_hull_[i], h);
+    }
+  }
+
   // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.
   const std::size_t full_hull_count = full_hull_.size();
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
@@ -405,14 +422,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       const auto normal = generalised_normal(hull_[i]);
       for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
       for (std::size_t h = 0; h < n_headings; ++h) {
-        const complex here = incident_normal_velocity(hull_[i], h);
-        complex data = -here;
-        if (parity != 0) {
-          const Panel mirrored = geometry::make_panel(mirror(hull_[i].end), mirror(hull_[i].start));
-          const complex there = incident_normal_velocity(mirrored, h);
-          data = -0.5 * (here + static_cast<double>(parity) * there);
-        }
-        rhs(i, static_cast<Eigen::Index>(modes.size() + h)) = data;
+        const complex here = incident_here[h](i);
+        rhs(i, static_cast<Eigen::Index>(modes.size() + h)) =
+            parity == 0 ? -here : -0.5 * (here + static_cast<double>(parity) * incident_there[h](i));
       }
     }
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
@@ -427,32 +439,35 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     const Eigen::MatrixXcd potential = potential_map * sigma;
 
     const int mode_parity = parity == 0 ? 1 : parity;
-    const auto expand_sigma = [&](Eigen::VectorXcd& target, Eigen::Index column, double factor_if_mirrored,
-                                  bool accumulate) {
-      for (std::size_t k = 0; k < full_source_count; ++k) {
-        const auto& index = k < full_hull_count ? full_hull_index_[k] : full_lid_index_[k - full_hull_count];
-        const complex value = sigma(index.half_index, column) * (index.mirrored ? factor_if_mirrored : 1.0);
-        if (accumulate) target(static_cast<Eigen::Index>(k)) += value;
-        else target(static_cast<Eigen::Index>(k)) = value;
+    // Copies (or adds) column `column` of the half-contour solution `values` onto the full
+    // contour, multiplying the mirrored entries by the block's parity.
+    const auto expand = [&](const Eigen::MatrixXcd& values, const std::vector<FullContourIndex>& first,
+                            const std::vector<FullContourIndex>& second, Eigen::VectorXcd& target,
+                            Eigen::Index column, bool accumulate) {
+      Eigen::Index k = 0;
+      for (const auto* list : {&first, &second}) {
+        for (const auto& index : *list) {
+          const complex value = values(index.half_index, column) * (index.mirrored ? mode_parity : 1.0);
+          target(k) = accumulate ? target(k) + value : value;
+          ++k;
+        }
       }
     };
-    const auto expand_potential = [&](Eigen::VectorXcd& target, Eigen::Index column, double factor_if_mirrored,
-                                      bool accumulate) {
-      for (std::size_t k = 0; k < full_hull_count; ++k) {
-        const auto& index = full_hull_index_[k];
-        const complex value = potential(index.half_index, column) * (index.mirrored ? factor_if_mirrored : 1.0);
-        if (accumulate) target(static_cast<Eigen::Index>(k)) += value;
-        else target(static_cast<Eigen::Index>(k)) = value;
-      }
+    const std::vector<FullContourIndex> none;
+    const auto expand_potential = [&](Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
+      expand(potential, full_hull_index_, none, target, column, accumulate);
+    };
+    const auto expand_sigma = [&](Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
+      expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
     };
     for (std::size_t c = 0; c < modes.size(); ++c) {
-      expand_potential(mode_potential[modes[c]], static_cast<Eigen::Index>(c), mode_parity, false);
-      expand_sigma(mode_sigma[modes[c]], static_cast<Eigen::Index>(c), mode_parity, false);
+      expand_potential(mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
+      expand_sigma(mode_sigma[modes[c]], static_cast<Eigen::Index>(c), false);
     }
     for (std::size_t h = 0; h < n_headings; ++h) {
       const auto column = static_cast<Eigen::Index>(modes.size() + h);
-      expand_potential(diffraction_potential[h], column, mode_parity, true);
-      expand_sigma(diffraction_sigma[h], column, mode_parity, true);
+      expand_potential(diffraction_potential[h], column, true);
+      expand_sigma(diffraction_sigma[h], column, true);
     }
   }
 

@@ -153,6 +153,7 @@ class SectionSolver {
   bool symmetric_ = false;
   std::vector<geometry::Panel> hull_;        ///< stored contour (starboard half if symmetric)
   std::vector<geometry::Panel> lid_;         ///< lid panels on the stored contour's waterline
+  std::vector<geometry::Panel> mirrored_hull_;  ///< image of each stored hull panel (symmetric)
   std::vector<geometry::Panel> full_hull_;   ///< full contour hull panels
   std::vector<geometry::Panel> full_lid_;    ///< full lid
   std::vector<FullContourIndex> full_hull_index_;
