@@ -12,6 +12,7 @@
 
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/parse.hpp"
 #include "seastrip/io/hydro2d_case.hpp"
 #include "seastrip/io/hydro2d_output.hpp"
 #include "seastrip/io/section_csv.hpp"
@@ -66,14 +67,6 @@ struct Hydro2dArguments {
     return it != given.end() && it->second->count() > 0;
   }
 };
-
-bool parse_double(const std::string& text, double& value) {
-  const char* begin = text.data();
-  const char* end = begin + text.size();
-  if (begin != end && *begin == '+') ++begin;
-  const auto [ptr, error] = std::from_chars(begin, end, value);
-  return error == std::errc() && ptr == end && std::isfinite(value);
-}
 
 void print_summary(const io::Hydro2dRun& run, const bem2d::SectionSolver& solver) {
   const auto& p = run.properties;
@@ -255,8 +248,8 @@ std::vector<double> parse_frequency_range(const std::string& text, const std::st
   double start = 0.0;
   double stop = 0.0;
   long count = 0;
-  const bool start_ok = parse_double(start_text, start);
-  const bool stop_ok = parse_double(stop_text, stop);
+  const bool start_ok = parse_number(start_text, start) && std::isfinite(start);
+  const bool stop_ok = parse_number(stop_text, stop) && std::isfinite(stop);
   const auto [ptr, error] = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
   const bool count_ok = !count_text.empty() && error == std::errc() && ptr == count_text.data() + count_text.size();
   if (!start_ok) issues.add({option, 0, "START", start_text, "not a number"});

@@ -80,6 +80,9 @@ void write_hydro2d_csv(const std::filesystem::path& path, const Hydro2dRun& run)
     out << '\n';
     for (const auto& result : run.results) {
       const auto values = row_values(result);
+      if (values.size() != columns.size()) {
+        throw std::logic_error(fmt::format("hydro2d CSV: {} values for {} columns", values.size(), columns.size()));
+      }
       for (std::size_t c = 0; c < values.size(); ++c) out << (c ? "," : "") << fmt::format("{:.10g}", values[c]);
       out << '\n';
     }

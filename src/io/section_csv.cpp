@@ -2,11 +2,11 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <fstream>
 #include <sstream>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/parse.hpp"
 
 namespace seastrip::io {
 namespace {
@@ -35,15 +35,6 @@ std::vector<std::string> split_fields(const std::string& line) {
   }
   if (!current.empty() || !fields.empty()) fields.push_back(current);
   return fields;
-}
-
-bool parse_number(const std::string& text, double& value) {
-  if (text.empty()) return false;
-  const char* begin = text.data();
-  const char* end = text.data() + text.size();
-  if (*begin == '+') ++begin;
-  const auto [ptr, error] = std::from_chars(begin, end, value);
-  return error == std::errc() && ptr == end;
 }
 
 }  // namespace

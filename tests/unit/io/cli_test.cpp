@@ -51,6 +51,11 @@ TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
   const std::string contract = "omega,a22,a24,a42,a33,a44,a23,a34,b22,b24,b42,b33,b44,b23,b34,absF2,absF3,absF4";
   EXPECT_EQ(text.substr(0, contract.size()), contract);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);  // header + 4 frequencies
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
+  while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
   const auto inf = read(scratch("semi_inf.csv"));
   EXPECT_EQ(inf.substr(0, 15), "a22,a24,a42,a33");
   EXPECT_TRUE(fs::exists(scratch("semi.nc")));
