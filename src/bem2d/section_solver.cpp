@@ -36,6 +36,39 @@ complex far_field_panel_integral(const Panel& panel, double wave_number, double 
   return panel.length * std::exp(start) * complex_exprel(panel.length * slope);
 }
 
+// Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
+// and roll in the antisymmetric one.
+std::vector<int> modes_of_block(int parity) {
+  if (parity == 1) return {heave};
+  if (parity == -1) return {sway, roll};
+  return {sway, heave, roll};
+}
+
+// Integral over the full contour of phi_j n_k ds for the three modes (k row, j column).
+template <typename Vector>
+Eigen::Matrix<typename Vector::Scalar, 3, 3> contour_integrals(const std::vector<Panel>& panels,
+                                                                const std::array<Vector, 3>& potential) {
+  Eigen::Matrix<typename Vector::Scalar, 3, 3> integral = Eigen::Matrix<typename Vector::Scalar, 3, 3>::Zero();
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const auto normal = generalised_normal(panels[k]);
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 3; ++col) {
+        integral(row, col) += potential[col](static_cast<Eigen::Index>(k)) * normal(row) * panels[k].length;
+      }
+    }
+  }
+  return integral;
+}
+
+// Sway-heave and heave-roll couplings vanish by symmetry about the origin; remove round-off.
+template <typename Matrix>
+void zero_symmetry_couplings(Matrix& matrix) {
+  for (const auto& [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
+    matrix(i, j) = 0.0;
+    matrix(j, i) = 0.0;
+  }
+}
+
 }  // namespace
 
 void SolverOptions::validate(const std::string& source) const {
@@ -247,10 +280,7 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
   for (const auto& block : blocks_) {
     Eigen::MatrixXd system = block.rankine_derivative.leftCols(n_hull);
     system.diagonal().array() += pi;
-    std::vector<int> modes;
-    if (block.parity == 0) modes = {sway, heave, roll};
-    if (block.parity == 1) modes = {heave};
-    if (block.parity == -1) modes = {sway, roll};
+    const std::vector<int> modes = modes_of_block(block.parity);
     Eigen::MatrixXd rhs(n_hull, static_cast<Eigen::Index>(modes.size()));
     for (int i = 0; i < n_hull; ++i) {
       const auto normal = generalised_normal(hull_[i]);
@@ -268,22 +298,8 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
       }
     }
   }
-  Matrix3 added_mass = Matrix3::Zero();
-  for (std::size_t k = 0; k < full_hull_.size(); ++k) {
-    const auto normal = generalised_normal(full_hull_[k]);
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) {
-        added_mass(row, col) -= options_.water_density * mode_potential[col](static_cast<Eigen::Index>(k)) *
-                                normal(row) * full_hull_[k].length;
-      }
-    }
-  }
-  if (symmetric_) {
-    for (const auto& [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
-      added_mass(i, j) = 0.0;
-      added_mass(j, i) = 0.0;
-    }
-  }
+  Matrix3 added_mass = -options_.water_density * contour_integrals(full_hull_, mode_potential);
+  if (symmetric_) zero_symmetry_couplings(added_mass);
   const auto transform = reference_transform();
   return transform * added_mass * transform.transpose();
 }
@@ -412,10 +428,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
         }
       }
     }
-    std::vector<int> modes;
-    if (parity == 0) modes = {sway, heave, roll};
-    if (parity == 1) modes = {heave};
-    if (parity == -1) modes = {sway, roll};
+    const std::vector<int> modes = modes_of_block(parity);
     const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
     Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, columns);
     for (int i = 0; i < n_hull; ++i) {
@@ -472,23 +485,8 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
 
   // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
-  Eigen::Matrix3cd pressure_integral = Eigen::Matrix3cd::Zero();
-  for (std::size_t k = 0; k < full_hull_count; ++k) {
-    const auto normal = generalised_normal(full_hull_[k]);
-    for (int row = 0; row < 3; ++row) {
-      for (int col = 0; col < 3; ++col) {
-        pressure_integral(row, col) += mode_potential[col](static_cast<Eigen::Index>(k)) * normal(row) *
-                                       full_hull_[k].length;
-      }
-    }
-  }
-  if (symmetric_) {
-    // Sway-heave and heave-roll couplings vanish by symmetry about the origin; remove round-off.
-    for (const auto& [i, j] : {std::pair{sway, heave}, std::pair{heave, roll}}) {
-      pressure_integral(i, j) = 0.0;
-      pressure_integral(j, i) = 0.0;
-    }
-  }
+  Eigen::Matrix3cd pressure_integral = contour_integrals(full_hull_, mode_potential);
+  if (symmetric_) zero_symmetry_couplings(pressure_integral);
   const auto transform = reference_transform();
   result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
   result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
