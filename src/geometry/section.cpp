@@ -299,11 +299,12 @@ std::vector<Panel> Section::panels(const PanellingOptions& options) const {
     // Weighted length at each vertex of the piece (corner vertices contribute no curvature).
     std::vector<double> weighted{0.0};
     for (std::size_t i = first; i < last; ++i) {
-      const double curvature_start = i == first ? 0.0 : vertex_curvature[i];
-      const double curvature_end = i + 1 == last ? 0.0 : vertex_curvature[i + 1];
-      const double ends = (i == first ? 0.0 : 0.5) + (i + 1 == last ? 0.0 : 0.5);
-      const double curvature =
-          ends > 0.0 ? (0.5 * curvature_start + 0.5 * curvature_end) / ends : 0.0;
+      // Mean curvature of the segment's interior end vertices.
+      double curvature_sum = 0.0;
+      int interior_ends = 0;
+      if (i != first) curvature_sum += vertex_curvature[i], ++interior_ends;
+      if (i + 1 != last) curvature_sum += vertex_curvature[i + 1], ++interior_ends;
+      const double curvature = interior_ends > 0 ? curvature_sum / interior_ends : 0.0;
       const double weight = 1.0 + curvature * piece_length / pi;
       weighted.push_back(weighted.back() + weight * (cumulative[i + 1] - cumulative[i]));
     }
