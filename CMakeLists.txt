@@ -17,6 +17,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(netCDF REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED)  # header-only: Boost.Math root finding
 if(SEASTRIP_OPENMP)
   find_package(OpenMP REQUIRED)
 else()

@@ -1,5 +1,6 @@
 # One library per module; links express the one-way dependencies
-# (core <- geometry, waves <- bem2d <- motions2d; io reads and writes them).
+# (core <- geometry, waves <- bem2d <- motions2d; geometry <- roll <- motions2d; io reads and
+# writes them).
 function(seastrip_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(seastrip_${name} ${ARG_SOURCES})
@@ -24,7 +25,11 @@ if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_bem2d PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-seastrip_module(motions2d SOURCES motions2d/section_body.cpp DEPENDS seastrip::bem2d)
+seastrip_module(roll SOURCES roll/ikeda.cpp DEPENDS seastrip::geometry)
+
+seastrip_module(motions2d
+  SOURCES motions2d/section_body.cpp motions2d/beam_sea_motions.cpp
+  DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp

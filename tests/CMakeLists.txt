@@ -5,7 +5,7 @@ include(GoogleTest)
 # analytic limits, label "validation". Both run by `ctest --preset release`.
 function(seastrip_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE seastrip::io seastrip::motions2d seastrip::bem2d GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE seastrip::io seastrip::motions2d seastrip::roll seastrip::bem2d GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -19,7 +19,8 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp
   unit/bem2d/green_function_test.cpp
   unit/bem2d/section_solver_test.cpp)
-seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp)
+seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
+seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp)
 add_dependencies(unit_io seastrip)
 
@@ -27,3 +28,6 @@ seastrip_test(validation_bem2d validation
   validation/bem2d_vugts1968_test.cpp
   validation/bem2d_identities_test.cpp
   validation/bem2d_irregular_frequency_test.cpp)
+
+seastrip_test(validation_motions2d validation
+  validation/roll_ikeda1978_test.cpp)
