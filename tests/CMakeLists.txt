@@ -30,4 +30,5 @@ seastrip_test(validation_bem2d validation
   validation/bem2d_irregular_frequency_test.cpp)
 
 seastrip_test(validation_motions2d validation
-  validation/roll_ikeda1978_test.cpp)
+  validation/roll_ikeda1978_test.cpp
+  validation/motions2d_test.cpp)

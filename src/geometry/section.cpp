@@ -391,4 +391,26 @@ Section Section::rectangle(double beam, double draft) {
   return Section(input);
 }
 
+Section Section::rounded_rectangle(double beam, double draft, double bilge_radius, int arc_points) {
+  if (!(bilge_radius > 0.0)) return rectangle(beam, draft);
+  if (!(bilge_radius <= std::min(0.5 * beam, draft)) || arc_points < 2) {
+    throw InputError({{"rounded rectangle", 0, "bilge_radius", fmt::format("{:g}", bilge_radius),
+                       fmt::format("must be in (0, min(B/2, T)] = (0, {:g}] m with at least 2 arc points",
+                                   std::min(0.5 * beam, draft))}});
+  }
+  SectionInput input;
+  input.symmetric_half = true;
+  input.source = fmt::format("rectangle B={:g} m T={:g} m with bilge radius {:g} m", beam, draft, bilge_radius);
+  const Point2 centre{-0.5 * beam + bilge_radius, -draft + bilge_radius};
+  input.points.push_back({-0.5 * beam, 0.0});
+  for (int i = 0; i <= arc_points; ++i) {  // quarter circle from the side to the bottom
+    const double angle = pi + 0.5 * pi * i / arc_points;
+    const Point2 p{centre.y + bilge_radius * std::cos(angle), centre.z + bilge_radius * std::sin(angle)};
+    if (i == 0 && std::abs(p.z) < 1e-15) continue;  // the bilge reaches the waterline
+    input.points.push_back(p);
+  }
+  if (input.points.back().y < 0.0) input.points.push_back({0.0, -draft});
+  return Section(input);
+}
+
 }  // namespace seastrip::geometry

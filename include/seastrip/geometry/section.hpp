@@ -85,6 +85,9 @@ class Section {
   static Section lewis_coefficients(double beam, double a1, double a3, int points = 721);
   /// Rectangle (half-section) of given beam and draft: vertical side, flat bottom.
   static Section rectangle(double beam, double draft);
+  /// Rectangle with quarter-circle bilges of radius R (a barge or box-like midship section),
+  /// each bilge sampled with `arc_points` segments; R = 0 gives the sharp rectangle.
+  static Section rounded_rectangle(double beam, double draft, double bilge_radius, int arc_points = 24);
 
   /// True for a symmetric half-section.
   [[nodiscard]] bool symmetric() const noexcept { return symmetric_; }

@@ -131,3 +131,14 @@ TEST(Section, PanellingKeepsCornersAndRefinesTowardsThem) {
 }
 
 }  // namespace
+
+TEST(SectionGenerators, RoundedRectangleAreaAndBilge) {
+  // Two quarter-circle bilges remove (4 - pi) R^2 / 2 from the B T rectangle.
+  const double beam = 0.4, draft = 0.2, radius = 0.0512;
+  const auto props = seastrip::geometry::Section::rounded_rectangle(beam, draft, radius, 48).properties();
+  EXPECT_NEAR(props.area, beam * draft - (4.0 - seastrip::pi) * radius * radius / 2.0, 2e-3 * radius * radius);
+  EXPECT_NEAR(props.draft, draft, 1e-15);
+  EXPECT_NEAR(props.waterline_beam, beam, 1e-15);
+  EXPECT_THROW((void)seastrip::geometry::Section::rounded_rectangle(beam, draft, 0.3), seastrip::InputError);
+  EXPECT_NEAR(seastrip::geometry::Section::rounded_rectangle(beam, draft, 0.0).properties().area, beam * draft, 1e-15);
+}
