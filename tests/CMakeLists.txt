@@ -21,7 +21,8 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/section_solver_test.cpp)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
-seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp)
+seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
+  unit/io/motions2d_cli_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

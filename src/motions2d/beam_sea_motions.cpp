@@ -56,6 +56,10 @@ SectionMotionModel SectionMotionModel::build(const geometry::Section& section, c
   return model;
 }
 
+Eigen::Vector3cd motion_of_point(const Eigen::Vector3cd& motion, Point2 reference, Point2 point) {
+  return {motion(0) - (point.z - reference.z) * motion(2), motion(1) + (point.y - reference.y) * motion(2), motion(2)};
+}
+
 double roll_damping_about(const Eigen::Matrix3d& damping, Point2 reference, Point2 axis) {
   const Eigen::Vector3d t = roll_transform(reference, axis);
   return t.dot(damping * t);

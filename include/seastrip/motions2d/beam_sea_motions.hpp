@@ -65,6 +65,10 @@ struct SectionMotionModel {
 [[nodiscard]] MotionResult solve_motions(const bem2d::FrequencyResult& hydrodynamics, std::size_t heading_index,
                                          const SectionMotionModel& model, const MotionOptions& options);
 
+/// Motion of `point` from the motion (sway, heave, roll) of `reference`:
+/// (x2 - (z_p - z_r) x4, x3 + (y_p - y_r) x4, x4).
+[[nodiscard]] Eigen::Vector3cd motion_of_point(const Eigen::Vector3cd& motion, Point2 reference, Point2 point);
+
 /// Roll damping about `axis` from the BEM damping about `reference`: T^T B T with
 /// T = (-(z_r - z_a), y_r - y_a, 1), the reference point's motion under unit roll about the axis.
 [[nodiscard]] double roll_damping_about(const Eigen::Matrix3d& damping, Point2 reference, Point2 axis);
