@@ -37,15 +37,16 @@ TEST(BeamSeaMotions, RollDampingAboutAnotherAxis) {
 }
 
 TEST(BeamSeaMotions, EquivalentLinearAmplitudeIsAFixedPoint) {
-  const auto section = triangle();
+  // A sharp-cornered box (Ikeda's model A) near its roll resonance, where eddies matter.
+  const auto section = geometry::Section::rectangle(0.28, 0.112);
   bem2d::SolverOptions options;
   options.water_density = rho;
   const bem2d::SectionSolver solver(section, options);
-  const auto body = motions2d::SectionBody::freely_floating(solver.section_properties(), rho, -0.04, 0.1);
+  const auto body = motions2d::SectionBody::freely_floating(solver.section_properties(), rho, -0.03, 0.1);
   const auto model = motions2d::SectionMotionModel::build(section, body, rho, g, {0.0, 0.0});
   motions2d::MotionOptions motion;
-  motion.wave_amplitude = 0.03;
-  const auto hydro = solver.solve({6.3, {90.0}, {}});
+  motion.wave_amplitude = 0.01;
+  const auto hydro = solver.solve({motions2d::natural_frequencies(solver, model).roll, {90.0}, {}});
   const auto result = motions2d::solve_motions(hydro, 0, model, motion);
   ASSERT_GT(result.roll_amplitude, 0.0);
   EXPECT_GT(result.roll_damping.eddy, 0.0);
