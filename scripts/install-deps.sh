@@ -8,7 +8,7 @@ packages=(
   libfmt-dev libcli11-dev            # formatting, command line
   libtomlplusplus-dev                # TOML case files
   libnetcdf-dev                      # netCDF output
-  libboost-dev                       # Boost.Math (reference values in tests), odeint later
+  libboost-dev                       # Boost.Math (root finding, reference values in tests), odeint later
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks
   python3 python3-numpy python3-matplotlib  # validation plots (scripts/plot_validation.py)

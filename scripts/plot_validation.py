@@ -1,11 +1,15 @@
 #!/usr/bin/python3
 """Validation plots for docs/validation/, made from seastrip's own output.
 
-Runs `seastrip hydro2d` on the unit semicircle (examples/sections/semicircle.csv) and plots
-added mass, damping, exciting forces and far-field wave ratios against Vugts (1968), using the
-data in ../shared/validation/vugts1968 (see its README for provenance).
+1. docs/validation/vugts1968_semicircle.png: `seastrip hydro2d` on the unit semicircle
+   (examples/sections/semicircle.csv) against Vugts (1968) (../shared/validation/vugts1968).
+2. docs/validation/ikeda1978_eddy.png: Ikeda's eddy damping formula against his 2D-cylinder
+   measurements (../shared/validation/ikeda1978-sections), from the table the validation test
+   writes (tests/validation/roll_ikeda1978_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
+3. docs/validation/motions2d_rao.png: `seastrip motions2d` RAOs of the thesis' triangle and of
+   Ikeda's box, with wave damping only and with the Ikeda viscous components.
 
-Usage: scripts/plot_validation.py [--seastrip build/release/apps/seastrip] [--shared ../shared]
+Usage: scripts/plot_validation.py [--build build/release] [--shared ../shared]
 """
 import argparse
 import csv
@@ -35,10 +39,16 @@ def read_curve(path):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--seastrip", default=os.path.join(ROOT, "build/release/apps/seastrip"))
+    parser.add_argument("--build", default=os.path.join(ROOT, "build/release"))
     parser.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
-    parser.add_argument("--out", default=os.path.join(ROOT, "docs/validation/vugts1968_semicircle.png"))
     args = parser.parse_args()
+    args.seastrip = os.path.join(args.build, "apps/seastrip")
+    plot_vugts(args, os.path.join(ROOT, "docs/validation/vugts1968_semicircle.png"))
+    plot_ikeda(args, os.path.join(ROOT, "docs/validation/ikeda1978_eddy.png"))
+    plot_motions(args, os.path.join(ROOT, "docs/validation/motions2d_rao.png"))
+
+
+def plot_vugts(args, out):
 
     radius, rho, g = 1.0, 1025.0, 9.81
     mass = rho * math.pi * radius**2 / 2
@@ -86,8 +96,108 @@ def main():
     axes.flat[0].legend(fontsize=8)
     figure.suptitle("Semicircle R = 1 m, deep water: seastrip (Frank close-fit, default panels, lid) vs Vugts (1968)")
     figure.tight_layout()
-    figure.savefig(args.out, dpi=110)
-    print(f"wrote {args.out}")
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def read_rows(path):
+    with open(path) as handle:
+        return list(csv.DictReader(handle))
+
+
+def plot_ikeda(args, out):
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, SEASTRIP_VALIDATION_OUTPUT=tmp)
+        subprocess.run([os.path.join(args.build, "tests/validation_motions2d"), "--gtest_filter=Ikeda1978.*"],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        rows = read_rows(os.path.join(tmp, "ikeda1978_eddy.csv"))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+    labels = [f"{r['model']}{r['row']}" for r in rows]
+    measured = [float(r["measured_B_E_hat"]) for r in rows]
+    predicted = [float(r["predicted_B_E_hat"]) for r in rows]
+    reliable = [float(r["eddy_fraction"]) >= 0.5 for r in rows]
+    left.loglog(measured, predicted, "o", color="0.6", mfc="none", label="eddy part < 50 % of total")
+    left.loglog([m for m, ok in zip(measured, reliable) if ok], [p for p, ok in zip(predicted, reliable) if ok], "o",
+                color="tab:blue", label="eddy part >= 50 % of total (tested, 25 %)")
+    for label, m, p in zip(labels, measured, predicted):
+        left.annotate(label, (m, p), textcoords="offset points", xytext=(4, -3), fontsize=7)
+    span = [min(measured + predicted) * 0.7, max(measured + predicted) * 1.4]
+    left.plot(span, span, "k-", lw=0.8)
+    left.plot(span, [v * 1.25 for v in span], "k:", lw=0.8)
+    left.plot(span, [v * 0.75 for v in span], "k:", lw=0.8, label="+-25 %")
+    left.set_xlabel(r"measured $\hat B_E$ (Ikeda 1978)")
+    left.set_ylabel(r"predicted $\hat B_E$ (seastrip)")
+    left.set_title("Eddy damping of 2D cylinders A-L", fontsize=10)
+    left.legend(fontsize=8)
+    left.grid(alpha=0.3, which="both")
+    gammas = [float(r["gamma"]) for r in rows]
+    curve_x = [0.05 * i for i in range(1, 401)]
+    right.plot(curve_x, [0.5 * (0.87 * math.exp(-x) - 4 * math.exp(-0.187 * x) + 3) for x in curve_x], "k-",
+               label="Ikeda's fitted $C_P(\\gamma)$")
+    right.plot([g for g, ok in zip(gammas, reliable) if ok and g < 20],
+               [float(r["measured_C_P"]) for r, ok, g in zip(rows, reliable, gammas) if ok and g < 20], "o",
+               color="tab:blue", label="implied by the measurements")
+    right.plot([g for g, ok in zip(gammas, reliable) if not ok and g < 20],
+               [float(r["measured_C_P"]) for r, ok, g in zip(rows, reliable, gammas) if not ok and g < 20], "o",
+               color="0.6", mfc="none")
+    right.set_xlabel(r"velocity ratio $\gamma = V_{max}/V_{mean}$")
+    right.set_ylabel("$C_P$")
+    right.set_xlim(0, 20)
+    right.set_title("Pressure coefficient against velocity ratio (model L, gamma = 218, off scale)", fontsize=10)
+    right.legend(fontsize=8)
+    right.grid(alpha=0.3)
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def run_motions(seastrip, case_path, model, tmp):
+    with open(case_path) as handle:
+        text = handle.read()
+    text = text.replace('model = "ikeda"', f'model = "{model}"')
+    case = os.path.join(tmp, f"{model}_{os.path.basename(case_path)}")
+    with open(case, "w") as handle:
+        handle.write(text)
+    result = os.path.join(tmp, f"{model}_{os.path.basename(case_path)}.csv")
+    subprocess.run([seastrip, "motions2d", case, "--quiet", "--out", result], check=True, stderr=subprocess.DEVNULL)
+    rows = read_rows(result)
+    by_amplitude = {}
+    for r in rows:
+        by_amplitude.setdefault(float(r["wave_amplitude"]), []).append(r)
+    return by_amplitude
+
+
+def plot_motions(args, out):
+    figure, axes = plt.subplots(2, 2, figsize=(13, 8.5))
+    cases = [("examples/triangle-cylinder/triangle.toml", "Thesis triangle (45-deg V, B 0.293 m)"),
+             ("examples/ikeda-box/box.toml", "Ikeda's box A (B 0.28 m, d 0.112 m, sharp bilges)")]
+    with tempfile.TemporaryDirectory() as tmp:
+        for column, (case, title) in enumerate(cases):
+            wave_only = run_motions(args.seastrip, os.path.join(ROOT, case), "none", tmp)
+            viscous = run_motions(args.seastrip, os.path.join(ROOT, case), "ikeda", tmp)
+            first = next(iter(wave_only.values()))
+            omega = [float(r["omega"]) for r in first]
+            roll_ax, heave_ax = axes[0, column], axes[1, column]
+            roll_ax.plot(omega, [float(r["roll_per_wave_slope"]) for r in first], "k--", lw=1.2,
+                         label="wave damping only (any amplitude)")
+            heave_ax.plot(omega, [float(r["heave_amp"]) for r in first], "k--", lw=1.2, label="wave damping only")
+            for amplitude, rows in viscous.items():
+                roll_ax.plot(omega, [float(r["roll_per_wave_slope"]) for r in rows], "-", lw=1.4,
+                             label=f"+ Ikeda viscous, zeta_a = {amplitude * 100:g} cm")
+                heave_ax.plot(omega, [float(r["heave_amp"]) for r in rows], "-", lw=1.0)
+            roll_ax.set_yscale("log")
+            roll_ax.set_title(title + ": roll", fontsize=10)
+            roll_ax.set_ylabel(r"roll / $(k\zeta_a)$")
+            heave_ax.set_title(title + ": heave of G", fontsize=10)
+            heave_ax.set_ylabel(r"heave / $\zeta_a$")
+            for ax in (roll_ax, heave_ax):
+                ax.set_xlabel(r"$\omega$ [rad/s]")
+                ax.grid(alpha=0.3, which="both")
+            roll_ax.legend(fontsize=8)
+    figure.suptitle("seastrip motions2d in beam waves: RAOs with and without Ikeda's viscous roll damping")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
