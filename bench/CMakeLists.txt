@@ -1,3 +1,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_bem2d bench_bem2d.cpp)
 target_link_libraries(bench_bem2d PRIVATE seastrip::bem2d benchmark::benchmark)
+add_executable(bench_motions2d bench_motions2d.cpp)
+target_link_libraries(bench_motions2d PRIVATE seastrip::motions2d benchmark::benchmark)

@@ -1,26 +1,33 @@
 #!/usr/bin/env bash
 # Builds the release preset and runs the Google Benchmark programs. Times are machine-dependent;
-# compare runs by the ratios printed at the end (each against BM_ScaledE1 of the same run).
+# compare runs by the ratios printed at the end, each against a baseline of the same program run:
+# bench_bem2d against BM_ScaledE1 (one e^z E1(z)), bench_motions2d against
+# BM_SectionFrequencyBaseline (one BEM frequency of the same section).
 # Usage: scripts/bench.sh [extra google-benchmark flags, e.g. --benchmark_filter=Section]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_bem2d >/dev/null
-out=$(mktemp)
-# One thread: the figures are per core. OpenMP is only used by solve_all, not in these loops.
-OMP_NUM_THREADS=1 ./build/release/bench/bench_bem2d --benchmark_format=json --benchmark_out="$out" \
-  --benchmark_out_format=json --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@"
-python3 - "$out" <<'PY'
+cmake --build --preset release --target bench_bem2d bench_motions2d >/dev/null
+for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline; do
+  name=${program%%:*}
+  baseline=${program##*:}
+  out=$(mktemp)
+  # One thread: the figures are per core. OpenMP is only used by solve_all, not in these loops.
+  OMP_NUM_THREADS=1 "./build/release/bench/$name" --benchmark_format=json --benchmark_out="$out" \
+    --benchmark_out_format=json --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@" >/dev/null
+  python3 - "$out" "$name" "$baseline" <<'PY'
 import json, sys
 data = json.load(open(sys.argv[1]))
+name, baseline = sys.argv[2], sys.argv[3]
 rows = {b["run_name"]: b for b in data["benchmarks"] if b.get("aggregate_name") == "median"}
 unit = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 def seconds(b): return b["real_time"] * unit[b["time_unit"]]
-base = rows.get("BM_ScaledE1")
-print("\nmedian times and ratios against BM_ScaledE1 (one e^z E1(z) evaluation) of this run:")
-for name, b in rows.items():
-    extra = "".join(f"  {k}={int(v)}" for k, v in b.items() if k in ("hull_panels", "lid_panels"))
-    ratio = f"{seconds(b) / seconds(base):10.0f} x E1" if base else ""
-    print(f"  {name:28s} {seconds(b) * 1e3:10.4f} ms {ratio}{extra}")
+base = rows.get(baseline)
+print(f"\n{name}: median times and ratios against {baseline} of this run:")
+for run, b in rows.items():
+    extra = "".join(f"  {k}={int(v)}" for k, v in b.items() if k in ("hull_panels", "lid_panels", "solutions"))
+    ratio = f"{seconds(b) / seconds(base):12.4g} x baseline" if base else ""
+    print(f"  {run:32s} {seconds(b) * 1e3:10.4f} ms {ratio}{extra}")
 PY
-rm -f "$out"
+  rm -f "$out"
+done

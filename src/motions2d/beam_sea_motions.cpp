@@ -179,9 +179,10 @@ NaturalFrequencies natural_frequencies(const bem2d::SectionSolver& solver, const
   auto eigenvalue = [&](double omega, int mode) {
     return mode_eigenvalue(solver.solve({omega, {90.0}, {}}).added_mass, mode);
   };
+  const Eigen::Matrix3d infinite_frequency = solver.infinite_frequency_added_mass();
   auto solve_mode = [&](int mode, int& iterations) {
     // Start from the infinite-frequency added mass, then iterate omega = sqrt(lambda(omega)).
-    double omega = std::sqrt(std::max(mode_eigenvalue(solver.infinite_frequency_added_mass(), mode), 1e-12));
+    double omega = std::sqrt(std::max(mode_eigenvalue(infinite_frequency, mode), 1e-12));
     // Secant on h(omega) = omega^2 - lambda(omega), started from two fixed-point steps.
     double previous = omega;
     const double first = eigenvalue(previous, mode);
