@@ -110,8 +110,10 @@ MotionResult solve_motions(const bem2d::FrequencyResult& hydrodynamics, std::siz
     if (undamped_amplitude > 0.0) {
       auto residual = [&](double phi) { return phi - amplitude_after(phi); };
       const double r_high = residual(undamped_amplitude);
-      if (r_high <= 0.0) {
-        // More damping did not reduce the roll: fall back to successive substitution.
+      if (r_high == 0.0) {
+        amplitude = undamped_amplitude;  // the damping does not grow with the amplitude
+      } else if (r_high < 0.0) {
+        // More damping did not reduce the roll (no bracket): damped successive substitution.
         amplitude = undamped_amplitude;
         bool converged = false;
         for (int i = 0; i < options.max_iterations && !converged; ++i) {

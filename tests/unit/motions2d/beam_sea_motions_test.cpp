@@ -58,6 +58,15 @@ TEST(BeamSeaMotions, EquivalentLinearAmplitudeIsAFixedPoint) {
   const auto check = motions2d::solve_motions(hydro, 0, model, frozen);
   EXPECT_NEAR(check.roll_amplitude, result.roll_amplitude, 1e-7 * result.roll_amplitude);
   EXPECT_LT(result.iterations, motion.max_iterations);
+  // Too few iterations is a clear error naming the frequency, not a silently wrong amplitude.
+  motions2d::MotionOptions starved = motion;
+  starved.max_iterations = 2;
+  try {
+    (void)motions2d::solve_motions(hydro, 0, model, starved);
+    FAIL() << "expected NumericalError";
+  } catch (const NumericalError& error) {
+    EXPECT_NE(std::string(error.what()).find("did not converge at omega = "), std::string::npos) << error.what();
+  }
 }
 
 TEST(BeamSeaMotions, InvalidOptionsAreReportedTogether) {
