@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 
+#include "command_support.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/core/parse.hpp"
@@ -314,20 +315,7 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
                            "--reference-point", "--out", "--elevation"}) {
     args->given[name] = cmd->get_option(name);
   }
-  cmd->callback([args, &exit_code]() {
-    try {
-      exit_code = run_hydro2d(*args);
-    } catch (const InputError& error) {
-      for (const auto& issue : error.issues()) fmt::print(stderr, "error: {}\n", issue.to_string());
-      exit_code = 2;
-    } catch (const NumericalError& error) {
-      fmt::print(stderr, "error: {}\n", error.what());
-      exit_code = 3;
-    } catch (const std::exception& error) {
-      fmt::print(stderr, "error: {}\n", error.what());
-      exit_code = 4;
-    }
-  });
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_hydro2d(*args); }); });
 }
 
 }  // namespace seastrip::apps

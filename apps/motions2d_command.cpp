@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "command_support.hpp"
 #include "hydro2d_command.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/core/constants.hpp"
@@ -109,20 +110,10 @@ int run_motions2d(const Motions2dArguments& args) {
   const std::string& source = input.source;
   IssueList issues;
   std::optional<geometry::Section> section;
-  try {
-    section.emplace(input.section);
-  } catch (const InputError& error) {
-    for (const auto& issue : error.issues()) issues.add(issue);
-  }
-  std::vector<double> omegas;
-  try {
-    if (!input.omega_values.empty()) {
-      omegas = input.omega_values;
-    } else if (input.omega_range) {
-      omegas = parse_frequency_range(*input.omega_range, source + ": frequencies.omega");
-    }
-  } catch (const InputError& error) {
-    for (const auto& issue : error.issues()) issues.add(issue);
+  issues.collect([&] { section.emplace(input.section); });
+  std::vector<double> omegas = input.omega_values;
+  if (omegas.empty() && input.omega_range) {
+    issues.collect([&] { omegas = parse_frequency_range(*input.omega_range, source + ": frequencies.omega"); });
   }
   std::vector<std::filesystem::path> outputs;
   for (const auto& out : args.outputs.empty() ? input.output_files : args.outputs) {
@@ -261,20 +252,7 @@ void add_motions2d_command(CLI::App& app, int& exit_code) {
                   "motions2d.csv)");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no table");
-  cmd->callback([args, &exit_code]() {
-    try {
-      exit_code = run_motions2d(*args);
-    } catch (const InputError& error) {
-      for (const auto& issue : error.issues()) fmt::print(stderr, "error: {}\n", issue.to_string());
-      exit_code = 2;
-    } catch (const NumericalError& error) {
-      fmt::print(stderr, "error: {}\n", error.what());
-      exit_code = 3;
-    } catch (const std::exception& error) {
-      fmt::print(stderr, "error: {}\n", error.what());
-      exit_code = 4;
-    }
-  });
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_motions2d(*args); }); });
 }
 
 }  // namespace seastrip::apps

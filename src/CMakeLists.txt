@@ -32,7 +32,7 @@ seastrip_module(motions2d
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
 seastrip_module(io
-  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp
+  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/motions2d_case.cpp io/motions2d_output.cpp
   DEPENDS seastrip::motions2d seastrip::bem2d netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)

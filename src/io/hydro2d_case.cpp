@@ -54,11 +54,7 @@ Hydro2dCase read_hydro2d_case(const std::filesystem::path& path) {
     result.elevation_points_y = reader.numbers(*output, "output.", "elevation_points");
   }
 
-  try {
-    result.options.validate(source);
-  } catch (const InputError& error) {
-    for (const auto& i : error.issues()) issues.add(i);
-  }
+  issues.collect([&] { result.options.validate(source); });
   issues.throw_if_any();
   return result;
 }

@@ -1,12 +1,12 @@
 #include "seastrip/io/hydro2d_output.hpp"
 
 #include <fmt/format.h>
-#include <netcdf.h>
 
 #include <cmath>
 #include <stdexcept>
 
 #include "seastrip/core/constants.hpp"
+#include "netcdf_writer.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
 namespace seastrip::io {
@@ -47,11 +47,6 @@ std::vector<double> row_values(const bem2d::FrequencyResult& r) {
   return v;
 }
 
-void check(int status, const std::filesystem::path& path, const char* what) {
-  if (status != NC_NOERR) {
-    throw std::runtime_error(fmt::format("{}: netCDF error while {}: {}", path.string(), what, nc_strerror(status)));
-  }
-}
 
 }  // namespace
 
@@ -130,56 +125,32 @@ void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2
 
 void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& run) {
   AtomicPath atomic(path);
-  const std::string file = atomic.temporary().string();
-  int id = 0;
-  check(nc_create(file.c_str(), NC_CLOBBER | NC_NETCDF4 | NC_CLASSIC_MODEL, &id), path, "creating the file");
+  detail::NetcdfWriter nc(atomic.temporary(), path);
   const auto n_freq = run.results.size();
-  int dim_omega = 0;
-  int dim_mode = 0;
-  int dim_motion = 0;
-  check(nc_def_dim(id, "omega", n_freq, &dim_omega), path, "defining dimensions");
-  check(nc_def_dim(id, "mode", 3, &dim_mode), path, "defining dimensions");
-  check(nc_def_dim(id, "motion_mode", 3, &dim_motion), path, "defining dimensions");
-
-  const auto text_attribute = [&](int var, const char* name, const std::string& value) {
-    check(nc_put_att_text(id, var, name, value.size(), value.c_str()), path, "writing attributes");
-  };
-  const auto define = [&](const char* name, std::vector<int> dims, const std::string& units,
-                          const std::string& description) {
-    int var = 0;
-    check(nc_def_var(id, name, NC_DOUBLE, static_cast<int>(dims.size()), dims.data(), &var), path, name);
-    text_attribute(var, "units", units);
-    text_attribute(var, "long_name", description);
-    return var;
-  };
-  text_attribute(NC_GLOBAL, "title", "seastrip hydro2d: 2D section hydrodynamics (Frank close-fit)");
-  text_attribute(NC_GLOBAL, "section", run.section_source);
-  text_attribute(NC_GLOBAL, "conventions",
+  const int dim_omega = nc.dimension("omega", n_freq);
+  const int dim_mode = nc.dimension("mode", 3);
+  const int dim_motion = nc.dimension("motion_mode", 3);
+  nc.global_text("title", "seastrip hydro2d: 2D section hydrodynamics (Frank close-fit)");
+  nc.global_text("section", run.section_source);
+  nc.global_text("conventions",
                  "per unit length, SI; time factor exp(+i omega t); phases relative to the incident "
                  "wave crest at the origin; y to port, z up; modes 2 sway, 3 heave, 4 roll (about "
                  "reference_point, positive starboard down); matrices [omega, force mode, motion mode]");
-  text_attribute(NC_GLOBAL, "irregular_frequency_lid", run.lid_panels > 0 ? "on" : "off");
-  const double attributes[] = {run.water_density, run.gravity, run.heading_deg, run.reference_point.y,
-                               run.reference_point.z};
-  check(nc_put_att_double(id, NC_GLOBAL, "water_density", NC_DOUBLE, 1, &attributes[0]), path, "attributes");
-  check(nc_put_att_double(id, NC_GLOBAL, "gravity", NC_DOUBLE, 1, &attributes[1]), path, "attributes");
-  check(nc_put_att_double(id, NC_GLOBAL, "heading_deg", NC_DOUBLE, 1, &attributes[2]), path, "attributes");
-  check(nc_put_att_double(id, NC_GLOBAL, "reference_point_yz", NC_DOUBLE, 2, &attributes[3]), path, "attributes");
-  const int panels[] = {run.hull_panels, run.lid_panels};
-  check(nc_put_att_int(id, NC_GLOBAL, "hull_panels", NC_INT, 1, &panels[0]), path, "attributes");
-  check(nc_put_att_int(id, NC_GLOBAL, "lid_panels", NC_INT, 1, &panels[1]), path, "attributes");
-  if (!run.irregular_frequencies.empty()) {
-    check(nc_put_att_double(id, NC_GLOBAL, "estimated_irregular_frequencies", NC_DOUBLE,
-                            run.irregular_frequencies.size(), run.irregular_frequencies.data()),
-          path, "attributes");
-  }
+  nc.global_text("irregular_frequency_lid", run.lid_panels > 0 ? "on" : "off");
+  nc.global_numbers("water_density", {run.water_density});
+  nc.global_numbers("gravity", {run.gravity});
+  nc.global_numbers("heading_deg", {run.heading_deg});
+  nc.global_numbers("reference_point_yz", {run.reference_point.y, run.reference_point.z});
+  nc.global_integers("hull_panels", {run.hull_panels});
+  nc.global_integers("lid_panels", {run.lid_panels});
+  if (!run.irregular_frequencies.empty()) nc.global_numbers("estimated_irregular_frequencies", run.irregular_frequencies);
 
-  const int v_omega = define("omega", {dim_omega}, "rad/s", "wave frequency");
-  const int v_mode = define("mode", {dim_mode}, "1", "mode number (2 sway, 3 heave, 4 roll)");
-  const int v_a = define("added_mass", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "added mass a_kj");
-  const int v_b = define("damping", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "damping b_kj");
-  const int v_ainf = define("added_mass_infinite_frequency", {dim_mode, dim_motion}, "SI per unit length",
-                            "infinite-frequency added mass");
+  const int v_omega = nc.variable("omega", {dim_omega}, "rad/s", "wave frequency");
+  const int v_mode = nc.variable("mode", {dim_mode}, "1", "mode number (2 sway, 3 heave, 4 roll)");
+  const int v_a = nc.variable("added_mass", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "added mass a_kj");
+  const int v_b = nc.variable("damping", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "damping b_kj");
+  const int v_ainf = nc.variable("added_mass_infinite_frequency", {dim_mode, dim_motion}, "SI per unit length",
+                                 "infinite-frequency added mass");
   struct ComplexVariable {
     const char* name;
     int re = 0;
@@ -190,11 +161,12 @@ void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& r
   for (auto& v : complex_vars) {
     const bool far = std::string(v.name).rfind("far_field", 0) == 0;
     const std::string units = far ? "m per unit motion amplitude" : "N/m (N m/m) per m wave amplitude";
-    v.re = define((std::string(v.name) + "_re").c_str(), {dim_omega, dim_mode}, units, std::string(v.name) + ", real part");
-    v.im = define((std::string(v.name) + "_im").c_str(), {dim_omega, dim_mode}, units,
-                  std::string(v.name) + ", imaginary part");
+    v.re = nc.variable((std::string(v.name) + "_re").c_str(), {dim_omega, dim_mode}, units,
+                       std::string(v.name) + ", real part");
+    v.im = nc.variable((std::string(v.name) + "_im").c_str(), {dim_omega, dim_mode}, units,
+                       std::string(v.name) + ", imaginary part");
   }
-  check(nc_enddef(id), path, "finishing the header");
+  nc.end_definitions();
 
   std::vector<double> omega(n_freq);
   std::vector<double> a(n_freq * 9), b(n_freq * 9);
@@ -221,16 +193,16 @@ void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& r
   for (int k = 0; k < 3; ++k) {
     for (int j = 0; j < 3; ++j) ainf[k * 3 + j] = run.infinite_frequency_added_mass(k, j);
   }
-  check(nc_put_var_double(id, v_omega, omega.data()), path, "writing omega");
-  check(nc_put_var_double(id, v_mode, modes), path, "writing mode");
-  check(nc_put_var_double(id, v_a, a.data()), path, "writing added_mass");
-  check(nc_put_var_double(id, v_b, b.data()), path, "writing damping");
-  check(nc_put_var_double(id, v_ainf, ainf), path, "writing added_mass_infinite_frequency");
+  nc.put(v_omega, omega.data(), "writing omega");
+  nc.put(v_mode, modes, "writing mode");
+  nc.put(v_a, a.data(), "writing added_mass");
+  nc.put(v_b, b.data(), "writing damping");
+  nc.put(v_ainf, ainf, "writing added_mass_infinite_frequency");
   for (int v = 0; v < 6; ++v) {
-    check(nc_put_var_double(id, complex_vars[v].re, re[v].data()), path, complex_vars[v].name);
-    check(nc_put_var_double(id, complex_vars[v].im, im[v].data()), path, complex_vars[v].name);
+    nc.put(complex_vars[v].re, re[v].data(), complex_vars[v].name);
+    nc.put(complex_vars[v].im, im[v].data(), complex_vars[v].name);
   }
-  check(nc_close(id), path, "closing the file");
+  nc.close();
   atomic.commit();
 }
 

@@ -160,11 +160,7 @@ Motions2dCase parse(const toml::table& root, const std::string& source, const st
     result.output_files = detail::read_output_files(reader, *output);
   }
 
-  try {
-    result.options.validate(source);
-  } catch (const InputError& error) {
-    for (const auto& i : error.issues()) issues.add(i);
-  }
+  issues.collect([&] { result.options.validate(source); });
   issues.throw_if_any();
   return result;
 }

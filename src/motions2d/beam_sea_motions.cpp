@@ -34,11 +34,7 @@ void MotionOptions::validate(const std::string& source) const {
   if (!external_restoring.allFinite() || !external_damping.allFinite()) {
     issues.add({source, 0, "external matrices", "", "must be finite"});
   }
-  try {
-    roll_damping.validate(source);
-  } catch (const InputError& error) {
-    for (const auto& i : error.issues()) issues.add(i);
-  }
+  issues.collect([&] { roll_damping.validate(source); });
   issues.throw_if_any();
 }
 

@@ -43,6 +43,16 @@ class IssueList {
   [[nodiscard]] const std::vector<InputIssue>& issues() const noexcept { return issues_; }
   /// Throws `InputError` if any issue was added.
   void throw_if_any() const;
+  /// Runs `check` and adds the issues of any InputError it throws, so that one validator's
+  /// problems are reported together with the caller's.
+  template <class Check>
+  void collect(Check&& check) {
+    try {
+      check();
+    } catch (const InputError& error) {
+      for (const auto& issue : error.issues()) add(issue);
+    }
+  }
 
  private:
   std::vector<InputIssue> issues_;

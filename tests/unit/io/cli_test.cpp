@@ -1,6 +1,8 @@
 // The hydro2d command-line contract: columns, files, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -12,34 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status = 0;
-  std::string output;
-};
-
-Run run(const std::string& arguments) {
-  const std::string command = std::string(SEASTRIP_BINARY) + " " + arguments + " 2>&1";
-  Run result;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream file(path);
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return buffer.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("seastrip_cli_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+using namespace seastrip::testing;
 
 TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
   const auto out = scratch("semi.csv");

@@ -2,6 +2,8 @@
 // errors with file, line and key, and whole-body inputs converted to per metre.
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -16,34 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int status = 0;
-  std::string output;
-};
-
-Run run(const std::string& arguments) {
-  const std::string command = std::string(SEASTRIP_BINARY) + " " + arguments + " 2>&1";
-  Run result;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) result.output += buffer.data();
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream file(path);
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return buffer.str();
-}
-
-fs::path scratch(const std::string& name) {
-  const auto dir = fs::temp_directory_path() / ("seastrip_motions2d_test_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir / name;
-}
+using namespace seastrip::testing;
 
 const std::string triangle_case = std::string(SEASTRIP_SOURCE_DIR) + "/examples/triangle-cylinder/triangle.toml";
 
@@ -63,8 +38,8 @@ TEST(Motions2dCli, WritesTheDocumentedColumnsForEveryAmplitude) {
 }
 
 TEST(Motions2dCli, EmbeddedExampleEqualsTheBundledFile) {
-  const auto embedded = scratch("embedded.csv");
-  const auto bundled = scratch("bundled.csv");
+  const auto embedded = scratch("embedded_rao.csv");
+  const auto bundled = scratch("bundled_rao.csv");
   ASSERT_EQ(run("motions2d --quiet --out " + embedded.string()).status, 0);
   ASSERT_EQ(run("motions2d " + triangle_case + " --quiet --out " + bundled.string()).status, 0);
   EXPECT_EQ(read(embedded), read(bundled));

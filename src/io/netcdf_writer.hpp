@@ -1,0 +1,36 @@
+#pragma once
+// Private to the io module: a netCDF-4 classic file being written, with every call checked and
+// the error naming the file. Write into AtomicPath::temporary(), then close() and commit().
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace seastrip::io::detail {
+
+class NetcdfWriter {
+ public:
+  /// Creates `file` (clobbering); `target` names the result in error messages.
+  NetcdfWriter(const std::filesystem::path& file, std::filesystem::path target);
+  ~NetcdfWriter();
+  NetcdfWriter(const NetcdfWriter&) = delete;
+  NetcdfWriter& operator=(const NetcdfWriter&) = delete;
+
+  int dimension(const char* name, std::size_t size);
+  /// A double variable with `units` and `long_name` attributes.
+  int variable(const char* name, const std::vector<int>& dimensions, const std::string& units,
+               const std::string& description);
+  void text_attribute(int variable, const char* name, const std::string& value);
+  void global_text(const char* name, const std::string& value);
+  void global_numbers(const char* name, const std::vector<double>& values);
+  void global_integers(const char* name, const std::vector<int>& values);
+  void end_definitions();
+  void put(int variable, const double* values, const char* what);
+  void close();
+
+ private:
+  void check(int status, const char* what) const;
+  std::filesystem::path target_;
+  int id_ = -1;
+};
+
+}  // namespace seastrip::io::detail
