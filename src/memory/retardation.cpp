@@ -1,0 +1,355 @@
+#include "seastrip/memory/retardation.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "seastrip/bem2d/exponential_integral.hpp"
+#include "seastrip/core/constants.hpp"
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::memory {
+namespace {
+
+using complex = std::complex<double>;
+
+// Cosine transform int_0^inf f(omega) cos(omega t) d omega of a function given at ascending
+// frequencies, linear between them, linear from (0, f_zero) to the first point, plus a tail.
+// `cos_table` / `sin_table` hold cos(omega_i t), sin(omega_i t) for this t.
+double cosine_transform(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero,
+                        const Tail& tail, double t, const std::vector<double>& cos_table,
+                        const std::vector<double>& sin_table) {
+  double sum = 0.0;
+  double w0 = 0.0;
+  double f0 = f_zero;
+  double c0 = 1.0;
+  double s0 = 0.0;
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const double w1 = omegas[i];
+    const double f1 = values[i];
+    const double c1 = cos_table[i];
+    const double s1 = sin_table[i];
+    const double h = w1 - w0;
+    if (h > 0.0) {
+      if (t * h < 0.05) {
+        // Simpson on the segment: exact for t = 0, error O((t h)^4) otherwise.
+        const double wm = 0.5 * (w0 + w1);
+        sum += h / 6.0 * (f0 * c0 + 2.0 * (f0 + f1) * std::cos(wm * t) + f1 * c1);
+      } else {
+        // int (f0 + s (w - w0)) cos(w t) dw = [f sin(w t)/t + s cos(w t)/t^2]
+        const double slope = (f1 - f0) / h;
+        sum += (f1 * s1 - f0 * s0) / t + slope * (c1 - c0) / (t * t);
+      }
+    }
+    w0 = w1;
+    f0 = f1;
+    c0 = c1;
+    s0 = s1;
+  }
+  return sum + tail_cosine_integral(tail, t);
+}
+
+// Piecewise-linear f(t) on a uniform grid: int_0^T f(t) {cos, sin}(omega t) dt, exactly.
+std::pair<double, double> fourier_of_samples(const std::vector<double>& f, double dt, double omega) {
+  double c = 0.0;
+  double s = 0.0;
+  const double wdt = omega * dt;
+  if (wdt < 1e-3) {  // trapezoid on cos/sin products is exact enough here
+    for (std::size_t n = 0; n + 1 < f.size(); ++n) {
+      const double ta = static_cast<double>(n) * dt;
+      const double tb = ta + dt;
+      c += 0.5 * dt * (f[n] * std::cos(omega * ta) + f[n + 1] * std::cos(omega * tb));
+      s += 0.5 * dt * (f[n] * std::sin(omega * ta) + f[n + 1] * std::sin(omega * tb));
+    }
+    return {c, s};
+  }
+  // int (fa + m (t - ta)) e^{i w t} dt over [ta, tb] = [f e^{iwt}/(iw) + m e^{iwt}/w^2]
+  const complex i_omega(0.0, omega);
+  complex total = 0.0;
+  const complex step = std::exp(complex(0.0, wdt));
+  complex e_a = 1.0;
+  for (std::size_t n = 0; n + 1 < f.size(); ++n) {
+    const complex e_b = e_a * step;
+    const double slope = (f[n + 1] - f[n]) / dt;
+    total += (f[n + 1] * e_b - f[n] * e_a) / i_omega + slope * (e_b - e_a) / (omega * omega);
+    e_a = e_b;
+    if ((n & 63u) == 63u) e_a = std::exp(complex(0.0, omega * static_cast<double>(n + 1) * dt));  // limit rounding drift
+  }
+  return {total.real(), total.imag()};
+}
+
+void trig_tables(const std::vector<double>& omegas, double t, std::vector<double>& c, std::vector<double>& s) {
+  c.resize(omegas.size());
+  s.resize(omegas.size());
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    c[i] = std::cos(omegas[i] * t);
+    s[i] = std::sin(omegas[i] * t);
+  }
+}
+
+}  // namespace
+
+std::vector<double> automatic_frequency_grid(const bem2d::SectionSolver& solver, int count) {
+  const auto& p = solver.section_properties();
+  const double g = solver.options().gravity;
+  double longest_panel = 0.0;
+  for (const auto& panel : solver.full_hull_panels()) longest_panel = std::max(longest_panel, panel.length);
+  const double k_resolved = 2.0 * pi / (6.0 * longest_panel);  // wavelength = 6 panels
+  const double k_max = std::min(40.0 / p.waterline_beam, k_resolved);
+  const double omega_min = std::sqrt(g * 0.005 / p.waterline_beam);
+  const double omega_max = std::sqrt(g * k_max);
+  std::vector<double> omegas(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) omegas[i] = omega_min + (omega_max - omega_min) * i / (count - 1.0);
+  return omegas;
+}
+
+RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
+                                     double heading_deg, const std::function<void(std::size_t, std::size_t)>& progress) {
+  RadiationData data;
+  data.omegas = omegas;
+  data.heading_deg = heading_deg;
+  const auto& p = solver.section_properties();
+  const double offset = 0.02 * p.waterline_beam;
+  data.side_y = {p.starboard_waterline_y - offset, p.port_waterline_y + offset};
+  const std::vector<double> points{data.side_y[0], data.side_y[1]};
+  const auto results = solver.solve_all(omegas, {heading_deg}, points, progress);
+  data.added_mass_infinite = solver.infinite_frequency_added_mass();
+  for (const auto& r : results) {
+    data.added_mass.push_back(r.added_mass);
+    data.damping.push_back(r.damping);
+    data.side_elevation.push_back({r.radiated_elevation.row(0).transpose(), r.radiated_elevation.row(1).transpose()});
+    const auto& e = r.excitation.front();
+    data.excitation.push_back(e.total);
+    data.froude_krylov.push_back(e.froude_krylov);
+    data.side_diffracted_elevation.push_back({e.diffracted_elevation[0], e.diffracted_elevation[1]});
+  }
+  return data;
+}
+
+Tail fit_tail(const std::vector<double>& omegas, const std::vector<double>& values) {
+  Tail tail;
+  if (omegas.size() < 8) return tail;
+  tail.start = omegas.back();
+  double scale = 0.0;
+  for (double v : values) scale = std::max(scale, std::abs(v));
+  const std::size_t first = omegas.size() - std::max<std::size_t>(4, omegas.size() * 15 / 100);
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  int count = 0;
+  for (std::size_t i = first; i < omegas.size(); ++i) {
+    if (!(std::abs(values[i]) > 1e-12 * scale)) return tail;  // ~0 or a sign change: no tail
+    if (values[i] * values.back() <= 0.0) return tail;
+    const double x = std::log(omegas[i]);
+    const double y = std::log(std::abs(values[i]));
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    ++count;
+  }
+  const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
+  if (!std::isfinite(slope) || slope >= -1.0) return tail;  // not decaying fast enough to fit
+  tail.exponent = std::clamp(static_cast<int>(std::lround(-slope)), 2, 12);
+  tail.coefficient = values.back() * std::pow(omegas.back(), tail.exponent);
+  return tail;
+}
+
+double tail_cosine_integral(const Tail& tail, double t) {
+  if (tail.coefficient == 0.0) return 0.0;
+  const int n = tail.exponent;
+  const double omega = tail.start;
+  const double scale = tail.coefficient * std::pow(omega, 1.0 - n);
+  if (t <= 0.0) return scale / (n - 1.0);
+  const double x = omega * t;
+  const complex z(0.0, -x);  // E_n(-i x): int_1^inf e^{i x s} s^-n ds
+  const complex e_minus_z = std::exp(-z);
+  complex e_n;
+  if (x <= 2.0 * n + 2.0) {
+    // Upward from E1 (stable while |z| is below about n): E_{m+1} = (e^{-z} - z E_m) / m.
+    e_n = bem2d::exponential_integral(z);
+    for (int m = 1; m < n; ++m) e_n = (e_minus_z - z * e_n) / static_cast<double>(m);
+  } else {
+    // Continued fraction (DLMF 8.19.17; modified Lentz), converging fast for |z| > 2n + 2:
+    // E_n(z) = e^{-z} / (z + n - 1 n / (z + n + 2 - 2 (n + 1) / (z + n + 4 - ...))).
+    complex b = z + static_cast<double>(n);
+    complex c = 1e300;
+    complex d = 1.0 / b;
+    complex h = d;
+    for (int i = 1; i < 500; ++i) {
+      const double a = -static_cast<double>(i) * (n - 1 + i);
+      b += 2.0;
+      d = 1.0 / (a * d + b);
+      c = b + a / c;
+      const complex delta = c * d;
+      h *= delta;
+      if (std::abs(delta - 1.0) < 1e-15) break;
+    }
+    e_n = h * e_minus_z;
+  }
+  return scale * e_n.real();
+}
+
+void RetardationOptions::validate(const std::string& source) const {
+  IssueList issues;
+  if (!(time_step >= 0.0) || !std::isfinite(time_step)) {
+    issues.add({source, 0, "time_step", fmt::format("{}", time_step), "must be >= 0 (0 = automatic)"});
+  }
+  if (!(relative_cutoff > 0.0 && relative_cutoff < 0.5)) {
+    issues.add({source, 0, "relative_cutoff", fmt::format("{}", relative_cutoff), "must be in (0, 0.5)"});
+  }
+  if (!(maximum_time >= 0.0) || !std::isfinite(maximum_time)) {
+    issues.add({source, 0, "maximum_time", fmt::format("{}", maximum_time), "must be >= 0 (0 = automatic)"});
+  }
+  issues.throw_if_any();
+}
+
+RetardationFunctions::RetardationFunctions(const RadiationData& data, const RetardationOptions& options) {
+  options.validate();
+  if (data.omegas.size() < 8) {
+    throw InputError({{"retardation functions", 0, "frequencies", fmt::format("{}", data.omegas.size()),
+                       "need at least 8 frequencies"}});
+  }
+  added_mass_infinite_ = data.added_mass_infinite;
+  const double omega_max = data.omegas.back();
+  dt_ = options.time_step > 0.0 ? options.time_step : pi / (8.0 * omega_max);
+  // Damping peak, for the default window.
+  std::array<std::vector<double>, 9> b;
+  double peak_omega = data.omegas.front();
+  double peak = 0.0;
+  for (int kj = 0; kj < 9; ++kj) {
+    b[kj].resize(data.omegas.size());
+    double scale = 0.0;
+    double overall = 0.0;
+    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+      b[kj][i] = data.damping[i](kj / 3, kj % 3);
+      scale = std::max(scale, std::abs(b[kj][i]));
+    }
+    for (const auto& m : data.damping) overall = std::max(overall, m.cwiseAbs().maxCoeff());
+    active_[kj] = scale > 1e-9 * overall;
+    if (!active_[kj]) std::fill(b[kj].begin(), b[kj].end(), 0.0);
+    tails_[kj] = active_[kj] ? fit_tail(data.omegas, b[kj]) : Tail{};
+    if (kj % 4 == 0) {  // diagonal
+      for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+        if (std::abs(b[kj][i]) > peak) {
+          peak = std::abs(b[kj][i]);
+          peak_omega = data.omegas[i];
+        }
+      }
+    }
+  }
+  const double window = options.maximum_time > 0.0 ? options.maximum_time : 60.0 * 2.0 * pi / peak_omega;
+  const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
+  for (auto& kernel : kernels_) kernel.assign(total, 0.0);
+  std::vector<double> cos_table, sin_table;
+  for (std::size_t n = 0; n < total; ++n) {
+    const double t = static_cast<double>(n) * dt_;
+    trig_tables(data.omegas, t, cos_table, sin_table);
+    for (int kj = 0; kj < 9; ++kj) {
+      if (!active_[kj]) continue;
+      kernels_[kj][n] = 2.0 / pi * cosine_transform(data.omegas, b[kj], 0.0, tails_[kj], t, cos_table, sin_table);
+    }
+  }
+  // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.
+  std::size_t last = 1;
+  for (int kj = 0; kj < 9; ++kj) {
+    if (!active_[kj]) continue;
+    double maximum = 0.0;
+    for (double v : kernels_[kj]) maximum = std::max(maximum, std::abs(v));
+    for (std::size_t n = total; n-- > 0;) {
+      if (std::abs(kernels_[kj][n]) > options.relative_cutoff * maximum) {
+        last = std::max(last, n + 1);
+        break;
+      }
+    }
+  }
+  samples_ = std::min(total, last + 1);
+  for (auto& kernel : kernels_) kernel.resize(samples_);
+}
+
+Eigen::Matrix3d RetardationFunctions::operator()(double t) const {
+  Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+  if (t < 0.0 || samples_ < 2) return k;
+  const double position = t / dt_;
+  const auto n = static_cast<std::size_t>(position);
+  if (n + 1 >= samples_) return k;
+  const double fraction = position - static_cast<double>(n);
+  for (int kj = 0; kj < 9; ++kj) {
+    k(kj / 3, kj % 3) = (1.0 - fraction) * kernels_[kj][n] + fraction * kernels_[kj][n + 1];
+  }
+  return k;
+}
+
+Eigen::Matrix3d RetardationFunctions::rebuilt_added_mass(double omega) const {
+  Eigen::Matrix3d a = added_mass_infinite_;
+  for (int kj = 0; kj < 9; ++kj) {
+    if (active_[kj]) a(kj / 3, kj % 3) -= fourier_of_samples(kernels_[kj], dt_, omega).second / omega;
+  }
+  return a;
+}
+
+Eigen::Matrix3d RetardationFunctions::rebuilt_damping(double omega) const {
+  Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
+  for (int kj = 0; kj < 9; ++kj) {
+    if (active_[kj]) b(kj / 3, kj % 3) = fourier_of_samples(kernels_[kj], dt_, omega).first;
+  }
+  return b;
+}
+
+std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const RadiationData& data,
+                                                                     double minimum_omega) const {
+  std::vector<KramersKronigError> errors;
+  std::vector<Eigen::Matrix3d> a, b;
+  for (double omega : data.omegas) {
+    a.push_back(rebuilt_added_mass(omega));
+    b.push_back(rebuilt_damping(omega));
+  }
+  for (int kj = 0; kj < 9; ++kj) {
+    if (!active_[kj]) continue;
+    const int k = kj / 3;
+    const int j = kj % 3;
+    double a_scale = 0.0, b_scale = 0.0, a_error = 0.0, b_error = 0.0;
+    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+      if (data.omegas[i] < minimum_omega) continue;
+      a_scale = std::max(a_scale, std::abs(data.added_mass[i](k, j)));
+      b_scale = std::max(b_scale, std::abs(data.damping[i](k, j)));
+      a_error = std::max(a_error, std::abs(a[i](k, j) - data.added_mass[i](k, j)));
+      b_error = std::max(b_error, std::abs(b[i](k, j) - data.damping[i](k, j)));
+    }
+    errors.push_back({k, j, a_scale > 0.0 ? a_error / a_scale : 0.0, b_scale > 0.0 ? b_error / b_scale : 0.0});
+  }
+  return errors;
+}
+
+ElevationResponses::ElevationResponses(const RadiationData& data, double time_step, double cutoff_time) {
+  dt_ = time_step;
+  samples_ = static_cast<std::size_t>(std::ceil(cutoff_time / dt_)) + 1;
+  std::array<std::vector<double>, 6> real_part;
+  std::array<Tail, 6> tails;
+  for (int sm = 0; sm < 6; ++sm) {
+    real_part[sm].resize(data.omegas.size());
+    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+      // Re[H / (i omega)] = Im H / omega: the elevation per unit velocity.
+      real_part[sm][i] = data.side_elevation[i][sm / 3](sm % 3).imag() / data.omegas[i];
+    }
+    tails[sm] = fit_tail(data.omegas, real_part[sm]);
+    kernels_[sm].assign(samples_, 0.0);
+  }
+  std::vector<double> cos_table, sin_table;
+  for (std::size_t n = 0; n < samples_; ++n) {
+    const double t = static_cast<double>(n) * dt_;
+    trig_tables(data.omegas, t, cos_table, sin_table);
+    for (int sm = 0; sm < 6; ++sm) {
+      kernels_[sm][n] = 2.0 / pi *
+                        cosine_transform(data.omegas, real_part[sm], real_part[sm].front(), tails[sm], t, cos_table,
+                                         sin_table);
+    }
+  }
+}
+
+std::complex<double> ElevationResponses::rebuilt(int side, int mode, double omega) const {
+  // G(omega) = int_0^T h(t) e^{-i omega t} dt
+  const auto [c, s] = fourier_of_samples(kernels_[side * 3 + mode], dt_, omega);
+  return {c, -s};
+}
+
+}  // namespace seastrip::memory
