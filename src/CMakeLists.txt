@@ -31,7 +31,7 @@ seastrip_module(motions2d
   SOURCES motions2d/section_body.cpp motions2d/beam_sea_motions.cpp
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
-seastrip_module(memory SOURCES memory/retardation.cpp DEPENDS seastrip::bem2d)
+seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp DEPENDS seastrip::bem2d)
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp

@@ -34,3 +34,6 @@ seastrip_test(validation_bem2d validation
 seastrip_test(validation_motions2d validation
   validation/roll_ikeda1978_test.cpp
   validation/motions2d_test.cpp)
+
+seastrip_test(validation_memory validation
+  validation/memory_kramers_kronig_test.cpp)

@@ -112,6 +112,7 @@ RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const s
   const auto& p = solver.section_properties();
   const double offset = 0.02 * p.waterline_beam;
   data.side_y = {p.starboard_waterline_y - offset, p.port_waterline_y + offset};
+  data.length_scale = 0.5 * p.waterline_beam;
   const std::vector<double> points{data.side_y[0], data.side_y[1]};
   const auto results = solver.solve_all(omegas, {heading_deg}, points, progress);
   data.added_mass_infinite = solver.infinite_frequency_added_mass();
@@ -216,16 +217,21 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   std::array<std::vector<double>, 9> b;
   double peak_omega = data.omegas.front();
   double peak = 0.0;
+  // An entry is zero (by symmetry or geometry) when it is below 1e-5 of the largest entry, all
+  // made dimensionally alike with the length scale L (roll entries / L per roll index).
+  const Eigen::Vector3d unit{1.0, 1.0, data.length_scale};
+  double overall = 0.0;
+  for (const auto& m : data.damping) {
+    for (int kj = 0; kj < 9; ++kj) overall = std::max(overall, std::abs(m(kj / 3, kj % 3)) / (unit(kj / 3) * unit(kj % 3)));
+  }
   for (int kj = 0; kj < 9; ++kj) {
     b[kj].resize(data.omegas.size());
     double scale = 0.0;
-    double overall = 0.0;
     for (std::size_t i = 0; i < data.omegas.size(); ++i) {
       b[kj][i] = data.damping[i](kj / 3, kj % 3);
-      scale = std::max(scale, std::abs(b[kj][i]));
+      scale = std::max(scale, std::abs(b[kj][i]) / (unit(kj / 3) * unit(kj % 3)));
     }
-    for (const auto& m : data.damping) overall = std::max(overall, m.cwiseAbs().maxCoeff());
-    active_[kj] = scale > 1e-9 * overall;
+    active_[kj] = scale > 1e-5 * overall;
     if (!active_[kj]) std::fill(b[kj].begin(), b[kj].end(), 0.0);
     tails_[kj] = active_[kj] ? fit_tail(data.omegas, b[kj]) : Tail{};
     if (kj % 4 == 0) {  // diagonal

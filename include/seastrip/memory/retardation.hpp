@@ -38,6 +38,9 @@ struct RadiationData {
   std::vector<Eigen::Vector3cd> froude_krylov;
   std::vector<std::array<std::complex<double>, 2>> side_diffracted_elevation;
   double heading_deg = 90.0;
+  /// Half beam [m]: the length that makes roll entries comparable with sway and heave when
+  /// deciding which entries are zero (a circle rolling about its centre radiates nothing).
+  double length_scale = 1.0;
 };
 
 /// A frequency grid for the retardation functions: `count` frequencies, uniform from

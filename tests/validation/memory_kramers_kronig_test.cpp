@@ -1,0 +1,91 @@
+// Kramers-Kronig consistency of the retardation functions: a(omega) and b(omega) rebuilt from
+// K(t) against the BEM values for a semicircle and a rectangle (issue 5: within 2 % of the BEM
+// values for omega >= 0.1 omega_peak), and K(0) against the integral of the damping.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seastrip/core/constants.hpp"
+#include "seastrip/memory/retardation.hpp"
+#include "seastrip/memory/state_space.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+void check_kramers_kronig(const geometry::Section& section, const char* name) {
+  bem2d::SolverOptions options;
+  options.water_density = 1000.0;
+  options.reference_point = {0.0, section.properties().centroid_z};
+  const bem2d::SectionSolver solver(section, options);
+  const auto data = memory::compute_radiation_data(solver, memory::automatic_frequency_grid(solver, 300));
+  const memory::RetardationFunctions k(data);
+  // K(0) = (2/pi) int b d omega (trapezoid on the same grid, tail included).
+  double integral = 0.0;
+  for (std::size_t i = 0; i + 1 < data.omegas.size(); ++i) {
+    integral += 0.5 * (data.damping[i](1, 1) + data.damping[i + 1](1, 1)) * (data.omegas[i + 1] - data.omegas[i]);
+  }
+  integral += 0.5 * data.damping[0](1, 1) * data.omegas[0];
+  integral += memory::tail_cosine_integral(k.tail(1, 1), 0.0);
+  EXPECT_NEAR(k.sample(1, 1, 0), 2.0 / pi * integral, 1e-6 * std::abs(integral));
+  // Peak frequency of each damping entry; check omega >= 0.1 omega_peak.
+  double peak_omega = 0.0, peak = 0.0;
+  for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+    if (data.damping[i](1, 1) > peak) {
+      peak = data.damping[i](1, 1);
+      peak_omega = data.omegas[i];
+    }
+  }
+  for (const auto& e : k.kramers_kronig(data, 0.1 * peak_omega)) {
+    std::printf("  %s K%d%d: a rebuilt %.2f %%, b rebuilt %.2f %% (cut-off %.2f s, tail n = %d)\n", name, e.k + 2,
+                e.j + 2, 100.0 * e.added_mass, 100.0 * e.damping, k.cutoff_time(), k.tail(e.k, e.j).exponent);
+    EXPECT_LT(e.added_mass, 0.02) << name << " a" << e.k + 2 << e.j + 2;
+    EXPECT_LT(e.damping, 0.02) << name << " b" << e.k + 2 << e.j + 2;
+  }
+}
+
+// The state-space engine: each K_kj fitted to 0.5 % (L2, the default target) by a stable realisation of automatic
+// order; its transfer function rebuilds b(omega) and, with a_inf, a(omega).
+void check_state_space(const geometry::Section& section, const char* name) {
+  bem2d::SolverOptions options;
+  options.water_density = 1000.0;
+  const bem2d::SectionSolver solver(section, options);
+  const auto data = memory::compute_radiation_data(solver, memory::automatic_frequency_grid(solver, 300));
+  const memory::RetardationFunctions k(data);
+  const memory::StateSpaceRadiation ss(k, {}, data.omegas);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      if (!k.active(i, j)) continue;
+      const auto& e = ss.entry(i, j);
+      double b_error = 0.0, b_scale = 0.0, a_error = 0.0, a_scale = 0.0;
+      for (std::size_t f = 0; f < data.omegas.size(); ++f) {
+        const auto h = e.transfer(data.omegas[f]);
+        b_error = std::max(b_error, std::abs(h.real() - data.damping[f](i, j)));
+        b_scale = std::max(b_scale, std::abs(data.damping[f](i, j)));
+        const double a = data.added_mass_infinite(i, j) + h.imag() / data.omegas[f];
+        a_error = std::max(a_error, std::abs(a - data.added_mass[f](i, j)));
+        a_scale = std::max(a_scale, std::abs(data.added_mass[f](i, j)));
+      }
+      std::printf("  %s K%d%d: order %d, fit error %.2f %%, b error %.2f %%, a error %.2f %%, min b %.3f\n", name,
+                  i + 2, j + 2, e.order(), 100.0 * e.fit_error, 100.0 * b_error / b_scale,
+                  100.0 * a_error / a_scale, e.minimum_damping);
+      EXPECT_TRUE(e.stable);
+      EXPECT_LE(e.fit_error, 0.005);
+      EXPECT_GT(e.minimum_damping, -0.01);  // passive to 1 % of the damping scale
+      EXPECT_LT(b_error / b_scale, 0.02) << name << i << j;
+      EXPECT_LT(a_error / a_scale, 0.05) << name << i << j;
+    }
+  }
+}
+
+TEST(StateSpace, SemicircleAndRectangle) {
+  check_state_space(geometry::Section::semicircle(1.0), "semicircle");
+  check_state_space(geometry::Section::rectangle(2.0, 1.0), "rectangle");
+}
+
+TEST(KramersKronig, SemicircleAndRectangle) {
+  check_kramers_kronig(geometry::Section::semicircle(1.0), "semicircle");
+  check_kramers_kronig(geometry::Section::rectangle(2.0, 1.0), "rectangle");
+}
+
+}  // namespace
