@@ -33,6 +33,10 @@ seastrip_module(motions2d
 
 seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp DEPENDS seastrip::bem2d)
 
+seastrip_module(timedomain
+  SOURCES timedomain/wetted_section.cpp
+  DEPENDS seastrip::memory seastrip::motions2d)
+
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/motions2d_case.cpp io/motions2d_output.cpp

@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// Pressure forces on a section over its exact instantaneous wetted part (seed thesis 5.4):
+/// the section is moved by sway, heave and an exact roll rotation about G, clipped by a straight
+/// free-surface line through the elevations at its two sides, and the hydrostatic pressure
+/// -rho g z (and optionally the incident-wave Froude-Krylov pressure) is integrated over the
+/// wetted hull. Forces on the body per metre: F = -int p n ds with n out of the body; the moment
+/// is about the displaced G, positive starboard-down, like the roll.
+///
+/// The hot loop allocates nothing: the contour is fixed at construction and every call walks
+/// its segments once (cost proportional to the number of segments).
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "seastrip/core/point2.hpp"
+#include "seastrip/geometry/section.hpp"
+
+namespace seastrip::timedomain {
+
+/// A straight free surface z = elevation_at(y) through (y0, z0) and (y1, z1).
+struct FreeSurfaceLine {
+  double y0 = -1.0, z0 = 0.0;
+  double y1 = 1.0, z1 = 0.0;
+  [[nodiscard]] double elevation_at(double y) const { return z0 + (z1 - z0) * (y - y0) / (y1 - y0); }
+};
+
+/// One regular incident-wave component for the Froude-Krylov pressure
+/// p = rho g a e^{k z} cos(omega t - k y sin(beta) + phase).
+struct PressureComponent {
+  double amplitude = 0.0;   ///< [m], including any ramp
+  double wave_number = 0.0; ///< [rad/m]
+  double phase_now = 0.0;   ///< omega t + phase [rad]
+  double sin_heading = 1.0; ///< sin(beta)
+};
+
+struct SectionForces {
+  Eigen::Vector3d hydrostatic = Eigen::Vector3d::Zero();   ///< sway, heave force [N/m], roll moment [N m/m]
+  Eigen::Vector3d froude_krylov = Eigen::Vector3d::Zero();
+  double wetted_area = 0.0;  ///< immersed area below the free-surface line [m^2/m]
+  bool deck_wet = false;     ///< the free surface reaches the deck (closing line at the top)
+};
+
+class WettedSection {
+ public:
+  /// `section` is the underwater contour; it is extended above the waterline along the direction
+  /// of its last segment on each side up to `freeboard` [m] and closed by a flat deck. The contour
+  /// is taken from the section's panels (`panel_count` on the full contour) so that pressure
+  /// varying over a wavelength is integrated accurately.
+  WettedSection(const geometry::Section& section, Point2 centre_of_gravity, double freeboard, int panel_count = 120);
+
+  /// Forces with the section displaced by (sway, heave) of G and rotated by `roll` [rad] about G.
+  /// `components` may be empty (hydrostatics only).
+  [[nodiscard]] SectionForces forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface,
+                                     double water_density, double gravity,
+                                     const std::vector<PressureComponent>& components = {}) const;
+
+  /// Closed contour in body coordinates (hull from the starboard deck edge round to the port deck edge).
+  [[nodiscard]] const std::vector<Point2>& contour() const noexcept { return contour_; }
+  [[nodiscard]] std::size_t deck_start() const noexcept { return deck_start_; }
+
+ private:
+  std::vector<Point2> contour_;  ///< hull vertices, starboard deck edge -> keel -> port deck edge
+  std::size_t deck_start_ = 0;   ///< index of the port deck edge (deck runs back to vertex 0)
+  Point2 centre_of_gravity_;
+};
+
+}  // namespace seastrip::timedomain

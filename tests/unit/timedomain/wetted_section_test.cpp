@@ -1,0 +1,88 @@
+// Pressure integration over the exact wetted section: Archimedes at rest, the linear restoring
+// coefficients at small displacements, the GZ of a wall-sided box at a finite angle, and the
+// Froude-Krylov force of a long wave against its linear value.
+#include "seastrip/timedomain/wetted_section.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "seastrip/core/constants.hpp"
+#include "seastrip/motions2d/section_body.hpp"
+
+namespace {
+
+using namespace seastrip;
+constexpr double rho = 1000.0;
+constexpr double g = 9.81;
+
+geometry::Section triangle() {
+  geometry::SectionInput input;
+  input.symmetric_half = true;
+  input.points = {{0.1465, 0.0}, {0.0, -0.1465}};
+  return geometry::Section(input);
+}
+
+TEST(WettedSection, ArchimedesAtRest) {
+  for (const auto& section : {triangle(), geometry::Section::rectangle(2.0, 0.8)}) {
+    const auto p = section.properties();
+    const timedomain::WettedSection wetted(section, {0.0, -0.05}, 0.5);
+    const auto f = wetted.forces(Eigen::Vector3d::Zero(), {}, rho, g);
+    EXPECT_NEAR(f.wetted_area, p.area, 1e-12 * p.area);
+    EXPECT_NEAR(f.hydrostatic(0), 0.0, 1e-9 * rho * g * p.area);
+    EXPECT_NEAR(f.hydrostatic(1), rho * g * p.area, 1e-9 * rho * g * p.area);
+    EXPECT_NEAR(f.hydrostatic(2), 0.0, 1e-9 * rho * g * p.area);  // B below G on the centreline
+    EXPECT_FALSE(f.deck_wet);
+  }
+}
+
+TEST(WettedSection, SmallDisplacementsGiveTheLinearRestoring) {
+  const auto section = triangle();
+  const auto p = section.properties();
+  const double z_g = -0.04;
+  const timedomain::WettedSection wetted(section, {0.0, z_g}, 0.2);
+  const double gm = motions2d::metacentric_height(p, z_g);
+  const double h = 1e-5;
+  const auto heave = wetted.forces({0.0, h, 0.0}, {}, rho, g);
+  EXPECT_NEAR((heave.hydrostatic(1) - rho * g * p.area) / h, -rho * g * p.waterline_beam, 1e-3 * rho * g * p.waterline_beam);
+  const auto roll = wetted.forces({0.0, 0.0, h}, {}, rho, g);
+  EXPECT_NEAR(roll.hydrostatic(2) / h, -rho * g * p.area * gm, 1e-3 * rho * g * p.area * gm);
+}
+
+TEST(WettedSection, WallSidedBoxRightingLever) {
+  // Wall-sided formula (exact until the deck or bilge emerges): GZ = sin(phi) (GM + BM tan^2(phi) / 2).
+  const double beam = 2.0, draft = 0.8, z_g = -0.1;
+  const auto section = geometry::Section::rectangle(beam, draft);
+  const auto p = section.properties();
+  const timedomain::WettedSection wetted(section, {0.0, z_g}, 1.0);
+  const double gm = motions2d::metacentric_height(p, z_g);
+  const double bm = beam * beam / (12.0 * draft);
+  for (double phi : {0.1, 0.3}) {
+    // Rolling about G lowers the centreline waterline point by -z_G (1 - cos phi): heave it back
+    // so that the heel is at constant displacement.
+    const auto f = wetted.forces({0.0, -z_g * (1.0 - std::cos(phi)), phi}, {}, rho, g);
+    const double gz = -f.hydrostatic(2) / (rho * g * p.area);
+    EXPECT_NEAR(gz, std::sin(phi) * (gm + 0.5 * bm * std::tan(phi) * std::tan(phi)), 1e-9) << phi;
+    EXPECT_NEAR(f.hydrostatic(1), rho * g * p.area, 1e-9 * rho * g * p.area);  // volume kept when wall-sided
+  }
+}
+
+TEST(WettedSection, LongWaveFroudeKrylovIsTheLinearValue) {
+  // lambda = 600 m over a 0.293 m beam: FK heave force -> rho g B zeta, sway -> 0.
+  const auto section = triangle();
+  const auto p = section.properties();
+  const timedomain::WettedSection wetted(section, {0.0, -0.04}, 0.2);
+  const double k = 2.0 * pi / 600.0;
+  const double zeta = 1e-4;
+  const std::vector<timedomain::PressureComponent> wave{{zeta, k, 0.0, 1.0}};
+  const auto f = wetted.forces(Eigen::Vector3d::Zero(), {}, rho, g, wave);
+  EXPECT_NEAR(f.froude_krylov(1), rho * g * p.waterline_beam * zeta, 2e-3 * rho * g * p.waterline_beam * zeta);
+}
+
+TEST(WettedSection, DeckImmersionIsFlagged) {
+  const timedomain::WettedSection wetted(triangle(), {0.0, -0.04}, 0.02);
+  const auto f = wetted.forces({0.0, -0.05, 0.0}, {}, rho, g);
+  EXPECT_TRUE(f.deck_wet);
+}
+
+}  // namespace
