@@ -34,7 +34,7 @@ seastrip_module(motions2d
 seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp DEPENDS seastrip::bem2d)
 
 seastrip_module(timedomain
-  SOURCES timedomain/wetted_section.cpp
+  SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp
   DEPENDS seastrip::memory seastrip::motions2d)
 
 seastrip_module(io

@@ -38,3 +38,6 @@ seastrip_test(validation_motions2d validation
 
 seastrip_test(validation_memory validation
   validation/memory_kramers_kronig_test.cpp)
+
+seastrip_test(validation_timedomain validation
+  validation/timedomain_test.cpp)

@@ -212,7 +212,7 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   }
   added_mass_infinite_ = data.added_mass_infinite;
   const double omega_max = data.omegas.back();
-  dt_ = options.time_step > 0.0 ? options.time_step : pi / (8.0 * omega_max);
+  dt_ = options.time_step > 0.0 ? options.time_step : pi / (32.0 * omega_max);
   // Damping peak, for the default window.
   std::array<std::vector<double>, 9> b;
   double peak_omega = data.omegas.front();

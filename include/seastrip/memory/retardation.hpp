@@ -69,7 +69,7 @@ struct Tail {
 [[nodiscard]] double tail_cosine_integral(const Tail& tail, double t);
 
 struct RetardationOptions {
-  double time_step = 0.0;  ///< [s]; 0 = pi / (8 omega_max)
+  double time_step = 0.0;  ///< [s]; 0 = pi / (32 omega_max): linear interpolation then rebuilds b to ~0.05 %
   /// K is cut at the time after which every |K_kj| stays below this fraction of its maximum.
   double relative_cutoff = 1e-4;
   double maximum_time = 0.0;  ///< [s] computed window; 0 = 60 periods of the damping peak

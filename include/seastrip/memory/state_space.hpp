@@ -17,7 +17,7 @@
 namespace seastrip::memory {
 
 struct StateSpaceOptions {
-  double target_error = 0.005;  ///< relative L2 error of C e^{At} B against K over the cut-off window
+  double target_error = 0.001;  ///< relative L2 error of C e^{At} B against K over the cut-off window
   int max_order = 24;          ///< largest order tried
   void validate(const std::string& source = "state-space options") const;
 };

@@ -1,0 +1,186 @@
+#pragma once
+/// \file
+/// Time-domain motions of a floating section (Cummins 1962; seed thesis chapter 5):
+///
+///   (M + A_inf) x'' + int_0^t K(t - tau) x'(tau) d tau + F_restoring(x, t) = F_exc(t) + F_FK,nl + F_visc + F_moor
+///
+/// for sway and heave of G and roll about G. The force models are independent and chosen by
+/// options: linear or non-linear restoring (hydrostatic pressure over the exact wetted section
+/// under the free surface at the body: incident + diffracted + radiated elevations), the
+/// incident-wave (Froude-Krylov) pressure optionally over the exact wetted section too (then the
+/// linear FK part is taken out of the excitation, so nothing is counted twice), viscous roll
+/// damping, soft sway mooring. The radiation memory is a direct convolution over the stored
+/// velocity history or a state-space system (memory/state_space.hpp).
+///
+/// Time stepping: fixed-step RK4 (the thesis' choice; the convolution is evaluated inside each
+/// sub-step with the velocity history interpolated linearly, so results do not depend on the
+/// step beyond the RK4 error), or Boost.Odeint's adaptive Dormand-Prince 5(4) with the
+/// state-space engine. Start from rest with a raised-cosine ramp of the wave amplitude
+/// r(t) = (1 - cos(pi t / T_ramp)) / 2, or from the frequency-domain solution (regular waves).
+
+#include <Eigen/Core>
+#include <complex>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "seastrip/memory/retardation.hpp"
+#include "seastrip/memory/state_space.hpp"
+#include "seastrip/motions2d/section_body.hpp"
+#include "seastrip/roll/ikeda.hpp"
+#include "seastrip/timedomain/wetted_section.hpp"
+#include "seastrip/waves/spectrum.hpp"
+
+namespace seastrip::timedomain {
+
+enum class RadiationEngine { convolution, state_space };
+enum class RestoringModel { linear, nonlinear };
+/// The free surface the non-linear restoring is clipped by.
+enum class FreeSurfaceModel { still_water, incident, full };  ///< full: incident + diffracted + radiated
+enum class Integrator { rk4, adaptive };
+enum class Start { rest, frequency_domain };
+/// none; quadratic: -(B1 + B2 |phi'|) phi'; amplitude_dependent: -B(phi_a, omega) phi' with phi_a
+/// from the last wave period's roll extremes (thesis 6.1, regular waves only).
+enum class ViscousRollModel { none, quadratic, amplitude_dependent };
+
+struct SimulationOptions {
+  double time_step = 0.0;        ///< [s]; 0 = T_min / 60, T_min the shortest wave period
+  double duration = 0.0;         ///< [s]; 0 = 40 periods of the (peak) wave
+  double output_interval = 0.0;  ///< [s]; 0 = every step
+  RadiationEngine engine = RadiationEngine::convolution;
+  Integrator integrator = Integrator::rk4;
+  RestoringModel restoring = RestoringModel::linear;
+  FreeSurfaceModel free_surface = FreeSurfaceModel::full;
+  bool nonlinear_froude_krylov = false;
+  Start start = Start::rest;
+  double ramp_time = -1.0;       ///< [s]; < 0 = 4 periods of the (peak) wave; 0 = no ramp
+  ViscousRollModel viscous_roll = ViscousRollModel::none;
+  double roll_linear_damping = 0.0;     ///< B1 [N m s/rad per m] (quadratic model)
+  double roll_quadratic_damping = 0.0;  ///< B2 [N m s^2/rad^2 per m] (quadratic model)
+  roll::RollDampingModel roll_damping{};  ///< Ikeda components (amplitude-dependent model)
+  double sway_stiffness = 0.0;   ///< [N/m per m] soft mooring
+  double freeboard = 0.0;        ///< [m] hull above the waterline for the non-linear forces; 0 = draft
+  double relative_tolerance = 1e-7;  ///< adaptive integrator
+  /// Throws InputError listing every invalid or incompatible option.
+  void validate(const std::string& source = "simulation options") const;
+};
+
+/// The frequency-domain data and memory functions of a section, prepared once (about G).
+struct SectionHydrodynamics {
+  memory::RadiationData data;
+  memory::RetardationFunctions kernels;
+  memory::ElevationResponses elevation;
+  memory::StateSpaceRadiation state_space;
+  bool has_state_space = false;
+};
+
+/// Solves the BEM over an automatic frequency grid with the reference point at G (heading
+/// `heading_deg`) and builds K(t), the elevation responses and (optionally) the state space.
+[[nodiscard]] SectionHydrodynamics prepare_hydrodynamics(
+    const geometry::Section& section, Point2 centre_of_gravity, bem2d::SolverOptions options, double heading_deg,
+    bool with_state_space, const memory::StateSpaceOptions& state_space = {},
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+struct TimeSeries {
+  std::vector<double> time;                  ///< [s]
+  std::vector<double> wave_elevation;        ///< incident zeta at the origin (with the ramp) [m]
+  std::vector<Eigen::Vector3d> motion;       ///< sway, heave of G [m], roll [rad]
+  std::vector<Eigen::Vector3d> velocity;
+  std::vector<std::string> warnings;
+  long steps = 0;                            ///< RK4 steps or accepted adaptive steps
+};
+
+/// Integrates the equations of motion. `progress(t, duration)` is called now and then.
+/// Throws NumericalError (with the time and a hint) on divergence or capsize.
+class Simulator {
+ public:
+  Simulator(const geometry::Section& section, const motions2d::SectionBody& body, const SectionHydrodynamics& hydro,
+            std::vector<waves::WaveComponent> waves, const SimulationOptions& options, double water_density,
+            double gravity);
+  [[nodiscard]] TimeSeries run(const std::function<void(double, double)>& progress = {});
+  [[nodiscard]] double time_step() const noexcept { return dt_; }
+  [[nodiscard]] double duration() const noexcept { return duration_; }
+
+  struct State;
+
+ private:
+  void prepare();
+  [[nodiscard]] Eigen::Vector3d exciting_force(double t, double ramp) const;
+  // Right-hand side: acceleration and the state-space state derivative.
+  void derivatives(double t, double stage, const Eigen::Vector3d& x, const Eigen::Vector3d& v, const Eigen::VectorXd& z,
+                   Eigen::Vector3d& acceleration, Eigen::VectorXd& z_rate);
+  void begin_step(std::size_t n);
+
+  const geometry::Section& section_;
+  motions2d::SectionBody body_;
+  const SectionHydrodynamics& hydro_;
+  std::vector<waves::WaveComponent> waves_;
+  SimulationOptions options_;
+  double rho_ = 0.0, g_ = 0.0;
+  double dt_ = 0.0, duration_ = 0.0, ramp_time_ = 0.0, reference_period_ = 0.0;
+  double sin_heading_ = 1.0;
+  Eigen::Matrix3d inertia_inverse_ = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d linear_restoring_ = Eigen::Matrix3d::Zero();
+  std::vector<Eigen::Vector3cd> component_force_;               ///< per wave component, per unit amplitude
+  std::vector<std::array<std::complex<double>, 2>> component_diffracted_;  ///< side elevations
+  std::vector<double> component_wave_number_;
+  std::unique_ptr<WettedSection> wetted_;
+  roll::SectionParticulars roll_section_;
+  // Convolution: velocity history per mode (prefilled with the past) and the exact weights of
+  // the piecewise-linear velocity against each kernel (hat_weights in simulation.cpp).
+  struct Weights {
+    std::vector<double> grid;  ///< G_m, m = M .. 1 (reversed)
+    std::vector<double> half;  ///< H_m for the half-step node set, m = M .. 1 (reversed)
+    double zero = 0.0;             ///< G_0 (the velocity at the current time)
+    double half_provisional = 0.0; ///< H weight of the provisional velocity at t_n + dt/2
+    double half_current = 0.0;     ///< H weight of v_n (lag dt/2)
+  };
+  std::array<std::vector<double>, 3> history_;
+  std::size_t history_offset_ = 0;  ///< index of t = 0 in history_
+  std::size_t memory_length_ = 0;   ///< M: history nodes covering the cut-off
+  std::array<Weights, 9> radiation_weights_;
+  std::array<bool, 9> radiation_active_{};
+  std::array<Weights, 6> elevation_weights_;
+  std::array<std::array<double, 3>, 9> memory_sums_{};
+  std::array<std::array<double, 3>, 6> elevation_sums_{};
+  Eigen::Vector3d current_velocity_ = Eigen::Vector3d::Zero();  ///< v_n during a step
+  // State space: offsets of each entry's states in z.
+  std::array<int, 9> state_offset_{};
+  int state_size_ = 0;
+  // Amplitude-dependent roll damping.
+  std::vector<double> roll_history_;
+  double roll_amplitude_estimate_ = 0.0;
+  bool deck_warning_ = false;
+  Eigen::Vector3cd fd_motion_ = Eigen::Vector3cd::Zero();  ///< FD RAO (regular waves), for the start
+  std::complex<double> fd_wave_ = 0.0;                     ///< complex wave amplitude at the origin
+  std::vector<std::string> warnings_;
+};
+
+/// Steady amplitudes over the last `periods` periods of `period`: per mode the mean of the
+/// positive peaks (maxima per period) and of the negative peaks (|minima|); and from a
+/// least-squares fit x = mean + drift (t - t_mid) + Re[X e^{i omega t}] the mean value, the drift
+/// velocity and the first-harmonic complex amplitude X (phase relative to cos(omega t) of the wave
+/// at the origin).
+struct SteadyAmplitudes {
+  Eigen::Vector3d positive = Eigen::Vector3d::Zero();
+  Eigen::Vector3d negative = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean_velocity = Eigen::Vector3d::Zero();  ///< drift velocity of the fit
+  Eigen::Vector3cd first_harmonic = Eigen::Vector3cd::Zero();
+  double wave_positive = 0.0;
+  double wave_negative = 0.0;
+};
+[[nodiscard]] SteadyAmplitudes steady_amplitudes(const TimeSeries& series, double period, int periods);
+
+/// Equivalent quadratic roll damping B1 + B2 |phi'| from Ikeda's components at frequency
+/// `omega`: B_eq(phi_a) = B1 + 8/(3 pi) omega phi_a B2 fitted through phi_a = 0.05 and 0.15 rad.
+struct QuadraticRollDamping {
+  double linear = 0.0;
+  double quadratic = 0.0;
+};
+[[nodiscard]] QuadraticRollDamping quadratic_roll_damping(const roll::RollDampingModel& model,
+                                                          const roll::SectionParticulars& section, double omega,
+                                                          double water_density);
+
+}  // namespace seastrip::timedomain
