@@ -521,11 +521,22 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     for (std::size_t k = 0; k < full_hull_count; ++k) {
       const Panel& p = full_hull_[k];
       const auto normal = generalised_normal(p);
-      const complex incident = incident_potential(p.midpoint, h);
-      const complex pressure = imaginary_unit * omega * rho * incident;  // p = i omega rho phi_I
+      // Froude-Krylov: the incident pressure p = i omega rho phi_I is known everywhere, so it is
+      // integrated with 3-point Gauss-Legendre on each straight panel (the midpoint rule's
+      // O(h^2) error spoils small roll moments made of large cancelling parts).
+      constexpr double gauss_offset = 0.7745966692414834;  // sqrt(3/5)
+      constexpr double gauss_weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+      for (int q = 0; q < 3; ++q) {
+        const double s_q = 0.5 * (1.0 + (q - 1) * gauss_offset);
+        const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
+        const complex pressure_q = imaginary_unit * omega * rho * incident_potential(point, h);
+        const double weight = gauss_weights[q] * p.length;
+        froude_krylov(0) -= pressure_q * p.normal.y * weight;
+        froude_krylov(1) -= pressure_q * p.normal.z * weight;
+        froude_krylov(2) -= pressure_q * (point.y * p.normal.z - point.z * p.normal.y) * weight;
+      }
       const complex normal_velocity = incident_normal_velocity(p, h);
       for (int mode = 0; mode < 3; ++mode) {
-        froude_krylov(mode) -= pressure * normal(mode) * p.length;
         // direct: F_D = -i omega rho int phi_D n_k ds
         diffraction(mode) -= imaginary_unit * omega * rho *
                              diffraction_potential[h](static_cast<Eigen::Index>(k)) * normal(mode) * p.length;

@@ -79,6 +79,10 @@ void SimulationOptions::validate(const std::string& source) const {
   non_negative("roll_quadratic_damping", roll_quadratic_damping);
   non_negative("sway_stiffness", sway_stiffness);
   non_negative("freeboard", freeboard);
+  if (!initial_offset.allFinite()) issues.add({source, 0, "initial_offset", "", "must be finite"});
+  if (start == Start::frequency_domain && initial_offset.squaredNorm() > 0.0) {
+    issues.add({source, 0, "initial_offset", "", "an initial offset needs start = rest"});
+  }
   if (!std::isfinite(ramp_time)) issues.add({source, 0, "ramp_time", fmt::format("{}", ramp_time), "must be finite"});
   if (!(relative_tolerance > 0.0 && relative_tolerance < 0.01)) {
     issues.add({source, 0, "relative_tolerance", fmt::format("{}", relative_tolerance), "must be in (0, 0.01)"});
@@ -464,7 +468,7 @@ TimeSeries Simulator::run(const std::function<void(double, double)>& progress) {
   const auto steps = static_cast<std::size_t>(std::ceil(duration_ / dt_));
   const std::size_t output_every =
       options_.output_interval > 0.0 ? std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(options_.output_interval / dt_))) : 1;
-  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  Eigen::Vector3d x = options_.initial_offset;
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
   Eigen::VectorXd z = Eigen::VectorXd::Zero(state_size_);
   // Start from the frequency-domain solution: initial motion, velocity and state-space states.

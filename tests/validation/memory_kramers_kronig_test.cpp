@@ -44,7 +44,7 @@ void check_kramers_kronig(const geometry::Section& section, const char* name) {
   }
 }
 
-// The state-space engine: each K_kj fitted to 0.5 % (L2, the default target) by a stable realisation of automatic
+// The state-space engine: each K_kj fitted to 0.1 % (L2, the default target) by a stable realisation of automatic
 // order; its transfer function rebuilds b(omega) and, with a_inf, a(omega).
 void check_state_space(const geometry::Section& section, const char* name) {
   bem2d::SolverOptions options;
@@ -70,7 +70,7 @@ void check_state_space(const geometry::Section& section, const char* name) {
                   i + 2, j + 2, e.order(), 100.0 * e.fit_error, 100.0 * b_error / b_scale,
                   100.0 * a_error / a_scale, e.minimum_damping);
       EXPECT_TRUE(e.stable);
-      EXPECT_LE(e.fit_error, 0.005);
+      EXPECT_LE(e.fit_error, 0.001);
       EXPECT_GT(e.minimum_damping, -0.01);  // passive to 1 % of the damping scale
       EXPECT_LT(b_error / b_scale, 0.02) << name << i << j;
       EXPECT_LT(a_error / a_scale, 0.05) << name << i << j;

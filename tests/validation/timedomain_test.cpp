@@ -1,4 +1,9 @@
-// 2D time domain (Cummins) against the frequency domain and physics: the thesis triangle.
+// 2D time domain (Cummins) against the frequency domain and physics, for the thesis triangle
+// (../shared/validation/thesis-cases.md) and wall-sided sections. Tolerances are the issue's:
+// TD = FD within 1 % in amplitude and 2 deg in phase; irregular significant amplitude within 5 %;
+// non-linear = linear within 1 % for a wall-sided section at small amplitude; halving dt changes
+// amplitudes by less than 0.5 %.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +16,7 @@
 namespace {
 
 using namespace seastrip;
+using timedomain::RadiationEngine;
 using timedomain::SimulationOptions;
 
 constexpr double rho = 1000.0;
@@ -23,64 +29,285 @@ geometry::Section triangle() {
   return geometry::Section(input);
 }
 
-struct Triangle {
-  geometry::Section section = triangle();
-  motions2d::SectionBody body = [] {
-    const auto p = triangle().properties();
-    return motions2d::SectionBody::freely_floating(p, rho, -0.040, std::sqrt(0.79 / 1.5 / (rho * p.area)));
-  }();
-  timedomain::SectionHydrodynamics hydro = [this] {
-    bem2d::SolverOptions options;
-    options.water_density = rho;
-    options.gravity = g;
-    return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, true);
-  }();
+struct Body {
+  geometry::Section section;
+  motions2d::SectionBody body;
+  timedomain::SectionHydrodynamics hydro;
+  Body(geometry::Section s, double z_g, double gyradius)
+      : section(std::move(s)),
+        body(motions2d::SectionBody::freely_floating(section.properties(), rho, z_g, gyradius)),
+        hydro([this] {
+          bem2d::SolverOptions options;
+          options.water_density = rho;
+          options.gravity = g;
+          return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, true);
+        }()) {}
 };
 
-const Triangle& model() {
-  static const auto instance = std::make_unique<Triangle>();
+// The thesis triangle: z_G = -0.040 m, I_xx(G) = 0.79 kg m^2 over 1.5 m.
+const Body& triangle_body() {
+  static const auto instance = std::make_unique<Body>(
+      triangle(), -0.040, std::sqrt(0.79 / 1.5 / (rho * triangle().properties().area)));
   return *instance;
 }
 
-// Frequency-domain motions of G per unit wave amplitude at omega (BEM about G, same data).
-Eigen::Vector3cd frequency_domain(double omega, const motions2d::MotionOptions& motion) {
-  const auto& m = model();
+// A wall-sided box 0.3 m x 0.12 m, G 10 mm below the waterline.
+const Body& box_body() {
+  static const auto instance = std::make_unique<Body>(geometry::Section::rectangle(0.3, 0.12), -0.01, 0.1);
+  return *instance;
+}
+
+Eigen::Vector3cd frequency_domain(const Body& m, double omega, const motions2d::MotionOptions& motion) {
   bem2d::SolverOptions options;
   options.water_density = rho;
   options.reference_point = m.body.centre_of_gravity;
   const bem2d::SectionSolver solver(m.section, options);
   const auto hydro = solver.solve({omega, {90.0}, {}});
   const auto fd_model = motions2d::SectionMotionModel::build(m.section, m.body, rho, g, m.body.centre_of_gravity);
-  return motions2d::solve_motions(hydro, 0, fd_model, motion).rao;
+  return motions2d::solve_motions(hydro, 0, fd_model, motion).rao * motion.wave_amplitude;
+}
+
+timedomain::SteadyAmplitudes simulate(const Body& m, double amplitude, double omega, SimulationOptions options,
+                                      int periods = 60, int averaged = 5) {
+  if (options.duration == 0.0) options.duration = periods * 2.0 * pi / omega;
+  timedomain::Simulator simulator(m.section, m.body, m.hydro, {{amplitude, omega, 0.0}}, options, rho, g);
+  return timedomain::steady_amplitudes(simulator.run(), 2.0 * pi / omega, averaged);
+}
+
+void expect_matches(const Eigen::Vector3cd& td, const Eigen::Vector3cd& fd, const std::string& what) {
+  for (int k = 0; k < 3; ++k) {
+    const double ratio = std::abs(td(k)) / std::abs(fd(k));
+    const double phase = std::arg(td(k) / fd(k)) * 180.0 / pi;
+    std::printf("  %s mode %d: TD/FD amplitude %.4f, phase %+.2f deg\n", what.c_str(), k + 2, ratio, phase);
+    EXPECT_NEAR(ratio, 1.0, 0.01) << what << " mode " << k + 2;
+    EXPECT_NEAR(phase, 0.0, 2.0) << what << " mode " << k + 2;
+  }
 }
 
 TEST(TimeDomain, EqualsFrequencyDomainInTheLinearLimit) {
-  const auto& m = model();
-  for (auto engine : {timedomain::RadiationEngine::convolution, timedomain::RadiationEngine::state_space}) {
-    for (double omega : {3.8, 5.6, 8.8}) {
+  const auto& m = triangle_body();
+  for (auto engine : {RadiationEngine::convolution, RadiationEngine::state_space}) {
+    for (double omega : {3.8, 4.8, 6.2, 7.4, 8.8}) {  // the thesis' 3.77-8.80 rad/s; roll resonance 5.41
       SimulationOptions options;
       options.engine = engine;
-      options.duration = 120.0 * 2.0 * pi / omega;
-      options.sway_stiffness = 0.0;
-      const double amplitude = 0.005;
-      timedomain::Simulator simulator(m.section, m.body, m.hydro, {{amplitude, omega, 0.0}}, options, rho, g);
-      const auto series = simulator.run();
-      const double period = 2.0 * pi / omega;
-      const auto steady = timedomain::steady_amplitudes(series, period, 5);
+      const auto steady = simulate(m, 0.005, omega, options);
       motions2d::MotionOptions motion;
+      motion.wave_amplitude = 0.005;
       motion.roll_damping.kind = roll::RollDampingModel::Kind::none;
-      const Eigen::Vector3cd fd = frequency_domain(omega, motion) * amplitude;
-      std::printf("  mean sway velocity %.3g of the sway velocity amplitude\n",
-                  steady.mean_velocity(0) / (omega * std::abs(fd(0))));
-      for (int k = 0; k < 3; ++k) {
-        const double ratio = std::abs(steady.first_harmonic(k)) / std::abs(fd(k));
-        const double phase = std::arg(steady.first_harmonic(k) / fd(k)) * 180.0 / pi;
-        std::printf("  %s omega %.2f mode %d: TD/FD amplitude %.4f, phase %+.2f deg\n",
-                    engine == timedomain::RadiationEngine::convolution ? "convolution" : "state-space", omega, k + 2,
-                    ratio, phase);
-      }
+      expect_matches(steady.first_harmonic, frequency_domain(m, omega, motion),
+                     fmt::format("{} omega {:.2f}", engine == RadiationEngine::convolution ? "convolution" : "state-space",
+                                 omega));
     }
   }
+}
+
+TEST(TimeDomain, EqualsFrequencyDomainWithViscousRollDamping) {
+  // Quadratic roll damping B2 |phi'| phi' at roll resonance against the FD equivalent
+  // linearisation 8/(3 pi) omega phi_a B2 (equal energy per cycle), both engines.
+  const auto& m = triangle_body();
+  for (auto engine : {RadiationEngine::convolution, RadiationEngine::state_space}) {
+    for (double omega : {5.2, 5.41}) {
+      SimulationOptions options;
+      options.engine = engine;
+      options.viscous_roll = timedomain::ViscousRollModel::quadratic;
+      options.roll_quadratic_damping = 0.2;
+      const auto steady = simulate(m, 0.005, omega, options, 80);
+      motions2d::MotionOptions motion;
+      motion.wave_amplitude = 0.005;
+      motion.roll_damping.kind = roll::RollDampingModel::Kind::linear_quadratic;
+      motion.roll_damping.quadratic = 0.2;
+      expect_matches(steady.first_harmonic, frequency_domain(m, omega, motion),
+                     fmt::format("quadratic roll damping, {} omega {:.2f}",
+                                 engine == RadiationEngine::convolution ? "convolution" : "state-space", omega));
+    }
+  }
+}
+
+// A deep box (B 0.2 m, T 0.4 m, GM 58 mm): lightly damped heave and roll.
+const Body& deep_box_body() {
+  static const auto instance = std::make_unique<Body>(geometry::Section::rectangle(0.2, 0.4), -0.25, 0.08);
+  return *instance;
+}
+
+TEST(TimeDomain, FreeDecayPeriodsAndDecrements) {
+  // Decay from an initial offset, no waves. FD: the self-consistent undamped natural frequency
+  // and the damping ratio of that mode, zeta = v^T B v / (2 omega_n v^T (M + A) v) with v the mode
+  // shape (roll carries sway with it), so the logarithmic decrement 2 pi zeta / sqrt(1 - zeta^2).
+  for (const Body* m : {&deep_box_body(), &triangle_body()}) {  // heave of the box, roll of the triangle
+    const auto fd_model = motions2d::SectionMotionModel::build(m->section, m->body, rho, g, m->body.centre_of_gravity);
+    bem2d::SolverOptions options_g;
+    options_g.water_density = rho;
+    options_g.reference_point = m->body.centre_of_gravity;
+    const bem2d::SectionSolver solver(m->section, options_g);
+    const auto natural = motions2d::natural_frequencies(solver, fd_model);
+    for (int mode : {1, 2}) {
+      // The triangle's heave is too heavily damped for a decay record; the deep box's roll is
+      // coupled to a lightly damped sway mode.
+      if ((m == &triangle_body()) == (mode == 1)) continue;
+      const double omega_n = mode == 1 ? natural.heave : natural.roll;
+      SimulationOptions decay;
+      decay.duration = 8.0 * 2.0 * pi / omega_n;
+      decay.time_step = 2.0 * pi / omega_n / 100.0;
+      decay.initial_offset(mode) = mode == 1 ? 0.005 : 0.03;
+      timedomain::Simulator run(m->section, m->body, m->hydro, {}, decay, rho, g);
+      const auto series = run.run();
+      std::vector<double> crossings;
+      std::vector<double> peaks;
+      for (std::size_t i = 1; i + 1 < series.time.size(); ++i) {
+        const double a = series.motion[i - 1](mode), b = series.motion[i](mode), c = series.motion[i + 1](mode);
+        if (a > 0.0 && b <= 0.0) crossings.push_back(series.time[i - 1] + (series.time[i] - series.time[i - 1]) * a / (a - b));
+        if (b > a && b >= c && b > 0.0) peaks.push_back(b);
+      }
+      ASSERT_GE(crossings.size(), 4u);
+      ASSERT_GE(peaks.size(), 3u);
+      const double period = (crossings[3] - crossings[1]) / 2.0;
+      const auto hydro = solver.solve({omega_n, {90.0}, {}});
+      const Eigen::Matrix3d inertia = fd_model.mass + hydro.added_mass;
+      Eigen::Vector3d shape = Eigen::Vector3d::Unit(mode);
+      if (mode == 2) shape(0) = -inertia(0, 2) / inertia(0, 0);  // free sway follows the roll
+      const double ratio = shape.dot(hydro.damping * shape) / (2.0 * omega_n * shape.dot(inertia * shape));
+      const double decrement_fd = 2.0 * pi * ratio / std::sqrt(1.0 - ratio * ratio);
+      const double decrement_td = std::log(peaks[1] / peaks[2]);
+      const double damped_period = 2.0 * pi / omega_n / std::sqrt(1.0 - ratio * ratio);
+      std::printf("  decay %s mode %d: period %.4f s vs FD %.4f s; log decrement %.4f vs FD %.4f\n",
+                  m == &triangle_body() ? "triangle" : "deep box", mode + 2, period, damped_period, decrement_td,
+                  decrement_fd);
+      EXPECT_NEAR(period / damped_period, 1.0, 0.02);
+      EXPECT_NEAR(decrement_td / decrement_fd, 1.0, 0.10);
+    }
+  }
+}
+
+TEST(TimeDomain, IrregularSeaMatchesTheResponseSpectrum) {
+  const auto& m = triangle_body();
+  const double hs = 0.03, tp = 1.25;
+  auto spectrum = [&](double w) { return waves::jonswap(w, hs, tp, 3.3); };
+  const auto components = waves::discretise(spectrum, 2.5, 14.0, 300, 20261214);
+  SimulationOptions options;
+  options.engine = RadiationEngine::state_space;
+  options.duration = 1200.0;
+  options.time_step = 0.01;
+  options.ramp_time = 10.0;
+  timedomain::Simulator simulator(m.section, m.body, m.hydro, components, options, rho, g);
+  const auto series = simulator.run();
+  // Variance after the ramp against int |RAO|^2 S d omega (FD RAOs on a fine grid).
+  Eigen::Vector3d variance = Eigen::Vector3d::Zero();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < series.time.size(); ++i) {
+    if (series.time[i] < 60.0) continue;
+    mean += series.motion[i];
+    ++count;
+  }
+  mean /= static_cast<double>(count);
+  for (std::size_t i = 0; i < series.time.size(); ++i) {
+    if (series.time[i] < 60.0) continue;
+    variance += (series.motion[i] - mean).cwiseAbs2();
+  }
+  variance /= static_cast<double>(count);
+  Eigen::Vector3d m0 = Eigen::Vector3d::Zero();
+  motions2d::MotionOptions motion;
+  motion.wave_amplitude = 1.0;
+  motion.roll_damping.kind = roll::RollDampingModel::Kind::none;
+  const double dw = 0.01;
+  for (double w = 2.5 + 0.5 * dw; w < 14.0; w += dw) {
+    m0 += frequency_domain(m, w, motion).cwiseAbs2() * spectrum(w) * dw;
+  }
+  for (int k = 1; k < 3; ++k) {
+    const double ratio = std::sqrt(variance(k) / m0(k));
+    std::printf("  irregular mode %d: significant amplitude TD / FD = %.4f\n", k + 2, ratio);
+    EXPECT_NEAR(ratio, 1.0, 0.05);
+  }
+}
+
+TEST(TimeDomain, NonlinearEqualsLinearForAWallSidedSectionAtSmallAmplitude) {
+  const auto& m = box_body();
+  for (double omega : {3.5, 5.0, 8.0}) {
+    SimulationOptions linear;
+    linear.sway_stiffness = 20.0;  // soft mooring: the non-linear forces have a mean (drift) part
+    const auto a = simulate(m, 0.0005, omega, linear, 40);
+    SimulationOptions nonlinear = linear;
+    nonlinear.restoring = timedomain::RestoringModel::nonlinear;
+    nonlinear.nonlinear_froude_krylov = true;
+    const auto b = simulate(m, 0.0005, omega, nonlinear, 40);
+    expect_matches(b.first_harmonic, a.first_harmonic, fmt::format("wall-sided non-linear/linear omega {:.1f}", omega));
+  }
+}
+
+TEST(TimeDomain, TriangleAsymmetryGrowsWithWaveAmplitude) {
+  // Steep V sides: positive and negative heave and roll peaks differ in steep waves (thesis 6.4),
+  // and the relative difference vanishes as the wave amplitude goes to zero.
+  const auto& m = triangle_body();
+  const double omega = 6.3;
+  double previous = 0.0;
+  for (double amplitude : {0.0025, 0.01, 0.03}) {
+    SimulationOptions options;
+    options.restoring = timedomain::RestoringModel::nonlinear;
+    options.nonlinear_froude_krylov = true;
+    options.viscous_roll = timedomain::ViscousRollModel::quadratic;
+    options.roll_quadratic_damping = 0.2;
+    options.sway_stiffness = 40.0;  // the model's soft moorings
+    const auto s = simulate(m, amplitude, omega, options, 40);
+    const double heave_asymmetry = (s.positive(1) - s.negative(1)) / (s.positive(1) + s.negative(1));
+    std::printf("  triangle zeta %.4f m: heave +%.4f/-%.4f m (asymmetry %.3f), roll +%.4f/-%.4f rad; drift %.2e m/s\n",
+                amplitude, s.positive(1), s.negative(1), heave_asymmetry, s.positive(2), s.negative(2),
+                s.mean_velocity(0));
+    EXPECT_GT(std::abs(heave_asymmetry), std::abs(previous));
+    previous = heave_asymmetry;
+  }
+  EXPECT_GT(std::abs(previous), 0.02);
+}
+
+TEST(TimeDomain, TimeStepConvergence) {
+  const auto& m = triangle_body();
+  for (auto restoring : {timedomain::RestoringModel::linear, timedomain::RestoringModel::nonlinear}) {
+    SimulationOptions coarse;
+    coarse.restoring = restoring;
+    coarse.time_step = 2.0 * pi / 6.3 / 60.0;  // the default step, against half of it
+    coarse.sway_stiffness = 40.0;
+    SimulationOptions fine = coarse;
+    fine.time_step = 0.5 * coarse.time_step;
+    const auto a = simulate(m, 0.02, 6.3, coarse, 40);
+    const auto b = simulate(m, 0.02, 6.3, fine, 40);
+    for (int k = 0; k < 3; ++k) {
+      const double change = std::abs(std::abs(a.first_harmonic(k)) / std::abs(b.first_harmonic(k)) - 1.0);
+      std::printf("  halving dt (%s): mode %d amplitude changes %.4f %%\n",
+                  restoring == timedomain::RestoringModel::linear ? "linear" : "non-linear", k + 2, 100.0 * change);
+      EXPECT_LT(change, 0.005);
+    }
+  }
+}
+
+TEST(TimeDomain, SwayDoesNotDrift) {
+  // Free sway has no restoring: a constant velocity is a neutral mode (set by the start-up), but a
+  // spurious mean force would make that velocity grow. (a) Linear and non-linear-hydrostatic
+  // models, free: the drift velocity after 40 and after 80 periods must be the same. (b)
+  // Non-linear hydrostatics and Froude-Krylov on soft moorings: there is a real second-order mean
+  // sway force (part of the wave drift force), which the mooring balances; over whole periods of
+  // the mooring mode the mean sway velocity vanishes.
+  const auto& m = triangle_body();
+  const double omega = 7.0;
+  for (auto restoring : {timedomain::RestoringModel::linear, timedomain::RestoringModel::nonlinear}) {
+    SimulationOptions free;
+    free.restoring = restoring;
+    free.free_surface = timedomain::FreeSurfaceModel::still_water;  // no physical mean sway force
+    const auto early = simulate(m, 0.02, omega, free, 40, 10);
+    const auto late = simulate(m, 0.02, omega, free, 80, 10);
+    const double velocity_amplitude = omega * std::abs(late.first_harmonic(0));
+    std::printf("  free sway (%s): drift velocity %.3e after 40 and %.3e m/s after 80 periods (%.1e of the sway "
+                "velocity amplitude)\n",
+                restoring == timedomain::RestoringModel::linear ? "linear" : "non-linear hydrostatics",
+                early.mean_velocity(0), late.mean_velocity(0), late.mean_velocity(0) / velocity_amplitude);
+    EXPECT_LT(std::abs(late.mean_velocity(0) - early.mean_velocity(0)), 1e-3 * velocity_amplitude);
+  }
+  SimulationOptions full;
+  full.restoring = timedomain::RestoringModel::nonlinear;
+  full.nonlinear_froude_krylov = true;
+  full.sway_stiffness = 40.0;
+  const auto b = simulate(m, 0.02, omega, full, 240, 160);  // 160 wave periods = 20 mooring periods
+  std::printf("  moored, non-linear: mean sway offset %.2e m, mean velocity %.2e of the sway velocity amplitude\n",
+              b.mean(0), b.mean_velocity(0) / (omega * std::abs(b.first_harmonic(0))));
+  EXPECT_LT(std::abs(b.mean_velocity(0)), 1e-2 * omega * std::abs(b.first_harmonic(0)));
 }
 
 }  // namespace

@@ -54,6 +54,8 @@ struct SimulationOptions {
   FreeSurfaceModel free_surface = FreeSurfaceModel::full;
   bool nonlinear_froude_krylov = false;
   Start start = Start::rest;
+  /// Initial displacement (sway, heave of G [m], roll [rad]) at rest, for decay tests.
+  Eigen::Vector3d initial_offset = Eigen::Vector3d::Zero();
   double ramp_time = -1.0;       ///< [s]; < 0 = 4 periods of the (peak) wave; 0 = no ramp
   ViscousRollModel viscous_roll = ViscousRollModel::none;
   double roll_linear_damping = 0.0;     ///< B1 [N m s/rad per m] (quadratic model)
