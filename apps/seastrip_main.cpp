@@ -4,6 +4,7 @@
 
 #include "hydro2d_command.hpp"
 #include "motions2d_command.hpp"
+#include "simulate2d_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"seastrip: motions of ships and floating bodies in waves (2D BEM, strip theory, time domain)"};
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   seastrip::apps::add_hydro2d_command(app, exit_code);
   seastrip::apps::add_motions2d_command(app, exit_code);
+  seastrip::apps::add_simulate2d_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -15,7 +15,10 @@ void positive(CaseReader& reader, const toml::table& table, const char* prefix, 
   }
 }
 
-Motions2dCase parse(const toml::table& root, const std::string& source, const std::filesystem::path& base_directory) {
+}  // namespace
+
+Motions2dCase detail::parse_motions2d_tables(const toml::table& root, const std::string& source,
+                                             const std::filesystem::path& base_directory) {
   IssueList issues;
   CaseReader reader(source, issues);
   Motions2dCase result;
@@ -165,15 +168,13 @@ Motions2dCase parse(const toml::table& root, const std::string& source, const st
   return result;
 }
 
-}  // namespace
-
 Motions2dCase read_motions2d_case(const std::filesystem::path& path) {
-  return parse(detail::parse_toml_file(path), path.string(), path.parent_path());
+  return detail::parse_motions2d_tables(detail::parse_toml_file(path), path.string(), path.parent_path());
 }
 
 Motions2dCase parse_motions2d_case(const std::string& text, const std::string& source,
                                    const std::filesystem::path& base_directory) {
-  return parse(detail::parse_toml(text, source), source, base_directory);
+  return detail::parse_motions2d_tables(detail::parse_toml(text, source), source, base_directory);
 }
 
 }  // namespace seastrip::io

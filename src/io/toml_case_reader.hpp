@@ -15,6 +15,7 @@
 #include "seastrip/core/error.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/geometry/section.hpp"
+#include "seastrip/io/motions2d_case.hpp"
 
 namespace seastrip::io::detail {
 
@@ -130,7 +131,13 @@ void read_numerics_table(CaseReader& reader, const toml::table& numerics, const 
 /// Reads [environment] (rho, g, reference_point).
 void read_environment_table(CaseReader& reader, const toml::table& environment, bem2d::SolverOptions& options);
 
+/// The motions2d case reader on an already parsed document (the simulate2d reader reuses it for
+/// the section, body, roll-damping, mooring, environment and numerics tables).
+Motions2dCase parse_motions2d_tables(const toml::table& root, const std::string& source,
+                                     const std::filesystem::path& base_directory);
+
 /// Reads output.files (an array of file names).
 std::vector<std::string> read_output_files(CaseReader& reader, const toml::table& output);
 
 }  // namespace seastrip::io::detail
+

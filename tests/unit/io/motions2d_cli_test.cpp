@@ -93,3 +93,41 @@ TEST(Motions2dCli, UnstableBodyAndBadOutputAreClearErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace seastrip::testing;
+
+TEST(Simulate2dCli, WritesTheTimeSeriesAndSummary) {
+  const auto case_path = scratch("sim.toml");
+  std::ofstream(case_path) << "[section]\npoints = [[0.1465, 0.0], [0.0, -0.1465]]\nsymmetric = true\n"
+                           << "[body]\nz_g = -0.04\nroll_radius_of_gyration = 0.15\n"
+                           << "[waves]\namplitude = 0.01\nomega = 6.0\n"
+                           << "[simulation]\nduration = 6.0\nrestoring = \"nonlinear\"\n[environment]\nrho = 1000.0\n";
+  const auto out = scratch("ts.csv");
+  const auto r = run("simulate2d " + case_path.string() + " --quiet --out " + out.string() + " --out " +
+                     scratch("ts.nc").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto text = read(out);
+  EXPECT_EQ(text.substr(0, 22), "t,zeta,sway,heave,roll");
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 300);
+  EXPECT_EQ(read(scratch("ts_summary.csv")).substr(0, 18), "quantity,unit,posi");
+  EXPECT_TRUE(std::filesystem::exists(scratch("ts.nc")));
+}
+
+TEST(Simulate2dCli, IncompatibleOptionsAreReportedTogether) {
+  const auto case_path = scratch("bad_sim.toml");
+  std::ofstream(case_path) << "[section]\npoints = [[0.1465, 0.0], [0.0, -0.1465]]\nsymmetric = true\n"
+                           << "[body]\nz_g = -0.04\nroll_radius_of_gyration = 0.15\n"
+                           << "[waves]\ntype = \"irregular\"\nhs = 0.04\n"            // tp missing
+                           << "[roll_damping]\nmodel = \"ikeda\"\n"                   // needs regular waves
+                           << "[simulation]\nintegrator = \"adaptive\"\nengine = \"warp\"\n";  // lines 13, 14
+  const auto r = run("simulate2d " + case_path.string() + " --quiet");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("waves.tp"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ikeda-quadratic"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(":14: field 'simulation.engine' = 'warp'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("state-space radiation engine"), std::string::npos) << r.output;
+}
+
+}  // namespace
