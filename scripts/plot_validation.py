@@ -8,6 +8,13 @@
    writes (tests/validation/roll_ikeda1978_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
 3. docs/validation/motions2d_rao.png: `seastrip motions2d` RAOs of the thesis' triangle and of
    Ikeda's box, with wave damping only and with the Ikeda viscous components.
+4. docs/validation/memory_kernels.png: retardation functions and their Kramers-Kronig
+   reconstruction (from tests/validation/memory_kramers_kronig_test.cpp).
+5. docs/validation/timedomain_vs_fd.png: `seastrip simulate2d` (linear) against the
+   `seastrip motions2d` harmonic solution for the thesis triangle.
+6. docs/validation/triangle_transfer_functions.png (+ .csv): positive and negative heave and roll
+   amplitudes of the triangle per wave amplitude, linear and non-linear, at 1, 2 and 3 cm (the
+   thesis' figures 6.x), from `seastrip simulate2d` runs.
 
 Usage: scripts/plot_validation.py [--build build/release] [--shared ../shared]
 """
@@ -46,6 +53,9 @@ def main():
     plot_vugts(args, os.path.join(ROOT, "docs/validation/vugts1968_semicircle.png"))
     plot_ikeda(args, os.path.join(ROOT, "docs/validation/ikeda1978_eddy.png"))
     plot_motions(args, os.path.join(ROOT, "docs/validation/motions2d_rao.png"))
+    plot_memory(args, os.path.join(ROOT, "docs/validation/memory_kernels.png"))
+    plot_time_vs_frequency(args, os.path.join(ROOT, "docs/validation/timedomain_vs_fd.png"))
+    plot_transfer_functions(args, os.path.join(ROOT, "docs/validation/triangle_transfer_functions.png"))
 
 
 def plot_vugts(args, out):
@@ -195,6 +205,153 @@ def plot_motions(args, out):
                 ax.grid(alpha=0.3, which="both")
             roll_ax.legend(fontsize=8)
     figure.suptitle("seastrip motions2d in beam waves: RAOs with and without Ikeda's viscous roll damping")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def plot_memory(args, out):
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, SEASTRIP_VALIDATION_OUTPUT=tmp)
+        subprocess.run([os.path.join(args.build, "tests/validation_memory"), "--gtest_filter=KramersKronig.*"],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        data = {name: (read_rows(os.path.join(tmp, f"{name}_kernels.csv")),
+                       read_rows(os.path.join(tmp, f"{name}_kramers_kronig.csv"))) for name in ("semicircle", "rectangle")}
+    figure, axes = plt.subplots(2, 3, figsize=(15, 8))
+    for row, (name, (kernels, kk)) in enumerate(data.items()):
+        t = [float(r["t"]) for r in kernels]
+        for key in ("K22", "K33", "K44"):
+            axes[row, 0].plot(t, [float(r[key]) for r in kernels], label=key)
+        axes[row, 0].set_xlim(0, 12)
+        axes[row, 0].set_title(f"{name}: retardation functions", fontsize=10)
+        axes[row, 0].set_xlabel("t [s]")
+        axes[row, 0].legend(fontsize=8)
+        omega = [float(r["omega"]) for r in kk]
+        for col, (key, label) in enumerate((("a33", "heave added mass"), ("b33", "heave damping")), start=1):
+            axes[row, col].plot(omega, [float(r[key]) for r in kk], "k-", lw=2, label="BEM")
+            axes[row, col].plot(omega, [float(r[key + "_rebuilt"]) for r in kk], "--", color="tab:orange",
+                                label="rebuilt from K(t)")
+            axes[row, col].set_title(f"{name}: {label}", fontsize=10)
+            axes[row, col].set_xlabel(r"$\omega$ [rad/s]")
+            axes[row, col].legend(fontsize=8)
+        for ax in axes[row]:
+            ax.grid(alpha=0.3)
+    figure.suptitle("Radiation memory: K(t) from the BEM damping and the Kramers-Kronig reconstruction (R = 1 m, B = 2 m)")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+TRIANGLE_SIM = """[section]
+points = [[0.1465, 0.0], [0.0, -0.1465]]
+symmetric = true
+[body]
+length = 1.5
+z_g = -0.040
+roll_inertia = 0.79
+[waves]
+amplitude = {amplitude}
+omega = {omega}
+[roll_damping]
+model = "{damping}"
+[mooring]
+sway_stiffness = 60.0
+[simulation]
+restoring = "{restoring}"
+froude_krylov = "{restoring}"
+duration = {duration}
+summary_periods = 10
+[environment]
+rho = 1000.0
+"""
+
+
+def simulate(seastrip, tmp, amplitude, omega, restoring, damping="ikeda", duration=None):
+    duration = duration or 50 * 2 * math.pi / omega
+    case = os.path.join(tmp, f"sim_{amplitude}_{omega}_{restoring}.toml")
+    with open(case, "w") as handle:
+        handle.write(TRIANGLE_SIM.format(amplitude=amplitude, omega=omega, restoring=restoring, damping=damping,
+                                         duration=duration))
+    result = os.path.join(tmp, f"sim_{amplitude}_{omega}_{restoring}.csv")
+    subprocess.run([seastrip, "simulate2d", case, "--quiet", "--out", result], check=True, stderr=subprocess.DEVNULL)
+    summary = {r["quantity"]: r for r in read_rows(result.replace(".csv", "_summary.csv"))}
+    return read_rows(result), summary
+
+
+def plot_time_vs_frequency(args, out):
+    omega, amplitude = 4.8, 0.01
+    with tempfile.TemporaryDirectory() as tmp:
+        series, _ = simulate(args.seastrip, tmp, amplitude, omega, "linear", damping="none")
+        case = os.path.join(tmp, "fd.toml")
+        with open(os.path.join(ROOT, "examples/triangle-cylinder/triangle.toml")) as handle:
+            text = handle.read()
+        text = text.replace('omega = "3.0:10.0:71"', f"values = [{omega}]").replace(
+            "amplitude = [0.01, 0.02, 0.03]", f"amplitude = {amplitude}").replace('model = "ikeda"', 'model = "none"')
+        text += "\n[mooring]\nsway_stiffness = 60.0\n"
+        with open(case, "w") as handle:
+            handle.write(text)
+        fd_out = os.path.join(tmp, "fd.csv")
+        subprocess.run([args.seastrip, "motions2d", case, "--quiet", "--out", fd_out], check=True,
+                       stderr=subprocess.DEVNULL)
+        fd = read_rows(fd_out)[0]
+    t = [float(r["t"]) for r in series]
+    figure, axes = plt.subplots(3, 1, figsize=(11, 8), sharex=True)
+    for ax, mode in zip(axes, ("sway", "heave", "roll")):
+        ax.plot(t, [float(r[mode]) for r in series], "-", color="tab:blue", lw=1.4, label="time domain (Cummins)")
+        amp, phase = float(fd[f"{mode}_amp"]) * amplitude, math.radians(float(fd[f"{mode}_phase_deg"]))
+        ax.plot(t, [amp * math.cos(omega * x + phase) for x in t], "k--", lw=1.0, label="frequency domain")
+        ax.set_ylabel(mode + (" [rad]" if mode == "roll" else " [m]"))
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    figure.suptitle(f"Thesis triangle, linear, regular beam waves omega = {omega} rad/s, zeta_a = {amplitude} m "
+                    "(start from rest, 4-period ramp)")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def plot_transfer_functions(args, out):
+    omegas = [3.77, 4.6, 5.1, 5.6, 6.3, 7.5, 8.8]  # the thesis' 3.77-8.80 rad/s
+    amplitudes = [0.01, 0.02, 0.03]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for omega in omegas:
+            k = omega * omega / 9.81
+            _, linear = simulate(args.seastrip, tmp, 0.01, omega, "linear")
+            rows.append(dict(model="linear", amplitude=0.01, omega=omega,
+                             heave_pos=float(linear["heave"]["positive_amplitude"]) / 0.01,
+                             heave_neg=float(linear["heave"]["negative_amplitude"]) / 0.01,
+                             roll_pos=float(linear["roll"]["positive_amplitude"]) / (k * 0.01),
+                             roll_neg=float(linear["roll"]["negative_amplitude"]) / (k * 0.01)))
+            for amplitude in amplitudes:
+                _, s = simulate(args.seastrip, tmp, amplitude, omega, "nonlinear")
+                rows.append(dict(model="nonlinear", amplitude=amplitude, omega=omega,
+                                 heave_pos=float(s["heave"]["positive_amplitude"]) / amplitude,
+                                 heave_neg=float(s["heave"]["negative_amplitude"]) / amplitude,
+                                 roll_pos=float(s["roll"]["positive_amplitude"]) / (k * amplitude),
+                                 roll_neg=float(s["roll"]["negative_amplitude"]) / (k * amplitude)))
+    with open(out.replace(".png", ".csv"), "w") as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(rows[0].keys()))
+        writer.writeheader()
+        writer.writerows(rows)
+    figure, axes = plt.subplots(2, 2, figsize=(13, 8.5))
+    for col, sign in enumerate(("pos", "neg")):
+        for row, (mode, label) in enumerate((("heave", r"heave / $\zeta_a$"), ("roll", r"roll / $(k\zeta_a)$"))):
+            ax = axes[row, col]
+            linear = [r for r in rows if r["model"] == "linear"]
+            ax.plot([r["omega"] for r in linear], [r[f"{mode}_{sign}"] for r in linear], "k--o", ms=4, label="linear")
+            for amplitude in amplitudes:
+                sel = [r for r in rows if r["model"] == "nonlinear" and r["amplitude"] == amplitude]
+                ax.plot([r["omega"] for r in sel], [r[f"{mode}_{sign}"] for r in sel], "-o", ms=4,
+                        label=f"non-linear, zeta_a = {amplitude * 100:g} cm")
+            ax.set_title(f"{'positive' if sign == 'pos' else 'negative'} {mode} amplitudes", fontsize=10)
+            ax.set_ylabel(label)
+            ax.set_xlabel(r"$\omega$ [rad/s]")
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=8)
+    figure.suptitle("Thesis triangle in regular beam waves, time domain: positive and negative amplitudes "
+                    "(Ikeda friction damping, soft moorings)")
     figure.tight_layout()
     figure.savefig(out, dpi=110)
     print(f"wrote {out}")

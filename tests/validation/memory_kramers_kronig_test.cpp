@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/memory/retardation.hpp"
@@ -28,6 +31,25 @@ void check_kramers_kronig(const geometry::Section& section, const char* name) {
   integral += 0.5 * data.damping[0](1, 1) * data.omegas[0];
   integral += memory::tail_cosine_integral(k.tail(1, 1), 0.0);
   EXPECT_NEAR(k.sample(1, 1, 0), 2.0 / pi * integral, 1e-6 * std::abs(integral));
+  // For docs/validation (scripts/plot_validation.py): K(t) and the rebuilt coefficients.
+  if (const char* dir = std::getenv("SEASTRIP_VALIDATION_OUTPUT")) {
+    std::filesystem::create_directories(dir);
+    std::ofstream kernel(std::filesystem::path(dir) / (std::string(name) + "_kernels.csv"));
+    kernel << "t,K22,K33,K44,K24\n";
+    for (std::size_t n = 0; n < k.samples(); n += 4) {
+      kernel << static_cast<double>(n) * k.time_step() << ',' << k.sample(0, 0, n) << ',' << k.sample(1, 1, n) << ',' << k.sample(2, 2, n)
+             << ',' << k.sample(0, 2, n) << '\n';
+    }
+    std::ofstream coefficients(std::filesystem::path(dir) / (std::string(name) + "_kramers_kronig.csv"));
+    coefficients << "omega,a22,a22_rebuilt,b22,b22_rebuilt,a33,a33_rebuilt,b33,b33_rebuilt\n";
+    for (std::size_t i = 0; i < data.omegas.size(); i += 3) {
+      const auto a = k.rebuilt_added_mass(data.omegas[i]);
+      const auto b = k.rebuilt_damping(data.omegas[i]);
+      coefficients << data.omegas[i] << ',' << data.added_mass[i](0, 0) << ',' << a(0, 0) << ',' << data.damping[i](0, 0)
+                   << ',' << b(0, 0) << ',' << data.added_mass[i](1, 1) << ',' << a(1, 1) << ','
+                   << data.damping[i](1, 1) << ',' << b(1, 1) << '\n';
+    }
+  }
   // Peak frequency of each damping entry; check omega >= 0.1 omega_peak.
   double peak_omega = 0.0, peak = 0.0;
   for (std::size_t i = 0; i < data.omegas.size(); ++i) {
