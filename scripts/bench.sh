@@ -2,13 +2,15 @@
 # Builds the release preset and runs the Google Benchmark programs. Times are machine-dependent;
 # compare runs by the ratios printed at the end, each against a baseline of the same program run:
 # bench_bem2d against BM_ScaledE1 (one e^z E1(z)), bench_motions2d against
-# BM_SectionFrequencyBaseline (one BEM frequency of the same section).
+# BM_SectionFrequencyBaseline (one BEM frequency of the same section), bench_timedomain against
+# BM_WettedSectionForces (one clipping + pressure integration of the section).
 # Usage: scripts/bench.sh [extra google-benchmark flags, e.g. --benchmark_filter=Section]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_bem2d bench_motions2d >/dev/null
-for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline; do
+cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain >/dev/null
+for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline \
+               bench_timedomain:BM_WettedSectionForces; do
   name=${program%%:*}
   baseline=${program##*:}
   out=$(mktemp)
@@ -25,8 +27,10 @@ def seconds(b): return b["real_time"] * unit[b["time_unit"]]
 base = rows.get(baseline)
 print(f"\n{name}: median times and ratios against {baseline} of this run:")
 for run, b in rows.items():
-    extra = "".join(f"  {k}={int(v)}" for k, v in b.items() if k in ("hull_panels", "lid_panels", "solutions"))
+    extra = "".join(f"  {k}={v:.4g}" for k, v in b.items() if k in ("hull_panels", "lid_panels", "solutions", "steps", "simulated_s_per_s"))
     ratio = f"{seconds(b) / seconds(base):12.4g} x baseline" if base else ""
+    if "steps" in b:
+        extra += f"  per step {seconds(b) / b['steps'] * 1e6:.3g} us"
     print(f"  {run:32s} {seconds(b) * 1e3:10.4f} ms {ratio}{extra}")
 PY
   rm -f "$out"
