@@ -1,6 +1,6 @@
 # One library per module; links express the one-way dependencies
-# (core <- geometry, waves <- bem2d <- motions2d <- memory <- timedomain; geometry <- roll <-
-# motions2d; io reads and writes them).
+# (core <- geometry, waves <- bem2d <- memory <- timedomain; bem2d, roll <- motions2d <- timedomain;
+# geometry <- roll; io reads and writes them).
 function(seastrip_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(seastrip_${name} ${ARG_SOURCES})
