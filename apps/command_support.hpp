@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include "seastrip/core/error.hpp"
 
@@ -24,6 +27,25 @@ int run_reporting_errors(Command&& command) {
     fmt::print(stderr, "error: {}\n", error.what());
     return 4;
   }
+}
+
+/// Output paths from the command line (or, when none was given, the case file's list), each
+/// checked to end in .csv or .nc; `fallback` when both are empty.
+inline std::vector<std::filesystem::path> checked_outputs(const std::vector<std::string>& command_line,
+                                                          const std::vector<std::string>& from_case,
+                                                          const std::string& case_source, const char* fallback,
+                                                          IssueList& issues) {
+  std::vector<std::filesystem::path> outputs;
+  for (const auto& out : command_line.empty() ? from_case : command_line) {
+    const auto extension = std::filesystem::path(out).extension().string();
+    if (extension != ".csv" && extension != ".nc") {
+      issues.add({command_line.empty() ? case_source : "--out", 0, "output file", out,
+                  "output files must end in .csv or .nc"});
+    }
+    outputs.emplace_back(out);
+  }
+  if (outputs.empty()) outputs.emplace_back(fallback);
+  return outputs;
 }
 
 }  // namespace seastrip::apps

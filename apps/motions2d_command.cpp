@@ -115,41 +115,16 @@ int run_motions2d(const Motions2dArguments& args) {
   if (omegas.empty() && input.omega_range) {
     issues.collect([&] { omegas = parse_frequency_range(*input.omega_range, source + ": frequencies.omega"); });
   }
-  std::vector<std::filesystem::path> outputs;
-  for (const auto& out : args.outputs.empty() ? input.output_files : args.outputs) {
-    const auto extension = std::filesystem::path(out).extension().string();
-    if (extension != ".csv" && extension != ".nc") {
-      issues.add({args.outputs.empty() ? source : "--out", 0, "output file", out, "output files must end in .csv or .nc"});
-    }
-    outputs.emplace_back(out);
-  }
-  if (outputs.empty()) outputs.emplace_back("motions2d.csv");
+  const auto outputs = checked_outputs(args.outputs, input.output_files, source, "motions2d.csv", issues);
   issues.throw_if_any();
 
-  // Body per metre from whole-body inputs.
   const double rho = input.options.water_density;
   const double g = input.options.gravity;
   const double length = input.body_length;
   const auto properties = section->properties();
   std::vector<std::string> warnings;
-  motions2d::SectionBody body;
-  const double displaced = rho * properties.area;
-  body.mass = input.mass ? *input.mass / length : displaced;
-  if (std::abs(body.mass / displaced - 1.0) > 0.01) {
-    warnings.push_back(fmt::format(
-        "body.mass = {:g} kg is {:+.1f} % off the displaced mass {:g} kg at this draught: the section is not in "
-        "equilibrium; the linear equations assume it is (adjust the draught or the mass)",
-        body.mass * length, 100.0 * (body.mass / displaced - 1.0), displaced * length));
-  }
-  const double z_g = input.z_g ? *input.z_g : *input.kg - properties.draft;
-  body.centre_of_gravity = {properties.centroid_y, z_g};
-  body.roll_inertia_about_g = input.roll_inertia ? *input.roll_inertia / length
-                                                 : body.mass * std::pow(*input.roll_radius_of_gyration, 2);
-  const double gm = motions2d::metacentric_height(properties, z_g);
-  if (!(gm > 0.0)) {
-    throw InputError({{source, 0, input.z_g ? "body.z_g" : "body.kg", fmt::format("{:g}", input.z_g ? *input.z_g : *input.kg),
-                       fmt::format("GM = {:.4g} m <= 0: the section is unstable in roll (lower the centre of gravity)", gm)}});
-  }
+  const motions2d::SectionBody body = io::section_body_from_case(input, *section, warnings);
+  const double gm = motions2d::metacentric_height(properties, body.centre_of_gravity.z);
   if (omegas.empty()) omegas = default_frequencies(properties.waterline_beam, g);
 
   motions2d::MotionOptions motion;

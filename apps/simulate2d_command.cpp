@@ -30,34 +30,14 @@ int run_simulate2d(const Simulate2dArguments& args) {
   IssueList issues;
   std::optional<geometry::Section> section;
   issues.collect([&] { section.emplace(common.section); });
-  std::vector<std::filesystem::path> outputs;
-  for (const auto& out : args.outputs.empty() ? input.output_files : args.outputs) {
-    const auto extension = std::filesystem::path(out).extension().string();
-    if (extension != ".csv" && extension != ".nc") {
-      issues.add({args.outputs.empty() ? args.case_file : "--out", 0, "output file", out,
-                  "output files must end in .csv or .nc"});
-    }
-    outputs.emplace_back(out);
-  }
-  if (outputs.empty()) outputs.emplace_back("simulate2d.csv");
+  const auto outputs = checked_outputs(args.outputs, input.output_files, args.case_file, "simulate2d.csv", issues);
   issues.throw_if_any();
 
-  // Body per metre, as motions2d.
   const double rho = common.options.water_density;
   const double g = common.options.gravity;
-  const double length = common.body_length;
-  const auto properties = section->properties();
-  motions2d::SectionBody body;
-  body.mass = common.mass ? *common.mass / length : rho * properties.area;
-  const double z_g = common.z_g ? *common.z_g : *common.kg - properties.draft;
-  body.centre_of_gravity = {properties.centroid_y, z_g};
-  body.roll_inertia_about_g =
-      common.roll_inertia ? *common.roll_inertia / length : body.mass * std::pow(*common.roll_radius_of_gyration, 2);
-  const double gm = motions2d::metacentric_height(properties, z_g);
-  if (!(gm > 0.0)) {
-    throw InputError({{args.case_file, 0, "body.z_g", fmt::format("{:g}", z_g),
-                       fmt::format("GM = {:.4g} m <= 0: the section is unstable in roll", gm)}});
-  }
+  std::vector<std::string> warnings;
+  std::vector<std::string> notes;
+  const motions2d::SectionBody body = io::section_body_from_case(common, *section, warnings);
 
   // Waves.
   std::vector<waves::WaveComponent> components;
@@ -89,7 +69,6 @@ int run_simulate2d(const Simulate2dArguments& args) {
         }
       });
   auto options = input.options;
-  std::vector<std::string> notes;
   if (input.ikeda_quadratic) {
     const auto roll_section = roll::SectionParticulars::from_section(*section, body.centre_of_gravity,
                                                                       common.roll_damping.bilge_radius);
@@ -140,7 +119,8 @@ int run_simulate2d(const Simulate2dArguments& args) {
                  input.irregular ? 0.0 : r.drift_velocity);
     }
   }
-  for (const auto& w : series.warnings) fmt::print(stderr, "warning: {}\n", w);
+  warnings.insert(warnings.end(), series.warnings.begin(), series.warnings.end());
+  for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
       io::write_timeseries_netcdf(path, series, args.case_file, summary);

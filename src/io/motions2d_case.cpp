@@ -168,6 +168,33 @@ Motions2dCase detail::parse_motions2d_tables(const toml::table& root, const std:
   return result;
 }
 
+motions2d::SectionBody section_body_from_case(const Motions2dCase& input, const geometry::Section& section,
+                                              std::vector<std::string>& warnings) {
+  const double rho = input.options.water_density;
+  const double length = input.body_length;
+  const auto properties = section.properties();
+  motions2d::SectionBody body;
+  const double displaced = rho * properties.area;
+  body.mass = input.mass ? *input.mass / length : displaced;
+  if (std::abs(body.mass / displaced - 1.0) > 0.01) {
+    warnings.push_back(fmt::format(
+        "body.mass = {:g} kg is {:+.1f} % off the displaced mass {:g} kg at this draught: the section is not in "
+        "equilibrium; the linear equations assume it is (adjust the draught or the mass)",
+        body.mass * length, 100.0 * (body.mass / displaced - 1.0), displaced * length));
+  }
+  const double z_g = input.z_g ? *input.z_g : *input.kg - properties.draft;
+  body.centre_of_gravity = {properties.centroid_y, z_g};
+  body.roll_inertia_about_g = input.roll_inertia ? *input.roll_inertia / length
+                                                 : body.mass * std::pow(*input.roll_radius_of_gyration, 2);
+  const double gm = motions2d::metacentric_height(properties, z_g);
+  if (!(gm > 0.0)) {
+    throw InputError({{input.source, 0, input.z_g ? "body.z_g" : "body.kg",
+                       fmt::format("{:g}", input.z_g ? *input.z_g : *input.kg),
+                       fmt::format("GM = {:.4g} m <= 0: the section is unstable in roll (lower the centre of gravity)", gm)}});
+  }
+  return body;
+}
+
 Motions2dCase read_motions2d_case(const std::filesystem::path& path) {
   return detail::parse_motions2d_tables(detail::parse_toml_file(path), path.string(), path.parent_path());
 }

@@ -3,6 +3,8 @@
 // viscous roll damping.
 #include <gtest/gtest.h>
 
+#include "../support/thesis_sections.hpp"
+
 #include <cmath>
 #include <complex>
 
@@ -24,16 +26,7 @@ bem2d::SolverOptions fresh_water_options(Point2 reference = {0.0, 0.0}) {
   return options;
 }
 
-// The thesis' triangular cylinder (../shared/validation/thesis-cases.md): a 45-degree V of
-// waterline beam 0.293 m and draught 0.1465 m; 32.15 kg, z_G = -0.040 m, I_xx(G) = 0.79 kg m^2
-// over the 1.5 m model.
-geometry::Section triangle() {
-  geometry::SectionInput input;
-  input.symmetric_half = true;
-  input.source = "thesis triangle";
-  input.points = {{0.1465, 0.0}, {0.0, -0.1465}};
-  return geometry::Section(input);
-}
+geometry::Section triangle() { return seastrip::testing::thesis_triangle(); }
 
 // Freely floating: the displaced mass (32.19 kg over 1.5 m; the model weighed 32.15 kg) so that
 // the body is in equilibrium at the given draught; I_xx(G) per metre as measured.

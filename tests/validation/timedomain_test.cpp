@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../support/thesis_sections.hpp"
+
 #include <cmath>
 #include <memory>
 
@@ -22,12 +24,7 @@ using timedomain::SimulationOptions;
 constexpr double rho = 1000.0;
 constexpr double g = 9.81;
 
-geometry::Section triangle() {
-  geometry::SectionInput input;
-  input.symmetric_half = true;
-  input.points = {{0.1465, 0.0}, {0.0, -0.1465}};
-  return geometry::Section(input);
-}
+geometry::Section triangle() { return seastrip::testing::thesis_triangle(); }
 
 struct Body {
   geometry::Section section;

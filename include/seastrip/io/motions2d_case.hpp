@@ -52,6 +52,7 @@
 
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/geometry/section.hpp"
+#include "seastrip/motions2d/section_body.hpp"
 #include "seastrip/roll/ikeda.hpp"
 
 namespace seastrip::io {
@@ -77,6 +78,12 @@ struct Motions2dCase {
   bem2d::SolverOptions options;
   std::vector<std::string> output_files;
 };
+
+/// The body per metre from a case's whole-body inputs: mass (default the displaced mass),
+/// G = (centroid y, z_G or KG - draught), roll inertia about G. Appends a warning when the given
+/// mass is more than 1 % off the displacement; throws InputError when GM <= 0.
+[[nodiscard]] motions2d::SectionBody section_body_from_case(const Motions2dCase& input, const geometry::Section& section,
+                                                            std::vector<std::string>& warnings);
 
 /// Reads and checks a motions2d case file; throws InputError listing every problem.
 [[nodiscard]] Motions2dCase read_motions2d_case(const std::filesystem::path& path);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/thesis_sections.hpp"
+
 #include <cmath>
 
 #include "seastrip/core/error.hpp"
@@ -15,12 +17,7 @@ using namespace seastrip;
 constexpr double rho = 1000.0;
 constexpr double g = 9.81;
 
-geometry::Section triangle() {
-  geometry::SectionInput input;  // the thesis' V-section (beam 0.293 m, draught 0.1465 m)
-  input.symmetric_half = true;
-  input.points = {{0.1465, 0.0}, {0.0, -0.1465}};
-  return geometry::Section(input);
-}
+geometry::Section triangle() { return seastrip::testing::thesis_triangle(); }
 
 TEST(BeamSeaMotions, RollDampingAboutAnotherAxis) {
   // b44 about G from the matrix about O equals the BEM's own b44 when it is solved about G.

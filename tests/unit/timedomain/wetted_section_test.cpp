@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../../support/thesis_sections.hpp"
+
 #include <cmath>
 
 #include "seastrip/core/constants.hpp"
@@ -16,12 +18,7 @@ using namespace seastrip;
 constexpr double rho = 1000.0;
 constexpr double g = 9.81;
 
-geometry::Section triangle() {
-  geometry::SectionInput input;
-  input.symmetric_half = true;
-  input.points = {{0.1465, 0.0}, {0.0, -0.1465}};
-  return geometry::Section(input);
-}
+geometry::Section triangle() { return seastrip::testing::thesis_triangle(); }
 
 TEST(WettedSection, ArchimedesAtRest) {
   for (const auto& section : {triangle(), geometry::Section::rectangle(2.0, 0.8)}) {
