@@ -108,6 +108,24 @@ int run_simulate2d(const Simulate2dArguments& args) {
     fmt::print("memory      K(t) cut-off {:.3g} s, {} BEM frequencies to {:.4g} rad/s\n", hydro.kernels.cutoff_time(),
                hydro.data.omegas.size(), hydro.data.omegas.back());
     fmt::print("time        {} steps of {:.4g} s to {:.4g} s\n", series.steps, simulator.time_step(), simulator.duration());
+    // Quality of the memory: Kramers-Kronig reconstruction (and the state-space fit).
+    double peak_omega = hydro.data.omegas.front(), peak = 0.0;
+    for (std::size_t i = 0; i < hydro.data.omegas.size(); ++i) {
+      if (hydro.data.damping[i].diagonal().maxCoeff() > peak) {
+        peak = hydro.data.damping[i].diagonal().maxCoeff();
+        peak_omega = hydro.data.omegas[i];
+      }
+    }
+    for (const auto& e : hydro.kernels.kramers_kronig(hydro.data, 0.1 * peak_omega)) {
+      std::string fit;
+      if (hydro.has_state_space) {
+        const auto& ss = hydro.state_space.entry(e.k, e.j);
+        fit = fmt::format("; state space order {}, fit error {:.2f} %{}", ss.order(), 100.0 * ss.fit_error,
+                          ss.stable ? "" : " UNSTABLE");
+      }
+      fmt::print("K{}{}         Kramers-Kronig: a rebuilt to {:.2f} %, b to {:.2f} %{}\n", e.k + 2, e.j + 2,
+                 100.0 * e.added_mass, 100.0 * e.damping, fit);
+    }
     for (const auto& n : notes) fmt::print("note        {}\n", n);
     fmt::print("\n{} amplitudes{}:\n", input.irregular ? "significant (mean of the highest third of the peaks)" : "steady",
                input.irregular ? fmt::format(" after {:.3g} s", skip) : fmt::format(" over the last periods of {:.4g} s", period));

@@ -126,6 +126,41 @@ const Body& deep_box_body() {
   return *instance;
 }
 
+TEST(TimeDomain, AmplitudeDependentIkedaDampingEqualsTheFrequencyDomain) {
+  // The thesis' model: B_Ikeda(phi_a, omega) with phi_a from the last period's roll extremes.
+  // Ikeda's sharp box A (B 0.28 m, d 0.112 m, G 30 mm below the waterline) at roll resonance,
+  // where the eddy damping dominates, against the FD equivalent linearisation.
+  static const auto box = std::make_unique<Body>(geometry::Section::rectangle(0.28, 0.112), -0.03, 0.1);
+  const auto fd_model = motions2d::SectionMotionModel::build(box->section, box->body, rho, g, box->body.centre_of_gravity);
+  bem2d::SolverOptions options_g;
+  options_g.water_density = rho;
+  options_g.reference_point = box->body.centre_of_gravity;
+  const double omega = motions2d::natural_frequencies(bem2d::SectionSolver(box->section, options_g), fd_model).roll;
+  SimulationOptions options;
+  options.viscous_roll = timedomain::ViscousRollModel::amplitude_dependent;
+  options.start = timedomain::Start::frequency_domain;
+  const auto steady = simulate(*box, 0.005, omega, options, 60);
+  motions2d::MotionOptions motion;
+  motion.wave_amplitude = 0.005;
+  expect_matches(steady.first_harmonic, frequency_domain(*box, omega, motion),
+                 fmt::format("amplitude-dependent Ikeda, box A at roll resonance {:.3f} rad/s", omega));
+}
+
+TEST(TimeDomain, AdaptiveIntegratorAgreesWithRk4) {
+  const auto& m = triangle_body();
+  SimulationOptions rk4;
+  rk4.engine = RadiationEngine::state_space;
+  SimulationOptions adaptive = rk4;
+  adaptive.integrator = timedomain::Integrator::adaptive;
+  const auto a = simulate(m, 0.01, 6.2, rk4, 40);
+  const auto b = simulate(m, 0.01, 6.2, adaptive, 40);
+  for (int k = 0; k < 3; ++k) {
+    const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
+    std::printf("  adaptive Dormand-Prince vs RK4, mode %d: %.2e\n", k + 2, change);
+    EXPECT_LT(change, 1e-3);
+  }
+}
+
 TEST(TimeDomain, FreeDecayPeriodsAndDecrements) {
   // Decay from an initial offset, no waves. FD: the self-consistent undamped natural frequency
   // and the damping ratio of that mode, zeta = v^T B v / (2 omega_n v^T (M + A) v) with v the mode
