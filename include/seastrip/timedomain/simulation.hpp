@@ -104,8 +104,6 @@ class Simulator {
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] double duration() const noexcept { return duration_; }
 
-  struct State;
-
  private:
   void prepare();
   [[nodiscard]] Eigen::Vector3d exciting_force(double t, double ramp) const;

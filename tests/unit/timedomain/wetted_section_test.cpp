@@ -83,3 +83,21 @@ TEST(WettedSection, DeckImmersionIsFlagged) {
 }
 
 }  // namespace
+
+#include "seastrip/timedomain/simulation.hpp"
+
+namespace {
+
+TEST(QuadraticRollDamping, RecoversALinearPlusQuadraticModel) {
+  // B_eq(phi_a) = B1 + 8/(3 pi) omega phi_a B2 is exactly what the fit inverts.
+  seastrip::roll::RollDampingModel model;
+  model.kind = seastrip::roll::RollDampingModel::Kind::linear_quadratic;
+  model.linear = 2.0;
+  model.quadratic = 5.0;
+  const auto section = seastrip::roll::SectionParticulars::from_section(seastrip::testing::thesis_triangle(), {0.0, -0.04});
+  const auto q = seastrip::timedomain::quadratic_roll_damping(model, section, 5.4, 1000.0);
+  EXPECT_NEAR(q.linear, 2.0, 1e-12);
+  EXPECT_NEAR(q.quadratic, 5.0, 1e-12);
+}
+
+}  // namespace
