@@ -258,6 +258,7 @@ void Simulator::prepare() {
     fd_motion_ = fd_motion;
     fd_wave_ = fd_wave;
     roll_amplitude_estimate_ = result.roll_amplitude;
+    if (options_.viscous_roll == ViscousRollModel::amplitude_dependent) update_roll_damping();
   }
   auto fd_velocity = [&](double t) -> Eigen::Vector3d {
     if (options_.start != Start::frequency_domain) return Eigen::Vector3d::Zero();
@@ -329,6 +330,12 @@ void Simulator::prepare() {
     }
   }
   roll_history_.assign(total_steps + 1, 0.0);
+}
+
+void Simulator::update_roll_damping() {
+  // Ikeda's components at the current amplitude estimate: once per step, not per RK stage.
+  amplitude_dependent_damping_ =
+      options_.roll_damping.evaluate(roll_section_, roll_amplitude_estimate_, waves_.front().omega, rho_).viscous();
 }
 
 Eigen::Vector3d Simulator::exciting_force(double t, double ramp) const {
@@ -453,9 +460,7 @@ void Simulator::derivatives(double t, double stage, const Eigen::Vector3d& x, co
       viscous = (options_.roll_linear_damping + options_.roll_quadratic_damping * std::abs(v(2))) * v(2);
       break;
     case ViscousRollModel::amplitude_dependent:
-      viscous = options_.roll_damping.evaluate(roll_section_, roll_amplitude_estimate_, waves_.front().omega, rho_)
-                    .viscous() *
-                v(2);
+      viscous = amplitude_dependent_damping_ * v(2);
       break;
   }
   force(2) -= viscous;
@@ -522,6 +527,7 @@ TimeSeries Simulator::run(const std::function<void(double, double)>& progress) {
         const auto last = roll_history_.begin() + static_cast<long>(n + 1);
         const auto [low, high] = std::minmax_element(first, last);
         roll_amplitude_estimate_ = 0.5 * (*high - *low);
+        update_roll_damping();
       }
     }
   };

@@ -111,6 +111,7 @@ class Simulator {
   void derivatives(double t, double stage, const Eigen::Vector3d& x, const Eigen::Vector3d& v, const Eigen::VectorXd& z,
                    Eigen::Vector3d& acceleration, Eigen::VectorXd& z_rate);
   void begin_step(std::size_t n);
+  void update_roll_damping();
 
   const geometry::Section& section_;
   motions2d::SectionBody body_;
@@ -151,6 +152,7 @@ class Simulator {
   // Amplitude-dependent roll damping.
   std::vector<double> roll_history_;
   double roll_amplitude_estimate_ = 0.0;
+  double amplitude_dependent_damping_ = 0.0;  ///< B_Ikeda(phi_a estimate) [N m s/rad per m]
   bool deck_warning_ = false;
   Eigen::Vector3cd fd_motion_ = Eigen::Vector3cd::Zero();  ///< FD RAO (regular waves), for the start
   std::complex<double> fd_wave_ = 0.0;                     ///< complex wave amplitude at the origin
