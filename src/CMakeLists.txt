@@ -9,14 +9,14 @@ function(seastrip_module name)
   target_link_libraries(seastrip_${name} PUBLIC ${ARG_DEPENDS})
 endfunction()
 
-seastrip_module(core SOURCES core/error.cpp DEPENDS fmt::fmt)
+seastrip_module(core SOURCES core/error.cpp core/quadrature.cpp DEPENDS fmt::fmt)
 
 add_library(seastrip_waves INTERFACE)
 add_library(seastrip::waves ALIAS seastrip_waves)
 target_include_directories(seastrip_waves INTERFACE ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(seastrip_waves INTERFACE seastrip::core)
 
-seastrip_module(geometry SOURCES geometry/section.cpp DEPENDS seastrip::core)
+seastrip_module(geometry SOURCES geometry/section.cpp geometry/hull.cpp geometry/hydrostatics.cpp DEPENDS seastrip::core)
 
 seastrip_module(bem2d
   SOURCES bem2d/exponential_integral.cpp bem2d/green_function.cpp bem2d/section_solver.cpp
@@ -39,7 +39,7 @@ seastrip_module(timedomain
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
-    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp
+    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp
   DEPENDS seastrip::timedomain seastrip::motions2d seastrip::bem2d netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 

@@ -14,7 +14,7 @@ function(seastrip_test name label)
 endfunction()
 
 seastrip_test(unit_core unit unit/core/error_test.cpp)
-seastrip_test(unit_geometry unit unit/geometry/section_test.cpp)
+seastrip_test(unit_geometry unit unit/geometry/section_test.cpp unit/geometry/hull_test.cpp)
 seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp
   unit/bem2d/green_function_test.cpp
@@ -24,7 +24,7 @@ seastrip_test(unit_memory unit unit/memory/retardation_test.cpp)
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
-  unit/io/motions2d_cli_test.cpp)
+  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

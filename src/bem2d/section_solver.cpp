@@ -311,6 +311,16 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   {
     IssueList issues;
+    if (!request.incident_wave_numbers.empty() &&
+        request.incident_wave_numbers.size() != request.headings_deg.size()) {
+      issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", request.incident_wave_numbers.size()),
+                  fmt::format("give one incident wave number per heading ({}) or none", request.headings_deg.size())});
+    }
+    for (double k : request.incident_wave_numbers) {
+      if (!(k > 0.0) || !std::isfinite(k)) {
+        issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", k), "must be > 0"});
+      }
+    }
     for (double y : request.elevation_points_y) {
       if (!std::isfinite(y) || (y > properties_.starboard_waterline_y && y < properties_.port_waterline_y)) {
         issues.add({"elevation points", 0, "y", fmt::format("{}", y),
@@ -369,14 +379,20 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
 
   // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) e^{Kz} e^{i K y sin(beta)}.
-  std::vector<double> sin_heading(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) sin_heading[h] = std::sin(request.headings_deg[h] * pi / 180.0);
+  // With forward speed (strip theory) the incident wave has its own wave number k0 and frequency
+  // omega0 = sqrt(g k0), while the potentials oscillate at the encounter frequency `omega`.
+  std::vector<double> sin_heading(n_headings), incident_k(n_headings), incident_omega(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    sin_heading[h] = std::sin(request.headings_deg[h] * pi / 180.0);
+    incident_k[h] = request.incident_wave_numbers.empty() ? wave_number : request.incident_wave_numbers[h];
+    incident_omega[h] = std::sqrt(g * incident_k[h]);
+  }
   const auto incident_potential = [&](Point2 p, std::size_t h) {
-    return -imaginary_unit * (g / omega) * std::exp(wave_number * p.z) *
-           std::polar(1.0, wave_number * p.y * sin_heading[h]);
+    return -imaginary_unit * (g / incident_omega[h]) * std::exp(incident_k[h] * p.z) *
+           std::polar(1.0, incident_k[h] * p.y * sin_heading[h]);
   };
   const auto incident_normal_velocity = [&](const Panel& p, std::size_t h) {
-    return incident_potential(p.midpoint, h) * wave_number *
+    return incident_potential(p.midpoint, h) * incident_k[h] *
            complex(p.normal.z, sin_heading[h] * p.normal.y);
   };
 
@@ -529,7 +545,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       for (int q = 0; q < 3; ++q) {
         const double s_q = 0.5 * (1.0 + (q - 1) * gauss_offset);
         const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-        const complex pressure_q = imaginary_unit * omega * rho * incident_potential(point, h);
+        const complex pressure_q = imaginary_unit * incident_omega[h] * rho * incident_potential(point, h);
         const double weight = gauss_weights[q] * p.length;
         froude_krylov(0) -= pressure_q * p.normal.y * weight;
         froude_krylov(1) -= pressure_q * p.normal.z * weight;

@@ -90,6 +90,11 @@ struct FrequencyRequest {
   std::vector<double> headings_deg{90.0};    ///< wave headings relative to the section [deg]
   /// y [m] of free-surface points (z = 0) outside the body for the elevation outputs.
   std::vector<double> elevation_points_y;
+  /// Incident wave number k0 [rad/m] of each heading, for a section of a ship with forward speed
+  /// (strip theory): the radiation and diffraction potentials oscillate at the encounter
+  /// frequency `omega`, while the incident wave keeps k0 (its pressure is rho g e^{k0 z}, its
+  /// normal velocity drives the diffraction). Empty: k0 = omega^2 / g for every heading.
+  std::vector<double> incident_wave_numbers;
 };
 
 /// Solves the 2D radiation-diffraction problem of one section. Construction panels the section
