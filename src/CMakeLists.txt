@@ -46,3 +46,10 @@ target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.
 target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
+
+seastrip_module(strip
+  SOURCES strip/ship.cpp strip/seakeeping.cpp strip/ship_roll_damping.cpp strip/irregular.cpp
+  DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
+if(SEASTRIP_OPENMP)
+  target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
+endif()

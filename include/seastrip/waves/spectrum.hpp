@@ -33,6 +33,59 @@ namespace seastrip::waves {
   return (1.0 - 0.287 * std::log(gamma)) * pierson_moskowitz(omega, hs, tp) * std::pow(gamma, shape);
 }
 
+/// Sea-state description: spectrum family, Hs and a period, and directional spreading.
+struct SeaSpectrum {
+  /// pierson_moskowitz: ITTC/ISSC two-parameter form (also called Bretschneider) in Hs, Tp;
+  /// bretschneider: the same shape given with the zero-crossing period Tz (Tp = 1.4077 Tz);
+  /// jonswap: peak enhancement gamma, DNV normalisation.
+  enum class Kind { pierson_moskowitz, bretschneider, jonswap };
+  Kind kind = Kind::jonswap;
+  double significant_height = 1.0;  ///< Hs [m]
+  double peak_period = 10.0;        ///< Tp [s] (converted from Tz where given)
+  double gamma = 3.3;               ///< JONSWAP peak enhancement [-]
+  double mean_direction_deg = 180;  ///< main direction the waves travel towards [deg]
+  double spreading_exponent = 0.0;  ///< s of cos^{2s}(theta - theta0); 0 = long-crested
+  int direction_count = 15;         ///< directions of the spreading discretisation (odd)
+
+  /// S(omega) [m^2 s/rad].
+  [[nodiscard]] double operator()(double omega) const {
+    return kind == Kind::jonswap ? jonswap(omega, significant_height, peak_period, gamma)
+                                 : pierson_moskowitz(omega, significant_height, peak_period);
+  }
+};
+
+/// Tp/Tz of the Pierson-Moskowitz shape: (1.25 pi)^{1/4} = 1.4077 (from its moments m0, m2).
+[[nodiscard]] inline double pierson_moskowitz_peak_to_zero_crossing() { return std::pow(1.25 * pi, 0.25); }
+
+/// Tz/Tp of JONSWAP (DNV-RP-C205 eq. 3.5.5.6): 0.6673 + 0.05037 g - 0.006230 g^2 + 0.0003341 g^3.
+[[nodiscard]] inline double jonswap_zero_crossing_over_peak(double gamma) {
+  return 0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * gamma * gamma * gamma;
+}
+
+/// One direction of a spread sea: heading [deg] and its share of the variance (shares sum to 1).
+struct DirectionShare {
+  double heading_deg = 0.0;
+  double weight = 1.0;
+};
+
+/// Directions and weights of cos^{2s}(theta - theta0) spreading on |theta - theta0| < 90 deg,
+/// D = Gamma(s + 1) / (sqrt(pi) Gamma(s + 1/2)) cos^{2s} (integral 1; s = 1 is ITTC's 2/pi cos^2),
+/// discretised with `count` equal sectors (midpoint values, renormalised). s = 0: one direction.
+[[nodiscard]] inline std::vector<DirectionShare> spreading_directions(const SeaSpectrum& sea) {
+  if (sea.spreading_exponent <= 0.0 || sea.direction_count <= 1) return {{sea.mean_direction_deg, 1.0}};
+  std::vector<DirectionShare> shares;
+  double total = 0.0;
+  const int n = sea.direction_count;
+  for (int j = 0; j < n; ++j) {
+    const double offset = -90.0 + 180.0 * (j + 0.5) / n;
+    const double w = std::pow(std::cos(offset * pi / 180.0), 2.0 * sea.spreading_exponent);
+    shares.push_back({sea.mean_direction_deg + offset, w});
+    total += w;
+  }
+  for (auto& s : shares) s.weight /= total;
+  return shares;
+}
+
 /// One regular component of an irregular sea: zeta(0, t) = amplitude cos(omega t + phase).
 struct WaveComponent {
   double amplitude = 0.0;  ///< [m]

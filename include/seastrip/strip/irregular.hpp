@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// Ship responses in irregular seas from the strip-theory RAOs: response spectra, significant
+/// amplitudes, zero-crossing periods and most probable maxima, with the roll damping linearised
+/// spectrally (iterated on the roll-velocity standard deviation).
+///
+/// Moments are integrated over the *wave* frequency, m_n = sum_dirs D int |H(omega)|^2 S(omega)
+/// |omega_e(omega)|^n d omega, so the multiple-valued mapping omega -> omega_e of following seas
+/// and its turning point (d omega_e / d omega = 0) need no special treatment. Narrow-band
+/// (Rayleigh) statistics: significant amplitude 2 sqrt(m0), Tz = 2 pi sqrt(m0/m2), most probable
+/// largest of N = duration / Tz amplitudes sqrt(2 m0 ln N) (Ochi 1998).
+
+#include <string>
+#include <vector>
+
+#include "seastrip/strip/seakeeping.hpp"
+#include "seastrip/waves/spectrum.hpp"
+
+namespace seastrip::strip {
+
+/// A sea state to evaluate.
+struct SeaState {
+  std::string name;
+  waves::SeaSpectrum spectrum;
+  double speed = 0.0;            ///< ship speed [m/s]
+  double duration = 3.0 * 3600;  ///< exposure for the most probable maximum [s]
+};
+
+/// Statistics of one response.
+struct ResponseStatistics {
+  std::string quantity;   ///< "heave", "roll", ..., or "<point>_vertical_acceleration"
+  std::string unit;       ///< of the amplitude ("m", "rad", "m/s^2")
+  double m0 = 0.0, m2 = 0.0, m4 = 0.0;  ///< spectral moments in encounter frequency
+  [[nodiscard]] double significant_amplitude() const;   ///< 2 sqrt(m0)
+  [[nodiscard]] double zero_crossing_period() const;    ///< 2 pi sqrt(m0/m2) [s]
+  [[nodiscard]] double most_probable_maximum(double duration) const;  ///< sqrt(2 m0 ln(duration/Tz))
+};
+
+/// Result for one sea state.
+struct SeaStateResult {
+  SeaState sea;
+  std::vector<ResponseStatistics> responses;
+  double wave_significant_height = 0.0;  ///< 4 sqrt(m0) of the discretised spectrum (check) [m]
+  double roll_velocity_std = 0.0;        ///< sigma of the roll rate used for the damping [rad/s]
+  int roll_iterations = 0;
+  /// Long-crested response spectra per unit wave frequency (rows = omegas), for plotting.
+  std::vector<double> omegas, encounter_frequencies, wave_spectrum;
+  std::vector<std::vector<double>> response_spectra;  ///< [response][omega] [unit^2 s/rad]
+};
+
+/// Evaluates sea states on the wave-frequency grid `omegas` (rad/s, increasing). RAOs are computed
+/// for each speed and direction the sea states need (one hydrodynamic pass). The Ikeda roll
+/// damping is linearised at phi_a(omega_e) = (3 pi / 8) sqrt(8 / pi) sigma_phidot / |omega_e|,
+/// which makes its quadratic parts the stochastic linearisation sqrt(8/pi) sigma B2.
+[[nodiscard]] std::vector<SeaStateResult> evaluate_sea_states(
+    const ShipModel& ship, const std::vector<SeaState>& seas, const std::vector<double>& omegas,
+    const ShipRollDampingModel& roll_model, const ExternalTerms& external = {},
+    const std::vector<MotionPoint>& points = {},
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+}  // namespace seastrip::strip

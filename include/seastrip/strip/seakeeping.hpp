@@ -1,0 +1,107 @@
+#pragma once
+/// \file
+/// Frequency-domain strip theory (Salvesen, Tuck & Faltinsen 1970): global added mass and damping
+/// with the forward-speed terms, exciting forces, and the 6-DOF equations of motion with Ikeda
+/// roll damping, for any speed and heading.
+///
+/// Conventions (docs/conventions.md): e^{+i omega_e t} in the frame moving with the ship; phase
+/// reference the incident crest at O at t = 0; heading beta = direction the waves travel towards
+/// (180 deg head seas). When omega_e < 0 (following waves overtaking the ship) complex amplitudes
+/// are relative to e^{i omega_e t} with the signed omega_e, so x(t) = |X| cos(omega_e t + arg X)
+/// still holds. Derivation and equations: docs/theory/strip-theory.md.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "seastrip/strip/ship.hpp"
+#include "seastrip/strip/ship_roll_damping.hpp"
+
+namespace seastrip::strip {
+
+/// One regular-wave condition.
+struct WaveCondition {
+  double speed = 0.0;        ///< ship speed U [m/s], >= 0
+  double heading_deg = 180;  ///< wave heading [deg]
+  double omega = 1.0;        ///< wave frequency in the earth frame [rad/s]
+};
+
+/// A point of the ship whose motion is reported (relative motion, vertical acceleration).
+struct MotionPoint {
+  std::string name;
+  Vector3 position = Vector3::Zero();  ///< ship frame [m] (x from midship, z from the waterline)
+};
+
+/// How the viscous roll damping is linearised.
+struct RollLinearisation {
+  /// Roll amplitude [rad] at which the Ikeda components are linearised, when not iterating.
+  double roll_amplitude = 5.0 * pi / 180.0;
+  /// > 0: iterate the roll amplitude in regular waves of this amplitude [m] until the damping
+  /// and the roll it produces agree (fixed point, TOMS 748); 0: fixed roll_amplitude.
+  double wave_amplitude = 0.0;
+  /// Per-condition roll amplitudes [rad] overriding roll_amplitude (spectral linearisation).
+  std::vector<double> roll_amplitudes;
+};
+
+/// Everything computed for one condition; motions are per unit wave amplitude.
+struct ConditionResult {
+  WaveCondition condition;
+  double wave_number = 0.0;          ///< k [rad/m]
+  double encounter_frequency = 0.0;  ///< omega_e [rad/s], signed
+  bool valid = true;                 ///< false: rejected (|omega_e| too small), see `message`
+  std::string message;
+  Matrix6 added_mass = Matrix6::Zero();  ///< A_kj(omega_e; U) about O (surge: the simple model)
+  Matrix6 damping = Matrix6::Zero();     ///< B_kj(omega_e; U) about O, potential only
+  Vector6c froude_krylov = Vector6c::Zero();
+  Vector6c diffraction = Vector6c::Zero();          ///< direct 2D diffraction + speed terms
+  Vector6c diffraction_haskind = Vector6c::Zero();  ///< Haskind (radiation potentials) + speed terms
+  Vector6c excitation = Vector6c::Zero();  ///< FK + the chosen diffraction [N/m, N m/m]
+  Vector6c motions = Vector6c::Zero();     ///< of O: surge..heave [m/m], roll..yaw [rad/m]
+  Vector6c motions_at_g = Vector6c::Zero();  ///< translations of G, rotations
+  ShipRollDamping roll_damping;            ///< viscous components about G used [N m s/rad]
+  double roll_amplitude = 0.0;             ///< roll amplitude [rad] of the linearisation
+  int roll_iterations = 0;
+  /// Per point: vertical motion [m/m], vertical acceleration [m/s^2 per m], relative motion
+  /// (incident elevation minus vertical motion) [m/m].
+  std::vector<std::complex<double>> point_vertical_motion, point_vertical_acceleration, point_relative_motion;
+};
+
+/// What to add to the equations besides the hydrodynamics (all about O, 6x6).
+struct ExternalTerms {
+  Matrix6 damping = Matrix6::Zero();    ///< e.g. mooring or autopilot [N s/m, ...]
+  Matrix6 stiffness = Matrix6::Zero();  ///< e.g. mooring [N/m, ...]
+};
+
+/// Solves the strip-theory problem for all `conditions`. Section hydrodynamics run in parallel
+/// (OpenMP) over stations; `progress(done, total)` is called as stations finish. Throws
+/// NumericalError (naming the condition) if a system cannot be solved.
+[[nodiscard]] std::vector<ConditionResult> solve_conditions(
+    const ShipModel& ship, const std::vector<WaveCondition>& conditions, const ShipRollDampingModel& roll_model,
+    const RollLinearisation& linearisation, const ExternalTerms& external = {},
+    const std::vector<MotionPoint>& points = {},
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The hydrodynamic part of solve_conditions: encounter frequencies, A, B and the exciting
+/// forces of every condition (motions left zero). The expensive part (2D sections).
+[[nodiscard]] std::vector<ConditionResult> compute_hydrodynamics(
+    const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+    const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// The equations of motion of every valid condition of `results` (from compute_hydrodynamics),
+/// with the roll damping linearised as `linearisation` says. Cheap; may be called repeatedly.
+void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results, const ShipRollDampingModel& roll_model,
+                   const RollLinearisation& linearisation, const ExternalTerms& external = {},
+                   const std::vector<MotionPoint>& points = {});
+
+/// Sectional hydrodynamics at one encounter frequency: the global A, B of STF from the sectional
+/// a, b of each station (exposed for tests of the speed terms).
+struct GlobalCoefficients {
+  Matrix6 added_mass = Matrix6::Zero();
+  Matrix6 damping = Matrix6::Zero();
+};
+[[nodiscard]] GlobalCoefficients strip_coefficients(const ShipModel& ship,
+                                                    const std::vector<bem2d::Matrix3>& sectional_added_mass,
+                                                    const std::vector<bem2d::Matrix3>& sectional_damping,
+                                                    double encounter_frequency, double speed);
+
+}  // namespace seastrip::strip

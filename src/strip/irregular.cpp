@@ -1,0 +1,179 @@
+#include "seastrip/strip/irregular.hpp"
+
+#include <fmt/format.h>
+
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::strip {
+
+double ResponseStatistics::significant_amplitude() const { return 2.0 * std::sqrt(m0); }
+
+double ResponseStatistics::zero_crossing_period() const {
+  return m2 > 0.0 ? 2.0 * pi * std::sqrt(m0 / m2) : 0.0;
+}
+
+double ResponseStatistics::most_probable_maximum(double duration) const {
+  const double tz = zero_crossing_period();
+  if (!(m0 > 0.0) || !(tz > 0.0)) return 0.0;
+  const double cycles = std::max(duration / tz, 2.0);
+  return std::sqrt(2.0 * m0 * std::log(cycles));
+}
+
+namespace {
+
+struct ResponseDefinition {
+  std::string name;
+  std::string unit;
+  std::function<std::complex<double>(const ConditionResult&)> transfer;
+};
+
+std::vector<ResponseDefinition> response_definitions(const std::vector<MotionPoint>& points) {
+  std::vector<ResponseDefinition> d;
+  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  for (int m = 0; m < 6; ++m) {
+    d.push_back({names[m], m < 3 ? "m" : "rad", [m](const ConditionResult& r) { return r.motions_at_g(m); }});
+  }
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    d.push_back({points[p].name + "_vertical_motion", "m", [p](const ConditionResult& r) { return r.point_vertical_motion[p]; }});
+    d.push_back({points[p].name + "_vertical_acceleration", "m/s^2",
+                 [p](const ConditionResult& r) { return r.point_vertical_acceleration[p]; }});
+    d.push_back({points[p].name + "_relative_motion", "m", [p](const ConditionResult& r) { return r.point_relative_motion[p]; }});
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<SeaStateResult> evaluate_sea_states(const ShipModel& ship, const std::vector<SeaState>& seas,
+                                                const std::vector<double>& omegas,
+                                                const ShipRollDampingModel& roll_model, const ExternalTerms& external,
+                                                const std::vector<MotionPoint>& points,
+                                                const std::function<void(std::size_t, std::size_t)>& progress) {
+  {
+    IssueList issues;
+    if (omegas.size() < 3) issues.add({"sea states", 0, "omega", std::to_string(omegas.size()), "need at least 3 wave frequencies"});
+    for (std::size_t i = 1; i < omegas.size(); ++i) {
+      if (!(omegas[i] > omegas[i - 1])) {
+        issues.add({"sea states", 0, "omega", fmt::format("{:g}", omegas[i]), "wave frequencies must increase"});
+        break;
+      }
+    }
+    for (const auto& s : seas) {
+      if (!(s.spectrum.significant_height > 0.0)) issues.add({s.name, 0, "hs", fmt::format("{}", s.spectrum.significant_height), "must be > 0"});
+      if (!(s.spectrum.peak_period > 0.0)) issues.add({s.name, 0, "tp", fmt::format("{}", s.spectrum.peak_period), "must be > 0"});
+      if (!(s.spectrum.gamma >= 1.0)) issues.add({s.name, 0, "gamma", fmt::format("{}", s.spectrum.gamma), "must be >= 1"});
+      if (!(s.spectrum.spreading_exponent >= 0.0)) issues.add({s.name, 0, "spreading", fmt::format("{}", s.spectrum.spreading_exponent), "must be >= 0"});
+      if (!(s.duration > 0.0)) issues.add({s.name, 0, "duration", fmt::format("{}", s.duration), "must be > 0"});
+      if (!(s.speed >= 0.0)) issues.add({s.name, 0, "speed", fmt::format("{}", s.speed), "must be >= 0"});
+    }
+    issues.throw_if_any();
+  }
+  // Trapezoidal weights over the wave frequencies.
+  std::vector<double> dw(omegas.size(), 0.0);
+  for (std::size_t i = 1; i < omegas.size(); ++i) {
+    dw[i - 1] += 0.5 * (omegas[i] - omegas[i - 1]);
+    dw[i] += 0.5 * (omegas[i] - omegas[i - 1]);
+  }
+  std::vector<WaveCondition> conditions;
+  std::vector<std::vector<waves::DirectionShare>> directions;
+  for (const auto& s : seas) {
+    directions.push_back(waves::spreading_directions(s.spectrum));
+    for (const auto& d : directions.back()) {
+      for (double w : omegas) conditions.push_back({s.speed, d.heading_deg, w});
+    }
+  }
+  const auto all = compute_hydrodynamics(ship, conditions, progress);
+  const auto definitions = response_definitions(points);
+
+  std::vector<SeaStateResult> out;
+  std::size_t offset = 0;
+  for (std::size_t s = 0; s < seas.size(); ++s) {
+    const auto& sea = seas[s];
+    const std::size_t count = directions[s].size() * omegas.size();
+    std::vector<ConditionResult> subset(all.begin() + static_cast<long>(offset), all.begin() + static_cast<long>(offset + count));
+    offset += count;
+    // m_n of a response over directions and wave frequencies.
+    const auto moment = [&](const std::vector<ConditionResult>& r, const ResponseDefinition& def, int n) {
+      double m = 0.0;
+      for (std::size_t d = 0; d < directions[s].size(); ++d) {
+        for (std::size_t i = 0; i < omegas.size(); ++i) {
+          const auto& c = r[d * omegas.size() + i];
+          if (!c.valid) continue;
+          m += directions[s][d].weight * dw[i] * std::norm(def.transfer(c)) * sea.spectrum(omegas[i]) *
+               std::pow(std::abs(c.encounter_frequency), n);
+        }
+      }
+      return m;
+    };
+    const ResponseDefinition& roll = definitions[3];
+    const auto roll_velocity_std = [&](double sigma, int& iterations) {
+      RollLinearisation lin;
+      for (const auto& c : subset) {
+        const double we = std::max(std::abs(c.encounter_frequency), 1e-6);
+        lin.roll_amplitudes.push_back(std::clamp((3.0 * pi / 8.0) * std::sqrt(8.0 / pi) * sigma / we, 1e-5, 0.7));
+      }
+      solve_motions(ship, subset, roll_model, lin, external, points);
+      ++iterations;
+      return std::sqrt(moment(subset, roll, 2));
+    };
+    SeaStateResult result;
+    result.sea = sea;
+    int iterations = 0;
+    double sigma = 0.0;
+    if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+      const double floor = 1e-7;
+      const double upper = roll_velocity_std(floor, iterations);
+      if (upper > floor) {
+        std::uintmax_t max_iterations = 60;
+        const auto tolerance = [](double lo, double hi) { return std::abs(hi - lo) <= 1e-6 * hi; };
+        const auto bracket = boost::math::tools::toms748_solve(
+            [&](double x) { return roll_velocity_std(x, iterations) - x; }, floor, upper, tolerance, max_iterations);
+        sigma = 0.5 * (bracket.first + bracket.second);
+        if (!tolerance(bracket.first, bracket.second)) {
+          throw NumericalError(fmt::format("sea state '{}': the spectral roll-damping iteration did not converge "
+                                           "(roll-rate sigma between {:.4g} and {:.4g} rad/s)",
+                                           sea.name, bracket.first, bracket.second));
+        }
+      }
+      (void)roll_velocity_std(sigma, iterations);
+    } else {
+      (void)roll_velocity_std(0.0, iterations);
+    }
+    result.roll_velocity_std = sigma;
+    result.roll_iterations = iterations;
+    double wave_m0 = 0.0;
+    for (std::size_t i = 0; i < omegas.size(); ++i) wave_m0 += dw[i] * sea.spectrum(omegas[i]);
+    result.wave_significant_height = 4.0 * std::sqrt(wave_m0);
+    for (const auto& def : definitions) {
+      ResponseStatistics stats;
+      stats.quantity = def.name;
+      stats.unit = def.unit;
+      stats.m0 = moment(subset, def, 0);
+      stats.m2 = moment(subset, def, 2);
+      stats.m4 = moment(subset, def, 4);
+      result.responses.push_back(stats);
+    }
+    result.omegas = omegas;
+    result.wave_spectrum.resize(omegas.size());
+    result.encounter_frequencies.resize(omegas.size());
+    result.response_spectra.assign(definitions.size(), std::vector<double>(omegas.size(), 0.0));
+    const auto mean = directions[s].size() / 2;
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      result.wave_spectrum[i] = sea.spectrum(omegas[i]);
+      result.encounter_frequencies[i] = subset[mean * omegas.size() + i].encounter_frequency;
+      for (std::size_t q = 0; q < definitions.size(); ++q) {
+        for (std::size_t d = 0; d < directions[s].size(); ++d) {
+          const auto& c = subset[d * omegas.size() + i];
+          if (c.valid) result.response_spectra[q][i] += directions[s][d].weight * std::norm(definitions[q].transfer(c)) * result.wave_spectrum[i];
+        }
+      }
+    }
+    out.push_back(std::move(result));
+  }
+  return out;
+}
+
+}  // namespace seastrip::strip

@@ -1,0 +1,436 @@
+#include "seastrip/strip/seakeeping.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <algorithm>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <cmath>
+#include <exception>
+#include <map>
+
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::strip {
+namespace {
+
+using complex = std::complex<double>;
+using Matrix36 = Eigen::Matrix<double, 3, 6>;
+using Matrix36c = Eigen::Matrix<complex, 3, 6>;
+constexpr complex imaginary_unit{0.0, 1.0};
+
+// Section motions (sway, heave, roll about the ship's x axis) from the global ones at station x:
+// sway = eta2 + x eta6, heave = eta3 - x eta5, roll = eta4 (pitch is bow down, yaw bow to port).
+Matrix36 section_motion_map(double x) {
+  Matrix36 p = Matrix36::Zero();
+  p(0, 1) = 1.0;
+  p(0, 5) = x;
+  p(1, 2) = 1.0;
+  p(1, 4) = -x;
+  p(2, 3) = 1.0;
+  return p;
+}
+
+// d/dx of section_motion_map.
+Matrix36 section_motion_slope() {
+  Matrix36 p = Matrix36::Zero();
+  p(0, 5) = 1.0;
+  p(1, 4) = -1.0;
+  return p;
+}
+
+// Integral over the immersed section of e^{k z - i k y sin(beta)} dA, by Green's theorem along the
+// hull contour (counter-clockwise, waterline closing it where the integrand's antiderivative
+// (e^{kz} - 1)/k vanishes): int f dA = -oint (e^{kz} - 1)/k e^{-i k y s} dy.
+complex incident_area_integral(const geometry::Section& section, double k, double sin_heading) {
+  const auto contour = section.full_contour();
+  constexpr double offset = 0.7745966692414834;
+  constexpr double weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+  complex sum = 0.0;
+  for (std::size_t i = 1; i < contour.size(); ++i) {
+    const Point2 a = contour[i - 1];
+    const Point2 b = contour[i];
+    for (int q = 0; q < 3; ++q) {
+      const double s = 0.5 * (1.0 + (q - 1) * offset);
+      const double y = a.y + s * (b.y - a.y);
+      const double z = a.z + s * (b.z - a.z);
+      const double antiderivative = std::expm1(k * z) / k;
+      sum -= weights[q] * (b.y - a.y) * antiderivative * std::polar(1.0, -k * y * sin_heading);
+    }
+  }
+  return sum;
+}
+
+struct NodeWeight {
+  std::size_t condition = 0;
+  double weight = 0.0;
+};
+
+}  // namespace
+
+GlobalCoefficients strip_coefficients(const ShipModel& ship, const std::vector<bem2d::Matrix3>& sectional_added_mass,
+                                      const std::vector<bem2d::Matrix3>& sectional_damping, double omega, double speed) {
+  // Section force f = -(i omega - U d/dx)[m(x) V(x)], m = a - i b / omega, section velocity
+  // V = (i omega P - U P') eta, global force F = int P^T f dx (Salvesen, Tuck & Faltinsen 1970;
+  // integrating the U d/dx term by parts gives their Table 1 and, from the aft end, the transom
+  // terms). H = omega^2 A - i omega B is the force per unit motion.
+  const auto& stations = ship.stations();
+  const Matrix36 slope = section_motion_slope();
+  Matrix6c h = Matrix6c::Zero();
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const Matrix36 p = section_motion_map(stations[s].x);
+    const Eigen::Matrix3cd m = sectional_added_mass[s].cast<complex>() - imaginary_unit * sectional_damping[s].cast<complex>() / omega;
+    const Matrix36c velocity = imaginary_unit * omega * p.cast<complex>() - speed * slope.cast<complex>();
+    const Matrix36c momentum = m * velocity;
+    h += stations[s].weight * (-imaginary_unit * omega * p.transpose().cast<complex>() * momentum -
+                               speed * slope.transpose().cast<complex>() * momentum);
+  }
+  if (ship.options().transom_terms && !stations.empty()) {
+    const auto& aft = stations.front();
+    const Matrix36 p = section_motion_map(aft.x);
+    const Eigen::Matrix3cd m = sectional_added_mass.front().cast<complex>() -
+                               imaginary_unit * sectional_damping.front().cast<complex>() / omega;
+    const Matrix36c velocity = imaginary_unit * omega * p.cast<complex>() - speed * slope.cast<complex>();
+    h -= speed * p.transpose().cast<complex>() * m * velocity;
+  }
+  GlobalCoefficients result;
+  result.added_mass = h.real() / (omega * omega);
+  result.damping = -h.imag() / omega;
+  return result;
+}
+
+std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto& options = ship.options();
+  const double g = options.gravity;
+  const double rho = options.water_density;
+  const auto& stations = ship.stations();
+  const std::size_t n_stations = stations.size();
+  const std::size_t n_conditions = conditions.size();
+  {
+    IssueList issues;
+    for (const auto& c : conditions) {
+      if (!(c.omega > 0.0) || !std::isfinite(c.omega)) {
+        issues.add({"conditions", 0, "omega", fmt::format("{}", c.omega), "wave frequencies must be > 0"});
+      }
+      if (!(c.speed >= 0.0) || !std::isfinite(c.speed)) {
+        issues.add({"conditions", 0, "speed", fmt::format("{}", c.speed), "speeds must be >= 0"});
+      }
+      if (!std::isfinite(c.heading_deg)) issues.add({"conditions", 0, "heading", "", "must be finite"});
+    }
+    issues.throw_if_any();
+  }
+
+  std::vector<ConditionResult> results(n_conditions);
+  std::vector<double> encounter_abs(n_conditions, 0.0), heading_eff(n_conditions, 0.0);
+  const double min_encounter = options.min_encounter_fraction * std::sqrt(g / ship.length());
+  std::vector<double> needed;
+  for (std::size_t c = 0; c < n_conditions; ++c) {
+    auto& r = results[c];
+    r.condition = conditions[c];
+    r.wave_number = conditions[c].omega * conditions[c].omega / g;
+    r.encounter_frequency = encounter_frequency(conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, g);
+    encounter_abs[c] = std::abs(r.encounter_frequency);
+    heading_eff[c] = conditions[c].heading_deg + (r.encounter_frequency < 0.0 ? 180.0 : 0.0);
+    if (encounter_abs[c] < min_encounter) {
+      r.valid = false;
+      r.message = fmt::format(
+          "omega = {:g} rad/s, U = {:g} m/s, heading {:g} deg: encounter frequency {:.3g} rad/s is below {:.3g} "
+          "rad/s (the waves ride with the ship); strip theory has no answer there, row left out",
+          conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, r.encounter_frequency, min_encounter);
+      continue;
+    }
+    needed.push_back(encounter_abs[c]);
+  }
+  std::sort(needed.begin(), needed.end());
+  needed.erase(std::unique(needed.begin(), needed.end(),
+                           [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(a, b); }),
+               needed.end());
+
+  // Frequencies at which the sections are solved, and each condition's interpolation weights.
+  std::vector<double> nodes;
+  std::vector<std::vector<NodeWeight>> node_conditions;
+  std::vector<std::vector<std::pair<std::size_t, double>>> condition_nodes(n_conditions);
+  const auto grid_count = static_cast<std::size_t>(options.frequency_grid_count);
+  if (needed.size() <= grid_count) {
+    nodes = needed;
+    for (std::size_t c = 0; c < n_conditions; ++c) {
+      if (!results[c].valid) continue;
+      const auto it = std::lower_bound(nodes.begin(), nodes.end(), encounter_abs[c] * (1.0 - 1e-12));
+      condition_nodes[c].push_back({static_cast<std::size_t>(it - nodes.begin()), 1.0});
+    }
+  } else {
+    const double lo = std::log(needed.front());
+    const double hi = std::log(needed.back());
+    for (std::size_t j = 0; j < grid_count; ++j) nodes.push_back(std::exp(lo + (hi - lo) * j / (grid_count - 1)));
+    nodes.front() = needed.front();
+    nodes.back() = needed.back();
+    for (std::size_t c = 0; c < n_conditions; ++c) {
+      if (!results[c].valid) continue;
+      const double u = (std::log(encounter_abs[c]) - lo) / (hi - lo) * (grid_count - 1);
+      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u) - 1.0, 0.0, double(grid_count - 4)));
+      // 4-point Lagrange weights in ln(omega).
+      for (std::size_t a = first; a < first + 4; ++a) {
+        double w = 1.0;
+        for (std::size_t b = first; b < first + 4; ++b) {
+          if (b != a) w *= (u - double(b)) / (double(a) - double(b));
+        }
+        condition_nodes[c].push_back({a, w});
+      }
+    }
+  }
+  node_conditions.resize(nodes.size());
+  for (std::size_t c = 0; c < n_conditions; ++c) {
+    for (const auto& [node, w] : condition_nodes[c]) node_conditions[node].push_back({c, w});
+  }
+
+  // Section hydrodynamics, in parallel over stations.
+  std::vector<std::vector<bem2d::Matrix3>> node_added_mass(nodes.size(), std::vector<bem2d::Matrix3>(n_stations));
+  std::vector<std::vector<bem2d::Matrix3>> node_damping(nodes.size(), std::vector<bem2d::Matrix3>(n_stations));
+  // [condition][station]: sectional excitation at |omega_e| and the effective heading.
+  std::vector<std::vector<bem2d::ComplexVector3>> sectional_fk(n_conditions, std::vector<bem2d::ComplexVector3>(n_stations, bem2d::ComplexVector3::Zero()));
+  auto sectional_direct = sectional_fk;
+  auto sectional_haskind = sectional_fk;
+  std::vector<std::exception_ptr> errors(n_stations);
+  std::size_t done = 0;
+#pragma omp parallel for schedule(dynamic)
+  for (long s_index = 0; s_index < static_cast<long>(n_stations); ++s_index) {
+    const auto s = static_cast<std::size_t>(s_index);
+    try {
+      for (std::size_t j = 0; j < nodes.size(); ++j) {
+        bem2d::FrequencyRequest request;
+        request.omega = nodes[j];
+        request.headings_deg.clear();
+        for (const auto& nc : node_conditions[j]) {
+          request.headings_deg.push_back(heading_eff[nc.condition]);
+          request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
+        }
+        const auto solved = stations[s].solver->solve(request);
+        node_added_mass[j][s] = solved.added_mass;
+        node_damping[j][s] = solved.damping;
+        for (std::size_t q = 0; q < node_conditions[j].size(); ++q) {
+          const auto [c, w] = node_conditions[j][q];
+          sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
+          sectional_direct[c][s] += w * solved.excitation[q].diffraction;
+          sectional_haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
+        }
+      }
+    } catch (...) {
+      errors[s] = std::current_exception();
+    }
+#pragma omp critical(strip_progress)
+    {
+      ++done;
+      if (progress) progress(done, n_stations);
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  std::vector<std::exception_ptr> condition_errors(n_conditions);
+#pragma omp parallel for schedule(dynamic)
+  for (long c_index = 0; c_index < static_cast<long>(n_conditions); ++c_index) {
+    const auto c = static_cast<std::size_t>(c_index);
+    auto& r = results[c];
+    if (!r.valid) continue;
+    try {
+      const double omega_e = r.encounter_frequency;
+      const double speed = r.condition.speed;
+      const double k = r.wave_number;
+      const double beta = r.condition.heading_deg * pi / 180.0;
+      std::vector<bem2d::Matrix3> a(n_stations, bem2d::Matrix3::Zero()), b(n_stations, bem2d::Matrix3::Zero());
+      for (const auto& [node, w] : condition_nodes[c]) {
+        for (std::size_t s = 0; s < n_stations; ++s) {
+          a[s] += w * node_added_mass[node][s];
+          b[s] += w * node_damping[node][s];
+        }
+      }
+      const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
+      r.added_mass = coefficients.added_mass;
+      r.damping = coefficients.damping;
+      if (options.include_surge) r.added_mass(0, 0) = options.surge_added_mass_fraction * ship.mass().mass;
+
+      // Exciting forces: STF (1970) eqs. 35-37 with the speed terms of the diffraction part.
+      const bool overtaking = omega_e < 0.0;
+      Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
+      bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
+      for (std::size_t s = 0; s < n_stations; ++s) {
+        const auto& st = stations[s];
+        const complex phase = std::polar(1.0, -k * st.x * std::cos(beta));
+        // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
+        // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
+        const bem2d::ComplexVector3 f_fk = overtaking ? bem2d::ComplexVector3(sectional_fk[c][s].conjugate()) : sectional_fk[c][s];
+        const bem2d::ComplexVector3 f_direct = overtaking ? bem2d::ComplexVector3(-sectional_direct[c][s].conjugate()) : sectional_direct[c][s];
+        const bem2d::ComplexVector3 f_haskind = overtaking ? bem2d::ComplexVector3(-sectional_haskind[c][s].conjugate()) : sectional_haskind[c][s];
+        const Matrix36 p = section_motion_map(st.x);
+        fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
+        direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
+        haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
+        direct_sum += st.weight * phase * f_direct;
+        haskind_sum += st.weight * phase * f_haskind;
+        // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
+        fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
+                 incident_area_integral(st.section, k, std::sin(beta));
+      }
+      // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
+      const complex speed_factor = speed / (imaginary_unit * omega_e);
+      direct(4) -= speed_factor * direct_sum(1);
+      direct(5) += speed_factor * direct_sum(0);
+      haskind(4) -= speed_factor * haskind_sum(1);
+      haskind(5) += speed_factor * haskind_sum(0);
+      if (options.transom_terms) {
+        const auto& aft = stations.front();
+        const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
+        const Matrix36 p = section_motion_map(aft.x);
+        const auto transom = [&](const bem2d::ComplexVector3& eff) {
+          const bem2d::ComplexVector3 f = overtaking ? bem2d::ComplexVector3(-eff.conjugate()) : eff;
+          return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * f));
+        };
+        direct += transom(sectional_direct[c].front());
+        haskind += transom(sectional_haskind[c].front());
+      }
+      r.froude_krylov = fk;
+      r.diffraction = direct;
+      r.diffraction_haskind = haskind;
+      r.excitation = fk + (options.excitation == StripOptions::Excitation::haskind ? haskind : direct);
+      if (!options.include_surge) r.excitation(0) = 0.0;
+
+    } catch (...) {
+      condition_errors[c] = std::current_exception();
+    }
+  }
+  for (const auto& e : condition_errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  return results;
+}
+
+void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results, const ShipRollDampingModel& roll_model,
+                   const RollLinearisation& linearisation, const ExternalTerms& external,
+                   const std::vector<MotionPoint>& points) {
+  roll_model.validate();
+  {
+    IssueList issues;
+    if (!(linearisation.roll_amplitude > 0.0) || !(linearisation.wave_amplitude >= 0.0)) {
+      issues.add({"roll damping", 0, "roll_amplitude / wave_amplitude", "", "roll amplitude must be > 0, wave amplitude >= 0"});
+    }
+    if (!linearisation.roll_amplitudes.empty() && linearisation.roll_amplitudes.size() != results.size()) {
+      issues.add({"roll damping", 0, "roll_amplitudes", std::to_string(linearisation.roll_amplitudes.size()),
+                  "give one roll amplitude per condition or none"});
+    }
+    issues.throw_if_any();
+  }
+  const auto& options = ship.options();
+  const Matrix6& mass_matrix = ship.mass_matrix();
+  const Matrix6& restoring = ship.restoring();
+  const Vector3 g_position = ship.mass().centre_of_gravity;
+  const double z_g = g_position.z();
+  const std::size_t n_conditions = results.size();
+  std::vector<std::exception_ptr> condition_errors(n_conditions);
+#pragma omp parallel for schedule(dynamic)
+  for (long c_index = 0; c_index < static_cast<long>(n_conditions); ++c_index) {
+    const auto c = static_cast<std::size_t>(c_index);
+    auto& r = results[c];
+    if (!r.valid) continue;
+    try {
+      const double omega_e = r.encounter_frequency;
+      const double speed = r.condition.speed;
+      const double k = r.wave_number;
+      const double beta = r.condition.heading_deg * pi / 180.0;
+      // Equations of motion about O.
+      const double b44_about_g = r.damping(3, 3) + z_g * (r.damping(3, 1) + r.damping(1, 3)) + z_g * z_g * r.damping(1, 1);
+      Matrix6c base = (-omega_e * omega_e * (mass_matrix + r.added_mass) + restoring + external.stiffness).cast<complex>() +
+                      imaginary_unit * omega_e * (r.damping + external.damping).cast<complex>();
+      if (!options.include_surge) {
+        base.row(0).setZero();
+        base.col(0).setZero();
+        base(0, 0) = 1.0;
+      }
+      const auto solve_with = [&](double roll_amplitude) {
+        ShipRollDamping viscous;
+        if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+          viscous = ship_roll_damping(ship, roll_model, roll_amplitude, std::abs(omega_e), speed, b44_about_g);
+        } else {
+          viscous.user_linear = roll_model.user_linear;
+        }
+        Matrix6c system = base;
+        system(3, 3) += imaginary_unit * omega_e * viscous.added();
+        const Eigen::PartialPivLU<Matrix6c> lu(system);
+        Vector6c x = lu.solve(r.excitation);
+        if (!x.allFinite()) {
+          throw NumericalError(fmt::format(
+              "strip: the equations of motion are singular at omega = {:g} rad/s (omega_e = {:g}), U = {:g} m/s, "
+              "heading {:g} deg; an undamped resonance without restoring? add damping or exclude surge",
+              r.condition.omega, omega_e, speed, r.condition.heading_deg));
+        }
+        return std::pair{x, viscous};
+      };
+      double amplitude = linearisation.roll_amplitudes.empty() ? linearisation.roll_amplitude : linearisation.roll_amplitudes[c];
+      auto [motions, viscous] = solve_with(amplitude);
+      int iterations = 1;
+      if (linearisation.wave_amplitude > 0.0 && roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+        const double zeta = linearisation.wave_amplitude;
+        const double floor = 1e-5;
+        const auto residual = [&](double phi) {
+          ++iterations;
+          return zeta * std::abs(solve_with(phi).first(3)) - phi;
+        };
+        const double upper = zeta * std::abs(solve_with(floor).first(3));
+        if (upper <= floor) {
+          amplitude = floor;
+        } else {
+          std::uintmax_t max_iterations = 60;
+          const auto tolerance = [](double lo, double hi) { return std::abs(hi - lo) <= 1e-8 * std::max(hi, 1e-6); };
+          const auto bracket = boost::math::tools::toms748_solve(residual, floor, upper, tolerance, max_iterations);
+          amplitude = 0.5 * (bracket.first + bracket.second);
+          if (!tolerance(bracket.first, bracket.second)) {
+            throw NumericalError(fmt::format(
+                "strip: the roll-damping iteration did not converge at omega = {:g} rad/s, heading {:g} deg "
+                "(roll between {:.4g} and {:.4g} rad); linearise at a fixed roll amplitude instead",
+                r.condition.omega, r.condition.heading_deg, bracket.first, bracket.second));
+          }
+        }
+        std::tie(motions, viscous) = solve_with(amplitude);
+      }
+      r.motions = motions;
+      r.point_vertical_motion.clear();
+      r.point_vertical_acceleration.clear();
+      r.point_relative_motion.clear();
+      r.roll_damping = viscous;
+      r.roll_amplitude = amplitude;
+      r.roll_iterations = iterations;
+      const Eigen::Vector3cd rotation = motions.tail<3>();
+      const Eigen::Vector3cd translation = motions.head<3>() + rotation.cross(g_position.cast<complex>());
+      r.motions_at_g.head<3>() = translation;
+      r.motions_at_g.tail<3>() = rotation;
+      for (const auto& point : points) {
+        const Vector3& p = point.position;
+        const complex vertical = motions(2) + motions(3) * p.y() - motions(4) * p.x();
+        const complex incident = std::polar(1.0, -k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)));
+        r.point_vertical_motion.push_back(vertical);
+        r.point_vertical_acceleration.push_back(-omega_e * omega_e * vertical);
+        r.point_relative_motion.push_back(incident - vertical);
+      }
+    } catch (...) {
+      condition_errors[c] = std::current_exception();
+    }
+  }
+  for (const auto& e : condition_errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
+std::vector<ConditionResult> solve_conditions(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+                                              const ShipRollDampingModel& roll_model,
+                                              const RollLinearisation& linearisation, const ExternalTerms& external,
+                                              const std::vector<MotionPoint>& points,
+                                              const std::function<void(std::size_t, std::size_t)>& progress) {
+  roll_model.validate();
+  auto results = compute_hydrodynamics(ship, conditions, progress);
+  solve_motions(ship, results, roll_model, linearisation, external, points);
+  return results;
+}
+
+}  // namespace seastrip::strip
