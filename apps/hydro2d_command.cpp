@@ -237,6 +237,10 @@ int run_hydro2d(const Hydro2dArguments& args) {
 }  // namespace
 
 std::vector<double> parse_frequency_range(const std::string& text, const std::string& option) {
+  return parse_range(text, option, true);
+}
+
+std::vector<double> parse_range(const std::string& text, const std::string& option, bool frequencies) {
   IssueList issues;
   const auto first = text.find(':');
   const auto second = first == std::string::npos ? std::string::npos : text.find(':', first + 1);
@@ -256,8 +260,8 @@ std::vector<double> parse_frequency_range(const std::string& text, const std::st
   if (!start_ok) issues.add({option, 0, "START", start_text, "not a number"});
   if (!stop_ok) issues.add({option, 0, "STOP", stop_text, "not a number"});
   if (!count_ok) issues.add({option, 0, "COUNT", count_text, "not an integer"});
-  if (start_ok && !(start > 0.0)) issues.add({option, 0, "START", start_text, "frequencies must be > 0 rad/s"});
-  if (stop_ok && !(stop > 0.0)) issues.add({option, 0, "STOP", stop_text, "frequencies must be > 0 rad/s"});
+  if (frequencies && start_ok && !(start > 0.0)) issues.add({option, 0, "START", start_text, "frequencies must be > 0 rad/s"});
+  if (frequencies && stop_ok && !(stop > 0.0)) issues.add({option, 0, "STOP", stop_text, "frequencies must be > 0 rad/s"});
   if (count_ok && count < 1) issues.add({option, 0, "COUNT", count_text, "COUNT must be >= 1"});
   if (count_ok && count > 100000) issues.add({option, 0, "COUNT", count_text, "COUNT must be <= 100000"});
   if (start_ok && stop_ok && count_ok && count > 1 && stop < start) {

@@ -4,6 +4,7 @@
 
 #include "hydro2d_command.hpp"
 #include "motions2d_command.hpp"
+#include "ship_commands.hpp"
 #include "simulate2d_command.hpp"
 
 int main(int argc, char** argv) {
@@ -14,6 +15,9 @@ int main(int argc, char** argv) {
   seastrip::apps::add_hydro2d_command(app, exit_code);
   seastrip::apps::add_motions2d_command(app, exit_code);
   seastrip::apps::add_simulate2d_command(app, exit_code);
+  seastrip::apps::add_hydrostatics_command(app, exit_code);
+  seastrip::apps::add_rao_command(app, exit_code);
+  seastrip::apps::add_sea_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

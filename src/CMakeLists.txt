@@ -39,8 +39,8 @@ seastrip_module(timedomain
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
-    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp
-  DEPENDS seastrip::timedomain seastrip::motions2d seastrip::bem2d netCDF::netcdf)
+    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
+  DEPENDS seastrip::timedomain seastrip::motions2d seastrip::strip seastrip::bem2d netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):

@@ -168,16 +168,14 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
     nodes.back() = needed.back();
     for (std::size_t c = 0; c < n_conditions; ++c) {
       if (!results[c].valid) continue;
+      // Linear interpolation in ln(omega_e) between the two nodes either side (the grid step is
+      // a few per cent, over which a(omega), b(omega) and the forces are smooth; tested against
+      // exact solves in tests/unit/strip).
       const double u = (std::log(encounter_abs[c]) - lo) / (hi - lo) * (grid_count - 1);
-      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u) - 1.0, 0.0, double(grid_count - 4)));
-      // 4-point Lagrange weights in ln(omega).
-      for (std::size_t a = first; a < first + 4; ++a) {
-        double w = 1.0;
-        for (std::size_t b = first; b < first + 4; ++b) {
-          if (b != a) w *= (u - double(b)) / (double(a) - double(b));
-        }
-        condition_nodes[c].push_back({a, w});
-      }
+      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, double(grid_count - 2)));
+      const double t = u - double(first);
+      condition_nodes[c].push_back({first, 1.0 - t});
+      condition_nodes[c].push_back({first + 1, t});
     }
   }
   node_conditions.resize(nodes.size());

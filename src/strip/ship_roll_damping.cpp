@@ -63,11 +63,15 @@ ShipRollDamping ship_roll_damping(const ShipModel& ship, const ShipRollDampingMo
     const Point2 axis{0.0, z_g - st.waterline_z};  // G in section coordinates
     roll::SectionParticulars particulars = roll::SectionParticulars::from_section(st.section, axis);
     if (model.friction) result.friction += st.weight * roll::friction_damping(particulars, roll_amplitude, omega, rho, model.kinematic_viscosity);
-    if (model.eddy) {
+    // Ikeda's eddy formula was fitted to sections with sigma <= 1; bulbous sections (area larger
+    // than the waterline beam times the draft) are outside it and get no eddy part.
+    if (model.eddy && !(particulars.area_coefficient > 0.0 && particulars.area_coefficient <= 1.0)) {
+      ++result.sections_without_eddy;
+    } else if (model.eddy) {
       try {
         result.eddy += st.weight * eddy_speed_factor * roll::eddy_damping(particulars, roll_amplitude, omega, rho);
       } catch (const InputError&) {
-        // Ends of the ship (no Lewis form for their B/d and sigma): no eddy damping there.
+        // Ends of the ship with no Lewis form for their B/d and sigma: no eddy damping there.
         ++result.sections_without_eddy;
       }
     }

@@ -56,7 +56,7 @@ struct StripOptions {
   double surge_added_mass_fraction = 0.05;
   /// Section hydrodynamics are solved exactly at every needed encounter frequency when there are
   /// at most this many distinct ones; otherwise on a geometric grid of this many frequencies
-  /// spanning them, with 4-point Lagrange interpolation in ln(omega_e).
+  /// spanning them, with linear interpolation in ln(omega_e).
   int frequency_grid_count = 64;
   /// Encounter frequencies below this fraction of sqrt(g / Lpp) are rejected (waves nearly
   /// riding with the ship; strip theory gives no answer).

@@ -24,7 +24,7 @@ struct ShipRollDamping {
   double wave_zero_speed = 0.0;     ///< potential B44 about G at U = 0 (strip theory), not added
   double wave_speed_correction = 0.0;  ///< B_W(U) - B_W0, added to the potential damping
   double user_linear = 0.0;         ///< user B44 added as is
-  int sections_without_eddy = 0;    ///< end sections outside the Lewis range (no eddy part)
+  int sections_without_eddy = 0;    ///< sections outside Ikeda's range (sigma > 1, no Lewis form): no eddy part
   /// What is added to the potential damping of the equations of motion.
   [[nodiscard]] double added() const {
     return friction + eddy + lift + bilge_keel_normal + bilge_keel_hull_pressure + wave_speed_correction + user_linear;

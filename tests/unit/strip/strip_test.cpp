@@ -289,3 +289,41 @@ TEST(ShipModel, RejectsAnUnstableLoading) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StripTheory, FrequencyGridInterpolationMatchesExactSolves) {
+  // Many distinct encounter frequencies switch the sections to a geometric grid with linear
+  // interpolation in ln(omega_e); it must reproduce exact solves closely.
+  const auto hull = geometry::Hull::wigley_model("III", 31, 25);
+  const geometry::LoadingCondition loading{0.1875, 0.0};
+  auto mass = ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
+  mass.pitch_gyradius = 0.75;
+  StripOptions exact_options;
+  exact_options.water_density = 1000.0;
+  exact_options.panels = 16;
+  exact_options.frequency_grid_count = 1000;
+  StripOptions grid_options = exact_options;
+  grid_options.frequency_grid_count = 48;
+  const ShipModel exact_ship(hull, loading, mass, exact_options);
+  const ShipModel grid_ship(hull, loading, mass, grid_options);
+  std::vector<WaveCondition> conditions;
+  for (double speed : {0.0, 0.8, 1.6}) {
+    for (double heading : {180.0, 120.0}) {
+      for (int i = 0; i < 20; ++i) conditions.push_back({speed, heading, 3.0 + 0.2 * i});
+    }
+  }
+  const auto exact = solve_conditions(exact_ship, conditions, {}, {});
+  const auto grid = solve_conditions(grid_ship, conditions, {}, {});
+  double worst = 0.0;
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    for (int j : {2, 3, 4}) {
+      const double scale = std::abs(exact[c].motions_at_g(j)) + 1e-3 * std::abs(exact[c].motions_at_g(2));
+      worst = std::max(worst, std::abs(grid[c].motions_at_g(j) - exact[c].motions_at_g(j)) / scale);
+    }
+  }
+  EXPECT_LT(worst, 0.005);
+  RecordProperty("worst_relative_error", std::to_string(worst));
+}
+
+}  // namespace

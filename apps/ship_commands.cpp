@@ -1,0 +1,334 @@
+#include "ship_commands.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "command_support.hpp"
+#include "hydro2d_command.hpp"
+#include "seastrip/core/error.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/io/atomic_file.hpp"
+#include "seastrip/io/ship_case.hpp"
+#include "seastrip/io/strip_output.hpp"
+#include "seastrip/strip/irregular.hpp"
+
+namespace seastrip::apps {
+namespace {
+
+struct ShipArguments {
+  std::string case_file;
+  std::vector<std::string> outputs;
+  std::string heel = "0:80:17";
+  bool progress = false;
+  bool quiet = false;
+};
+
+// The ship of a case: hull, loading, mass properties (defaults documented in docs/user-guide.md).
+struct PreparedShip {
+  std::optional<strip::ShipModel> model;
+  geometry::Hydrostatics hydrostatics;
+  double kg = 0.0;
+};
+
+PreparedShip prepare_ship(const io::ShipCase& input, bool build_model) {
+  const geometry::Hull hull(input.hull);
+  hull.check_loading(input.loading, input.source + " [loading]");
+  const double rho = input.options.water_density;
+  PreparedShip prepared;
+  if (input.kg) {
+    prepared.kg = *input.kg;
+  } else {
+    const auto h = geometry::compute_hydrostatics(hull, input.loading, 0.0, rho);
+    prepared.kg = h.km_transverse - *input.gm;
+  }
+  prepared.hydrostatics = geometry::compute_hydrostatics(hull, input.loading, prepared.kg, rho);
+  if (!build_model) return prepared;
+  auto mass = strip::ShipModel::default_mass_properties(hull, input.loading, prepared.kg, rho);
+  if (input.mass) mass.mass = *input.mass;
+  if (input.lcg) mass.centre_of_gravity.x() = *input.lcg;
+  if (input.roll_gyradius) mass.roll_gyradius = *input.roll_gyradius;
+  if (input.pitch_gyradius) mass.pitch_gyradius = *input.pitch_gyradius;
+  if (input.yaw_gyradius) mass.yaw_gyradius = *input.yaw_gyradius;
+  prepared.model.emplace(hull, input.loading, mass, input.options);
+  return prepared;
+}
+
+std::vector<double> wave_frequencies(const io::ShipCase& input, double length, IssueList& issues) {
+  const double g = input.options.gravity;
+  std::vector<double> omegas = input.omega_values;
+  std::vector<double> ratios = input.wave_length_ratios;
+  issues.collect([&] {
+    if (input.omega_range) omegas = parse_frequency_range(*input.omega_range, input.source + ": conditions.omega");
+    if (input.wave_length_range) ratios = parse_range(*input.wave_length_range, input.source + ": conditions.wave_length_ratio", false);
+  });
+  if (omegas.empty() && ratios.empty()) {
+    // Default: 40 wave lengths from 0.3 L to 3 L.
+    for (int i = 0; i < 40; ++i) ratios.push_back(0.3 * std::pow(10.0, i / 39.0));
+  }
+  for (double r : ratios) {
+    if (!(r > 0.0)) {
+      issues.add({input.source, 0, "conditions.wave_length_ratio", fmt::format("{}", r), "must be > 0"});
+      continue;
+    }
+    omegas.push_back(std::sqrt(g * 2.0 * pi / (r * length)));
+  }
+  for (double w : omegas) {
+    if (!(w > 0.0)) issues.add({input.source, 0, "conditions.omega", fmt::format("{}", w), "must be > 0"});
+  }
+  std::sort(omegas.begin(), omegas.end());
+  return omegas;
+}
+
+void print_ship(const io::ShipCase& input, const PreparedShip& ship) {
+  fmt::print("case        {}\n", input.source);
+  fmt::print("hull        {} ({} stations, Lpp {:g} m)\n", input.hull.title.empty() ? input.hull.source : input.hull.title,
+             input.hull.stations.size(), input.hull.length_between_perpendiculars);
+  fmt::print("loading     draft {:g} m at midship, trim {:g} m (by the stern +), KG {:.4g} m\n\nhydrostatics\n{}",
+             input.loading.draft, input.loading.trim, ship.kg, geometry::format_hydrostatics(ship.hydrostatics));
+  if (ship.model) {
+    const auto& m = ship.model->mass();
+    fmt::print("mass        {:.6g} kg, G = ({:.4g}, {:.4g}, {:.4g}) m from the midship waterline, radii of gyration "
+               "roll {:.4g} m, pitch {:.4g} m, yaw {:.4g} m\n",
+               m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(), m.centre_of_gravity.z(), m.roll_gyradius,
+               m.pitch_gyradius, m.yaw_gyradius);
+    fmt::print("strip       {} immersed stations, {} panels per half-section, exciting forces by {}, transom terms {}, "
+               "surge {}\n",
+               ship.model->stations().size(), input.options.panels, strip::to_string(input.options.excitation),
+               input.options.transom_terms ? "on" : "off", input.options.include_surge ? "included" : "excluded");
+    for (const auto& w : ship.model->warnings()) fmt::print(stderr, "warning: {}\n", w);
+  }
+}
+
+std::function<void(std::size_t, std::size_t)> progress_reporter(const ShipArguments& args, const char* what) {
+  const bool show = args.progress || (!args.quiet && ::isatty(STDERR_FILENO));
+  return [show, what](std::size_t done, std::size_t total) {
+    if (!show) return;
+    fmt::print(stderr, "\r{}: section hydrodynamics {:3d}/{} stations", what, done, total);
+    if (done == total) fmt::print(stderr, "\n");
+  };
+}
+
+int run_hydrostatics(const ShipArguments& args) {
+  const auto input = io::read_ship_case(args.case_file);
+  IssueList issues;
+  std::vector<double> heels;
+  issues.collect([&] { heels = parse_range(args.heel, "--heel", false); });
+  const auto outputs = checked_outputs(args.outputs, {}, input.source, "gz.csv", issues);
+  issues.throw_if_any();
+  const PreparedShip ship = prepare_ship(input, false);
+  const geometry::Hull hull(input.hull);
+  const double lcg = input.lcg.value_or(ship.hydrostatics.lcb);
+  const auto curve = geometry::righting_arm_curve(hull, input.loading, ship.kg, lcg, heels);
+  if (!args.quiet) {
+    print_ship(input, ship);
+    fmt::print("\nrighting arm (free trim and sinkage, constant displacement; deck watertight)\n");
+    fmt::print("{:>9} {:>10} {:>10} {:>10} {:>6}\n", "heel_deg", "GZ_m", "sinkage_m", "trim_deg", "deck");
+    for (const auto& p : curve) {
+      fmt::print("{:9.2f} {:10.5f} {:10.5f} {:10.5f} {:>6}\n", p.heel_deg, p.gz, p.sinkage, p.trim_deg,
+                 p.deck_immersed ? "wet" : "dry");
+    }
+  }
+  for (const auto& path : outputs) {
+    if (path.extension() != ".csv") throw InputError({{"--out", 0, "output file", path.string(), "the GZ curve is written as .csv"}});
+    io::write_text_file_atomically(path, [&](std::ostream& out) {
+      out << "heel_deg,gz,sinkage,trim_deg,deck_immersed\n";
+      for (const auto& p : curve) {
+        out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.heel_deg, p.gz, p.sinkage, p.trim_deg, p.deck_immersed ? 1 : 0);
+      }
+    });
+    if (!args.quiet) fmt::print("wrote {}\n", path.string());
+  }
+  return 0;
+}
+
+int run_rao(const ShipArguments& args) {
+  const auto input = io::read_ship_case(args.case_file);
+  IssueList issues;
+  const auto outputs = checked_outputs(args.outputs, input.output_files, input.source, "rao.csv", issues);
+  const double length = input.hull.length_between_perpendiculars;
+  const auto omegas = wave_frequencies(input, length, issues);
+  issues.throw_if_any();
+  const PreparedShip ship = prepare_ship(input, true);
+  if (!args.quiet) print_ship(input, ship);
+  std::vector<strip::WaveCondition> conditions;
+  for (double u : input.speeds) {
+    for (double h : input.headings_deg) {
+      for (double w : omegas) conditions.push_back({u, h, w});
+    }
+  }
+  io::RaoRun run;
+  run.results = strip::solve_conditions(*ship.model, conditions, input.roll_damping, input.linearisation, input.external,
+                                        input.points, progress_reporter(args, "rao"));
+  run.case_source = input.source;
+  run.hull_title = input.hull.title;
+  run.length = length;
+  run.gravity = input.options.gravity;
+  run.water_density = input.options.water_density;
+  run.hydrostatics = ship.hydrostatics;
+  run.mass = ship.model->mass();
+  run.speeds = input.speeds;
+  run.headings_deg = input.headings_deg;
+  run.omegas = omegas;
+  run.points = input.points;
+  run.options_summary = fmt::format("panels {}, excitation {}, transom terms {}, surge {}, roll damping {}, {}",
+                                    input.options.panels, strip::to_string(input.options.excitation),
+                                    input.options.transom_terms, input.options.include_surge,
+                                    input.roll_damping.kind == strip::ShipRollDampingModel::Kind::ikeda ? "ikeda" : "none",
+                                    input.linearisation.wave_amplitude > 0.0
+                                        ? fmt::format("iterated in waves of {:g} m", input.linearisation.wave_amplitude)
+                                        : fmt::format("linearised at {:g} deg", input.linearisation.roll_amplitude * 180.0 / pi));
+  std::size_t rejected = 0;
+  for (const auto& r : run.results) {
+    if (!r.valid) {
+      ++rejected;
+      fmt::print(stderr, "warning: {}\n", r.message);
+    }
+  }
+  if (!args.quiet) {
+    const std::size_t nw = omegas.size();
+    for (std::size_t s = 0; s < input.speeds.size(); ++s) {
+      for (std::size_t h = 0; h < input.headings_deg.size(); ++h) {
+        fmt::print("\nFn {:.3f} (U {:.3g} m/s), heading {:g} deg: motions of G; pitch, roll, yaw per wave slope k zeta\n",
+                   input.speeds[s] / std::sqrt(input.options.gravity * length), input.speeds[s], input.headings_deg[h]);
+        fmt::print("{:>8} {:>8} {:>7} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "omega", "omega_e", "lam/L", "heave",
+                   "pitch/kz", "sway", "roll/kz", "yaw/kz", "surge");
+        for (std::size_t w = 0; w < nw; ++w) {
+          const auto& r = run.results[(s * input.headings_deg.size() + h) * nw + w];
+          if (!r.valid) continue;
+          const auto& x = r.motions_at_g;
+          const double k = r.wave_number;
+          fmt::print("{:8.4f} {:8.4f} {:7.3f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f} {:8.4f}\n", r.condition.omega,
+                     r.encounter_frequency, 2.0 * pi / k / length, std::abs(x(2)), std::abs(x(4)) / k, std::abs(x(1)),
+                     std::abs(x(3)) / k, std::abs(x(5)) / k, std::abs(x(0)));
+        }
+        // Roll damping components where the roll is largest (Ikeda, about G).
+        const strip::ConditionResult* peak = nullptr;
+        for (std::size_t w = 0; w < nw; ++w) {
+          const auto& r = run.results[(s * input.headings_deg.size() + h) * nw + w];
+          if (r.valid && std::abs(r.motions_at_g(3)) > 1e-12 &&
+              (peak == nullptr || std::abs(r.motions_at_g(3)) / r.wave_number > std::abs(peak->motions_at_g(3)) / peak->wave_number)) {
+            peak = &r;
+          }
+        }
+        if (peak != nullptr && input.roll_damping.kind == strip::ShipRollDampingModel::Kind::ikeda) {
+          const auto& d = peak->roll_damping;
+          fmt::print("roll damping at the roll peak (omega_e {:.4f} rad/s, roll amplitude {:.3g} deg) [N m s/rad, about G]:\n"
+                     "  wave (U = 0) {:.4g}, wave speed correction {:.4g}, friction {:.4g}, eddy {:.4g}, lift {:.4g}, "
+                     "bilge keels {:.4g} + {:.4g}, user {:.4g}; viscous total {:.4g}\n",
+                     peak->encounter_frequency, peak->roll_amplitude * 180.0 / pi, d.wave_zero_speed, d.wave_speed_correction,
+                     d.friction, d.eddy, d.lift, d.bilge_keel_normal, d.bilge_keel_hull_pressure, d.user_linear, d.added());
+          if (d.sections_without_eddy > 0) {
+            fmt::print("  ({} end stations are outside the Lewis range of Ikeda's eddy formula: no eddy part there)\n",
+                       d.sections_without_eddy);
+          }
+        }
+      }
+    }
+  }
+  if (rejected > 0) fmt::print(stderr, "warning: {} of {} conditions rejected (see above)\n", rejected, run.results.size());
+  for (const auto& path : outputs) {
+    if (path.extension() == ".nc") {
+      io::write_rao_netcdf(path, run);
+    } else {
+      io::write_rao_csv(path, run);
+    }
+    if (!args.quiet) fmt::print("wrote {}\n", path.string());
+  }
+  return 0;
+}
+
+int run_sea(const ShipArguments& args) {
+  const auto input = io::read_ship_case(args.case_file);
+  IssueList issues;
+  const auto outputs = checked_outputs(args.outputs, {}, input.source, "sea.csv", issues);
+  if (input.sea_states.empty()) issues.add({input.source, 0, "sea_states", "", "the case has no [[sea_states]]"});
+  for (const auto& path : outputs) {
+    if (path.extension() != ".csv") issues.add({"--out", 0, "output file", path.string(), "sea statistics are written as .csv"});
+  }
+  const double length = input.hull.length_between_perpendiculars;
+  std::vector<double> omegas = input.omega_values;
+  issues.collect([&] {
+    if (input.omega_range) omegas = parse_frequency_range(*input.omega_range, input.source + ": conditions.omega");
+  });
+  issues.throw_if_any();
+  if (omegas.empty()) {
+    // Default: 80 frequencies covering every sea state's spectrum (0.3 to 3.5 times the peak).
+    double lo = 1e9, hi = 0.0;
+    for (const auto& s : input.sea_states) {
+      lo = std::min(lo, 0.3 * 2.0 * pi / s.spectrum.peak_period);
+      hi = std::max(hi, 3.5 * 2.0 * pi / s.spectrum.peak_period);
+    }
+    for (int i = 0; i < 80; ++i) omegas.push_back(lo + (hi - lo) * i / 79.0);
+  }
+  (void)length;
+  const PreparedShip ship = prepare_ship(input, true);
+  if (!args.quiet) print_ship(input, ship);
+  const auto results = strip::evaluate_sea_states(*ship.model, input.sea_states, omegas, input.roll_damping,
+                                                  input.external, input.points, progress_reporter(args, "sea"));
+  if (!args.quiet) {
+    for (const auto& r : results) {
+      const auto& s = r.sea.spectrum;
+      fmt::print("\nsea state '{}': Hs {:g} m, Tp {:.4g} s, heading {:g} deg, spreading s = {:g}, U {:.3g} m/s "
+                 "(discretised Hs {:.4g} m); roll damping linearised at roll-rate sigma {:.4g} rad/s ({} solves)\n",
+                 r.sea.name, s.significant_height, s.peak_period, s.mean_direction_deg, s.spreading_exponent, r.sea.speed,
+                 r.wave_significant_height, r.roll_velocity_std, r.roll_iterations);
+      fmt::print("{:<30} {:>8} {:>14} {:>10} {:>14}\n", "response (of G)", "unit", "significant", "Tz_s",
+                 fmt::format("MPM {:g} h", r.sea.duration / 3600.0));
+      for (const auto& q : r.responses) {
+        fmt::print("{:<30} {:>8} {:14.5g} {:10.4g} {:14.5g}\n", q.quantity, q.unit, q.significant_amplitude(),
+                   q.zero_crossing_period(), q.most_probable_maximum(r.sea.duration));
+      }
+    }
+  }
+  for (const auto& path : outputs) {
+    io::write_sea_csv(path, results);
+    auto spectra = path;
+    spectra.replace_filename(path.stem().string() + "_spectra.csv");
+    io::write_sea_spectra_csv(spectra, results);
+    if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), spectra.string());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_hydrostatics_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ShipArguments>();
+  auto* cmd = app.add_subcommand("hydrostatics", "Hydrostatic table and GZ curve of a ship case (hull, loading).");
+  cmd->add_option("CASE", args->case_file, "TOML ship case (see docs/user-guide.md)")->required();
+  cmd->add_option("--heel", args->heel, "heel angles START:STOP:COUNT [deg] (default 0:80:17)");
+  cmd->add_option("--out", args->outputs, "GZ curve CSV (default gz.csv)");
+  cmd->add_flag("--quiet", args->quiet, "print nothing but warnings");
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_hydrostatics(*args); }); });
+}
+
+void add_rao_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ShipArguments>();
+  auto* cmd = app.add_subcommand(
+      "rao", "Strip-theory (Salvesen-Tuck-Faltinsen) RAOs of a ship over speeds, headings and wave frequencies, with "
+             "Ikeda roll damping.");
+  cmd->add_option("CASE", args->case_file, "TOML ship case (see docs/user-guide.md, examples/s175/s175.toml)")->required();
+  cmd->add_option("--out", args->outputs, "RAO.csv and/or RAO.nc; repeatable (default: output.files, else rao.csv)");
+  cmd->add_flag("--progress", args->progress, "show progress on stderr");
+  cmd->add_flag("--quiet", args->quiet, "print no tables");
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_rao(*args); }); });
+}
+
+void add_sea_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ShipArguments>();
+  auto* cmd = app.add_subcommand(
+      "sea", "Ship responses in irregular seas: significant amplitudes, zero-crossing periods and most probable maxima "
+             "for the case's [[sea_states]].");
+  cmd->add_option("CASE", args->case_file, "TOML ship case with [[sea_states]]")->required();
+  cmd->add_option("--out", args->outputs, "statistics CSV (default sea.csv; spectra go to <name>_spectra.csv)");
+  cmd->add_flag("--progress", args->progress, "show progress on stderr");
+  cmd->add_flag("--quiet", args->quiet, "print no tables");
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_sea(*args); }); });
+}
+
+}  // namespace seastrip::apps

@@ -1,0 +1,100 @@
+#pragma once
+/// \file
+/// TOML case files for `seastrip rao CASE.toml` and `seastrip sea CASE.toml`: a ship (hull,
+/// loading, mass), the strip-theory options and the conditions. Every key is documented in
+/// docs/user-guide.md ("Ship cases"); a complete example is examples/s175/s175.toml.
+///
+/// ```toml
+/// [hull]
+/// file = "s175.seaway"          # SEAWAY (.seaway) or native CSV (.csv, station,x,y,z); relative
+///                               # to the case file. Or: generator = "wigley" with model = "III"
+///                               # (Journee 1992), or length/beam/draft/alpha/depth; generator = "box"
+///                               # with length, beam, depth, bilge_radius.
+/// length = 175.0                # Lpp [m]: required for CSV, else taken from the file/generator
+/// stations = 41                 # stations of a generated hull
+///
+/// [loading]
+/// draft = 9.5                   # at midship [m above base]
+/// trim = 0.0                    # aft minus forward draft [m]
+/// kg = 9.52                     # [m above base]; or gm = 1.0 [m]
+/// lcg = 0.0                     # [m from midship, + forward]; default LCB
+/// mass = 24.0e6                 # [kg]; default the displacement
+/// roll_gyradius = 9.65          # [m]; default 0.35 B
+/// pitch_gyradius = 43.75        # [m]; default 0.25 Lpp
+/// yaw_gyradius = 43.75          # [m]; default 0.25 Lpp
+///
+/// [conditions]
+/// froude_numbers = [0.2]        # or speeds = [...] [m/s]; default [0]
+/// headings_deg = [180, 135, 90] # 180 = head seas
+/// omega = "0.2:1.6:60"          # wave frequencies START:STOP:COUNT [rad/s]; or omega = [...];
+///                               # or wave_length_ratio = "0.3:3.0:40" (lambda / Lpp)
+///
+/// [roll_damping]
+/// model = "ikeda"               # or "none"
+/// roll_amplitude_deg = 5.0      # linearisation amplitude when not iterating
+/// wave_amplitude = 0.0          # > 0: iterate the roll amplitude in waves of this amplitude [m]
+/// bilge_keel_breadth = 0.0      # [m]; 0 = none
+/// bilge_keel_x_aft = 0.0        # [m from midship]
+/// bilge_keel_x_fore = 0.0
+/// friction = true; eddy = true; lift = true; wave_speed_correction = true
+/// linear = 0.0                  # extra linear B44 [N m s/rad]
+/// kinematic_viscosity = 1.14e-6
+///
+/// [numerics]
+/// panels = 24; lid = true; transom_terms = false; excitation = "haskind" (or "direct")
+/// surge = true; surge_added_mass_fraction = 0.05; frequency_grid = 64
+///
+/// [environment]
+/// rho = 1025.0; g = 9.81
+///
+/// [[points]]                    # optional points for vertical motion / acceleration / relative motion
+/// name = "bow"; x = 80.0; y = 0.0; z = 2.0   # ship frame [m]
+///
+/// [external]                    # optional 6x6 matrices about the origin (surge..yaw)
+/// damping = [[...], ...]; stiffness = [[...], ...]
+///
+/// [[sea_states]]                # for `seastrip sea`
+/// name = "North Atlantic"; spectrum = "jonswap" (or "pierson-moskowitz", "bretschneider")
+/// hs = 4.0; tp = 10.0 (or tz = 7.8); gamma = 3.3; heading_deg = 180.0
+/// spreading = 0.0 (s of cos^2s; 0 long-crested); directions = 15; duration_h = 3.0
+/// froude_number = 0.2 (or speed = ...; default the first of [conditions])
+///
+/// [output]
+/// files = ["s175_rao.csv", "s175_rao.nc"]
+/// ```
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "seastrip/geometry/hull.hpp"
+#include "seastrip/strip/irregular.hpp"
+#include "seastrip/strip/seakeeping.hpp"
+
+namespace seastrip::io {
+
+struct ShipCase {
+  std::string source;
+  geometry::HullInput hull;
+  geometry::LoadingCondition loading;
+  std::optional<double> kg, gm, lcg, mass, roll_gyradius, pitch_gyradius, yaw_gyradius;
+  /// Ship speeds [m/s] (from speeds or froude_numbers = U / sqrt(g Lpp)); headings [deg].
+  std::vector<double> speeds, headings_deg, omega_values, wave_length_ratios;
+  std::optional<std::string> omega_range, wave_length_range;
+  strip::ShipRollDampingModel roll_damping;
+  strip::RollLinearisation linearisation;
+  strip::StripOptions options;
+  std::vector<strip::MotionPoint> points;
+  strip::ExternalTerms external;
+  std::vector<strip::SeaState> sea_states;
+  std::vector<std::string> output_files;
+};
+
+/// Reads a ship case; throws InputError with every problem found (file, line, key, rule).
+[[nodiscard]] ShipCase read_ship_case(const std::filesystem::path& path);
+/// Parses a ship case from text; relative file names are taken from `base_directory`.
+[[nodiscard]] ShipCase parse_ship_case(const std::string& text, const std::string& source,
+                                       const std::filesystem::path& base_directory);
+
+}  // namespace seastrip::io

@@ -1,0 +1,59 @@
+#pragma once
+/// \file
+/// Outputs of `seastrip rao` and `seastrip sea`, written atomically.
+///
+/// RAO CSV (long format, one row per valid (speed, heading, wave frequency)); columns:
+///   froude, speed, heading_deg, omega, omega_e, heave_amp, heave_phase_deg, pitch_amp,
+///   pitch_phase_deg, sway_amp, sway_phase_deg, roll_amp, roll_phase_deg, yaw_amp, yaw_phase_deg,
+///   surge_amp, surge_phase_deg, wave_number, wave_length_ratio, roll_amplitude_deg,
+///   B44_wave_zero_speed, B44_wave_speed_correction, B44_friction, B44_eddy, B44_lift,
+///   B44_bilge_keel_normal, B44_bilge_keel_hull_pressure, B44_user, roll_iterations,
+///   then per point <name>_vertical_amp, _vertical_phase_deg, _acceleration_amp,
+///   _relative_motion_amp, _relative_motion_phase_deg.
+/// Motions of G: surge, sway, heave per unit wave amplitude [m/m]; pitch, roll, yaw per wave
+/// slope k zeta_a [rad/rad]; phases in degrees relative to the incident crest at the origin,
+/// x(t) = amp cos(omega_e t + phase). B44 components are about G [N m s/rad].
+///
+/// RAO netCDF: dimensions speed, heading, omega, mode (1..6), motion_mode (1..6); A, B [speed,
+/// heading, omega, mode, motion_mode] about the origin; excitation, Froude-Krylov, diffraction
+/// (direct and Haskind) and RAOs (of G, per unit wave amplitude) as _re/_im [speed, heading,
+/// omega, mode]; omega_e and `valid` (1 computed, 0 rejected: |omega_e| too small, values NaN).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/strip/irregular.hpp"
+#include "seastrip/strip/seakeeping.hpp"
+
+namespace seastrip::io {
+
+/// Everything `seastrip rao` computed, for the writers.
+struct RaoRun {
+  std::string case_source;
+  std::string hull_title;
+  double length = 0.0;
+  double gravity = default_gravity;
+  double water_density = default_water_density;
+  geometry::Hydrostatics hydrostatics;
+  strip::MassProperties mass;
+  std::vector<double> speeds, headings_deg, omegas;
+  std::vector<strip::MotionPoint> points;
+  std::vector<strip::ConditionResult> results;  ///< index (speed * n_heading + heading) * n_omega + omega
+  std::string options_summary;
+};
+
+[[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points);
+void write_rao_csv(const std::filesystem::path& path, const RaoRun& run);
+void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run);
+
+/// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,
+/// spreading, speed, quantity, unit, significant_amplitude, zero_crossing_period,
+/// most_probable_maximum, duration_h, m0, m2, m4, roll_velocity_std.
+void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results);
+/// Response spectra per unit wave frequency: sea, omega, omega_e, wave_spectrum, then one column
+/// per response.
+void write_sea_spectra_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results);
+
+}  // namespace seastrip::io
