@@ -42,3 +42,6 @@ seastrip_test(validation_memory validation
 
 seastrip_test(validation_timedomain validation
   validation/timedomain_test.cpp)
+
+seastrip_test(validation_strip validation
+  validation/strip_wigley_journee1992_test.cpp)
