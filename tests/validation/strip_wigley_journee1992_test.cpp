@@ -87,7 +87,7 @@ TEST(WigleyJournee1992, HeaveAndPitchInHeadWaves) {
   ASSERT_FALSE(rows.empty());
   std::map<std::string, ShipModel> ships;
   auto table = output("wigley_head_waves.csv");
-  if (table) table << "model,Fn,lambda_over_L,measured_heave,computed_heave,measured_pitch,computed_pitch\n";
+  if (table.is_open()) table << "model,Fn,lambda_over_L,measured_heave,computed_heave,measured_pitch,computed_pitch\n";
   int heave_points = 0;
   for (const auto& row : rows) {
     const std::string model = row.at("model");
@@ -109,14 +109,14 @@ TEST(WigleyJournee1992, HeaveAndPitchInHeadWaves) {
     if (model == "III" && row.count("pitch_nd") && !row.at("pitch_nd").empty()) {
       EXPECT_NEAR(pitch / std::stod(row.at("pitch_nd")), 1.0, 0.15);
     }
-    if (table) {
+    if (table.is_open()) {
       table << model << ',' << fn << ',' << ratio << ',' << row.at("heave_nd") << ',' << heave << ','
             << (row.count("pitch_nd") ? row.at("pitch_nd") : "") << ',' << pitch << '\n';
     }
   }
   EXPECT_GE(heave_points, 14);
   // Computed curves for the plots.
-  if (auto curves = output("wigley_rao_curves.csv")) {
+  if (auto curves = output("wigley_rao_curves.csv"); curves.is_open()) {
     curves << "model,Fn,lambda_over_L,heave,pitch_2pi_over_L\n";
     for (const std::string model : {"III", "IV", "I"}) {
       if (!ships.count(model)) ships.emplace(model, wigley(model));
@@ -140,7 +140,7 @@ TEST(WigleyJournee1992, ForcedHeaveCoefficientsAtFroude03) {
   const double speed = 0.3 * std::sqrt(g * L);
   const double rho_volume = 1000.0 * 0.0780;
   auto table = output("wigley_forced_heave.csv");
-  if (table) table << "w_nd,measured_A33,computed_A33,measured_B33,computed_B33\n";
+  if (table.is_open()) table << "w_nd,measured_A33,computed_A33,measured_B33,computed_B33\n";
   for (const auto& row : read_csv("wigley_III_fn030_forced_heave_table2.csv")) {
     const double w_nd = std::stod(row.at("w_nd"));
     const double omega_e = w_nd / std::sqrt(L / g);
@@ -151,7 +151,7 @@ TEST(WigleyJournee1992, ForcedHeaveCoefficientsAtFroude03) {
     SCOPED_TRACE("w_nd " + row.at("w_nd"));
     EXPECT_NEAR(a33 / std::stod(row.at("A33_nd")), 1.0, 0.15);
     EXPECT_NEAR(b33 / std::stod(row.at("B33_nd")), 1.0, 0.15);
-    if (table) table << w_nd << ',' << row.at("A33_nd") << ',' << a33 << ',' << row.at("B33_nd") << ',' << b33 << '\n';
+    if (table.is_open()) table << w_nd << ',' << row.at("A33_nd") << ',' << a33 << ',' << row.at("B33_nd") << ',' << b33 << '\n';
   }
 }
 
@@ -162,7 +162,7 @@ TEST(WigleyJournee1992, WaveLoadsOnTheRestrainedModelAtFroude03) {
   EXPECT_NEAR(ship.restoring()(2, 2) / 6119.0, 1.0, 0.005);
   EXPECT_NEAR(ship.restoring()(4, 4) / 2874.0, 1.0, 0.005);
   auto table = output("wigley_wave_loads.csv");
-  if (table) table << "lambda_over_L,measured_X3,computed_X3,computed_X3_direct,measured_X5,computed_X5\n";
+  if (table.is_open()) table << "lambda_over_L,measured_X3,computed_X3,computed_X3_direct,measured_X5,computed_X5\n";
   for (const auto& row : read_csv("wigley_III_fn030_wave_loads_table6.csv")) {
     const double ratio = std::stod(row.at("lambda_over_L"));
     const double k = 2.0 * pi / (ratio * L);
@@ -174,14 +174,14 @@ TEST(WigleyJournee1992, WaveLoadsOnTheRestrainedModelAtFroude03) {
     EXPECT_NEAR(x3 / std::stod(row.at("X3_nd")), 1.0, 0.12);
     EXPECT_NEAR(x5 / std::stod(row.at("X5_nd")), 1.0, 0.12);
     EXPECT_NEAR(x3_direct / x3, 1.0, 0.02);  // Haskind = direct (issue 4: within 2 %)
-    if (table) table << ratio << ',' << row.at("X3_nd") << ',' << x3 << ',' << x3_direct << ',' << row.at("X5_nd") << ',' << x5 << '\n';
+    if (table.is_open()) table << ratio << ',' << row.at("X3_nd") << ',' << x3 << ',' << x3_direct << ',' << row.at("X5_nd") << ',' << x5 << '\n';
   }
 }
 
 TEST(WigleyJournee1992, PitchDampingIsReported) {
   const ShipModel ship = wigley("III");
   auto table = output("wigley_pitch_damping.csv");
-  if (table) table << "Fn,w_nd,measured_B55,computed_B55\n";
+  if (table.is_open()) table << "Fn,w_nd,measured_B55,computed_B55\n";
   for (const auto& row : read_csv("wigley_added_resistance_peaks_and_pitch_damping.csv")) {
     if (row.at("quantity") != "B55_nd") continue;
     const double fn = std::stod(row.at("Fn"));
@@ -190,7 +190,7 @@ TEST(WigleyJournee1992, PitchDampingIsReported) {
     const auto r = compute_hydrodynamics(ship, {{speed, 180.0, wave_frequency_for_encounter(omega_e, speed)}})[0];
     const double b55 = r.damping(4, 4) / (1000.0 * 0.0780 * L * L) * std::sqrt(L / g);
     EXPECT_GT(b55, 0.0);
-    if (table) table << fn << ',' << row.at("w_nd") << ',' << row.at("value") << ',' << b55 << '\n';
+    if (table.is_open()) table << fn << ',' << row.at("w_nd") << ',' << row.at("value") << ',' << b55 << '\n';
   }
 }
 
