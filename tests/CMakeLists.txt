@@ -25,7 +25,7 @@ seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
-  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp)
+  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

@@ -1,0 +1,108 @@
+// The ship commands end to end: `seastrip rao` writes the documented long-format CSV (issue 4),
+// `seastrip sea` the statistics, `seastrip hydrostatics` the GZ curve; bad cases list every error.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "seastrip/core/error.hpp"
+#include "seastrip/io/ship_case.hpp"
+
+namespace {
+
+using seastrip::testing::read;
+using seastrip::testing::run;
+using seastrip::testing::scratch;
+
+const std::string examples = SEASTRIP_SOURCE_DIR "/examples/";
+
+TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
+  const auto csv = scratch("wigley_rao.csv");
+  const auto nc = scratch("wigley_rao.nc");
+  const auto r = run(fmt::format("rao {}wigley-iii/wigley3.toml --quiet --out {} --out {}", examples, csv.string(), nc.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string text = read(csv);
+  EXPECT_EQ(text.rfind("froude,speed,heading_deg,omega,omega_e,heave_amp,heave_phase_deg,pitch_amp,pitch_phase_deg,"
+                       "sway_amp,sway_phase_deg,roll_amp,roll_phase_deg,yaw_amp,yaw_phase_deg,",
+                       0),
+            0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 * 26);  // 2 speeds x 1 heading x 26 wave lengths
+  EXPECT_TRUE(std::filesystem::exists(nc));
+}
+
+TEST(SeaCli, WritesStatisticsAndSpectra) {
+  const std::string case_text = R"(
+[hull]
+generator = "wigley"
+model = "IV"
+stations = 21
+[loading]
+draft = 0.1875
+kg = 0.15
+pitch_gyradius = 0.75
+[numerics]
+panels = 12
+[environment]
+rho = 1000.0
+[[sea_states]]
+name = "oblique"
+hs = 0.05
+tp = 1.6
+heading_deg = 150.0
+spreading = 1.0
+directions = 5
+froude_number = 0.1
+)";
+  const auto case_path = scratch("sea.toml");
+  std::ofstream(case_path) << case_text;
+  const auto out = scratch("sea.csv");
+  const auto r = run(fmt::format("sea {} --quiet --out {}", case_path.string(), out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string text = read(out);
+  EXPECT_NE(text.find("oblique,jonswap,0.05,1.6,150,1,"), std::string::npos);
+  EXPECT_NE(text.find(",heave,m,"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(scratch("sea_spectra.csv")));
+}
+
+TEST(HydrostaticsCli, PrintsTheTableAndWritesTheGzCurve) {
+  const auto out = scratch("gz.csv");
+  const auto r = run(fmt::format("hydrostatics {}s175/s175.toml --heel 0:30:4 --out {}", examples, out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("block coefficient Cb"), std::string::npos);
+  const std::string gz = read(out);
+  EXPECT_EQ(std::count(gz.begin(), gz.end(), '\n'), 5);
+}
+
+TEST(ShipCase, EveryProblemIsReportedWithItsLine) {
+  const std::string text = R"(
+[hull]
+generator = "wigley"
+model = "V"
+[loading]
+draft = -1.0
+kg = 0.1
+gm = 0.02
+[conditions]
+froude_numbers = [-0.1]
+colour = "red"
+[numerics]
+excitation = "guess"
+)";
+  try {
+    (void)seastrip::io::parse_ship_case(text, "bad.toml", ".");
+    FAIL() << "expected InputError";
+  } catch (const seastrip::InputError& error) {
+    std::string all;
+    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
+    EXPECT_NE(all.find("model"), std::string::npos) << all;
+    EXPECT_NE(all.find("give kg or gm, not both"), std::string::npos) << all;
+    EXPECT_NE(all.find("bad.toml:10"), std::string::npos) << all;  // froude_numbers < 0
+    EXPECT_NE(all.find("conditions.colour"), std::string::npos) << all;
+    EXPECT_NE(all.find("numerics.excitation"), std::string::npos) << all;
+  }
+  const auto r = run("rao /nonexistent/case.toml");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("cannot open the case file"), std::string::npos);
+}
+
+}  // namespace
