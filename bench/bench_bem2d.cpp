@@ -28,7 +28,7 @@ void BM_SectionFrequency(benchmark::State& state) {
   const bem2d::SectionSolver solver(geometry::Section::lewis(20.0, 8.0, 0.95), options);
   double omega = 0.6;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.solve({omega, {90.0}, {}}));
+    benchmark::DoNotOptimize(solver.solve({omega, {90.0}, {}, {}}));
     omega += 1e-6;
   }
   state.counters["hull_panels"] = static_cast<double>(solver.hull_panels().size());

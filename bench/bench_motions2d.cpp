@@ -30,13 +30,13 @@ const BoxCase& box() {
 
 void BM_SectionFrequencyBaseline(benchmark::State& state) {
   const auto& c = box();
-  for (auto _ : state) benchmark::DoNotOptimize(c.solver.solve({c.roll_resonance, {90.0}, {}}));
+  for (auto _ : state) benchmark::DoNotOptimize(c.solver.solve({c.roll_resonance, {90.0}, {}, {}}));
 }
 BENCHMARK(BM_SectionFrequencyBaseline)->Unit(benchmark::kMillisecond);
 
 void BM_MotionsAtRollResonance(benchmark::State& state) {
   const auto& c = box();
-  const auto hydro = c.solver.solve({c.roll_resonance, {90.0}, {}});
+  const auto hydro = c.solver.solve({c.roll_resonance, {90.0}, {}, {}});
   motions2d::MotionOptions options;
   if (state.range(0) == 0) options.roll_damping.kind = roll::RollDampingModel::Kind::none;
   int iterations = 0;

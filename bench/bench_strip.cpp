@@ -47,7 +47,7 @@ void BM_MidshipSectionFrequency(benchmark::State& state) {
   const auto& mid = ship.stations()[ship.stations().size() / 2];
   double omega = 0.6;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(mid.solver->solve({omega, {180.0}, {}}));
+    benchmark::DoNotOptimize(mid.solver->solve({omega, {180.0}, {}, {}}));
     omega += 1e-6;
   }
 }

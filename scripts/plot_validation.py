@@ -15,8 +15,14 @@
 6. docs/validation/triangle_transfer_functions.png (+ .csv): positive and negative heave and roll
    amplitudes of the triangle per wave amplitude, linear and non-linear, at 1, 2 and 3 cm (the
    thesis' figures 6.x), from `seastrip simulate2d` runs.
+7. docs/validation/wigley_journee1992.png: strip-theory heave and pitch of the Wigley hulls in
+   head waves and the Fn 0.3 coefficients and wave loads against Journee (1992)
+   (../shared/validation/wigley-journee1992), from tests/validation/strip_wigley_journee1992_test.cpp.
+8. docs/validation/s175_rao.png: `seastrip rao examples/s175/s175.toml` (Fn 0.2, five headings),
+   and the beam-sea roll RAO with wave damping only and with the Ikeda ship components.
 
-Usage: scripts/plot_validation.py [--build build/release] [--shared ../shared]
+Usage: scripts/plot_validation.py [--build build/release] [--shared ../shared] [--only NAME ...]
+(NAME: vugts ikeda motions memory timedomain transfer wigley s175)
 """
 import argparse
 import csv
@@ -48,14 +54,17 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--build", default=os.path.join(ROOT, "build/release"))
     parser.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
+    parser.add_argument("--only", nargs="*", default=None, help="make only these plots")
     args = parser.parse_args()
     args.seastrip = os.path.join(args.build, "apps/seastrip")
-    plot_vugts(args, os.path.join(ROOT, "docs/validation/vugts1968_semicircle.png"))
-    plot_ikeda(args, os.path.join(ROOT, "docs/validation/ikeda1978_eddy.png"))
-    plot_motions(args, os.path.join(ROOT, "docs/validation/motions2d_rao.png"))
-    plot_memory(args, os.path.join(ROOT, "docs/validation/memory_kernels.png"))
-    plot_time_vs_frequency(args, os.path.join(ROOT, "docs/validation/timedomain_vs_fd.png"))
-    plot_transfer_functions(args, os.path.join(ROOT, "docs/validation/triangle_transfer_functions.png"))
+    plots = [("vugts", plot_vugts, "vugts1968_semicircle.png"), ("ikeda", plot_ikeda, "ikeda1978_eddy.png"),
+             ("motions", plot_motions, "motions2d_rao.png"), ("memory", plot_memory, "memory_kernels.png"),
+             ("timedomain", plot_time_vs_frequency, "timedomain_vs_fd.png"),
+             ("transfer", plot_transfer_functions, "triangle_transfer_functions.png"),
+             ("wigley", plot_wigley, "wigley_journee1992.png"), ("s175", plot_s175, "s175_rao.png")]
+    for name, function, png in plots:
+        if args.only is None or name in args.only:
+            function(args, os.path.join(ROOT, "docs/validation", png))
 
 
 def plot_vugts(args, out):
@@ -359,3 +368,110 @@ def plot_transfer_functions(args, out):
 
 if __name__ == "__main__":
     main()
+
+
+def plot_wigley(args, out):
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, SEASTRIP_VALIDATION_OUTPUT=tmp)
+        subprocess.run([os.path.join(args.build, "tests/validation_strip"), "--gtest_filter=WigleyJournee1992.*"],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        points = read_rows(os.path.join(tmp, "wigley_head_waves.csv"))
+        curves = read_rows(os.path.join(tmp, "wigley_rao_curves.csv"))
+        heave_coefficients = read_rows(os.path.join(tmp, "wigley_forced_heave.csv"))
+        loads = read_rows(os.path.join(tmp, "wigley_wave_loads.csv"))
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    styles = {"0.0": "C0", "0.2": "C1", "0.3": "C2"}
+    for model, column in (("III", 0), ("IV", 1)):
+        for quantity, row, label in (("heave", 0, "heave / zeta_a"), ("pitch", 1, "pitch / (2 pi zeta_a / L)")):
+            ax = axes[row][column]
+            for fn, colour in styles.items():
+                xs = [float(c["lambda_over_L"]) for c in curves if c["model"] == model and float(c["Fn"]) == float(fn)]
+                key = "heave" if quantity == "heave" else "pitch_2pi_over_L"
+                ys = [float(c[key]) for c in curves if c["model"] == model and float(c["Fn"]) == float(fn)]
+                if not xs:
+                    continue
+                ax.plot(xs, ys, colour, label=f"seastrip Fn {fn}")
+                measured = [(float(p["lambda_over_L"]), float(p[f"measured_{quantity}"])) for p in points
+                            if p["model"] == model and float(p["Fn"]) == float(fn) and p[f"measured_{quantity}"]]
+                if measured:
+                    ax.plot(*zip(*measured), "o", color=colour, mfc="none", label=f"Journee (1992) Fn {fn}")
+            ax.set_title(f"Wigley {model}, head waves: {quantity}")
+            ax.set_xlabel("lambda / L")
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+            ax.legend(fontsize=7)
+    ax = axes[0][2]
+    w = [float(r["w_nd"]) for r in heave_coefficients]
+    ax.plot(w, [float(r["computed_A33"]) for r in heave_coefficients], "C0-", label="A33 seastrip")
+    ax.plot(w, [float(r["measured_A33"]) for r in heave_coefficients], "C0o", mfc="none", label="A33 Journee")
+    ax.plot(w, [float(r["computed_B33"]) for r in heave_coefficients], "C3-", label="B33 seastrip")
+    ax.plot(w, [float(r["measured_B33"]) for r in heave_coefficients], "C3s", mfc="none", label="B33 Journee")
+    ax.set_title("Wigley III, Fn 0.3: forced heave")
+    ax.set_xlabel("omega_e sqrt(L/g)")
+    ax.set_ylabel("A33/(rho V), B33/(rho V) sqrt(L/g)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax = axes[1][2]
+    lam = [float(r["lambda_over_L"]) for r in loads]
+    ax.plot(lam, [float(r["computed_X3"]) for r in loads], "C0-", label="X3 seastrip (Haskind)")
+    ax.plot(lam, [float(r["computed_X3_direct"]) for r in loads], "C0--", label="X3 seastrip (direct)")
+    ax.plot(lam, [float(r["measured_X3"]) for r in loads], "C0o", mfc="none", label="X3 Journee")
+    ax.plot(lam, [float(r["computed_X5"]) for r in loads], "C3-", label="X5 seastrip")
+    ax.plot(lam, [float(r["measured_X5"]) for r in loads], "C3s", mfc="none", label="X5 Journee")
+    ax.set_title("Wigley III, Fn 0.3: wave loads (restrained)")
+    ax.set_xlabel("lambda / L")
+    ax.set_ylabel("|X3|/(C33 zeta), |X5|/(k C55 zeta)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
+
+def run_rao(seastrip, case_path, tmp, name, replace=None):
+    text = open(case_path).read()
+    for old, new in (replace or {}).items():
+        text = text.replace(old, new)
+    case = os.path.join(tmp, name + ".toml")
+    with open(case, "w") as handle:
+        handle.write(text.replace('file = "s175.seaway"', 'file = "%s"' % os.path.join(ROOT, "examples/s175/s175.seaway")))
+    result = os.path.join(tmp, name + ".csv")
+    subprocess.run([seastrip, "rao", case, "--quiet", "--out", result], check=True, stderr=subprocess.DEVNULL)
+    return read_rows(result)
+
+
+def plot_s175(args, out):
+    case = os.path.join(ROOT, "examples/s175/s175.toml")
+    with tempfile.TemporaryDirectory() as tmp:
+        rows = run_rao(args.seastrip, case, tmp, "ikeda")
+        beam = {"headings_deg = [180.0, 135.0, 90.0, 45.0, 0.0]": "headings_deg = [90.0]",
+                'omega = "0.20:1.30:45"': 'omega = "0.20:0.60:161"'}
+        beam_ikeda = run_rao(args.seastrip, case, tmp, "beam_ikeda", beam)
+        beam_none = run_rao(args.seastrip, case, tmp, "beam_none", dict(beam, **{'model = "ikeda"': 'model = "none"'}))
+        beam_zero = run_rao(args.seastrip, case, tmp, "beam_zero", dict(beam, **{"froude_numbers = [0.2]": "froude_numbers = [0.0]"}))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    for heading in sorted({float(r["heading_deg"]) for r in rows}, reverse=True):
+        sel = [r for r in rows if float(r["heading_deg"]) == heading]
+        lam = [float(r["wave_length_ratio"]) for r in sel]
+        axes[0].plot(lam, [float(r["heave_amp"]) for r in sel], label=f"{heading:g} deg")
+        axes[1].plot(lam, [float(r["pitch_amp"]) for r in sel], label=f"{heading:g} deg")
+    for ax, name in ((axes[0], "heave / zeta_a"), (axes[1], "pitch / (k zeta_a)")):
+        ax.set_xlabel("lambda / Lpp")
+        ax.set_ylabel(name)
+        ax.set_xlim(0, 3)
+        ax.set_title(f"S-175, Fn 0.2: {name.split()[0]}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    ax = axes[2]
+    for data, label in ((beam_none, "Fn 0.2, wave damping only"), (beam_ikeda, "Fn 0.2, + Ikeda (1 m waves)"),
+                        (beam_zero, "Fn 0, + Ikeda (1 m waves)")):
+        ax.plot([float(r["omega"]) for r in data], [float(r["roll_amp"]) for r in data], label=label)
+    ax.set_yscale("log")
+    ax.set_xlabel("omega [rad/s]")
+    ax.set_ylabel("roll / (k zeta_a)")
+    ax.set_title("S-175 beam seas: roll")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)

@@ -139,8 +139,8 @@ TEST(Bem2dIdentities, ConvergenceWhenThePanelCountDoubles) {
     const bem2d::SectionSolver fine_solver(shape.section, fine);
     const double beam = coarse_solver.section_properties().waterline_beam;
     const double omega = 0.8 / std::sqrt(beam / (2.0 * g));
-    const auto coarse = coarse_solver.solve({omega, {90.0}, {}});
-    const auto fine_result = fine_solver.solve({omega, {90.0}, {}});
+    const auto coarse = coarse_solver.solve({omega, {90.0}, {}, {}});
+    const auto fine_result = fine_solver.solve({omega, {90.0}, {}, {}});
     const auto a_coarse = coarse_solver.infinite_frequency_added_mass();
     const auto a_fine = fine_solver.infinite_frequency_added_mass();
     const double draft = coarse_solver.section_properties().draft;

@@ -66,17 +66,17 @@ TEST(TriangleCylinder, NaturalFrequenciesAreSelfConsistent) {
   const auto model = motions2d::SectionMotionModel::build(section, triangle_body(), fresh_water, g, {0.0, 0.0});
   const auto natural = motions2d::natural_frequencies(solver, model);
   // Heave: omega_n^2 (m + a33(omega_n)) = c33 with a33 at omega_n itself.
-  const auto at_heave = solver.solve({natural.heave, {90.0}, {}});
+  const auto at_heave = solver.solve({natural.heave, {90.0}, {}, {}});
   EXPECT_NEAR(natural.heave * natural.heave * (model.mass(1, 1) + at_heave.added_mass(1, 1)) / model.restoring(1, 1),
               1.0, 1e-8);
   // Roll with free sway: omega^2 = c44 / (I44 + a44 - (m24 + a24)^2 / (m + a22)) (sway eliminated).
-  const auto at_roll = solver.solve({natural.roll, {90.0}, {}});
+  const auto at_roll = solver.solve({natural.roll, {90.0}, {}, {}});
   const Eigen::Matrix3d inertia = model.mass + at_roll.added_mass;
   const double effective = inertia(2, 2) - inertia(0, 2) * inertia(2, 0) / inertia(0, 0);
   EXPECT_NEAR(natural.roll * natural.roll * effective / model.restoring(2, 2), 1.0, 1e-6);
   // And the full solution agrees: the heave motion lags its excitation by 90 deg at omega_n.
   auto heave_lag_deg = [&](double omega) {
-    const auto hydro = solver.solve({omega, {90.0}, {}});
+    const auto hydro = solver.solve({omega, {90.0}, {}, {}});
     motions2d::MotionOptions options;
     const auto r = motions2d::solve_motions(hydro, 0, model, options);
     return std::arg(r.rao(1) / hydro.excitation[0].total(1)) * 180.0 / pi;
@@ -96,7 +96,7 @@ TEST(TriangleCylinder, LongWavesTheBodyFollowsTheWave) {
   const auto natural = motions2d::natural_frequencies(solver, model);
   double previous_roll_error = 1.0;
   for (double omega : {1.0, 0.5, 0.25}) {
-    const auto hydro = solver.solve({omega, {90.0}, {}});
+    const auto hydro = solver.solve({omega, {90.0}, {}, {}});
     motions2d::MotionOptions options;
     options.wave_amplitude = 0.03;
     const auto r = motions2d::solve_motions(hydro, 0, model, options);
@@ -127,8 +127,8 @@ TEST(TriangleCylinder, MotionsDoNotDependOnTheReferencePoint) {
   motions2d::MotionOptions options;
   options.wave_amplitude = 0.02;
   for (double omega : {3.77, 5.4, 7.0, 8.8}) {
-    const auto a = motions2d::solve_motions(solver_first.solve({omega, {90.0}, {}}), 0, model_first, options);
-    const auto b = motions2d::solve_motions(solver_second.solve({omega, {90.0}, {}}), 0, model_second, options);
+    const auto a = motions2d::solve_motions(solver_first.solve({omega, {90.0}, {}, {}}), 0, model_first, options);
+    const auto b = motions2d::solve_motions(solver_second.solve({omega, {90.0}, {}, {}}), 0, model_second, options);
     const Eigen::Vector3cd ga = of_g(a.rao, first);
     const Eigen::Vector3cd gb = of_g(b.rao, second);
     for (int k = 0; k < 3; ++k) {
@@ -156,7 +156,7 @@ TEST(EquivalentLinearisation, ConvergesWhereViscousDampingDominatesTheRollPeak) 
   int most_iterations = 0;
   for (int i = 0; i <= 40; ++i) {
     const double omega = natural.roll * (0.8 + 0.4 * i / 40.0);
-    const auto hydro = solver.solve({omega, {90.0}, {}});
+    const auto hydro = solver.solve({omega, {90.0}, {}, {}});
     const auto r = motions2d::solve_motions(hydro, 0, model, viscous);
     peak_viscous = std::max(peak_viscous, std::abs(r.rao(2)) / hydro.wave_number);
     peak_wave_only = std::max(peak_wave_only,

@@ -59,7 +59,7 @@ Eigen::Vector3cd frequency_domain(const Body& m, double omega, const motions2d::
   options.water_density = rho;
   options.reference_point = m.body.centre_of_gravity;
   const bem2d::SectionSolver solver(m.section, options);
-  const auto hydro = solver.solve({omega, {90.0}, {}});
+  const auto hydro = solver.solve({omega, {90.0}, {}, {}});
   const auto fd_model = motions2d::SectionMotionModel::build(m.section, m.body, rho, g, m.body.centre_of_gravity);
   return motions2d::solve_motions(hydro, 0, fd_model, motion).rao * motion.wave_amplitude;
 }
@@ -193,7 +193,7 @@ TEST(TimeDomain, FreeDecayPeriodsAndDecrements) {
       ASSERT_GE(crossings.size(), 4u);
       ASSERT_GE(peaks.size(), 3u);
       const double period = (crossings[3] - crossings[1]) / 2.0;
-      const auto hydro = solver.solve({omega_n, {90.0}, {}});
+      const auto hydro = solver.solve({omega_n, {90.0}, {}, {}});
       const Eigen::Matrix3d inertia = fd_model.mass + hydro.added_mass;
       Eigen::Vector3d shape = Eigen::Vector3d::Unit(mode);
       if (mode == 2) shape(0) = -inertia(0, 2) / inertia(0, 0);  // free sway follows the roll

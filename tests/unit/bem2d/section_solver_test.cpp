@@ -52,8 +52,8 @@ TEST(SectionSolver, SymmetricHalfAgreesWithFullContour) {
   const auto a_full = full_solver.infinite_frequency_added_mass();
   EXPECT_NEAR(a_half(heave, heave), a_full(heave, heave), 1e-9 * a_full(heave, heave));
   EXPECT_NEAR(a_half(roll, roll), a_full(roll, roll), 1e-9 * a_full(roll, roll));
-  const auto r_half = half_solver.solve({2.5, {90.0, 30.0}, {}});
-  const auto r_full = full_solver.solve({2.5, {90.0, 30.0}, {}});
+  const auto r_half = half_solver.solve({2.5, {90.0, 30.0}, {}, {}});
+  const auto r_full = full_solver.solve({2.5, {90.0, 30.0}, {}, {}});
   for (int k = 0; k < 3; ++k) {
     EXPECT_NEAR(r_half.added_mass(k, k), r_full.added_mass(k, k), 1e-8 * std::abs(r_full.added_mass(k, k))) << k;
     EXPECT_NEAR(r_half.damping(k, k), r_full.damping(k, k), 1e-8 * r_full.damping(k, k)) << k;
@@ -74,7 +74,7 @@ TEST(SectionSolver, LowFrequencyExcitationFollowsTheConventions) {
   const SectionSolver solver(section, coarse(24));
   const double omega = 0.05;  // k B = 5e-4: inertia and diffraction are negligible
   const double k = omega * omega / 9.81;
-  const auto r = solver.solve({omega, {90.0}, {}});
+  const auto r = solver.solve({omega, {90.0}, {}, {}});
   const auto& f = r.excitation[0];
   EXPECT_NEAR(std::abs(f.total(heave)), 1025.0 * 9.81 * 2.0, 0.01 * 1025.0 * 9.81 * 2.0);
   EXPECT_NEAR(std::arg(f.total(heave)), 0.0, 0.02);
@@ -98,8 +98,8 @@ TEST(SectionSolver, ShiftedSectionAboutShiftedReferenceGivesTheSameCoefficients)
   const SectionSolver shifted_solver(shifted, options);
   const double omega = 3.0;
   const double k = omega * omega / 9.81;
-  const auto r0 = base_solver.solve({omega, {90.0}, {}});
-  const auto r1 = shifted_solver.solve({omega, {90.0}, {}});
+  const auto r0 = base_solver.solve({omega, {90.0}, {}, {}});
+  const auto r1 = shifted_solver.solve({omega, {90.0}, {}, {}});
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       const double scale = std::sqrt(std::abs(r0.added_mass(i, i) * r0.added_mass(j, j)));
@@ -117,7 +117,7 @@ TEST(SectionSolver, DampingMatrixIsPositiveSemiDefinite) {
   // leave on two sides only), so its smallest eigenvalue is zero up to discretisation error.
   const SectionSolver solver(asymmetric_chine(), coarse(48));
   for (double omega : {1.0, 3.0, 6.0}) {
-    const auto r = solver.solve({omega, {90.0}, {}});
+    const auto r = solver.solve({omega, {90.0}, {}, {}});
     const Eigen::Matrix3d symmetric_part = 0.5 * (r.damping + r.damping.transpose());
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(symmetric_part);
     EXPECT_GE(eigen.eigenvalues().minCoeff(), -1e-4 * eigen.eigenvalues().maxCoeff()) << omega;
@@ -131,7 +131,7 @@ TEST(SectionSolver, RadiatedElevationTendsToTheFarFieldWave) {
   const double omega = 3.0;
   const double k = omega * omega / 9.81;
   const double y = 40.0;
-  const auto r = solver.solve({omega, {90.0}, {y, -y}});
+  const auto r = solver.solve({omega, {90.0}, {y, -y}, {}});
   for (int mode : {sway, heave}) {
     // e^{+i omega t}: elevation ~ A e^{-i k |y|}
     const auto port = r.radiated_elevation(0, mode) * std::polar(1.0, k * y);
@@ -146,9 +146,9 @@ TEST(SectionSolver, RadiatedElevationTendsToTheFarFieldWave) {
 
 TEST(SectionSolver, RejectsBadRequestsClearly) {
   const SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), coarse(12));
-  EXPECT_THROW((void)solver.solve({0.0, {90.0}, {}}), InputError);
-  EXPECT_THROW((void)solver.solve({-1.0, {90.0}, {}}), InputError);
-  EXPECT_THROW((void)solver.solve({1.0, {90.0}, {0.5}}), InputError);  // inside the body
+  EXPECT_THROW((void)solver.solve({0.0, {90.0}, {}, {}}), InputError);
+  EXPECT_THROW((void)solver.solve({-1.0, {90.0}, {}, {}}), InputError);
+  EXPECT_THROW((void)solver.solve({1.0, {90.0}, {0.5}, {}}), InputError);  // inside the body
   SolverOptions bad;
   bad.water_density = -1.0;
   bad.gravity = 0.0;

@@ -27,8 +27,8 @@ TEST(BeamSeaMotions, RollDampingAboutAnotherAxis) {
   about_o.water_density = rho;
   bem2d::SolverOptions about_g = about_o;
   about_g.reference_point = g_point;
-  const auto o = bem2d::SectionSolver(section, about_o).solve({6.0, {90.0}, {}});
-  const auto at_g = bem2d::SectionSolver(section, about_g).solve({6.0, {90.0}, {}});
+  const auto o = bem2d::SectionSolver(section, about_o).solve({6.0, {90.0}, {}, {}});
+  const auto at_g = bem2d::SectionSolver(section, about_g).solve({6.0, {90.0}, {}, {}});
   EXPECT_NEAR(motions2d::roll_damping_about(o.damping, {0.0, 0.0}, g_point), at_g.damping(2, 2),
               1e-9 * std::abs(at_g.damping(2, 2)));
 }
@@ -43,7 +43,7 @@ TEST(BeamSeaMotions, EquivalentLinearAmplitudeIsAFixedPoint) {
   const auto model = motions2d::SectionMotionModel::build(section, body, rho, g, {0.0, 0.0});
   motions2d::MotionOptions motion;
   motion.wave_amplitude = 0.01;
-  const auto hydro = solver.solve({motions2d::natural_frequencies(solver, model).roll, {90.0}, {}});
+  const auto hydro = solver.solve({motions2d::natural_frequencies(solver, model).roll, {90.0}, {}, {}});
   const auto result = motions2d::solve_motions(hydro, 0, model, motion);
   ASSERT_GT(result.roll_amplitude, 0.0);
   EXPECT_GT(result.roll_damping.eddy, 0.0);

@@ -47,7 +47,7 @@ motions2d::Response respond(const geometry::Section& section, Point2 reference, 
   const bem2d::SectionSolver solver(section, options);
   const auto props = solver.section_properties();
   const auto body = SectionBody::freely_floating(props, rho, z_g, 0.1);
-  const auto hydro = solver.solve({omega, {90.0}, {}});
+  const auto hydro = solver.solve({omega, {90.0}, {}, {}});
   return motions2d::solve_response(hydro, 0, motions2d::mass_matrix(body, reference),
                                    motions2d::hydrostatic_restoring(props, body, rho, g, reference));
 }
@@ -88,12 +88,12 @@ TEST(SectionBody, UndampedHeaveResonanceIsAtSqrtOfStiffnessOverMass) {
   // Self-consistent omega_n = sqrt(c33 / (m + a33(omega_n))) by fixed-point iteration.
   double omega = std::sqrt(restoring(1, 1) / body.mass);
   for (int k = 0; k < 50; ++k) {
-    const auto hydro = solver.solve({omega, {90.0}, {}});
+    const auto hydro = solver.solve({omega, {90.0}, {}, {}});
     omega = std::sqrt(restoring(1, 1) / (body.mass + hydro.added_mass(1, 1)));
   }
   // Without damping the heave response is unbounded there and finite 3 % away.
   const auto undamped = [&](double w) {
-    const auto hydro = solver.solve({w, {90.0}, {}});
+    const auto hydro = solver.solve({w, {90.0}, {}, {}});
     return std::abs(motions2d::solve_response(hydro, 0, mass, restoring, -hydro.damping).motion(1));
   };
   EXPECT_GT(undamped(omega), 100.0 * undamped(1.03 * omega));

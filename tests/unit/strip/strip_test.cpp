@@ -41,7 +41,7 @@ TEST(StripCoefficients, SpeedTermsAreThoseOfSalvesenTuckFaltinsenTable1) {
   double a33 = 0, b33 = 0, xa33 = 0, xb33 = 0, x2a33 = 0, x2b33 = 0, a22 = 0, b22 = 0, xa22 = 0, xb22 = 0, x2a22 = 0,
          x2b22 = 0, a24 = 0, b24 = 0, xa24 = 0, xb24 = 0;
   for (const auto& st : ship.stations()) {
-    auto r = st.solver->solve({omega, {90.0}, {}});
+    auto r = st.solver->solve({omega, {90.0}, {}, {}});
     // The section's a24 and a42 agree only to the BEM's discretisation error; symmetrise so that
     // this test checks the strip assembly alone (section symmetry is tested in bem2d).
     r.added_mass = 0.5 * (r.added_mass + r.added_mass.transpose()).eval();
@@ -188,12 +188,23 @@ TEST(StripTheory, ViscousRollDampingLowersTheBeamSeaRollPeakAndGrowsWithSpeed) {
     const double a44_g = r.added_mass(3, 3) + 2.0 * zg * r.added_mass(1, 3) + zg * zg * r.added_mass(1, 1);
     omega_n = std::sqrt(1025.0 * default_gravity * h.volume * 1.0 / (inertia_g + a44_g));
   }
+  // The undamped peak is sharp (wave damping ~0.05 % of critical): compare the peaks of a fine
+  // scan around the estimate, one hydrodynamic pass, motions solved with and without Ikeda.
+  std::vector<WaveCondition> scan;
+  for (int i = 0; i < 41; ++i) scan.push_back({0.0, 90.0, omega_n * (0.92 + 0.16 * i / 40.0)});
+  auto inviscid = compute_hydrodynamics(s175, scan);
+  auto viscous = inviscid;
   ShipRollDampingModel none;
   none.kind = ShipRollDampingModel::Kind::none;
-  const auto inviscid = solve_conditions(s175, {{0.0, 90.0, omega_n}}, none, {})[0];
-  const auto viscous = solve_conditions(s175, {{0.0, 90.0, omega_n}}, {}, {})[0];
-  EXPECT_LT(std::abs(viscous.motions_at_g(3)), 0.7 * std::abs(inviscid.motions_at_g(3)));
-  EXPECT_GT(viscous.roll_damping.added(), 0.0);
+  solve_motions(s175, inviscid, none, {});
+  solve_motions(s175, viscous, {}, {});
+  double peak_inviscid = 0.0, peak_viscous = 0.0;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    peak_inviscid = std::max(peak_inviscid, std::abs(inviscid[i].motions_at_g(3)));
+    peak_viscous = std::max(peak_viscous, std::abs(viscous[i].motions_at_g(3)));
+    EXPECT_GT(viscous[i].roll_damping.added(), 0.0);
+  }
+  EXPECT_LT(peak_viscous, 0.7 * peak_inviscid);
   const ShipModel ship = wigley("IV");
   // Ikeda's speed effects: friction grows as (1 + 4.1 U/(omega L)), eddy falls, lift appears.
   const ShipRollDampingModel ikeda;
