@@ -3,19 +3,23 @@
 # compare runs by the ratios printed at the end, each against a baseline of the same program run:
 # bench_bem2d against BM_ScaledE1 (one e^z E1(z)), bench_motions2d against
 # BM_SectionFrequencyBaseline (one BEM frequency of the same section), bench_timedomain against
-# BM_WettedSectionForces (one clipping + pressure integration of the section).
+# BM_WettedSectionForces (one clipping + pressure integration of the section), bench_strip
+# against BM_MidshipSectionFrequency (one 2D frequency of the S-175 midship section); the
+# bench_strip end-to-end runs use all OpenMP threads (the issue-4 target is < 2 s on 2 cores).
 # Usage: scripts/bench.sh [extra google-benchmark flags, e.g. --benchmark_filter=Section]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain >/dev/null
+cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain bench_strip >/dev/null
 for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline \
-               bench_timedomain:BM_WettedSectionForces; do
+               bench_timedomain:BM_WettedSectionForces bench_strip:BM_MidshipSectionFrequency; do
   name=${program%%:*}
   baseline=${program##*:}
   out=$(mktemp)
-  # One thread: the figures are per core. OpenMP is only used by solve_all, not in these loops.
-  OMP_NUM_THREADS=1 "./build/release/bench/$name" --benchmark_format=json --benchmark_out="$out" \
+  # One thread (figures per core) except bench_strip, whose target is stated for 2 cores.
+  threads=1
+  if [ "$name" = bench_strip ]; then threads=${OMP_NUM_THREADS:-2}; fi
+  OMP_NUM_THREADS=$threads "./build/release/bench/$name" --benchmark_format=json --benchmark_out="$out" \
     --benchmark_out_format=json --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@" >/dev/null
   python3 - "$out" "$name" "$baseline" <<'PY'
 import json, sys

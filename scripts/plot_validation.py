@@ -366,9 +366,6 @@ def plot_transfer_functions(args, out):
     print(f"wrote {out}")
 
 
-if __name__ == "__main__":
-    main()
-
 
 def plot_wigley(args, out):
     with tempfile.TemporaryDirectory() as tmp:
@@ -475,3 +472,7 @@ def plot_s175(args, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
