@@ -182,12 +182,19 @@ int run_rao(const ShipArguments& args) {
                                     input.linearisation.wave_amplitude > 0.0
                                         ? fmt::format("iterated in waves of {:g} m", input.linearisation.wave_amplitude)
                                         : fmt::format("linearised at {:g} deg", input.linearisation.roll_amplitude * 180.0 / pi));
-  std::size_t rejected = 0;
+  std::size_t rejected = 0, warned = 0;
+  const std::string* first_warning = nullptr;
   for (const auto& r : run.results) {
     if (!r.valid) {
       ++rejected;
       fmt::print(stderr, "warning: {}\n", r.message);
+    } else if (!r.message.empty()) {
+      if (warned++ == 0) first_warning = &r.message;
     }
+  }
+  if (warned > 0) {
+    fmt::print(stderr, "warning: {} of {} conditions used section results with physics warnings, e.g. {}\n", warned,
+               run.results.size(), *first_warning);
   }
   if (!args.quiet) {
     const std::size_t nw = omegas.size();

@@ -607,7 +607,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   if (max_panel_length_ > wavelength / 8.0) {
     result.warnings.push_back(fmt::format(
         "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
-        "results are inaccurate, increase --panels",
+        "results are inaccurate, increase the panel count (--panels, numerics.panels)",
         omega, max_panel_length_, wavelength));
   }
   if (!options_.remove_irregular_frequencies) {
@@ -635,7 +635,7 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   for (long f = 0; f < count; ++f) {
     const auto index = static_cast<std::size_t>(f);
     try {
-      results[index] = solve({omegas[index], headings_deg, elevation_points_y});
+      results[index] = solve({omegas[index], headings_deg, elevation_points_y, {}});
     } catch (...) {
       errors[index] = std::current_exception();  // rethrown below, outside the parallel region
     }

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -54,7 +56,6 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
   issues.collect([&] {
     if (*generator == "wigley") {
       if (const auto model = reader.string(hull, "hull.", "model")) {
-        out.hull.length_between_perpendiculars = 0.0;
         const geometry::Hull h = geometry::Hull::wigley_model(*model, n);
         out.hull = {h.source(), h.title(), h.length(), h.stations()};
       } else {
@@ -245,6 +246,13 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
         reader.check_keys(*t, "points.", {"name", "x", "y", "z"});
         strip::MotionPoint p;
         p.name = reader.string(*t, "points.", "name").value_or(fmt::format("point{}", out.points.size() + 1));
+        const bool plain = !p.name.empty() && std::all_of(p.name.begin(), p.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+        });
+        if (!plain) {
+          reader.issue(t->get("name"), "points.name", p.name,
+                       "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
+        }
         p.position = strip::Vector3(reader.number(*t, "points.", "x").value_or(0.0), reader.number(*t, "points.", "y").value_or(0.0),
                                     reader.number(*t, "points.", "z").value_or(0.0));
         out.points.push_back(p);

@@ -163,7 +163,8 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   } else {
     const double lo = std::log(needed.front());
     const double hi = std::log(needed.back());
-    for (std::size_t j = 0; j < grid_count; ++j) nodes.push_back(std::exp(lo + (hi - lo) * j / (grid_count - 1)));
+    const double steps = static_cast<double>(grid_count - 1);
+    for (std::size_t j = 0; j < grid_count; ++j) nodes.push_back(std::exp(lo + (hi - lo) * static_cast<double>(j) / steps));
     nodes.front() = needed.front();
     nodes.back() = needed.back();
     for (std::size_t c = 0; c < n_conditions; ++c) {
@@ -171,8 +172,8 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
       // Linear interpolation in ln(omega_e) between the two nodes either side (the grid step is
       // a few per cent, over which a(omega), b(omega) and the forces are smooth; tested against
       // exact solves in tests/unit/strip).
-      const double u = (std::log(encounter_abs[c]) - lo) / (hi - lo) * (grid_count - 1);
-      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, double(grid_count - 2)));
+      const double u = (std::log(encounter_abs[c]) - lo) / (hi - lo) * steps;
+      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, steps - 1.0));
       const double t = u - double(first);
       condition_nodes[c].push_back({first, 1.0 - t});
       condition_nodes[c].push_back({first + 1, t});
@@ -191,6 +192,8 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   auto sectional_direct = sectional_fk;
   auto sectional_haskind = sectional_fk;
   std::vector<std::exception_ptr> errors(n_stations);
+  // First physics warning of the 2D solver (panel size vs wavelength, ...) per station and node.
+  std::vector<std::vector<std::string>> node_warnings(n_stations, std::vector<std::string>(nodes.size()));
   std::size_t done = 0;
 #pragma omp parallel for schedule(dynamic)
   for (long s_index = 0; s_index < static_cast<long>(n_stations); ++s_index) {
@@ -207,6 +210,9 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         const auto solved = stations[s].solver->solve(request);
         node_added_mass[j][s] = solved.added_mass;
         node_damping[j][s] = solved.damping;
+        if (!solved.warnings.empty()) {
+          node_warnings[s][j] = fmt::format("station x = {:.4g} m: {}", stations[s].x, solved.warnings.front());
+        }
         for (std::size_t q = 0; q < node_conditions[j].size(); ++q) {
           const auto [c, w] = node_conditions[j][q];
           sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
@@ -243,6 +249,11 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         for (std::size_t s = 0; s < n_stations; ++s) {
           a[s] += w * node_added_mass[node][s];
           b[s] += w * node_damping[node][s];
+        }
+      }
+      for (const auto& [node, w] : condition_nodes[c]) {
+        for (std::size_t s = 0; s < n_stations && r.message.empty(); ++s) {
+          if (w != 0.0 && !node_warnings[s][node].empty()) r.message = node_warnings[s][node];
         }
       }
       const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);

@@ -10,7 +10,7 @@
 ///                               # to the case file. Or: generator = "wigley" with model = "III"
 ///                               # (Journee 1992), or length/beam/draft/alpha/depth; generator = "box"
 ///                               # with length, beam, depth, bilge_radius.
-/// length = 175.0                # Lpp [m]: required for CSV, else taken from the file/generator
+/// length = 175.0                # Lpp [m]: required for CSV; overrides a SEAWAY file's value
 /// stations = 41                 # stations of a generated hull
 ///
 /// [loading]

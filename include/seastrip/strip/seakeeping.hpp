@@ -49,6 +49,8 @@ struct ConditionResult {
   double wave_number = 0.0;          ///< k [rad/m]
   double encounter_frequency = 0.0;  ///< omega_e [rad/s], signed
   bool valid = true;                 ///< false: rejected (|omega_e| too small), see `message`
+  /// Why the condition was rejected, or (valid) the first physics warning of the 2D sections
+  /// it used (e.g. panels too long for the wavelength); empty when all is well.
   std::string message;
   Matrix6 added_mass = Matrix6::Zero();  ///< A_kj(omega_e; U) about O (surge: the simple model)
   Matrix6 damping = Matrix6::Zero();     ///< B_kj(omega_e; U) about O, potential only
