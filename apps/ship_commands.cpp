@@ -264,13 +264,14 @@ int run_sea(const ShipArguments& args) {
   });
   issues.throw_if_any();
   if (omegas.empty()) {
-    // Default: 80 frequencies covering every sea state's spectrum (0.3 to 3.5 times the peak).
+    // Default: 100 frequencies covering every sea state's spectrum (0.3 to 5 times the peak: the
+    // variance left out is below 0.3 % for Pierson-Moskowitz and JONSWAP shapes).
     double lo = 1e9, hi = 0.0;
     for (const auto& s : input.sea_states) {
       lo = std::min(lo, 0.3 * 2.0 * pi / s.spectrum.peak_period);
-      hi = std::max(hi, 3.5 * 2.0 * pi / s.spectrum.peak_period);
+      hi = std::max(hi, 5.0 * 2.0 * pi / s.spectrum.peak_period);
     }
-    for (int i = 0; i < 80; ++i) omegas.push_back(lo + (hi - lo) * i / 79.0);
+    for (int i = 0; i < 100; ++i) omegas.push_back(lo + (hi - lo) * i / 99.0);
   }
   (void)length;
   const PreparedShip ship = prepare_ship(input, true);
