@@ -257,27 +257,29 @@ int run_sea(const ShipArguments& args) {
   for (const auto& path : outputs) {
     if (path.extension() != ".csv") issues.add({"--out", 0, "output file", path.string(), "sea statistics are written as .csv"});
   }
-  const double length = input.hull.length_between_perpendiculars;
-  std::vector<double> omegas = input.omega_values;
-  issues.collect([&] {
-    if (input.omega_range) omegas = parse_frequency_range(*input.omega_range, input.source + ": conditions.omega");
-  });
   issues.throw_if_any();
-  if (omegas.empty()) {
-    // Default: 100 frequencies covering every sea state's spectrum (0.3 to 5 times the peak: the
-    // variance left out is below 0.3 % for Pierson-Moskowitz and JONSWAP shapes).
-    double lo = 1e9, hi = 0.0;
-    for (const auto& s : input.sea_states) {
-      lo = std::min(lo, 0.3 * 2.0 * pi / s.spectrum.peak_period);
-      hi = std::max(hi, 5.0 * 2.0 * pi / s.spectrum.peak_period);
-    }
-    for (int i = 0; i < 100; ++i) omegas.push_back(lo + (hi - lo) * i / 99.0);
+  // The sea's own wave-frequency grid ([conditions] omega is for `rao`): 100 frequencies from 0.3
+  // to 5 times the lowest and highest spectral peak frequency (the variance left out is below
+  // 0.3 % for Pierson-Moskowitz and JONSWAP shapes; checked below).
+  std::vector<double> omegas;
+  double lo = 1e9, hi = 0.0;
+  for (const auto& s : input.sea_states) {
+    lo = std::min(lo, 0.3 * 2.0 * pi / s.spectrum.peak_period);
+    hi = std::max(hi, 5.0 * 2.0 * pi / s.spectrum.peak_period);
   }
-  (void)length;
+  for (int i = 0; i < 100; ++i) omegas.push_back(lo + (hi - lo) * i / 99.0);
   const PreparedShip ship = prepare_ship(input, true);
   if (!args.quiet) print_ship(input, ship);
   const auto results = strip::evaluate_sea_states(*ship.model, input.sea_states, omegas, input.roll_damping,
                                                   input.external, input.points, progress_reporter(args, "sea"));
+  for (const auto& r : results) {
+    if (std::abs(r.wave_significant_height / r.sea.spectrum.significant_height - 1.0) > 0.01) {
+      fmt::print(stderr,
+                 "warning: sea state '{}': the spectrum integrates to Hs {:.4g} m on the frequency grid, not {:g} m "
+                 "(the JONSWAP normalisation is approximate for extreme gamma)\n",
+                 r.sea.name, r.wave_significant_height, r.sea.spectrum.significant_height);
+    }
+  }
   if (!args.quiet) {
     for (const auto& r : results) {
       const auto& s = r.sea.spectrum;
