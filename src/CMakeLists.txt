@@ -1,6 +1,6 @@
 # One library per module; links express the one-way dependencies
-# (core <- geometry, waves <- bem2d <- memory <- timedomain; bem2d, roll <- motions2d <- timedomain;
-# geometry <- roll; io reads and writes them).
+# (core <- geometry, waves <- bem2d <- strip <- memory <- timedomain; geometry <- roll;
+# bem2d, roll <- motions2d <- timedomain; roll <- strip; io reads and writes them).
 function(seastrip_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(seastrip_${name} ${ARG_SOURCES})
@@ -31,7 +31,14 @@ seastrip_module(motions2d
   SOURCES motions2d/section_body.cpp motions2d/beam_sea_motions.cpp
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
-seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp DEPENDS seastrip::bem2d)
+seastrip_module(strip
+  SOURCES strip/ship.cpp strip/seakeeping.cpp strip/ship_roll_damping.cpp strip/irregular.cpp
+  DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
+if(SEASTRIP_OPENMP)
+  target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp DEPENDS seastrip::bem2d seastrip::strip)
 
 seastrip_module(timedomain
   SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp
@@ -47,9 +54,3 @@ target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.
 target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
 
-seastrip_module(strip
-  SOURCES strip/ship.cpp strip/seakeeping.cpp strip/ship_roll_damping.cpp strip/irregular.cpp
-  DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
-if(SEASTRIP_OPENMP)
-  target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
-endif()

@@ -1,5 +1,7 @@
 #include "seastrip/memory/retardation.hpp"
 
+#include "kernel_transforms.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -10,7 +12,7 @@
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::memory {
-namespace {
+namespace detail {
 
 using complex = std::complex<double>;
 
@@ -88,7 +90,12 @@ void trig_tables(const std::vector<double>& omegas, double t, std::vector<double
   }
 }
 
-}  // namespace
+}  // namespace detail
+
+using detail::cosine_transform;
+using detail::fourier_of_samples;
+using detail::trig_tables;
+using complex = std::complex<double>;
 
 std::vector<double> automatic_frequency_grid(const bem2d::SectionSolver& solver, int count) {
   const auto& p = solver.section_properties();

@@ -442,4 +442,70 @@ std::vector<ConditionResult> solve_conditions(const ShipModel& ship, const std::
   return results;
 }
 
+std::vector<GlobalCoefficients> radiation_coefficients(const ShipModel& ship, const std::vector<double>& encounter_frequencies,
+                                                       double speed) {
+  {
+    IssueList issues;
+    for (double w : encounter_frequencies) {
+      if (!(w > 0.0) || !std::isfinite(w)) issues.add({"radiation coefficients", 0, "omega_e", fmt::format("{}", w), "must be > 0"});
+    }
+    if (!(speed >= 0.0) || !std::isfinite(speed)) issues.add({"radiation coefficients", 0, "speed", fmt::format("{}", speed), "must be >= 0"});
+    issues.throw_if_any();
+  }
+  const auto& stations = ship.stations();
+  const std::size_t n_omega = encounter_frequencies.size();
+  std::vector<std::vector<bem2d::Matrix3>> a(n_omega, std::vector<bem2d::Matrix3>(stations.size()));
+  auto b = a;
+  std::vector<std::exception_ptr> errors(stations.size());
+#pragma omp parallel for schedule(dynamic)
+  for (long s_index = 0; s_index < static_cast<long>(stations.size()); ++s_index) {
+    const auto s = static_cast<std::size_t>(s_index);
+    try {
+      for (std::size_t i = 0; i < n_omega; ++i) {
+        bem2d::FrequencyRequest request;
+        request.omega = encounter_frequencies[i];
+        request.headings_deg.clear();
+        const auto r = stations[s].solver->solve(request);
+        a[i][s] = r.added_mass;
+        b[i][s] = r.damping;
+      }
+    } catch (...) {
+      errors[s] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  std::vector<GlobalCoefficients> out;
+  for (std::size_t i = 0; i < n_omega; ++i) out.push_back(strip_coefficients(ship, a[i], b[i], encounter_frequencies[i], speed));
+  return out;
+}
+
+InfiniteFrequencyTerms infinite_frequency_terms(const ShipModel& ship, double speed) {
+  // The operator form of strip_coefficients with m = a_inf (b = 0): the omega^2 part is A_inf,
+  // the omega^1 part B_inf(U), the omega^0 part C'(U) (with the sign of a restoring force).
+  const auto& stations = ship.stations();
+  const Matrix36 slope = section_motion_slope();
+  InfiniteFrequencyTerms t;
+  const auto add = [&](const Matrix36& p, const Eigen::Matrix3d& a_inf, double weight) {
+    t.added_mass += weight * p.transpose() * a_inf * p;
+    t.damping += -weight * speed * (p.transpose() * a_inf * slope - slope.transpose() * a_inf * p);
+    t.stiffness += -weight * speed * speed * slope.transpose() * a_inf * slope;
+  };
+  std::vector<Eigen::Matrix3d> a_inf(stations.size());
+#pragma omp parallel for schedule(dynamic)
+  for (long s_index = 0; s_index < static_cast<long>(stations.size()); ++s_index) {
+    const auto s = static_cast<std::size_t>(s_index);
+    a_inf[s] = stations[s].solver->infinite_frequency_added_mass();
+  }
+  for (std::size_t s = 0; s < stations.size(); ++s) add(section_motion_map(stations[s].x), a_inf[s], stations[s].weight);
+  if (ship.options().transom_terms && !stations.empty()) {
+    // Boundary term -U P_A^T m_A V_A with m_A = a_inf,A: B += U P^T a P (omega^1), C' += -U^2 P^T a P'.
+    const Matrix36 p = section_motion_map(stations.front().x);
+    t.damping += speed * p.transpose() * a_inf.front() * p;
+    t.stiffness += -speed * speed * p.transpose() * a_inf.front() * slope;
+  }
+  return t;
+}
+
 }  // namespace seastrip::strip

@@ -106,4 +106,22 @@ struct GlobalCoefficients {
                                                     const std::vector<bem2d::Matrix3>& sectional_damping,
                                                     double encounter_frequency, double speed);
 
+/// Global A(omega_e; U), B(omega_e; U) (potential, about O) at the given encounter frequencies
+/// [rad/s, > 0], sections solved exactly at each (in parallel over stations); surge entries zero.
+[[nodiscard]] std::vector<GlobalCoefficients> radiation_coefficients(const ShipModel& ship,
+                                                                     const std::vector<double>& encounter_frequencies,
+                                                                     double speed);
+
+/// The omega_e -> infinity limits of the STF coefficients at speed U (King 1987; numerics brief
+/// 4.2): A_inf = int P^T a_inf P dx; the damping-type B_inf(U) = -U int (P^T a_inf P' -
+/// P'^T a_inf P) dx (B35 = U A33_inf, B53 = -U A33_inf, ...); the restoring-type
+/// C'(U) = -U^2 int P'^T a_inf P' dx (C55 = -U^2 A33_inf, C66 = -U^2 A22_inf); transom terms
+/// included when selected.
+struct InfiniteFrequencyTerms {
+  Matrix6 added_mass = Matrix6::Zero();
+  Matrix6 damping = Matrix6::Zero();
+  Matrix6 stiffness = Matrix6::Zero();
+};
+[[nodiscard]] InfiniteFrequencyTerms infinite_frequency_terms(const ShipModel& ship, double speed);
+
 }  // namespace seastrip::strip
