@@ -252,30 +252,9 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   }
   const double window = options.maximum_time > 0.0 ? options.maximum_time : 60.0 * 2.0 * pi / peak_omega;
   const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
-  for (auto& kernel : kernels_) kernel.assign(total, 0.0);
-  std::vector<double> cos_table, sin_table;
-  for (std::size_t n = 0; n < total; ++n) {
-    const double t = static_cast<double>(n) * dt_;
-    trig_tables(data.omegas, t, cos_table, sin_table);
-    for (int kj = 0; kj < 9; ++kj) {
-      if (!active_[kj]) continue;
-      kernels_[kj][n] = 2.0 / pi * cosine_transform(data.omegas, b[kj], 0.0, tails_[kj], t, cos_table, sin_table);
-    }
-  }
+  detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_);
   // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.
-  std::size_t last = 1;
-  for (int kj = 0; kj < 9; ++kj) {
-    if (!active_[kj]) continue;
-    double maximum = 0.0;
-    for (double v : kernels_[kj]) maximum = std::max(maximum, std::abs(v));
-    for (std::size_t n = total; n-- > 0;) {
-      if (std::abs(kernels_[kj][n]) > options.relative_cutoff * maximum) {
-        last = std::max(last, n + 1);
-        break;
-      }
-    }
-  }
-  samples_ = std::min(total, last + 1);
+  samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
   for (auto& kernel : kernels_) kernel.resize(samples_);
 }
 
@@ -320,15 +299,11 @@ std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const Radia
     if (!active_[kj]) continue;
     const int k = kj / 3;
     const int j = kj % 3;
-    double a_scale = 0.0, b_scale = 0.0, a_error = 0.0, b_error = 0.0;
-    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
-      if (data.omegas[i] < minimum_omega) continue;
-      a_scale = std::max(a_scale, std::abs(data.added_mass[i](k, j)));
-      b_scale = std::max(b_scale, std::abs(data.damping[i](k, j)));
-      a_error = std::max(a_error, std::abs(a[i](k, j) - data.added_mass[i](k, j)));
-      b_error = std::max(b_error, std::abs(b[i](k, j) - data.damping[i](k, j)));
-    }
-    errors.push_back({k, j, a_scale > 0.0 ? a_error / a_scale : 0.0, b_scale > 0.0 ? b_error / b_scale : 0.0});
+    errors.push_back({k, j,
+                      detail::relative_error(data.omegas, minimum_omega, [&](std::size_t i) { return data.added_mass[i](k, j); },
+                                             [&](std::size_t i) { return a[i](k, j); }),
+                      detail::relative_error(data.omegas, minimum_omega, [&](std::size_t i) { return data.damping[i](k, j); },
+                                             [&](std::size_t i) { return b[i](k, j); })});
   }
   return errors;
 }

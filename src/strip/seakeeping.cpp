@@ -67,6 +67,25 @@ struct NodeWeight {
   double weight = 0.0;
 };
 
+// Runs body(i) for i in [0, count) in parallel (OpenMP, dynamic schedule), collecting exceptions
+// and rethrowing the first after the loop (exceptions may not leave a parallel region).
+template <class Body>
+void parallel_for(std::size_t count, Body&& body) {
+  std::vector<std::exception_ptr> errors(count);
+#pragma omp parallel for schedule(dynamic)
+  for (long index = 0; index < static_cast<long>(count); ++index) {
+    const auto i = static_cast<std::size_t>(index);
+    try {
+      body(i);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  }
+  for (const auto& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+}
+
 }  // namespace
 
 GlobalCoefficients strip_coefficients(const ShipModel& ship, const std::vector<bem2d::Matrix3>& sectional_added_mass,
@@ -191,128 +210,108 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   std::vector<std::vector<bem2d::ComplexVector3>> sectional_fk(n_conditions, std::vector<bem2d::ComplexVector3>(n_stations, bem2d::ComplexVector3::Zero()));
   auto sectional_direct = sectional_fk;
   auto sectional_haskind = sectional_fk;
-  std::vector<std::exception_ptr> errors(n_stations);
   // First physics warning of the 2D solver (panel size vs wavelength, ...) per station and node.
   std::vector<std::vector<std::string>> node_warnings(n_stations, std::vector<std::string>(nodes.size()));
   std::size_t done = 0;
-#pragma omp parallel for schedule(dynamic)
-  for (long s_index = 0; s_index < static_cast<long>(n_stations); ++s_index) {
-    const auto s = static_cast<std::size_t>(s_index);
-    try {
-      for (std::size_t j = 0; j < nodes.size(); ++j) {
-        bem2d::FrequencyRequest request;
-        request.omega = nodes[j];
-        request.headings_deg.clear();
-        for (const auto& nc : node_conditions[j]) {
-          request.headings_deg.push_back(heading_eff[nc.condition]);
-          request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
-        }
-        const auto solved = stations[s].solver->solve(request);
-        node_added_mass[j][s] = solved.added_mass;
-        node_damping[j][s] = solved.damping;
-        if (!solved.warnings.empty()) {
-          node_warnings[s][j] = fmt::format("station x = {:.4g} m: {}", stations[s].x, solved.warnings.front());
-        }
-        for (std::size_t q = 0; q < node_conditions[j].size(); ++q) {
-          const auto [c, w] = node_conditions[j][q];
-          sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
-          sectional_direct[c][s] += w * solved.excitation[q].diffraction;
-          sectional_haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
-        }
+  parallel_for(n_stations, [&](std::size_t s) {
+    for (std::size_t j = 0; j < nodes.size(); ++j) {
+      bem2d::FrequencyRequest request;
+      request.omega = nodes[j];
+      request.headings_deg.clear();
+      for (const auto& nc : node_conditions[j]) {
+        request.headings_deg.push_back(heading_eff[nc.condition]);
+        request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
       }
-    } catch (...) {
-      errors[s] = std::current_exception();
+      const auto solved = stations[s].solver->solve(request);
+      node_added_mass[j][s] = solved.added_mass;
+      node_damping[j][s] = solved.damping;
+      if (!solved.warnings.empty()) {
+        node_warnings[s][j] = fmt::format("station x = {:.4g} m: {}", stations[s].x, solved.warnings.front());
+      }
+      for (std::size_t q = 0; q < node_conditions[j].size(); ++q) {
+        const auto [c, w] = node_conditions[j][q];
+        sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
+        sectional_direct[c][s] += w * solved.excitation[q].diffraction;
+        sectional_haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
+      }
     }
 #pragma omp critical(strip_progress)
     {
       ++done;
       if (progress) progress(done, n_stations);
     }
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  });
 
-  std::vector<std::exception_ptr> condition_errors(n_conditions);
-#pragma omp parallel for schedule(dynamic)
-  for (long c_index = 0; c_index < static_cast<long>(n_conditions); ++c_index) {
-    const auto c = static_cast<std::size_t>(c_index);
+  parallel_for(n_conditions, [&](std::size_t c) {
     auto& r = results[c];
-    if (!r.valid) continue;
-    try {
-      const double omega_e = r.encounter_frequency;
-      const double speed = r.condition.speed;
-      const double k = r.wave_number;
-      const double beta = r.condition.heading_deg * pi / 180.0;
-      std::vector<bem2d::Matrix3> a(n_stations, bem2d::Matrix3::Zero()), b(n_stations, bem2d::Matrix3::Zero());
-      for (const auto& [node, w] : condition_nodes[c]) {
-        for (std::size_t s = 0; s < n_stations; ++s) {
-          a[s] += w * node_added_mass[node][s];
-          b[s] += w * node_damping[node][s];
-        }
-      }
-      for (const auto& [node, w] : condition_nodes[c]) {
-        for (std::size_t s = 0; s < n_stations && r.message.empty(); ++s) {
-          if (w != 0.0 && !node_warnings[s][node].empty()) r.message = node_warnings[s][node];
-        }
-      }
-      const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
-      r.added_mass = coefficients.added_mass;
-      r.damping = coefficients.damping;
-      if (options.include_surge) r.added_mass(0, 0) = options.surge_added_mass_fraction * ship.mass().mass;
-
-      // Exciting forces: STF (1970) eqs. 35-37 with the speed terms of the diffraction part.
-      const bool overtaking = omega_e < 0.0;
-      Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
-      bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
+    if (!r.valid) return;
+    const double omega_e = r.encounter_frequency;
+    const double speed = r.condition.speed;
+    const double k = r.wave_number;
+    const double beta = r.condition.heading_deg * pi / 180.0;
+    std::vector<bem2d::Matrix3> a(n_stations, bem2d::Matrix3::Zero()), b(n_stations, bem2d::Matrix3::Zero());
+    for (const auto& [node, w] : condition_nodes[c]) {
       for (std::size_t s = 0; s < n_stations; ++s) {
-        const auto& st = stations[s];
-        const complex phase = std::polar(1.0, -k * st.x * std::cos(beta));
-        // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
-        // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
-        const bem2d::ComplexVector3 f_fk = overtaking ? bem2d::ComplexVector3(sectional_fk[c][s].conjugate()) : sectional_fk[c][s];
-        const bem2d::ComplexVector3 f_direct = overtaking ? bem2d::ComplexVector3(-sectional_direct[c][s].conjugate()) : sectional_direct[c][s];
-        const bem2d::ComplexVector3 f_haskind = overtaking ? bem2d::ComplexVector3(-sectional_haskind[c][s].conjugate()) : sectional_haskind[c][s];
-        const Matrix36 p = section_motion_map(st.x);
-        fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
-        direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
-        haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
-        direct_sum += st.weight * phase * f_direct;
-        haskind_sum += st.weight * phase * f_haskind;
-        // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
-        fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
-                 incident_area_integral(st.section, k, std::sin(beta));
+        a[s] += w * node_added_mass[node][s];
+        b[s] += w * node_damping[node][s];
       }
-      // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
-      const complex speed_factor = speed / (imaginary_unit * omega_e);
-      direct(4) -= speed_factor * direct_sum(1);
-      direct(5) += speed_factor * direct_sum(0);
-      haskind(4) -= speed_factor * haskind_sum(1);
-      haskind(5) += speed_factor * haskind_sum(0);
-      if (options.transom_terms) {
-        const auto& aft = stations.front();
-        const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
-        const Matrix36 p = section_motion_map(aft.x);
-        const auto transom = [&](const bem2d::ComplexVector3& eff) {
-          const bem2d::ComplexVector3 f = overtaking ? bem2d::ComplexVector3(-eff.conjugate()) : eff;
-          return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * f));
-        };
-        direct += transom(sectional_direct[c].front());
-        haskind += transom(sectional_haskind[c].front());
-      }
-      r.froude_krylov = fk;
-      r.diffraction = direct;
-      r.diffraction_haskind = haskind;
-      r.excitation = fk + (options.excitation == StripOptions::Excitation::haskind ? haskind : direct);
-      if (!options.include_surge) r.excitation(0) = 0.0;
-
-    } catch (...) {
-      condition_errors[c] = std::current_exception();
     }
-  }
-  for (const auto& e : condition_errors) {
-    if (e) std::rethrow_exception(e);
-  }
+    for (const auto& [node, w] : condition_nodes[c]) {
+      for (std::size_t s = 0; s < n_stations && r.message.empty(); ++s) {
+        if (w != 0.0 && !node_warnings[s][node].empty()) r.message = node_warnings[s][node];
+      }
+    }
+    const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
+    r.added_mass = coefficients.added_mass;
+    r.damping = coefficients.damping;
+    if (options.include_surge) r.added_mass(0, 0) = options.surge_added_mass_fraction * ship.mass().mass;
+
+    // Exciting forces: STF (1970) eqs. 35-37 with the speed terms of the diffraction part.
+    const bool overtaking = omega_e < 0.0;
+    Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
+    bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
+    for (std::size_t s = 0; s < n_stations; ++s) {
+      const auto& st = stations[s];
+      const complex phase = std::polar(1.0, -k * st.x * std::cos(beta));
+      // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
+      // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
+      const bem2d::ComplexVector3 f_fk = overtaking ? bem2d::ComplexVector3(sectional_fk[c][s].conjugate()) : sectional_fk[c][s];
+      const bem2d::ComplexVector3 f_direct = overtaking ? bem2d::ComplexVector3(-sectional_direct[c][s].conjugate()) : sectional_direct[c][s];
+      const bem2d::ComplexVector3 f_haskind = overtaking ? bem2d::ComplexVector3(-sectional_haskind[c][s].conjugate()) : sectional_haskind[c][s];
+      const Matrix36 p = section_motion_map(st.x);
+      fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
+      direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
+      haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
+      direct_sum += st.weight * phase * f_direct;
+      haskind_sum += st.weight * phase * f_haskind;
+      // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
+      fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
+               incident_area_integral(st.section, k, std::sin(beta));
+    }
+    // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
+    const complex speed_factor = speed / (imaginary_unit * omega_e);
+    direct(4) -= speed_factor * direct_sum(1);
+    direct(5) += speed_factor * direct_sum(0);
+    haskind(4) -= speed_factor * haskind_sum(1);
+    haskind(5) += speed_factor * haskind_sum(0);
+    if (options.transom_terms) {
+      const auto& aft = stations.front();
+      const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
+      const Matrix36 p = section_motion_map(aft.x);
+      const auto transom = [&](const bem2d::ComplexVector3& eff) {
+        const bem2d::ComplexVector3 f = overtaking ? bem2d::ComplexVector3(-eff.conjugate()) : eff;
+        return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * f));
+      };
+      direct += transom(sectional_direct[c].front());
+      haskind += transom(sectional_haskind[c].front());
+    }
+    r.froude_krylov = fk;
+    r.diffraction = direct;
+    r.diffraction_haskind = haskind;
+    r.excitation = fk + (options.excitation == StripOptions::Excitation::haskind ? haskind : direct);
+    if (!options.include_surge) r.excitation(0) = 0.0;
+
+  });
   return results;
 }
 
@@ -337,98 +336,88 @@ void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results,
   const Vector3 g_position = ship.mass().centre_of_gravity;
   const double z_g = g_position.z();
   const std::size_t n_conditions = results.size();
-  std::vector<std::exception_ptr> condition_errors(n_conditions);
-#pragma omp parallel for schedule(dynamic)
-  for (long c_index = 0; c_index < static_cast<long>(n_conditions); ++c_index) {
-    const auto c = static_cast<std::size_t>(c_index);
+  parallel_for(n_conditions, [&](std::size_t c) {
     auto& r = results[c];
-    if (!r.valid) continue;
-    try {
-      const double omega_e = r.encounter_frequency;
-      const double speed = r.condition.speed;
-      const double k = r.wave_number;
-      const double beta = r.condition.heading_deg * pi / 180.0;
-      // Equations of motion about O.
-      const double b44_about_g = r.damping(3, 3) + z_g * (r.damping(3, 1) + r.damping(1, 3)) + z_g * z_g * r.damping(1, 1);
-      Matrix6c base = (-omega_e * omega_e * (mass_matrix + r.added_mass) + restoring + external.stiffness).cast<complex>() +
-                      imaginary_unit * omega_e * (r.damping + external.damping).cast<complex>();
-      if (!options.include_surge) {
-        base.row(0).setZero();
-        base.col(0).setZero();
-        base(0, 0) = 1.0;
-      }
-      const auto solve_with = [&](double roll_amplitude) {
-        ShipRollDamping viscous;
-        if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
-          viscous = ship_roll_damping(ship, roll_model, roll_amplitude, std::abs(omega_e), speed, b44_about_g);
-        } else {
-          viscous.user_linear = roll_model.user_linear;
-        }
-        Matrix6c system = base;
-        system(3, 3) += imaginary_unit * omega_e * viscous.added();
-        const Eigen::PartialPivLU<Matrix6c> lu(system);
-        Vector6c x = lu.solve(r.excitation);
-        if (!x.allFinite()) {
-          throw NumericalError(fmt::format(
-              "strip: the equations of motion are singular at omega = {:g} rad/s (omega_e = {:g}), U = {:g} m/s, "
-              "heading {:g} deg; an undamped resonance without restoring? add damping or exclude surge",
-              r.condition.omega, omega_e, speed, r.condition.heading_deg));
-        }
-        return std::pair{x, viscous};
-      };
-      double amplitude = linearisation.roll_amplitudes.empty() ? linearisation.roll_amplitude : linearisation.roll_amplitudes[c];
-      auto [motions, viscous] = solve_with(amplitude);
-      int iterations = 1;
-      if (linearisation.wave_amplitude > 0.0 && roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
-        const double zeta = linearisation.wave_amplitude;
-        const double floor = 1e-5;
-        const auto residual = [&](double phi) {
-          ++iterations;
-          return zeta * std::abs(solve_with(phi).first(3)) - phi;
-        };
-        const double upper = zeta * std::abs(solve_with(floor).first(3));
-        if (upper <= floor) {
-          amplitude = floor;
-        } else {
-          std::uintmax_t max_iterations = 60;
-          const auto tolerance = [](double lo, double hi) { return std::abs(hi - lo) <= 1e-8 * std::max(hi, 1e-6); };
-          const auto bracket = boost::math::tools::toms748_solve(residual, floor, upper, tolerance, max_iterations);
-          amplitude = 0.5 * (bracket.first + bracket.second);
-          if (!tolerance(bracket.first, bracket.second)) {
-            throw NumericalError(fmt::format(
-                "strip: the roll-damping iteration did not converge at omega = {:g} rad/s, heading {:g} deg "
-                "(roll between {:.4g} and {:.4g} rad); linearise at a fixed roll amplitude instead",
-                r.condition.omega, r.condition.heading_deg, bracket.first, bracket.second));
-          }
-        }
-        std::tie(motions, viscous) = solve_with(amplitude);
-      }
-      r.motions = motions;
-      r.point_vertical_motion.clear();
-      r.point_vertical_acceleration.clear();
-      r.point_relative_motion.clear();
-      r.roll_damping = viscous;
-      r.roll_amplitude = amplitude;
-      r.roll_iterations = iterations;
-      const Eigen::Vector3cd rotation = motions.tail<3>();
-      const Eigen::Vector3cd translation = motions.head<3>() + rotation.cross(g_position.cast<complex>());
-      r.motions_at_g.head<3>() = translation;
-      r.motions_at_g.tail<3>() = rotation;
-      for (const auto& point : points) {
-        const Vector3& p = point.position;
-        const complex vertical = motions(2) + motions(3) * p.y() - motions(4) * p.x();
-        const complex incident = std::polar(1.0, -k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)));
-        r.point_vertical_motion.push_back(vertical);
-        r.point_vertical_acceleration.push_back(-omega_e * omega_e * vertical);
-        r.point_relative_motion.push_back(incident - vertical);
-      }
-    } catch (...) {
-      condition_errors[c] = std::current_exception();
+    if (!r.valid) return;
+    const double omega_e = r.encounter_frequency;
+    const double speed = r.condition.speed;
+    const double k = r.wave_number;
+    const double beta = r.condition.heading_deg * pi / 180.0;
+    // Equations of motion about O.
+    const double b44_about_g = r.damping(3, 3) + z_g * (r.damping(3, 1) + r.damping(1, 3)) + z_g * z_g * r.damping(1, 1);
+    Matrix6c base = (-omega_e * omega_e * (mass_matrix + r.added_mass) + restoring + external.stiffness).cast<complex>() +
+                    imaginary_unit * omega_e * (r.damping + external.damping).cast<complex>();
+    if (!options.include_surge) {
+      base.row(0).setZero();
+      base.col(0).setZero();
+      base(0, 0) = 1.0;
     }
-  }
-  for (const auto& e : condition_errors) {
-    if (e) std::rethrow_exception(e);
-  }
+    const auto solve_with = [&](double roll_amplitude) {
+      ShipRollDamping viscous;
+      if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+        viscous = ship_roll_damping(ship, roll_model, roll_amplitude, std::abs(omega_e), speed, b44_about_g);
+      } else {
+        viscous.user_linear = roll_model.user_linear;
+      }
+      Matrix6c system = base;
+      system(3, 3) += imaginary_unit * omega_e * viscous.added();
+      const Eigen::PartialPivLU<Matrix6c> lu(system);
+      Vector6c x = lu.solve(r.excitation);
+      if (!x.allFinite()) {
+        throw NumericalError(fmt::format(
+            "strip: the equations of motion are singular at omega = {:g} rad/s (omega_e = {:g}), U = {:g} m/s, "
+            "heading {:g} deg; an undamped resonance without restoring? add damping or exclude surge",
+            r.condition.omega, omega_e, speed, r.condition.heading_deg));
+      }
+      return std::pair{x, viscous};
+    };
+    double amplitude = linearisation.roll_amplitudes.empty() ? linearisation.roll_amplitude : linearisation.roll_amplitudes[c];
+    auto [motions, viscous] = solve_with(amplitude);
+    int iterations = 1;
+    if (linearisation.wave_amplitude > 0.0 && roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+      const double zeta = linearisation.wave_amplitude;
+      const double floor = 1e-5;
+      const auto residual = [&](double phi) {
+        ++iterations;
+        return zeta * std::abs(solve_with(phi).first(3)) - phi;
+      };
+      const double upper = zeta * std::abs(solve_with(floor).first(3));
+      if (upper <= floor) {
+        amplitude = floor;
+      } else {
+        std::uintmax_t max_iterations = 60;
+        const auto tolerance = [](double lo, double hi) { return std::abs(hi - lo) <= 1e-8 * std::max(hi, 1e-6); };
+        const auto bracket = boost::math::tools::toms748_solve(residual, floor, upper, tolerance, max_iterations);
+        amplitude = 0.5 * (bracket.first + bracket.second);
+        if (!tolerance(bracket.first, bracket.second)) {
+          throw NumericalError(fmt::format(
+              "strip: the roll-damping iteration did not converge at omega = {:g} rad/s, heading {:g} deg "
+              "(roll between {:.4g} and {:.4g} rad); linearise at a fixed roll amplitude instead",
+              r.condition.omega, r.condition.heading_deg, bracket.first, bracket.second));
+        }
+      }
+      std::tie(motions, viscous) = solve_with(amplitude);
+    }
+    r.motions = motions;
+    r.point_vertical_motion.clear();
+    r.point_vertical_acceleration.clear();
+    r.point_relative_motion.clear();
+    r.roll_damping = viscous;
+    r.roll_amplitude = amplitude;
+    r.roll_iterations = iterations;
+    const Eigen::Vector3cd rotation = motions.tail<3>();
+    const Eigen::Vector3cd translation = motions.head<3>() + rotation.cross(g_position.cast<complex>());
+    r.motions_at_g.head<3>() = translation;
+    r.motions_at_g.tail<3>() = rotation;
+    for (const auto& point : points) {
+      const Vector3& p = point.position;
+      const complex vertical = motions(2) + motions(3) * p.y() - motions(4) * p.x();
+      const complex incident = std::polar(1.0, -k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)));
+      r.point_vertical_motion.push_back(vertical);
+      r.point_vertical_acceleration.push_back(-omega_e * omega_e * vertical);
+      r.point_relative_motion.push_back(incident - vertical);
+    }
+  });
 }
 
 std::vector<ConditionResult> solve_conditions(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
@@ -456,26 +445,16 @@ std::vector<GlobalCoefficients> radiation_coefficients(const ShipModel& ship, co
   const std::size_t n_omega = encounter_frequencies.size();
   std::vector<std::vector<bem2d::Matrix3>> a(n_omega, std::vector<bem2d::Matrix3>(stations.size()));
   auto b = a;
-  std::vector<std::exception_ptr> errors(stations.size());
-#pragma omp parallel for schedule(dynamic)
-  for (long s_index = 0; s_index < static_cast<long>(stations.size()); ++s_index) {
-    const auto s = static_cast<std::size_t>(s_index);
-    try {
-      for (std::size_t i = 0; i < n_omega; ++i) {
-        bem2d::FrequencyRequest request;
-        request.omega = encounter_frequencies[i];
-        request.headings_deg.clear();
-        const auto r = stations[s].solver->solve(request);
-        a[i][s] = r.added_mass;
-        b[i][s] = r.damping;
-      }
-    } catch (...) {
-      errors[s] = std::current_exception();
+  parallel_for(stations.size(), [&](std::size_t s) {
+    for (std::size_t i = 0; i < n_omega; ++i) {
+      bem2d::FrequencyRequest request;
+      request.omega = encounter_frequencies[i];
+      request.headings_deg.clear();
+      const auto r = stations[s].solver->solve(request);
+      a[i][s] = r.added_mass;
+      b[i][s] = r.damping;
     }
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  });
   std::vector<GlobalCoefficients> out;
   for (std::size_t i = 0; i < n_omega; ++i) out.push_back(strip_coefficients(ship, a[i], b[i], encounter_frequencies[i], speed));
   return out;
@@ -493,11 +472,7 @@ InfiniteFrequencyTerms infinite_frequency_terms(const ShipModel& ship, double sp
     t.stiffness += -weight * speed * speed * slope.transpose() * a_inf * slope;
   };
   std::vector<Eigen::Matrix3d> a_inf(stations.size());
-#pragma omp parallel for schedule(dynamic)
-  for (long s_index = 0; s_index < static_cast<long>(stations.size()); ++s_index) {
-    const auto s = static_cast<std::size_t>(s_index);
-    a_inf[s] = stations[s].solver->infinite_frequency_added_mass();
-  }
+  parallel_for(stations.size(), [&](std::size_t s) { a_inf[s] = stations[s].solver->infinite_frequency_added_mass(); });
   for (std::size_t s = 0; s < stations.size(); ++s) add(section_motion_map(stations[s].x), a_inf[s], stations[s].weight);
   if (ship.options().transom_terms && !stations.empty()) {
     // Boundary term -U P_A^T m_A V_A with m_A = a_inf,A: B += U P^T a P (omega^1), C' += -U^2 P^T a P'.

@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "seastrip/strip/seakeeping.hpp"
+#include "../support/wigley.hpp"
 
 namespace {
 
@@ -55,16 +56,7 @@ std::vector<std::map<std::string, std::string>> read_csv(const std::string& name
   return rows;
 }
 
-ShipModel wigley(const std::string& model) {
-  const auto hull = geometry::Hull::wigley_model(model, 41);
-  const geometry::LoadingCondition loading{0.1875, 0.0};
-  auto mass = ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
-  mass.pitch_gyradius = 0.75;
-  StripOptions options;
-  options.water_density = 1000.0;
-  options.gravity = g;
-  return ShipModel(hull, loading, mass, options);
-}
+ShipModel wigley(const std::string& model) { return seastrip::testing::wigley_ship(model, 41); }
 
 std::ofstream output(const char* name) {
   std::ofstream out;

@@ -5,21 +5,13 @@
 #include <cmath>
 
 #include "seastrip/memory/ship_memory.hpp"
+#include "../../support/wigley.hpp"
 
 namespace {
 
 using namespace seastrip;
 
-strip::ShipModel wigley(int stations = 31) {
-  const auto hull = geometry::Hull::wigley_model("III", stations, 25);
-  const geometry::LoadingCondition loading{0.1875, 0.0};
-  auto mass = strip::ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
-  mass.pitch_gyradius = 0.75;
-  strip::StripOptions options;
-  options.water_density = 1000.0;
-  options.panels = 16;
-  return strip::ShipModel(hull, loading, mass, options);
-}
+strip::ShipModel wigley(int stations = 31) { return seastrip::testing::wigley_ship("III", stations, 16, 25); }
 
 TEST(ShipMemory, InfiniteFrequencyTermsAreTheHighFrequencyLimitOfStf) {
   const auto ship = wigley();
@@ -53,7 +45,7 @@ TEST(ShipMemory, KramersKronigAtZeroSpeedAndTheResidualReportAtSpeed) {
     const memory::ShipRetardation k(data);
     for (const auto& e : k.kramers_kronig(data, omega_check)) {
       if (e.k != e.j && !(e.k == 2 && e.j == 4) && !(e.k == 4 && e.j == 2)) continue;
-      SCOPED_TRACE(testing::Message() << "K" << e.k + 1 << e.j + 1);
+      SCOPED_TRACE(::testing::Message() << "K" << e.k + 1 << e.j + 1);
       EXPECT_LT(e.damping, 0.01);
       EXPECT_LT(e.added_mass, 0.03);
     }
@@ -66,7 +58,9 @@ TEST(ShipMemory, KramersKronigAtZeroSpeedAndTheResidualReportAtSpeed) {
   ASSERT_FALSE(report.empty());
   for (const auto& e : report) {
     EXPECT_TRUE(std::isfinite(e.added_mass) && std::isfinite(e.damping));
-    if (e.k == 2 && e.j == 2) EXPECT_LT(e.damping, 0.01);  // heave has no speed terms
+    if (e.k == 2 && e.j == 2) {
+      EXPECT_LT(e.damping, 0.01);  // heave has no speed terms
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/seakeeping.hpp"
+#include "../../support/wigley.hpp"
 
 namespace {
 
@@ -18,15 +19,7 @@ using namespace seastrip::strip;
 constexpr double g = 9.81;
 
 ShipModel wigley(const char* model = "III", int stations = 31) {
-  const auto hull = geometry::Hull::wigley_model(model, stations, 25);
-  const geometry::LoadingCondition loading{0.1875, 0.0};
-  auto mass = ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
-  mass.pitch_gyradius = 0.75;
-  StripOptions options;
-  options.water_density = 1000.0;
-  options.gravity = g;
-  options.panels = 16;
-  return ShipModel(hull, loading, mass, options);
+  return seastrip::testing::wigley_ship(model, stations, 16, 25);
 }
 
 WaveCondition head_wave(double wave_length, double speed, double heading = 180.0) {
