@@ -38,7 +38,7 @@ if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp DEPENDS seastrip::bem2d seastrip::strip)
+seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp DEPENDS seastrip::bem2d seastrip::strip)
 
 seastrip_module(timedomain
   SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp

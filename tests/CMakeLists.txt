@@ -38,7 +38,7 @@ seastrip_test(validation_motions2d validation
   validation/motions2d_test.cpp)
 
 seastrip_test(validation_memory validation
-  validation/memory_kramers_kronig_test.cpp)
+  validation/memory_kramers_kronig_test.cpp validation/memory_strip_speed_test.cpp)
 
 seastrip_test(validation_timedomain validation
   validation/timedomain_test.cpp)

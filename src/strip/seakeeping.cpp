@@ -16,29 +16,7 @@ namespace seastrip::strip {
 namespace {
 
 using complex = std::complex<double>;
-using Matrix36 = Eigen::Matrix<double, 3, 6>;
-using Matrix36c = Eigen::Matrix<complex, 3, 6>;
 constexpr complex imaginary_unit{0.0, 1.0};
-
-// Section motions (sway, heave, roll about the ship's x axis) from the global ones at station x:
-// sway = eta2 + x eta6, heave = eta3 - x eta5, roll = eta4 (pitch is bow down, yaw bow to port).
-Matrix36 section_motion_map(double x) {
-  Matrix36 p = Matrix36::Zero();
-  p(0, 1) = 1.0;
-  p(0, 5) = x;
-  p(1, 2) = 1.0;
-  p(1, 4) = -x;
-  p(2, 3) = 1.0;
-  return p;
-}
-
-// d/dx of section_motion_map.
-Matrix36 section_motion_slope() {
-  Matrix36 p = Matrix36::Zero();
-  p(0, 5) = 1.0;
-  p(1, 4) = -1.0;
-  return p;
-}
 
 // Integral over the immersed section of e^{k z - i k y sin(beta)} dA, by Green's theorem along the
 // hull contour (counter-clockwise, waterline closing it where the integrand's antiderivative

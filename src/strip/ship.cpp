@@ -68,6 +68,23 @@ const char* to_string(StripOptions::Excitation method) {
   return method == StripOptions::Excitation::haskind ? "haskind" : "direct";
 }
 
+Matrix36 section_motion_map(double x) {
+  Matrix36 p = Matrix36::Zero();
+  p(0, 1) = 1.0;
+  p(0, 5) = x;
+  p(1, 2) = 1.0;
+  p(1, 4) = -x;
+  p(2, 3) = 1.0;
+  return p;
+}
+
+Matrix36 section_motion_slope() {
+  Matrix36 p = Matrix36::Zero();
+  p(0, 5) = 1.0;
+  p(1, 4) = -1.0;
+  return p;
+}
+
 double encounter_frequency(double omega, double speed, double heading_deg, double gravity) {
   return omega - omega * omega / gravity * speed * std::cos(heading_deg * pi / 180.0);
 }

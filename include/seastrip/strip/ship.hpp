@@ -23,6 +23,8 @@ using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Matrix6c = Eigen::Matrix<std::complex<double>, 6, 6>;
 using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
 using Vector3 = Eigen::Vector3d;
+using Matrix36 = Eigen::Matrix<double, 3, 6>;
+using Matrix36c = Eigen::Matrix<std::complex<double>, 3, 6>;
 
 /// Mass distribution of the ship (rigid body). Defaults (when built by `MassProperties::defaults`):
 /// mass = displacement, LCG = LCB, radii of gyration 0.35 B (roll), 0.25 Lpp (pitch, yaw).
@@ -114,6 +116,13 @@ class ShipModel {
   Matrix6 mass_matrix_ = Matrix6::Zero();
   std::vector<std::string> warnings_;
 };
+
+/// Section motions (sway, heave, roll about the ship's x axis) of a station at x [m from midship]
+/// from the global motions: sway = eta2 + x eta6, heave = eta3 - x eta5, roll = eta4 (pitch bow
+/// down, yaw bow to port): s = P(x) eta.
+[[nodiscard]] Matrix36 section_motion_map(double x);
+/// dP/dx: the slopes a section sees from pitch and yaw (the U d/dx terms of STF).
+[[nodiscard]] Matrix36 section_motion_slope();
 
 /// Encounter frequency omega_e = omega - k U cos(beta) [rad/s] (deep water, k = omega^2 / g);
 /// negative when following waves overtake the ship faster than it moves.

@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// Time-domain radiation of a ship at forward speed from the 2D sections' memory (the exact
+/// time-domain counterpart of Salvesen-Tuck-Faltinsen; docs/theory/strip-theory.md section 9).
+///
+/// Each section's radiation momentum per unit length is mu = a_inf V + int_0^t Lambda(t - tau)
+/// V(tau) d tau with Lambda(t) = int_0^t K_2D(s) ds (so that its transform is
+/// a(omega) - a_inf - i b(omega)/omega = m(omega) - a_inf), V = P eta' - U P' eta the section's
+/// velocity relative to the water, and the section force is f = -(d/dt - U d/dx) mu. Integrated
+/// along the ship (by parts, as in the frequency domain):
+///
+///   F_rad = -A_inf eta'' - B_inf(U) eta' - C'(U) eta - int K_v(t - tau) eta'(tau) d tau
+///           - int K_d(t - tau) eta(tau) d tau,
+///   K_v = sum_s w_s (P^T K_s P + U P'^T Lambda_s P),
+///   K_d = -sum_s w_s (U P^T K_s P' + U^2 P'^T Lambda_s P')   (+ transom terms when selected).
+///
+/// Unlike a global kernel of B(omega; U) - B_inf(U) (ship_memory.hpp) this reproduces STF's speed
+/// terms, including the U/omega^2 and U^2/omega^2 ones, up to the sections' own Kramers-Kronig
+/// accuracy and the truncation of Lambda (which decays like 1/t). `model_added_mass` /
+/// `model_damping` give the frequency response of exactly what the time domain integrates.
+
+#include <functional>
+#include <vector>
+
+#include "seastrip/memory/retardation.hpp"
+#include "seastrip/strip/seakeeping.hpp"
+
+namespace seastrip::memory {
+
+struct StripMemoryOptions {
+  /// Kernel sampling step [s] (the time integrator uses half its step); required > 0.
+  double time_step = 0.0;
+  int frequencies = 200;          ///< BEM frequencies per section (automatic_frequency_grid)
+  double relative_cutoff = 1e-4;  ///< per-section K cut-off (RetardationOptions)
+  /// Length of the kernels [s]; 0 = the longest section cut-off times 3 (Lambda decays slowly).
+  double window = 0.0;
+  void validate(const std::string& source = "strip memory options") const;
+};
+
+class StripMemory {
+ public:
+  StripMemory(const strip::ShipModel& ship, double speed, const StripMemoryOptions& options,
+              const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+  [[nodiscard]] double time_step() const noexcept { return dt_; }
+  [[nodiscard]] std::size_t samples() const noexcept { return velocity_kernel_.size(); }
+  [[nodiscard]] double speed() const noexcept { return speed_; }
+  [[nodiscard]] const strip::InfiniteFrequencyTerms& infinite() const noexcept { return infinite_; }
+  /// K_v(n dt), K_d(n dt) [6x6 about O].
+  [[nodiscard]] const strip::Matrix6& velocity_kernel(std::size_t n) const { return velocity_kernel_[n]; }
+  [[nodiscard]] const strip::Matrix6& displacement_kernel(std::size_t n) const { return displacement_kernel_[n]; }
+  /// The added mass and damping the time-domain model has at omega_e (exact transforms of the
+  /// sampled kernels), to compare with strip::radiation_coefficients.
+  [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
+  [[nodiscard]] strip::Matrix6 model_damping(double omega) const;
+  /// Worst Kramers-Kronig error of the sections (damping, added mass) above 0.1 of their peak frequency.
+  [[nodiscard]] double section_kramers_kronig_damping() const noexcept { return section_kk_damping_; }
+  [[nodiscard]] double section_kramers_kronig_added_mass() const noexcept { return section_kk_added_mass_; }
+
+ private:
+  [[nodiscard]] strip::Matrix6c response(double omega) const;
+  double dt_ = 0.0;
+  double speed_ = 0.0;
+  strip::InfiniteFrequencyTerms infinite_;
+  std::vector<strip::Matrix6> velocity_kernel_, displacement_kernel_;
+  double section_kk_damping_ = 0.0, section_kk_added_mass_ = 0.0;
+};
+
+}  // namespace seastrip::memory

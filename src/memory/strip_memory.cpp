@@ -1,0 +1,114 @@
+#include "seastrip/memory/strip_memory.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "kernel_transforms.hpp"
+#include "seastrip/core/error.hpp"
+
+namespace seastrip::memory {
+
+void StripMemoryOptions::validate(const std::string& source) const {
+  IssueList issues;
+  if (!(time_step > 0.0) || !std::isfinite(time_step)) issues.add({source, 0, "time_step", fmt::format("{}", time_step), "must be > 0"});
+  if (frequencies < 16) issues.add({source, 0, "frequencies", std::to_string(frequencies), "must be >= 16"});
+  if (!(relative_cutoff > 0.0 && relative_cutoff < 0.5)) {
+    issues.add({source, 0, "relative_cutoff", fmt::format("{}", relative_cutoff), "must be in (0, 0.5)"});
+  }
+  if (!(window >= 0.0)) issues.add({source, 0, "window", fmt::format("{}", window), "must be >= 0"});
+  issues.throw_if_any();
+}
+
+StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const StripMemoryOptions& options,
+                         const std::function<void(std::size_t, std::size_t)>& progress)
+    : dt_(options.time_step), speed_(speed) {
+  options.validate();
+  if (!(speed >= 0.0) || !std::isfinite(speed)) {
+    throw InputError({{"strip memory", 0, "speed", fmt::format("{}", speed), "must be >= 0"}});
+  }
+  const auto& stations = ship.stations();
+  std::vector<RetardationFunctions> kernels;
+  RetardationOptions section_options;
+  section_options.relative_cutoff = options.relative_cutoff;
+  double longest = 0.0;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const auto& solver = *stations[s].solver;
+    const auto data = compute_radiation_data(solver, automatic_frequency_grid(solver, options.frequencies));
+    kernels.emplace_back(data, section_options);
+    longest = std::max(longest, kernels.back().cutoff_time());
+    double peak = data.omegas.front(), peak_b = 0.0;
+    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+      if (data.damping[i](1, 1) > peak_b) {
+        peak_b = data.damping[i](1, 1);
+        peak = data.omegas[i];
+      }
+    }
+    for (const auto& e : kernels.back().kramers_kronig(data, 0.1 * peak)) {
+      if (e.k != e.j) continue;
+      section_kk_damping_ = std::max(section_kk_damping_, e.damping);
+      section_kk_added_mass_ = std::max(section_kk_added_mass_, e.added_mass);
+    }
+    if (progress) progress(s + 1, stations.size());
+  }
+  infinite_ = strip::infinite_frequency_terms(ship, speed);
+  const double window = options.window > 0.0 ? options.window : 3.0 * longest;
+  const auto count = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
+  velocity_kernel_.assign(count, strip::Matrix6::Zero());
+  displacement_kernel_.assign(count, strip::Matrix6::Zero());
+  const strip::Matrix36 slope = strip::section_motion_slope();
+  const double u = speed;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    const strip::Matrix36 p = strip::section_motion_map(stations[s].x);
+    const double w = stations[s].weight;
+    const bool transom = ship.options().transom_terms && s == 0;
+    Eigen::Matrix3d lambda = Eigen::Matrix3d::Zero();
+    Eigen::Matrix3d previous = kernels[s](0.0);
+    for (std::size_t n = 0; n < count; ++n) {
+      const double t = static_cast<double>(n) * dt_;
+      const Eigen::Matrix3d k = kernels[s](t);
+      if (n > 0) lambda += 0.5 * dt_ * (previous + k);  // Lambda(t) = int_0^t K
+      previous = k;
+      velocity_kernel_[n] += w * (p.transpose() * k * p + u * slope.transpose() * lambda * p);
+      displacement_kernel_[n] -= w * (u * p.transpose() * k * slope + u * u * slope.transpose() * lambda * slope);
+      if (transom) {
+        // Boundary term -U P_A^T (Lambda * V_A) of the integration by parts at the aft end.
+        velocity_kernel_[n] += u * p.transpose() * lambda * p;
+        displacement_kernel_[n] -= u * u * p.transpose() * lambda * slope;
+      }
+    }
+  }
+}
+
+strip::Matrix6c StripMemory::response(double omega) const {
+  // omega^2 A - i omega B of the model: A_inf, B_inf, C' and the transforms of the sampled kernels.
+  using complex = std::complex<double>;
+  const complex i_omega(0.0, omega);
+  strip::Matrix6c h = (omega * omega * infinite_.added_mass - infinite_.stiffness).cast<complex>() -
+                      i_omega * infinite_.damping.cast<complex>();
+  std::vector<double> series(velocity_kernel_.size());
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < 6; ++j) {
+      for (int which = 0; which < 2; ++which) {
+        const auto& kernel = which == 0 ? velocity_kernel_ : displacement_kernel_;
+        double scale = 0.0;
+        for (std::size_t n = 0; n < kernel.size(); ++n) {
+          series[n] = kernel[n](k, j);
+          scale = std::max(scale, std::abs(series[n]));
+        }
+        if (scale == 0.0) continue;
+        const auto [c, s] = detail::fourier_of_samples(series, dt_, omega);
+        const complex transform(c, -s);  // int K e^{-i omega t} dt
+        h(k, j) -= (which == 0 ? i_omega : complex(1.0, 0.0)) * transform;
+      }
+    }
+  }
+  return h;
+}
+
+strip::Matrix6 StripMemory::model_added_mass(double omega) const { return response(omega).real() / (omega * omega); }
+
+strip::Matrix6 StripMemory::model_damping(double omega) const { return -response(omega).imag() / omega; }
+
+}  // namespace seastrip::memory
