@@ -45,3 +45,6 @@ seastrip_test(validation_timedomain validation
 
 seastrip_test(validation_strip validation
   validation/strip_wigley_journee1992_test.cpp)
+
+seastrip_test(validation_timedomain_ship validation
+  validation/timedomain_ship_test.cpp)

@@ -22,6 +22,7 @@ namespace seastrip::strip {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Matrix6c = Eigen::Matrix<std::complex<double>, 6, 6>;
 using Vector6c = Eigen::Matrix<std::complex<double>, 6, 1>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Vector3 = Eigen::Vector3d;
 using Matrix36 = Eigen::Matrix<double, 3, 6>;
 using Matrix36c = Eigen::Matrix<std::complex<double>, 3, 6>;

@@ -1,0 +1,69 @@
+#pragma once
+/// \file
+/// Time-domain strip theory of a ship advancing at constant speed (issue 6, linear part): the
+/// Cummins equations with the sectional radiation memory of memory/strip_memory.hpp,
+///
+///   (M + A_inf) eta'' + B_inf(U) eta' + (C + C'(U)) eta + int K_v eta' + int K_d eta = F_exc(t),
+///
+/// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
+/// each regular wave component, in the frame moving with the ship (encounter frequency exact).
+/// Integrated by RK4; the memory integrals by the trapezoidal rule over the stored history plus
+/// the current stage (kernels sampled at half the time step). Non-linear restoring and
+/// Froude-Krylov forces are the next step of issue 6.
+
+#include <functional>
+#include <vector>
+
+#include "seastrip/memory/strip_memory.hpp"
+#include "seastrip/strip/seakeeping.hpp"
+
+namespace seastrip::timedomain {
+
+/// One regular wave component in the earth frame: elevation at the ship origin
+/// zeta(t) = amplitude cos(omega_e t + phase), travelling towards heading_deg.
+struct ShipWave {
+  double amplitude = 0.0;    ///< [m]
+  double omega = 1.0;        ///< wave frequency [rad/s]
+  double heading_deg = 180;  ///< [deg], 180 head seas
+  double phase = 0.0;        ///< [rad]
+};
+
+struct ShipSimulationOptions {
+  double time_step = 0.0;   ///< [s]; must be twice the memory's kernel step
+  double duration = 0.0;    ///< [s]
+  double ramp_time = 0.0;   ///< raised-cosine ramp of the excitation [s]
+  int record_every = 1;     ///< store every n-th step
+  void validate(const std::string& source = "ship simulation options") const;
+};
+
+struct ShipTimeSeries {
+  std::vector<double> time;
+  std::vector<double> wave;           ///< incident elevation at O [m]
+  std::vector<strip::Vector6> motions;  ///< surge..yaw of O [m, rad]
+};
+
+/// Least-squares first harmonic at `omega` (with a constant and a linear drift) of one motion over
+/// the last `periods` periods: returns X with x(t) ~ Re[X e^{i omega t}].
+[[nodiscard]] std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, double omega, int periods);
+
+class ShipSimulator {
+ public:
+  /// Computes the exciting forces of every component (strip::compute_hydrodynamics at the
+  /// memory's speed). Throws InputError for inconsistent options.
+  ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
+                const ShipSimulationOptions& options);
+
+  /// Runs from rest; `progress(t, duration)` is called every 1 % of the run. Throws NumericalError
+  /// with the time if the motions diverge.
+  [[nodiscard]] ShipTimeSeries run(const std::function<void(double, double)>& progress = {}) const;
+
+ private:
+  const strip::ShipModel& ship_;
+  const memory::StripMemory& memory_;
+  std::vector<ShipWave> waves_;
+  std::vector<double> encounter_;
+  std::vector<strip::Vector6c> excitation_;
+  ShipSimulationOptions options_;
+};
+
+}  // namespace seastrip::timedomain

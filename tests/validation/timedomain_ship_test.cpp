@@ -1,0 +1,56 @@
+// Ship time domain in the linear limit (issue 6 evidence, first part): the Cummins equations with
+// the sectional radiation memory give the strip-theory (STF) RAOs of heave and pitch in head seas
+// at Fn 0 and Fn 0.2, five wave lengths, within 2 % and 3 deg (Wigley III, Journee 1992 hull).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../support/wigley.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+TEST(ShipTimeDomain, EqualsStripTheoryInTheLinearLimitInHeadSeas) {
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0;
+  const double dt = 0.01;
+  double worst_amplitude = 0.0, worst_phase = 0.0;
+  strip::ShipRollDampingModel none;
+  none.kind = strip::ShipRollDampingModel::Kind::none;
+  for (double froude : {0.0, 0.2}) {
+    const double speed = froude * std::sqrt(g * length);
+    memory::StripMemoryOptions memory_options;
+    memory_options.time_step = 0.5 * dt;
+    memory_options.frequencies = 120;
+    memory_options.window = 15.0;
+    const memory::StripMemory memory(ship, speed, memory_options);
+    for (double ratio : {0.8, 1.0, 1.25, 1.5, 2.0}) {
+      const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
+      const auto fd = strip::solve_conditions(ship, {{speed, 180.0, omega}}, none, {})[0];
+      const double period = 2.0 * pi / fd.encounter_frequency;
+      timedomain::ShipSimulationOptions options;
+      options.time_step = dt;
+      options.ramp_time = 5.0 * period;
+      options.duration = 40.0 * period;
+      const timedomain::ShipSimulator simulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options);
+      const auto series = simulator.run();
+      for (int mode : {2, 4}) {
+        const auto td = timedomain::first_harmonic(series, mode, fd.encounter_frequency, 10) / 0.01;
+        const auto reference = fd.motions(mode);
+        SCOPED_TRACE(::testing::Message() << "Fn " << froude << " lambda/L " << ratio << " mode " << mode + 1 << " TD "
+                                          << std::abs(td) << " FD " << std::abs(reference));
+        const double phase_error = std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi;
+        EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, 0.02);
+        EXPECT_NEAR(phase_error, 0.0, 3.0);
+        worst_amplitude = std::max(worst_amplitude, std::abs(std::abs(td) / std::abs(reference) - 1.0));
+        worst_phase = std::max(worst_phase, std::abs(phase_error));
+      }
+    }
+  }
+  RecordProperty("worst_amplitude_error", std::to_string(worst_amplitude));
+  RecordProperty("worst_phase_error_deg", std::to_string(worst_phase));
+}
+
+}  // namespace
