@@ -54,3 +54,42 @@ TEST(ShipTimeDomain, EqualsStripTheoryInTheLinearLimitInHeadSeas) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, EqualsStripTheoryInObliqueSeasAtZeroSpeed) {
+  // Issue 6: sway, roll, yaw in oblique seas at Fn 0 within 3 % (heave and pitch too); wave
+  // lengths away from the roll resonance (lambda/L 0.57), no viscous damping in either model.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  strip::ShipRollDampingModel none;
+  none.kind = strip::ShipRollDampingModel::Kind::none;
+  memory::StripMemoryOptions memory_options;
+  memory_options.time_step = 0.5 * dt;
+  memory_options.frequencies = 120;
+  memory_options.window = 15.0;
+  const memory::StripMemory memory(ship, 0.0, memory_options);
+  double worst = 0.0;
+  for (double ratio : {1.0, 1.5, 2.0}) {
+    const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
+    const auto fd = strip::solve_conditions(ship, {{0.0, 135.0, omega}}, none, {})[0];
+    const double period = 2.0 * pi / omega;
+    timedomain::ShipSimulationOptions options;
+    options.time_step = dt;
+    options.ramp_time = 5.0 * period;
+    options.duration = 40.0 * period;
+    const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 135.0, 0.0}}, options).run();
+    for (int mode : {1, 2, 3, 4, 5}) {
+      const auto td = timedomain::first_harmonic(series, mode, omega, 10) / 0.01;
+      const auto reference = fd.motions(mode);
+      SCOPED_TRACE(::testing::Message() << "lambda/L " << ratio << " mode " << mode + 1 << " TD " << std::abs(td) << " FD "
+                                        << std::abs(reference));
+      EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, 0.03);
+      EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
+      worst = std::max(worst, std::abs(std::abs(td) / std::abs(reference) - 1.0));
+    }
+  }
+  RecordProperty("worst_amplitude_error", std::to_string(worst));
+}
+
+}  // namespace
