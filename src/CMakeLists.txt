@@ -41,7 +41,7 @@ endif()
 seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp DEPENDS seastrip::bem2d seastrip::strip)
 
 seastrip_module(timedomain
-  SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp
+  SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_wetted_hull.cpp
   DEPENDS seastrip::memory seastrip::motions2d)
 
 seastrip_module(io

@@ -77,7 +77,10 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     if (!r.valid) throw InputError({{"ship simulation", 0, "waves", "", r.message}});
     encounter_.push_back(r.encounter_frequency);
     excitation_.push_back(r.excitation);
+    froude_krylov_.push_back(r.froude_krylov);
+    wave_numbers_.push_back(r.wave_number);
   }
+  if (options_.force_model != ShipForceModel::linear) wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
 }
 
 ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& progress) const {
@@ -87,7 +90,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   Matrix6 inertia = ship_.mass_matrix() + inf.added_mass;
   const bool surge = ship_.options().include_surge;
   if (surge) inertia(0, 0) += ship_.options().surge_added_mass_fraction * ship_.mass().mass;
-  const Matrix6 stiffness = ship_.restoring() + inf.stiffness;
+  const Matrix6 stiffness = inf.stiffness;  // C'(U); the hydrostatic part is in wave_and_restoring
   const Matrix6 damping = inf.damping;
   Matrix6 solve_matrix = inertia;
   if (!surge) {
@@ -100,12 +103,26 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const std::size_t kernel_samples = memory_.samples();
 
   std::vector<Vector6> history_position{Vector6::Zero()}, history_velocity{Vector6::Zero()};
-  const auto excitation = [&](double t) {
+  const bool nonlinear_fk = options_.force_model == ShipForceModel::nonlinear_hydrostatics_fk;
+  std::vector<IncidentComponent> incident(waves_.size());
+  // Exciting and restoring forces at time t for the motions x (every model; see the header).
+  const auto wave_and_restoring = [&](double t, const Vector6& x) {
     Vector6 f = Vector6::Zero();
     const double ramp = options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
     for (std::size_t c = 0; c < waves_.size(); ++c) {
       const std::complex<double> phase = std::polar(waves_[c].amplitude * ramp, encounter_[c] * t + waves_[c].phase);
-      f += (excitation_[c] * phase).real();
+      strip::Vector6c linear = excitation_[c];
+      if (nonlinear_fk) linear.tail<5>() -= froude_krylov_[c].tail<5>();
+      f += (linear * phase).real();
+      const double beta = waves_[c].heading_deg * pi / 180.0;
+      incident[c] = {waves_[c].amplitude * ramp, wave_numbers_[c], std::cos(beta), std::sin(beta),
+                     encounter_[c] * t + waves_[c].phase};
+    }
+    if (wetted_hull_) {
+      const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk);
+      f += nonlinear.hydrostatic + nonlinear.froude_krylov;
+    } else {
+      f -= ship_.restoring() * x;
     }
     return f;
   };
@@ -131,7 +148,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   };
   const auto acceleration = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v) {
     const double t = (static_cast<double>(n) + fraction) * h;
-    Vector6 rhs = excitation(t) - damping * v - stiffness * x + memory_force(n, fraction, x, v);
+    Vector6 rhs = wave_and_restoring(t, x) - damping * v - stiffness * x + memory_force(n, fraction, x, v);
     if (!surge) rhs(0) = 0.0;
     return Vector6(lu.solve(rhs));
   };

@@ -29,6 +29,19 @@ WettedSection::WettedSection(const geometry::Section& section, Point2 centre_of_
   outline.push_back(extension(offsets.front(), offsets[1]));
   outline.insert(outline.end(), offsets.begin(), offsets.end());
   outline.push_back(extension(offsets.back(), offsets[offsets.size() - 2]));
+  subdivide(outline, panel_count);
+}
+
+
+WettedSection::WettedSection(const std::vector<Point2>& outline, Point2 centre_of_gravity, int panel_count)
+    : centre_of_gravity_(centre_of_gravity) {
+  if (outline.size() < 3) {
+    throw InputError({{"wetted section", 0, "outline", std::to_string(outline.size()), "needs at least 3 points"}});
+  }
+  subdivide(outline, panel_count);
+}
+
+void WettedSection::subdivide(const std::vector<Point2>& outline, int panel_count) {
   // Subdivide the hull (not the deck) into about panel_count pieces by length.
   double perimeter = 0.0;
   for (std::size_t i = 0; i + 1 < outline.size(); ++i) {
@@ -73,13 +86,16 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
   bool have_first = false;
   Point2 first{};
   Point2 previous{};
-  double twice_area = 0.0;
+  double twice_area = 0.0, six_moment_y = 0.0, six_moment_z = 0.0;
   auto emit = [&](Point2 p) {
     if (!have_first) {
       first = p;
       have_first = true;
     } else {
-      twice_area += previous.y * p.z - p.y * previous.z;
+      const double cross = previous.y * p.z - p.y * previous.z;
+      twice_area += cross;
+      six_moment_y += (previous.y + p.y) * cross;
+      six_moment_z += (previous.z + p.z) * cross;
     }
     previous = p;
   };
@@ -133,8 +149,14 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
     a = b;
     depth_a = depth_b;
   }
-  if (have_first) twice_area += previous.y * first.z - first.y * previous.z;
+  if (have_first) {
+    const double cross = previous.y * first.z - first.y * previous.z;
+    twice_area += cross;
+    six_moment_y += (previous.y + first.y) * cross;
+    six_moment_z += (previous.z + first.z) * cross;
+  }
   result.wetted_area = 0.5 * std::abs(twice_area);
+  if (twice_area != 0.0) result.wetted_centroid = {six_moment_y / (3.0 * twice_area), six_moment_z / (3.0 * twice_area)};
   return result;
 }
 

@@ -3,6 +3,7 @@
 // at Fn 0 and Fn 0.2, five wave lengths, within 2 % and 3 deg (Wigley III, Journee 1992 hull).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "../support/wigley.hpp"
@@ -90,6 +91,47 @@ TEST(ShipTimeDomain, EqualsStripTheoryInObliqueSeasAtZeroSpeed) {
     }
   }
   RecordProperty("worst_amplitude_error", std::to_string(worst));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanishes) {
+  // Issue 6: the non-linear hydrostatics + Froude-Krylov model tends to the linear one as the wave
+  // amplitude -> 0 (three amplitudes; Wigley III, Fn 0.2, lambda/L 1.25 near the heave peak).
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const double speed = 0.2 * std::sqrt(g * length);
+  memory::StripMemoryOptions memory_options;
+  memory_options.time_step = 0.5 * dt;
+  memory_options.frequencies = 120;
+  memory_options.window = 15.0;
+  const memory::StripMemory memory(ship, speed, memory_options);
+  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
+  const double omega_e = strip::encounter_frequency(omega, speed, 180.0, g);
+  const double period = 2.0 * pi / omega_e;
+  const auto transfer = [&](timedomain::ShipForceModel model, double amplitude) {
+    timedomain::ShipSimulationOptions options;
+    options.force_model = model;
+    options.time_step = dt;
+    options.ramp_time = 5.0 * period;
+    options.duration = 35.0 * period;
+    const auto series = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+    return std::array<std::complex<double>, 2>{timedomain::first_harmonic(series, 2, omega_e, 10) / amplitude,
+                                               timedomain::first_harmonic(series, 4, omega_e, 10) / amplitude};
+  };
+  const auto linear = transfer(timedomain::ShipForceModel::linear, 0.01);
+  std::vector<double> differences;
+  for (double amplitude : {0.03, 0.01, 0.002}) {
+    const auto nonlinear = transfer(timedomain::ShipForceModel::nonlinear_hydrostatics_fk, amplitude);
+    double worst = 0.0;
+    for (int m = 0; m < 2; ++m) worst = std::max(worst, std::abs(nonlinear[m] - linear[m]) / std::abs(linear[m]));
+    differences.push_back(worst);
+    RecordProperty("difference_at_" + std::to_string(amplitude), std::to_string(worst));
+  }
+  EXPECT_LT(differences[2], differences[0]);
+  EXPECT_LT(differences[2], 0.01);
 }
 
 }  // namespace

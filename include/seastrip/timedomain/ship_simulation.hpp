@@ -8,14 +8,22 @@
 /// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
 /// each regular wave component, in the frame moving with the ship (encounter frequency exact).
 /// Integrated by RK4; the memory integrals by the trapezoidal rule over the stored history plus
-/// the current stage (kernels sampled at half the time step). Non-linear restoring and
-/// Froude-Krylov forces are the next step of issue 6.
+/// the current stage (kernels sampled at half the time step).
+///
+/// Force models (`ShipForceModel`): `linear` (C eta and the linear excitation);
+/// `nonlinear_hydrostatics` (C eta replaced by buoyancy minus weight over the exact wetted hull,
+/// timedomain/ship_wetted_hull.hpp); `nonlinear_hydrostatics_fk` (also the Froude-Krylov force
+/// integrated over the exact wetted hull under the incident wave, the linear Froude-Krylov force
+/// then removed from the excitation except in surge, which the strips do not carry). Diffraction
+/// and radiation stay linear in every model; no force is counted twice.
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/strip/seakeeping.hpp"
+#include "seastrip/timedomain/ship_wetted_hull.hpp"
 
 namespace seastrip::timedomain {
 
@@ -28,7 +36,10 @@ struct ShipWave {
   double phase = 0.0;        ///< [rad]
 };
 
+enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostatics_fk };
+
 struct ShipSimulationOptions {
+  ShipForceModel force_model = ShipForceModel::linear;
   double time_step = 0.0;   ///< [s]; must be twice the memory's kernel step
   double duration = 0.0;    ///< [s]
   double ramp_time = 0.0;   ///< raised-cosine ramp of the excitation [s]
@@ -63,7 +74,10 @@ class ShipSimulator {
   std::vector<ShipWave> waves_;
   std::vector<double> encounter_;
   std::vector<strip::Vector6c> excitation_;
+  std::vector<strip::Vector6c> froude_krylov_;
+  std::vector<double> wave_numbers_;
   ShipSimulationOptions options_;
+  std::unique_ptr<ShipWettedHull> wetted_hull_;
 };
 
 }  // namespace seastrip::timedomain

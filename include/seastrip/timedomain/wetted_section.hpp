@@ -38,6 +38,7 @@ struct SectionForces {
   Eigen::Vector3d hydrostatic = Eigen::Vector3d::Zero();   ///< sway, heave force [N/m], roll moment [N m/m]
   Eigen::Vector3d froude_krylov = Eigen::Vector3d::Zero();
   double wetted_area = 0.0;  ///< immersed area below the free-surface line [m^2/m]
+  Point2 wetted_centroid{};  ///< centroid of that area (earth section coordinates) [m]
   bool deck_wet = false;     ///< the free surface reaches the deck (closing line at the top)
 };
 
@@ -48,6 +49,9 @@ class WettedSection {
   /// is taken from the section's panels (`panel_count` on the full contour) so that pressure
   /// varying over a wavelength is integrated accurately.
   WettedSection(const geometry::Section& section, Point2 centre_of_gravity, double freeboard, int panel_count = 120);
+  /// From a hull outline up to the deck (starboard deck edge -> keel -> port deck edge, section
+  /// coordinates, counter-clockwise), closed by a flat deck; for ship stations (Hull::closed_contour).
+  WettedSection(const std::vector<Point2>& outline, Point2 centre_of_gravity, int panel_count = 120);
 
   /// Forces with the section displaced by (sway, heave) of G and rotated by `roll` [rad] about G.
   /// `components` may be empty (hydrostatics only).
@@ -60,6 +64,7 @@ class WettedSection {
   [[nodiscard]] std::size_t deck_start() const noexcept { return deck_start_; }
 
  private:
+  void subdivide(const std::vector<Point2>& outline, int panel_count);
   std::vector<Point2> contour_;  ///< hull vertices, starboard deck edge -> keel -> port deck edge
   std::size_t deck_start_ = 0;   ///< index of the port deck edge (deck runs back to vertex 0)
   Point2 centre_of_gravity_;

@@ -1,0 +1,72 @@
+// Non-linear hydrostatics of a ship strip by strip (issue 6): in still water the wetted hull
+// balances the weight, its small-motion stiffness is the hydrostatics module's C, and a heeled
+// ship in equilibrium of heave and pitch has the GZ of geometry::righting_arm_curve.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "../../support/wigley.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/timedomain/ship_wetted_hull.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+TEST(ShipWettedHull, StillWaterEquilibriumAndStiffnessAreTheHydrostatics) {
+  const auto ship = seastrip::testing::wigley_ship("IV", 31, 16, 25);
+  const timedomain::ShipWettedHull hull(ship);
+  const double mg = ship.mass().mass * 9.81;
+  const auto rest = hull.forces(strip::Vector6::Zero(), {}, false);
+  EXPECT_LT(std::abs(rest.hydrostatic(2)), 2e-3 * mg);
+  EXPECT_LT(std::abs(rest.hydrostatic(4)), 2e-3 * mg * 3.0);
+  EXPECT_LT(rest.hydrostatic.cwiseAbs()(3), 1e-9 * mg);
+  const auto& c = ship.restoring();
+  for (int j : {2, 3, 4}) {
+    strip::Vector6 plus = strip::Vector6::Zero(), minus = strip::Vector6::Zero();
+    const double step = 1e-4;
+    plus(j) = step;
+    minus(j) = -step;
+    const strip::Vector6 derivative =
+        (hull.forces(plus, {}, false).hydrostatic - hull.forces(minus, {}, false).hydrostatic) / (2.0 * step);
+    for (int k : {2, 3, 4}) {
+      SCOPED_TRACE(::testing::Message() << "C" << k + 1 << j + 1);
+      EXPECT_NEAR(-derivative(k), c(k, j), 0.01 * std::sqrt(std::abs(c(k, k) * c(j, j))) + 1e-9);
+    }
+  }
+}
+
+TEST(ShipWettedHull, HeeledEquilibriumGivesTheRightingArmCurve) {
+  const auto ship = seastrip::testing::wigley_ship("IV", 31, 16, 25);
+  const timedomain::ShipWettedHull hull(ship);
+  const double mg = ship.mass().mass * 9.81;
+  const double kg = ship.mass().centre_of_gravity.z() + 0.1875;
+  const auto curve = geometry::righting_arm_curve(ship.hull(), ship.loading(), kg, ship.mass().centre_of_gravity.x(), {10.0, 25.0});
+  for (const auto& point : curve) {
+    strip::Vector6 eta = strip::Vector6::Zero();
+    eta(3) = point.heel_deg * pi / 180.0;
+    // Newton on heave and pitch for zero vertical force and pitch moment.
+    for (int iteration = 0; iteration < 20; ++iteration) {
+      const auto f = hull.forces(eta, {}, false).hydrostatic;
+      Eigen::Matrix2d jacobian;
+      for (int j = 0; j < 2; ++j) {
+        strip::Vector6 shifted = eta;
+        shifted(2 + 2 * j) += 1e-5;
+        const auto g = hull.forces(shifted, {}, false).hydrostatic;
+        jacobian(0, j) = (g(2) - f(2)) / 1e-5;
+        jacobian(1, j) = (g(4) - f(4)) / 1e-5;
+      }
+      const Eigen::Vector2d step = jacobian.partialPivLu().solve(Eigen::Vector2d(f(2), f(4)));
+      eta(2) -= step(0);
+      eta(4) -= step(1);
+      if (step.norm() < 1e-10) break;
+    }
+    const auto f = hull.forces(eta, {}, false).hydrostatic;
+    ASSERT_LT(std::abs(f(2)), 1e-6 * mg);
+    const double gz = -f(3) / mg;
+    EXPECT_NEAR(gz, point.gz, 0.01 * std::abs(point.gz) + 1e-5) << point.heel_deg;
+  }
+}
+
+}  // namespace
