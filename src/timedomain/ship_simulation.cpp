@@ -35,6 +35,9 @@ void ShipSimulationOptions::validate(const std::string& source) const {
   if (!(time_step > 0.0) || !std::isfinite(time_step)) issues.add({source, 0, "time_step", fmt::format("{}", time_step), "must be > 0"});
   if (!(duration > 0.0) || !std::isfinite(duration)) issues.add({source, 0, "duration", fmt::format("{}", duration), "must be > 0"});
   if (!(ramp_time >= 0.0)) issues.add({source, 0, "ramp_time", fmt::format("{}", ramp_time), "must be >= 0"});
+  if (!(roll_linear_damping >= 0.0) || !(roll_quadratic_damping >= 0.0)) {
+    issues.add({source, 0, "roll damping", "", "roll_linear_damping and roll_quadratic_damping must be >= 0"});
+  }
   if (record_every < 1) issues.add({source, 0, "record_every", std::to_string(record_every), "must be >= 1"});
   issues.throw_if_any();
 }
@@ -59,6 +62,51 @@ std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, doub
   }
   const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(values);
   return {fit(0), -fit(1)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
+}
+
+QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship, const strip::ShipRollDampingModel& model,
+                                                 double omega_e, double speed, double wave_damping_about_g) {
+  return fit_quadratic_roll_damping(
+      [&](double amplitude) {
+        return strip::ship_roll_damping(ship, model, amplitude, omega_e, speed, wave_damping_about_g).added();
+      },
+      omega_e);
+}
+
+PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start) {
+  PeakStatistics p;
+  std::vector<double> values;
+  for (std::size_t i = 0; i < series.time.size(); ++i) {
+    if (series.time[i] >= start) values.push_back(series.motions[i](mode));
+  }
+  if (values.size() < 3) return p;
+  for (double v : values) p.mean += v;
+  p.mean /= static_cast<double>(values.size());
+  double high = -1e300, low = 1e300;
+  bool started = false;
+  double sum_high = 0.0, sum_low = 0.0;
+  for (std::size_t i = 1; i < values.size(); ++i) {
+    const double a = values[i - 1] - p.mean, b = values[i] - p.mean;
+    if (a < 0.0 && b >= 0.0) {  // zero up-crossing closes a cycle
+      if (started && high > -1e300 && low < 1e300) {
+        sum_high += high;
+        sum_low += low;
+        p.positive_max = std::max(p.positive_max, high);
+        p.negative_max = std::max(p.negative_max, -low);
+        ++p.cycles;
+      }
+      started = true;
+      high = -1e300;
+      low = 1e300;
+    }
+    high = std::max(high, b);
+    low = std::min(low, b);
+  }
+  if (p.cycles > 0) {
+    p.positive_mean = sum_high / p.cycles;
+    p.negative_mean = -sum_low / p.cycles;
+  }
+  return p;
 }
 
 ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
@@ -102,7 +150,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto active = active_entries(memory_);
   const std::size_t kernel_samples = memory_.samples();
 
-  std::vector<Vector6> history_position{Vector6::Zero()}, history_velocity{Vector6::Zero()};
+  std::vector<Vector6> history_position{options_.initial_motions}, history_velocity{Vector6::Zero()};
   const bool nonlinear_fk = options_.force_model == ShipForceModel::nonlinear_hydrostatics_fk;
   std::vector<IncidentComponent> incident(waves_.size());
   // Exciting and restoring forces at time t for the motions x (every model; see the header).
@@ -149,6 +197,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto acceleration = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v) {
     const double t = (static_cast<double>(n) + fraction) * h;
     Vector6 rhs = wave_and_restoring(t, x) - damping * v - stiffness * x + memory_force(n, fraction, x, v);
+    rhs(3) -= (options_.roll_linear_damping + options_.roll_quadratic_damping * std::abs(v(3))) * v(3);
     if (!surge) rhs(0) = 0.0;
     return Vector6(lu.solve(rhs));
   };
@@ -162,7 +211,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     out.wave.push_back(zeta);
     out.motions.push_back(x);
   };
-  Vector6 x = Vector6::Zero(), v = Vector6::Zero();
+  Vector6 x = options_.initial_motions, v = Vector6::Zero();
   record(0, x);
   const std::size_t report = std::max<std::size_t>(1, steps / 100);
   for (std::size_t n = 0; n < steps; ++n) {
@@ -176,6 +225,12 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     const Vector6 a4 = acceleration(n, 1.0, x4, v4);
     x += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
     v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    if (std::abs(x(3)) > 0.5 * pi) {
+      throw NumericalError(fmt::format(
+          "ship simulation: the ship capsized (roll {:.0f} deg) at t = {:.4g} s; check GM, the roll damping and the "
+          "wave steepness (parametric roll?)",
+          x(3) * 180.0 / pi, static_cast<double>(n + 1) * h));
+    }
     if (!x.allFinite() || !v.allFinite() || x.cwiseAbs().maxCoeff() > 1e6) {
       throw NumericalError(fmt::format("ship simulation diverged at t = {:.4g} s; reduce the time step", static_cast<double>(n + 1) * h));
     }

@@ -124,16 +124,21 @@ SectionHydrodynamics prepare_hydrodynamics(const geometry::Section& section, Poi
   return hydro;
 }
 
-QuadraticRollDamping quadratic_roll_damping(const roll::RollDampingModel& model, const roll::SectionParticulars& section,
-                                            double omega, double water_density) {
+QuadraticRollDamping fit_quadratic_roll_damping(const std::function<double(double)>& equivalent_linear, double omega) {
   const double low = 0.05;
   const double high = 0.15;
-  const double b_low = model.evaluate(section, low, omega, water_density).viscous();
-  const double b_high = model.evaluate(section, high, omega, water_density).viscous();
+  const double b_low = equivalent_linear(low);
+  const double b_high = equivalent_linear(high);
   QuadraticRollDamping q;
   q.quadratic = std::max(0.0, (b_high - b_low) / (8.0 / (3.0 * pi) * omega * (high - low)));
   q.linear = std::max(0.0, b_low - 8.0 / (3.0 * pi) * omega * low * q.quadratic);
   return q;
+}
+
+QuadraticRollDamping quadratic_roll_damping(const roll::RollDampingModel& model, const roll::SectionParticulars& section,
+                                            double omega, double water_density) {
+  return fit_quadratic_roll_damping(
+      [&](double amplitude) { return model.evaluate(section, amplitude, omega, water_density).viscous(); }, omega);
 }
 
 Simulator::Simulator(const geometry::Section& section, const motions2d::SectionBody& body,

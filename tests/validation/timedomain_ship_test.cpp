@@ -7,6 +7,9 @@
 #include <cmath>
 
 #include "../support/wigley.hpp"
+#include "seastrip/core/error.hpp"
+#include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/io/hull_files.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
 
 namespace {
@@ -132,6 +135,101 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
   }
   EXPECT_LT(differences[2], differences[0]);
   EXPECT_LT(differences[2], 0.01);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, ParametricRollOfTheS175InHeadSeas) {
+  // Issue 6: parametric roll. S-175 (../shared/data/hulls), GM 1.0 m, at Fn 0 in regular head
+  // waves of steepness H/lambda = 1/40 with omega_e = 2 omega_roll (lambda ~ L): from a 2 deg heel
+  // the roll grows with the non-linear hydrostatics + Froude-Krylov (the GM varies as crests and
+  // troughs pass), decays with linear restoring, and decays when the encounter ratio is 1.3.
+  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+  const geometry::LoadingCondition loading{9.5, 0.0};
+  const auto h = geometry::compute_hydrostatics(hull, loading, 9.5, 1025.0);
+  auto mass = strip::ShipModel::default_mass_properties(hull, loading, h.km_transverse - 1.0, 1025.0);
+  mass.roll_gyradius = 0.38 * 25.4;
+  mass.pitch_gyradius = mass.yaw_gyradius = 0.24 * 175.0;
+  const strip::ShipModel ship(hull, loading, mass, strip::StripOptions{});
+  // Roll natural frequency about G with A44(omega) (sway coupling neglected), by iteration.
+  double omega_roll = 0.3;
+  const double zg = mass.centre_of_gravity.z();
+  double b44_g = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const auto c = strip::radiation_coefficients(ship, {omega_roll}, 0.0)[0];
+    const double a44_g = c.added_mass(3, 3) + 2.0 * zg * c.added_mass(1, 3) + zg * zg * c.added_mass(1, 1);
+    b44_g = c.damping(3, 3) + 2.0 * zg * c.damping(1, 3) + zg * zg * c.damping(1, 1);
+    omega_roll = std::sqrt(1025.0 * 9.81 * h.volume * 1.0 / (mass.mass * mass.roll_gyradius * mass.roll_gyradius + a44_g));
+  }
+  const auto viscous = timedomain::ship_quadratic_roll_damping(ship, strip::ShipRollDampingModel{}, omega_roll, 0.0, b44_g);
+  const double dt = 0.5 * pi / omega_roll / 50.0;  // 100 steps per encounter period at omega_e = 2 omega_roll
+  memory::StripMemoryOptions memory_options;
+  memory_options.time_step = 0.5 * dt;
+  memory_options.frequencies = 100;
+  memory_options.window = 120.0;
+  const memory::StripMemory memory(ship, 0.0, memory_options);
+  // The model's own roll period, from a free decay (linear, still water, 2 deg heel): the estimate
+  // above neglects the sway coupling.
+  {
+    timedomain::ShipSimulationOptions decay;
+    decay.time_step = dt;
+    decay.duration = 8.0 * 2.0 * pi / omega_roll;
+    decay.roll_linear_damping = viscous.linear;
+    decay.roll_quadratic_damping = viscous.quadratic;
+    decay.initial_motions(3) = 2.0 * pi / 180.0;
+    const auto series = timedomain::ShipSimulator(ship, memory, {{0.0, 0.5, 180.0, 0.0}}, decay).run();
+    std::vector<double> up_crossings;
+    for (std::size_t i = 1; i < series.time.size(); ++i) {
+      const double a = series.motions[i - 1](3), b = series.motions[i](3);
+      if (a < 0.0 && b >= 0.0) up_crossings.push_back(series.time[i - 1] + dt * a / (a - b));
+    }
+    ASSERT_GE(up_crossings.size(), 3u);
+    const double period = (up_crossings.back() - up_crossings.front()) / static_cast<double>(up_crossings.size() - 1);
+    RecordProperty("roll_period_estimate_s", std::to_string(2.0 * pi / omega_roll));
+    RecordProperty("roll_period_decay_s", std::to_string(period));
+    omega_roll = 2.0 * pi / period;
+  }
+  const auto run = [&](double ratio, timedomain::ShipForceModel model) {
+    const double omega = ratio * omega_roll;
+    const double wave_length = 2.0 * pi * 9.81 / (omega * omega);
+    timedomain::ShipSimulationOptions options;
+    options.force_model = model;
+    options.time_step = dt;
+    options.ramp_time = 3.0 * 2.0 * pi / omega;
+    options.duration = 45.0 * 2.0 * pi / omega_roll;
+    options.roll_linear_damping = viscous.linear;
+    options.roll_quadratic_damping = viscous.quadratic;
+    options.initial_motions(3) = 2.0 * pi / 180.0;
+    timedomain::ShipTimeSeries series;
+    try {
+      series = timedomain::ShipSimulator(ship, memory, {{wave_length / 80.0, omega, 180.0, 0.0}}, options).run();
+    } catch (const NumericalError&) {
+      return 90.0;  // capsized: the roll grew without bound
+    }
+    double largest_late = 0.0;
+    for (std::size_t i = 0; i < series.time.size(); ++i) {
+      if (series.time[i] > 0.6 * options.duration) largest_late = std::max(largest_late, std::abs(series.motions[i](3)));
+    }
+    return largest_late * 180.0 / pi;
+  };
+  // The principal region lies near omega_e = 2 omega_roll; in these steep waves the deck (11 m,
+  // the top of the offsets) goes under in the crests and the mean GM in waves drops, which moves
+  // the region below 2: scan three ratios.
+  double nonlinear = 0.0;
+  for (double ratio : {1.75, 1.9, 2.0}) {
+    const double roll = run(ratio, timedomain::ShipForceModel::nonlinear_hydrostatics_fk);
+    RecordProperty("roll_deg_nonlinear_" + std::to_string(ratio), std::to_string(roll));
+    nonlinear = std::max(nonlinear, roll);
+  }
+  const double linear = run(1.9, timedomain::ShipForceModel::linear);
+  const double detuned = run(1.3, timedomain::ShipForceModel::nonlinear_hydrostatics_fk);
+  RecordProperty("roll_deg_linear_1.9", std::to_string(linear));
+  RecordProperty("roll_deg_detuned_1.3", std::to_string(detuned));
+  EXPECT_GT(nonlinear, 6.0);  // grew from 2 deg
+  EXPECT_LT(linear, 2.0);
+  EXPECT_LT(detuned, 2.0);
 }
 
 }  // namespace

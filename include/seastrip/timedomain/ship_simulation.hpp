@@ -24,6 +24,7 @@
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 #include "seastrip/timedomain/ship_wetted_hull.hpp"
+#include "seastrip/timedomain/simulation.hpp"
 
 namespace seastrip::timedomain {
 
@@ -44,6 +45,12 @@ struct ShipSimulationOptions {
   double duration = 0.0;    ///< [s]
   double ramp_time = 0.0;   ///< raised-cosine ramp of the excitation [s]
   int record_every = 1;     ///< store every n-th step
+  /// Viscous roll moment -(B1 phi' + B2 |phi'| phi') [N m s/rad, N m s^2/rad^2], e.g. from
+  /// ship_quadratic_roll_damping; a pure couple added to the roll equation.
+  double roll_linear_damping = 0.0;
+  double roll_quadratic_damping = 0.0;
+  /// Motions of O at t = 0 (from rest otherwise), e.g. a small heel to seed parametric roll.
+  strip::Vector6 initial_motions = strip::Vector6::Zero();
   void validate(const std::string& source = "ship simulation options") const;
 };
 
@@ -56,6 +63,25 @@ struct ShipTimeSeries {
 /// Least-squares first harmonic at `omega` (with a constant and a linear drift) of one motion over
 /// the last `periods` periods: returns X with x(t) ~ Re[X e^{i omega t}].
 [[nodiscard]] std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, double omega, int periods);
+
+/// Ikeda's ship roll damping (strip::ship_roll_damping, viscous components incl. the wave speed
+/// correction) as B1 + B2 |phi'| at encounter frequency omega_e and speed U, fitted through
+/// phi_a = 0.05 and 0.15 rad; `wave_damping_about_g` is the zero-speed potential B44 about G.
+[[nodiscard]] QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship,
+                                                               const strip::ShipRollDampingModel& model,
+                                                               double omega_e, double speed,
+                                                               double wave_damping_about_g);
+
+/// Positive (crest) and negative (trough) amplitudes of one record after `start` [s]: the mean of
+/// the maxima and of the minima between successive zero up-crossings of (x - mean), and their
+/// largest values.
+struct PeakStatistics {
+  double mean = 0.0;
+  double positive_mean = 0.0, negative_mean = 0.0;
+  double positive_max = 0.0, negative_max = 0.0;
+  int cycles = 0;
+};
+[[nodiscard]] PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start);
 
 class ShipSimulator {
  public:

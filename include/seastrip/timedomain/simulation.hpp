@@ -181,6 +181,10 @@ struct QuadraticRollDamping {
   double linear = 0.0;
   double quadratic = 0.0;
 };
+/// B1, B2 through two equivalent-linear values B_eq(phi_a) at phi_a = 0.05 and 0.15 rad
+/// (B_eq = B1 + 8/(3 pi) omega phi_a B2), both clipped at 0.
+[[nodiscard]] QuadraticRollDamping fit_quadratic_roll_damping(const std::function<double(double)>& equivalent_linear,
+                                                              double omega);
 [[nodiscard]] QuadraticRollDamping quadratic_roll_damping(const roll::RollDampingModel& model,
                                                           const roll::SectionParticulars& section, double omega,
                                                           double water_density);
