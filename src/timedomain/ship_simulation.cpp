@@ -138,8 +138,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   Matrix6 inertia = ship_.mass_matrix() + inf.added_mass;
   const bool surge = ship_.options().include_surge;
   if (surge) inertia(0, 0) += ship_.options().surge_added_mass_fraction * ship_.mass().mass;
-  const Matrix6 stiffness = inf.stiffness;  // C'(U); the hydrostatic part is in wave_and_restoring
-  const Matrix6 damping = inf.damping;
+  const Matrix6 stiffness = inf.stiffness + options_.external.stiffness;  // hydrostatics: wave_and_restoring
+  const Matrix6 damping = inf.damping + options_.external.damping;
   Matrix6 solve_matrix = inertia;
   if (!surge) {
     solve_matrix.row(0).setZero();
@@ -228,7 +228,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     if (std::abs(x(3)) > 0.5 * pi) {
       throw NumericalError(fmt::format(
           "ship simulation: the ship capsized (roll {:.0f} deg) at t = {:.4g} s; check GM, the roll damping and the "
-          "wave steepness (parametric roll?)",
+          "wave steepness (parametric roll?), and at speed give course keeping (yaw is unstable without it)",
           x(3) * 180.0 / pi, static_cast<double>(n + 1) * h));
     }
     if (!x.allFinite() || !v.allFinite() || x.cwiseAbs().maxCoeff() > 1e6) {

@@ -10,7 +10,9 @@
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/io/hull_files.hpp"
+#include "seastrip/strip/irregular.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
+#include "seastrip/waves/spectrum.hpp"
 
 namespace {
 
@@ -230,6 +232,67 @@ TEST(ShipTimeDomain, ParametricRollOfTheS175InHeadSeas) {
   EXPECT_GT(nonlinear, 6.0);  // grew from 2 deg
   EXPECT_LT(linear, 2.0);
   EXPECT_LT(detuned, 2.0);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, IrregularHeadSeaStatisticsMatchTheResponseSpectrum) {
+  // Issue 6: irregular waves (equal-area JONSWAP discretisation, seeded) in the linear limit: the
+  // significant amplitudes of heave and pitch of a 1500 s record at Fn 0.2 agree with the
+  // frequency-domain response spectra (strip::evaluate_sea_states) within 5 %.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.02;
+  const double speed = 0.2 * std::sqrt(g * length);
+  memory::StripMemoryOptions memory_options;
+  memory_options.time_step = 0.5 * dt;
+  memory_options.frequencies = 120;
+  memory_options.window = 15.0;
+  const memory::StripMemory memory(ship, speed, memory_options);
+  strip::SeaState sea;
+  sea.name = "head";
+  sea.speed = speed;
+  sea.spectrum.significant_height = 0.05;
+  sea.spectrum.peak_period = 1.4;
+  sea.spectrum.mean_direction_deg = 180.0;
+  const double wp = 2.0 * pi / sea.spectrum.peak_period;
+  std::vector<double> omegas;
+  for (int i = 0; i < 100; ++i) omegas.push_back(0.4 * wp + 2.6 * wp * i / 99.0);
+  strip::ShipRollDampingModel none;
+  none.kind = strip::ShipRollDampingModel::Kind::none;
+  const auto fd = strip::evaluate_sea_states(ship, {sea}, omegas, none)[0];
+  std::vector<timedomain::ShipWave> waves;
+  for (const auto& c : waves::equal_area_components(sea.spectrum, 0.4 * wp, 3.0 * wp, 120, 2026)) {
+    waves.push_back({c.amplitude, c.omega, c.heading_deg, c.phase});
+  }
+  timedomain::ShipSimulationOptions options;
+  options.time_step = dt;
+  options.ramp_time = 20.0;
+  options.duration = 1550.0;
+  // Course keeping (yaw spring and damper, an autopilot): without it the Munk moment makes yaw
+  // drift away over a long run at speed. Heave and pitch do not couple to yaw on this hull.
+  options.external.stiffness(5, 5) = std::abs(memory.infinite().stiffness(5, 5)) + 50.0;  // net +50 N m/rad
+  options.external.damping(5, 5) = 20.0;
+  const auto series = timedomain::ShipSimulator(ship, memory, waves, options).run();
+  for (int mode : {2, 4}) {
+    double mean = 0.0, variance = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < series.time.size(); ++i) {
+      if (series.time[i] < 50.0) continue;
+      mean += series.motions[i](mode);
+      ++count;
+    }
+    mean /= static_cast<double>(count);
+    for (std::size_t i = 0; i < series.time.size(); ++i) {
+      if (series.time[i] >= 50.0) variance += std::pow(series.motions[i](mode) - mean, 2);
+    }
+    variance /= static_cast<double>(count);
+    const double td = 2.0 * std::sqrt(variance);
+    const double reference = fd.responses[static_cast<std::size_t>(mode)].significant_amplitude();
+    RecordProperty(mode == 2 ? "heave_td_over_fd" : "pitch_td_over_fd", std::to_string(td / reference));
+    EXPECT_NEAR(td / reference, 1.0, 0.05) << "mode " << mode + 1;
+  }
 }
 
 }  // namespace

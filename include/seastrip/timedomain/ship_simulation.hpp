@@ -49,6 +49,10 @@ struct ShipSimulationOptions {
   /// ship_quadratic_roll_damping; a pure couple added to the roll equation.
   double roll_linear_damping = 0.0;
   double roll_quadratic_damping = 0.0;
+  /// Linear external damping and stiffness about O (mooring, course keeping). At speed the
+  /// Munk term C'66 = -U^2 A22_inf makes yaw statically unstable, so long runs at U > 0 need a
+  /// course-keeping yaw stiffness and damping here (an autopilot), as a real ship has.
+  strip::ExternalTerms external;
   /// Motions of O at t = 0 (from rest otherwise), e.g. a small heel to seed parametric roll.
   strip::Vector6 initial_motions = strip::Vector6::Zero();
   void validate(const std::string& source = "ship simulation options") const;

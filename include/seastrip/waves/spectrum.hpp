@@ -5,6 +5,7 @@
 /// S(omega) is the one-sided variance density of the elevation [m^2 s / rad], so that
 /// m0 = int S d omega = (Hs / 4)^2.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -108,6 +109,47 @@ template <class Spectrum>
     const double omega = omega_min + (i + unit(random)) * band;
     const double phase = 2.0 * pi * unit(random);
     components.push_back({std::sqrt(2.0 * spectrum(omega) * band), omega, phase});
+  }
+  return components;
+}
+
+/// A regular component of a directional sea: zeta(x, y, t) = amplitude cos(omega t - k (x cos(beta)
+/// + y sin(beta)) + phase) in the earth frame (crest at the origin at t = 0 for phase 0).
+struct DirectionalComponent {
+  double amplitude = 0.0;    ///< [m]
+  double omega = 0.0;        ///< [rad/s]
+  double heading_deg = 0.0;  ///< [deg]
+  double phase = 0.0;        ///< [rad]
+};
+
+/// Equal-area discretisation of `sea` (with its spreading) into `count` components per direction
+/// on [omega_min, omega_max]: the bands hold equal variance, so their widths (and the
+/// frequencies, each at the band's median) are uneven and the record has no common period; every
+/// amplitude is sqrt(2 m0 D / count) with D the direction's share; phases uniform from `seed`.
+[[nodiscard]] inline std::vector<DirectionalComponent> equal_area_components(const SeaSpectrum& sea, double omega_min,
+                                                                            double omega_max, int count,
+                                                                            std::uint64_t seed) {
+  // Cumulative variance on a fine grid, then inverted at equal steps.
+  constexpr int fine = 4000;
+  std::vector<double> omegas(fine + 1), cumulative(fine + 1, 0.0);
+  for (int i = 0; i <= fine; ++i) omegas[i] = omega_min + (omega_max - omega_min) * i / fine;
+  for (int i = 1; i <= fine; ++i) cumulative[i] = cumulative[i - 1] + 0.5 * (sea(omegas[i - 1]) + sea(omegas[i])) * (omegas[i] - omegas[i - 1]);
+  const double m0 = cumulative.back();
+  const auto invert = [&](double target) {
+    const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), target);
+    const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, it - cumulative.begin()));
+    const double span = cumulative[i] - cumulative[i - 1];
+    const double t = span > 0.0 ? (target - cumulative[i - 1]) / span : 0.0;
+    return omegas[i - 1] + t * (omegas[i] - omegas[i - 1]);
+  };
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<DirectionalComponent> components;
+  for (const auto& direction : spreading_directions(sea)) {
+    const double amplitude = std::sqrt(2.0 * m0 * direction.weight / count);
+    for (int n = 0; n < count; ++n) {
+      components.push_back({amplitude, invert(m0 * (n + 0.5) / count), direction.heading_deg, 2.0 * pi * unit(random)});
+    }
   }
   return components;
 }
