@@ -5,14 +5,16 @@
 # BM_SectionFrequencyBaseline (one BEM frequency of the same section), bench_timedomain against
 # BM_WettedSectionForces (one clipping + pressure integration of the section), bench_strip
 # against BM_MidshipSectionFrequency (one 2D frequency of the S-175 midship section); the
-# bench_strip end-to-end runs use all OpenMP threads (the issue-4 target is < 2 s on 2 cores).
+# bench_strip end-to-end runs use all OpenMP threads (the issue-4 target is < 2 s on 2 cores);
+# bench_ship_timedomain against BM_WettedHullForces/21 (non-linear forces of a 21-station Wigley).
 # Usage: scripts/bench.sh [extra google-benchmark flags, e.g. --benchmark_filter=Section]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain bench_strip >/dev/null
+cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain bench_strip bench_ship_timedomain >/dev/null
 for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline \
-               bench_timedomain:BM_WettedSectionForces bench_strip:BM_MidshipSectionFrequency; do
+               bench_timedomain:BM_WettedSectionForces bench_strip:BM_MidshipSectionFrequency \
+               bench_ship_timedomain:BM_WettedHullForces/21; do
   name=${program%%:*}
   baseline=${program##*:}
   out=$(mktemp)

@@ -34,7 +34,10 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
 WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
                                         bool froude_krylov) const {
   WettedHullForces out;
-  std::vector<PressureComponent> pressure(components.size());
+  // Per-thread buffer: the hot loop allocates nothing once it has grown to the component count.
+  thread_local std::vector<PressureComponent> pressure;
+  pressure.resize(components.size());
+  static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
   for (const auto& st : stations_) {
     const double x = st.x + eta(0);
@@ -50,8 +53,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
       pressure[c] = {w.amplitude, w.wave_number, phase, w.sin_heading};
     }
     const FreeSurfaceLine surface{y0, z0, y1, z1};
-    const auto f = st.section.forces(motion, surface, water_density_, gravity_,
-                                     froude_krylov ? pressure : std::vector<PressureComponent>{});
+    const auto f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
     out.deck_wet |= f.deck_wet;
     const auto add = [&](strip::Vector6& target, const Eigen::Vector3d& section) {
       target(1) += st.weight * section(0);

@@ -1,0 +1,78 @@
+// Cost of the ship time domain (issue 6): one RK4 step of the S-175 (25 stations, 24 immersed) at
+// Fn 0.2 in regular head waves, linear and with the non-linear hydrostatics + Froude-Krylov over
+// the exact wetted hull; and how the wetted-hull forces grow with the number of stations
+// (Wigley III, 11 / 21 / 41 stations). Baseline: BM_WettedHullForces/21 (one evaluation of the
+// non-linear forces of the 21-station Wigley).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+
+#include "../tests/support/wigley.hpp"
+#include "seastrip/io/hull_files.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
+
+namespace {
+
+using namespace seastrip;
+
+void BM_WettedHullForces(benchmark::State& state) {
+  const auto ship = seastrip::testing::wigley_ship("III", static_cast<int>(state.range(0)), 16, 25);
+  const timedomain::ShipWettedHull hull(ship);
+  strip::Vector6 eta = strip::Vector6::Zero();
+  eta(2) = 0.01;
+  eta(4) = 0.01;
+  const std::vector<timedomain::IncidentComponent> waves{{0.02, 2.0 * pi / 3.0, -1.0, 0.0, 0.3}};
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(hull.forces(eta, waves, true));
+    eta(2) += 1e-9;
+  }
+}
+BENCHMARK(BM_WettedHullForces)->Arg(11)->Arg(21)->Arg(41);
+
+struct S175 {
+  std::unique_ptr<strip::ShipModel> ship;
+  std::unique_ptr<memory::StripMemory> memory;
+  double omega = 0.0, period = 0.0;
+};
+
+const S175& s175() {
+  static const S175 data = [] {
+    S175 d;
+    const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+    const geometry::LoadingCondition loading{9.5, 0.0};
+    auto mass = strip::ShipModel::default_mass_properties(hull, loading, 9.54, 1025.0);
+    mass.roll_gyradius = 9.652;
+    mass.pitch_gyradius = mass.yaw_gyradius = 42.0;
+    d.ship = std::make_unique<strip::ShipModel>(hull, loading, mass, strip::StripOptions{});
+    const double speed = 0.2 * std::sqrt(9.81 * 175.0);
+    d.omega = std::sqrt(9.81 * 2.0 * pi / 175.0);  // lambda = L
+    d.period = 2.0 * pi / strip::encounter_frequency(d.omega, speed, 180.0);
+    memory::StripMemoryOptions options;
+    options.time_step = 0.5 * d.period / 100.0;  // dt = T_e / 100
+    options.frequencies = 100;
+    options.window = 60.0;
+    d.memory = std::make_unique<memory::StripMemory>(*d.ship, speed, options);
+    return d;
+  }();
+  return data;
+}
+
+void BM_S175Steps(benchmark::State& state) {
+  const auto& d = s175();
+  timedomain::ShipSimulationOptions options;
+  options.force_model = state.range(0) == 0 ? timedomain::ShipForceModel::linear
+                                            : timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  options.time_step = d.period / 100.0;
+  const int steps = 1200;  // 12 encounter periods, past the memory window
+  options.duration = steps * options.time_step;
+  const timedomain::ShipSimulator simulator(*d.ship, *d.memory, {{1.0, d.omega, 180.0, 0.0}}, options);
+  for (auto _ : state) benchmark::DoNotOptimize(simulator.run());
+  state.counters["steps"] = steps;
+  state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_S175Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
