@@ -18,6 +18,16 @@ namespace {
 
 using namespace seastrip;
 
+// The sectional memory used by the Wigley tests: kernels at half the time step, 120 BEM
+// frequencies per section, a 15 s window (25 sqrt(L/g)).
+memory::StripMemory wigley_memory(const strip::ShipModel& ship, double speed, double dt) {
+  memory::StripMemoryOptions options;
+  options.time_step = 0.5 * dt;
+  options.frequencies = 120;
+  options.window = 15.0;
+  return memory::StripMemory(ship, speed, options);
+}
+
 TEST(ShipTimeDomain, EqualsStripTheoryInTheLinearLimitInHeadSeas) {
   const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double g = 9.81, length = 3.0;
@@ -27,11 +37,7 @@ TEST(ShipTimeDomain, EqualsStripTheoryInTheLinearLimitInHeadSeas) {
   none.kind = strip::ShipRollDampingModel::Kind::none;
   for (double froude : {0.0, 0.2}) {
     const double speed = froude * std::sqrt(g * length);
-    memory::StripMemoryOptions memory_options;
-    memory_options.time_step = 0.5 * dt;
-    memory_options.frequencies = 120;
-    memory_options.window = 15.0;
-    const memory::StripMemory memory(ship, speed, memory_options);
+    const auto memory = wigley_memory(ship, speed, dt);
     for (double ratio : {0.8, 1.0, 1.25, 1.5, 2.0}) {
       const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
       const auto fd = strip::solve_conditions(ship, {{speed, 180.0, omega}}, none, {})[0];
@@ -70,11 +76,7 @@ TEST(ShipTimeDomain, EqualsStripTheoryInObliqueSeasAtZeroSpeed) {
   const double g = 9.81, length = 3.0, dt = 0.01;
   strip::ShipRollDampingModel none;
   none.kind = strip::ShipRollDampingModel::Kind::none;
-  memory::StripMemoryOptions memory_options;
-  memory_options.time_step = 0.5 * dt;
-  memory_options.frequencies = 120;
-  memory_options.window = 15.0;
-  const memory::StripMemory memory(ship, 0.0, memory_options);
+  const auto memory = wigley_memory(ship, 0.0, dt);
   double worst = 0.0;
   for (double ratio : {1.0, 1.5, 2.0}) {
     const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
@@ -108,11 +110,7 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
   const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double g = 9.81, length = 3.0, dt = 0.01;
   const double speed = 0.2 * std::sqrt(g * length);
-  memory::StripMemoryOptions memory_options;
-  memory_options.time_step = 0.5 * dt;
-  memory_options.frequencies = 120;
-  memory_options.window = 15.0;
-  const memory::StripMemory memory(ship, speed, memory_options);
+  const auto memory = wigley_memory(ship, speed, dt);
   const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
   const double omega_e = strip::encounter_frequency(omega, speed, 180.0, g);
   const double period = 2.0 * pi / omega_e;
@@ -245,11 +243,7 @@ TEST(ShipTimeDomain, IrregularHeadSeaStatisticsMatchTheResponseSpectrum) {
   const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double g = 9.81, length = 3.0, dt = 0.02;
   const double speed = 0.2 * std::sqrt(g * length);
-  memory::StripMemoryOptions memory_options;
-  memory_options.time_step = 0.5 * dt;
-  memory_options.frequencies = 120;
-  memory_options.window = 15.0;
-  const memory::StripMemory memory(ship, speed, memory_options);
+  const auto memory = wigley_memory(ship, speed, dt);
   strip::SeaState sea;
   sea.name = "head";
   sea.speed = speed;
