@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   seastrip::apps::add_hydrostatics_command(app, exit_code);
   seastrip::apps::add_rao_command(app, exit_code);
   seastrip::apps::add_sea_command(app, exit_code);
+  seastrip::apps::add_simulate_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

@@ -16,6 +16,8 @@
 #include "seastrip/io/ship_case.hpp"
 #include "seastrip/io/strip_output.hpp"
 #include "seastrip/strip/irregular.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
+#include "seastrip/waves/spectrum.hpp"
 
 namespace seastrip::apps {
 namespace {
@@ -305,6 +307,132 @@ int run_sea(const ShipArguments& args) {
   return 0;
 }
 
+
+int run_simulate(const ShipArguments& args) {
+  const auto input = io::read_ship_case(args.case_file);
+  const auto& sim = input.simulation;
+  IssueList issues;
+  if (!sim.present) issues.add({input.source, 0, "simulation", "", "the case has no [simulation] table (see docs/user-guide.md)"});
+  const auto outputs = checked_outputs(args.outputs, {}, input.source, "simulate.csv", issues);
+  for (const auto& path : outputs) {
+    if (path.extension() != ".csv") issues.add({"--out", 0, "output file", path.string(), "simulate writes .csv (netCDF output is not available yet)"});
+  }
+  issues.throw_if_any();
+  const PreparedShip prepared = prepare_ship(input, true);
+  const strip::ShipModel& ship = *prepared.model;
+  if (!args.quiet) print_ship(input, prepared);
+  const double g = input.options.gravity;
+  const double length = input.hull.length_between_perpendiculars;
+  const double speed = sim.speed.value_or(input.speeds.front());
+  // Waves and the representative encounter frequency (time step, ramp, roll-damping fit).
+  std::vector<timedomain::ShipWave> waves;
+  double omega_fit = 0.0;
+  if (sim.wave == "regular") {
+    const double omega = sim.wave_omega ? *sim.wave_omega : std::sqrt(g * 2.0 * pi / (*sim.wave_length_ratio * length));
+    waves.push_back({sim.wave_amplitude, omega, sim.heading_deg, 0.0});
+    omega_fit = std::abs(strip::encounter_frequency(omega, speed, sim.heading_deg, g));
+  } else {
+    const strip::SeaState* sea = nullptr;
+    for (const auto& s : input.sea_states) {
+      if (s.name == sim.sea_state) sea = &s;
+    }
+    const double wp = 2.0 * pi / sea->spectrum.peak_period;
+    for (const auto& c : waves::equal_area_components(sea->spectrum, 0.3 * wp, 4.0 * wp, sim.components,
+                                                      static_cast<std::uint64_t>(sim.seed))) {
+      waves.push_back({c.amplitude, c.omega, c.heading_deg, c.phase});
+    }
+    omega_fit = std::abs(strip::encounter_frequency(wp, speed, sea->spectrum.mean_direction_deg, g));
+  }
+  if (!(omega_fit > 0.01 * std::sqrt(g / length))) {
+    throw InputError({{input.source, 0, "simulation", "", "the encounter frequency of the waves is ~0 (they ride with the ship)"}});
+  }
+  const double period = 2.0 * pi / omega_fit;
+  timedomain::ShipSimulationOptions options;
+  options.force_model = sim.force_model == "linear"                   ? timedomain::ShipForceModel::linear
+                        : sim.force_model == "nonlinear-hydrostatics" ? timedomain::ShipForceModel::nonlinear_hydrostatics
+                                                                      : timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  options.time_step = sim.time_step > 0.0 ? sim.time_step : period / (sim.wave == "regular" ? 100.0 : 60.0);
+  options.duration = sim.duration;
+  options.ramp_time = sim.ramp_time.value_or(sim.wave == "regular" ? 3.0 * period : 5.0 * period);
+  options.initial_motions(3) = sim.initial_roll_deg * pi / 180.0;
+  memory::StripMemoryOptions memory_options;
+  memory_options.time_step = 0.5 * options.time_step;
+  memory_options.frequencies = sim.memory_frequencies;
+  memory_options.window = sim.memory_window > 0.0 ? sim.memory_window : 25.0 * std::sqrt(length / g);
+  const bool show = args.progress || (!args.quiet && ::isatty(STDERR_FILENO));
+  const memory::StripMemory memory(ship, speed, memory_options, [&](std::size_t done, std::size_t total) {
+    if (!show) return;
+    fmt::print(stderr, "\rsimulate: radiation memory {:3d}/{} stations", done, total);
+    if (done == total) fmt::print(stderr, "\n");
+  });
+  // Viscous roll damping: Ikeda's components as B1 + B2 |phi'| at the representative frequency.
+  if (input.roll_damping.kind == strip::ShipRollDampingModel::Kind::ikeda) {
+    const auto c = strip::radiation_coefficients(ship, {omega_fit}, speed)[0];
+    const double zg = ship.mass().centre_of_gravity.z();
+    const double b44_g = c.damping(3, 3) + zg * (c.damping(3, 1) + c.damping(1, 3)) + zg * zg * c.damping(1, 1);
+    const auto q = timedomain::ship_quadratic_roll_damping(ship, input.roll_damping, omega_fit, speed, b44_g);
+    options.roll_linear_damping = q.linear;
+    options.roll_quadratic_damping = q.quadratic;
+  }
+  // Course keeping at speed: a yaw spring (cancelling the Munk moment, then a yaw period ten times
+  // the wave period) and 70 % of its critical damping, on top of the case's [external] terms.
+  options.external = input.external;
+  if (sim.course_keeping.value_or(speed > 0.0)) {
+    const double inertia = ship.mass_matrix()(5, 5) + memory.infinite().added_mass(5, 5);
+    const double spring = inertia * std::pow(omega_fit / 10.0, 2);
+    options.external.stiffness(5, 5) += std::abs(memory.infinite().stiffness(5, 5)) + spring;
+    options.external.damping(5, 5) += 2.0 * 0.7 * std::sqrt(spring * inertia);
+  }
+  if (!args.quiet) {
+    fmt::print("\nsimulate    U {:.4g} m/s (Fn {:.3f}), {} wave component(s), force model {}, dt {:.4g} s, duration {:g} s, "
+               "ramp {:.4g} s\n            memory: {} samples of {:.4g} s, sections' Kramers-Kronig b {:.2f} %, a {:.2f} %; "
+               "roll damping B1 {:.4g}, B2 {:.4g}\n",
+               speed, speed / std::sqrt(g * length), waves.size(), sim.force_model, options.time_step, options.duration,
+               options.ramp_time, memory.samples(), memory.time_step(), 100.0 * memory.section_kramers_kronig_damping(),
+               100.0 * memory.section_kramers_kronig_added_mass(), options.roll_linear_damping, options.roll_quadratic_damping);
+  }
+  const timedomain::ShipSimulator simulator(ship, memory, waves, options);
+  const auto series = simulator.run([&](double t, double total) {
+    if (show) fmt::print(stderr, "\rsimulate: t = {:8.1f} / {:g} s", t, total);
+  });
+  if (show) fmt::print(stderr, "\n");
+  const double start = std::min(options.ramp_time + 2.0 * period, 0.5 * options.duration);
+  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  std::vector<timedomain::PeakStatistics> stats;
+  for (int m = 0; m < 6; ++m) stats.push_back(timedomain::peak_statistics(series, m, start));
+  if (!args.quiet) {
+    fmt::print("\nmotions of O after t = {:.4g} s (m; rad for rotations): positive and negative amplitudes about the mean\n", start);
+    fmt::print("{:<6} {:>12} {:>12} {:>12} {:>12} {:>12} {:>7}\n", "mode", "mean", "pos_mean", "neg_mean", "pos_max", "neg_max", "cycles");
+    for (int m = 0; m < 6; ++m) {
+      const auto& p = stats[static_cast<std::size_t>(m)];
+      fmt::print("{:<6} {:12.5g} {:12.5g} {:12.5g} {:12.5g} {:12.5g} {:7d}\n", names[m], p.mean, p.positive_mean, p.negative_mean,
+                 p.positive_max, p.negative_max, p.cycles);
+    }
+  }
+  for (const auto& path : outputs) {
+    io::write_text_file_atomically(path, [&](std::ostream& out) {
+      out << "t,zeta,surge,sway,heave,roll,pitch,yaw\n";
+      for (std::size_t i = 0; i < series.time.size(); ++i) {
+        const auto& x = series.motions[i];
+        out << fmt::format("{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}\n", series.time[i], series.wave[i], x(0), x(1),
+                           x(2), x(3), x(4), x(5));
+      }
+    });
+    auto summary = path;
+    summary.replace_filename(path.stem().string() + "_summary.csv");
+    io::write_text_file_atomically(summary, [&](std::ostream& out) {
+      out << "mode,mean,positive_mean,negative_mean,positive_max,negative_max,cycles,from_t\n";
+      for (int m = 0; m < 6; ++m) {
+        const auto& p = stats[static_cast<std::size_t>(m)];
+        out << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{},{:.8g}\n", names[m], p.mean, p.positive_mean, p.negative_mean,
+                           p.positive_max, p.negative_max, p.cycles, start);
+      }
+    });
+    if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), summary.string());
+  }
+  return 0;
+}
+
 }  // namespace
 
 void add_hydrostatics_command(CLI::App& app, int& exit_code) {
@@ -339,6 +467,18 @@ void add_sea_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
   cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_sea(*args); }); });
+}
+
+void add_simulate_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ShipArguments>();
+  auto* cmd = app.add_subcommand(
+      "simulate", "Time-domain strip theory of a ship at speed (Cummins, sectional radiation memory) in regular or "
+                  "irregular waves, linear or with non-linear hydrostatics and Froude-Krylov forces; [simulation] table.");
+  cmd->add_option("CASE", args->case_file, "TOML ship case with a [simulation] table (docs/user-guide.md)")->required();
+  cmd->add_option("--out", args->outputs, "time series CSV (default simulate.csv; summary in <name>_summary.csv)");
+  cmd->add_flag("--progress", args->progress, "show progress on stderr");
+  cmd->add_flag("--quiet", args->quiet, "print no tables");
+  cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_simulate(*args); }); });
 }
 
 }  // namespace seastrip::apps

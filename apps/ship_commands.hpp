@@ -8,5 +8,6 @@ namespace seastrip::apps {
 void add_hydrostatics_command(CLI::App& app, int& exit_code);
 void add_rao_command(CLI::App& app, int& exit_code);
 void add_sea_command(CLI::App& app, int& exit_code);
+void add_simulate_command(CLI::App& app, int& exit_code);
 
 }  // namespace seastrip::apps

@@ -123,7 +123,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   ShipCase out;
   out.source = source;
   reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points",
-                               "external", "sea_states", "output"});
+                               "external", "sea_states", "output", "simulation"});
   if (const auto* environment = reader.subtable(root, "environment")) {
     reader.check_keys(*environment, "environment.", {"rho", "g"});
     if (auto v = reader.number(*environment, "environment.", "rho")) out.options.water_density = *v;
@@ -311,6 +311,56 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
         out.sea_states.push_back(sea);
       }
     }
+  }
+  if (const auto* sim = reader.subtable(root, "simulation")) {
+    auto& m = out.simulation;
+    m.present = true;
+    const std::string prefix = "simulation.";
+    reader.check_keys(*sim, prefix, {"froude_number", "speed", "force_model", "duration", "time_step", "ramp_time",
+                                     "initial_roll_deg", "course_keeping", "wave", "wave_amplitude", "wave_omega",
+                                     "wave_length_ratio", "heading_deg", "sea_state", "components", "seed",
+                                     "memory_frequencies", "memory_window"});
+    const auto fn = reader.number(*sim, prefix, "froude_number");
+    const auto speed = reader.number(*sim, prefix, "speed");
+    if (fn && speed) reader.issue(sim->get("speed"), prefix + "speed", "", "give froude_number or speed, not both");
+    if (fn) m.speed = froude_to_speed(*fn);
+    if (speed) m.speed = *speed;
+    if (m.speed && !(*m.speed >= 0.0)) reader.issue(sim->get(fn ? "froude_number" : "speed"), prefix + "speed", fmt::format("{}", *m.speed), "must be >= 0");
+    m.force_model = reader.string(*sim, prefix, "force_model").value_or(m.force_model);
+    if (m.force_model != "linear" && m.force_model != "nonlinear-hydrostatics" && m.force_model != "nonlinear-hydrostatics+fk") {
+      reader.issue(sim->get("force_model"), prefix + "force_model", m.force_model,
+                   "must be \"linear\", \"nonlinear-hydrostatics\" or \"nonlinear-hydrostatics+fk\"");
+    }
+    if (auto v = reader.number(*sim, prefix, "duration")) m.duration = *v;
+    if (!(m.duration > 0.0)) reader.issue(sim->get("duration"), prefix + "duration", fmt::format("{}", m.duration), "the duration [s] must be > 0");
+    m.time_step = reader.number(*sim, prefix, "time_step").value_or(0.0);
+    if (!(m.time_step >= 0.0)) reader.issue(sim->get("time_step"), prefix + "time_step", fmt::format("{}", m.time_step), "must be >= 0 (0 = automatic)");
+    m.ramp_time = reader.number(*sim, prefix, "ramp_time");
+    m.initial_roll_deg = reader.number(*sim, prefix, "initial_roll_deg").value_or(0.0);
+    m.course_keeping = reader.boolean(*sim, prefix, "course_keeping");
+    m.wave = reader.string(*sim, prefix, "wave").value_or("regular");
+    m.heading_deg = reader.number(*sim, prefix, "heading_deg").value_or(180.0);
+    if (m.wave == "regular") {
+      m.wave_amplitude = reader.number(*sim, prefix, "wave_amplitude").value_or(0.0);
+      if (!(m.wave_amplitude >= 0.0)) reader.issue(sim->get("wave_amplitude"), prefix + "wave_amplitude", fmt::format("{}", m.wave_amplitude), "must be >= 0");
+      m.wave_omega = reader.number(*sim, prefix, "wave_omega");
+      m.wave_length_ratio = reader.number(*sim, prefix, "wave_length_ratio");
+      if (m.wave_omega.has_value() == m.wave_length_ratio.has_value()) {
+        reader.issue(sim->get("wave"), prefix + "wave_omega", "", "a regular wave needs one of wave_omega [rad/s] or wave_length_ratio (lambda/Lpp)");
+      }
+    } else if (m.wave == "irregular") {
+      m.sea_state = reader.string(*sim, prefix, "sea_state").value_or("");
+      bool found = false;
+      for (const auto& sea : out.sea_states) found |= sea.name == m.sea_state;
+      if (!found) reader.issue(sim->get("sea_state"), prefix + "sea_state", m.sea_state, "must name one of the [[sea_states]]");
+      m.components = static_cast<int>(reader.integer(*sim, prefix, "components").value_or(100));
+      if (m.components < 10) reader.issue(sim->get("components"), prefix + "components", std::to_string(m.components), "must be >= 10");
+      m.seed = reader.integer(*sim, prefix, "seed").value_or(1);
+    } else {
+      reader.issue(sim->get("wave"), prefix + "wave", m.wave, "must be \"regular\" or \"irregular\"");
+    }
+    m.memory_frequencies = static_cast<int>(reader.integer(*sim, prefix, "memory_frequencies").value_or(200));
+    m.memory_window = reader.number(*sim, prefix, "memory_window").value_or(0.0);
   }
   if (const auto* output = reader.subtable(root, "output")) {
     reader.check_keys(*output, "output.", {"files"});

@@ -33,6 +33,8 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
   RetardationOptions section_options;
   section_options.relative_cutoff = options.relative_cutoff;
   double longest = 0.0;
+  std::vector<std::pair<double, double>> section_errors;  // absolute heave errors (b, a)
+  double largest_a = 0.0, largest_b = 0.0;
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const auto& solver = *stations[s].solver;
     const auto data = compute_radiation_data(solver, automatic_frequency_grid(solver, options.frequencies));
@@ -45,12 +47,24 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
         peak = data.omegas[i];
       }
     }
-    for (const auto& e : kernels.back().kramers_kronig(data, 0.1 * peak)) {
-      if (e.k != e.j) continue;
-      section_kk_damping_ = std::max(section_kk_damping_, e.damping);
-      section_kk_added_mass_ = std::max(section_kk_added_mass_, e.added_mass);
+    // Errors relative to this section's own scale, weighted by its size against the largest
+    // section (a 1 m stern section's poor fit does not matter to a 25 m ship).
+    double a_scale = 0.0, b_scale = 0.0;
+    for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+      a_scale = std::max(a_scale, std::abs(data.added_mass[i](1, 1)));
+      b_scale = std::max(b_scale, std::abs(data.damping[i](1, 1)));
     }
+    for (const auto& e : kernels.back().kramers_kronig(data, 0.1 * peak)) {
+      if (e.k != 1 || e.j != 1) continue;
+      section_errors.push_back({e.damping * b_scale, e.added_mass * a_scale});
+    }
+    largest_b = std::max(largest_b, b_scale);
+    largest_a = std::max(largest_a, a_scale);
     if (progress) progress(s + 1, stations.size());
+  }
+  for (const auto& [b_error, a_error] : section_errors) {
+    section_kk_damping_ = std::max(section_kk_damping_, largest_b > 0.0 ? b_error / largest_b : 0.0);
+    section_kk_added_mass_ = std::max(section_kk_added_mass_, largest_a > 0.0 ? a_error / largest_a : 0.0);
   }
   infinite_ = strip::infinite_frequency_terms(ship, speed);
   const double window = options.window > 0.0 ? options.window : 3.0 * longest;

@@ -89,6 +89,26 @@ struct ShipCase {
   strip::ExternalTerms external;
   std::vector<strip::SeaState> sea_states;
   std::vector<std::string> output_files;
+  /// [simulation] of `seastrip simulate` (time domain; docs/user-guide.md).
+  struct Simulation {
+    bool present = false;
+    std::optional<double> speed;         ///< [m/s] (from speed or froude_number)
+    std::string force_model = "nonlinear-hydrostatics+fk";  ///< "linear", "nonlinear-hydrostatics"
+    double duration = 0.0;               ///< [s], required
+    double time_step = 0.0;              ///< [s]; 0 = T_e/100 (regular) or T_p,e/60 (irregular)
+    std::optional<double> ramp_time;     ///< [s]; default 3 encounter periods (regular) or 5 T_p
+    double initial_roll_deg = 0.0;
+    std::optional<bool> course_keeping;  ///< yaw spring/damper; default on when U > 0
+    std::string wave = "regular";        ///< or "irregular"
+    double wave_amplitude = 0.0;         ///< regular [m]
+    std::optional<double> wave_omega, wave_length_ratio;  ///< regular: one of them
+    double heading_deg = 180.0;          ///< regular
+    std::string sea_state;               ///< irregular: name of a [[sea_states]] entry
+    int components = 100;                ///< irregular: per direction
+    long seed = 1;
+    int memory_frequencies = 200;        ///< BEM frequencies per section for the memory
+    double memory_window = 0.0;          ///< [s]; 0 = 25 sqrt(Lpp / g)
+  } simulation;
 };
 
 /// Reads a ship case; throws InputError with every problem found (file, line, key, rule).

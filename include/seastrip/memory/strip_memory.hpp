@@ -53,7 +53,8 @@ class StripMemory {
   /// sampled kernels), to compare with strip::radiation_coefficients.
   [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
   [[nodiscard]] strip::Matrix6 model_damping(double omega) const;
-  /// Worst Kramers-Kronig error of the sections (damping, added mass) above 0.1 of their peak frequency.
+  /// Worst Kramers-Kronig error of the sections' heave damping and added mass above 0.1 of their
+  /// peak frequency, relative to the largest section's values (small end sections weigh little).
   [[nodiscard]] double section_kramers_kronig_damping() const noexcept { return section_kk_damping_; }
   [[nodiscard]] double section_kramers_kronig_added_mass() const noexcept { return section_kk_added_mass_; }
 

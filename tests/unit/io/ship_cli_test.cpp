@@ -106,3 +106,70 @@ excitation = "guess"
 }
 
 }  // namespace
+
+namespace {
+
+TEST(SimulateCli, WritesTheTimeSeriesColumnsAndTheSummary) {
+  const std::string case_text = R"(
+[hull]
+generator = "wigley"
+model = "III"
+stations = 15
+[loading]
+draft = 0.1875
+kg = 0.12
+pitch_gyradius = 0.75
+[numerics]
+panels = 12
+[environment]
+rho = 1000.0
+[simulation]
+froude_number = 0.2
+force_model = "nonlinear-hydrostatics+fk"
+wave = "regular"
+wave_length_ratio = 1.25
+wave_amplitude = 0.01
+duration = 6.0
+memory_frequencies = 32
+)";
+  const auto case_path = scratch("simulate.toml");
+  std::ofstream(case_path) << case_text;
+  const auto out = scratch("ts.csv");
+  const auto r = run(fmt::format("simulate {} --quiet --out {}", case_path.string(), out.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string text = read(out);
+  EXPECT_EQ(text.rfind("t,zeta,surge,sway,heave,roll,pitch,yaw\n", 0), 0u);
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 500);  // dt = T_e/100 over 6 s
+  const std::string summary = read(scratch("ts_summary.csv"));
+  EXPECT_NE(summary.find("heave,"), std::string::npos);
+}
+
+TEST(SimulateCli, MissingSimulationTableAndBadKeysAreReported) {
+  const auto r = run(fmt::format("simulate {}wigley-iii/wigley3.toml --quiet", examples));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("[simulation]"), std::string::npos) << r.output;
+  const std::string text = R"(
+[hull]
+generator = "wigley"
+model = "III"
+[loading]
+draft = 0.1875
+kg = 0.12
+[simulation]
+force_model = "wild"
+wave = "regular"
+duration = -1.0
+)";
+  try {
+    (void)seastrip::io::parse_ship_case(text, "sim.toml", ".");
+    FAIL() << "expected InputError";
+  } catch (const seastrip::InputError& error) {
+    std::string all;
+    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
+    EXPECT_NE(all.find("simulation.force_model"), std::string::npos) << all;
+    EXPECT_NE(all.find("simulation.duration"), std::string::npos) << all;
+    EXPECT_NE(all.find("wave_omega"), std::string::npos) << all;
+  }
+}
+
+}  // namespace
