@@ -21,8 +21,7 @@ constexpr complex imaginary_unit{0.0, 1.0};
 // Integral over the immersed section of e^{k z - i k y sin(beta)} dA, by Green's theorem along the
 // hull contour (counter-clockwise, waterline closing it where the integrand's antiderivative
 // (e^{kz} - 1)/k vanishes): int f dA = -oint (e^{kz} - 1)/k e^{-i k y s} dy.
-complex incident_area_integral(const geometry::Section& section, double k, double sin_heading) {
-  const auto contour = section.full_contour();
+complex incident_area_integral(const std::vector<Point2>& contour, double k, double sin_heading) {
   constexpr double offset = 0.7745966692414834;
   constexpr double weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
   complex sum = 0.0;
@@ -264,7 +263,7 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
       haskind_sum += st.weight * phase * f_haskind;
       // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
       fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
-               incident_area_integral(st.section, k, std::sin(beta));
+               incident_area_integral(st.full_contour, k, std::sin(beta));
     }
     // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
     const complex speed_factor = speed / (imaginary_unit * omega_e);

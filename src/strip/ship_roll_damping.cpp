@@ -60,8 +60,7 @@ ShipRollDamping ship_roll_damping(const ShipModel& ship, const ShipRollDampingMo
   // Per-station bilge-keel damping, integrated piecewise-linearly over the keels' extent.
   std::vector<double> keel_x, keel_normal, keel_pressure;
   for (const auto& st : ship.stations()) {
-    const Point2 axis{0.0, z_g - st.waterline_z};  // G in section coordinates
-    roll::SectionParticulars particulars = roll::SectionParticulars::from_section(st.section, axis);
+    const roll::SectionParticulars& particulars = st.roll_particulars;  // about G
     if (model.friction) result.friction += st.weight * roll::friction_damping(particulars, roll_amplitude, omega, rho, model.kinematic_viscosity);
     // Ikeda's eddy formula was fitted to sections with sigma <= 1; bulbous sections (area larger
     // than the waterline beam times the draft) are outside it and get no eddy part.

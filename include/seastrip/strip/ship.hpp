@@ -16,6 +16,7 @@
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/geometry/hull.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
+#include "seastrip/roll/ikeda.hpp"
 
 namespace seastrip::strip {
 
@@ -79,6 +80,9 @@ struct StripStation {
   geometry::Section section;          ///< immersed half-section (local waterline at z = 0)
   std::shared_ptr<const bem2d::SectionSolver> solver;
   double froude_krylov_area_scale = 0.0;  ///< immersed area [m^2]
+  std::vector<Point2> full_contour;   ///< immersed contour, starboard WL -> keel -> port WL
+  /// Ikeda's section particulars about G (fixed for the ship), computed once.
+  roll::SectionParticulars roll_particulars;
 };
 
 /// The ship model shared by the frequency-domain and (later) time-domain strip methods.
