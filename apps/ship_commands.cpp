@@ -232,7 +232,7 @@ int run_rao(const ShipArguments& args) {
                      peak->encounter_frequency, peak->roll_amplitude * 180.0 / pi, d.wave_zero_speed, d.wave_speed_correction,
                      d.friction, d.eddy, d.lift, d.bilge_keel_normal, d.bilge_keel_hull_pressure, d.user_linear, d.added());
           if (d.sections_without_eddy > 0) {
-            fmt::print("  ({} end stations are outside the Lewis range of Ikeda's eddy formula: no eddy part there)\n",
+            fmt::print("  ({} stations are outside the range of Ikeda's eddy formula (bulbous, sigma > 1, or no Lewis form): no eddy part there)\n",
                        d.sections_without_eddy);
           }
         }

@@ -175,7 +175,7 @@ NaturalFrequencies natural_frequencies(const bem2d::SectionSolver& solver, const
     return best;
   };
   auto eigenvalue = [&](double omega, int mode) {
-    return mode_eigenvalue(solver.solve({omega, {90.0}, {}}).added_mass, mode);
+    return mode_eigenvalue(solver.solve({omega, {90.0}, {}, {}}).added_mass, mode);
   };
   const Eigen::Matrix3d infinite_frequency = solver.infinite_frequency_added_mass();
   auto solve_mode = [&](int mode, int& iterations) {

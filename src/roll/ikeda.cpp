@@ -116,6 +116,12 @@ EddyCoefficient eddy_coefficient(const SectionParticulars& section) {
   const double og = section.roll_axis_below_waterline / d;  // OG/d
   double a1 = 0.0;
   double a3 = 0.0;
+  // Ikeda fitted the formula to sections with sigma <= 1; a bulbous section (area above B d)
+  // gives nonsense (C_R ~ 1e7 at the S-175's bulb), so it is refused.
+  if (!(sigma > 0.0 && sigma <= 1.0 + 1e-9)) {
+    throw InputError({{"Ikeda eddy damping", 0, "area_coefficient", fmt::format("{:g}", sigma),
+                       "Ikeda's eddy formula holds for area coefficients <= 1 (not for bulbous sections)"}});
+  }
   // The algebraic Lewis coefficients are used even where the form is re-entrant (sigma -> 1):
   // Ikeda's formula only needs the velocity ratio of the mapped cylinder.
   if (!geometry::lewis_coefficients_from_ratios(h0, sigma, a1, a3)) {

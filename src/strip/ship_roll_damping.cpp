@@ -62,15 +62,11 @@ ShipRollDamping ship_roll_damping(const ShipModel& ship, const ShipRollDampingMo
   for (const auto& st : ship.stations()) {
     const roll::SectionParticulars& particulars = st.roll_particulars;  // about G
     if (model.friction) result.friction += st.weight * roll::friction_damping(particulars, roll_amplitude, omega, rho, model.kinematic_viscosity);
-    // Ikeda's eddy formula was fitted to sections with sigma <= 1; bulbous sections (area larger
-    // than the waterline beam times the draft) are outside it and get no eddy part.
-    if (model.eddy && !(particulars.area_coefficient > 0.0 && particulars.area_coefficient <= 1.0)) {
-      ++result.sections_without_eddy;
-    } else if (model.eddy) {
+    if (model.eddy) {
       try {
         result.eddy += st.weight * eddy_speed_factor * roll::eddy_damping(particulars, roll_amplitude, omega, rho);
       } catch (const InputError&) {
-        // Ends of the ship with no Lewis form for their B/d and sigma: no eddy damping there.
+        // Outside Ikeda's range (bulbous sections, sigma > 1, or no Lewis form): no eddy part.
         ++result.sections_without_eddy;
       }
     }

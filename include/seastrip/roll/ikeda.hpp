@@ -80,6 +80,8 @@ struct EddyCoefficient {
 };
 
 /// C_R of Ikeda's eddy formula for a naked section (numerics brief 3.1, thesis appendix A).
+/// Throws InputError for sigma > 1 (bulbous sections, outside the formula's range) or when no
+/// Lewis coefficients exist.
 [[nodiscard]] EddyCoefficient eddy_coefficient(const SectionParticulars& section);
 
 /// Eddy-making damping B_E = (4 / (3 pi)) rho d^4 omega phi_a C_R (Ikeda 1978). [N m s/rad per m]

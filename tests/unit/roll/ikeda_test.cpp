@@ -162,3 +162,19 @@ TEST(RollDampingModel, ReportsEveryInvalidValue) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(IkedaEddy, BulbousSectionsAreOutsideTheFormula) {
+  // The S-175's bulb at the FP: B 0.21 m at the waterline, draft 9.37 m, sigma 7 gave C_R ~ 6e7.
+  seastrip::roll::SectionParticulars bulb;
+  bulb.beam = 0.21;
+  bulb.draft = 9.37;
+  bulb.area_coefficient = 7.05;
+  EXPECT_THROW((void)seastrip::roll::eddy_coefficient(bulb), seastrip::InputError);
+  bulb.area_coefficient = 1.0;  // a sharp rectangle is inside
+  bulb.beam = 20.0;
+  EXPECT_NO_THROW((void)seastrip::roll::eddy_coefficient(bulb));
+}
+
+}  // namespace
