@@ -23,7 +23,7 @@ seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp)
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/timedomain/ship_wetted_hull_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
-seastrip_test(unit_strip unit unit/strip/strip_test.cpp)
+seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp)
 add_dependencies(unit_io seastrip)

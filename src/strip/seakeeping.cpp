@@ -238,6 +238,8 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         if (w != 0.0 && !node_warnings[s][node].empty()) r.message = node_warnings[s][node];
       }
     }
+    r.section_added_mass = a;
+    r.section_damping = b;
     const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
     r.added_mass = coefficients.added_mass;
     r.damping = coefficients.damping;
@@ -259,6 +261,8 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
       fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
       direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
       haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
+      r.section_froude_krylov.push_back(phase * f_fk);
+      r.section_diffraction.push_back(phase * (options.excitation == StripOptions::Excitation::haskind ? f_haskind : f_direct));
       direct_sum += st.weight * phase * f_direct;
       haskind_sum += st.weight * phase * f_haskind;
       // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 #include "seastrip/core/error.hpp"
@@ -174,23 +175,55 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     }
     return f;
   };
-  // Memory force at t_n + fraction h for the stage state (x, v), trapezoidal rule over the history.
+  // Memory forces by the trapezoidal rule over the stored history (kernels at half the step, so
+  // the stage at t_n + f h, f = 0, 1/2, 1, uses lags 2 (n - m) + 2 f). The history part does not
+  // depend on the stage state, so the three sums are formed once per step in one pass over the
+  // history with the active kernel entries packed lag by lag.
+  const std::size_t active_count = active.size();
+  std::vector<double> packed_velocity(kernel_samples * active_count), packed_displacement(kernel_samples * active_count);
+  for (std::size_t lag = 0; lag < kernel_samples; ++lag) {
+    for (std::size_t e = 0; e < active_count; ++e) {
+      packed_velocity[lag * active_count + e] = memory_.velocity_kernel(lag)(active[e].first, active[e].second);
+      packed_displacement[lag * active_count + e] = memory_.displacement_kernel(lag)(active[e].first, active[e].second);
+    }
+  }
+  // sums[o] = sum_m w_m (K_v(2 (n - m) + o) v_m + K_d(...) x_m), w = h inside, h/2 at m = 0 and
+  // m = n (0 at m = n = 0); the stage's own part is added in memory_force.
+  std::array<Vector6, 3> history_sums{};
+  const auto form_history_sums = [&](std::size_t n) {
+    for (auto& sum : history_sums) sum.setZero();
+    const std::size_t oldest = n + 1 > kernel_samples / 2 + 1 ? n - kernel_samples / 2 : 0;
+    for (std::size_t m = oldest; m <= n; ++m) {
+      double weight = h;
+      if (m == 0) weight = 0.5 * h;
+      if (m == n) weight = n == 0 ? 0.0 : 0.5 * h;
+      if (weight == 0.0) continue;
+      const Vector6& xm = history_position[m];
+      const Vector6& vm = history_velocity[m];
+      for (std::size_t o = 0; o < 3; ++o) {
+        const std::size_t lag = 2 * (n - m) + o;
+        if (lag >= kernel_samples) break;
+        const double* kv = &packed_velocity[lag * active_count];
+        const double* kd = &packed_displacement[lag * active_count];
+        Vector6& sum = history_sums[o];
+        for (std::size_t e = 0; e < active_count; ++e) {
+          const auto [k, j] = active[e];
+          sum(k) += weight * (kv[e] * vm(j) + kd[e] * xm(j));
+        }
+      }
+    }
+  };
+  // Memory force at t_n + fraction h for the stage state (x, v).
   const auto memory_force = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v) {
-    Vector6 f = Vector6::Zero();
     const auto offset = static_cast<std::size_t>(std::lround(2.0 * fraction));  // in kernel steps
+    Vector6 f = -history_sums[offset];
     const auto add = [&](std::size_t lag, double weight, const Vector6& xm, const Vector6& vm) {
       if (lag >= kernel_samples || weight == 0.0) return;
       const Matrix6& kv = memory_.velocity_kernel(lag);
       const Matrix6& kd = memory_.displacement_kernel(lag);
       for (const auto& [k, j] : active) f(k) -= weight * (kv(k, j) * vm(j) + kd(k, j) * xm(j));
     };
-    const std::size_t oldest = n + 1 > kernel_samples / 2 + 1 ? n - kernel_samples / 2 : 0;
-    for (std::size_t m = oldest; m <= n; ++m) {
-      double weight = h;
-      if (m == 0) weight = 0.5 * h;
-      if (m == n) weight = (n == 0 ? 0.0 : 0.5 * h) + 0.5 * fraction * h;
-      add(2 * (n - m) + offset, weight, history_position[m], history_velocity[m]);
-    }
+    add(offset, 0.5 * fraction * h, history_position[n], history_velocity[n]);
     add(0, 0.5 * fraction * h, x, v);
     return f;
   };
@@ -216,6 +249,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const std::size_t report = std::max<std::size_t>(1, steps / 100);
   for (std::size_t n = 0; n < steps; ++n) {
     // RK4 on (x, v); stages at t_n, t_n + h/2 (twice), t_n + h.
+    form_history_sums(n);
     const Vector6 a1 = acceleration(n, 0.0, x, v);
     const Vector6 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
     const Vector6 a2 = acceleration(n, 0.5, x2, v2);

@@ -39,17 +39,24 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   pressure.resize(components.size());
   static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
+  const double sin_pitch = std::sin(pitch), sin_yaw = std::sin(yaw);
   for (const auto& st : stations_) {
     const double x = st.x + eta(0);
-    const Eigen::Vector3d motion{eta(1) + st.x * std::sin(yaw), eta(2) - st.x * std::sin(pitch), roll};
+    const Eigen::Vector3d motion{eta(1) + st.x * sin_yaw, eta(2) - st.x * sin_pitch, roll};
     // Free surface across the station through the incident elevations just outside its sides.
     const double y0 = -1.2 * st.half_width, y1 = 1.2 * st.half_width;
     double z0 = 0.0, z1 = 0.0;
     for (std::size_t c = 0; c < components.size(); ++c) {
       const auto& w = components[c];
       const double phase = w.phase_at_origin - w.wave_number * x * w.cos_heading;
-      z0 += w.amplitude * std::cos(phase - w.wave_number * y0 * w.sin_heading);
-      z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
+      if (w.sin_heading == 0.0) {  // long-crested head or following waves: level across the station
+        const double level = w.amplitude * std::cos(phase);
+        z0 += level;
+        z1 += level;
+      } else {
+        z0 += w.amplitude * std::cos(phase - w.wave_number * y0 * w.sin_heading);
+        z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
+      }
       pressure[c] = {w.amplitude, w.wave_number, phase, w.sin_heading};
     }
     const FreeSurfaceLine surface{y0, z0, y1, z1};
@@ -64,7 +71,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     };
     add(out.hydrostatic, f.hydrostatic);
     // A pitched hull's buoyancy moves aft (bow down) by its height times sin(pitch).
-    out.hydrostatic(4) -= st.weight * f.hydrostatic(1) * (f.wetted_centroid.z + st.height_above_origin - eta(2)) * std::sin(pitch);
+    out.hydrostatic(4) -= st.weight * f.hydrostatic(1) * (f.wetted_centroid.z + st.height_above_origin - eta(2)) * sin_pitch;
     if (froude_krylov) add(out.froude_krylov, f.froude_krylov);
   }
   // Weight at G (rolled, then pitched, about O): F3 = -m g, F4 = m g z_G sin(roll) (lateral shift of

@@ -3,10 +3,51 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <complex>
+#include <utility>
 
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::timedomain {
+namespace {
+
+// Real parts of int_0^1 E(s) ds and int_0^1 s E(s) ds for E(s) = e_start e^{beta s}, e_end = E(1).
+// Closed forms (e_end - e_start)/beta and (e_end (beta - 1) + e_start)/beta^2 lose digits as
+// beta -> 0 (relative error ~ 1e-16/|beta|^2), so |beta| <= 0.01 uses the series
+// sum beta^n/(n+1)! and sum beta^n/(n! (n+2)) to n = 4 (truncation < 1e-13). Written in real
+// arithmetic: std::complex products and quotients carry NaN checks and library calls.
+struct Complex {
+  double re, im;
+};
+inline Complex times(Complex a, Complex b) { return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re}; }
+
+std::pair<double, double> exponential_piece_integrals(std::complex<double> beta_in, std::complex<double> e_start_in,
+                                                      std::complex<double> e_end_in) {
+  const Complex beta{beta_in.real(), beta_in.imag()};
+  const Complex e_start{e_start_in.real(), e_start_in.imag()};
+  const Complex e_end{e_end_in.real(), e_end_in.imag()};
+  const double norm = beta.re * beta.re + beta.im * beta.im;
+  if (norm > 1e-4) {
+    const Complex inverse{beta.re / norm, -beta.im / norm};
+    const Complex difference{e_end.re - e_start.re, e_end.im - e_start.im};
+    const Complex numerator = times(e_end, {beta.re - 1.0, beta.im});
+    return {times(difference, inverse).re,
+            times({numerator.re + e_start.re, numerator.im + e_start.im}, times(inverse, inverse)).re};
+  }
+  // Horner: mean = 1 + b/2 + b^2/6 + b^3/24 + b^4/120; first = 1/2 + b/3 + b^2/8 + b^3/30 + b^4/144.
+  constexpr double mean_terms[] = {1.0, 1.0 / 2.0, 1.0 / 6.0, 1.0 / 24.0, 1.0 / 120.0};
+  constexpr double first_terms[] = {1.0 / 2.0, 1.0 / 3.0, 1.0 / 8.0, 1.0 / 30.0, 1.0 / 144.0};
+  Complex mean{mean_terms[4], 0.0}, first{first_terms[4], 0.0};
+  for (int n = 3; n >= 0; --n) {
+    mean = times(mean, beta);
+    mean.re += mean_terms[n];
+    first = times(first, beta);
+    first.re += first_terms[n];
+  }
+  return {times(e_start, mean).re, times(e_start, first).re};
+}
+
+}  // namespace
 
 WettedSection::WettedSection(const geometry::Section& section, Point2 centre_of_gravity, double freeboard,
                              int panel_count)
@@ -42,7 +83,14 @@ WettedSection::WettedSection(const std::vector<Point2>& outline, Point2 centre_o
 }
 
 void WettedSection::subdivide(const std::vector<Point2>& outline, int panel_count) {
-  // Subdivide the hull (not the deck) into about panel_count pieces by length.
+  // Subdivide the hull (not the deck) into about panel_count pieces by length (none if <= 0: the
+  // pressures are integrated exactly along straight pieces, so the outline itself is enough).
+  if (panel_count <= 0) {
+    contour_ = outline;
+    deck_start_ = contour_.size() - 1;
+    build_edges();
+    return;
+  }
   double perimeter = 0.0;
   for (std::size_t i = 0; i + 1 < outline.size(); ++i) {
     perimeter += std::hypot(outline[i + 1].y - outline[i].y, outline[i + 1].z - outline[i].z);
@@ -59,6 +107,18 @@ void WettedSection::subdivide(const std::vector<Point2>& outline, int panel_coun
   }
   contour_.push_back(outline.back());
   deck_start_ = contour_.size() - 1;
+  build_edges();
+}
+
+void WettedSection::build_edges() {
+  edges_.clear();
+  for (std::size_t i = 0; i < contour_.size(); ++i) {
+    const Point2 a = contour_[i];
+    const Point2 b = contour_[i + 1 < contour_.size() ? i + 1 : 0];
+    const double length = std::hypot(b.y - a.y, b.z - a.z);
+    const Point2 normal = length > 0.0 ? Point2{(b.z - a.z) / length, -(b.y - a.y) / length} : Point2{0.0, 0.0};
+    edges_.push_back({normal, length});
+  }
 }
 
 SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
@@ -74,14 +134,32 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
     return Point2{g.y + c * dy - s * dz, g.z + s * dy + c * dz};
   };
   const double rho_g = water_density * gravity;
-  // Pressure of the incident wave (dynamic part) at an earth point.
-  auto wave_pressure = [&](Point2 p) {
-    double sum = 0.0;
-    for (const auto& w : components) {
-      sum += w.amplitude * std::exp(w.wave_number * p.z) * std::cos(w.phase_now - w.wave_number * p.y * w.sin_heading);
+  // Froude-Krylov pressure, integrated exactly along each straight wet piece: every component's
+  // complex pressure rho g a e^{k z} e^{i(phase - k y sin(beta))} is the exponential of a function
+  // linear along the piece, so int_0^1 E ds and int_0^1 s E ds have closed forms in the values E at
+  // the two ends. Each point's values are computed once (the end of one piece is the start of the
+  // next), so the cost is one complex exponential per component per wet vertex and the contour
+  // needs no subdivision for accuracy.
+  const std::size_t component_count = components.size();
+  thread_local std::vector<std::complex<double>> values_start, values_end, unit_phase;
+  if (component_count > 0) {
+    values_start.resize(component_count);
+    values_end.resize(component_count);
+    unit_phase.resize(component_count);
+    for (std::size_t j = 0; j < component_count; ++j) {
+      unit_phase[j] = std::polar(rho_g * components[j].amplitude, components[j].phase_now);
     }
-    return rho_g * sum;
+  }
+  auto evaluate_pressure = [&](Point2 r, std::vector<std::complex<double>>& out) {
+    for (std::size_t j = 0; j < component_count; ++j) {
+      const auto& w = components[j];
+      const double decay = std::exp(w.wave_number * r.z);
+      out[j] = w.sin_heading == 0.0 ? unit_phase[j] * decay
+                                    : unit_phase[j] * std::polar(decay, -w.wave_number * r.y * w.sin_heading);
+    }
   };
+  bool have_pressure_point = false;
+  Point2 pressure_point{};  // the point whose values are in values_end
   // Streaming Sutherland-Hodgman clip of the closed contour by z < surface, for the area.
   bool have_first = false;
   Point2 first{};
@@ -100,33 +178,39 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
     previous = p;
   };
   const std::size_t n = contour_.size();
+  const double surface_slope = (surface.z1 - surface.z0) / (surface.y1 - surface.y0);
+  const auto depth_below_surface = [&](Point2 r) { return surface.z0 + surface_slope * (r.y - surface.y0) - r.z; };
   Point2 a = to_earth(contour_[0]);
-  double depth_a = surface.elevation_at(a.y) - a.z;
+  double depth_a = depth_below_surface(a);
   for (std::size_t i = 0; i < n; ++i) {
-    const Point2 b = to_earth(contour_[(i + 1) % n]);
-    const double depth_b = surface.elevation_at(b.y) - b.z;
+    const Point2 b = to_earth(contour_[i + 1 < n ? i + 1 : 0]);
+    const double depth_b = depth_below_surface(b);
     const bool wet_a = depth_a > 0.0;
     const bool wet_b = depth_b > 0.0;
     if (wet_a || wet_b) {
       // Wet piece from p to q of the edge a -> b.
       Point2 p = a;
       Point2 q = b;
+      double wet_fraction = 1.0;
       if (!wet_a || !wet_b) {
         const double t = depth_a / (depth_a - depth_b);
         const Point2 cut{a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
         if (wet_a) {
           q = cut;
+          wet_fraction = t;
         } else {
           p = cut;
+          wet_fraction = 1.0 - t;
         }
       }
       if (!wet_a) emit(p);
       emit(q);
-      const double length = std::hypot(q.y - p.y, q.z - p.z);
+      const double length = wet_fraction * edges_[i].length;
       if (length > 0.0) {
-        const double edge = std::hypot(b.y - a.y, b.z - a.z);
-        const double ny = (b.z - a.z) / edge;  // outward normal of a counter-clockwise contour
-        const double nz = -(b.y - a.y) / edge;
+        // Outward normal of the counter-clockwise contour, rotated with the section.
+        const Point2 body_normal = edges_[i].normal;
+        const double ny = c * body_normal.y - s * body_normal.z;
+        const double nz = s * body_normal.y + c * body_normal.z;
         const Point2 m{0.5 * (p.y + q.y), 0.5 * (p.z + q.z)};
         auto arm = [&](Point2 r) { return (r.y - g.y) * nz - (r.z - g.z) * ny; };
         // Hydrostatic: F = rho g int z n ds (z linear: exact); moment integrand quadratic: Simpson.
@@ -134,14 +218,28 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
         result.hydrostatic(0) += rho_g * mean_z * ny * length;
         result.hydrostatic(1) += rho_g * mean_z * nz * length;
         result.hydrostatic(2) += rho_g * length / 6.0 * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
-        if (!components.empty()) {
-          const double pp = wave_pressure(p);
-          const double pm = wave_pressure(m);
-          const double pq = wave_pressure(q);
-          const double mean_p = (pp + 4.0 * pm + pq) / 6.0;
-          result.froude_krylov(0) -= mean_p * ny * length;
-          result.froude_krylov(1) -= mean_p * nz * length;
-          result.froude_krylov(2) -= length / 6.0 * (pp * arm(p) + 4.0 * pm * arm(m) + pq * arm(q));
+        if (component_count > 0) {
+          if (have_pressure_point && pressure_point.y == p.y && pressure_point.z == p.z) {
+            std::swap(values_start, values_end);
+          } else {
+            evaluate_pressure(p, values_start);
+          }
+          evaluate_pressure(q, values_end);
+          have_pressure_point = true;
+          pressure_point = q;
+          // Mean pressure and mean of s p over the piece (s from 0 at p to 1 at q).
+          double mean = 0.0, first_moment = 0.0;
+          for (std::size_t j = 0; j < component_count; ++j) {
+            const auto& w = components[j];
+            const std::complex<double> exponent{w.wave_number * (q.z - p.z), -w.wave_number * w.sin_heading * (q.y - p.y)};
+            const auto [i0, i1] = exponential_piece_integrals(exponent, values_start[j], values_end[j]);
+            mean += i0;
+            first_moment += i1;
+          }
+          const double arm_p = arm(p), arm_q = arm(q);
+          result.froude_krylov(0) -= mean * ny * length;
+          result.froude_krylov(1) -= mean * nz * length;
+          result.froude_krylov(2) -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
         }
         if (i >= deck_start_) result.deck_wet = true;
       }

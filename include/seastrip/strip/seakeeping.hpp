@@ -66,6 +66,12 @@ struct ConditionResult {
   /// Per point: vertical motion [m/m], vertical acceleration [m/s^2 per m], relative motion
   /// (incident elevation minus vertical motion) [m/m].
   std::vector<std::complex<double>> point_vertical_motion, point_vertical_acceleration, point_relative_motion;
+  /// Per immersed station (ShipModel::stations() order): sectional added mass and damping at
+  /// |omega_e| [per metre], and the sectional Froude-Krylov and diffraction (the chosen method)
+  /// forces per unit wave amplitude with the incident phase at the station, e^{i omega_e t}
+  /// (sway, heave [N/m], roll [N m/m]); for the wave loads (strip/loads.hpp).
+  std::vector<bem2d::Matrix3> section_added_mass, section_damping;
+  std::vector<bem2d::ComplexVector3> section_froude_krylov, section_diffraction;
 };
 
 /// What to add to the equations besides the hydrodynamics (all about O, 6x6).

@@ -41,7 +41,8 @@ struct WettedHullForces {
 
 class ShipWettedHull {
  public:
-  explicit ShipWettedHull(const strip::ShipModel& ship, int panels_per_station = 80);
+  /// `panels_per_station` <= 0 uses each station's offsets as they are (exact for the polygon).
+  explicit ShipWettedHull(const strip::ShipModel& ship, int panels_per_station = 0);
 
   /// Forces for the motions of O `eta` (surge..yaw; angles in rad) in the incident waves
   /// `components` (empty: still water); `froude_krylov` = false skips the dynamic pressure.

@@ -7,8 +7,9 @@
 /// wetted hull. Forces on the body per metre: F = -int p n ds with n out of the body; the moment
 /// is about the displaced G, positive starboard-down, like the roll.
 ///
-/// The hot loop allocates nothing: the contour is fixed at construction and every call walks
-/// its segments once (cost proportional to the number of segments).
+/// The hot loop allocates nothing (per-thread buffers grow to the component count once): the
+/// contour is fixed at construction and every call walks its segments once; the cost is one
+/// complex exponential per wave component per wet vertex.
 
 #include <Eigen/Core>
 #include <vector>
@@ -46,11 +47,12 @@ class WettedSection {
  public:
   /// `section` is the underwater contour; it is extended above the waterline along the direction
   /// of its last segment on each side up to `freeboard` [m] and closed by a flat deck. The contour
-  /// is taken from the section's panels (`panel_count` on the full contour) so that pressure
-  /// varying over a wavelength is integrated accurately.
+  /// is taken from the section's panels (`panel_count` on the full contour; the Froude-Krylov
+  /// pressure is integrated exactly along straight pieces, so this only refines curved outlines).
   WettedSection(const geometry::Section& section, Point2 centre_of_gravity, double freeboard, int panel_count = 120);
   /// From a hull outline up to the deck (starboard deck edge -> keel -> port deck edge, section
   /// coordinates, counter-clockwise), closed by a flat deck; for ship stations (Hull::closed_contour).
+  /// `panel_count` <= 0 keeps the outline's own vertices.
   WettedSection(const std::vector<Point2>& outline, Point2 centre_of_gravity, int panel_count = 120);
 
   /// Forces with the section displaced by (sway, heave) of G and rotated by `roll` [rad] about G.
@@ -65,7 +67,13 @@ class WettedSection {
 
  private:
   void subdivide(const std::vector<Point2>& outline, int panel_count);
-  std::vector<Point2> contour_;  ///< hull vertices, starboard deck edge -> keel -> port deck edge
+  void build_edges();
+  struct Edge {
+    Point2 normal;  ///< outward unit normal in body coordinates
+    double length = 0.0;
+  };
+  std::vector<Point2> contour_;
+  std::vector<Edge> edges_;      ///< edge i runs from contour_[i] to contour_[i + 1] (the last closes the deck)  ///< hull vertices, starboard deck edge -> keel -> port deck edge
   std::size_t deck_start_ = 0;   ///< index of the port deck edge (deck runs back to vertex 0)
   Point2 centre_of_gravity_;
 };

@@ -76,6 +76,29 @@ TEST(WettedSection, LongWaveFroudeKrylovIsTheLinearValue) {
   EXPECT_NEAR(f.froude_krylov(1), rho * g * p.waterline_beam * zeta, 2e-3 * rho * g * p.waterline_beam * zeta);
 }
 
+TEST(WettedSection, ShortWaveFroudeKrylovOfABoxIsTheClosedForm) {
+  // Beam wave with k b = 1 on a box (half-beam b, draft T) wet to z = 0, p = rho g a e^{kz} cos(phi - k y):
+  // F_y = int_{-T}^0 [p(-b, z) - p(b, z)] dz = -2 rho g a (1 - e^{-kT}) sin(phi) sin(kb) / k,
+  // F_z = int_{-b}^{b} p(y, -T) dy = 2 rho g a e^{-kT} cos(phi) sin(kb) / k.
+  // The pressure is integrated exactly along straight pieces, so 4 or 1200 pieces give the same answer.
+  const double b = 1.0, draft = 0.8, k = 1.0, a = 0.3, phi = 0.7;
+  const auto section = geometry::Section::rectangle(2.0 * b, draft);
+  const std::vector<timedomain::PressureComponent> wave{{a, k, phi, 1.0}};
+  const double fy = -2.0 * rho * g * a * (1.0 - std::exp(-k * draft)) * std::sin(phi) * std::sin(k * b) / k;
+  const double fz = 2.0 * rho * g * a * std::exp(-k * draft) * std::cos(phi) * std::sin(k * b) / k;
+  const timedomain::WettedSection coarse(section, {0.0, -0.1}, 0.5, 4);
+  const timedomain::WettedSection fine(section, {0.0, -0.1}, 0.5, 1200);  // pieces short enough for the series path
+  const auto f_coarse = coarse.forces(Eigen::Vector3d::Zero(), {}, rho, g, wave);
+  const auto f_fine = fine.forces(Eigen::Vector3d::Zero(), {}, rho, g, wave);
+  const double scale = rho * g * a;
+  EXPECT_NEAR(f_coarse.froude_krylov(0), fy, 1e-12 * scale);
+  EXPECT_NEAR(f_coarse.froude_krylov(1), fz, 1e-12 * scale);
+  EXPECT_NEAR(f_fine.froude_krylov(0), fy, 1e-12 * scale);
+  EXPECT_NEAR(f_fine.froude_krylov(1), fz, 1e-12 * scale);
+  EXPECT_NEAR(f_coarse.froude_krylov(2), f_fine.froude_krylov(2), 1e-12 * scale);
+  EXPECT_GT(std::abs(f_coarse.froude_krylov(2)), 0.01 * scale);  // the roll moment is not trivially zero
+}
+
 TEST(WettedSection, DeckImmersionIsFlagged) {
   const timedomain::WettedSection wetted(triangle(), {0.0, -0.04}, 0.02);
   const auto f = wetted.forces({0.0, -0.05, 0.0}, {}, rho, g);
