@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "kernel_transforms.hpp"
@@ -79,11 +80,14 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     const bool transom = ship.options().transom_terms && s == 0;
     Eigen::Matrix3d lambda = Eigen::Matrix3d::Zero();
     Eigen::Matrix3d previous = kernels[s](0.0);
+    SectionMemory section{stations[s].x, stations[s].hull_index, {}, {}, stations[s].solver->infinite_frequency_added_mass()};
     for (std::size_t n = 0; n < count; ++n) {
       const double t = static_cast<double>(n) * dt_;
       const Eigen::Matrix3d k = kernels[s](t);
       if (n > 0) lambda += 0.5 * dt_ * (previous + k);  // Lambda(t) = int_0^t K
       previous = k;
+      section.kernel.push_back(k);
+      section.integrated_kernel.push_back(lambda);
       velocity_kernel_[n] += w * (p.transpose() * k * p + u * slope.transpose() * lambda * p);
       displacement_kernel_[n] -= w * (u * p.transpose() * k * slope + u * u * slope.transpose() * lambda * slope);
       if (transom) {
@@ -92,7 +96,44 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
         displacement_kernel_[n] -= u * u * p.transpose() * lambda * slope;
       }
     }
+    sections_.push_back(std::move(section));
   }
+}
+
+LoadRadiation StripMemory::vertical_load_radiation(const strip::VerticalLoadModel& loads) const {
+  const strip::Matrix36 slope = strip::section_motion_slope();
+  const double u = speed_;
+  LoadRadiation out;
+  for (const auto& cut : loads.cuts()) {
+    LoadRadiation::Cut c;
+    c.velocity_kernel.assign(velocity_kernel_.size(), LoadRadiation::Rows::Zero());
+    c.displacement_kernel.assign(velocity_kernel_.size(), LoadRadiation::Rows::Zero());
+    for (const auto& section : sections_) {
+      if (section.hull_index >= cut.shear_weights.size()) {
+        throw InputError({{"vertical loads", 0, "ship", "", "the load model was built for another ship"}});
+      }
+      const strip::Matrix36 p = strip::section_motion_map(section.x);
+      // Row 0 (shear): -d/dt int_fwd mu - U mu(x_c); row 1 (moment): -d/dt int_fwd (x - x_c) mu - U int_fwd mu.
+      const std::array<double, 2> integral{cut.shear_weights[section.hull_index], cut.moment_weights[section.hull_index]};
+      const std::array<double, 2> flux{cut.boundary_weights[section.hull_index], cut.shear_weights[section.hull_index]};
+      for (int row = 0; row < 2; ++row) {
+        const double cd = integral[row], cu = flux[row];
+        if (cd == 0.0 && cu == 0.0) continue;
+        const Eigen::RowVector3d a = section.added_mass_infinite.row(1);  // heave force row
+        c.added_mass.row(row) += cd * a * p;
+        c.damping.row(row) += -u * cd * a * slope + u * cu * a * p;
+        c.stiffness.row(row) += -u * u * cu * a * slope;
+        for (std::size_t n = 0; n < c.velocity_kernel.size(); ++n) {
+          const Eigen::RowVector3d k = section.kernel[n].row(1);
+          const Eigen::RowVector3d lambda = section.integrated_kernel[n].row(1);
+          c.velocity_kernel[n].row(row) += cd * k * p + u * cu * lambda * p;
+          c.displacement_kernel[n].row(row) += -u * cd * k * slope - u * u * cu * lambda * slope;
+        }
+      }
+    }
+    out.cuts.push_back(std::move(c));
+  }
+  return out;
 }
 
 strip::Matrix6c StripMemory::response(double omega) const {

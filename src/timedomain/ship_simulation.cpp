@@ -44,24 +44,31 @@ void ShipSimulationOptions::validate(const std::string& source) const {
 }
 
 std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, double omega, int periods) {
-  const double start = series.time.back() - periods * 2.0 * pi / std::abs(omega);
+  std::vector<double> values;
+  for (const auto& m : series.motions) values.push_back(m(mode));
+  return first_harmonic(series.time, values, omega, periods);
+}
+
+std::complex<double> first_harmonic(const std::vector<double>& time, const std::vector<double>& values, double omega,
+                                    int periods) {
+  const double start = time.back() - periods * 2.0 * pi / std::abs(omega);
   Eigen::MatrixXd design;
   std::vector<std::size_t> rows;
-  for (std::size_t i = 0; i < series.time.size(); ++i) {
-    if (series.time[i] >= start) rows.push_back(i);
+  for (std::size_t i = 0; i < time.size() && i < values.size(); ++i) {
+    if (time[i] >= start) rows.push_back(i);
   }
   design.resize(static_cast<Eigen::Index>(rows.size()), 4);
-  Eigen::VectorXd values(static_cast<Eigen::Index>(rows.size()));
+  Eigen::VectorXd samples(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    const double t = series.time[rows[r]];
+    const double t = time[rows[r]];
     const auto i = static_cast<Eigen::Index>(r);
     design(i, 0) = std::cos(omega * t);
     design(i, 1) = std::sin(omega * t);
     design(i, 2) = 1.0;
     design(i, 3) = t - start;
-    values(i) = series.motions[rows[r]](mode);
+    samples(i) = values[rows[r]];
   }
-  const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(values);
+  const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(samples);
   return {fit(0), -fit(1)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
 }
 
@@ -75,10 +82,16 @@ QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship, c
 }
 
 PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start) {
+  std::vector<double> values;
+  for (const auto& m : series.motions) values.push_back(m(mode));
+  return peak_statistics(series.time, values, start);
+}
+
+PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& record, double start) {
   PeakStatistics p;
   std::vector<double> values;
-  for (std::size_t i = 0; i < series.time.size(); ++i) {
-    if (series.time[i] >= start) values.push_back(series.motions[i](mode));
+  for (std::size_t i = 0; i < time.size() && i < record.size(); ++i) {
+    if (time[i] >= start) values.push_back(record[i]);
   }
   if (values.size() < 3) return p;
   for (double v : values) p.mean += v;
@@ -111,8 +124,8 @@ PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double st
 }
 
 ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
-                             const ShipSimulationOptions& options)
-    : ship_(ship), memory_(memory), waves_(std::move(waves)), options_(options) {
+                             const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads)
+    : ship_(ship), memory_(memory), waves_(std::move(waves)), options_(options), loads_(loads) {
   options_.validate();
   if (std::abs(memory.time_step() - 0.5 * options_.time_step) > 1e-9 * options_.time_step) {
     throw InputError({{"ship simulation", 0, "time_step", fmt::format("{:g}", options_.time_step),
@@ -130,6 +143,35 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     wave_numbers_.push_back(r.wave_number);
   }
   if (options_.force_model != ShipForceModel::linear) wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
+  if (loads_) {
+    load_radiation_ = memory.vertical_load_radiation(*loads_);
+    // Linear wave forces of the forward part of each cut (strip/loads.hpp): the Froude-Krylov
+    // force unless it is integrated over the exact wetted hull, and the diffraction force with
+    // its speed terms U / (i omega_e) h(x_c) and U / (i omega_e) int h.
+    const bool linear_froude_krylov = options_.force_model != ShipForceModel::nonlinear_hydrostatics_fk;
+    const auto& stations = ship.stations();
+    for (std::size_t c = 0; c < hydrodynamics.size(); ++c) {
+      const auto& r = hydrodynamics[c];
+      const std::complex<double> speed_factor = memory.speed() / std::complex<double>(0.0, r.encounter_frequency);
+      std::vector<std::complex<double>> shear, moment;
+      for (const auto& cut : loads_->cuts()) {
+        std::complex<double> v = 0.0, m = 0.0, diffraction_at_cut = 0.0, diffraction_forward = 0.0;
+        for (std::size_t s = 0; s < stations.size(); ++s) {
+          const std::size_t h = stations[s].hull_index;
+          const std::complex<double> diffraction = r.section_diffraction[s](1);
+          const std::complex<double> f = diffraction + (linear_froude_krylov ? r.section_froude_krylov[s](1) : 0.0);
+          v += cut.shear_weights[h] * f;
+          m += cut.moment_weights[h] * f;
+          diffraction_at_cut += cut.boundary_weights[h] * diffraction;
+          diffraction_forward += cut.shear_weights[h] * diffraction;
+        }
+        shear.push_back(v + speed_factor * diffraction_at_cut);
+        moment.push_back(m + speed_factor * diffraction_forward);
+      }
+      wave_shear_.push_back(std::move(shear));
+      wave_moment_.push_back(std::move(moment));
+    }
+  }
 }
 
 ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& progress) const {
@@ -154,6 +196,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   std::vector<Vector6> history_position{options_.initial_motions}, history_velocity{Vector6::Zero()};
   const bool nonlinear_fk = options_.force_model == ShipForceModel::nonlinear_hydrostatics_fk;
   std::vector<IncidentComponent> incident(waves_.size());
+  std::vector<double> station_force;           // per hull station, filled when captured
+  std::vector<double>* capture_station_force = nullptr;
   // Exciting and restoring forces at time t for the motions x (every model; see the header).
   const auto wave_and_restoring = [&](double t, const Vector6& x) {
     Vector6 f = Vector6::Zero();
@@ -168,7 +212,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
                      encounter_[c] * t + waves_[c].phase};
     }
     if (wetted_hull_) {
-      const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk);
+      const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk, capture_station_force);
       f += nonlinear.hydrostatic + nonlinear.froude_krylov;
     } else {
       f -= ship_.restoring() * x;
@@ -190,8 +234,12 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   // sums[o] = sum_m w_m (K_v(2 (n - m) + o) v_m + K_d(...) x_m), w = h inside, h/2 at m = 0 and
   // m = n (0 at m = n = 0); the stage's own part is added in memory_force.
   std::array<Vector6, 3> history_sums{};
+  const std::size_t cut_count = loads_ ? loads_->cuts().size() : 0;
+  std::vector<Eigen::Vector2d> load_history_sums(cut_count);  // the loads' memory at t_n (stage 1)
+  bool want_load_sums = false;
   const auto form_history_sums = [&](std::size_t n) {
     for (auto& sum : history_sums) sum.setZero();
+    for (auto& sum : load_history_sums) sum.setZero();
     const std::size_t oldest = n + 1 > kernel_samples / 2 + 1 ? n - kernel_samples / 2 : 0;
     for (std::size_t m = oldest; m <= n; ++m) {
       double weight = h;
@@ -200,6 +248,12 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
       if (weight == 0.0) continue;
       const Vector6& xm = history_position[m];
       const Vector6& vm = history_velocity[m];
+      if (want_load_sums && 2 * (n - m) < kernel_samples) {
+        for (std::size_t c = 0; c < cut_count; ++c) {
+          const auto& kernels = load_radiation_.cuts[c];
+          load_history_sums[c] += weight * (kernels.velocity_kernel[2 * (n - m)] * vm + kernels.displacement_kernel[2 * (n - m)] * xm);
+        }
+      }
       for (std::size_t o = 0; o < 3; ++o) {
         const std::size_t lag = 2 * (n - m) + o;
         if (lag >= kernel_samples) break;
@@ -236,6 +290,72 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   };
 
   ShipTimeSeries out;
+  // Vertical loads at t_n from the stage-1 state and acceleration (strip/loads.hpp convention).
+  std::vector<double> station_x;
+  for (const auto& st : ship_.hull().stations()) station_x.push_back(st.x - ship_.hull().midship_x());
+  const double gravity = ship_.options().gravity;
+  const auto fluid_station_forces = [&](const Vector6& x, std::vector<double>& forces) {
+    // Linear model: still-water buoyancy minus rho g B times the section's heave.
+    forces.assign(station_x.size(), 0.0);
+    for (std::size_t i = 0; i < station_x.size(); ++i) {
+      forces[i] = loads_->station_buoyancy()[i] - loads_->station_heave_stiffness()[i] * (x(2) - station_x[i] * x(4));
+    }
+  };
+  std::vector<double> still_station_force;
+  if (loads_) {
+    if (wetted_hull_) {
+      (void)wetted_hull_->forces(Vector6::Zero(), {}, false, &still_station_force);
+    } else {
+      fluid_station_forces(Vector6::Zero(), still_station_force);
+    }
+    for (const auto& cut : loads_->cuts()) {
+      double v = gravity * cut.mass, m = gravity * cut.mass_lever;
+      for (std::size_t i = 0; i < station_x.size(); ++i) {
+        v -= cut.shear_weights[i] * still_station_force[i];
+        m -= cut.moment_weights[i] * still_station_force[i];
+      }
+      out.still_water_shear.push_back(v);
+      out.still_water_moment.push_back(m);
+    }
+  }
+  std::vector<double> shear_now(cut_count), moment_now(cut_count);
+  const auto compute_loads = [&](std::size_t n, const Vector6& x, const Vector6& v, const Vector6& a) {
+    const double t = static_cast<double>(n) * h;
+    if (!wetted_hull_) fluid_station_forces(x, station_force);
+    const double ramp = options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
+    for (std::size_t c = 0; c < cut_count; ++c) {
+      const auto& cut = loads_->cuts()[c];
+      const auto& radiation = load_radiation_.cuts[c];
+      Eigen::Vector2d fluid = -(radiation.added_mass * a + radiation.damping * v + radiation.stiffness * x) - load_history_sums[c];
+      for (std::size_t i = 0; i < station_x.size(); ++i) {
+        fluid(0) += cut.shear_weights[i] * station_force[i];
+        fluid(1) += cut.moment_weights[i] * station_force[i];
+      }
+      for (std::size_t w = 0; w < waves_.size(); ++w) {
+        const std::complex<double> phase = std::polar(waves_[w].amplitude * ramp, encounter_[w] * t + waves_[w].phase);
+        fluid(0) += (wave_shear_[w][c] * phase).real();
+        fluid(1) += (wave_moment_[w][c] * phase).real();
+      }
+      shear_now[c] = cut.mass * a(2) - cut.mass_x * a(4) + gravity * cut.mass - fluid(0) - out.still_water_shear[c];
+      moment_now[c] = cut.mass_lever * a(2) - cut.mass_lever_x * a(4) + gravity * cut.mass_lever - fluid(1) -
+                      out.still_water_moment[c];
+    }
+  };
+  // Stage 1 of step n with the loads captured (the record of t_n gets them).
+  const auto first_stage = [&](std::size_t n, const Vector6& x, const Vector6& v) {
+    const bool with_loads = loads_ && n % static_cast<std::size_t>(options_.record_every) == 0;
+    want_load_sums = with_loads;
+    form_history_sums(n);
+    capture_station_force = with_loads && wetted_hull_ ? &station_force : nullptr;
+    const Vector6 a = acceleration(n, 0.0, x, v);
+    capture_station_force = nullptr;
+    if (with_loads) {
+      compute_loads(n, x, v, a);
+      out.shear.push_back(shear_now);
+      out.moment.push_back(moment_now);
+    }
+    return a;
+  };
   const auto record = [&](std::size_t n, const Vector6& x) {
     const double t = static_cast<double>(n) * h;
     double zeta = 0.0;
@@ -249,8 +369,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const std::size_t report = std::max<std::size_t>(1, steps / 100);
   for (std::size_t n = 0; n < steps; ++n) {
     // RK4 on (x, v); stages at t_n, t_n + h/2 (twice), t_n + h.
-    form_history_sums(n);
-    const Vector6 a1 = acceleration(n, 0.0, x, v);
+    const Vector6 a1 = first_stage(n, x, v);
     const Vector6 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
     const Vector6 a2 = acceleration(n, 0.5, x2, v2);
     const Vector6 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
@@ -273,6 +392,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     if ((n + 1) % static_cast<std::size_t>(options_.record_every) == 0) record(n + 1, x);
     if (progress && (n + 1) % report == 0) progress(static_cast<double>(n + 1) * h, options_.duration);
   }
+  if (loads_ && steps % static_cast<std::size_t>(options_.record_every) == 0) (void)first_stage(steps, x, v);
   return out;
 }
 

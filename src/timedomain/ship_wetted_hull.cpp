@@ -15,6 +15,7 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
   std::vector<double> x;
   for (const auto& s : hull.stations()) x.push_back(s.x);
   const auto weights = longitudinal_weights(x);
+  hull_station_count_ = x.size();
   for (std::size_t i = 0; i < hull.stations().size(); ++i) {
     const double height = ship.loading().waterline_height(x[i], hull.length());
     std::vector<Point2> outline = hull.closed_contour(i);
@@ -26,14 +27,15 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
     if (!(half_width > 0.0)) continue;  // a station on the centreline only (a stem) holds no water
     // Rotation centre: the ship's x axis through O, at the midship waterline height.
     const Point2 axis{0.0, ship.loading().draft - height};
-    stations_.push_back({x[i] - hull.midship_x(), weights[i], half_width, height - ship.loading().draft,
+    stations_.push_back({i, x[i] - hull.midship_x(), weights[i], half_width, height - ship.loading().draft,
                          WettedSection(outline, axis, panels_per_station)});
   }
 }
 
 WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
-                                        bool froude_krylov) const {
+                                        bool froude_krylov, std::vector<double>* station_vertical_force) const {
   WettedHullForces out;
+  if (station_vertical_force) station_vertical_force->assign(hull_station_count_, 0.0);
   // Per-thread buffer: the hot loop allocates nothing once it has grown to the component count.
   thread_local std::vector<PressureComponent> pressure;
   pressure.resize(components.size());
@@ -62,6 +64,9 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     const FreeSurfaceLine surface{y0, z0, y1, z1};
     const auto f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
     out.deck_wet |= f.deck_wet;
+    if (station_vertical_force) {
+      (*station_vertical_force)[st.hull_index] = f.hydrostatic(1) + (froude_krylov ? f.froude_krylov(1) : 0.0);
+    }
     const auto add = [&](strip::Vector6& target, const Eigen::Vector3d& section) {
       target(1) += st.weight * section(0);
       target(2) += st.weight * section(1);

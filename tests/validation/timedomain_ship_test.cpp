@@ -290,3 +290,54 @@ TEST(ShipTimeDomain, IrregularHeadSeaStatisticsMatchTheResponseSpectrum) {
 }
 
 }  // namespace
+
+namespace {
+
+std::vector<double> column(const std::vector<std::vector<double>>& records, std::size_t cut) {
+  std::vector<double> out;
+  for (const auto& r : records) out.push_back(r[cut]);
+  return out;
+}
+
+TEST(ShipTimeDomain, VerticalLoadsEqualStripTheoryInTheLinearLimit) {
+  // Issue 6 deliverable 5: the vertical shear force and bending moment at midship and at L/4
+  // forward from the time domain (sections' memory with the momentum flux through the cut, linear
+  // diffraction with its speed terms) equal the frequency-domain loads (strip::vertical_load_raos)
+  // in head seas at Fn 0 and 0.2, within 3 % and 3 deg of each load's amplitude.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const strip::VerticalLoadModel loads(ship, strip::MassDistribution::matching(ship), {{"midship", 0.0}, {"L/4", 0.25 * length}});
+  double worst = 0.0;
+  for (double froude : {0.0, 0.2}) {
+    const double speed = froude * std::sqrt(g * length);
+    const auto memory = wigley_memory(ship, speed, dt);
+    for (double ratio : {1.0, 1.5}) {
+      const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
+      const auto fd_results = strip::solve_conditions(ship, {{speed, 180.0, omega}}, {}, {});
+      const auto fd = strip::vertical_load_raos(ship, loads, fd_results)[0];
+      const double omega_e = fd_results[0].encounter_frequency;
+      const double period = 2.0 * pi / omega_e;
+      timedomain::ShipSimulationOptions options;
+      options.time_step = dt;
+      options.ramp_time = 5.0 * period;
+      options.duration = 35.0 * period;
+      const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options, &loads).run();
+      ASSERT_EQ(series.shear.size(), series.time.size());
+      for (std::size_t c = 0; c < 2; ++c) {
+        for (int which = 0; which < 2; ++which) {
+          const auto record = column(which == 0 ? series.shear : series.moment, c);
+          const auto td = timedomain::first_harmonic(series.time, record, omega_e, 10) / 0.01;
+          const auto reference = which == 0 ? fd.shear[c] : fd.moment[c];
+          SCOPED_TRACE(::testing::Message() << "Fn " << froude << " lambda/L " << ratio << (which == 0 ? " shear " : " moment ")
+                                            << c << " TD " << std::abs(td) << " FD " << std::abs(reference));
+          EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, 0.03);
+          EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
+          worst = std::max(worst, std::abs(std::abs(td) / std::abs(reference) - 1.0));
+        }
+      }
+    }
+  }
+  RecordProperty("worst_load_amplitude_error", std::to_string(worst));
+}
+
+}  // namespace

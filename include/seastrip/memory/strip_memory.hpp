@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "seastrip/memory/retardation.hpp"
+#include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 
 namespace seastrip::memory {
@@ -35,6 +36,20 @@ struct StripMemoryOptions {
   /// Length of the kernels [s]; 0 = the longest section cut-off times 3 (Lambda decays slowly).
   double window = 0.0;
   void validate(const std::string& source = "strip memory options") const;
+};
+
+/// The radiation part of the vertical loads at each cut of a strip::VerticalLoadModel, in the
+/// form of the global terms: row 0 shear force, row 1 bending moment; the fluid load is
+/// -A eta'' - B eta' - C eta - int K_v eta' - int K_d eta. From each section's momentum mu_s:
+/// -d/dt of its integral over the forward part and -U times its flux through the cut
+/// (strip/loads.hpp; docs/theory/strip-theory.md section 10).
+struct LoadRadiation {
+  using Rows = Eigen::Matrix<double, 2, 6>;
+  struct Cut {
+    Rows added_mass = Rows::Zero(), damping = Rows::Zero(), stiffness = Rows::Zero();
+    std::vector<Rows> velocity_kernel, displacement_kernel;  ///< at n dt, like StripMemory's
+  };
+  std::vector<Cut> cuts;
 };
 
 class StripMemory {
@@ -53,6 +68,8 @@ class StripMemory {
   /// sampled kernels), to compare with strip::radiation_coefficients.
   [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
   [[nodiscard]] strip::Matrix6 model_damping(double omega) const;
+  /// Radiation terms of the vertical loads at the cuts of `loads` (same ship, speed and sampling).
+  [[nodiscard]] LoadRadiation vertical_load_radiation(const strip::VerticalLoadModel& loads) const;
   /// Worst Kramers-Kronig error of the sections' heave damping and added mass above 0.1 of their
   /// peak frequency, relative to the largest section's values (small end sections weigh little).
   [[nodiscard]] double section_kramers_kronig_damping() const noexcept { return section_kk_damping_; }
@@ -64,6 +81,14 @@ class StripMemory {
   double speed_ = 0.0;
   strip::InfiniteFrequencyTerms infinite_;
   std::vector<strip::Matrix6> velocity_kernel_, displacement_kernel_;
+  /// Per immersed station: x [m from midship], hull index, K_2D(n dt) and Lambda(n dt) (3x3), a_inf.
+  struct SectionMemory {
+    double x = 0.0;
+    std::size_t hull_index = 0;
+    std::vector<Eigen::Matrix3d> kernel, integrated_kernel;
+    Eigen::Matrix3d added_mass_infinite = Eigen::Matrix3d::Zero();
+  };
+  std::vector<SectionMemory> sections_;
   double section_kk_damping_ = 0.0, section_kk_added_mass_ = 0.0;
 };
 

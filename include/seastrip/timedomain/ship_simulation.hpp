@@ -62,11 +62,19 @@ struct ShipTimeSeries {
   std::vector<double> time;
   std::vector<double> wave;           ///< incident elevation at O [m]
   std::vector<strip::Vector6> motions;  ///< surge..yaw of O [m, rad]
+  /// With a load model: wave-induced vertical shear force [N] and bending moment [N m] (M > 0
+  /// hogging) per record and cut, i.e. the total minus the still-water value of the same force
+  /// model at rest, which is given separately.
+  std::vector<std::vector<double>> shear, moment;
+  std::vector<double> still_water_shear, still_water_moment;
 };
 
 /// Least-squares first harmonic at `omega` (with a constant and a linear drift) of one motion over
 /// the last `periods` periods: returns X with x(t) ~ Re[X e^{i omega t}].
 [[nodiscard]] std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, double omega, int periods);
+/// The same for any record `values` sampled at `time`.
+[[nodiscard]] std::complex<double> first_harmonic(const std::vector<double>& time, const std::vector<double>& values,
+                                                  double omega, int periods);
 
 /// Ikeda's ship roll damping (strip::ship_roll_damping, viscous components incl. the wave speed
 /// correction) as B1 + B2 |phi'| at encounter frequency omega_e and speed U, fitted through
@@ -86,13 +94,21 @@ struct PeakStatistics {
   int cycles = 0;
 };
 [[nodiscard]] PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start);
+/// The same for any record `values` sampled at `time`.
+[[nodiscard]] PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& values, double start);
 
 class ShipSimulator {
  public:
   /// Computes the exciting forces of every component (strip::compute_hydrodynamics at the
   /// memory's speed). Throws InputError for inconsistent options.
+  ///
+  /// With `loads` (kept by reference) the vertical shear force and bending moment at its cuts
+  /// are recorded too: inertia of the mass distribution minus the sectional forces of the same
+  /// force model (exact wetted hull or linear restoring and Froude-Krylov, linear diffraction
+  /// with STF's speed terms, radiation from the sections' memory with the momentum flux through
+  /// the cut; strip/loads.hpp, memory::LoadRadiation).
   ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
-                const ShipSimulationOptions& options);
+                const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads = nullptr);
 
   /// Runs from rest; `progress(t, duration)` is called every 1 % of the run. Throws NumericalError
   /// with the time if the motions diverge.
@@ -108,6 +124,10 @@ class ShipSimulator {
   std::vector<double> wave_numbers_;
   ShipSimulationOptions options_;
   std::unique_ptr<ShipWettedHull> wetted_hull_;
+  const strip::VerticalLoadModel* loads_ = nullptr;
+  memory::LoadRadiation load_radiation_;
+  /// [component][cut]: complex shear and moment of the linear wave forces per unit amplitude.
+  std::vector<std::vector<std::complex<double>>> wave_shear_, wave_moment_;
 };
 
 }  // namespace seastrip::timedomain

@@ -46,11 +46,15 @@ class ShipWettedHull {
 
   /// Forces for the motions of O `eta` (surge..yaw; angles in rad) in the incident waves
   /// `components` (empty: still water); `froude_krylov` = false skips the dynamic pressure.
+  /// `station_vertical_force`, when given, receives per hull station (Hull::stations() order) the
+  /// vertical force per metre of the hydrostatic and (if selected) Froude-Krylov pressures [N/m],
+  /// 0 for stations out of the water, for the wave loads.
   [[nodiscard]] WettedHullForces forces(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
-                                        bool froude_krylov) const;
+                                        bool froude_krylov, std::vector<double>* station_vertical_force = nullptr) const;
 
  private:
   struct Station {
+    std::size_t hull_index = 0;
     double x = 0.0;       ///< from midship [m]
     double weight = 0.0;  ///< integration weight [m]
     double half_width = 0.0;  ///< largest half-breadth, for the free-surface line [m]
@@ -58,6 +62,7 @@ class ShipWettedHull {
     WettedSection section;
   };
   std::vector<Station> stations_;
+  std::size_t hull_station_count_ = 0;
   double weight_force_ = 0.0;   ///< m g [N]
   strip::Vector3 centre_of_gravity_;
   double water_density_ = 0.0, gravity_ = 0.0;
