@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <array>
+#include <functional>
 #include <cmath>
 
 #include "seastrip/core/error.hpp"
@@ -81,33 +83,38 @@ QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship, c
       omega_e);
 }
 
-PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start) {
+PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start, double exposure) {
   std::vector<double> values;
   for (const auto& m : series.motions) values.push_back(m(mode));
-  return peak_statistics(series.time, values, start);
+  return peak_statistics(series.time, values, start, exposure);
 }
 
-PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& record, double start) {
+PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& record, double start,
+                               double exposure) {
   PeakStatistics p;
-  std::vector<double> values;
+  p.exposure = exposure;
+  std::vector<double> values, times;
   for (std::size_t i = 0; i < time.size() && i < record.size(); ++i) {
-    if (time[i] >= start) values.push_back(record[i]);
+    if (time[i] >= start) {
+      values.push_back(record[i]);
+      times.push_back(time[i]);
+    }
   }
   if (values.size() < 3) return p;
   for (double v : values) p.mean += v;
   p.mean /= static_cast<double>(values.size());
-  double high = -1e300, low = 1e300;
+  std::vector<double> highs, lows;  // per cycle, both as positive amplitudes
+  double high = -1e300, low = 1e300, first_crossing = 0.0, last_crossing = 0.0;
   bool started = false;
-  double sum_high = 0.0, sum_low = 0.0;
   for (std::size_t i = 1; i < values.size(); ++i) {
     const double a = values[i - 1] - p.mean, b = values[i] - p.mean;
     if (a < 0.0 && b >= 0.0) {  // zero up-crossing closes a cycle
-      if (started && high > -1e300 && low < 1e300) {
-        sum_high += high;
-        sum_low += low;
-        p.positive_max = std::max(p.positive_max, high);
-        p.negative_max = std::max(p.negative_max, -low);
-        ++p.cycles;
+      if (started) {
+        highs.push_back(high);
+        lows.push_back(-low);
+        last_crossing = times[i];
+      } else {
+        first_crossing = times[i];
       }
       started = true;
       high = -1e300;
@@ -116,10 +123,28 @@ PeakStatistics peak_statistics(const std::vector<double>& time, const std::vecto
     high = std::max(high, b);
     low = std::min(low, b);
   }
-  if (p.cycles > 0) {
-    p.positive_mean = sum_high / p.cycles;
-    p.negative_mean = -sum_low / p.cycles;
-  }
+  p.cycles = static_cast<int>(highs.size());
+  if (p.cycles == 0) return p;
+  p.zero_crossing_period = (last_crossing - first_crossing) / p.cycles;
+  const auto summarise = [&](std::vector<double> peaks, double& mean, double& largest, double& significant, double& extreme) {
+    double sum = 0.0, square = 0.0;
+    for (double v : peaks) {
+      sum += v;
+      square += v * v;
+    }
+    mean = sum / static_cast<double>(peaks.size());
+    std::sort(peaks.begin(), peaks.end(), std::greater<>());
+    largest = peaks.front();
+    const std::size_t third = std::max<std::size_t>(1, peaks.size() / 3);
+    significant = 0.0;
+    for (std::size_t i = 0; i < third; ++i) significant += peaks[i];
+    significant /= static_cast<double>(third);
+    const double sigma = std::sqrt(0.5 * square / static_cast<double>(peaks.size()));
+    const double count = exposure / p.zero_crossing_period;
+    extreme = count > 1.0 ? sigma * std::sqrt(2.0 * std::log(count)) : largest;
+  };
+  summarise(highs, p.positive_mean, p.positive_max, p.positive_significant, p.positive_extreme);
+  summarise(lows, p.negative_mean, p.negative_max, p.negative_significant, p.negative_extreme);
   return p;
 }
 

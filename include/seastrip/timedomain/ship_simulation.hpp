@@ -84,18 +84,28 @@ struct ShipTimeSeries {
                                                                double omega_e, double speed,
                                                                double wave_damping_about_g);
 
-/// Positive (crest) and negative (trough) amplitudes of one record after `start` [s]: the mean of
-/// the maxima and of the minima between successive zero up-crossings of (x - mean), and their
-/// largest values.
+/// Positive (crest) and negative (trough) amplitudes of one record after `start` [s], measured
+/// from the record's mean: per cycle between successive zero up-crossings of (x - mean) its
+/// largest and smallest value. Regular waves: the mean over the cycles is the steady amplitude;
+/// irregular seas: also the significant values (mean of the highest third) and the most probable
+/// largest peak in `exposure` seconds from a Rayleigh fit of each side's peaks,
+/// sigma^2 = mean(peak^2) / 2, x_max = sigma sqrt(2 ln(exposure / T_z)) (so sagging and hogging,
+/// or crest and trough, get their own extremes).
 struct PeakStatistics {
   double mean = 0.0;
   double positive_mean = 0.0, negative_mean = 0.0;
   double positive_max = 0.0, negative_max = 0.0;
+  double positive_significant = 0.0, negative_significant = 0.0;
+  double positive_extreme = 0.0, negative_extreme = 0.0;
+  double zero_crossing_period = 0.0;  ///< record length / cycles [s]
+  double exposure = 0.0;              ///< [s] of the extreme estimate
   int cycles = 0;
 };
-[[nodiscard]] PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start);
+[[nodiscard]] PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start,
+                                             double exposure = 3.0 * 3600.0);
 /// The same for any record `values` sampled at `time`.
-[[nodiscard]] PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& values, double start);
+[[nodiscard]] PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& values, double start,
+                                             double exposure = 3.0 * 3600.0);
 
 class ShipSimulator {
  public:

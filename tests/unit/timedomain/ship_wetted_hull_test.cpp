@@ -70,3 +70,60 @@ TEST(ShipWettedHull, HeeledEquilibriumGivesTheRightingArmCurve) {
 }
 
 }  // namespace
+
+#include <random>
+
+#include "seastrip/timedomain/ship_simulation.hpp"
+
+namespace {
+
+TEST(PeakStatistics, SteadyAsymmetricRecordGivesItsCrestAndTrough) {
+  // x = cos(w t) + 0.2 cos(2 w t) + 0.5: about its mean 0.5 the crest is 1.2 (cos = 1) and the
+  // trough 0.8 (d/dt = 0 where sin (1 + 0.8 cos) = 0: the minimum is at cos = -1, -1 + 0.2).
+  std::vector<double> time, values;
+  const double w = 1.3;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = 0.01 * i;
+    time.push_back(t);
+    values.push_back(std::cos(w * t) + 0.2 * std::cos(2.0 * w * t) + 0.5);
+  }
+  const auto p = seastrip::timedomain::peak_statistics(time, values, 20.0);
+  EXPECT_NEAR(p.mean, 0.5, 2e-3);
+  EXPECT_NEAR(p.positive_mean, 1.2, 2e-3);
+  EXPECT_NEAR(p.negative_mean, 0.8, 2e-3);
+  EXPECT_NEAR(p.zero_crossing_period, 2.0 * seastrip::pi / w, 1e-2);
+  EXPECT_NEAR(p.positive_significant, p.positive_mean, 1e-3);
+}
+
+TEST(PeakStatistics, NarrowBandGaussianRecordHasRayleighPeaks) {
+  // Narrow-band Gaussian process of standard deviation sigma: peaks are Rayleigh, the mean of the
+  // highest third is 2.0 sigma (H1/3 = 4 sigma) and the largest in N cycles ~ sigma sqrt(2 ln N).
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> phase(0.0, 2.0 * seastrip::pi);
+  const int components = 200;
+  std::vector<double> omega, amplitude, phi;
+  double variance = 0.0;
+  for (int j = 0; j < components; ++j) {
+    omega.push_back(0.95 + 0.1 * (j + 0.5) / components);
+    amplitude.push_back(0.1);
+    phi.push_back(phase(random));
+    variance += 0.5 * 0.01;
+  }
+  std::vector<double> time, values;
+  for (int i = 0; i < 400000; ++i) {
+    const double t = 0.1 * i;
+    double x = 0.0;
+    for (int j = 0; j < components; ++j) x += amplitude[j] * std::cos(omega[j] * t + phi[j]);
+    time.push_back(t);
+    values.push_back(x);
+  }
+  const double sigma = std::sqrt(variance);
+  const auto p = seastrip::timedomain::peak_statistics(time, values, 0.0, 3600.0);
+  EXPECT_NEAR(p.positive_significant / sigma, 2.0, 0.1);
+  EXPECT_NEAR(p.negative_significant / sigma, 2.0, 0.1);
+  const double cycles = 3600.0 / p.zero_crossing_period;
+  EXPECT_NEAR(p.positive_extreme / (sigma * std::sqrt(2.0 * std::log(cycles))), 1.0, 0.05);
+  EXPECT_GT(p.cycles, 5000);
+}
+
+}  // namespace
