@@ -9,11 +9,13 @@
 #include <optional>
 
 #include "command_support.hpp"
+#include "embedded_examples.hpp"
 #include "hydro2d_command.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/io/atomic_file.hpp"
 #include "seastrip/io/ship_case.hpp"
+#include "seastrip/io/ship_simulation_output.hpp"
 #include "seastrip/io/strip_output.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
@@ -177,6 +179,12 @@ int run_rao(const ShipArguments& args) {
   run.headings_deg = input.headings_deg;
   run.omegas = omegas;
   run.points = input.points;
+  if (input.loads.present) {
+    const strip::VerticalLoadModel loads(*ship.model, input.loads.distribution.value_or(strip::MassDistribution::matching(*ship.model)),
+                                         input.loads.cuts);
+    run.load_cuts = input.loads.cuts;
+    run.loads = strip::vertical_load_raos(*ship.model, loads, run.results);
+  }
   run.options_summary = fmt::format("panels {}, excitation {}, transom terms {}, surge {}, roll damping {}, {}",
                                     input.options.panels, strip::to_string(input.options.excitation),
                                     input.options.transom_terms, input.options.include_surge,
@@ -309,13 +317,19 @@ int run_sea(const ShipArguments& args) {
 
 
 int run_simulate(const ShipArguments& args) {
-  const auto input = io::read_ship_case(args.case_file);
+  // Without a case file: the built-in main example (examples/s175/simulate_irregular.toml).
+  const auto input = args.case_file.empty()
+                         ? io::parse_ship_case(main_example_case(), "built-in example (examples/s175/simulate_irregular.toml)",
+                                               ".", {{"s175.seaway", main_example_hull()}})
+                         : io::read_ship_case(args.case_file);
   const auto& sim = input.simulation;
   IssueList issues;
   if (!sim.present) issues.add({input.source, 0, "simulation", "", "the case has no [simulation] table (see docs/user-guide.md)"});
-  const auto outputs = checked_outputs(args.outputs, {}, input.source, "simulate.csv", issues);
+  const auto outputs = checked_outputs(args.outputs, input.output_files, input.source, "simulate.csv", issues);
   for (const auto& path : outputs) {
-    if (path.extension() != ".csv") issues.add({"--out", 0, "output file", path.string(), "simulate writes .csv (netCDF output is not available yet)"});
+    if (path.extension() != ".csv" && path.extension() != ".nc") {
+      issues.add({"--out", 0, "output file", path.string(), "simulate writes .csv (time series + _summary.csv) or .nc"});
+    }
   }
   issues.throw_if_any();
   const PreparedShip prepared = prepare_ship(input, true);
@@ -327,10 +341,14 @@ int run_simulate(const ShipArguments& args) {
   // Waves and the representative encounter frequency (time step, ramp, roll-damping fit).
   std::vector<timedomain::ShipWave> waves;
   double omega_fit = 0.0;
+  double exposure = 3.0 * 3600.0;
+  std::string wave_description;
   if (sim.wave == "regular") {
     const double omega = sim.wave_omega ? *sim.wave_omega : std::sqrt(g * 2.0 * pi / (*sim.wave_length_ratio * length));
     waves.push_back({sim.wave_amplitude, omega, sim.heading_deg, 0.0});
     omega_fit = std::abs(strip::encounter_frequency(omega, speed, sim.heading_deg, g));
+    wave_description = fmt::format("regular wave amplitude {:g} m, omega {:.4g} rad/s (lambda/L {:.3g}), heading {:g} deg",
+                                   sim.wave_amplitude, omega, 2.0 * pi * g / (omega * omega) / length, sim.heading_deg);
   } else {
     const strip::SeaState* sea = nullptr;
     for (const auto& s : input.sea_states) {
@@ -342,6 +360,11 @@ int run_simulate(const ShipArguments& args) {
       waves.push_back({c.amplitude, c.omega, c.heading_deg, c.phase});
     }
     omega_fit = std::abs(strip::encounter_frequency(wp, speed, sea->spectrum.mean_direction_deg, g));
+    exposure = sea->duration;
+    wave_description = fmt::format("irregular sea '{}': Hs {:g} m, Tp {:g} s, heading {:g} deg, spreading s = {:g}, {} components, "
+                                   "seed {}",
+                                   sea->name, sea->spectrum.significant_height, sea->spectrum.peak_period,
+                                   sea->spectrum.mean_direction_deg, sea->spectrum.spreading_exponent, waves.size(), sim.seed);
   }
   if (!(omega_fit > 0.01 * std::sqrt(g / length))) {
     throw InputError({{input.source, 0, "simulation", "", "the encounter frequency of the waves is ~0 (they ride with the ship)"}});
@@ -351,7 +374,7 @@ int run_simulate(const ShipArguments& args) {
   options.force_model = sim.force_model == "linear"                   ? timedomain::ShipForceModel::linear
                         : sim.force_model == "nonlinear-hydrostatics" ? timedomain::ShipForceModel::nonlinear_hydrostatics
                                                                       : timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
-  options.time_step = sim.time_step > 0.0 ? sim.time_step : period / (sim.wave == "regular" ? 100.0 : 60.0);
+  options.time_step = sim.time_step > 0.0 ? sim.time_step : period / 100.0;
   options.duration = sim.duration;
   options.ramp_time = sim.ramp_time.value_or(sim.wave == "regular" ? 3.0 * period : 5.0 * period);
   options.initial_motions(3) = sim.initial_roll_deg * pi / 180.0;
@@ -383,52 +406,58 @@ int run_simulate(const ShipArguments& args) {
     options.external.stiffness(5, 5) += std::abs(memory.infinite().stiffness(5, 5)) + spring;
     options.external.damping(5, 5) += 2.0 * 0.7 * std::sqrt(spring * inertia);
   }
-  if (!args.quiet) {
-    fmt::print("\nsimulate    U {:.4g} m/s (Fn {:.3f}), {} wave component(s), force model {}, dt {:.4g} s, duration {:g} s, "
-               "ramp {:.4g} s\n            memory: {} samples of {:.4g} s, sections' Kramers-Kronig b {:.2f} %, a {:.2f} %; "
-               "roll damping B1 {:.4g}, B2 {:.4g}\n",
-               speed, speed / std::sqrt(g * length), waves.size(), sim.force_model, options.time_step, options.duration,
-               options.ramp_time, memory.samples(), memory.time_step(), 100.0 * memory.section_kramers_kronig_damping(),
-               100.0 * memory.section_kramers_kronig_added_mass(), options.roll_linear_damping, options.roll_quadratic_damping);
+  std::optional<strip::VerticalLoadModel> loads;
+  if (input.loads.present) {
+    loads.emplace(ship, input.loads.distribution.value_or(strip::MassDistribution::matching(ship)), input.loads.cuts);
   }
-  const timedomain::ShipSimulator simulator(ship, memory, waves, options);
-  const auto series = simulator.run([&](double t, double total) {
+  const std::string description =
+      fmt::format("U {:.4g} m/s (Fn {:.3f}); {}; force model {}; dt {:.4g} s, duration {:g} s, ramp {:.4g} s; memory {} samples "
+                  "of {:.4g} s; roll damping B1 {:.4g} N m s/rad, B2 {:.4g} N m s^2/rad^2",
+                  speed, speed / std::sqrt(g * length), wave_description, sim.force_model, options.time_step,
+                  options.duration, options.ramp_time, memory.samples(), memory.time_step(), options.roll_linear_damping,
+                  options.roll_quadratic_damping);
+  if (!args.quiet) {
+    fmt::print("\nsimulate    {}\n            sections' Kramers-Kronig error b {:.2f} %, a {:.2f} %\n", description,
+               100.0 * memory.section_kramers_kronig_damping(), 100.0 * memory.section_kramers_kronig_added_mass());
+  }
+  const timedomain::ShipSimulator simulator(ship, memory, waves, options, loads ? &*loads : nullptr);
+  io::ShipSimulationRun run;
+  run.series = simulator.run([&](double t, double total) {
     if (show) fmt::print(stderr, "\rsimulate: t = {:8.1f} / {:g} s", t, total);
   });
   if (show) fmt::print(stderr, "\n");
-  const double start = std::min(options.ramp_time + 2.0 * period, 0.5 * options.duration);
-  const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  std::vector<timedomain::PeakStatistics> stats;
-  for (int m = 0; m < 6; ++m) stats.push_back(timedomain::peak_statistics(series, m, start));
+  run.case_source = input.source;
+  run.description = description;
+  run.load_cuts = input.loads.cuts;
+  // Regular waves: the last ten encounter periods (steady state); irregular: everything after the ramp.
+  run.statistics_from = sim.wave == "regular" ? std::max(options.ramp_time + 2.0 * period, options.duration - 10.0 * period)
+                                              : std::min(options.ramp_time + 2.0 * period, 0.5 * options.duration);
+  run.summary = io::ship_simulation_summary(run.series, run.load_cuts, run.statistics_from, exposure);
   if (!args.quiet) {
-    fmt::print("\nmotions of O after t = {:.4g} s (m; rad for rotations): positive and negative amplitudes about the mean\n", start);
-    fmt::print("{:<6} {:>12} {:>12} {:>12} {:>12} {:>12} {:>7}\n", "mode", "mean", "pos_mean", "neg_mean", "pos_max", "neg_max", "cycles");
-    for (int m = 0; m < 6; ++m) {
-      const auto& p = stats[static_cast<std::size_t>(m)];
-      fmt::print("{:<6} {:12.5g} {:12.5g} {:12.5g} {:12.5g} {:12.5g} {:7d}\n", names[m], p.mean, p.positive_mean, p.negative_mean,
-                 p.positive_max, p.negative_max, p.cycles);
+    fmt::print("\nafter t = {:.4g} s, about the mean: positive / negative amplitudes (for loads: hogging / sagging){}\n",
+               run.statistics_from,
+               sim.wave == "regular" ? "" : fmt::format("; extremes: most probable largest in {:g} h", exposure / 3600.0));
+    fmt::print("{:<22} {:>5} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>6}\n", "quantity", "unit", "mean", "pos_mean",
+               "neg_mean", "pos_max", "neg_max", sim.wave == "regular" ? "" : "pos_ext", sim.wave == "regular" ? "" : "neg_ext",
+               "cycles");
+    for (const auto& row : run.summary) {
+      const auto& p = row.statistics;
+      fmt::print("{:<22} {:>5} {:11.4g} {:11.4g} {:11.4g} {:11.4g} {:11.4g} {:>11} {:>11} {:6d}\n", row.quantity, row.unit, p.mean,
+                 p.positive_mean, p.negative_mean, p.positive_max, p.negative_max,
+                 sim.wave == "regular" ? "" : fmt::format("{:.4g}", p.positive_extreme),
+                 sim.wave == "regular" ? "" : fmt::format("{:.4g}", p.negative_extreme), p.cycles);
     }
   }
   for (const auto& path : outputs) {
-    io::write_text_file_atomically(path, [&](std::ostream& out) {
-      out << "t,zeta,surge,sway,heave,roll,pitch,yaw\n";
-      for (std::size_t i = 0; i < series.time.size(); ++i) {
-        const auto& x = series.motions[i];
-        out << fmt::format("{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}\n", series.time[i], series.wave[i], x(0), x(1),
-                           x(2), x(3), x(4), x(5));
-      }
-    });
-    auto summary = path;
-    summary.replace_filename(path.stem().string() + "_summary.csv");
-    io::write_text_file_atomically(summary, [&](std::ostream& out) {
-      out << "mode,mean,positive_mean,negative_mean,positive_max,negative_max,cycles,from_t\n";
-      for (int m = 0; m < 6; ++m) {
-        const auto& p = stats[static_cast<std::size_t>(m)];
-        out << fmt::format("{},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{},{:.8g}\n", names[m], p.mean, p.positive_mean, p.negative_mean,
-                           p.positive_max, p.negative_max, p.cycles, start);
-      }
-    });
-    if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), summary.string());
+    if (path.extension() == ".nc") {
+      io::write_ship_timeseries_netcdf(path, run);
+      if (!args.quiet) fmt::print("wrote {}\n", path.string());
+    } else {
+      io::write_ship_timeseries_csv(path, run);
+      const auto summary = io::ship_summary_csv_path(path);
+      io::write_ship_summary_csv(summary, run);
+      if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), summary.string());
+    }
   }
   return 0;
 }
@@ -474,8 +503,12 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "simulate", "Time-domain strip theory of a ship at speed (Cummins, sectional radiation memory) in regular or "
                   "irregular waves, linear or with non-linear hydrostatics and Froude-Krylov forces; [simulation] table.");
-  cmd->add_option("CASE", args->case_file, "TOML ship case with a [simulation] table (docs/user-guide.md)")->required();
-  cmd->add_option("--out", args->outputs, "time series CSV (default simulate.csv; summary in <name>_summary.csv)");
+  cmd->add_option("CASE", args->case_file,
+                  "TOML ship case with a [simulation] table (docs/user-guide.md); without it the built-in main example "
+                  "(examples/s175/simulate_irregular.toml: S-175, Fn 0.2, irregular head seas, non-linear)");
+  cmd->add_option("--out", args->outputs,
+                  "time series .csv (summary in <name>_summary.csv) and/or .nc; repeatable (default: output.files, else "
+                  "simulate.csv)");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
   cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_simulate(*args); }); });

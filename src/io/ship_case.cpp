@@ -17,7 +17,7 @@ namespace {
 using detail::CaseReader;
 
 void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, const std::filesystem::path& base,
-               ShipCase& out) {
+               const std::map<std::string, std::string>& embedded, ShipCase& out) {
   reader.check_keys(hull, "hull.", {"file", "format", "generator", "model", "length", "beam", "draft", "alpha", "depth",
                                     "bilge_radius", "stations"});
   const auto file = reader.string(hull, "hull.", "file");
@@ -26,6 +26,13 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
   const auto stations = reader.integer(hull, "hull.", "stations");
   if (file && generator) {
     reader.issue(hull.get("generator"), "hull.generator", *generator, "give either hull.file or hull.generator, not both");
+    return;
+  }
+  if (file && embedded.count(*file) != 0) {
+    issues.collect([&] {
+      out.hull = parse_seaway_hull(embedded.at(*file), "embedded " + *file);
+      if (length) out.hull.length_between_perpendiculars = *length;
+    });
     return;
   }
   if (file) {
@@ -116,14 +123,15 @@ strip::Matrix6 read_matrix(CaseReader& reader, const toml::table& table, const c
 
 }  // namespace
 
-ShipCase parse_ship_case(const std::string& text, const std::string& source, const std::filesystem::path& base) {
+ShipCase parse_ship_case(const std::string& text, const std::string& source, const std::filesystem::path& base,
+                         const std::map<std::string, std::string>& embedded_files) {
   const toml::table root = detail::parse_toml(text, source);
   IssueList issues;
   CaseReader reader(source, issues);
   ShipCase out;
   out.source = source;
   reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points",
-                               "external", "sea_states", "output", "simulation"});
+                               "external", "sea_states", "output", "simulation", "loads"});
   if (const auto* environment = reader.subtable(root, "environment")) {
     reader.check_keys(*environment, "environment.", {"rho", "g"});
     if (auto v = reader.number(*environment, "environment.", "rho")) out.options.water_density = *v;
@@ -131,7 +139,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   }
   const double g = out.options.gravity;
   if (const auto* hull = reader.subtable(root, "hull")) {
-    read_hull(reader, issues, *hull, base, out);
+    read_hull(reader, issues, *hull, base, embedded_files, out);
   } else {
     reader.issue(nullptr, "hull", "", "the case needs a [hull] table");
   }
@@ -362,12 +370,99 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
     m.memory_frequencies = static_cast<int>(reader.integer(*sim, prefix, "memory_frequencies").value_or(200));
     m.memory_window = reader.number(*sim, prefix, "memory_window").value_or(0.0);
   }
+  if (const auto* loads = reader.subtable(root, "loads")) {
+    auto& l = out.loads;
+    l.present = true;
+    const std::string prefix = "loads.";
+    reader.check_keys(*loads, prefix, {"cuts", "mass_file", "mass_x", "mass_per_length"});
+    const toml::node* cuts = loads->get("cuts");
+    const toml::array* array = cuts != nullptr ? cuts->as_array() : nullptr;
+    if (array == nullptr || array->empty()) {
+      reader.issue(cuts, prefix + "cuts", "", "give the cuts as an array of tables, e.g. cuts = [{ name = \"midship\", x = 0.0 }]");
+    } else {
+      for (const auto& element : *array) {
+        const toml::table* t = element.as_table();
+        if (t == nullptr) {
+          reader.issue(&element, prefix + "cuts", "", "every cut must be a table { name = ..., x = ... }");
+          continue;
+        }
+        reader.check_keys(*t, prefix + "cuts.", {"name", "x"});
+        strip::LoadCut cut;
+        cut.name = reader.string(*t, prefix + "cuts.", "name").value_or(fmt::format("cut{}", l.cuts.size() + 1));
+        const bool plain = !cut.name.empty() && std::all_of(cut.name.begin(), cut.name.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+        });
+        if (!plain) {
+          reader.issue(t->get("name"), prefix + "cuts.name", cut.name, "use letters, digits, '_' or '-' only (it names CSV columns)");
+        }
+        if (auto x = reader.number(*t, prefix + "cuts.", "x")) cut.x = *x;
+        else reader.issue(&element, prefix + "cuts.x", "", "every cut needs x [m from midship]");
+        l.cuts.push_back(cut);
+      }
+    }
+    const auto file = reader.string(*loads, prefix, "mass_file");
+    const auto xs = reader.numbers(*loads, prefix, "mass_x");
+    const auto masses = reader.numbers(*loads, prefix, "mass_per_length");
+    if (file && (!xs.empty() || !masses.empty())) {
+      reader.issue(loads->get("mass_file"), prefix + "mass_file", *file, "give mass_file or mass_x with mass_per_length, not both");
+    } else if (file) {
+      std::filesystem::path path(*file);
+      if (path.is_relative()) path = base / path;
+      issues.collect([&] {
+        std::ifstream in(path);
+        if (!in) throw InputError({{source, static_cast<int>(loads->get("mass_file")->source().begin.line), "loads.mass_file",
+                                    path.string(), "cannot open the mass distribution file"}});
+        std::ostringstream text_stream;
+        text_stream << in.rdbuf();
+        l.distribution = parse_mass_distribution_csv(text_stream.str(), path.string());
+      });
+    } else if (!xs.empty() || !masses.empty()) {
+      strip::MassDistribution d{xs, masses};
+      issues.collect([&] { d.validate(source + " [loads] mass_x / mass_per_length"); });
+      l.distribution = d;
+    }
+  }
   if (const auto* output = reader.subtable(root, "output")) {
     reader.check_keys(*output, "output.", {"files"});
     out.output_files = detail::read_output_files(reader, *output);
   }
   issues.throw_if_any();
   return out;
+}
+
+strip::MassDistribution parse_mass_distribution_csv(const std::string& text, const std::string& source) {
+  IssueList issues;
+  strip::MassDistribution d;
+  std::istringstream lines(text);
+  std::string line;
+  int number = 0;
+  while (std::getline(lines, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto comma = line.find(',');
+    double x = 0.0, m = 0.0;
+    const auto parse = [](const std::string& field, double& value) {
+      try {
+        std::size_t used = 0;
+        value = std::stod(field, &used);
+        return field.find_first_not_of(" \t\r", used) == std::string::npos;
+      } catch (const std::exception&) {
+        return false;
+      }
+    };
+    if (comma == std::string::npos || !parse(line.substr(0, comma), x) || !parse(line.substr(comma + 1), m)) {
+      if (d.x.empty() && number == 1) continue;  // header line
+      issues.add({source, number, "x,mass_per_length", line, "expected two numbers separated by a comma"});
+      continue;
+    }
+    d.x.push_back(x);
+    d.mass_per_length.push_back(m);
+  }
+  issues.throw_if_any();
+  d.validate(source);
+  return d;
 }
 
 ShipCase read_ship_case(const std::filesystem::path& path) {

@@ -25,7 +25,8 @@ const char* spectrum_name(waves::SeaSpectrum::Kind kind) {
 
 }  // namespace
 
-std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points) {
+std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
+                                         const std::vector<strip::LoadCut>& load_cuts) {
   std::vector<std::string> c{"froude", "speed", "heading_deg", "omega", "omega_e", "heave_amp", "heave_phase_deg",
                              "pitch_amp", "pitch_phase_deg", "sway_amp", "sway_phase_deg", "roll_amp", "roll_phase_deg",
                              "yaw_amp", "yaw_phase_deg", "surge_amp", "surge_phase_deg", "wave_number", "wave_length_ratio",
@@ -38,15 +39,19 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
       c.push_back(p.name + suffix);
     }
   }
+  for (const auto& cut : load_cuts) {
+    for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
+  }
   return c;
 }
 
 void write_rao_csv(const std::filesystem::path& path, const RaoRun& run) {
   write_text_file_atomically(path, [&](std::ostream& out) {
-    const auto columns = rao_csv_columns(run.points);
+    const auto columns = rao_csv_columns(run.points, run.load_cuts);
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
-    for (const auto& r : run.results) {
+    for (std::size_t index = 0; index < run.results.size(); ++index) {
+      const auto& r = run.results[index];
       if (!r.valid) continue;
       const auto& x = r.motions_at_g;
       const double k = r.wave_number;
@@ -64,6 +69,10 @@ void write_rao_csv(const std::filesystem::path& path, const RaoRun& run) {
         v.push_back(std::abs(r.point_vertical_acceleration[p]));
         v.push_back(std::abs(r.point_relative_motion[p]));
         v.push_back(phase_deg(r.point_relative_motion[p]));
+      }
+      for (std::size_t c = 0; c < run.load_cuts.size(); ++c) {
+        const auto& l = run.loads[index];
+        v.insert(v.end(), {std::abs(l.shear[c]), phase_deg(l.shear[c]), std::abs(l.moment[c]), phase_deg(l.moment[c])});
       }
       for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << fmt::format("{:.10g}", v[c]);
       out << '\n';

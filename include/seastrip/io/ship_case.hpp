@@ -59,17 +59,25 @@
 /// spreading = 0.0 (s of cos^2s; 0 long-crested); directions = 15; duration_h = 3.0
 /// froude_number = 0.2 (or speed = ...; default the first of [conditions])
 ///
+/// [loads]                       # optional: vertical shear force and bending moment (rao, simulate)
+/// cuts = [{ name = "midship", x = 0.0 }, { name = "fore_quarter", x = 43.75 }]  # [m from midship]
+/// mass_file = "weights.csv"     # CSV x,mass_per_length [m, kg/m]; or mass_x = [...] with
+///                               # mass_per_length = [...]; default: shaped like the displacement
+///                               # with the loading's mass, LCG and pitch gyradius
+///
 /// [output]
 /// files = ["s175_rao.csv", "s175_rao.nc"]
 /// ```
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "seastrip/geometry/hull.hpp"
 #include "seastrip/strip/irregular.hpp"
+#include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 
 namespace seastrip::io {
@@ -89,6 +97,13 @@ struct ShipCase {
   strip::ExternalTerms external;
   std::vector<strip::SeaState> sea_states;
   std::vector<std::string> output_files;
+  /// [loads]: cuts and (optionally) the mass distribution; without one the distribution is
+  /// strip::MassDistribution::matching the loading.
+  struct Loads {
+    bool present = false;
+    std::vector<strip::LoadCut> cuts;
+    std::optional<strip::MassDistribution> distribution;
+  } loads;
   /// [simulation] of `seastrip simulate` (time domain; docs/user-guide.md).
   struct Simulation {
     bool present = false;
@@ -113,8 +128,14 @@ struct ShipCase {
 
 /// Reads a ship case; throws InputError with every problem found (file, line, key, rule).
 [[nodiscard]] ShipCase read_ship_case(const std::filesystem::path& path);
-/// Parses a ship case from text; relative file names are taken from `base_directory`.
+/// Parses a ship case from text; relative file names are taken from `base_directory`, except
+/// those found in `embedded_files` (name -> content), which are read from memory (the built-in
+/// example of `seastrip simulate`).
 [[nodiscard]] ShipCase parse_ship_case(const std::string& text, const std::string& source,
-                                       const std::filesystem::path& base_directory);
+                                       const std::filesystem::path& base_directory,
+                                       const std::map<std::string, std::string>& embedded_files = {});
+/// A mass distribution CSV: columns x,mass_per_length [m from midship, kg/m], header and '#'
+/// comments allowed; every bad line reported.
+[[nodiscard]] strip::MassDistribution parse_mass_distribution_csv(const std::string& text, const std::string& source);
 
 }  // namespace seastrip::io

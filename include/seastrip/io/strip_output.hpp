@@ -9,7 +9,9 @@
 ///   B44_wave_zero_speed, B44_wave_speed_correction, B44_friction, B44_eddy, B44_lift,
 ///   B44_bilge_keel_normal, B44_bilge_keel_hull_pressure, B44_user, roll_iterations,
 ///   then per point <name>_vertical_amp, _vertical_phase_deg, _acceleration_amp,
-///   _relative_motion_amp, _relative_motion_phase_deg.
+///   _relative_motion_amp, _relative_motion_phase_deg, then per load cut ([loads])
+///   <name>_shear_amp [N/m], _shear_phase_deg, _moment_amp [N m/m], _moment_phase_deg (vertical
+///   shear force and bending moment per unit wave amplitude, M > 0 hogging; strip/loads.hpp).
 /// Motions of G: surge, sway, heave per unit wave amplitude [m/m]; pitch, roll, yaw per wave
 /// slope k zeta_a [rad/rad]; phases in degrees relative to the incident crest at the origin,
 /// x(t) = amp cos(omega_e t + phase). B44 components are about G [N m s/rad].
@@ -25,6 +27,7 @@
 
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/strip/irregular.hpp"
+#include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 
 namespace seastrip::io {
@@ -41,10 +44,13 @@ struct RaoRun {
   std::vector<double> speeds, headings_deg, omegas;
   std::vector<strip::MotionPoint> points;
   std::vector<strip::ConditionResult> results;  ///< index (speed * n_heading + heading) * n_omega + omega
+  std::vector<strip::LoadCut> load_cuts;         ///< empty without [loads]
+  std::vector<strip::VerticalLoadResponse> loads;  ///< per result, when load_cuts is not empty
   std::string options_summary;
 };
 
-[[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points);
+[[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
+                                                     const std::vector<strip::LoadCut>& load_cuts = {});
 void write_rao_csv(const std::filesystem::path& path, const RaoRun& run);
 void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run);
 

@@ -131,17 +131,24 @@ wave_length_ratio = 1.25
 wave_amplitude = 0.01
 duration = 6.0
 memory_frequencies = 32
+[loads]
+cuts = [{ name = "midship", x = 0.0 }]
 )";
   const auto case_path = scratch("simulate.toml");
   std::ofstream(case_path) << case_text;
   const auto out = scratch("ts.csv");
-  const auto r = run(fmt::format("simulate {} --quiet --out {}", case_path.string(), out.string()));
+  const auto nc = scratch("ts.nc");
+  const auto r = run(fmt::format("simulate {} --quiet --out {} --out {}", case_path.string(), out.string(), nc.string()));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string text = read(out);
-  EXPECT_EQ(text.rfind("t,zeta,surge,sway,heave,roll,pitch,yaw\n", 0), 0u);
+  EXPECT_EQ(text.rfind("t,zeta,surge,sway,heave,roll,pitch,yaw,midship_shear,midship_moment\n", 0), 0u);
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 500);  // dt = T_e/100 over 6 s
   const std::string summary = read(scratch("ts_summary.csv"));
-  EXPECT_NE(summary.find("heave,"), std::string::npos);
+  EXPECT_EQ(summary.rfind("quantity,unit,mean,positive_mean,negative_mean", 0), 0u);
+  EXPECT_NE(summary.find("\nheave,m,"), std::string::npos);
+  EXPECT_NE(summary.find("\nmidship_moment,N m,"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(nc));
+  EXPECT_EQ(read(nc).rfind("\x89HDF", 0), 0u);  // netCDF-4 (HDF5) signature
 }
 
 TEST(SimulateCli, MissingSimulationTableAndBadKeysAreReported) {
@@ -169,6 +176,39 @@ duration = -1.0
     EXPECT_NE(all.find("simulation.force_model"), std::string::npos) << all;
     EXPECT_NE(all.find("simulation.duration"), std::string::npos) << all;
     EXPECT_NE(all.find("wave_omega"), std::string::npos) << all;
+  }
+}
+
+TEST(ShipCaseLoads, BadCutsAndMassTablesAreReportedTogether) {
+  const std::string text = R"(
+[hull]
+generator = "wigley"
+model = "III"
+[loading]
+draft = 0.1875
+kg = 0.12
+[loads]
+cuts = [{ name = "mid ship", x = 0.0 }, { name = "fwd" }]
+mass_x = [0.0, 1.0]
+mass_per_length = [1.0]
+)";
+  try {
+    (void)seastrip::io::parse_ship_case(text, "loads.toml", ".");
+    FAIL() << "expected InputError";
+  } catch (const seastrip::InputError& error) {
+    std::string all;
+    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
+    EXPECT_NE(all.find("loads.cuts.name"), std::string::npos) << all;
+    EXPECT_NE(all.find("loads.cuts.x"), std::string::npos) << all;
+    EXPECT_NE(all.find("same length"), std::string::npos) << all;
+  }
+  const auto d = seastrip::io::parse_mass_distribution_csv("x,mass_per_length\n-1.5, 10\n# comment\n1.5,30\n", "m.csv");
+  EXPECT_NEAR(d.mass(), 60.0, 1e-12);
+  try {
+    (void)seastrip::io::parse_mass_distribution_csv("x,m\n0,1\n1,abc\n", "m.csv");
+    FAIL() << "expected InputError";
+  } catch (const seastrip::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("m.csv:3"), std::string::npos) << error.what();
   }
 }
 

@@ -1,0 +1,48 @@
+#pragma once
+/// \file
+/// Outputs of `seastrip simulate` (ship time domain), written atomically.
+///
+/// Time series CSV: t [s], zeta [m] (incident elevation at the origin of the moving frame), surge,
+/// sway, heave [m], roll, pitch, yaw [rad] of the origin O, then per load cut <name>_shear [N]
+/// and <name>_moment [N m] (wave-induced: total minus the still-water value; M > 0 hogging).
+/// netCDF: the same variables over the dimension `time`, plus the still-water loads and the
+/// summary as attributes. Summary CSV: one row per quantity (statistics after `from_t`):
+/// quantity, unit, mean, positive_mean, negative_mean, positive_max, negative_max,
+/// positive_significant, negative_significant, positive_extreme, negative_extreme, exposure_h,
+/// zero_crossing_period, cycles, from_t (timedomain::PeakStatistics; for loads positive =
+/// hogging, negative = sagging).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "seastrip/strip/loads.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
+
+namespace seastrip::io {
+
+struct ShipSimulationRun {
+  std::string case_source;
+  std::string description;  ///< speed, waves, force model, time step (netCDF attribute)
+  timedomain::ShipTimeSeries series;
+  std::vector<strip::LoadCut> load_cuts;
+  struct Row {
+    std::string quantity, unit;
+    timedomain::PeakStatistics statistics;
+  };
+  std::vector<Row> summary;
+  double statistics_from = 0.0;  ///< [s]
+};
+
+/// Statistics of the six motions and every load record after `start` [s].
+[[nodiscard]] std::vector<ShipSimulationRun::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,
+                                                                          const std::vector<strip::LoadCut>& cuts,
+                                                                          double start, double exposure);
+[[nodiscard]] std::vector<std::string> ship_timeseries_csv_columns(const std::vector<strip::LoadCut>& cuts);
+void write_ship_timeseries_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
+void write_ship_timeseries_netcdf(const std::filesystem::path& path, const ShipSimulationRun& run);
+/// `<stem>_summary.csv` beside `result`.
+[[nodiscard]] std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result);
+void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
+
+}  // namespace seastrip::io

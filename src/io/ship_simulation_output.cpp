@@ -1,0 +1,138 @@
+#include "seastrip/io/ship_simulation_output.hpp"
+
+#include <fmt/format.h>
+
+#include <functional>
+
+#include "netcdf_writer.hpp"
+#include "seastrip/io/atomic_file.hpp"
+
+namespace seastrip::io {
+namespace {
+
+constexpr const char* mode_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+constexpr const char* mode_units[6] = {"m", "m", "m", "rad", "rad", "rad"};
+
+// Every column of the time series: name, unit, description and value at record i.
+struct Column {
+  std::string name, unit, description;
+  std::function<double(std::size_t)> value;
+};
+
+std::vector<Column> columns(const ShipSimulationRun& run) {
+  const auto& s = run.series;
+  std::vector<Column> c{{"t", "s", "time", [&s](std::size_t i) { return s.time[i]; }},
+                        {"zeta", "m", "incident wave elevation at the origin of the moving frame",
+                         [&s](std::size_t i) { return s.wave[i]; }}};
+  for (int m = 0; m < 6; ++m) {
+    c.push_back({mode_names[m], mode_units[m], fmt::format("{} of the origin O", mode_names[m]),
+                 [&s, m](std::size_t i) { return s.motions[i](m); }});
+  }
+  for (std::size_t k = 0; k < run.load_cuts.size(); ++k) {
+    const auto& cut = run.load_cuts[k];
+    c.push_back({cut.name + "_shear", "N", fmt::format("wave-induced vertical shear force at x = {:g} m", cut.x),
+                 [&s, k](std::size_t i) { return s.shear[i][k]; }});
+    c.push_back({cut.name + "_moment", "N m",
+                 fmt::format("wave-induced vertical bending moment at x = {:g} m (positive hogging)", cut.x),
+                 [&s, k](std::size_t i) { return s.moment[i][k]; }});
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<ShipSimulationRun::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,
+                                                            const std::vector<strip::LoadCut>& cuts, double start,
+                                                            double exposure) {
+  std::vector<ShipSimulationRun::Row> rows;
+  for (int m = 0; m < 6; ++m) {
+    rows.push_back({mode_names[m], mode_units[m], timedomain::peak_statistics(series, m, start, exposure)});
+  }
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    std::vector<double> shear, moment;
+    for (std::size_t i = 0; i < series.shear.size(); ++i) {
+      shear.push_back(series.shear[i][k]);
+      moment.push_back(series.moment[i][k]);
+    }
+    rows.push_back({cuts[k].name + "_shear", "N", timedomain::peak_statistics(series.time, shear, start, exposure)});
+    rows.push_back({cuts[k].name + "_moment", "N m", timedomain::peak_statistics(series.time, moment, start, exposure)});
+  }
+  return rows;
+}
+
+std::vector<std::string> ship_timeseries_csv_columns(const std::vector<strip::LoadCut>& cuts) {
+  ShipSimulationRun run;
+  run.load_cuts = cuts;
+  std::vector<std::string> names;
+  for (const auto& c : columns(run)) names.push_back(c.name);
+  return names;
+}
+
+void write_ship_timeseries_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
+  const auto c = columns(run);
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    for (std::size_t j = 0; j < c.size(); ++j) out << (j ? "," : "") << c[j].name;
+    out << '\n';
+    for (std::size_t i = 0; i < run.series.time.size(); ++i) {
+      for (std::size_t j = 0; j < c.size(); ++j) out << (j ? "," : "") << fmt::format("{:.8g}", c[j].value(i));
+      out << '\n';
+    }
+  });
+}
+
+void write_ship_timeseries_netcdf(const std::filesystem::path& path, const ShipSimulationRun& run) {
+  const auto c = columns(run);
+  AtomicPath atomic(path);
+  detail::NetcdfWriter nc(atomic.temporary(), path);
+  const int time = nc.dimension("time", run.series.time.size());
+  nc.global_text("title", "seastrip simulate: time-domain strip theory of a ship at forward speed");
+  nc.global_text("case", run.case_source);
+  nc.global_text("run", run.description);
+  nc.global_text("conventions",
+                 "SI; frame moving with the ship at its mean speed, x forward, y to port, z up, origin O on the waterline "
+                 "at midship; motions of O, rotations in rad (roll starboard down +, pitch bow down +, yaw bow to port "
+                 "+); zeta = incident wave elevation at O; loads wave-induced (still-water value subtracted), bending "
+                 "moment positive hogging");
+  for (std::size_t k = 0; k < run.load_cuts.size(); ++k) {
+    nc.global_numbers(fmt::format("{}_still_water_shear", run.load_cuts[k].name).c_str(), {run.series.still_water_shear[k]});
+    nc.global_numbers(fmt::format("{}_still_water_moment", run.load_cuts[k].name).c_str(), {run.series.still_water_moment[k]});
+  }
+  nc.global_numbers("statistics_from", {run.statistics_from});
+  for (const auto& row : run.summary) {
+    const auto& p = row.statistics;
+    nc.global_numbers(fmt::format("{}_positive_negative_mean", row.quantity).c_str(), {p.positive_mean, p.negative_mean});
+    nc.global_numbers(fmt::format("{}_positive_negative_extreme", row.quantity).c_str(), {p.positive_extreme, p.negative_extreme});
+  }
+  std::vector<int> ids;
+  for (const auto& column : c) ids.push_back(nc.variable(column.name == "t" ? "time" : column.name.c_str(), {time}, column.unit, column.description));
+  nc.end_definitions();
+  std::vector<double> data(run.series.time.size());
+  for (std::size_t j = 0; j < c.size(); ++j) {
+    for (std::size_t i = 0; i < data.size(); ++i) data[i] = c[j].value(i);
+    nc.put(ids[j], data.data(), c[j].name.c_str());
+  }
+  nc.close();
+  atomic.commit();
+}
+
+std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result) {
+  auto summary = result;
+  summary.replace_filename(result.stem().string() + "_summary.csv");
+  return summary;
+}
+
+void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    out << "quantity,unit,mean,positive_mean,negative_mean,positive_max,negative_max,positive_significant,"
+           "negative_significant,positive_extreme,negative_extreme,exposure_h,zero_crossing_period,cycles,from_t\n";
+    for (const auto& row : run.summary) {
+      const auto& p = row.statistics;
+      out << fmt::format("{},{},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g},{:.6g},{:.6g},{},{:.6g}\n",
+                         row.quantity, row.unit, p.mean, p.positive_mean, p.negative_mean, p.positive_max, p.negative_max,
+                         p.positive_significant, p.negative_significant, p.positive_extreme, p.negative_extreme,
+                         p.exposure / 3600.0, p.zero_crossing_period, p.cycles, run.statistics_from);
+    }
+  });
+}
+
+}  // namespace seastrip::io
