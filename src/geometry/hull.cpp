@@ -272,4 +272,11 @@ Hull Hull::box_barge(double length, double beam, double depth, double bilge_radi
   return Hull(std::move(input));
 }
 
+void extend_to_deck(HullInput& hull, double deck_height) {
+  for (auto& station : hull.stations) {
+    if (station.offsets.empty() || !(station.offsets.back().z < deck_height)) continue;
+    station.offsets.push_back({station.offsets.back().y, deck_height});
+  }
+}
+
 }  // namespace seastrip::geometry

@@ -19,7 +19,14 @@ using detail::CaseReader;
 void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, const std::filesystem::path& base,
                const std::map<std::string, std::string>& embedded, ShipCase& out) {
   reader.check_keys(hull, "hull.", {"file", "format", "generator", "model", "length", "beam", "draft", "alpha", "depth",
-                                    "bilge_radius", "stations"});
+                                    "bilge_radius", "stations", "deck_height"});
+  if (const auto deck = reader.number(hull, "hull.", "deck_height")) {
+    if (!(*deck > 0.0)) {
+      reader.issue(hull.get("deck_height"), "hull.deck_height", fmt::format("{}", *deck), "must be > 0 m above base");
+    } else {
+      out.deck_height = *deck;
+    }
+  }
   const auto file = reader.string(hull, "hull.", "file");
   const auto generator = reader.string(hull, "hull.", "generator");
   const auto length = reader.number(hull, "hull.", "length");
@@ -140,6 +147,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   const double g = out.options.gravity;
   if (const auto* hull = reader.subtable(root, "hull")) {
     read_hull(reader, issues, *hull, base, embedded_files, out);
+    if (out.deck_height) geometry::extend_to_deck(out.hull, *out.deck_height);
   } else {
     reader.issue(nullptr, "hull", "", "the case needs a [hull] table");
   }

@@ -16,6 +16,19 @@ namespace {
 using strip::Matrix6;
 using strip::Vector6;
 
+// cos and sin of a heading [deg], exact at multiples of 90 deg (head and following seas then have
+// sin = 0, which the wetted hull's long-crested paths test for).
+std::pair<double, double> heading_direction(double heading_deg) {
+  const double quarter_turns = heading_deg / 90.0;
+  if (quarter_turns == std::round(quarter_turns)) {
+    const long q = ((static_cast<long>(std::round(quarter_turns)) % 4) + 4) % 4;
+    const double c[4] = {1.0, 0.0, -1.0, 0.0}, s[4] = {0.0, 1.0, 0.0, -1.0};
+    return {c[q], s[q]};
+  }
+  const double beta = heading_deg * pi / 180.0;
+  return {std::cos(beta), std::sin(beta)};
+}
+
 // Entries of a 6x6 kernel that are not identically zero.
 std::vector<std::pair<int, int>> active_entries(const memory::StripMemory& memory) {
   std::vector<std::pair<int, int>> active;
@@ -167,7 +180,17 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     froude_krylov_.push_back(r.froude_krylov);
     wave_numbers_.push_back(r.wave_number);
   }
-  if (options_.force_model != ShipForceModel::linear) wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
+  if (options_.force_model != ShipForceModel::linear) {
+    wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
+    std::vector<IncidentComponent> components;
+    for (std::size_t c = 0; c < waves_.size(); ++c) {
+      const auto [cos_heading, sin_heading] = heading_direction(waves_[c].heading_deg);
+      components.push_back({waves_[c].amplitude, wave_numbers_[c], cos_heading, sin_heading, waves_[c].phase});
+    }
+    // Many long-crested components: tabulated depth profiles (ShipWettedHull::prepare_waves); a
+    // few: every vertex exactly, which is then cheaper.
+    if (components.size() >= 8) wetted_hull_->prepare_waves(components);
+  }
   if (loads_) {
     load_radiation_ = memory.vertical_load_radiation(*loads_);
     // Linear wave forces of the forward part of each cut (strip/loads.hpp): the Froude-Krylov
@@ -232,9 +255,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
       strip::Vector6c linear = excitation_[c];
       if (nonlinear_fk) linear.tail<5>() -= froude_krylov_[c].tail<5>();
       f += (linear * phase).real();
-      const double beta = waves_[c].heading_deg * pi / 180.0;
-      incident[c] = {waves_[c].amplitude * ramp, wave_numbers_[c], std::cos(beta), std::sin(beta),
-                     encounter_[c] * t + waves_[c].phase};
+      const auto [cos_heading, sin_heading] = heading_direction(waves_[c].heading_deg);
+      incident[c] = {waves_[c].amplitude * ramp, wave_numbers_[c], cos_heading, sin_heading, encounter_[c] * t + waves_[c].phase};
     }
     if (wetted_hull_) {
       const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk, capture_station_force);

@@ -1,7 +1,9 @@
 #include "seastrip/timedomain/ship_wetted_hull.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "seastrip/core/constants.hpp"
 #include "seastrip/core/quadrature.hpp"
 
 namespace seastrip::timedomain {
@@ -32,6 +34,80 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
   }
 }
 
+bool ShipWettedHull::WaveTables::matches(const std::vector<IncidentComponent>& components) const {
+  if (nodes == 0 || components.size() != wave_numbers.size()) return false;
+  for (std::size_t j = 0; j < components.size(); ++j) {
+    if (components[j].wave_number != wave_numbers[j] || components[j].cos_heading != cos_heading[j] ||
+        components[j].sin_heading != 0.0) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& components) {
+  tables_ = {};
+  if (components.empty()) return;
+  double k_max = 0.0;
+  for (const auto& w : components) {
+    if (w.sin_heading != 0.0) return;  // oblique components: exact evaluation only
+    k_max = std::max(k_max, w.wave_number);
+  }
+  const std::size_t count = components.size();
+  // Range per station: keel to deck (section coordinates, z = 0 at the still water line) widened by
+  // half the height each way for the motions and the wave.
+  for (const auto& st : stations_) {
+    double low = 1e300, high = -1e300;
+    for (const auto& p : st.section.contour()) {
+      low = std::min(low, p.z);
+      high = std::max(high, p.z);
+    }
+    const double margin = 0.5 * (high - low);
+    tables_.z_low.push_back(low - margin);
+    tables_.z_high.push_back(high + margin);
+  }
+  // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest range,
+  // 2 (k h / 2)^M / M! e^{k z_high}, below 1e-10 (relative to rho g a).
+  double half_height = 0.0, top = 0.0;
+  for (std::size_t s = 0; s < stations_.size(); ++s) {
+    half_height = std::max(half_height, 0.5 * (tables_.z_high[s] - tables_.z_low[s]));
+    top = std::max(top, tables_.z_high[s]);
+  }
+  std::size_t nodes = 16;
+  const double x = 0.5 * k_max * half_height;
+  for (; nodes < 48; ++nodes) {
+    double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
+                       std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
+    if (log_bound < std::log(1e-10)) break;
+  }
+  tables_.nodes = nodes;
+  tables_.to_coefficients.assign(nodes * nodes, 0.0);
+  for (std::size_t n = 0; n < nodes; ++n) {
+    for (std::size_t m = 0; m < nodes; ++m) {
+      const double theta = pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes);
+      tables_.to_coefficients[n * nodes + m] = (n == 0 ? 1.0 : 2.0) / static_cast<double>(nodes) * std::cos(static_cast<double>(n) * theta);
+    }
+  }
+  for (const auto& w : components) {
+    tables_.wave_numbers.push_back(w.wave_number);
+    tables_.cos_heading.push_back(w.cos_heading);
+  }
+  tables_.station_factor.resize(stations_.size() * count);
+  tables_.node_decay.resize(stations_.size() * nodes * count);
+  for (std::size_t s = 0; s < stations_.size(); ++s) {
+    const double middle = 0.5 * (tables_.z_low[s] + tables_.z_high[s]);
+    const double half = 0.5 * (tables_.z_high[s] - tables_.z_low[s]);
+    for (std::size_t j = 0; j < count; ++j) {
+      const auto& w = components[j];
+      tables_.station_factor[s * count + j] = std::polar(1.0, -w.wave_number * stations_[s].x * w.cos_heading);
+      for (std::size_t m = 0; m < nodes; ++m) {
+        const double z = middle + half * std::cos(pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes));
+        tables_.node_decay[(s * nodes + m) * count + j] = std::exp(w.wave_number * z);
+      }
+    }
+  }
+}
+
 WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
                                         bool froude_krylov, std::vector<double>* station_vertical_force) const {
   WettedHullForces out;
@@ -42,13 +118,56 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
   const double sin_pitch = std::sin(pitch), sin_yaw = std::sin(yaw);
-  for (const auto& st : stations_) {
+  const double rho_g = water_density_ * gravity_;
+  // Tabulated path (prepare_waves): rho g a e^{i phase} at O, moved by the surge, once per call.
+  const bool tabulated = froude_krylov && tables_.matches(components);
+  const std::size_t count = components.size(), nodes = tables_.nodes;
+  thread_local std::vector<std::complex<double>> time_factor;
+  thread_local std::vector<double> station_amplitude, node_values, coefficients;
+  if (tabulated) {
+    time_factor.resize(count);
+    station_amplitude.resize(count);
+    node_values.resize(nodes);
+    coefficients.resize(nodes);
+    for (std::size_t j = 0; j < count; ++j) {
+      const auto& w = components[j];
+      time_factor[j] = std::polar(rho_g * w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
+    }
+  }
+  for (std::size_t si = 0; si < stations_.size(); ++si) {
+    const auto& st = stations_[si];
     const double x = st.x + eta(0);
     const Eigen::Vector3d motion{eta(1) + st.x * sin_yaw, eta(2) - st.x * sin_pitch, roll};
     // Free surface across the station through the incident elevations just outside its sides.
     const double y0 = -1.2 * st.half_width, y1 = 1.2 * st.half_width;
     double z0 = 0.0, z1 = 0.0;
-    for (std::size_t c = 0; c < components.size(); ++c) {
+    SectionForces f;
+    bool done = false;
+    if (tabulated) {
+      // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}.
+      const std::complex<double>* factor = &tables_.station_factor[si * count];
+      double level = 0.0;
+      for (std::size_t j = 0; j < count; ++j) {
+        station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
+        level += station_amplitude[j];
+      }
+      const double* decay = &tables_.node_decay[si * nodes * count];
+      for (std::size_t m = 0; m < nodes; ++m) {
+        double sum = 0.0;
+        for (std::size_t j = 0; j < count; ++j) sum += station_amplitude[j] * decay[m * count + j];
+        node_values[m] = sum;
+      }
+      for (std::size_t n = 0; n < nodes; ++n) {
+        double sum = 0.0;
+        for (std::size_t m = 0; m < nodes; ++m) sum += tables_.to_coefficients[n * nodes + m] * node_values[m];
+        coefficients[n] = sum;
+      }
+      const FreeSurfaceLine surface{y0, level / rho_g, y1, level / rho_g};
+      f = st.section.forces(motion, surface, water_density_, gravity_,
+                            PressureProfile{tables_.z_low[si], tables_.z_high[si], coefficients.data(), nodes});
+      done = !f.outside_profile;
+    }
+    for (std::size_t c = 0; c < components.size() && !done; ++c) {
       const auto& w = components[c];
       const double phase = w.phase_at_origin - w.wave_number * x * w.cos_heading;
       if (w.sin_heading == 0.0) {  // long-crested head or following waves: level across the station
@@ -61,8 +180,11 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
       }
       pressure[c] = {w.amplitude, w.wave_number, phase, w.sin_heading};
     }
-    const FreeSurfaceLine surface{y0, z0, y1, z1};
-    const auto f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
+    if (!done) {
+      if (froude_krylov && !components.empty()) ++out.exact_stations;
+      const FreeSurfaceLine surface{y0, z0, y1, z1};
+      f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
+    }
     out.deck_wet |= f.deck_wet;
     if (station_vertical_force) {
       (*station_vertical_force)[st.hull_index] = f.hydrostatic(1) + (froude_krylov ? f.froude_krylov(1) : 0.0);

@@ -123,6 +123,18 @@ void WettedSection::build_edges() {
 
 SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
                                     double gravity, const std::vector<PressureComponent>& components) const {
+  return integrate(motion, surface, water_density, gravity, components, nullptr);
+}
+
+SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
+                                    double gravity, const PressureProfile& profile) const {
+  static const std::vector<PressureComponent> none;
+  return integrate(motion, surface, water_density, gravity, none, &profile);
+}
+
+SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
+                                       double gravity, const std::vector<PressureComponent>& components,
+                                       const PressureProfile* profile) const {
   SectionForces result;
   const double c = std::cos(motion(2));
   const double s = std::sin(motion(2));
@@ -235,6 +247,23 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
             const auto [i0, i1] = exponential_piece_integrals(exponent, values_start[j], values_end[j]);
             mean += i0;
             first_moment += i1;
+          }
+          const double arm_p = arm(p), arm_q = arm(q);
+          result.froude_krylov(0) -= mean * ny * length;
+          result.froude_krylov(1) -= mean * nz * length;
+          result.froude_krylov(2) -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
+        }
+        if (profile != nullptr) {
+          if (std::min(p.z, q.z) < profile->z_low || std::max(p.z, q.z) > profile->z_high) result.outside_profile = true;
+          // 5-point Gauss-Legendre on s in [0, 1]: exact for the profile to degree 9 along the piece.
+          constexpr double nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
+          constexpr double weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
+                                         0.1184634425280945};
+          double mean = 0.0, first_moment = 0.0;
+          for (int g_point = 0; g_point < 5; ++g_point) {
+            const double pressure = (*profile)(p.z + nodes[g_point] * (q.z - p.z));
+            mean += weights[g_point] * pressure;
+            first_moment += weights[g_point] * nodes[g_point] * pressure;
           }
           const double arm_p = arm(p), arm_q = arm(q);
           result.froude_krylov(0) -= mean * ny * length;

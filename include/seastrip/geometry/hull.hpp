@@ -37,6 +37,12 @@ struct HullInput {
   std::vector<HullStation> stations;           ///< aft to forward
 };
 
+/// Extends every station whose highest offset is below `deck_height` [m above base] vertically
+/// (wall-sided, with the half-breadth of its highest offset) up to that height; for offsets that
+/// stop short of the deck (the S-175 SEAWAY file stops at 11 m, its depth is 15.4 m), which
+/// matter once the non-linear forces immerse the top of the offsets.
+void extend_to_deck(HullInput& hull, double deck_height);
+
 /// Loading condition: where the waterline is on the hull.
 struct LoadingCondition {
   double draft = 0.0;  ///< T at midship (x = Lpp/2) [m] above the baseline

@@ -12,6 +12,7 @@
 ///                               # with length, beam, depth, bilge_radius.
 /// length = 175.0                # Lpp [m]: required for CSV; overrides a SEAWAY file's value
 /// stations = 41                 # stations of a generated hull
+/// deck_height = 15.4            # [m above base]: extend offsets that stop lower wall-sided to it
 ///
 /// [loading]
 /// draft = 9.5                   # at midship [m above base]
@@ -85,6 +86,7 @@ namespace seastrip::io {
 struct ShipCase {
   std::string source;
   geometry::HullInput hull;
+  std::optional<double> deck_height;  ///< [hull] deck_height, applied after reading the offsets
   geometry::LoadingCondition loading;
   std::optional<double> kg, gm, lcg, mass, roll_gyradius, pitch_gyradius, yaw_gyradius;
   /// Ship speeds [m/s] (from speeds or froude_numbers = U / sqrt(g Lpp)); headings [deg].

@@ -16,6 +16,7 @@
 /// centroid above O (the fore-aft shift of buoyancy of a pitched hull, the V z_B of C55),
 /// F6 = sum x f_y.
 
+#include <complex>
 #include <vector>
 
 #include "seastrip/strip/ship.hpp"
@@ -37,6 +38,9 @@ struct WettedHullForces {
   strip::Vector6 hydrostatic = strip::Vector6::Zero();   ///< buoyancy minus weight [N, N m] about O
   strip::Vector6 froude_krylov = strip::Vector6::Zero(); ///< incident dynamic pressure [N, N m]
   bool deck_wet = false;
+  /// Stations whose Froude-Krylov pressure was evaluated vertex by vertex (all of them unless
+  /// prepare_waves tabulated the components; otherwise those with a point outside the table).
+  int exact_stations = 0;
 };
 
 class ShipWettedHull {
@@ -46,6 +50,16 @@ class ShipWettedHull {
 
   /// Forces for the motions of O `eta` (surge..yaw; angles in rad) in the incident waves
   /// `components` (empty: still water); `froude_krylov` = false skips the dynamic pressure.
+  /// Tabulates, for this set of components (wave numbers and headings; amplitudes and phases may
+  /// change from call to call), what the Froude-Krylov pressure needs when every component
+  /// travels along x (long-crested head or following seas): per station the phase factors
+  /// e^{-i k x cos(beta)} and e^{k z_m} at Chebyshev nodes z_m spanning the station's depth plus
+  /// half its height either way. forces() then sums the components once per station into a depth
+  /// profile (a Chebyshev series of 16-48 terms, truncation < 1e-9 rho g a) instead of one
+  /// exponential per component and wet vertex; points outside the range fall back to the exact
+  /// evaluation. Without it (or for oblique components) every vertex is evaluated exactly.
+  void prepare_waves(const std::vector<IncidentComponent>& components);
+
   /// `station_vertical_force`, when given, receives per hull station (Hull::stations() order) the
   /// vertical force per metre of the hydrostatic and (if selected) Froude-Krylov pressures [N/m],
   /// 0 for stations out of the water, for the wave loads.
@@ -63,6 +77,15 @@ class ShipWettedHull {
   };
   std::vector<Station> stations_;
   std::size_t hull_station_count_ = 0;
+  struct WaveTables {
+    std::vector<double> wave_numbers, cos_heading;      ///< of the tabulated components
+    std::size_t nodes = 0;                               ///< Chebyshev nodes per station
+    std::vector<std::complex<double>> station_factor;   ///< [station][component]
+    std::vector<double> node_decay;                      ///< [station][node][component]
+    std::vector<double> z_low, z_high;                   ///< [station], section coordinates
+    std::vector<double> to_coefficients;                 ///< [n][m]: node values -> Chebyshev c_n
+    [[nodiscard]] bool matches(const std::vector<IncidentComponent>& components) const;
+  } tables_;
   double weight_force_ = 0.0;   ///< m g [N]
   strip::Vector3 centre_of_gravity_;
   double water_density_ = 0.0, gravity_ = 0.0;

@@ -35,12 +35,34 @@ struct PressureComponent {
   double sin_heading = 1.0; ///< sin(beta)
 };
 
+/// Incident dynamic pressure that depends on depth only (waves travelling along the ship's x axis,
+/// seen by one station): p(z) = sum_n c_n T_n(u), u = (2 z - z_low - z_high) / (z_high - z_low),
+/// a Chebyshev series valid for z_low <= z <= z_high [N/m^2] (see ShipWettedHull).
+struct PressureProfile {
+  double z_low = 0.0, z_high = 0.0;
+  const double* coefficients = nullptr;
+  std::size_t count = 0;
+  [[nodiscard]] double operator()(double z) const {
+    const double u = (2.0 * z - z_low - z_high) / (z_high - z_low);
+    double b1 = 0.0, b2 = 0.0;  // Clenshaw
+    for (std::size_t n = count; n-- > 1;) {
+      const double b0 = 2.0 * u * b1 - b2 + coefficients[n];
+      b2 = b1;
+      b1 = b0;
+    }
+    return u * b1 - b2 + coefficients[0];
+  }
+};
+
 struct SectionForces {
   Eigen::Vector3d hydrostatic = Eigen::Vector3d::Zero();   ///< sway, heave force [N/m], roll moment [N m/m]
   Eigen::Vector3d froude_krylov = Eigen::Vector3d::Zero();
   double wetted_area = 0.0;  ///< immersed area below the free-surface line [m^2/m]
   Point2 wetted_centroid{};  ///< centroid of that area (earth section coordinates) [m]
   bool deck_wet = false;     ///< the free surface reaches the deck (closing line at the top)
+  /// With a PressureProfile: a wet point lay outside its z range (the result is then incomplete
+  /// and the caller must use the components instead).
+  bool outside_profile = false;
 };
 
 class WettedSection {
@@ -60,6 +82,11 @@ class WettedSection {
   [[nodiscard]] SectionForces forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface,
                                      double water_density, double gravity,
                                      const std::vector<PressureComponent>& components = {}) const;
+  /// The same with the Froude-Krylov pressure given as a depth profile (5-point Gauss-Legendre
+  /// on each wet piece; used for many components travelling along x, where it replaces one
+  /// exponential per component and vertex by a short polynomial).
+  [[nodiscard]] SectionForces forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface,
+                                     double water_density, double gravity, const PressureProfile& profile) const;
 
   /// Closed contour in body coordinates (hull from the starboard deck edge round to the port deck edge).
   [[nodiscard]] const std::vector<Point2>& contour() const noexcept { return contour_; }
@@ -67,6 +94,9 @@ class WettedSection {
 
  private:
   void subdivide(const std::vector<Point2>& outline, int panel_count);
+  [[nodiscard]] SectionForces integrate(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
+                                        double gravity, const std::vector<PressureComponent>& components,
+                                        const PressureProfile* profile) const;
   void build_edges();
   struct Edge {
     Point2 normal;  ///< outward unit normal in body coordinates

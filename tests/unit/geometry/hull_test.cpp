@@ -156,3 +156,26 @@ TEST(Hull, TrimChangesTheLocalDraftLinearly) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ExtendToDeck, ExtendedLowBoxHasTheGZOfTheDeepBox) {
+  // A box of 7 m depth (1 m freeboard) immerses its deck at 6 deg; extended wall-sided to 12 m it
+  // is the 12 m box, whose GZ follows the wall-sided formula to 30 deg.
+  using namespace seastrip::geometry;
+  const Hull low = Hull::box_barge(100.0, 20.0, 7.0);
+  HullInput input{low.source(), low.title(), low.length(), low.stations()};
+  extend_to_deck(input, 12.0);
+  const Hull extended(input);
+  const Hull deep = Hull::box_barge(100.0, 20.0, 12.0);
+  const LoadingCondition loading{6.0, 0.0};
+  const auto low_curve = righting_arm_curve(low, loading, 6.0, 0.0, {30.0});
+  const auto extended_curve = righting_arm_curve(extended, loading, 6.0, 0.0, {30.0});
+  const auto deep_curve = righting_arm_curve(deep, loading, 6.0, 0.0, {30.0});
+  EXPECT_TRUE(low_curve[0].deck_immersed);
+  EXPECT_FALSE(extended_curve[0].deck_immersed);
+  EXPECT_NEAR(extended_curve[0].gz, deep_curve[0].gz, 1e-6);
+  EXPECT_LT(low_curve[0].gz, deep_curve[0].gz - 0.1);
+}
+
+}  // namespace

@@ -127,3 +127,46 @@ TEST(PeakStatistics, NarrowBandGaussianRecordHasRayleighPeaks) {
 }
 
 }  // namespace
+
+#include "seastrip/waves/spectrum.hpp"
+
+namespace {
+
+TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
+  // 100 equal-area components of a JONSWAP head sea (Tp at lambda = L, steep: Hs = L/30) on the
+  // Wigley III heaving, pitching, rolling and surging: the Chebyshev depth profiles of
+  // prepare_waves give the exact per-vertex Froude-Krylov forces and the wetted-surface loads.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  waves::SeaSpectrum sea;
+  sea.significant_height = 0.1;
+  sea.peak_period = 2.0 * pi / std::sqrt(9.81 * 2.0 * pi / 3.0);
+  sea.mean_direction_deg = 180.0;
+  const double wp = 2.0 * pi / sea.peak_period;
+  std::vector<timedomain::IncidentComponent> components;
+  for (const auto& c : waves::equal_area_components(sea, 0.3 * wp, 4.0 * wp, 100, 11)) {
+    components.push_back({c.amplitude, c.omega * c.omega / 9.81, -1.0, 0.0, c.phase});
+  }
+  const timedomain::ShipWettedHull exact(ship);
+  timedomain::ShipWettedHull tabulated(ship);
+  tabulated.prepare_waves(components);
+  strip::Vector6 eta;
+  eta << 0.01, 0.0, 0.012, 0.05, -0.02, 0.0;
+  for (double t : {0.0, 0.7, 1.9}) {
+    auto now = components;
+    for (auto& c : now) c.phase_at_origin += std::sqrt(9.81 * c.wave_number) * t;
+    std::vector<double> exact_stations, tabulated_stations;
+    const auto a = exact.forces(eta, now, true, &exact_stations);
+    const auto b = tabulated.forces(eta, now, true, &tabulated_stations);
+    const double scale = a.froude_krylov.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    EXPECT_EQ(b.exact_stations, 0);
+    EXPECT_GT(a.exact_stations, 15);  // the stations in the water (not the bare stem and stern)
+    EXPECT_LT((a.froude_krylov - b.froude_krylov).cwiseAbs().maxCoeff(), 1e-7 * scale) << t;
+    EXPECT_LT((a.hydrostatic - b.hydrostatic).cwiseAbs().maxCoeff(), 1e-9 * a.hydrostatic.cwiseAbs().maxCoeff()) << t;
+    for (std::size_t i = 0; i < exact_stations.size(); ++i) {
+      EXPECT_NEAR(exact_stations[i], tabulated_stations[i], 1e-7 * scale) << i;
+    }
+  }
+}
+
+}  // namespace
