@@ -1,8 +1,10 @@
-// Cost of the ship time domain (issue 6): one RK4 step of the S-175 (25 stations, 24 immersed) at
-// Fn 0.2 in regular head waves, linear and with the non-linear hydrostatics + Froude-Krylov over
-// the exact wetted hull; and how the wetted-hull forces grow with the number of stations
+// Cost of the ship time domain (issue 6): RK4 steps of the S-175 (25 stations, 24 immersed) at
+// Fn 0.2, dt = T_e / 100, linear and with the non-linear hydrostatics + Froude-Krylov over the
+// exact wetted hull, in a regular head wave (BM_S175Steps) and in the main example's irregular
+// head sea (JONSWAP Hs 4 m, Tp 10 s, 100 components; BM_S175Irregular, with and without the
+// tabulated depth profiles); and how the wetted-hull forces grow with the number of stations
 // (Wigley III, 11 / 21 / 41 stations). Baseline: BM_WettedHullForces/21 (one evaluation of the
-// non-linear forces of the 21-station Wigley).
+// non-linear forces of the 21-station Wigley). Run on one core (OMP_NUM_THREADS=1).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -11,6 +13,7 @@
 #include "../tests/support/wigley.hpp"
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
+#include "seastrip/waves/spectrum.hpp"
 
 namespace {
 
@@ -72,6 +75,34 @@ void BM_S175Steps(benchmark::State& state) {
   state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_S175Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The main example's sea (examples/s175/simulate_irregular.toml): 100 equal-area components;
+// arg 0 linear, 1 non-linear tabulated (as the simulator runs it), 2 non-linear with 7 components
+// (below the tabulation threshold: every vertex exact), for the per-component cost.
+void BM_S175Irregular(benchmark::State& state) {
+  const auto& d = s175();
+  waves::SeaSpectrum sea;
+  sea.significant_height = 4.0;
+  sea.peak_period = 10.0;
+  const double wp = 2.0 * pi / sea.peak_period;
+  const int count = state.range(0) == 2 ? 7 : 100;
+  std::vector<timedomain::ShipWave> waves;
+  for (const auto& c : waves::equal_area_components(sea, 0.3 * wp, 4.0 * wp, count, 2026)) {
+    waves.push_back({c.amplitude, c.omega, c.heading_deg, c.phase});
+  }
+  timedomain::ShipSimulationOptions options;
+  options.force_model = state.range(0) == 0 ? timedomain::ShipForceModel::linear
+                                            : timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  options.time_step = d.period / 100.0;  // the memory's sampling (T_e of lambda = L)
+  const int steps = 1200;
+  options.duration = steps * options.time_step;
+  options.ramp_time = 20.0;
+  const timedomain::ShipSimulator simulator(*d.ship, *d.memory, waves, options);
+  for (auto _ : state) benchmark::DoNotOptimize(simulator.run());
+  state.counters["components"] = count;
+  state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_S175Irregular)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

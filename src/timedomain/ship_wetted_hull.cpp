@@ -67,7 +67,7 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     tables_.z_high.push_back(high + margin);
   }
   // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest range,
-  // 2 (k h / 2)^M / M! e^{k z_high}, below 1e-10 (relative to rho g a).
+  // 2 (k h / 2)^M / M! e^{k z_high}, below 1e-9 (relative to rho g a of the shortest component).
   double half_height = 0.0, top = 0.0;
   for (std::size_t s = 0; s < stations_.size(); ++s) {
     half_height = std::max(half_height, 0.5 * (tables_.z_high[s] - tables_.z_low[s]));
@@ -78,7 +78,7 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
   for (; nodes < 48; ++nodes) {
     double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
                        std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
-    if (log_bound < std::log(1e-10)) break;
+    if (log_bound < std::log(1e-9)) break;
   }
   tables_.nodes = nodes;
   tables_.to_coefficients.assign(nodes * nodes, 0.0);
@@ -93,7 +93,8 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     tables_.cos_heading.push_back(w.cos_heading);
   }
   tables_.station_factor.resize(stations_.size() * count);
-  tables_.node_decay.resize(stations_.size() * nodes * count);
+  tables_.node_decay.assign(stations_.size() * nodes * count, 0.0);
+  std::vector<double> decay(nodes);
   for (std::size_t s = 0; s < stations_.size(); ++s) {
     const double middle = 0.5 * (tables_.z_low[s] + tables_.z_high[s]);
     const double half = 0.5 * (tables_.z_high[s] - tables_.z_low[s]);
@@ -102,7 +103,14 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
       tables_.station_factor[s * count + j] = std::polar(1.0, -w.wave_number * stations_[s].x * w.cos_heading);
       for (std::size_t m = 0; m < nodes; ++m) {
         const double z = middle + half * std::cos(pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes));
-        tables_.node_decay[(s * nodes + m) * count + j] = std::exp(w.wave_number * z);
+        decay[m] = std::exp(w.wave_number * z);
+      }
+      // Chebyshev coefficients of e^{k_j z} on the station's range, so that the profile's
+      // coefficients are one weighted sum over the components.
+      for (std::size_t n = 0; n < nodes; ++n) {
+        double c = 0.0;
+        for (std::size_t m = 0; m < nodes; ++m) c += tables_.to_coefficients[n * nodes + m] * decay[m];
+        tables_.node_decay[(s * nodes + n) * count + j] = c;
       }
     }
   }
@@ -123,11 +131,10 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   const bool tabulated = froude_krylov && tables_.matches(components);
   const std::size_t count = components.size(), nodes = tables_.nodes;
   thread_local std::vector<std::complex<double>> time_factor;
-  thread_local std::vector<double> station_amplitude, node_values, coefficients;
+  thread_local std::vector<double> station_amplitude, coefficients;
   if (tabulated) {
     time_factor.resize(count);
     station_amplitude.resize(count);
-    node_values.resize(nodes);
     coefficients.resize(nodes);
     for (std::size_t j = 0; j < count; ++j) {
       const auto& w = components[j];
@@ -151,15 +158,10 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
         level += station_amplitude[j];
       }
-      const double* decay = &tables_.node_decay[si * nodes * count];
-      for (std::size_t m = 0; m < nodes; ++m) {
-        double sum = 0.0;
-        for (std::size_t j = 0; j < count; ++j) sum += station_amplitude[j] * decay[m * count + j];
-        node_values[m] = sum;
-      }
+      const double* decay_coefficients = &tables_.node_decay[si * nodes * count];
       for (std::size_t n = 0; n < nodes; ++n) {
         double sum = 0.0;
-        for (std::size_t m = 0; m < nodes; ++m) sum += tables_.to_coefficients[n * nodes + m] * node_values[m];
+        for (std::size_t j = 0; j < count; ++j) sum += station_amplitude[j] * decay_coefficients[n * count + j];
         coefficients[n] = sum;
       }
       const FreeSurfaceLine surface{y0, level / rho_g, y1, level / rho_g};

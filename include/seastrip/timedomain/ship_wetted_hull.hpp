@@ -81,7 +81,7 @@ class ShipWettedHull {
     std::vector<double> wave_numbers, cos_heading;      ///< of the tabulated components
     std::size_t nodes = 0;                               ///< Chebyshev nodes per station
     std::vector<std::complex<double>> station_factor;   ///< [station][component]
-    std::vector<double> node_decay;                      ///< [station][node][component]
+    std::vector<double> node_decay;                      ///< [station][n][component]: Chebyshev c_n of e^{k z}
     std::vector<double> z_low, z_high;                   ///< [station], section coordinates
     std::vector<double> to_coefficients;                 ///< [n][m]: node values -> Chebyshev c_n
     [[nodiscard]] bool matches(const std::vector<IncidentComponent>& components) const;
