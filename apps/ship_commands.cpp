@@ -456,7 +456,9 @@ int run_simulate(const ShipArguments& args) {
       io::write_ship_timeseries_csv(path, run);
       const auto summary = io::ship_summary_csv_path(path);
       io::write_ship_summary_csv(summary, run);
-      if (!args.quiet) fmt::print("wrote {} and {}\n", path.string(), summary.string());
+      const auto peaks = io::ship_peaks_csv_path(path);
+      io::write_ship_peaks_csv(peaks, run);
+      if (!args.quiet) fmt::print("wrote {}, {} and {}\n", path.string(), summary.string(), peaks.string());
     }
   }
   return 0;

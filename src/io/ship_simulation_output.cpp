@@ -135,4 +135,22 @@ void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulat
   });
 }
 
+std::filesystem::path ship_peaks_csv_path(const std::filesystem::path& result) {
+  auto peaks = result;
+  peaks.replace_filename(result.stem().string() + "_peaks.csv");
+  return peaks;
+}
+
+void write_ship_peaks_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    out << "quantity,cycle,positive_peak,negative_peak\n";
+    for (const auto& row : run.summary) {
+      const auto& p = row.statistics;
+      for (std::size_t i = 0; i < p.positive_peaks.size(); ++i) {
+        out << fmt::format("{},{},{:.8g},{:.8g}\n", row.quantity, i + 1, p.positive_peaks[i], p.negative_peaks[i]);
+      }
+    }
+  });
+}
+
 }  // namespace seastrip::io

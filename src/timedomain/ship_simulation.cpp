@@ -138,6 +138,8 @@ PeakStatistics peak_statistics(const std::vector<double>& time, const std::vecto
   }
   p.cycles = static_cast<int>(highs.size());
   if (p.cycles == 0) return p;
+  p.positive_peaks = highs;
+  p.negative_peaks = lows;
   p.zero_crossing_period = (last_crossing - first_crossing) / p.cycles;
   const auto summarise = [&](std::vector<double> peaks, double& mean, double& largest, double& significant, double& extreme) {
     double sum = 0.0, square = 0.0;

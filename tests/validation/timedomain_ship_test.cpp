@@ -106,11 +106,13 @@ namespace {
 
 TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanishes) {
   // Issue 6: the non-linear hydrostatics + Froude-Krylov model tends to the linear one as the wave
-  // amplitude -> 0 (three amplitudes; Wigley III, Fn 0.2, lambda/L 1.25 near the heave peak).
+  // amplitude -> 0 (three amplitudes; Wigley III, Fn 0.2, lambda/L 1.25 near the heave peak), for
+  // heave, pitch and the midship vertical bending moment.
   const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double g = 9.81, length = 3.0, dt = 0.01;
   const double speed = 0.2 * std::sqrt(g * length);
   const auto memory = wigley_memory(ship, speed, dt);
+  const strip::VerticalLoadModel loads(ship, strip::MassDistribution::matching(ship), {{"midship", 0.0}});
   const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
   const double omega_e = strip::encounter_frequency(omega, speed, 180.0, g);
   const double period = 2.0 * pi / omega_e;
@@ -120,16 +122,19 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
     options.time_step = dt;
     options.ramp_time = 5.0 * period;
     options.duration = 35.0 * period;
-    const auto series = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
-    return std::array<std::complex<double>, 2>{timedomain::first_harmonic(series, 2, omega_e, 10) / amplitude,
-                                               timedomain::first_harmonic(series, 4, omega_e, 10) / amplitude};
+    const auto series = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options, &loads).run();
+    std::vector<double> moment;
+    for (const auto& m : series.moment) moment.push_back(m[0]);
+    return std::array<std::complex<double>, 3>{timedomain::first_harmonic(series, 2, omega_e, 10) / amplitude,
+                                               timedomain::first_harmonic(series, 4, omega_e, 10) / amplitude,
+                                               timedomain::first_harmonic(series.time, moment, omega_e, 10) / amplitude};
   };
   const auto linear = transfer(timedomain::ShipForceModel::linear, 0.01);
   std::vector<double> differences;
   for (double amplitude : {0.03, 0.01, 0.002}) {
     const auto nonlinear = transfer(timedomain::ShipForceModel::nonlinear_hydrostatics_fk, amplitude);
     double worst = 0.0;
-    for (int m = 0; m < 2; ++m) worst = std::max(worst, std::abs(nonlinear[m] - linear[m]) / std::abs(linear[m]));
+    for (int m = 0; m < 3; ++m) worst = std::max(worst, std::abs(nonlinear[m] - linear[m]) / std::abs(linear[m]));
     differences.push_back(worst);
     RecordProperty("difference_at_" + std::to_string(amplitude), std::to_string(worst));
   }

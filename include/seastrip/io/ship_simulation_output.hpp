@@ -10,7 +10,8 @@
 /// quantity, unit, mean, positive_mean, negative_mean, positive_max, negative_max,
 /// positive_significant, negative_significant, positive_extreme, negative_extreme, exposure_h,
 /// zero_crossing_period, cycles, from_t (timedomain::PeakStatistics; for loads positive =
-/// hogging, negative = sagging).
+/// hogging, negative = sagging). Peaks CSV (`<stem>_peaks.csv`): quantity, cycle, positive_peak,
+/// negative_peak: every cycle's crest and trough after from_t, for peak distributions.
 
 #include <filesystem>
 #include <string>
@@ -44,5 +45,8 @@ void write_ship_timeseries_netcdf(const std::filesystem::path& path, const ShipS
 /// `<stem>_summary.csv` beside `result`.
 [[nodiscard]] std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result);
 void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
+/// `<stem>_peaks.csv` beside `result`.
+[[nodiscard]] std::filesystem::path ship_peaks_csv_path(const std::filesystem::path& result);
+void write_ship_peaks_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
 
 }  // namespace seastrip::io

@@ -100,6 +100,9 @@ struct PeakStatistics {
   double zero_crossing_period = 0.0;  ///< record length / cycles [s]
   double exposure = 0.0;              ///< [s] of the extreme estimate
   int cycles = 0;
+  /// Per cycle, in time order: its largest value above and its deepest below the mean (both >= 0
+  /// unless the cycle stays on one side), for peak distributions.
+  std::vector<double> positive_peaks, negative_peaks;
 };
 [[nodiscard]] PeakStatistics peak_statistics(const ShipTimeSeries& series, int mode, double start,
                                              double exposure = 3.0 * 3600.0);

@@ -27,6 +27,9 @@ TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
                        0),
             0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 * 26);  // 2 speeds x 1 heading x 26 wave lengths
+  const std::string peaks = read(scratch("ts_peaks.csv"));
+  EXPECT_EQ(peaks.rfind("quantity,cycle,positive_peak,negative_peak\n", 0), 0u);
+  EXPECT_NE(peaks.find("\nheave,1,"), std::string::npos) << peaks.substr(0, 200);
   EXPECT_TRUE(std::filesystem::exists(nc));
 }
 
@@ -129,7 +132,7 @@ force_model = "nonlinear-hydrostatics+fk"
 wave = "regular"
 wave_length_ratio = 1.25
 wave_amplitude = 0.01
-duration = 6.0
+duration = 10.0
 memory_frequencies = 32
 [loads]
 cuts = [{ name = "midship", x = 0.0 }]
@@ -142,11 +145,14 @@ cuts = [{ name = "midship", x = 0.0 }]
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string text = read(out);
   EXPECT_EQ(text.rfind("t,zeta,surge,sway,heave,roll,pitch,yaw,midship_shear,midship_moment\n", 0), 0u);
-  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 500);  // dt = T_e/100 over 6 s
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 900);  // dt = T_e/100 over 10 s
   const std::string summary = read(scratch("ts_summary.csv"));
   EXPECT_EQ(summary.rfind("quantity,unit,mean,positive_mean,negative_mean", 0), 0u);
   EXPECT_NE(summary.find("\nheave,m,"), std::string::npos);
   EXPECT_NE(summary.find("\nmidship_moment,N m,"), std::string::npos);
+  const std::string peaks = read(scratch("ts_peaks.csv"));
+  EXPECT_EQ(peaks.rfind("quantity,cycle,positive_peak,negative_peak\n", 0), 0u);
+  EXPECT_NE(peaks.find("\nheave,1,"), std::string::npos) << peaks.substr(0, 200);
   EXPECT_TRUE(std::filesystem::exists(nc));
   EXPECT_EQ(read(nc).rfind("\x89HDF", 0), 0u);  // netCDF-4 (HDF5) signature
 }
