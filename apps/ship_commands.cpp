@@ -411,18 +411,32 @@ int run_simulate(const ShipArguments& args) {
     loads.emplace(ship, input.loads.distribution.value_or(strip::MassDistribution::matching(ship)), input.loads.cuts);
   }
   const std::string description =
-      fmt::format("U {:.4g} m/s (Fn {:.3f}); {}; force model {}; dt {:.4g} s, duration {:g} s, ramp {:.4g} s; memory {} samples "
+      fmt::format("U {:.4g} m/s (Fn {:.3f}); {}; force model {}, radiation engine {}; dt {:.4g} s, duration {:g} s, ramp {:.4g} s; memory {} samples "
                   "of {:.4g} s; roll damping B1 {:.4g} N m s/rad, B2 {:.4g} N m s^2/rad^2",
-                  speed, speed / std::sqrt(g * length), wave_description, sim.force_model, options.time_step,
+                  speed, speed / std::sqrt(g * length), wave_description, sim.force_model, sim.engine, options.time_step,
                   options.duration, options.ramp_time, memory.samples(), memory.time_step(), options.roll_linear_damping,
                   options.roll_quadratic_damping);
   if (!args.quiet) {
     fmt::print("\nsimulate    {}\n            sections' Kramers-Kronig error b {:.2f} %, a {:.2f} %\n", description,
                100.0 * memory.section_kramers_kronig_damping(), 100.0 * memory.section_kramers_kronig_added_mass());
   }
-  const timedomain::ShipSimulator simulator(ship, memory, waves, options, loads ? &*loads : nullptr);
+  // Radiation engine: state space when its fit meets the target ("auto" falls back, saying why).
+  std::optional<timedomain::ShipSimulator> simulator;
+  options.engine = sim.engine == "convolution" ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
+  try {
+    simulator.emplace(ship, memory, waves, options, loads ? &*loads : nullptr);
+  } catch (const NumericalError& error) {
+    if (sim.engine != "auto") throw;
+    fmt::print(stderr, "note: {}; using the convolution engine\n", error.what());
+    options.engine = timedomain::RadiationEngine::convolution;
+    simulator.emplace(ship, memory, waves, options, loads ? &*loads : nullptr);
+  }
+  if (!args.quiet) {
+    fmt::print("            radiation engine: {}\n",
+               options.engine == timedomain::RadiationEngine::state_space ? "state space" : "convolution");
+  }
   io::ShipSimulationRun run;
-  run.series = simulator.run([&](double t, double total) {
+  run.series = simulator->run([&](double t, double total) {
     if (show) fmt::print(stderr, "\rsimulate: t = {:8.1f} / {:g} s", t, total);
   });
   if (show) fmt::print(stderr, "\n");

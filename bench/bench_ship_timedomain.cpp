@@ -3,7 +3,8 @@
 // exact wetted hull, in a regular head wave (BM_S175Steps) and in the main example's irregular
 // head sea (JONSWAP Hs 4 m, Tp 10 s, 100 components; BM_S175Irregular, with and without the
 // tabulated depth profiles); and how the wetted-hull forces grow with the number of stations
-// (Wigley III, 11 / 21 / 41 stations). Baseline: BM_WettedHullForces/21 (one evaluation of the
+// (Wigley III, 11 / 21 / 41 stations). Each with the convolution and the state-space radiation
+// engine. Baseline: BM_WettedHullForces/21 (one evaluation of the
 // non-linear forces of the 21-station Wigley). Run on one core (OMP_NUM_THREADS=1).
 #include <benchmark/benchmark.h>
 
@@ -67,6 +68,7 @@ void BM_S175Steps(benchmark::State& state) {
   options.force_model = state.range(0) == 0 ? timedomain::ShipForceModel::linear
                                             : timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
   options.time_step = d.period / 100.0;
+  options.engine = state.range(1) == 0 ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
   const int steps = 1200;  // 12 encounter periods, past the memory window
   options.duration = steps * options.time_step;
   const timedomain::ShipSimulator simulator(*d.ship, *d.memory, {{1.0, d.omega, 180.0, 0.0}}, options);
@@ -74,7 +76,8 @@ void BM_S175Steps(benchmark::State& state) {
   state.counters["steps"] = steps;
   state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_S175Steps)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+// Args: force model (0 linear, 1 non-linear), radiation engine (0 convolution, 1 state space).
+BENCHMARK(BM_S175Steps)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond);
 
 // The main example's sea (examples/s175/simulate_irregular.toml): 100 equal-area components;
 // arg 0 linear, 1 non-linear tabulated (as the simulator runs it), 2 non-linear with 7 components
@@ -97,12 +100,14 @@ void BM_S175Irregular(benchmark::State& state) {
   const int steps = 1200;
   options.duration = steps * options.time_step;
   options.ramp_time = 20.0;
+  options.engine = state.range(1) == 0 ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
   const timedomain::ShipSimulator simulator(*d.ship, *d.memory, waves, options);
   for (auto _ : state) benchmark::DoNotOptimize(simulator.run());
   state.counters["components"] = count;
   state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_S175Irregular)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+// Args: 0 linear / 1 non-linear tabulated / 2 non-linear 7 components; engine as above.
+BENCHMARK(BM_S175Irregular)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -16,6 +16,14 @@ constexpr double series_tolerance_squared = series_tolerance * series_tolerance;
 // |z|^2 without the overflow-safe (and slow) hypot that std::abs and std::norm use.
 inline double magnitude_squared(complex z) { return z.real() * z.real() + z.imag() * z.imag(); }
 
+// 1/z by the conjugate: std::complex division is a library call (__divdc3) guarding against
+// overflow; the arguments here are moderate, and the library path is kept for |z|^2 underflow.
+inline complex reciprocal(complex z) {
+  const double m = magnitude_squared(z);
+  if (!(m > 1e-290)) return 1.0 / z;
+  return {z.real() / m, -z.imag() / m};
+}
+
 // Coefficients 1/(k k!) of the power series, k = 0..max_series_terms (index 0 unused).
 constexpr int max_series_terms = 200;
 struct SeriesCoefficients {
@@ -71,7 +79,7 @@ complex principal_log(complex z) {
 
 // e^z E1(z) ~ (1/z) sum_k (-1)^k k! / z^k, stopped at the smallest term (DLMF 6.12.1).
 complex asymptotic_scaled(complex z) {
-  const complex inverse = 1.0 / z;
+  const complex inverse = reciprocal(z);
   complex term = inverse;
   complex sum = term;
   double previous = magnitude_squared(term);
@@ -98,14 +106,14 @@ complex continued_fraction_scaled(complex z) {
     const complex b = z + static_cast<double>(2 * n + 1);
     d = b + a * d;
     if (d == 0.0) d = tiny;
-    c = b + a / c;
+    c = b + a * reciprocal(c);
     if (c == 0.0) c = tiny;
-    d = 1.0 / d;
+    d = reciprocal(d);
     const complex delta = c * d;
     f *= delta;
     if (magnitude_squared(delta - 1.0) < 1e-32) break;
   }
-  return 1.0 / f;
+  return reciprocal(f);
 }
 
 bool use_power_series(complex z) {
@@ -156,7 +164,7 @@ ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex
 
 complex complex_exprel(complex z) {
   if (magnitude_squared(z) < 1e-16) return 1.0 + 0.5 * z;
-  return complex_expm1(z) / z;
+  return complex_expm1(z) * reciprocal(z);
 }
 
 complex scaled_exponential_integral(complex z) {

@@ -335,7 +335,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
     reader.check_keys(*sim, prefix, {"froude_number", "speed", "force_model", "duration", "time_step", "ramp_time",
                                      "initial_roll_deg", "course_keeping", "wave", "wave_amplitude", "wave_omega",
                                      "wave_length_ratio", "heading_deg", "sea_state", "components", "seed",
-                                     "memory_frequencies", "memory_window"});
+                                     "memory_frequencies", "memory_window", "engine"});
     const auto fn = reader.number(*sim, prefix, "froude_number");
     const auto speed = reader.number(*sim, prefix, "speed");
     if (fn && speed) reader.issue(sim->get("speed"), prefix + "speed", "", "give froude_number or speed, not both");
@@ -346,6 +346,10 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
     if (m.force_model != "linear" && m.force_model != "nonlinear-hydrostatics" && m.force_model != "nonlinear-hydrostatics+fk") {
       reader.issue(sim->get("force_model"), prefix + "force_model", m.force_model,
                    "must be \"linear\", \"nonlinear-hydrostatics\" or \"nonlinear-hydrostatics+fk\"");
+    }
+    m.engine = reader.string(*sim, prefix, "engine").value_or(m.engine);
+    if (m.engine != "auto" && m.engine != "state-space" && m.engine != "convolution") {
+      reader.issue(sim->get("engine"), prefix + "engine", m.engine, "must be \"auto\", \"state-space\" or \"convolution\"");
     }
     if (auto v = reader.number(*sim, prefix, "duration")) m.duration = *v;
     if (!(m.duration > 0.0)) reader.issue(sim->get("duration"), prefix + "duration", fmt::format("{}", m.duration), "the duration [s] must be > 0");

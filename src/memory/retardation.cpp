@@ -67,14 +67,15 @@ std::pair<double, double> fourier_of_samples(const std::vector<double>& f, doubl
     return {c, s};
   }
   // int (fa + m (t - ta)) e^{i w t} dt over [ta, tb] = [f e^{iwt}/(iw) + m e^{iwt}/w^2]
-  const complex i_omega(0.0, omega);
+  const complex minus_i_over_omega(0.0, -1.0 / omega);
   complex total = 0.0;
   const complex step = std::exp(complex(0.0, wdt));
   complex e_a = 1.0;
   for (std::size_t n = 0; n + 1 < f.size(); ++n) {
     const complex e_b = e_a * step;
     const double slope = (f[n + 1] - f[n]) / dt;
-    total += (f[n + 1] * e_b - f[n] * e_a) / i_omega + slope * (e_b - e_a) / (omega * omega);
+    // x / (i omega) = -i x / omega, written as a product (a complex quotient is a library call).
+    total += (f[n + 1] * e_b - f[n] * e_a) * minus_i_over_omega + slope * (e_b - e_a) / (omega * omega);
     e_a = e_b;
     if ((n & 63u) == 63u) e_a = std::exp(complex(0.0, omega * static_cast<double>(n + 1) * dt));  // limit rounding drift
   }

@@ -87,87 +87,89 @@ std::complex<double> KernelRealisation::transfer(double omega) const {
   return (c.cast<complex>() * x)(0);
 }
 
+KernelRealisation realise_kernel(const std::vector<double>& values, double dt, const StateSpaceOptions& options,
+                                 const std::string& name, const std::vector<double>& check_omegas) {
+  options.validate();
+  const std::size_t samples = values.size();
+  double maximum = 0.0;
+  for (double v : values) maximum = std::max(maximum, std::abs(v));
+  if (maximum == 0.0) return {};
+  // Fit window: where |K| exceeds 1e-3 of its maximum; Hankel step so that 2 L steps span it,
+  // with L = 60 rows for short kernels and up to 120 for long ones (the ships' slowly decaying
+  // Lambda parts), so that the step still resolves the kernel's first oscillations.
+  std::size_t window = 1;
+  for (std::size_t n = samples; n-- > 0;) {
+    if (std::abs(values[n]) > 1e-3 * maximum) {
+      window = n + 1;
+      break;
+    }
+  }
+  const int half = static_cast<int>(std::clamp<std::size_t>(window / 20, 60, 120));
+  const auto stride = std::max<std::size_t>(1, window / (2 * half));
+  const double step = dt * static_cast<double>(stride);
+  Eigen::MatrixXd hankel(half, half);
+  for (int r = 0; r < half; ++r) {
+    for (int c = 0; c < half; ++c) {
+      const std::size_t n = static_cast<std::size_t>(r + c) * stride;
+      hankel(r, c) = n < samples ? values[n] : 0.0;
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(hankel, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Candidate best;
+  double best_error = 1e300;
+  for (int order = 1; order <= std::min(options.max_order, half - 1); ++order) {
+    Candidate candidate = realise(svd.matrixU(), svd.singularValues(), svd.matrixV(), order, step);
+    if (!candidate.valid) continue;
+    double error = 0.0;
+    // Error on a subsample of the fine grid (every few samples) is enough to rank orders.
+    const std::size_t every = std::max<std::size_t>(1, samples / 2000);
+    double sampled_norm = 0.0;
+    Eigen::EigenSolver<Eigen::MatrixXd> eigen(candidate.realisation.a);
+    const Eigen::MatrixXcd vectors = eigen.eigenvectors();
+    const Eigen::VectorXcd left = candidate.realisation.c.cast<complex>() * vectors;
+    const Eigen::VectorXcd right = vectors.inverse() * candidate.realisation.b.cast<complex>();
+    for (std::size_t n = 0; n < samples; n += every) {
+      complex fit = 0.0;
+      const double t = static_cast<double>(n) * dt;
+      for (int i = 0; i < order; ++i) fit += left(i) * std::exp(eigen.eigenvalues()(i) * t) * right(i);
+      error += (fit.real() - values[n]) * (fit.real() - values[n]);
+      sampled_norm += values[n] * values[n];
+    }
+    error = std::sqrt(error / sampled_norm);
+    candidate.realisation.fit_error = error;
+    if (error < best_error) {
+      best_error = error;
+      best = candidate;
+    }
+    if (error <= options.target_error) break;
+  }
+  if (!best.valid || best_error > options.target_error) {
+    throw NumericalError(fmt::format(
+        "state-space fit of {} failed: best stable order reaches a relative error of {:.3g} (target {:.3g}); "
+        "raise state_space.max_order or the target, or use the convolution engine",
+        name, best.valid ? best_error : 1.0, options.target_error));
+  }
+  double damping_scale = 0.0;
+  double minimum = 0.0;
+  for (double omega : check_omegas) {
+    const double rebuilt = best.realisation.transfer(omega).real();
+    damping_scale = std::max(damping_scale, std::abs(rebuilt));
+    minimum = std::min(minimum, rebuilt);
+  }
+  best.realisation.minimum_damping = damping_scale > 0.0 ? minimum / damping_scale : 0.0;
+  return best.realisation;
+}
+
 StateSpaceRadiation::StateSpaceRadiation(const RetardationFunctions& kernels, const StateSpaceOptions& options,
                                          const std::vector<double>& check_omegas) {
   options.validate();
-  const double dt = kernels.time_step();
-  const std::size_t samples = kernels.samples();
   for (int kj = 0; kj < 9; ++kj) {
     const int k = kj / 3;
     const int j = kj % 3;
     if (!kernels.active(k, j)) continue;
-    std::vector<double> values(samples);
-    double norm = 0.0;
-    double maximum = 0.0;
-    for (std::size_t n = 0; n < samples; ++n) {
-      values[n] = kernels.sample(k, j, n);
-      norm += values[n] * values[n];
-      maximum = std::max(maximum, std::abs(values[n]));
-    }
-    norm = std::sqrt(norm);
-    // Fit window: where |K| exceeds 1e-3 of its maximum; Hankel step so that 2 L steps span it.
-    std::size_t window = 1;
-    for (std::size_t n = samples; n-- > 0;) {
-      if (std::abs(values[n]) > 1e-3 * maximum) {
-        window = n + 1;
-        break;
-      }
-    }
-    const int half = 60;
-    const auto stride = std::max<std::size_t>(1, window / (2 * half));
-    const double step = dt * static_cast<double>(stride);
-    Eigen::MatrixXd hankel(half, half);
-    for (int r = 0; r < half; ++r) {
-      for (int c = 0; c < half; ++c) {
-        const std::size_t n = static_cast<std::size_t>(r + c) * stride;
-        hankel(r, c) = n < samples ? values[n] : 0.0;
-      }
-    }
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(hankel, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Candidate best;
-    double best_error = 1e300;
-    for (int order = 1; order <= std::min(options.max_order, half - 1); ++order) {
-      Candidate candidate = realise(svd.matrixU(), svd.singularValues(), svd.matrixV(), order, step);
-      if (!candidate.valid) continue;
-      double error = 0.0;
-      // Error on a subsample of the fine grid (every few samples) is enough to rank orders.
-      const std::size_t every = std::max<std::size_t>(1, samples / 2000);
-      double sampled_norm = 0.0;
-      Eigen::EigenSolver<Eigen::MatrixXd> eigen(candidate.realisation.a);
-      const Eigen::MatrixXcd vectors = eigen.eigenvectors();
-      const Eigen::VectorXcd left = candidate.realisation.c.cast<complex>() * vectors;
-      const Eigen::VectorXcd right = vectors.inverse() * candidate.realisation.b.cast<complex>();
-      for (std::size_t n = 0; n < samples; n += every) {
-        complex fit = 0.0;
-        const double t = static_cast<double>(n) * dt;
-        for (int i = 0; i < order; ++i) fit += left(i) * std::exp(eigen.eigenvalues()(i) * t) * right(i);
-        error += (fit.real() - values[n]) * (fit.real() - values[n]);
-        sampled_norm += values[n] * values[n];
-      }
-      error = std::sqrt(error / sampled_norm);
-      candidate.realisation.fit_error = error;
-      if (error < best_error) {
-        best_error = error;
-        best = candidate;
-      }
-      if (error <= options.target_error) break;
-    }
-    (void)norm;
-    if (!best.valid || best_error > options.target_error) {
-      throw NumericalError(fmt::format(
-          "state-space fit of K{}{} failed: best stable order reaches a relative error of {:.3g} (target {:.3g}); "
-          "raise state_space.max_order or the target, or use the convolution engine",
-          k + 2, j + 2, best.valid ? best_error : 1.0, options.target_error));
-    }
-    double damping_scale = 0.0;
-    double minimum = 0.0;
-    for (double omega : check_omegas) {
-      const double rebuilt = best.realisation.transfer(omega).real();
-      damping_scale = std::max(damping_scale, std::abs(rebuilt));
-      minimum = std::min(minimum, rebuilt);
-    }
-    best.realisation.minimum_damping = damping_scale > 0.0 ? minimum / damping_scale : 0.0;
-    entries_[kj] = best.realisation;
+    std::vector<double> values(kernels.samples());
+    for (std::size_t n = 0; n < values.size(); ++n) values[n] = kernels.sample(k, j, n);
+    entries_[kj] = realise_kernel(values, kernels.time_step(), options, fmt::format("K{}{}", k + 2, j + 2), check_omegas);
   }
 }
 

@@ -166,4 +166,48 @@ strip::Matrix6 StripMemory::model_added_mass(double omega) const { return respon
 
 strip::Matrix6 StripMemory::model_damping(double omega) const { return -response(omega).imag() / omega; }
 
+ShipStateSpace::ShipStateSpace(const StripMemory& memory, const StateSpaceOptions& options) : infinite_(memory.infinite()) {
+  options.validate();
+  // Entries below 1e-6 of the largest entry of their kernel family are left out (numerical zeros
+  // of couplings that vanish by symmetry).
+  for (int which = 0; which < 2; ++which) {
+    double largest = 0.0;
+    for (std::size_t n = 0; n < memory.samples(); ++n) {
+      const auto& kernel = which == 0 ? memory.velocity_kernel(n) : memory.displacement_kernel(n);
+      largest = std::max(largest, kernel.cwiseAbs().maxCoeff());
+    }
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j < 6; ++j) {
+        std::vector<double> values(memory.samples());
+        double entry_largest = 0.0;
+        for (std::size_t n = 0; n < values.size(); ++n) {
+          values[n] = which == 0 ? memory.velocity_kernel(n)(k, j) : memory.displacement_kernel(n)(k, j);
+          entry_largest = std::max(entry_largest, std::abs(values[n]));
+        }
+        if (!(entry_largest > 1e-6 * largest)) continue;
+        Entry e{k, j, which == 0,
+                realise_kernel(values, memory.time_step(), options, fmt::format("ship {}{}{}", which == 0 ? "K_v" : "K_d", k + 1, j + 1))};
+        total_order_ += e.realisation.order();
+        entries_.push_back(std::move(e));
+      }
+    }
+  }
+}
+
+strip::Matrix6c ShipStateSpace::response(double omega) const {
+  using complex = std::complex<double>;
+  const complex i_omega(0.0, omega);
+  strip::Matrix6c h = (omega * omega * infinite_.added_mass - infinite_.stiffness).cast<complex>() -
+                      i_omega * infinite_.damping.cast<complex>();
+  for (const auto& e : entries_) {
+    // C (i omega - A)^-1 B = int K e^{-i omega t} dt of the realisation.
+    h(e.row, e.column) -= (e.velocity ? i_omega : complex(1.0, 0.0)) * e.realisation.transfer(omega);
+  }
+  return h;
+}
+
+strip::Matrix6 ShipStateSpace::model_added_mass(double omega) const { return response(omega).real() / (omega * omega); }
+
+strip::Matrix6 ShipStateSpace::model_damping(double omega) const { return -response(omega).imag() / omega; }
+
 }  // namespace seastrip::memory

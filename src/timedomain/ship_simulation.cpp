@@ -182,6 +182,9 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     froude_krylov_.push_back(r.froude_krylov);
     wave_numbers_.push_back(r.wave_number);
   }
+  if (options_.engine == RadiationEngine::state_space) {
+    state_space_ = std::make_unique<memory::ShipStateSpace>(memory, options_.state_space);
+  }
   if (options_.force_model != ShipForceModel::linear) {
     wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
     std::vector<IncidentComponent> components;
@@ -330,9 +333,32 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     add(0, 0.5 * fraction * h, x, v);
     return f;
   };
-  const auto acceleration = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v) {
+  // State-space engine: the realisations' states z, their rates and their force -sum C z.
+  const int state_size = state_space_ ? state_space_->total_order() : 0;
+  const auto state_force = [&](const Eigen::VectorXd& z) {
+    Vector6 f = Vector6::Zero();
+    Eigen::Index offset = 0;
+    for (const auto& e : state_space_->entries()) {
+      const int r = e.realisation.order();
+      f(e.row) -= e.realisation.c.dot(z.segment(offset, r));
+      offset += r;
+    }
+    return f;
+  };
+  const auto state_rate = [&](const Vector6& x, const Vector6& v, const Eigen::VectorXd& z, Eigen::VectorXd& rate) {
+    Eigen::Index offset = 0;
+    for (const auto& e : state_space_->entries()) {
+      const int r = e.realisation.order();
+      const double u = e.velocity ? v(e.column) : x(e.column);
+      rate.segment(offset, r).noalias() = e.realisation.a * z.segment(offset, r);
+      rate.segment(offset, r) += e.realisation.b * u;
+      offset += r;
+    }
+  };
+  const auto acceleration = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v, const Eigen::VectorXd& z) {
     const double t = (static_cast<double>(n) + fraction) * h;
-    Vector6 rhs = wave_and_restoring(t, x) - damping * v - stiffness * x + memory_force(n, fraction, x, v);
+    const Vector6 radiation_memory = state_space_ ? state_force(z) : memory_force(n, fraction, x, v);
+    Vector6 rhs = wave_and_restoring(t, x) - damping * v - stiffness * x + radiation_memory;
     rhs(3) -= (options_.roll_linear_damping + options_.roll_quadratic_damping * std::abs(v(3))) * v(3);
     if (!surge) rhs(0) = 0.0;
     return Vector6(lu.solve(rhs));
@@ -391,12 +417,12 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     }
   };
   // Stage 1 of step n with the loads captured (the record of t_n gets them).
-  const auto first_stage = [&](std::size_t n, const Vector6& x, const Vector6& v) {
+  const auto first_stage = [&](std::size_t n, const Vector6& x, const Vector6& v, const Eigen::VectorXd& z) {
     const bool with_loads = loads_ && n % static_cast<std::size_t>(options_.record_every) == 0;
     want_load_sums = with_loads;
-    form_history_sums(n);
+    if (!state_space_ || with_loads) form_history_sums(n);
     capture_station_force = with_loads && wetted_hull_ ? &station_force : nullptr;
-    const Vector6 a = acceleration(n, 0.0, x, v);
+    const Vector6 a = acceleration(n, 0.0, x, v, z);
     capture_station_force = nullptr;
     if (with_loads) {
       compute_loads(n, x, v, a);
@@ -414,17 +440,36 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     out.motions.push_back(x);
   };
   Vector6 x = options_.initial_motions, v = Vector6::Zero();
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(state_size), z_stage = z;  // allocated once per run
+  std::array<Eigen::VectorXd, 4> z_rate{z, z, z, z};
   record(0, x);
   const std::size_t report = std::max<std::size_t>(1, steps / 100);
   for (std::size_t n = 0; n < steps; ++n) {
     // RK4 on (x, v); stages at t_n, t_n + h/2 (twice), t_n + h.
-    const Vector6 a1 = first_stage(n, x, v);
+    // (The state-space states z ride along; empty with the convolution engine.)
+    const Vector6 a1 = first_stage(n, x, v, z);
+    if (state_space_) {
+      state_rate(x, v, z, z_rate[0]);
+      z_stage = z + 0.5 * h * z_rate[0];
+    }
     const Vector6 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
-    const Vector6 a2 = acceleration(n, 0.5, x2, v2);
+    const Vector6 a2 = acceleration(n, 0.5, x2, v2, z_stage);
+    if (state_space_) {
+      state_rate(x2, v2, z_stage, z_rate[1]);
+      z_stage = z + 0.5 * h * z_rate[1];
+    }
     const Vector6 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
-    const Vector6 a3 = acceleration(n, 0.5, x3, v3);
+    const Vector6 a3 = acceleration(n, 0.5, x3, v3, z_stage);
+    if (state_space_) {
+      state_rate(x3, v3, z_stage, z_rate[2]);
+      z_stage = z + h * z_rate[2];
+    }
     const Vector6 x4 = x + h * v3, v4 = v + h * a3;
-    const Vector6 a4 = acceleration(n, 1.0, x4, v4);
+    const Vector6 a4 = acceleration(n, 1.0, x4, v4, z_stage);
+    if (state_space_) {
+      state_rate(x4, v4, z_stage, z_rate[3]);
+      z += h / 6.0 * (z_rate[0] + 2.0 * z_rate[1] + 2.0 * z_rate[2] + z_rate[3]);
+    }
     x += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
     v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
     if (std::abs(x(3)) > 0.5 * pi) {
@@ -441,7 +486,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     if ((n + 1) % static_cast<std::size_t>(options_.record_every) == 0) record(n + 1, x);
     if (progress && (n + 1) % report == 0) progress(static_cast<double>(n + 1) * h, options_.duration);
   }
-  if (loads_ && steps % static_cast<std::size_t>(options_.record_every) == 0) (void)first_stage(steps, x, v);
+  if (loads_ && steps % static_cast<std::size_t>(options_.record_every) == 0) (void)first_stage(steps, x, v, z);
   return out;
 }
 

@@ -346,3 +346,44 @@ TEST(ShipTimeDomain, VerticalLoadsEqualStripTheoryInTheLinearLimit) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
+  // Issue 6 deliverable 1 (both radiation engines): with K_v, K_d realised as state-space
+  // systems the time domain still gives the strip-theory heave and pitch at Fn 0.2 (2 %, 3 deg),
+  // and agrees with the convolution engine.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const double speed = 0.2 * std::sqrt(g * length);
+  const auto memory = wigley_memory(ship, speed, dt);
+  strip::ShipRollDampingModel none;
+  none.kind = strip::ShipRollDampingModel::Kind::none;
+  double worst = 0.0;
+  for (double ratio : {1.0, 1.25, 1.5}) {
+    const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
+    const auto fd = strip::solve_conditions(ship, {{speed, 180.0, omega}}, none, {})[0];
+    const double period = 2.0 * pi / fd.encounter_frequency;
+    timedomain::ShipSimulationOptions options;
+    options.time_step = dt;
+    options.ramp_time = 5.0 * period;
+    options.duration = 40.0 * period;
+    options.engine = timedomain::RadiationEngine::state_space;
+    const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options).run();
+    options.engine = timedomain::RadiationEngine::convolution;
+    const auto reference_series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options).run();
+    for (int mode : {2, 4}) {
+      const auto td = timedomain::first_harmonic(series, mode, fd.encounter_frequency, 10) / 0.01;
+      const auto convolution = timedomain::first_harmonic(reference_series, mode, fd.encounter_frequency, 10) / 0.01;
+      SCOPED_TRACE(::testing::Message() << "lambda/L " << ratio << " mode " << mode + 1 << " state space " << std::abs(td)
+                                        << " convolution " << std::abs(convolution) << " FD " << std::abs(fd.motions(mode)));
+      EXPECT_NEAR(std::abs(td) / std::abs(fd.motions(mode)), 1.0, 0.02);
+      EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(fd.motions(mode)), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
+      EXPECT_NEAR(std::abs(td - convolution) / std::abs(convolution), 0.0, 0.01);
+      worst = std::max(worst, std::abs(std::abs(td) / std::abs(fd.motions(mode)) - 1.0));
+    }
+  }
+  RecordProperty("worst_amplitude_error", std::to_string(worst));
+}
+
+}  // namespace

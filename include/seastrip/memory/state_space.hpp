@@ -11,6 +11,7 @@
 #include <array>
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "seastrip/memory/retardation.hpp"
 
@@ -36,6 +37,12 @@ struct KernelRealisation {
   /// Transfer function C (i omega - A)^-1 B: its real part rebuilds b(omega).
   [[nodiscard]] std::complex<double> transfer(double omega) const;
 };
+
+/// Realisation of one sampled kernel (values at n dt): the lowest order meeting the target with
+/// every pole stable; an all-zero kernel gives order 0. Throws NumericalError naming `name` and
+/// the best error reached. `check_omegas` fill `minimum_damping`.
+[[nodiscard]] KernelRealisation realise_kernel(const std::vector<double>& values, double dt, const StateSpaceOptions& options,
+                                               const std::string& name, const std::vector<double>& check_omegas = {});
 
 /// Realisations of all nine K_kj; throws NumericalError if an active entry cannot be fitted
 /// to the target with a stable system (names the entry and the best error reached).

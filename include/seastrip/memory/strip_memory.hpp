@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "seastrip/memory/retardation.hpp"
+#include "seastrip/memory/state_space.hpp"
 #include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 
@@ -90,6 +91,37 @@ class StripMemory {
   };
   std::vector<SectionMemory> sections_;
   double section_kk_damping_ = 0.0, section_kk_added_mass_ = 0.0;
+};
+
+/// The second radiation engine for ships: every active entry of K_v and K_d as a linear system
+/// x' = A x + B u, y = C x (memory::realise_kernel, Kung's Hankel-SVD realisation as for the 2D
+/// sections), driven by u = eta_j' (K_v) or eta_j (K_d); the memory force on mode k is -sum y.
+/// The cost per step is then independent of the memory window. The Lambda parts of the kernels
+/// decay slowly (like 1/t up to the window), so a fit may need a higher order or fail (the
+/// error names the entry; the convolution engine always works).
+class ShipStateSpace {
+ public:
+  /// Default fit target 1 % (relative L2 error of each kernel entry: the Lambda tails of the pitch
+  /// and yaw rows, cut at the memory window, cannot be fitted to the 2D kernels' 0.1 %), orders
+  /// up to 40; the resulting A, B are checked against strip theory in the validation tests.
+  explicit ShipStateSpace(const StripMemory& memory, const StateSpaceOptions& options = {0.01, 40});
+  struct Entry {
+    int row = 0, column = 0;
+    bool velocity = true;  ///< K_v (driven by eta') or K_d (by eta)
+    KernelRealisation realisation;
+  };
+  [[nodiscard]] const std::vector<Entry>& entries() const noexcept { return entries_; }
+  [[nodiscard]] int total_order() const noexcept { return total_order_; }
+  /// Added mass and damping of the time-domain model with this engine (compare with
+  /// StripMemory::model_added_mass / model_damping and strip theory).
+  [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
+  [[nodiscard]] strip::Matrix6 model_damping(double omega) const;
+
+ private:
+  [[nodiscard]] strip::Matrix6c response(double omega) const;
+  strip::InfiniteFrequencyTerms infinite_;
+  std::vector<Entry> entries_;
+  int total_order_ = 0;
 };
 
 }  // namespace seastrip::memory

@@ -41,6 +41,11 @@ enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostati
 
 struct ShipSimulationOptions {
   ShipForceModel force_model = ShipForceModel::linear;
+  /// Radiation memory: the convolution over the stored history (cost per step grows with the
+  /// window) or the state-space realisation of K_v, K_d (memory::ShipStateSpace; cost per step
+  /// independent of the window; the vertical loads' memory stays a convolution).
+  RadiationEngine engine = RadiationEngine::convolution;
+  memory::StateSpaceOptions state_space{0.01, 40};
   double time_step = 0.0;   ///< [s]; must be twice the memory's kernel step
   double duration = 0.0;    ///< [s]
   double ramp_time = 0.0;   ///< raised-cosine ramp of the excitation [s]
@@ -137,6 +142,7 @@ class ShipSimulator {
   std::vector<double> wave_numbers_;
   ShipSimulationOptions options_;
   std::unique_ptr<ShipWettedHull> wetted_hull_;
+  std::unique_ptr<memory::ShipStateSpace> state_space_;
   const strip::VerticalLoadModel* loads_ = nullptr;
   memory::LoadRadiation load_radiation_;
   /// [component][cut]: complex shear and moment of the linear wave forces per unit amplitude.

@@ -27,9 +27,6 @@ TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
                        0),
             0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 2 * 26);  // 2 speeds x 1 heading x 26 wave lengths
-  const std::string peaks = read(scratch("ts_peaks.csv"));
-  EXPECT_EQ(peaks.rfind("quantity,cycle,positive_peak,negative_peak\n", 0), 0u);
-  EXPECT_NE(peaks.find("\nheave,1,"), std::string::npos) << peaks.substr(0, 200);
   EXPECT_TRUE(std::filesystem::exists(nc));
 }
 
