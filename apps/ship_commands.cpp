@@ -420,23 +420,10 @@ int run_simulate(const ShipArguments& args) {
     fmt::print("\nsimulate    {}\n            sections' Kramers-Kronig error b {:.2f} %, a {:.2f} %\n", description,
                100.0 * memory.section_kramers_kronig_damping(), 100.0 * memory.section_kramers_kronig_added_mass());
   }
-  // Radiation engine: state space when its fit meets the target ("auto" falls back, saying why).
-  std::optional<timedomain::ShipSimulator> simulator;
-  options.engine = sim.engine == "convolution" ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
-  try {
-    simulator.emplace(ship, memory, waves, options, loads ? &*loads : nullptr);
-  } catch (const NumericalError& error) {
-    if (sim.engine != "auto") throw;
-    fmt::print(stderr, "note: {}; using the convolution engine\n", error.what());
-    options.engine = timedomain::RadiationEngine::convolution;
-    simulator.emplace(ship, memory, waves, options, loads ? &*loads : nullptr);
-  }
-  if (!args.quiet) {
-    fmt::print("            radiation engine: {}\n",
-               options.engine == timedomain::RadiationEngine::state_space ? "state space" : "convolution");
-  }
+  options.engine = sim.engine == "state-space" ? timedomain::RadiationEngine::state_space : timedomain::RadiationEngine::convolution;
+  const timedomain::ShipSimulator simulator(ship, memory, waves, options, loads ? &*loads : nullptr);
   io::ShipSimulationRun run;
-  run.series = simulator->run([&](double t, double total) {
+  run.series = simulator.run([&](double t, double total) {
     if (show) fmt::print(stderr, "\rsimulate: t = {:8.1f} / {:g} s", t, total);
   });
   if (show) fmt::print(stderr, "\n");

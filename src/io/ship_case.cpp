@@ -348,8 +348,8 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
                    "must be \"linear\", \"nonlinear-hydrostatics\" or \"nonlinear-hydrostatics+fk\"");
     }
     m.engine = reader.string(*sim, prefix, "engine").value_or(m.engine);
-    if (m.engine != "auto" && m.engine != "state-space" && m.engine != "convolution") {
-      reader.issue(sim->get("engine"), prefix + "engine", m.engine, "must be \"auto\", \"state-space\" or \"convolution\"");
+    if (m.engine != "state-space" && m.engine != "convolution") {
+      reader.issue(sim->get("engine"), prefix + "engine", m.engine, "must be \"convolution\" or \"state-space\"");
     }
     if (auto v = reader.number(*sim, prefix, "duration")) m.duration = *v;
     if (!(m.duration > 0.0)) reader.issue(sim->get("duration"), prefix + "duration", fmt::format("{}", m.duration), "the duration [s] must be > 0");

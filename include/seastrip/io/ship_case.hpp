@@ -111,9 +111,8 @@ struct ShipCase {
     bool present = false;
     std::optional<double> speed;         ///< [m/s] (from speed or froude_number)
     std::string force_model = "nonlinear-hydrostatics+fk";  ///< "linear", "nonlinear-hydrostatics"
-    /// "auto" (state space if every kernel entry fits, else convolution, said on screen),
-    /// "state-space" or "convolution".
-    std::string engine = "auto";
+    /// "convolution" or "state-space" (faster; heave and pitch validated, see docs/user-guide.md).
+    std::string engine = "convolution";
     double duration = 0.0;               ///< [s], required
     double time_step = 0.0;              ///< [s]; 0 = T_e/100 (regular) or T_p,e/60 (irregular)
     std::optional<double> ramp_time;     ///< [s]; default 3 encounter periods (regular) or 5 T_p

@@ -98,7 +98,10 @@ class StripMemory {
 /// sections), driven by u = eta_j' (K_v) or eta_j (K_d); the memory force on mode k is -sum y.
 /// The cost per step is then independent of the memory window. The Lambda parts of the kernels
 /// decay slowly (like 1/t up to the window), so a fit may need a higher order or fail (the
-/// error names the entry; the convolution engine always works).
+/// error names the entry; the convolution engine always works). A 1 % L2 fit of K is accurate
+/// where the damping is large (heave, pitch: TD = FD 0.25 %) but not relative to the tiny wave
+/// damping of roll and sway at low frequency (S-175: B44 +19 % at omega_roll), which parametric
+/// roll depends on: compare model_damping with StripMemory's before trusting roll results.
 class ShipStateSpace {
  public:
   /// Default fit target 1 % (relative L2 error of each kernel entry: the Lambda tails of the pitch
