@@ -104,6 +104,7 @@ void BM_S175Irregular(benchmark::State& state) {
   const timedomain::ShipSimulator simulator(*d.ship, *d.memory, waves, options);
   for (auto _ : state) benchmark::DoNotOptimize(simulator.run());
   state.counters["components"] = count;
+  state.counters["steps"] = steps;
   state.counters["simulated_s_per_s"] = benchmark::Counter(options.duration, benchmark::Counter::kIsIterationInvariantRate);
 }
 // Args: 0 linear / 1 non-linear tabulated / 2 non-linear 7 components; engine as above.
