@@ -341,7 +341,7 @@ int run_simulate(const ShipArguments& args) {
   // Waves and the representative encounter frequency (time step, ramp, roll-damping fit).
   std::vector<timedomain::ShipWave> waves;
   double omega_fit = 0.0;
-  double exposure = 3.0 * 3600.0;
+  double exposure = 0.0;  // regular waves: no extreme-value estimate (extremes = largest peaks)
   std::string wave_description;
   if (sim.wave == "regular") {
     const double omega = sim.wave_omega ? *sim.wave_omega : std::sqrt(g * 2.0 * pi / (*sim.wave_length_ratio * length));

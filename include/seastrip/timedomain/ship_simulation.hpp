@@ -95,7 +95,8 @@ struct ShipTimeSeries {
 /// irregular seas: also the significant values (mean of the highest third) and the most probable
 /// largest peak in `exposure` seconds from a Rayleigh fit of each side's peaks,
 /// sigma^2 = mean(peak^2) / 2, x_max = sigma sqrt(2 ln(exposure / T_z)) (so sagging and hogging,
-/// or crest and trough, get their own extremes).
+/// or crest and trough, get their own extremes); with exposure <= T_z the extremes are the
+/// largest peaks of the record.
 struct PeakStatistics {
   double mean = 0.0;
   double positive_mean = 0.0, negative_mean = 0.0;
