@@ -1,14 +1,17 @@
 #pragma once
 /// \file
-/// Time-domain strip theory of a ship advancing at constant speed (issue 6, linear part): the
-/// Cummins equations with the sectional radiation memory of memory/strip_memory.hpp,
+/// Time-domain strip theory of a ship advancing at constant speed (docs/theory/strip-theory.md
+/// sections 9-10): the Cummins equations with the sectional radiation memory of
+/// memory/strip_memory.hpp,
 ///
 ///   (M + A_inf) eta'' + B_inf(U) eta' + (C + C'(U)) eta + int K_v eta' + int K_d eta = F_exc(t),
 ///
 /// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
 /// each regular wave component, in the frame moving with the ship (encounter frequency exact).
 /// Integrated by RK4; the memory integrals by the trapezoidal rule over the stored history plus
-/// the current stage (kernels sampled at half the time step).
+/// the current stage (kernels sampled at half the time step), or by the state-space realisation
+/// of the kernels (memory::ShipStateSpace) integrated with the motions. Optionally the vertical
+/// shear force and bending moment at cuts (strip/loads.hpp) are recorded.
 ///
 /// Force models (`ShipForceModel`): `linear` (C eta and the linear excitation);
 /// `nonlinear_hydrostatics` (C eta replaced by buoyancy minus weight over the exact wetted hull,
