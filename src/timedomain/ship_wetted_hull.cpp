@@ -131,11 +131,13 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   const bool tabulated = froude_krylov && tables_.matches(components);
   const std::size_t count = components.size(), nodes = tables_.nodes;
   thread_local std::vector<std::complex<double>> time_factor;
-  thread_local std::vector<double> station_amplitude, coefficients;
+  thread_local std::vector<double> station_amplitude, coefficients, first_integral, second_integral;
   if (tabulated) {
     time_factor.resize(count);
     station_amplitude.resize(count);
     coefficients.resize(nodes);
+    first_integral.resize(nodes + 1);
+    second_integral.resize(nodes + 2);
     for (std::size_t j = 0; j < count; ++j) {
       const auto& w = components[j];
       time_factor[j] = std::polar(rho_g * w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
@@ -164,9 +166,12 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         for (std::size_t j = 0; j < count; ++j) sum += station_amplitude[j] * decay_coefficients[n * count + j];
         coefficients[n] = sum;
       }
+      chebyshev_antiderivative(coefficients.data(), nodes, first_integral.data());
+      chebyshev_antiderivative(first_integral.data(), nodes + 1, second_integral.data());
       const FreeSurfaceLine surface{y0, level / rho_g, y1, level / rho_g};
       f = st.section.forces(motion, surface, water_density_, gravity_,
-                            PressureProfile{tables_.z_low[si], tables_.z_high[si], coefficients.data(), nodes});
+                            PressureProfile{tables_.z_low[si], tables_.z_high[si], coefficients.data(), nodes,
+                                            first_integral.data(), second_integral.data()});
       done = !f.outside_profile;
     }
     for (std::size_t c = 0; c < components.size() && !done; ++c) {

@@ -49,6 +49,17 @@ std::pair<double, double> exponential_piece_integrals(std::complex<double> beta_
 
 }  // namespace
 
+void chebyshev_antiderivative(const double* c, std::size_t count, double* out) {
+  for (std::size_t k = 0; k <= count; ++k) out[k] = 0.0;
+  if (count == 0) return;
+  out[1] += c[0];
+  if (count > 1) out[2] += 0.25 * c[1];
+  for (std::size_t n = 2; n < count; ++n) {
+    out[n + 1] += c[n] / (2.0 * static_cast<double>(n + 1));
+    out[n - 1] -= c[n] / (2.0 * static_cast<double>(n - 1));
+  }
+}
+
 WettedSection::WettedSection(const geometry::Section& section, Point2 centre_of_gravity, double freeboard,
                              int panel_count)
     : centre_of_gravity_(centre_of_gravity) {
@@ -172,6 +183,9 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   };
   bool have_pressure_point = false;
   Point2 pressure_point{};  // the point whose values are in values_end
+  bool have_profile_point = false;
+  Point2 profile_point{};                      // the point whose antiderivatives are in profile_values
+  std::pair<double, double> profile_values{};  // (Q, R) there
   // Streaming Sutherland-Hodgman clip of the closed contour by z < surface, for the area.
   bool have_first = false;
   Point2 first{};
@@ -255,15 +269,34 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
         }
         if (profile != nullptr) {
           if (std::min(p.z, q.z) < profile->z_low || std::max(p.z, q.z) > profile->z_high) result.outside_profile = true;
-          // 5-point Gauss-Legendre on s in [0, 1]: exact for the profile to degree 9 along the piece.
-          constexpr double nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
-          constexpr double weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
-                                         0.1184634425280945};
           double mean = 0.0, first_moment = 0.0;
-          for (int g_point = 0; g_point < 5; ++g_point) {
-            const double pressure = (*profile)(p.z + nodes[g_point] * (q.z - p.z));
-            mean += weights[g_point] * pressure;
-            first_moment += weights[g_point] * nodes[g_point] * pressure;
+          const double rise = q.z - p.z;
+          if (profile->second_integral != nullptr && std::abs(rise) > 0.01 * (profile->z_high - profile->z_low)) {
+            // Exact for the profile: mean = (Q_q - Q_p) / dz, first = (Q_q - (R_q - R_p) / dz) / dz with
+            // Q, R its first and second antiderivatives in z (values shared with the previous piece).
+            const double half = 0.5 * (profile->z_high - profile->z_low);
+            const auto antiderivatives = [&](double z) {
+              const auto [q_value, r_value] = PressureProfile::series_pair(
+                  profile->first_integral, profile->count + 1, profile->second_integral, profile->count + 2, profile->to_u(z));
+              return std::pair<double, double>{half * q_value, half * half * r_value};
+            };
+            if (!(have_profile_point && profile_point.y == p.y && profile_point.z == p.z)) profile_values = antiderivatives(p.z);
+            const auto at_q = antiderivatives(q.z);
+            mean = (at_q.first - profile_values.first) / rise;
+            first_moment = (at_q.first - (at_q.second - profile_values.second) / rise) / rise;
+            profile_values = at_q;
+            profile_point = q;
+            have_profile_point = true;
+          } else {
+            // Nearly level pieces: 5-point Gauss-Legendre on s in [0, 1] (exact to degree 9).
+            constexpr double nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
+            constexpr double weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
+                                           0.1184634425280945};
+            for (int g_point = 0; g_point < 5; ++g_point) {
+              const double pressure = (*profile)(p.z + nodes[g_point] * rise);
+              mean += weights[g_point] * pressure;
+              first_moment += weights[g_point] * nodes[g_point] * pressure;
+            }
           }
           const double arm_p = arm(p), arm_q = arm(q);
           result.froude_krylov(0) -= mean * ny * length;

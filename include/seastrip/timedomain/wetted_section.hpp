@@ -12,6 +12,7 @@
 /// complex exponential per wave component per wet vertex.
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "seastrip/core/point2.hpp"
@@ -40,19 +41,48 @@ struct PressureComponent {
 /// a Chebyshev series valid for z_low <= z <= z_high [N/m^2] (see ShipWettedHull).
 struct PressureProfile {
   double z_low = 0.0, z_high = 0.0;
-  const double* coefficients = nullptr;
+  const double* coefficients = nullptr;  ///< c_0 .. c_{count-1}
   std::size_t count = 0;
-  [[nodiscard]] double operator()(double z) const {
-    const double u = (2.0 * z - z_low - z_high) / (z_high - z_low);
-    double b1 = 0.0, b2 = 0.0;  // Clenshaw
-    for (std::size_t n = count; n-- > 1;) {
-      const double b0 = 2.0 * u * b1 - b2 + coefficients[n];
+  /// Optional: the Chebyshev coefficients (in u) of the first and second antiderivatives in u
+  /// (count + 1 and count + 2 of them, see chebyshev_antiderivative); with them the pieces are
+  /// integrated exactly from antiderivative values at their ends.
+  const double* first_integral = nullptr;
+  const double* second_integral = nullptr;
+  [[nodiscard]] double to_u(double z) const { return (2.0 * z - z_low - z_high) / (z_high - z_low); }
+  [[nodiscard]] double operator()(double z) const { return series(coefficients, count, to_u(z)); }
+  /// sum_n a_n T_n(u) and sum_n b_n T_n(u) (n_a <= n_b terms) by two interleaved Clenshaw
+  /// recurrences (independent chains: twice the speed of two calls, which are latency-bound).
+  static std::pair<double, double> series_pair(const double* a, std::size_t n_a, const double* b, std::size_t n_b, double u) {
+    double a1 = 0.0, a2 = 0.0, b1 = 0.0, b2 = 0.0;
+    const double two_u = 2.0 * u;
+    for (std::size_t n = n_b; n-- > 1;) {
+      const double b0 = two_u * b1 - b2 + b[n];
+      b2 = b1;
+      b1 = b0;
+      if (n < n_a) {
+        const double a0 = two_u * a1 - a2 + a[n];
+        a2 = a1;
+        a1 = a0;
+      }
+    }
+    return {u * a1 - a2 + a[0], u * b1 - b2 + b[0]};
+  }
+  /// sum_n a_n T_n(u) by Clenshaw's recurrence.
+  static double series(const double* a, std::size_t n_terms, double u) {
+    double b1 = 0.0, b2 = 0.0;
+    for (std::size_t n = n_terms; n-- > 1;) {
+      const double b0 = 2.0 * u * b1 - b2 + a[n];
       b2 = b1;
       b1 = b0;
     }
-    return u * b1 - b2 + coefficients[0];
+    return u * b1 - b2 + a[0];
   }
 };
+
+/// Coefficients (count + 1) of an antiderivative in u of sum_{n < count} c_n T_n(u):
+/// int T_0 = T_1, int T_1 = T_2 / 4, int T_n = T_{n+1} / (2 (n+1)) - T_{n-1} / (2 (n-1)); the
+/// constant is arbitrary (it cancels in the piece integrals).
+void chebyshev_antiderivative(const double* c, std::size_t count, double* out);
 
 struct SectionForces {
   Eigen::Vector3d hydrostatic = Eigen::Vector3d::Zero();   ///< sway, heave force [N/m], roll moment [N m/m]
@@ -82,9 +112,10 @@ class WettedSection {
   [[nodiscard]] SectionForces forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface,
                                      double water_density, double gravity,
                                      const std::vector<PressureComponent>& components = {}) const;
-  /// The same with the Froude-Krylov pressure given as a depth profile (5-point Gauss-Legendre
-  /// on each wet piece; used for many components travelling along x, where it replaces one
-  /// exponential per component and vertex by a short polynomial).
+  /// The same with the Froude-Krylov pressure given as a depth profile (each wet piece integrated
+  /// from the profile's antiderivatives when given, else by 5-point Gauss-Legendre; used for many
+  /// components travelling along x, where it replaces one exponential per component and vertex
+  /// by a short Chebyshev series).
   [[nodiscard]] SectionForces forces(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface,
                                      double water_density, double gravity, const PressureProfile& profile) const;
 
