@@ -18,6 +18,15 @@ namespace {
 
 using namespace seastrip;
 
+// Amplitude ratio within `amplitude_tolerance` of 1 and phase within `phase_tolerance_deg` of
+// `reference`; returns |ratio - 1| for the worst-case report.
+double expect_matches(std::complex<double> td, std::complex<double> reference, double amplitude_tolerance,
+                      double phase_tolerance_deg) {
+  EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, amplitude_tolerance);
+  EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi, 0.0, phase_tolerance_deg);
+  return std::abs(std::abs(td) / std::abs(reference) - 1.0);
+}
+
 // The sectional memory used by the Wigley tests: kernels at half the time step, 120 BEM
 // frequencies per section, a 15 s window (25 sqrt(L/g)).
 memory::StripMemory wigley_memory(const strip::ShipModel& ship, double speed, double dt) {
@@ -92,9 +101,7 @@ TEST(ShipTimeDomain, EqualsStripTheoryInObliqueSeasAtZeroSpeed) {
       const auto reference = fd.motions(mode);
       SCOPED_TRACE(::testing::Message() << "lambda/L " << ratio << " mode " << mode + 1 << " TD " << std::abs(td) << " FD "
                                         << std::abs(reference));
-      EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, 0.03);
-      EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
-      worst = std::max(worst, std::abs(std::abs(td) / std::abs(reference) - 1.0));
+      worst = std::max(worst, expect_matches(td, reference, 0.03, 3.0));
     }
   }
   RecordProperty("worst_amplitude_error", std::to_string(worst));
@@ -335,9 +342,7 @@ TEST(ShipTimeDomain, VerticalLoadsEqualStripTheoryInTheLinearLimit) {
           const auto reference = which == 0 ? fd.shear[c] : fd.moment[c];
           SCOPED_TRACE(::testing::Message() << "Fn " << froude << " lambda/L " << ratio << (which == 0 ? " shear " : " moment ")
                                             << c << " TD " << std::abs(td) << " FD " << std::abs(reference));
-          EXPECT_NEAR(std::abs(td) / std::abs(reference), 1.0, 0.03);
-          EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(reference), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
-          worst = std::max(worst, std::abs(std::abs(td) / std::abs(reference) - 1.0));
+          worst = std::max(worst, expect_matches(td, reference, 0.03, 3.0));
         }
       }
     }
@@ -377,10 +382,8 @@ TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
       const auto convolution = timedomain::first_harmonic(reference_series, mode, fd.encounter_frequency, 10) / 0.01;
       SCOPED_TRACE(::testing::Message() << "lambda/L " << ratio << " mode " << mode + 1 << " state space " << std::abs(td)
                                         << " convolution " << std::abs(convolution) << " FD " << std::abs(fd.motions(mode)));
-      EXPECT_NEAR(std::abs(td) / std::abs(fd.motions(mode)), 1.0, 0.02);
-      EXPECT_NEAR(std::remainder(std::arg(td) - std::arg(fd.motions(mode)), 2.0 * pi) * 180.0 / pi, 0.0, 3.0);
+      worst = std::max(worst, expect_matches(td, fd.motions(mode), 0.02, 3.0));
       EXPECT_NEAR(std::abs(td - convolution) / std::abs(convolution), 0.0, 0.01);
-      worst = std::max(worst, std::abs(std::abs(td) / std::abs(fd.motions(mode)) - 1.0));
     }
   }
   RecordProperty("worst_amplitude_error", std::to_string(worst));
