@@ -421,6 +421,7 @@ int run_simulate(const ShipArguments& args) {
                100.0 * memory.section_kramers_kronig_damping(), 100.0 * memory.section_kramers_kronig_added_mass());
   }
   options.engine = sim.engine == "state-space" ? timedomain::RadiationEngine::state_space : timedomain::RadiationEngine::convolution;
+  options.diffraction_elevation = sim.diffraction_elevation;
   const timedomain::ShipSimulator simulator(ship, memory, waves, options, loads ? &*loads : nullptr);
   io::ShipSimulationRun run;
   run.series = simulator.run([&](double t, double total) {

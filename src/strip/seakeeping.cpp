@@ -96,8 +96,15 @@ GlobalCoefficients strip_coefficients(const ShipModel& ship, const std::vector<b
   return result;
 }
 
+double station_side_offset(const ShipModel& ship, std::size_t hull_index) {
+  double half_width = 0.0;
+  for (const auto& p : ship.hull().closed_contour(hull_index)) half_width = std::max(half_width, std::abs(p.y));
+  return 1.2 * half_width;
+}
+
 std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-                                                   const std::function<void(std::size_t, std::size_t)>& progress) {
+                                                   const std::function<void(std::size_t, std::size_t)>& progress,
+                                                   bool side_elevations) {
   const auto& options = ship.options();
   const double g = options.gravity;
   const double rho = options.water_density;
@@ -187,6 +194,13 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   std::vector<std::vector<bem2d::ComplexVector3>> sectional_fk(n_conditions, std::vector<bem2d::ComplexVector3>(n_stations, bem2d::ComplexVector3::Zero()));
   auto sectional_direct = sectional_fk;
   auto sectional_haskind = sectional_fk;
+  // [condition][station]: diffracted elevation at the two sides (side_elevations only).
+  std::vector<std::vector<std::array<complex, 2>>> sectional_side(
+      side_elevations ? n_conditions : 0, std::vector<std::array<complex, 2>>(n_stations, {complex(0.0), complex(0.0)}));
+  std::vector<double> side_offset(n_stations, 0.0);
+  if (side_elevations) {
+    for (std::size_t s = 0; s < n_stations; ++s) side_offset[s] = station_side_offset(ship, stations[s].hull_index);
+  }
   // First physics warning of the 2D solver (panel size vs wavelength, ...) per station and node.
   std::vector<std::vector<std::string>> node_warnings(n_stations, std::vector<std::string>(nodes.size()));
   std::size_t done = 0;
@@ -199,6 +213,7 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         request.headings_deg.push_back(heading_eff[nc.condition]);
         request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
       }
+      if (side_elevations) request.elevation_points_y = {-side_offset[s], side_offset[s]};
       const auto solved = stations[s].solver->solve(request);
       node_added_mass[j][s] = solved.added_mass;
       node_damping[j][s] = solved.damping;
@@ -210,6 +225,9 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
         sectional_direct[c][s] += w * solved.excitation[q].diffraction;
         sectional_haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
+        if (side_elevations) {
+          for (int side = 0; side < 2; ++side) sectional_side[c][s][side] += w * solved.excitation[q].diffracted_elevation[side];
+        }
       }
     }
 #pragma omp critical(strip_progress)
@@ -262,6 +280,9 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
       direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
       haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
       r.section_froude_krylov.push_back(phase * f_fk);
+      if (side_elevations && !overtaking) {
+        r.section_side_diffracted_elevation.push_back({phase * sectional_side[c][s][0], phase * sectional_side[c][s][1]});
+      }
       r.section_diffraction.push_back(phase * (options.excitation == StripOptions::Excitation::haskind ? f_haskind : f_direct));
       direct_sum += st.weight * phase * f_direct;
       haskind_sum += st.weight * phase * f_haskind;

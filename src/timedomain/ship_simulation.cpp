@@ -174,7 +174,11 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
   }
   std::vector<strip::WaveCondition> conditions;
   for (const auto& w : waves_) conditions.push_back({memory.speed(), w.heading_deg, w.omega});
-  const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions);
+  if (options_.diffraction_elevation && options_.force_model == ShipForceModel::linear) {
+    throw InputError({{"ship simulation", 0, "diffraction_elevation", "true",
+                       "applies to the non-linear force models only (the linear model has no wetted surface)"}});
+  }
+  const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, options_.diffraction_elevation);
   for (const auto& r : hydrodynamics) {
     if (!r.valid) throw InputError({{"ship simulation", 0, "waves", "", r.message}});
     encounter_.push_back(r.encounter_frequency);
@@ -195,6 +199,22 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     // Many long-crested components: tabulated depth profiles (ShipWettedHull::prepare_waves); a
     // few: every vertex exactly, which is then cheaper.
     if (components.size() >= 8) wetted_hull_->prepare_waves(components);
+    if (options_.diffraction_elevation) {
+      std::vector<std::vector<std::array<std::complex<double>, 2>>> side(waves_.size());
+      for (std::size_t c = 0; c < hydrodynamics.size(); ++c) {
+        const auto& r = hydrodynamics[c];
+        if (r.section_side_diffracted_elevation.size() != ship.stations().size()) {
+          throw InputError({{"ship simulation", 0, "diffraction_elevation", "true",
+                             fmt::format("wave component {} (omega {:.4g} rad/s, heading {:g} deg) overtakes the ship "
+                                         "(omega_e = {:.4g} rad/s): the diffracted elevation is only available for "
+                                         "omega_e > 0",
+                                         c + 1, waves_[c].omega, waves_[c].heading_deg, r.encounter_frequency)}});
+        }
+        side[c].assign(ship.hull().stations().size(), {std::complex<double>(0.0), std::complex<double>(0.0)});
+        for (std::size_t s = 0; s < ship.stations().size(); ++s) side[c][ship.stations()[s].hull_index] = r.section_side_diffracted_elevation[s];
+      }
+      wetted_hull_->set_side_diffraction(side);
+    }
   }
   if (loads_) {
     load_radiation_ = memory.vertical_load_radiation(*loads_);

@@ -34,6 +34,18 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
   }
 }
 
+void ShipWettedHull::set_side_diffraction(const std::vector<std::vector<std::array<std::complex<double>, 2>>>& per_component) {
+  side_components_ = per_component.size();
+  side_diffraction_.assign(side_components_ * stations_.size() * 2, 0.0);
+  for (std::size_t j = 0; j < side_components_; ++j) {
+    for (std::size_t si = 0; si < stations_.size(); ++si) {
+      const std::size_t h = stations_[si].hull_index;
+      if (h >= per_component[j].size()) continue;
+      for (int side = 0; side < 2; ++side) side_diffraction_[(j * stations_.size() + si) * 2 + side] = per_component[j][h][side];
+    }
+  }
+}
+
 bool ShipWettedHull::WaveTables::matches(const std::vector<IncidentComponent>& components) const {
   if (nodes == 0 || components.size() != wave_numbers.size()) return false;
   for (std::size_t j = 0; j < components.size(); ++j) {
@@ -168,7 +180,15 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
       }
       chebyshev_antiderivative(coefficients.data(), nodes, first_integral.data());
       chebyshev_antiderivative(first_integral.data(), nodes + 1, second_integral.data());
-      const FreeSurfaceLine surface{y0, level / rho_g, y1, level / rho_g};
+      double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
+      if (side_components_ == count) {
+        for (std::size_t j = 0; j < count; ++j) {
+          const std::complex<double>* d = &side_diffraction_[(j * stations_.size() + si) * 2];
+          side0 += (d[0] * time_factor[j]).real();
+          side1 += (d[1] * time_factor[j]).real();
+        }
+      }
+      const FreeSurfaceLine surface{y0, (level + side0) / rho_g, y1, (level + side1) / rho_g};
       f = st.section.forces(motion, surface, water_density_, gravity_,
                             PressureProfile{tables_.z_low[si], tables_.z_high[si], coefficients.data(), nodes,
                                             first_integral.data(), second_integral.data()});
@@ -186,6 +206,15 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
       }
       pressure[c] = {w.amplitude, w.wave_number, phase, w.sin_heading};
+    }
+    if (!done && side_components_ == components.size()) {
+      for (std::size_t c = 0; c < components.size(); ++c) {
+        const auto& w = components[c];
+        const std::complex<double> incident = std::polar(w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
+        const std::complex<double>* d = &side_diffraction_[(c * stations_.size() + si) * 2];
+        z0 += (d[0] * incident).real();
+        z1 += (d[1] * incident).real();
+      }
     }
     if (!done) {
       if (froude_krylov && !components.empty()) ++out.exact_stations;

@@ -114,7 +114,8 @@ namespace {
 TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanishes) {
   // Issue 6: the non-linear hydrostatics + Froude-Krylov model tends to the linear one as the wave
   // amplitude -> 0 (three amplitudes; Wigley III, Fn 0.2, lambda/L 1.25 near the heave peak), for
-  // heave, pitch and the midship vertical bending moment.
+  // heave, pitch and the midship vertical bending moment; also with the diffracted elevation in
+  // the clipping.
   const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double g = 9.81, length = 3.0, dt = 0.01;
   const double speed = 0.2 * std::sqrt(g * length);
@@ -123,9 +124,10 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
   const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
   const double omega_e = strip::encounter_frequency(omega, speed, 180.0, g);
   const double period = 2.0 * pi / omega_e;
-  const auto transfer = [&](timedomain::ShipForceModel model, double amplitude) {
+  const auto transfer = [&](timedomain::ShipForceModel model, double amplitude, bool diffraction_elevation = false) {
     timedomain::ShipSimulationOptions options;
     options.force_model = model;
+    options.diffraction_elevation = diffraction_elevation;
     options.time_step = dt;
     options.ramp_time = 5.0 * period;
     options.duration = 35.0 * period;
@@ -147,6 +149,12 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
   }
   EXPECT_LT(differences[2], differences[0]);
   EXPECT_LT(differences[2], 0.01);
+  // Clipping by the incident + diffracted elevation changes the forces at second order only.
+  const auto with_diffraction = transfer(timedomain::ShipForceModel::nonlinear_hydrostatics_fk, 0.002, true);
+  double worst = 0.0;
+  for (int m = 0; m < 3; ++m) worst = std::max(worst, std::abs(with_diffraction[m] - linear[m]) / std::abs(linear[m]));
+  RecordProperty("difference_with_diffraction_elevation_at_0.002", std::to_string(worst));
+  EXPECT_LT(worst, 0.01);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 /// are relative to e^{i omega_e t} with the signed omega_e, so x(t) = |X| cos(omega_e t + arg X)
 /// still holds. Derivation and equations: docs/theory/strip-theory.md.
 
+#include <array>
+#include <complex>
 #include <functional>
 #include <string>
 #include <vector>
@@ -72,6 +74,11 @@ struct ConditionResult {
   /// (sway, heave [N/m], roll [N m/m]); for the wave loads (strip/loads.hpp).
   std::vector<bem2d::Matrix3> section_added_mass, section_damping;
   std::vector<bem2d::ComplexVector3> section_froude_krylov, section_diffraction;
+  /// With compute_hydrodynamics(..., side_elevations = true) and omega_e > 0: per immersed station
+  /// the diffracted wave elevation per unit incident amplitude at y = -/+ station_side_offset
+  /// (starboard, port), with the incident phase at the station (the 2D zero-speed elevation
+  /// -(i omega_e / g) phi_D of the section's diffraction problem); empty otherwise.
+  std::vector<std::array<std::complex<double>, 2>> section_side_diffracted_elevation;
 };
 
 /// What to add to the equations besides the hydrodynamics (all about O, 6x6).
@@ -91,9 +98,15 @@ struct ExternalTerms {
 
 /// The hydrodynamic part of solve_conditions: encounter frequencies, A, B and the exciting
 /// forces of every condition (motions left zero). The expensive part (2D sections).
+/// With `side_elevations` each valid condition with omega_e > 0 also gets the diffracted wave
+/// elevation beside every immersed station (ConditionResult::section_side_diffracted_elevation).
 [[nodiscard]] std::vector<ConditionResult> compute_hydrodynamics(
     const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {}, bool side_elevations = false);
+
+/// y [m] of the free-surface points beside a station where the time domain places its straight
+/// free surface: 1.2 times the largest half-breadth of the hull station up to its deck.
+[[nodiscard]] double station_side_offset(const ShipModel& ship, std::size_t hull_index);
 
 /// The equations of motion of every valid condition of `results` (from compute_hydrodynamics),
 /// with the roll damping linearised as `linearisation` says. Cheap; may be called repeatedly.

@@ -49,6 +49,10 @@ struct ShipSimulationOptions {
   /// independent of the window; the vertical loads' memory stays a convolution).
   RadiationEngine engine = RadiationEngine::convolution;
   memory::StateSpaceOptions state_space{0.01, 40};
+  /// Non-linear models: clip the stations by the incident plus the linear diffracted wave
+  /// elevation beside them (ShipWettedHull::set_side_diffraction) instead of the incident wave
+  /// alone. Needs omega_e > 0 for every component (head to beam seas, or waves not overtaking).
+  bool diffraction_elevation = false;
   double time_step = 0.0;   ///< [s]; must be twice the memory's kernel step
   double duration = 0.0;    ///< [s]
   double ramp_time = 0.0;   ///< raised-cosine ramp of the excitation [s]

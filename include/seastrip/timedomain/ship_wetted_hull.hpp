@@ -16,6 +16,7 @@
 /// centroid above O (the fore-aft shift of buoyancy of a pitched hull, the V z_B of C55),
 /// F6 = sum x f_y.
 
+#include <array>
 #include <complex>
 #include <vector>
 
@@ -60,6 +61,15 @@ class ShipWettedHull {
   /// evaluation. Without it (or for oblique components) every vertex is evaluated exactly.
   void prepare_waves(const std::vector<IncidentComponent>& components);
 
+  /// Adds the linear diffracted wave elevation to the free-surface line of every station: per
+  /// component (same order as in forces()) and hull station (Hull::stations() order, 0 for
+  /// stations without), the complex elevations at y = -/+ strip::station_side_offset per unit
+  /// incident amplitude, relative to the incident crest at O (strip::ConditionResult::
+  /// section_side_diffracted_elevation). Only the clipping changes: the diffraction pressure stays
+  /// in the linear diffraction force, and the extra wetted strip carries a pressure of second
+  /// order, so nothing is counted twice.
+  void set_side_diffraction(const std::vector<std::vector<std::array<std::complex<double>, 2>>>& per_component);
+
   /// `station_vertical_force`, when given, receives per hull station (Hull::stations() order) the
   /// vertical force per metre of the hydrostatic and (if selected) Froude-Krylov pressures [N/m],
   /// 0 for stations out of the water, for the wave loads.
@@ -77,6 +87,8 @@ class ShipWettedHull {
   };
   std::vector<Station> stations_;
   std::size_t hull_station_count_ = 0;
+  std::size_t side_components_ = 0;
+  std::vector<std::complex<double>> side_diffraction_;  ///< [(component * stations_ + station) * 2 + side]
   struct WaveTables {
     std::vector<double> wave_numbers, cos_heading;      ///< of the tabulated components
     std::size_t nodes = 0;                               ///< Chebyshev nodes per station

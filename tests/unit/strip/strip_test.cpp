@@ -331,3 +331,42 @@ TEST(StripTheory, FrequencyGridInterpolationMatchesExactSolves) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(StripTheory, SideDiffractedElevationIsTheSectionsOwnAndLargerOnTheWeatherSide) {
+  // compute_hydrodynamics(side_elevations) hands on the 2D solver's diffracted elevation beside
+  // each station (with the station's incident phase); in beam waves from starboard the incident +
+  // diffracted wave is higher on the weather (starboard) side than on the lee side.
+  const ShipModel ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double omega = std::sqrt(g * 2.0 * pi / 0.6);  // lambda 0.6 m over a 0.3 m beam
+  const auto results = compute_hydrodynamics(ship, {{0.0, 90.0, omega}, {0.0, 135.0, omega}}, {}, true);
+  const std::size_t mid = ship.stations().size() / 2;
+  const auto& station = ship.stations()[mid];
+  const double y = station_side_offset(ship, station.hull_index);
+  bem2d::FrequencyRequest request;
+  request.omega = omega;
+  request.headings_deg = {90.0};
+  request.elevation_points_y = {-y, y};
+  const auto direct = station.solver->solve(request);
+  ASSERT_EQ(results[0].section_side_diffracted_elevation.size(), ship.stations().size());
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_NEAR(std::abs(results[0].section_side_diffracted_elevation[mid][side] - direct.excitation[0].diffracted_elevation[side]),
+                0.0, 1e-9);
+  }
+  const double k = omega * omega / g;
+  const auto total = [&](const ConditionResult& r, int side) {
+    const double y_side = side == 0 ? -y : y;
+    const double beta = r.condition.heading_deg * pi / 180.0;
+    const std::complex<double> incident = std::polar(1.0, -k * (station.x * std::cos(beta) + y_side * std::sin(beta)));
+    return std::abs(incident + r.section_side_diffracted_elevation[mid][side]);
+  };
+  for (const auto& r : results) {
+    EXPECT_GT(total(r, 0), total(r, 1) + 0.2) << r.condition.heading_deg;
+    EXPECT_GT(std::abs(r.section_side_diffracted_elevation[mid][1]), 0.1) << r.condition.heading_deg;
+  }
+  // Without the flag nothing extra is computed.
+  EXPECT_TRUE(compute_hydrodynamics(ship, {{0.0, 90.0, omega}})[0].section_side_diffracted_elevation.empty());
+}
+
+}  // namespace
