@@ -172,12 +172,13 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
         level += station_amplitude[j];
       }
-      const double* decay_coefficients = &tables_.node_decay[si * nodes * count];
-      for (std::size_t n = 0; n < nodes; ++n) {
-        double sum = 0.0;
-        for (std::size_t j = 0; j < count; ++j) sum += station_amplitude[j] * decay_coefficients[n * count + j];
-        coefficients[n] = sum;
-      }
+      // c = D_s r: one matrix-vector product (Eigen's, vectorised with independent accumulators;
+      // a plain summation loop is latency-bound without -ffast-math).
+      using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+      const Eigen::Map<const RowMajor> decay_coefficients(&tables_.node_decay[si * nodes * count],
+                                                          static_cast<Eigen::Index>(nodes), static_cast<Eigen::Index>(count));
+      Eigen::Map<Eigen::VectorXd>(coefficients.data(), static_cast<Eigen::Index>(nodes)).noalias() =
+          decay_coefficients * Eigen::Map<const Eigen::VectorXd>(station_amplitude.data(), static_cast<Eigen::Index>(count));
       chebyshev_antiderivative(coefficients.data(), nodes, first_integral.data());
       chebyshev_antiderivative(first_integral.data(), nodes + 1, second_integral.data());
       double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
