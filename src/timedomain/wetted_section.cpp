@@ -47,6 +47,83 @@ std::pair<double, double> exponential_piece_integrals(std::complex<double> beta_
   return {times(e_start, mean).re, times(e_start, first).re};
 }
 
+// A wet piece for the depth-profile Froude-Krylov integration: its end heights and the factors
+// of its force (n_y L, n_z L) and roll moment (L arm at p, L arm at q).
+struct ProfilePiece {
+  double z_start, z_end;
+  double force_y, force_z;
+  double moment_start, moment_end;
+};
+
+// F -= mean p (n L), M -= L (arm_p (mean - first) + arm_q first) for every piece, with the piece
+// integrals mean = int_0^1 p ds and first = int_0^1 s p ds exact for the profile: from its first
+// and second antiderivatives Q, R, mean = (Q_q - Q_p)/dz, first = (Q_q - (R_q - R_p)/dz)/dz;
+// nearly level pieces (|dz| < 1 % of the profile's range, where these lose digits) by 5-point
+// Gauss-Legendre. The series are evaluated for all points together.
+void integrate_profile(const PressureProfile& profile, const std::vector<ProfilePiece>& pieces, Eigen::Vector3d& froude_krylov) {
+  constexpr double gauss_nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
+  constexpr double gauss_weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
+                                       0.1184634425280945};
+  const double range = profile.z_high - profile.z_low;
+  const double half = 0.5 * range;
+  const bool exact = profile.second_integral != nullptr;
+  thread_local std::vector<double> u_ends, u_gauss, q_ends, r_ends, p_gauss, b1, b2, c1, c2;
+  u_ends.clear();
+  u_gauss.clear();
+  for (const auto& piece : pieces) {
+    const double rise = piece.z_end - piece.z_start;
+    if (exact && std::abs(rise) > 0.01 * range) {
+      u_ends.push_back(profile.to_u(piece.z_start));
+      u_ends.push_back(profile.to_u(piece.z_end));
+    } else {
+      for (double s : gauss_nodes) u_gauss.push_back(profile.to_u(piece.z_start + s * rise));
+    }
+  }
+  // Clenshaw for many points: b_n = 2 u b_{n+1} - b_{n+2} + a_n, value = u b_1 - b_2 + a_0.
+  const auto evaluate = [&](const double* a, std::size_t terms, const std::vector<double>& u, std::vector<double>& out,
+                            std::vector<double>& x1, std::vector<double>& x2) {
+    const std::size_t m = u.size();
+    x1.assign(m, 0.0);
+    x2.assign(m, 0.0);
+    out.resize(m);
+    for (std::size_t n = terms; n-- > 1;) {
+      const double coefficient = a[n];
+      for (std::size_t i = 0; i < m; ++i) {
+        const double x0 = 2.0 * u[i] * x1[i] - x2[i] + coefficient;
+        x2[i] = x1[i];
+        x1[i] = x0;
+      }
+    }
+    for (std::size_t i = 0; i < m; ++i) out[i] = u[i] * x1[i] - x2[i] + a[0];
+  };
+  if (!u_ends.empty()) {
+    evaluate(profile.first_integral, profile.count + 1, u_ends, q_ends, b1, b2);
+    evaluate(profile.second_integral, profile.count + 2, u_ends, r_ends, c1, c2);
+  }
+  if (!u_gauss.empty()) evaluate(profile.coefficients, profile.count, u_gauss, p_gauss, b1, b2);
+  std::size_t end_index = 0, gauss_index = 0;
+  for (const auto& piece : pieces) {
+    const double rise = piece.z_end - piece.z_start;
+    double mean = 0.0, first_moment = 0.0;
+    if (exact && std::abs(rise) > 0.01 * range) {
+      const double q_start = half * q_ends[end_index], q_end = half * q_ends[end_index + 1];
+      const double r_start = half * half * r_ends[end_index], r_end = half * half * r_ends[end_index + 1];
+      end_index += 2;
+      mean = (q_end - q_start) / rise;
+      first_moment = (q_end - (r_end - r_start) / rise) / rise;
+    } else {
+      for (int g = 0; g < 5; ++g) {
+        mean += gauss_weights[g] * p_gauss[gauss_index];
+        first_moment += gauss_weights[g] * gauss_nodes[g] * p_gauss[gauss_index];
+        ++gauss_index;
+      }
+    }
+    froude_krylov(0) -= mean * piece.force_y;
+    froude_krylov(1) -= mean * piece.force_z;
+    froude_krylov(2) -= piece.moment_start * (mean - first_moment) + piece.moment_end * first_moment;
+  }
+}
+
 }  // namespace
 
 void chebyshev_antiderivative(const double* c, std::size_t count, double* out) {
@@ -183,9 +260,8 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   };
   bool have_pressure_point = false;
   Point2 pressure_point{};  // the point whose values are in values_end
-  bool have_profile_point = false;
-  Point2 profile_point{};                      // the point whose antiderivatives are in profile_values
-  std::pair<double, double> profile_values{};  // (Q, R) there
+  thread_local std::vector<ProfilePiece> profile_pieces;
+  profile_pieces.clear();
   // Streaming Sutherland-Hodgman clip of the closed contour by z < surface, for the area.
   bool have_first = false;
   Point2 first{};
@@ -268,40 +344,10 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
           result.froude_krylov(2) -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
         }
         if (profile != nullptr) {
+          // Recorded here, integrated after the clip with the series evaluated for all points at
+          // once (independent Clenshaw recurrences vectorise; one at a time they are latency-bound).
           if (std::min(p.z, q.z) < profile->z_low || std::max(p.z, q.z) > profile->z_high) result.outside_profile = true;
-          double mean = 0.0, first_moment = 0.0;
-          const double rise = q.z - p.z;
-          if (profile->second_integral != nullptr && std::abs(rise) > 0.01 * (profile->z_high - profile->z_low)) {
-            // Exact for the profile: mean = (Q_q - Q_p) / dz, first = (Q_q - (R_q - R_p) / dz) / dz with
-            // Q, R its first and second antiderivatives in z (values shared with the previous piece).
-            const double half = 0.5 * (profile->z_high - profile->z_low);
-            const auto antiderivatives = [&](double z) {
-              const auto [q_value, r_value] = PressureProfile::series_pair(
-                  profile->first_integral, profile->count + 1, profile->second_integral, profile->count + 2, profile->to_u(z));
-              return std::pair<double, double>{half * q_value, half * half * r_value};
-            };
-            if (!(have_profile_point && profile_point.y == p.y && profile_point.z == p.z)) profile_values = antiderivatives(p.z);
-            const auto at_q = antiderivatives(q.z);
-            mean = (at_q.first - profile_values.first) / rise;
-            first_moment = (at_q.first - (at_q.second - profile_values.second) / rise) / rise;
-            profile_values = at_q;
-            profile_point = q;
-            have_profile_point = true;
-          } else {
-            // Nearly level pieces: 5-point Gauss-Legendre on s in [0, 1] (exact to degree 9).
-            constexpr double nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
-            constexpr double weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
-                                           0.1184634425280945};
-            for (int g_point = 0; g_point < 5; ++g_point) {
-              const double pressure = (*profile)(p.z + nodes[g_point] * rise);
-              mean += weights[g_point] * pressure;
-              first_moment += weights[g_point] * nodes[g_point] * pressure;
-            }
-          }
-          const double arm_p = arm(p), arm_q = arm(q);
-          result.froude_krylov(0) -= mean * ny * length;
-          result.froude_krylov(1) -= mean * nz * length;
-          result.froude_krylov(2) -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
+          profile_pieces.push_back({p.z, q.z, ny * length, nz * length, length * arm(p), length * arm(q)});
         }
         if (i >= deck_start_) result.deck_wet = true;
       }
@@ -309,6 +355,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
     a = b;
     depth_a = depth_b;
   }
+  if (profile != nullptr && !profile_pieces.empty()) integrate_profile(*profile, profile_pieces, result.froude_krylov);
   if (have_first) {
     const double cross = previous.y * first.z - first.y * previous.z;
     twice_area += cross;
