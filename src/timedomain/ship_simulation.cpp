@@ -414,10 +414,15 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     }
   }
   std::vector<double> shear_now(cut_count), moment_now(cut_count);
+  std::vector<std::complex<double>> wave_phase(waves_.size());
   const auto compute_loads = [&](std::size_t n, const Vector6& x, const Vector6& v, const Vector6& a) {
     const double t = static_cast<double>(n) * h;
     if (!wetted_hull_) fluid_station_forces(x, station_force);
     const double ramp = options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
+    // Each component's phase once per record, shared by the cuts.
+    for (std::size_t w = 0; w < waves_.size(); ++w) {
+      wave_phase[w] = std::polar(waves_[w].amplitude * ramp, encounter_[w] * t + waves_[w].phase);
+    }
     for (std::size_t c = 0; c < cut_count; ++c) {
       const auto& cut = loads_->cuts()[c];
       const auto& radiation = load_radiation_.cuts[c];
@@ -427,9 +432,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
         fluid(1) += cut.moment_weights[i] * station_force[i];
       }
       for (std::size_t w = 0; w < waves_.size(); ++w) {
-        const std::complex<double> phase = std::polar(waves_[w].amplitude * ramp, encounter_[w] * t + waves_[w].phase);
-        fluid(0) += (wave_shear_[w][c] * phase).real();
-        fluid(1) += (wave_moment_[w][c] * phase).real();
+        fluid(0) += (wave_shear_[w][c] * wave_phase[w]).real();
+        fluid(1) += (wave_moment_[w][c] * wave_phase[w]).real();
       }
       shear_now[c] = cut.mass * a(2) - cut.mass_x * a(4) + gravity * cut.mass - fluid(0) - out.still_water_shear[c];
       moment_now[c] = cut.mass_lever * a(2) - cut.mass_lever_x * a(4) + gravity * cut.mass_lever - fluid(1) -
