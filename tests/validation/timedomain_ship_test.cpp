@@ -27,6 +27,15 @@ double expect_matches(std::complex<double> td, std::complex<double> reference, d
   return std::abs(std::abs(td) / std::abs(reference) - 1.0);
 }
 
+// Options of a regular-wave run: time step dt, a ramp over 5 periods, `periods` periods in all.
+timedomain::ShipSimulationOptions regular_wave_options(double dt, double period, double periods) {
+  timedomain::ShipSimulationOptions options;
+  options.time_step = dt;
+  options.ramp_time = 5.0 * period;
+  options.duration = periods * period;
+  return options;
+}
+
 // The sectional memory used by the Wigley tests: kernels at half the time step, 120 BEM
 // frequencies per section, a 15 s window (25 sqrt(L/g)).
 memory::StripMemory wigley_memory(const strip::ShipModel& ship, double speed, double dt) {
@@ -51,10 +60,7 @@ TEST(ShipTimeDomain, EqualsStripTheoryInTheLinearLimitInHeadSeas) {
       const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
       const auto fd = strip::solve_conditions(ship, {{speed, 180.0, omega}}, none, {})[0];
       const double period = 2.0 * pi / fd.encounter_frequency;
-      timedomain::ShipSimulationOptions options;
-      options.time_step = dt;
-      options.ramp_time = 5.0 * period;
-      options.duration = 40.0 * period;
+      auto options = regular_wave_options(dt, period, 40.0);
       const timedomain::ShipSimulator simulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options);
       const auto series = simulator.run();
       for (int mode : {2, 4}) {
@@ -91,10 +97,7 @@ TEST(ShipTimeDomain, EqualsStripTheoryInObliqueSeasAtZeroSpeed) {
     const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
     const auto fd = strip::solve_conditions(ship, {{0.0, 135.0, omega}}, none, {})[0];
     const double period = 2.0 * pi / omega;
-    timedomain::ShipSimulationOptions options;
-    options.time_step = dt;
-    options.ramp_time = 5.0 * period;
-    options.duration = 40.0 * period;
+    auto options = regular_wave_options(dt, period, 40.0);
     const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 135.0, 0.0}}, options).run();
     for (int mode : {1, 2, 3, 4, 5}) {
       const auto td = timedomain::first_harmonic(series, mode, omega, 10) / 0.01;
@@ -337,10 +340,7 @@ TEST(ShipTimeDomain, VerticalLoadsEqualStripTheoryInTheLinearLimit) {
       const auto fd = strip::vertical_load_raos(ship, loads, fd_results)[0];
       const double omega_e = fd_results[0].encounter_frequency;
       const double period = 2.0 * pi / omega_e;
-      timedomain::ShipSimulationOptions options;
-      options.time_step = dt;
-      options.ramp_time = 5.0 * period;
-      options.duration = 35.0 * period;
+      auto options = regular_wave_options(dt, period, 35.0);
       const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options, &loads).run();
       ASSERT_EQ(series.shear.size(), series.time.size());
       for (std::size_t c = 0; c < 2; ++c) {
@@ -377,10 +377,7 @@ TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
     const double omega = std::sqrt(g * 2.0 * pi / (ratio * length));
     const auto fd = strip::solve_conditions(ship, {{speed, 180.0, omega}}, none, {})[0];
     const double period = 2.0 * pi / fd.encounter_frequency;
-    timedomain::ShipSimulationOptions options;
-    options.time_step = dt;
-    options.ramp_time = 5.0 * period;
-    options.duration = 40.0 * period;
+    auto options = regular_wave_options(dt, period, 40.0);
     options.engine = timedomain::RadiationEngine::state_space;
     const auto series = timedomain::ShipSimulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options).run();
     options.engine = timedomain::RadiationEngine::convolution;

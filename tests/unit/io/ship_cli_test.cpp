@@ -16,6 +16,19 @@ using seastrip::testing::scratch;
 
 const std::string examples = SEASTRIP_SOURCE_DIR "/examples/";
 
+// Every issue (one per line) of a ship case that must be rejected; fails the test if it is not.
+std::string issues_of(const std::string& text, const std::string& source) {
+  try {
+    (void)seastrip::io::parse_ship_case(text, source, ".");
+  } catch (const seastrip::InputError& error) {
+    std::string all;
+    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
+    return all;
+  }
+  ADD_FAILURE() << source << ": expected InputError";
+  return {};
+}
+
 TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
   const auto csv = scratch("wigley_rao.csv");
   const auto nc = scratch("wigley_rao.nc");
@@ -88,18 +101,12 @@ colour = "red"
 [numerics]
 excitation = "guess"
 )";
-  try {
-    (void)seastrip::io::parse_ship_case(text, "bad.toml", ".");
-    FAIL() << "expected InputError";
-  } catch (const seastrip::InputError& error) {
-    std::string all;
-    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
-    EXPECT_NE(all.find("model"), std::string::npos) << all;
-    EXPECT_NE(all.find("give kg or gm, not both"), std::string::npos) << all;
-    EXPECT_NE(all.find("bad.toml:10"), std::string::npos) << all;  // froude_numbers < 0
-    EXPECT_NE(all.find("conditions.colour"), std::string::npos) << all;
-    EXPECT_NE(all.find("numerics.excitation"), std::string::npos) << all;
-  }
+  const std::string all = issues_of(text, "bad.toml");
+  EXPECT_NE(all.find("model"), std::string::npos) << all;
+  EXPECT_NE(all.find("give kg or gm, not both"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.toml:10"), std::string::npos) << all;  // froude_numbers < 0
+  EXPECT_NE(all.find("conditions.colour"), std::string::npos) << all;
+  EXPECT_NE(all.find("numerics.excitation"), std::string::npos) << all;
   const auto r = run("rao /nonexistent/case.toml");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.output.find("cannot open the case file"), std::string::npos);
@@ -170,16 +177,10 @@ force_model = "wild"
 wave = "regular"
 duration = -1.0
 )";
-  try {
-    (void)seastrip::io::parse_ship_case(text, "sim.toml", ".");
-    FAIL() << "expected InputError";
-  } catch (const seastrip::InputError& error) {
-    std::string all;
-    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
-    EXPECT_NE(all.find("simulation.force_model"), std::string::npos) << all;
-    EXPECT_NE(all.find("simulation.duration"), std::string::npos) << all;
-    EXPECT_NE(all.find("wave_omega"), std::string::npos) << all;
-  }
+  const std::string all = issues_of(text, "sim.toml");
+  EXPECT_NE(all.find("simulation.force_model"), std::string::npos) << all;
+  EXPECT_NE(all.find("simulation.duration"), std::string::npos) << all;
+  EXPECT_NE(all.find("wave_omega"), std::string::npos) << all;
 }
 
 TEST(ShipCaseLoads, BadCutsAndMassTablesAreReportedTogether) {
@@ -195,16 +196,10 @@ cuts = [{ name = "mid ship", x = 0.0 }, { name = "fwd" }]
 mass_x = [0.0, 1.0]
 mass_per_length = [1.0]
 )";
-  try {
-    (void)seastrip::io::parse_ship_case(text, "loads.toml", ".");
-    FAIL() << "expected InputError";
-  } catch (const seastrip::InputError& error) {
-    std::string all;
-    for (const auto& issue : error.issues()) all += issue.to_string() + "\n";
-    EXPECT_NE(all.find("loads.cuts.name"), std::string::npos) << all;
-    EXPECT_NE(all.find("loads.cuts.x"), std::string::npos) << all;
-    EXPECT_NE(all.find("same length"), std::string::npos) << all;
-  }
+  const std::string all = issues_of(text, "loads.toml");
+  EXPECT_NE(all.find("loads.cuts.name"), std::string::npos) << all;
+  EXPECT_NE(all.find("loads.cuts.x"), std::string::npos) << all;
+  EXPECT_NE(all.find("same length"), std::string::npos) << all;
   const auto d = seastrip::io::parse_mass_distribution_csv("x,mass_per_length\n-1.5, 10\n# comment\n1.5,30\n", "m.csv");
   EXPECT_NEAR(d.mass(), 60.0, 1e-12);
   try {
