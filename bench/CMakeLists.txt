@@ -10,4 +10,5 @@ target_link_libraries(bench_strip PRIVATE seastrip::strip seastrip::io benchmark
 target_compile_definitions(bench_strip PRIVATE SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 add_executable(bench_ship_timedomain bench_ship_timedomain.cpp)
 target_link_libraries(bench_ship_timedomain PRIVATE seastrip::timedomain seastrip::io benchmark::benchmark)
-target_compile_definitions(bench_ship_timedomain PRIVATE SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+target_compile_definitions(bench_ship_timedomain PRIVATE SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+                                                    SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -46,7 +46,7 @@ seastrip_module(timedomain
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
-    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp io/ship_simulation_output.cpp
+    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp io/ship_simulation_output.cpp io/ship_setup.cpp
   DEPENDS seastrip::timedomain seastrip::motions2d seastrip::strip seastrip::bem2d netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 
@@ -54,3 +54,6 @@ target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.
 target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
 
+# `#pragma omp simd` reductions in the time-stepping kernels (memory convolutions) vectorise
+# without the OpenMP runtime, also in builds with SEASTRIP_OPENMP off.
+target_compile_options(seastrip_timedomain PRIVATE -fopenmp-simd)

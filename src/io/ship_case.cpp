@@ -335,7 +335,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
     reader.check_keys(*sim, prefix, {"froude_number", "speed", "force_model", "duration", "time_step", "ramp_time",
                                      "initial_roll_deg", "course_keeping", "wave", "wave_amplitude", "wave_omega",
                                      "wave_length_ratio", "heading_deg", "sea_state", "components", "seed",
-                                     "memory_frequencies", "memory_window", "engine", "diffraction_elevation"});
+                                     "memory_frequencies", "memory_window", "engine", "integrator", "diffraction_elevation"});
     const auto fn = reader.number(*sim, prefix, "froude_number");
     const auto speed = reader.number(*sim, prefix, "speed");
     if (fn && speed) reader.issue(sim->get("speed"), prefix + "speed", "", "give froude_number or speed, not both");
@@ -348,6 +348,10 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
                    "must be \"linear\", \"nonlinear-hydrostatics\" or \"nonlinear-hydrostatics+fk\"");
     }
     m.engine = reader.string(*sim, prefix, "engine").value_or(m.engine);
+    m.integrator = reader.string(*sim, prefix, "integrator").value_or(m.integrator);
+    if (m.integrator != "abm4" && m.integrator != "rk4") {
+      reader.issue(sim->get("integrator"), prefix + "integrator", m.integrator, "must be \"abm4\" or \"rk4\"");
+    }
     m.diffraction_elevation = reader.boolean(*sim, prefix, "diffraction_elevation").value_or(false);
     if (m.engine != "state-space" && m.engine != "convolution") {
       reader.issue(sim->get("engine"), prefix + "engine", m.engine, "must be \"convolution\" or \"state-space\"");

@@ -7,8 +7,10 @@
 #include <array>
 #include <functional>
 #include <cmath>
+#include <limits>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/vector_clones.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -42,6 +44,71 @@ std::vector<std::pair<int, int>> active_entries(const memory::StripMemory& memor
     }
   }
   return active;
+}
+
+// One kernel entry's samples at even (parity 0) or odd (parity 1) lags in reverse,
+// velocity[r] = K_v(2 (top - r) + parity), for dot products with a contiguous history.
+struct KernelRun {
+  int row = 0, column = 0;
+  std::vector<double> velocity, displacement;
+};
+
+template <class Sample>
+KernelRun kernel_run(int row, int column, std::size_t parity, std::size_t samples, const Sample& sample) {
+  KernelRun run{row, column, {}, {}};
+  if (samples <= parity) return run;
+  const std::size_t top = (samples - 1 - parity) / 2;  // largest i with 2 i + parity < samples
+  for (std::size_t r = 0; r <= top; ++r) {
+    run.velocity.push_back(sample(2 * (top - r) + parity, true));
+    run.displacement.push_back(sample(2 * (top - r) + parity, false));
+  }
+  return run;
+}
+
+SEASTRIP_VECTOR_CLONES double dot_pair(const double* a, const double* x, const double* b, const double* y, std::size_t count) {
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (std::size_t i = 0; i < count; ++i) sum += a[i] * x[i] + b[i] * y[i];
+  return sum;
+}
+
+// Trapezoidal sum over the history y_0..y_n of sum_i w K(2 i + parity + 2 skip) y_{n-i} (lags
+// below the kernel's length; w = h, h/2 at i = 0 and at m = 0, so 0 for n = 0), the velocity
+// and displacement kernels of one run together.
+double history_sum(const KernelRun& run, std::size_t skip, const std::vector<double>& velocity,
+                   const std::vector<double>& position, std::size_t n, double h) {
+  if (run.velocity.size() <= skip) return 0.0;
+  const std::size_t top = run.velocity.size() - 1 - skip;  // sample of i = 0
+  const std::size_t count = std::min(n, top) + 1;          // i = 0 .. count - 1
+  const std::size_t first = top + 1 - count;               // sample of the oldest term
+  const double* kv = run.velocity.data();
+  const double* kd = run.displacement.data();
+  const std::size_t oldest = n + 1 - count;
+  double sum = dot_pair(kv + first, velocity.data() + oldest, kd + first, position.data() + oldest, count);
+  sum -= 0.5 * (kv[top] * velocity[n] + kd[top] * position[n]);
+  if (oldest == 0) sum -= 0.5 * (kv[first] * velocity[0] + kd[first] * position[0]);
+  return h * sum;
+}
+
+// Largest |lambda| of the linearised mechanical system x' = v, (M + A_inf) v' = -K x - B v (with
+// surge held when it is not a degree of freedom), for the ABM4 stability check.
+double largest_mechanical_rate(Matrix6 inertia, const Matrix6& stiffness, const Matrix6& damping, bool surge) {
+  if (!surge) {
+    inertia.row(0).setZero();
+    inertia.col(0).setZero();
+    inertia(0, 0) = 1.0;
+  }
+  const Eigen::PartialPivLU<Matrix6> lu(inertia);
+  Matrix6 k = lu.solve(stiffness), b = lu.solve(damping);
+  if (!surge) {
+    k.row(0).setZero();
+    b.row(0).setZero();
+  }
+  Eigen::Matrix<double, 12, 12> system = Eigen::Matrix<double, 12, 12>::Zero();
+  system.topRightCorner<6, 6>().setIdentity();
+  system.bottomLeftCorner<6, 6>() = -k;
+  system.bottomRightCorner<6, 6>() = -b;
+  return Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>>(system, false).eigenvalues().cwiseAbs().maxCoeff();
 }
 
 }  // namespace
@@ -189,6 +256,33 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
   if (options_.engine == RadiationEngine::state_space) {
     state_space_ = std::make_unique<memory::ShipStateSpace>(memory, options_.state_space);
   }
+  if (options_.integrator == ShipIntegrator::abm4) {
+    // ABM4's stability region (ShipIntegrator): |lambda| h <= 0.8 for the motions and the
+    // realisations' states.
+    const auto& inf = memory.infinite();
+    Matrix6 inertia = ship.mass_matrix() + inf.added_mass;
+    if (ship.options().include_surge) inertia(0, 0) += ship.options().surge_added_mass_fraction * ship.mass().mass;
+    Matrix6 damping = inf.damping + options_.external.damping;
+    damping(3, 3) += options_.roll_linear_damping;
+    double rate = largest_mechanical_rate(inertia, ship.restoring() + inf.stiffness + options_.external.stiffness, damping,
+                                          ship.options().include_surge);
+    std::string what = "the motions (natural frequencies and damping)";
+    if (state_space_) {
+      for (const auto& e : state_space_->entries()) {
+        const double r = Eigen::EigenSolver<Eigen::MatrixXd>(e.realisation.a, false).eigenvalues().cwiseAbs().maxCoeff();
+        if (r > rate) {
+          rate = r;
+          what = fmt::format("the state-space realisation of entry ({},{})", e.row + 1, e.column + 1);
+        }
+      }
+    }
+    if (rate * options_.time_step > 0.8) {
+      throw InputError({{"ship simulation", 0, "time_step", fmt::format("{:g}", options_.time_step),
+                         fmt::format("too long for the ABM4 integrator: {} has |lambda| = {:.3g} 1/s, |lambda| h = {:.2f} > 0.8; "
+                                     "reduce the time step to {:.3g} s or use integrator = \"rk4\"",
+                                     what, rate, rate * options_.time_step, 0.8 / rate)}});
+    }
+  }
   if (options_.force_model != ShipForceModel::linear) {
     wetted_hull_ = std::make_unique<ShipWettedHull>(ship);
     std::vector<IncidentComponent> components;
@@ -271,17 +365,39 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   std::vector<IncidentComponent> incident(waves_.size());
   std::vector<double> station_force;           // per hull station, filled when captured
   std::vector<double>* capture_station_force = nullptr;
+  // Each component's e^{i (omega_e t + phase)} once per time (RK4's two half-step stages, ABM4's
+  // predictor and the next step's first evaluation, the record and the loads share it).
+  std::vector<std::complex<double>> unit_phasor(waves_.size());
+  double phasor_time = std::numeric_limits<double>::quiet_NaN();
+  const auto phasors_at = [&](double t) -> const std::vector<std::complex<double>>& {
+    if (!(t == phasor_time)) {
+      for (std::size_t c = 0; c < waves_.size(); ++c) unit_phasor[c] = std::polar(1.0, encounter_[c] * t + waves_[c].phase);
+      phasor_time = t;
+    }
+    return unit_phasor;
+  };
+  // The linear exciting force per unit amplitude that stays in the model.
+  std::vector<strip::Vector6c> linear_excitation = excitation_;
+  if (nonlinear_fk) {
+    for (std::size_t c = 0; c < waves_.size(); ++c) linear_excitation[c].tail<5>() -= froude_krylov_[c].tail<5>();
+  }
+  std::vector<std::pair<double, double>> direction;
+  for (const auto& w : waves_) direction.push_back(heading_direction(w.heading_deg));
+  const auto ramp_at = [&](double t) {
+    return options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
+  };
   // Exciting and restoring forces at time t for the motions x (every model; see the header).
   const auto wave_and_restoring = [&](double t, const Vector6& x) {
     Vector6 f = Vector6::Zero();
-    const double ramp = options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
+    const double ramp = ramp_at(t);
+    const auto& phasor = phasors_at(t);
     for (std::size_t c = 0; c < waves_.size(); ++c) {
-      const std::complex<double> phase = std::polar(waves_[c].amplitude * ramp, encounter_[c] * t + waves_[c].phase);
-      strip::Vector6c linear = excitation_[c];
-      if (nonlinear_fk) linear.tail<5>() -= froude_krylov_[c].tail<5>();
-      f += (linear * phase).real();
-      const auto [cos_heading, sin_heading] = heading_direction(waves_[c].heading_deg);
-      incident[c] = {waves_[c].amplitude * ramp, wave_numbers_[c], cos_heading, sin_heading, encounter_[c] * t + waves_[c].phase};
+      const double amplitude = waves_[c].amplitude * ramp;
+      for (int k = 0; k < 6; ++k) {
+        const std::complex<double> e = linear_excitation[c](k);
+        f(k) += amplitude * (e.real() * phasor[c].real() - e.imag() * phasor[c].imag());
+      }
+      incident[c] = {amplitude, wave_numbers_[c], direction[c].first, direction[c].second, encounter_[c] * t + waves_[c].phase};
     }
     if (wetted_hull_) {
       const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk, capture_station_force);
@@ -293,48 +409,78 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   };
   // Memory forces by the trapezoidal rule over the stored history (kernels at half the step, so
   // the stage at t_n + f h, f = 0, 1/2, 1, uses lags 2 (n - m) + 2 f). The history part does not
-  // depend on the stage state, so the three sums are formed once per step in one pass over the
-  // history with the active kernel entries packed lag by lag.
-  const std::size_t active_count = active.size();
-  std::vector<double> packed_velocity(kernel_samples * active_count), packed_displacement(kernel_samples * active_count);
-  for (std::size_t lag = 0; lag < kernel_samples; ++lag) {
-    for (std::size_t e = 0; e < active_count; ++e) {
-      packed_velocity[lag * active_count + e] = memory_.velocity_kernel(lag)(active[e].first, active[e].second);
-      packed_displacement[lag * active_count + e] = memory_.displacement_kernel(lag)(active[e].first, active[e].second);
+  // depend on the stage state, so it is formed once per step: each active kernel entry as a dot
+  // product of its reversed even- or odd-lag samples with the history of its mode (KernelRun).
+  // sums[o] = sum_m w_m (K_v(2 (n - m) + o) v_m + K_d(...) x_m), w = h inside, h/2 at m = 0 and
+  // m = n (0 at m = n = 0); the stage's own part is added in memory_force. The offset-0 sum
+  // needs no pass of its own: it has the lags of the previous step's offset-2 sum, whose weights
+  // differ at m = n - 1 only, so sums[0](n) = sums[2](n - 1) + h/2 (K(2) y_{n-1} + K(0) y_n).
+  std::vector<KernelRun> even_runs, odd_runs;
+  for (const auto& [k, j] : active) {
+    even_runs.push_back(kernel_run(k, j, 0, kernel_samples, [&](std::size_t lag, bool velocity) {
+      return velocity ? memory_.velocity_kernel(lag)(k, j) : memory_.displacement_kernel(lag)(k, j);
+    }));
+    odd_runs.push_back(kernel_run(k, j, 1, kernel_samples, [&](std::size_t lag, bool velocity) {
+      return velocity ? memory_.velocity_kernel(lag)(k, j) : memory_.displacement_kernel(lag)(k, j);
+    }));
+  }
+  std::array<std::vector<double>, 6> position_by_mode, velocity_by_mode;  // the history, mode by mode
+  for (int j = 0; j < 6; ++j) {
+    position_by_mode[j].reserve(steps + 2);
+    velocity_by_mode[j].reserve(steps + 2);
+    position_by_mode[j].push_back(options_.initial_motions(j));
+    velocity_by_mode[j].push_back(0.0);
+  }
+  std::array<Vector6, 3> history_sums{};
+  Vector6 previous_offset2 = Vector6::Zero();  // sums[2] of the previous step
+  const std::size_t cut_count = loads_ ? loads_->cuts().size() : 0;
+  // The loads' memory at t_n (stage 1): per cut, its rows' even-lag runs (row = 0 shear, 1 moment).
+  std::vector<std::vector<KernelRun>> load_runs(cut_count);
+  for (std::size_t c = 0; c < cut_count; ++c) {
+    const auto& kernels = load_radiation_.cuts[c];
+    for (int r = 0; r < 2; ++r) {
+      for (int j = 0; j < 6; ++j) {
+        bool any = false;
+        for (std::size_t lag = 0; lag < kernels.velocity_kernel.size() && !any; ++lag) {
+          any = kernels.velocity_kernel[lag](r, j) != 0.0 || kernels.displacement_kernel[lag](r, j) != 0.0;
+        }
+        if (!any) continue;
+        load_runs[c].push_back(kernel_run(r, j, 0, kernels.velocity_kernel.size(), [&](std::size_t lag, bool velocity) {
+          return velocity ? kernels.velocity_kernel[lag](r, j) : kernels.displacement_kernel[lag](r, j);
+        }));
+      }
     }
   }
-  // sums[o] = sum_m w_m (K_v(2 (n - m) + o) v_m + K_d(...) x_m), w = h inside, h/2 at m = 0 and
-  // m = n (0 at m = n = 0); the stage's own part is added in memory_force.
-  std::array<Vector6, 3> history_sums{};
-  const std::size_t cut_count = loads_ ? loads_->cuts().size() : 0;
-  std::vector<Eigen::Vector2d> load_history_sums(cut_count);  // the loads' memory at t_n (stage 1)
+  std::vector<Eigen::Vector2d> load_history_sums(cut_count);
   bool want_load_sums = false;
+  const bool want_motion_sums = !state_space_;
+  bool want_odd_offset = true;  // RK4 steps: the half-step stages (offset 1)
   const auto form_history_sums = [&](std::size_t n) {
-    for (auto& sum : history_sums) sum.setZero();
-    for (auto& sum : load_history_sums) sum.setZero();
-    const std::size_t oldest = n + 1 > kernel_samples / 2 + 1 ? n - kernel_samples / 2 : 0;
-    for (std::size_t m = oldest; m <= n; ++m) {
-      double weight = h;
-      if (m == 0) weight = 0.5 * h;
-      if (m == n) weight = n == 0 ? 0.0 : 0.5 * h;
-      if (weight == 0.0) continue;
-      const Vector6& xm = history_position[m];
-      const Vector6& vm = history_velocity[m];
-      if (want_load_sums && 2 * (n - m) < kernel_samples) {
-        for (std::size_t c = 0; c < cut_count; ++c) {
-          const auto& kernels = load_radiation_.cuts[c];
-          load_history_sums[c] += weight * (kernels.velocity_kernel[2 * (n - m)] * vm + kernels.displacement_kernel[2 * (n - m)] * xm);
+    if (want_motion_sums) {
+      for (auto& sum : history_sums) sum.setZero();
+      if (n > 0) {
+        history_sums[0] = previous_offset2;
+        for (const auto& [k, j] : active) {
+          if (kernel_samples > 2) {
+            history_sums[0](k) += 0.5 * h * (memory_.velocity_kernel(2)(k, j) * velocity_by_mode[j][n - 1] +
+                                             memory_.displacement_kernel(2)(k, j) * position_by_mode[j][n - 1]);
+          }
+          history_sums[0](k) += 0.5 * h * (memory_.velocity_kernel(0)(k, j) * velocity_by_mode[j][n] +
+                                           memory_.displacement_kernel(0)(k, j) * position_by_mode[j][n]);
         }
       }
-      for (std::size_t o = 0; o < 3; ++o) {
-        const std::size_t lag = 2 * (n - m) + o;
-        if (lag >= kernel_samples) break;
-        const double* kv = &packed_velocity[lag * active_count];
-        const double* kd = &packed_displacement[lag * active_count];
-        Vector6& sum = history_sums[o];
-        for (std::size_t e = 0; e < active_count; ++e) {
-          const auto [k, j] = active[e];
-          sum(k) += weight * (kv[e] * vm(j) + kd[e] * xm(j));
+      for (std::size_t e = 0; e < active.size(); ++e) {
+        const auto [k, j] = active[e];
+        history_sums[2](k) += history_sum(even_runs[e], 1, velocity_by_mode[j], position_by_mode[j], n, h);
+        if (want_odd_offset) history_sums[1](k) += history_sum(odd_runs[e], 0, velocity_by_mode[j], position_by_mode[j], n, h);
+      }
+      previous_offset2 = history_sums[2];
+    }
+    if (want_load_sums) {
+      for (std::size_t c = 0; c < cut_count; ++c) {
+        load_history_sums[c].setZero();
+        for (const auto& run : load_runs[c]) {
+          load_history_sums[c](run.row) += history_sum(run, 0, velocity_by_mode[run.column], position_by_mode[run.column], n, h);
         }
       }
     }
@@ -418,11 +564,9 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto compute_loads = [&](std::size_t n, const Vector6& x, const Vector6& v, const Vector6& a) {
     const double t = static_cast<double>(n) * h;
     if (!wetted_hull_) fluid_station_forces(x, station_force);
-    const double ramp = options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
-    // Each component's phase once per record, shared by the cuts.
-    for (std::size_t w = 0; w < waves_.size(); ++w) {
-      wave_phase[w] = std::polar(waves_[w].amplitude * ramp, encounter_[w] * t + waves_[w].phase);
-    }
+    const double ramp = ramp_at(t);
+    const auto& phasor = phasors_at(t);
+    for (std::size_t w = 0; w < waves_.size(); ++w) wave_phase[w] = waves_[w].amplitude * ramp * phasor[w];
     for (std::size_t c = 0; c < cut_count; ++c) {
       const auto& cut = loads_->cuts()[c];
       const auto& radiation = load_radiation_.cuts[c];
@@ -458,7 +602,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto record = [&](std::size_t n, const Vector6& x) {
     const double t = static_cast<double>(n) * h;
     double zeta = 0.0;
-    for (std::size_t c = 0; c < waves_.size(); ++c) zeta += waves_[c].amplitude * std::cos(encounter_[c] * t + waves_[c].phase);
+    const auto& phasor = phasors_at(t);
+    for (std::size_t c = 0; c < waves_.size(); ++c) zeta += waves_[c].amplitude * phasor[c].real();
     out.time.push_back(t);
     out.wave.push_back(zeta);
     out.motions.push_back(x);
@@ -468,34 +613,69 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   std::array<Eigen::VectorXd, 4> z_rate{z, z, z, z};
   record(0, x);
   const std::size_t report = std::max<std::size_t>(1, steps / 100);
+  // ABM4: the rates (v, a, z') of the last four steps, newest first.
+  const bool multistep = options_.integrator == ShipIntegrator::abm4;
+  std::array<Vector6, 4> past_velocity, past_acceleration;
+  std::array<Eigen::VectorXd, 4> past_state_rate{z, z, z, z};
+  Eigen::VectorXd predicted_state_rate = z;
   for (std::size_t n = 0; n < steps; ++n) {
-    // RK4 on (x, v); stages at t_n, t_n + h/2 (twice), t_n + h.
-    // (The state-space states z ride along; empty with the convolution engine.)
+    const bool runge_kutta = !multistep || n < 3;
+    want_odd_offset = runge_kutta;
     const Vector6 a1 = first_stage(n, x, v, z);
-    if (state_space_) {
-      state_rate(x, v, z, z_rate[0]);
-      z_stage = z + 0.5 * h * z_rate[0];
+    if (state_space_) state_rate(x, v, z, z_rate[0]);
+    if (multistep) {
+      std::rotate(past_velocity.rbegin(), past_velocity.rbegin() + 1, past_velocity.rend());
+      std::rotate(past_acceleration.rbegin(), past_acceleration.rbegin() + 1, past_acceleration.rend());
+      std::rotate(past_state_rate.rbegin(), past_state_rate.rbegin() + 1, past_state_rate.rend());
+      past_velocity[0] = v;
+      past_acceleration[0] = a1;
+      if (state_space_) past_state_rate[0] = z_rate[0];
     }
-    const Vector6 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
-    const Vector6 a2 = acceleration(n, 0.5, x2, v2, z_stage);
-    if (state_space_) {
-      state_rate(x2, v2, z_stage, z_rate[1]);
-      z_stage = z + 0.5 * h * z_rate[1];
+    if (!runge_kutta) {
+      // ABM4 PECE: Adams-Bashforth predictor, evaluation at t_n + h, Adams-Moulton corrector; the
+      // corrected state is evaluated at the next step's start (first_stage), which is the last E.
+      const auto& pv = past_velocity;
+      const auto& pa = past_acceleration;
+      const double c = h / 24.0;
+      const Vector6 x_predicted = x + c * (55.0 * pv[0] - 59.0 * pv[1] + 37.0 * pv[2] - 9.0 * pv[3]);
+      const Vector6 v_predicted = v + c * (55.0 * pa[0] - 59.0 * pa[1] + 37.0 * pa[2] - 9.0 * pa[3]);
+      if (state_space_) {
+        const auto& pz = past_state_rate;
+        z_stage = z + c * (55.0 * pz[0] - 59.0 * pz[1] + 37.0 * pz[2] - 9.0 * pz[3]);
+      }
+      const Vector6 a_predicted = acceleration(n, 1.0, x_predicted, v_predicted, z_stage);
+      if (state_space_) {
+        state_rate(x_predicted, v_predicted, z_stage, predicted_state_rate);
+        const auto& pz = past_state_rate;
+        z += c * (9.0 * predicted_state_rate + 19.0 * pz[0] - 5.0 * pz[1] + pz[2]);
+      }
+      x += c * (9.0 * v_predicted + 19.0 * pv[0] - 5.0 * pv[1] + pv[2]);
+      v += c * (9.0 * a_predicted + 19.0 * pa[0] - 5.0 * pa[1] + pa[2]);
+    } else {
+      // RK4 on (x, v); stages at t_n, t_n + h/2 (twice), t_n + h.
+      // (The state-space states z ride along; empty with the convolution engine.)
+      if (state_space_) z_stage = z + 0.5 * h * z_rate[0];
+      const Vector6 x2 = x + 0.5 * h * v, v2 = v + 0.5 * h * a1;
+      const Vector6 a2 = acceleration(n, 0.5, x2, v2, z_stage);
+      if (state_space_) {
+        state_rate(x2, v2, z_stage, z_rate[1]);
+        z_stage = z + 0.5 * h * z_rate[1];
+      }
+      const Vector6 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
+      const Vector6 a3 = acceleration(n, 0.5, x3, v3, z_stage);
+      if (state_space_) {
+        state_rate(x3, v3, z_stage, z_rate[2]);
+        z_stage = z + h * z_rate[2];
+      }
+      const Vector6 x4 = x + h * v3, v4 = v + h * a3;
+      const Vector6 a4 = acceleration(n, 1.0, x4, v4, z_stage);
+      if (state_space_) {
+        state_rate(x4, v4, z_stage, z_rate[3]);
+        z += h / 6.0 * (z_rate[0] + 2.0 * z_rate[1] + 2.0 * z_rate[2] + z_rate[3]);
+      }
+      x += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
+      v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
     }
-    const Vector6 x3 = x + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
-    const Vector6 a3 = acceleration(n, 0.5, x3, v3, z_stage);
-    if (state_space_) {
-      state_rate(x3, v3, z_stage, z_rate[2]);
-      z_stage = z + h * z_rate[2];
-    }
-    const Vector6 x4 = x + h * v3, v4 = v + h * a3;
-    const Vector6 a4 = acceleration(n, 1.0, x4, v4, z_stage);
-    if (state_space_) {
-      state_rate(x4, v4, z_stage, z_rate[3]);
-      z += h / 6.0 * (z_rate[0] + 2.0 * z_rate[1] + 2.0 * z_rate[2] + z_rate[3]);
-    }
-    x += h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4);
-    v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
     if (std::abs(x(3)) > 0.5 * pi) {
       throw NumericalError(fmt::format(
           "ship simulation: the ship capsized (roll {:.0f} deg) at t = {:.4g} s; check GM, the roll damping and the "
@@ -507,6 +687,10 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     }
     history_position.push_back(x);
     history_velocity.push_back(v);
+    for (int j = 0; j < 6; ++j) {
+      position_by_mode[j].push_back(x(j));
+      velocity_by_mode[j].push_back(v(j));
+    }
     if ((n + 1) % static_cast<std::size_t>(options_.record_every) == 0) record(n + 1, x);
     if (progress && (n + 1) % report == 0) progress(static_cast<double>(n + 1) * h, options_.duration);
   }

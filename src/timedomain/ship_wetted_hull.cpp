@@ -1,12 +1,56 @@
 #include "seastrip/timedomain/ship_wetted_hull.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/quadrature.hpp"
+#include "seastrip/core/vector_clones.hpp"
 
 namespace seastrip::timedomain {
+namespace {
+
+// Product without std::complex's inf/NaN recovery (a library call per product otherwise).
+std::complex<double> complex_product(std::complex<double> a, std::complex<double> b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
+
+// c_n = sum_j D[n][j] r_j for a station's decay coefficients D (row-major), four rows at a time
+// (independent accumulators: a single running sum is latency-bound).
+SEASTRIP_VECTOR_CLONES void profile_coefficients(const double* decay, const double* amplitude, std::size_t nodes, std::size_t count,
+                                                 double* out) {
+  std::size_t n = 0;
+  for (; n + 4 <= nodes; n += 4) {
+    const double* d0 = decay + n * count;
+    const double* d1 = d0 + count;
+    const double* d2 = d1 + count;
+    const double* d3 = d2 + count;
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+    for (std::size_t j = 0; j < count; ++j) {
+      s0 += d0[j] * amplitude[j];
+      s1 += d1[j] * amplitude[j];
+      s2 += d2[j] * amplitude[j];
+      s3 += d3[j] * amplitude[j];
+    }
+    out[n] = s0;
+    out[n + 1] = s1;
+    out[n + 2] = s2;
+    out[n + 3] = s3;
+  }
+  for (; n < nodes; ++n) {
+    const double* d = decay + n * count;
+    double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+    for (std::size_t j = 0; j < count; ++j) sum += d[j] * amplitude[j];
+    out[n] = sum;
+  }
+}
+
+}  // namespace
 
 ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_station)
     : weight_force_(ship.mass().mass * ship.options().gravity),
@@ -67,14 +111,16 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
   }
   const std::size_t count = components.size();
   // Range per station: keel to deck (section coordinates, z = 0 at the still water line) widened by
-  // half the height each way for the motions and the wave.
+  // a quarter of the height each way for the motions (no wet point lies above the deck or the
+  // free surface); stations moved beyond it fall back to the exact evaluation. The range sets
+  // the node count through e^{k z_high} and its width, so it is kept no wider than that.
   for (const auto& st : stations_) {
     double low = 1e300, high = -1e300;
     for (const auto& p : st.section.contour()) {
       low = std::min(low, p.z);
       high = std::max(high, p.z);
     }
-    const double margin = 0.5 * (high - low);
+    const double margin = 0.25 * (high - low);
     tables_.z_low.push_back(low - margin);
     tables_.z_high.push_back(high + margin);
   }
@@ -93,6 +139,9 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     if (log_bound < std::log(1e-9)) break;
   }
   tables_.nodes = nodes;
+  tables_.k_max = k_max;
+  static std::atomic<std::uint64_t> generation{0};
+  tables_.generation = ++generation;
   tables_.to_coefficients.assign(nodes * nodes, 0.0);
   for (std::size_t n = 0; n < nodes; ++n) {
     for (std::size_t m = 0; m < nodes; ++m) {
@@ -150,9 +199,52 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     coefficients.resize(nodes);
     first_integral.resize(nodes + 1);
     second_integral.resize(nodes + 2);
+    // rho g a e^{i phase} e^{-i k cos(beta) surge} from per-thread phasors of the last call: the
+    // phase factors only where a phase changed (a predictor and its corrector share the time),
+    // the surge factors by the Taylor series of the change when that is small.
+    struct Phasors {
+      std::uint64_t generation = 0;
+      std::vector<double> phases;
+      std::vector<std::complex<double>> phase_factors, surge_factors;
+      double surge = 0.0;
+      int chained = 0;  // Taylor updates since the last exact evaluation
+    };
+    thread_local Phasors cache;
+    if (cache.generation != tables_.generation || cache.phases.size() != count) {
+      cache.generation = tables_.generation;
+      cache.phases.assign(count, std::numeric_limits<double>::quiet_NaN());
+      cache.phase_factors.assign(count, 0.0);
+      cache.surge_factors.assign(count, 1.0);
+      cache.surge = 0.0;
+      cache.chained = 0;
+    }
     for (std::size_t j = 0; j < count; ++j) {
-      const auto& w = components[j];
-      time_factor[j] = std::polar(rho_g * w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
+      if (!(components[j].phase_at_origin == cache.phases[j])) {
+        cache.phases[j] = components[j].phase_at_origin;
+        cache.phase_factors[j] = std::polar(1.0, components[j].phase_at_origin);
+      }
+    }
+    const double surge_change = eta(0) - cache.surge;
+    if (surge_change != 0.0) {
+      if (std::abs(surge_change) * tables_.k_max <= 1e-3 && cache.chained < 64) {
+        // e^{-i theta}, |theta| <= 1e-3, to theta^5: truncation < 1e-21.
+        for (std::size_t j = 0; j < count; ++j) {
+          const double theta = components[j].wave_number * components[j].cos_heading * surge_change;
+          const double t2 = theta * theta;
+          const std::complex<double> step{1.0 - t2 / 2.0 + t2 * t2 / 24.0, -theta * (1.0 - t2 / 6.0 + t2 * t2 / 120.0)};
+          cache.surge_factors[j] = complex_product(cache.surge_factors[j], step);
+        }
+        ++cache.chained;
+      } else {
+        for (std::size_t j = 0; j < count; ++j) {
+          cache.surge_factors[j] = std::polar(1.0, -components[j].wave_number * components[j].cos_heading * eta(0));
+        }
+        cache.chained = 0;
+      }
+      cache.surge = eta(0);
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      time_factor[j] = rho_g * components[j].amplitude * complex_product(cache.phase_factors[j], cache.surge_factors[j]);
     }
   }
   for (std::size_t si = 0; si < stations_.size(); ++si) {
@@ -172,13 +264,8 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
         level += station_amplitude[j];
       }
-      // c = D_s r: one matrix-vector product (Eigen's, vectorised with independent accumulators;
-      // a plain summation loop is latency-bound without -ffast-math).
-      using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-      const Eigen::Map<const RowMajor> decay_coefficients(&tables_.node_decay[si * nodes * count],
-                                                          static_cast<Eigen::Index>(nodes), static_cast<Eigen::Index>(count));
-      Eigen::Map<Eigen::VectorXd>(coefficients.data(), static_cast<Eigen::Index>(nodes)).noalias() =
-          decay_coefficients * Eigen::Map<const Eigen::VectorXd>(station_amplitude.data(), static_cast<Eigen::Index>(count));
+      // c = D_s r: one matrix-vector product, column by column (the rows' sums are independent).
+      profile_coefficients(&tables_.node_decay[si * nodes * count], station_amplitude.data(), nodes, count, coefficients.data());
       chebyshev_antiderivative(coefficients.data(), nodes, first_integral.data());
       chebyshev_antiderivative(first_integral.data(), nodes + 1, second_integral.data());
       double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)

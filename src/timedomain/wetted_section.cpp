@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <utility>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/vector_clones.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -47,6 +51,38 @@ std::pair<double, double> exponential_piece_integrals(std::complex<double> beta_
   return {times(e_start, mean).re, times(e_start, first).re};
 }
 
+// sum_n a_n T_n(u_i) and sum_n b_n T_n(u_i) (terms_a <= terms_b) for many points by Clenshaw's
+// recurrence c_n = 2 u c_{n+1} - c_{n+2} + a_n, value u c_1 - c_2 + a_0; blocks of eight points
+// keep their recurrences in registers (independent chains, vectorised).
+SEASTRIP_VECTOR_CLONES void chebyshev_series_at_points(const double* a, std::size_t terms_a, const double* b, std::size_t terms_b,
+                                                       const double* u, std::size_t count, double* out_a, double* out_b) {
+  constexpr std::size_t block = 8;
+  for (std::size_t start = 0; start < count; start += block) {
+    double x[block], a1[block], a2[block], b1[block], b2[block];
+    const std::size_t size = std::min(block, count - start);
+    for (std::size_t i = 0; i < block; ++i) {
+      x[i] = i < size ? u[start + i] : 0.0;
+      a1[i] = a2[i] = b1[i] = b2[i] = 0.0;
+    }
+    for (std::size_t n = terms_b; n-- > 1;) {
+      const double cb = b[n];
+      const double ca = n < terms_a ? a[n] : 0.0;
+      for (std::size_t i = 0; i < block; ++i) {
+        const double nb = 2.0 * x[i] * b1[i] - b2[i] + cb;
+        b2[i] = b1[i];
+        b1[i] = nb;
+        const double na = 2.0 * x[i] * a1[i] - a2[i] + ca;
+        a2[i] = a1[i];
+        a1[i] = na;
+      }
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+      out_a[start + i] = x[i] * a1[i] - a2[i] + a[0];
+      out_b[start + i] = x[i] * b1[i] - b2[i] + b[0];
+    }
+  }
+}
+
 // A wet piece for the depth-profile Froude-Krylov integration: its end heights and the factors
 // of its force (n_y L, n_z L) and roll moment (L arm at p, L arm at q).
 struct ProfilePiece {
@@ -58,8 +94,11 @@ struct ProfilePiece {
 // F -= mean p (n L), M -= L (arm_p (mean - first) + arm_q first) for every piece, with the piece
 // integrals mean = int_0^1 p ds and first = int_0^1 s p ds exact for the profile: from its first
 // and second antiderivatives Q, R, mean = (Q_q - Q_p)/dz, first = (Q_q - (R_q - R_p)/dz)/dz;
-// nearly level pieces (|dz| < 1 % of the profile's range, where these lose digits) by 5-point
-// Gauss-Legendre. The series are evaluated for all points together.
+// nearly level pieces by 5-point Gauss-Legendre. The differences lose about
+// (range/dz)^2 * 1e-16 relatively, so pieces with |dz| < 1e-3 of the profile's range (error
+// < 1e-10) take the quadrature, where the pressure varies by (k dz)^10 / 10! over the piece at
+// most beyond what 5 points integrate exactly. The series are evaluated for all points together,
+// once per distinct height: consecutive wet pieces share their common vertex.
 void integrate_profile(const PressureProfile& profile, const std::vector<ProfilePiece>& pieces, Eigen::Vector3d& froude_krylov) {
   constexpr double gauss_nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
   constexpr double gauss_weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
@@ -67,48 +106,44 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
   const double range = profile.z_high - profile.z_low;
   const double half = 0.5 * range;
   const bool exact = profile.second_integral != nullptr;
-  thread_local std::vector<double> u_ends, u_gauss, q_ends, r_ends, p_gauss, b1, b2, c1, c2;
+  const double level_limit = 1e-3 * range;
+  thread_local std::vector<double> u_ends, u_gauss, q_ends, r_ends, p_gauss, b1;
+  thread_local std::vector<std::size_t> start_point;  // per exact piece: index of its start in u_ends (end: + 1)
   u_ends.clear();
   u_gauss.clear();
+  start_point.clear();
+  double last_end = std::numeric_limits<double>::quiet_NaN();
   for (const auto& piece : pieces) {
     const double rise = piece.z_end - piece.z_start;
-    if (exact && std::abs(rise) > 0.01 * range) {
-      u_ends.push_back(profile.to_u(piece.z_start));
+    if (exact && std::abs(rise) > level_limit) {
+      if (!(piece.z_start == last_end)) u_ends.push_back(profile.to_u(piece.z_start));
+      start_point.push_back(u_ends.size() - 1);
       u_ends.push_back(profile.to_u(piece.z_end));
+      last_end = piece.z_end;
     } else {
       for (double s : gauss_nodes) u_gauss.push_back(profile.to_u(piece.z_start + s * rise));
     }
   }
-  // Clenshaw for many points: b_n = 2 u b_{n+1} - b_{n+2} + a_n, value = u b_1 - b_2 + a_0.
-  const auto evaluate = [&](const double* a, std::size_t terms, const std::vector<double>& u, std::vector<double>& out,
-                            std::vector<double>& x1, std::vector<double>& x2) {
-    const std::size_t m = u.size();
-    x1.assign(m, 0.0);
-    x2.assign(m, 0.0);
-    out.resize(m);
-    for (std::size_t n = terms; n-- > 1;) {
-      const double coefficient = a[n];
-      for (std::size_t i = 0; i < m; ++i) {
-        const double x0 = 2.0 * u[i] * x1[i] - x2[i] + coefficient;
-        x2[i] = x1[i];
-        x1[i] = x0;
-      }
-    }
-    for (std::size_t i = 0; i < m; ++i) out[i] = u[i] * x1[i] - x2[i] + a[0];
-  };
   if (!u_ends.empty()) {
-    evaluate(profile.first_integral, profile.count + 1, u_ends, q_ends, b1, b2);
-    evaluate(profile.second_integral, profile.count + 2, u_ends, r_ends, c1, c2);
+    q_ends.resize(u_ends.size());
+    r_ends.resize(u_ends.size());
+    chebyshev_series_at_points(profile.first_integral, profile.count + 1, profile.second_integral, profile.count + 2, u_ends.data(),
+                               u_ends.size(), q_ends.data(), r_ends.data());
   }
-  if (!u_gauss.empty()) evaluate(profile.coefficients, profile.count, u_gauss, p_gauss, b1, b2);
-  std::size_t end_index = 0, gauss_index = 0;
+  if (!u_gauss.empty()) {
+    p_gauss.resize(u_gauss.size());
+    b1.resize(u_gauss.size());
+    chebyshev_series_at_points(profile.coefficients, profile.count, profile.coefficients, profile.count, u_gauss.data(), u_gauss.size(),
+                               p_gauss.data(), b1.data());
+  }
+  std::size_t exact_index = 0, gauss_index = 0;
   for (const auto& piece : pieces) {
     const double rise = piece.z_end - piece.z_start;
     double mean = 0.0, first_moment = 0.0;
-    if (exact && std::abs(rise) > 0.01 * range) {
-      const double q_start = half * q_ends[end_index], q_end = half * q_ends[end_index + 1];
-      const double r_start = half * half * r_ends[end_index], r_end = half * half * r_ends[end_index + 1];
-      end_index += 2;
+    if (exact && std::abs(rise) > level_limit) {
+      const std::size_t start = start_point[exact_index++];
+      const double q_start = half * q_ends[start], q_end = half * q_ends[start + 1];
+      const double r_start = half * half * r_ends[start], r_end = half * half * r_ends[start + 1];
       mean = (q_end - q_start) / rise;
       first_moment = (q_end - (r_end - r_start) / rise) / rise;
     } else {
@@ -127,13 +162,21 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
 }  // namespace
 
 void chebyshev_antiderivative(const double* c, std::size_t count, double* out) {
+  // 1 / (2 n), tabulated: a division per term would cost more than the rest of the loop.
+  static const std::array<double, 128> half_reciprocal = [] {
+    std::array<double, 128> r{};
+    for (std::size_t n = 1; n < r.size(); ++n) r[n] = 1.0 / (2.0 * static_cast<double>(n));
+    return r;
+  }();
   for (std::size_t k = 0; k <= count; ++k) out[k] = 0.0;
   if (count == 0) return;
   out[1] += c[0];
   if (count > 1) out[2] += 0.25 * c[1];
   for (std::size_t n = 2; n < count; ++n) {
-    out[n + 1] += c[n] / (2.0 * static_cast<double>(n + 1));
-    out[n - 1] -= c[n] / (2.0 * static_cast<double>(n - 1));
+    const double up = n + 1 < half_reciprocal.size() ? half_reciprocal[n + 1] : 1.0 / (2.0 * static_cast<double>(n + 1));
+    const double down = n - 1 < half_reciprocal.size() ? half_reciprocal[n - 1] : 1.0 / (2.0 * static_cast<double>(n - 1));
+    out[n + 1] += c[n] * up;
+    out[n - 1] -= c[n] * down;
   }
 }
 

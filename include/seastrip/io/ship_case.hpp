@@ -113,9 +113,10 @@ struct ShipCase {
     std::string force_model = "nonlinear-hydrostatics+fk";  ///< "linear", "nonlinear-hydrostatics"
     /// "convolution" or "state-space" (faster; heave and pitch validated, see docs/user-guide.md).
     std::string engine = "convolution";
+    std::string integrator = "abm4";     ///< or "rk4" (timedomain::ShipIntegrator)
     bool diffraction_elevation = false;  ///< clip by incident + diffracted elevation (non-linear models)
     double duration = 0.0;               ///< [s], required
-    double time_step = 0.0;              ///< [s]; 0 = T_e/100 (regular) or T_p,e/60 (irregular)
+    double time_step = 0.0;              ///< [s]; 0 = T_e/100 of the wave (regular) or of the spectral peak (irregular)
     std::optional<double> ramp_time;     ///< [s]; default 3 encounter periods (regular) or 5 T_p
     double initial_roll_deg = 0.0;
     std::optional<bool> course_keeping;  ///< yaw spring/damper; default on when U > 0

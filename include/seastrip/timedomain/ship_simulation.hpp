@@ -8,9 +8,10 @@
 ///
 /// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
 /// each regular wave component, in the frame moving with the ship (encounter frequency exact).
-/// Integrated by RK4; the memory integrals by the trapezoidal rule over the stored history plus
-/// the current stage (kernels sampled at half the time step), or by the state-space realisation
-/// of the kernels (memory::ShipStateSpace) integrated with the motions. Optionally the vertical
+/// Integrated by ABM4 (default) or RK4 (ShipIntegrator); the memory integrals by the trapezoidal
+/// rule over the stored history plus the current stage (kernels sampled at half the time step,
+/// for RK4's half-step stages), or by the state-space realisation of the kernels
+/// (memory::ShipStateSpace) integrated with the motions. Optionally the vertical
 /// shear force and bending moment at cuts (strip/loads.hpp) are recorded.
 ///
 /// Force models (`ShipForceModel`): `linear` (C eta and the linear excitation);
@@ -42,6 +43,18 @@ struct ShipWave {
 
 enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostatics_fk };
 
+/// Time integration of the ship's equations of motion (and of the state-space states):
+/// `rk4`, the classical fourth-order Runge-Kutta method (four force evaluations per step, at
+/// t_n, t_n + h/2 twice and t_n + h); `abm4`, the fourth-order Adams-Bashforth-Moulton
+/// predictor-corrector in PECE form (two evaluations per step, both at t_n + h; started by three
+/// RK4 steps), as OpenFAST's ElastoDyn integrates by default. Both are fourth order; at
+/// h = T/100 their phase and amplitude errors are below 1e-6 per period. ABM4 is stable for
+/// eigenvalues lambda of the linearised system with |lambda| h < 0.9 off the imaginary axis and
+/// grows by 1e-8 per step at lambda h = 0.063 i (undamped oscillation, 100 steps per period),
+/// which any hydrodynamic damping outweighs; the simulator checks |lambda| h <= 0.8 for the
+/// mechanical system and the state-space realisations and refuses larger steps.
+enum class ShipIntegrator { rk4, abm4 };
+
 struct ShipSimulationOptions {
   ShipForceModel force_model = ShipForceModel::linear;
   /// Radiation memory: the convolution over the stored history (cost per step grows with the
@@ -49,6 +62,7 @@ struct ShipSimulationOptions {
   /// independent of the window; the vertical loads' memory stays a convolution).
   RadiationEngine engine = RadiationEngine::convolution;
   memory::StateSpaceOptions state_space{0.01, 40};
+  ShipIntegrator integrator = ShipIntegrator::abm4;
   /// Non-linear models: clip the stations by the incident plus the linear diffracted wave
   /// elevation beside them (ShipWettedHull::set_side_diffraction) instead of the incident wave
   /// alone. Needs omega_e > 0 for every component (head to beam seas, or waves not overtaking).

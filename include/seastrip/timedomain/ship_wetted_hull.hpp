@@ -18,6 +18,7 @@
 
 #include <array>
 #include <complex>
+#include <cstdint>
 #include <vector>
 
 #include "seastrip/strip/ship.hpp"
@@ -55,7 +56,7 @@ class ShipWettedHull {
   /// change from call to call), what the Froude-Krylov pressure needs when every component
   /// travels along x (long-crested head or following seas): per station the phase factors
   /// e^{-i k x cos(beta)} and e^{k z_m} at Chebyshev nodes z_m spanning the station's depth plus
-  /// half its height either way. forces() then sums the components once per station into a depth
+  /// a quarter of its height either way. forces() then sums the components once per station into a depth
   /// profile (a Chebyshev series of 16-48 terms, truncation < 1e-9 rho g a) instead of one
   /// exponential per component and wet vertex; points outside the range fall back to the exact
   /// evaluation. Without it (or for oblique components) every vertex is evaluated exactly.
@@ -96,6 +97,8 @@ class ShipWettedHull {
     std::vector<double> node_decay;                      ///< [station][n][component]: Chebyshev c_n of e^{k z}
     std::vector<double> z_low, z_high;                   ///< [station], section coordinates
     std::vector<double> to_coefficients;                 ///< [n][m]: node values -> Chebyshev c_n
+    double k_max = 0.0;                                  ///< largest wave number [rad/m]
+    std::uint64_t generation = 0;                        ///< distinguishes tables for the per-thread phasor cache
     [[nodiscard]] bool matches(const std::vector<IncidentComponent>& components) const;
   } tables_;
   double weight_force_ = 0.0;   ///< m g [N]

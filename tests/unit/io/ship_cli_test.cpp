@@ -174,11 +174,13 @@ draft = 0.1875
 kg = 0.12
 [simulation]
 force_model = "wild"
+integrator = "euler"
 wave = "regular"
 duration = -1.0
 )";
   const std::string all = issues_of(text, "sim.toml");
   EXPECT_NE(all.find("simulation.force_model"), std::string::npos) << all;
+  EXPECT_NE(all.find("simulation.integrator"), std::string::npos) << all;
   EXPECT_NE(all.find("simulation.duration"), std::string::npos) << all;
   EXPECT_NE(all.find("wave_omega"), std::string::npos) << all;
 }
