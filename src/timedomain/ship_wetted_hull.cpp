@@ -91,7 +91,7 @@ void ShipWettedHull::set_side_diffraction(const std::vector<std::vector<std::arr
 }
 
 bool ShipWettedHull::WaveTables::matches(const std::vector<IncidentComponent>& components) const {
-  if (nodes == 0 || components.size() != wave_numbers.size()) return false;
+  if (levels[0].nodes == 0 || components.size() != wave_numbers.size()) return false;
   for (std::size_t j = 0; j < components.size(); ++j) {
     if (components[j].wave_number != wave_numbers[j] || components[j].cos_heading != cos_heading[j] ||
         components[j].sin_heading != 0.0) {
@@ -110,68 +110,79 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     k_max = std::max(k_max, w.wave_number);
   }
   const std::size_t count = components.size();
-  // Range per station: keel to deck (section coordinates, z = 0 at the still water line) widened by
-  // a quarter of the height each way for the motions (no wet point lies above the deck or the
-  // free surface); stations moved beyond it fall back to the exact evaluation. The range sets
-  // the node count through e^{k z_high} and its width, so it is kept no wider than that.
-  for (const auto& st : stations_) {
-    double low = 1e300, high = -1e300;
-    for (const auto& p : st.section.contour()) {
-      low = std::min(low, p.z);
-      high = std::max(high, p.z);
-    }
-    const double margin = 0.25 * (high - low);
-    tables_.z_low.push_back(low - margin);
-    tables_.z_high.push_back(high + margin);
-  }
-  // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest range,
-  // 2 (k h / 2)^M / M! e^{k z_high}, below 1e-9 (relative to rho g a of the shortest component).
-  double half_height = 0.0, top = 0.0;
-  for (std::size_t s = 0; s < stations_.size(); ++s) {
-    half_height = std::max(half_height, 0.5 * (tables_.z_high[s] - tables_.z_low[s]));
-    top = std::max(top, tables_.z_high[s]);
-  }
-  std::size_t nodes = 16;
-  const double x = 0.5 * k_max * half_height;
-  for (; nodes < 48; ++nodes) {
-    double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
-                       std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
-    if (log_bound < std::log(1e-9)) break;
-  }
-  tables_.nodes = nodes;
   tables_.k_max = k_max;
   static std::atomic<std::uint64_t> generation{0};
   tables_.generation = ++generation;
-  tables_.to_coefficients.assign(nodes * nodes, 0.0);
-  for (std::size_t n = 0; n < nodes; ++n) {
-    for (std::size_t m = 0; m < nodes; ++m) {
-      const double theta = pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes);
-      tables_.to_coefficients[n * nodes + m] = (n == 0 ? 1.0 : 2.0) / static_cast<double>(nodes) * std::cos(static_cast<double>(n) * theta);
-    }
-  }
   for (const auto& w : components) {
     tables_.wave_numbers.push_back(w.wave_number);
     tables_.cos_heading.push_back(w.cos_heading);
   }
   tables_.station_factor.resize(stations_.size() * count);
-  tables_.node_decay.assign(stations_.size() * nodes * count, 0.0);
-  std::vector<double> decay(nodes);
   for (std::size_t s = 0; s < stations_.size(); ++s) {
-    const double middle = 0.5 * (tables_.z_low[s] + tables_.z_high[s]);
-    const double half = 0.5 * (tables_.z_high[s] - tables_.z_low[s]);
     for (std::size_t j = 0; j < count; ++j) {
       const auto& w = components[j];
       tables_.station_factor[s * count + j] = std::polar(1.0, -w.wave_number * stations_[s].x * w.cos_heading);
-      for (std::size_t m = 0; m < nodes; ++m) {
-        const double z = middle + half * std::cos(pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes));
-        decay[m] = std::exp(w.wave_number * z);
+    }
+  }
+  // Two ranges per station, keel to deck (section coordinates, z = 0 at the still water line)
+  // widened for the motions: a narrow one (3/4 of the height below the keel, 1/4 above the deck:
+  // no wet point lies above the deck or the free surface) for nearly every call, and a wide one
+  // (twice the height below, once above) for stations moved beyond it; beyond that the exact
+  // evaluation. The range sets the node count through e^{k z_high} and its width, so the
+  // narrow one is kept no wider than the usual motions need.
+  constexpr double below[2] = {0.75, 2.0}, above[2] = {0.25, 1.0};
+  for (int l = 0; l < 2; ++l) {
+    auto& level = tables_.levels[l];
+    for (const auto& st : stations_) {
+      double low = 1e300, high = -1e300;
+      for (const auto& p : st.section.contour()) {
+        low = std::min(low, p.z);
+        high = std::max(high, p.z);
       }
-      // Chebyshev coefficients of e^{k_j z} on the station's range, so that the profile's
-      // coefficients are one weighted sum over the components.
-      for (std::size_t n = 0; n < nodes; ++n) {
-        double c = 0.0;
-        for (std::size_t m = 0; m < nodes; ++m) c += tables_.to_coefficients[n * nodes + m] * decay[m];
-        tables_.node_decay[(s * nodes + n) * count + j] = c;
+      const double height = high - low;
+      level.z_low.push_back(low - below[l] * height);
+      level.z_high.push_back(high + above[l] * height);
+    }
+    // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest
+    // range, 2 (k h / 2)^M / M! e^{k z_high}, below 1e-9 (relative to rho g a of the shortest
+    // component).
+    double half_height = 0.0, top = 0.0;
+    for (std::size_t s = 0; s < stations_.size(); ++s) {
+      half_height = std::max(half_height, 0.5 * (level.z_high[s] - level.z_low[s]));
+      top = std::max(top, level.z_high[s]);
+    }
+    std::size_t nodes = 16;
+    const double x = 0.5 * k_max * half_height;
+    for (; nodes < 64; ++nodes) {
+      double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
+                         std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
+      if (log_bound < std::log(1e-9)) break;
+    }
+    level.nodes = nodes;
+    std::vector<double> to_coefficients(nodes * nodes);  // node values -> Chebyshev c_n
+    for (std::size_t n = 0; n < nodes; ++n) {
+      for (std::size_t m = 0; m < nodes; ++m) {
+        const double theta = pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes);
+        to_coefficients[n * nodes + m] = (n == 0 ? 1.0 : 2.0) / static_cast<double>(nodes) * std::cos(static_cast<double>(n) * theta);
+      }
+    }
+    level.node_decay.assign(stations_.size() * nodes * count, 0.0);
+    std::vector<double> decay(nodes);
+    for (std::size_t s = 0; s < stations_.size(); ++s) {
+      const double middle = 0.5 * (level.z_low[s] + level.z_high[s]);
+      const double half = 0.5 * (level.z_high[s] - level.z_low[s]);
+      for (std::size_t j = 0; j < count; ++j) {
+        for (std::size_t m = 0; m < nodes; ++m) {
+          const double z = middle + half * std::cos(pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes));
+          decay[m] = std::exp(components[j].wave_number * z);
+        }
+        // Chebyshev coefficients of e^{k_j z} on the station's range, so that the profile's
+        // coefficients are one weighted sum over the components.
+        for (std::size_t n = 0; n < nodes; ++n) {
+          double c = 0.0;
+          for (std::size_t m = 0; m < nodes; ++m) c += to_coefficients[n * nodes + m] * decay[m];
+          level.node_decay[(s * nodes + n) * count + j] = c;
+        }
       }
     }
   }
@@ -190,7 +201,8 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   const double rho_g = water_density_ * gravity_;
   // Tabulated path (prepare_waves): rho g a e^{i phase} at O, moved by the surge, once per call.
   const bool tabulated = froude_krylov && tables_.matches(components);
-  const std::size_t count = components.size(), nodes = tables_.nodes;
+  const std::size_t count = components.size();
+  const std::size_t nodes = std::max(tables_.levels[0].nodes, tables_.levels[1].nodes);
   thread_local std::vector<std::complex<double>> time_factor;
   thread_local std::vector<double> station_amplitude, coefficients, first_integral, second_integral;
   if (tabulated) {
@@ -264,10 +276,6 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
         level += station_amplitude[j];
       }
-      // c = D_s r: one matrix-vector product, column by column (the rows' sums are independent).
-      profile_coefficients(&tables_.node_decay[si * nodes * count], station_amplitude.data(), nodes, count, coefficients.data());
-      chebyshev_antiderivative(coefficients.data(), nodes, first_integral.data());
-      chebyshev_antiderivative(first_integral.data(), nodes + 1, second_integral.data());
       double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
       if (side_components_ == count) {
         for (std::size_t j = 0; j < count; ++j) {
@@ -277,10 +285,18 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         }
       }
       const FreeSurfaceLine surface{y0, (level + side0) / rho_g, y1, (level + side1) / rho_g};
-      f = st.section.forces(motion, surface, water_density_, gravity_,
-                            PressureProfile{tables_.z_low[si], tables_.z_high[si], coefficients.data(), nodes,
-                                            first_integral.data(), second_integral.data()});
-      done = !f.outside_profile;
+      for (const auto& table : tables_.levels) {
+        if (done) break;
+        // c = D_s r: one matrix-vector product.
+        profile_coefficients(&table.node_decay[si * table.nodes * count], station_amplitude.data(), table.nodes, count,
+                             coefficients.data());
+        chebyshev_antiderivative(coefficients.data(), table.nodes, first_integral.data());
+        chebyshev_antiderivative(first_integral.data(), table.nodes + 1, second_integral.data());
+        f = st.section.forces(motion, surface, water_density_, gravity_,
+                              PressureProfile{table.z_low[si], table.z_high[si], coefficients.data(), table.nodes,
+                                              first_integral.data(), second_integral.data()});
+        done = !f.outside_profile;
+      }
     }
     for (std::size_t c = 0; c < components.size() && !done; ++c) {
       const auto& w = components[c];

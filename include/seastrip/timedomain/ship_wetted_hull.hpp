@@ -55,11 +55,13 @@ class ShipWettedHull {
   /// Tabulates, for this set of components (wave numbers and headings; amplitudes and phases may
   /// change from call to call), what the Froude-Krylov pressure needs when every component
   /// travels along x (long-crested head or following seas): per station the phase factors
-  /// e^{-i k x cos(beta)} and e^{k z_m} at Chebyshev nodes z_m spanning the station's depth plus
-  /// a quarter of its height either way. forces() then sums the components once per station into a depth
-  /// profile (a Chebyshev series of 16-48 terms, truncation < 1e-9 rho g a) instead of one
-  /// exponential per component and wet vertex; points outside the range fall back to the exact
-  /// evaluation. Without it (or for oblique components) every vertex is evaluated exactly.
+  /// e^{-i k x cos(beta)} and the Chebyshev coefficients of e^{k z} over two depth ranges: the
+  /// station's keel to deck widened by 3/4 of its height below and 1/4 above, and a wide one (2
+  /// heights below, 1 above). forces() then sums the components once per station into a depth
+  /// profile (a Chebyshev series of 16-64 terms, truncation < 1e-9 rho g a) instead of one
+  /// exponential per component and wet vertex; a station with a wet point outside the narrow
+  /// range takes the wide one, outside both the exact evaluation. Without it (or for oblique
+  /// components) every vertex is evaluated exactly.
   void prepare_waves(const std::vector<IncidentComponent>& components);
 
   /// Adds the linear diffracted wave elevation to the free-surface line of every station: per
@@ -92,11 +94,13 @@ class ShipWettedHull {
   std::vector<std::complex<double>> side_diffraction_;  ///< [(component * stations_ + station) * 2 + side]
   struct WaveTables {
     std::vector<double> wave_numbers, cos_heading;      ///< of the tabulated components
-    std::size_t nodes = 0;                               ///< Chebyshev nodes per station
     std::vector<std::complex<double>> station_factor;   ///< [station][component]
-    std::vector<double> node_decay;                      ///< [station][n][component]: Chebyshev c_n of e^{k z}
-    std::vector<double> z_low, z_high;                   ///< [station], section coordinates
-    std::vector<double> to_coefficients;                 ///< [n][m]: node values -> Chebyshev c_n
+    struct Level {
+      std::size_t nodes = 0;                             ///< Chebyshev nodes per station
+      std::vector<double> node_decay;                    ///< [station][n][component]: Chebyshev c_n of e^{k z}
+      std::vector<double> z_low, z_high;                 ///< [station], section coordinates
+    };
+    std::array<Level, 2> levels;                         ///< narrow range first, then a wide one
     double k_max = 0.0;                                  ///< largest wave number [rad/m]
     std::uint64_t generation = 0;                        ///< distinguishes tables for the per-thread phasor cache
     [[nodiscard]] bool matches(const std::vector<IncidentComponent>& components) const;
