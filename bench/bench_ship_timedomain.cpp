@@ -1,11 +1,13 @@
-// Cost of the ship time domain (issue 6): RK4 steps of the S-175 (25 stations, 24 immersed) at
-// Fn 0.2, dt = T_e / 100, linear and with the non-linear hydrostatics + Froude-Krylov over the
-// exact wetted hull, in a regular head wave (BM_S175Steps) and in the main example's irregular
-// head sea (JONSWAP Hs 4 m, Tp 10 s, 100 components; BM_S175Irregular, with and without the
-// tabulated depth profiles); and how the wetted-hull forces grow with the number of stations
-// (Wigley III, 11 / 21 / 41 stations). Each with the convolution and the state-space radiation
-// engine. Baseline: BM_WettedHullForces/21 (one evaluation of the
-// non-linear forces of the 21-station Wigley). Run on one core (OMP_NUM_THREADS=1).
+// Cost of the ship time domain (issue 6): the README's main example exactly as `seastrip
+// simulate` runs it (BM_MainExample, the issue's real-time target); steps of the S-175 as given
+// in the offsets (11 m deck, 25 stations, 24 immersed) at Fn 0.2, dt = T_e / 100 (default ABM4
+// integrator), linear and with the non-linear hydrostatics + Froude-Krylov over the exact wetted
+// hull, in a regular head wave (BM_S175Steps) and in the main example's sea (JONSWAP Hs 4 m,
+// Tp 10 s, 100 components; BM_S175Irregular, with and without the tabulated depth profiles); and
+// how the wetted-hull forces grow with the number of stations (Wigley III, 11 / 21 / 41
+// stations). Each with the convolution and the state-space radiation engine. Baseline:
+// BM_WettedHullForces/21 (one evaluation of the non-linear forces of the 21-station Wigley).
+// Run on one core (OMP_NUM_THREADS=1).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

@@ -395,3 +395,50 @@ TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnstableStep) {
+  // ShipIntegrator: the ABM4 predictor-corrector (default, two force evaluations per step) and
+  // RK4 (four) are both fourth order, so at dt = T_e/100 their steady non-linear responses agree
+  // far below the model's own errors (Wigley III, Fn 0.2, lambda/L 1.25, H/lambda 1/40, exact
+  // wetted hull). A step beyond ABM4's stability region (|lambda| dt > 0.8 for the heave and
+  // pitch natural frequencies) is refused with the remedy instead of diverging.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const double speed = 0.2 * std::sqrt(g * length);
+  const auto memory = wigley_memory(ship, speed, dt);
+  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
+  const double omega_e = strip::encounter_frequency(omega, speed, 180.0);
+  const double amplitude = 1.25 * length / 80.0;
+  auto options = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
+  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  const auto abm4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  options.integrator = timedomain::ShipIntegrator::rk4;
+  const auto rk4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  double worst = 0.0;
+  for (int mode : {2, 4}) {
+    const auto a = timedomain::first_harmonic(abm4, mode, omega_e, 10);
+    const auto r = timedomain::first_harmonic(rk4, mode, omega_e, 10);
+    SCOPED_TRACE(::testing::Message() << "mode " << mode + 1 << " ABM4 " << std::abs(a) << " RK4 " << std::abs(r));
+    EXPECT_LT(std::abs(a - r) / std::abs(r), 1e-3);
+    worst = std::max(worst, std::abs(a - r) / std::abs(r));
+  }
+  RecordProperty("abm4_minus_rk4_relative", std::to_string(worst));
+
+  const double long_step = 0.5;  // heave period of the model ~1 s: |lambda| dt ~ 3
+  const auto coarse_memory = wigley_memory(ship, speed, long_step);
+  auto coarse = regular_wave_options(long_step, 2.0 * pi / omega_e, 30.0);
+  try {
+    (void)timedomain::ShipSimulator(ship, coarse_memory, {{amplitude, omega, 180.0, 0.0}}, coarse);
+    ADD_FAILURE() << "a time step beyond ABM4's stability region was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("ABM4"), std::string::npos) << message;
+    EXPECT_NE(message.find("rk4"), std::string::npos) << message;
+  }
+  coarse.integrator = timedomain::ShipIntegrator::rk4;  // RK4 makes no such check
+  EXPECT_NO_THROW((void)timedomain::ShipSimulator(ship, coarse_memory, {{amplitude, omega, 180.0, 0.0}}, coarse));
+}
+
+}  // namespace

@@ -47,7 +47,7 @@ enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostati
 /// `rk4`, the classical fourth-order Runge-Kutta method (four force evaluations per step, at
 /// t_n, t_n + h/2 twice and t_n + h); `abm4`, the fourth-order Adams-Bashforth-Moulton
 /// predictor-corrector in PECE form (two evaluations per step, both at t_n + h; started by three
-/// RK4 steps), as OpenFAST's ElastoDyn integrates by default. Both are fourth order; at
+/// RK4 steps; one of the methods OpenFAST's ElastoDyn offers). Both are fourth order; at
 /// h = T/100 their phase and amplitude errors are below 1e-6 per period. ABM4 is stable for
 /// eigenvalues lambda of the linearised system with |lambda| h < 0.9 off the imaginary axis and
 /// grows by 1e-8 per step at lambda h = 0.063 i (undamped oscillation, 100 steps per period),
@@ -62,7 +62,7 @@ struct ShipSimulationOptions {
   /// independent of the window; the vertical loads' memory stays a convolution).
   RadiationEngine engine = RadiationEngine::convolution;
   memory::StateSpaceOptions state_space{0.01, 40};
-  ShipIntegrator integrator = ShipIntegrator::abm4;
+  ShipIntegrator integrator = ShipIntegrator::abm4;  ///< time integration (see ShipIntegrator)
   /// Non-linear models: clip the stations by the incident plus the linear diffracted wave
   /// elevation beside them (ShipWettedHull::set_side_diffraction) instead of the incident wave
   /// alone. Needs omega_e > 0 for every component (head to beam seas, or waves not overtaking).
