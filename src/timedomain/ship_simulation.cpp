@@ -366,13 +366,34 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   std::vector<double> station_force;           // per hull station, filled when captured
   std::vector<double>* capture_station_force = nullptr;
   // Each component's e^{i (omega_e t + phase)} once per time (RK4's two half-step stages, ABM4's
-  // predictor and the next step's first evaluation, the record and the loads share it).
-  std::vector<std::complex<double>> unit_phasor(waves_.size());
+  // predictor and the next step's first evaluation, the record, the loads and the wetted hull
+  // share it). The times are multiples of h/2: from the previous one by the rotation
+  // e^{i omega_e h/2}, exactly by the library every 32 half-steps (the rounding of the products,
+  // ~1e-16 each, then stays below 1e-14).
+  std::vector<std::complex<double>> unit_phasor(waves_.size()), half_step_rotation(waves_.size());
+  for (std::size_t c = 0; c < waves_.size(); ++c) half_step_rotation[c] = std::polar(1.0, encounter_[c] * 0.5 * h);
   double phasor_time = std::numeric_limits<double>::quiet_NaN();
+  long phasor_half_steps = -1;  // t / (h/2) of unit_phasor
   const auto phasors_at = [&](double t) -> const std::vector<std::complex<double>>& {
     if (!(t == phasor_time)) {
-      for (std::size_t c = 0; c < waves_.size(); ++c) unit_phasor[c] = std::polar(1.0, encounter_[c] * t + waves_[c].phase);
+      const long half_steps = std::lround(2.0 * t / h);
+      if (half_steps == phasor_half_steps + 1 && half_steps % 32 != 0) {
+        for (std::size_t c = 0; c < waves_.size(); ++c) {
+          const std::complex<double> a = unit_phasor[c], b = half_step_rotation[c];
+          unit_phasor[c] = {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+        }
+      } else if (half_steps == phasor_half_steps + 2 && half_steps % 32 > 1) {
+        for (std::size_t c = 0; c < waves_.size(); ++c) {
+          const std::complex<double> b = half_step_rotation[c];
+          const std::complex<double> r{b.real() * b.real() - b.imag() * b.imag(), 2.0 * b.real() * b.imag()};
+          const std::complex<double> a = unit_phasor[c];
+          unit_phasor[c] = {a.real() * r.real() - a.imag() * r.imag(), a.real() * r.imag() + a.imag() * r.real()};
+        }
+      } else {
+        for (std::size_t c = 0; c < waves_.size(); ++c) unit_phasor[c] = std::polar(1.0, encounter_[c] * t + waves_[c].phase);
+      }
       phasor_time = t;
+      phasor_half_steps = half_steps;
     }
     return unit_phasor;
   };
@@ -397,7 +418,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
         const std::complex<double> e = linear_excitation[c](k);
         f(k) += amplitude * (e.real() * phasor[c].real() - e.imag() * phasor[c].imag());
       }
-      incident[c] = {amplitude, wave_numbers_[c], direction[c].first, direction[c].second, encounter_[c] * t + waves_[c].phase};
+      incident[c] = {amplitude, wave_numbers_[c], direction[c].first, direction[c].second, encounter_[c] * t + waves_[c].phase,
+                     phasor[c]};
     }
     if (wetted_hull_) {
       const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk, capture_station_force);

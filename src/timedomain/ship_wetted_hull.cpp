@@ -231,7 +231,10 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
       cache.chained = 0;
     }
     for (std::size_t j = 0; j < count; ++j) {
-      if (!(components[j].phase_at_origin == cache.phases[j])) {
+      if (components[j].unit_phasor != std::complex<double>(0.0, 0.0)) {
+        cache.phases[j] = std::numeric_limits<double>::quiet_NaN();
+        cache.phase_factors[j] = components[j].unit_phasor;
+      } else if (!(components[j].phase_at_origin == cache.phases[j])) {
         cache.phases[j] = components[j].phase_at_origin;
         cache.phase_factors[j] = std::polar(1.0, components[j].phase_at_origin);
       }

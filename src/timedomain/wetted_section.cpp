@@ -267,8 +267,16 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
                                        double gravity, const std::vector<PressureComponent>& components,
                                        const PressureProfile* profile) const {
   SectionForces result;
-  const double c = std::cos(motion(2));
-  const double s = std::sin(motion(2));
+  // cos and sin of the roll, kept per thread: a ship's stations are evaluated one after another
+  // with the same roll.
+  thread_local double last_roll = 0.0, cos_roll = 1.0, sin_roll = 0.0;
+  if (!(motion(2) == last_roll)) {
+    last_roll = motion(2);
+    cos_roll = std::cos(last_roll);
+    sin_roll = std::sin(last_roll);
+  }
+  const double c = cos_roll;
+  const double s = sin_roll;
   const Point2 g0 = centre_of_gravity_;
   const Point2 g{g0.y + motion(0), g0.z + motion(1)};
   auto to_earth = [&](Point2 p) {

@@ -34,6 +34,9 @@ struct IncidentComponent {
   double cos_heading = -1.0;
   double sin_heading = 0.0;
   double phase_at_origin = 0.0;  ///< omega_e t + phase [rad]
+  /// e^{i phase_at_origin} when the caller has it (0: computed from phase_at_origin), which saves
+  /// the tabulated path a complex exponential per component.
+  std::complex<double> unit_phasor{0.0, 0.0};
 };
 
 struct WettedHullForces {
