@@ -48,6 +48,7 @@ std::vector<std::pair<int, int>> active_entries(const memory::StripMemory& memor
 
 // One kernel entry's samples at even (parity 0) or odd (parity 1) lags in reverse,
 // velocity[r] = K_v(2 (top - r) + parity), for dot products with a contiguous history.
+// A kernel that is zero at every lag (many K_d entries) stays empty and costs nothing.
 struct KernelRun {
   int row = 0, column = 0;
   std::vector<double> velocity, displacement;
@@ -58,35 +59,47 @@ KernelRun kernel_run(int row, int column, std::size_t parity, std::size_t sample
   KernelRun run{row, column, {}, {}};
   if (samples <= parity) return run;
   const std::size_t top = (samples - 1 - parity) / 2;  // largest i with 2 i + parity < samples
+  bool any_velocity = false, any_displacement = false;
   for (std::size_t r = 0; r <= top; ++r) {
     run.velocity.push_back(sample(2 * (top - r) + parity, true));
     run.displacement.push_back(sample(2 * (top - r) + parity, false));
+    any_velocity |= run.velocity.back() != 0.0;
+    any_displacement |= run.displacement.back() != 0.0;
   }
+  if (!any_velocity) run.velocity.clear();
+  if (!any_displacement) run.displacement.clear();
   return run;
 }
 
-SEASTRIP_VECTOR_CLONES double dot_pair(const double* a, const double* x, const double* b, const double* y, std::size_t count) {
+SEASTRIP_VECTOR_CLONES double dot(const double* a, const double* x, std::size_t count) {
   double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
-  for (std::size_t i = 0; i < count; ++i) sum += a[i] * x[i] + b[i] * y[i];
+  for (std::size_t i = 0; i < count; ++i) sum += a[i] * x[i];
   return sum;
 }
+
 
 // Trapezoidal sum over the history y_0..y_n of sum_i w K(2 i + parity + 2 skip) y_{n-i} (lags
 // below the kernel's length; w = h, h/2 at i = 0 and at m = 0, so 0 for n = 0), the velocity
 // and displacement kernels of one run together.
 double history_sum(const KernelRun& run, std::size_t skip, const std::vector<double>& velocity,
                    const std::vector<double>& position, std::size_t n, double h) {
-  if (run.velocity.size() <= skip) return 0.0;
-  const std::size_t top = run.velocity.size() - 1 - skip;  // sample of i = 0
-  const std::size_t count = std::min(n, top) + 1;          // i = 0 .. count - 1
-  const std::size_t first = top + 1 - count;               // sample of the oldest term
-  const double* kv = run.velocity.data();
-  const double* kd = run.displacement.data();
+  const std::size_t size = std::max(run.velocity.size(), run.displacement.size());
+  if (size <= skip) return 0.0;
+  const std::size_t top = size - 1 - skip;         // sample of i = 0
+  const std::size_t count = std::min(n, top) + 1;  // i = 0 .. count - 1
+  const std::size_t first = top + 1 - count;       // sample of the oldest term
   const std::size_t oldest = n + 1 - count;
-  double sum = dot_pair(kv + first, velocity.data() + oldest, kd + first, position.data() + oldest, count);
-  sum -= 0.5 * (kv[top] * velocity[n] + kd[top] * position[n]);
-  if (oldest == 0) sum -= 0.5 * (kv[first] * velocity[0] + kd[first] * position[0]);
+  double sum = 0.0;
+  // One kernel against its history: the dot product, minus half of its two end terms.
+  const auto add = [&](const std::vector<double>& kernel, const std::vector<double>& history) {
+    if (kernel.empty()) return;
+    const double* k = kernel.data();
+    sum += dot(k + first, history.data() + oldest, count) - 0.5 * k[top] * history[n];
+    if (oldest == 0) sum -= 0.5 * k[first] * history[0];
+  };
+  add(run.velocity, velocity);
+  add(run.displacement, position);
   return h * sum;
 }
 
