@@ -125,12 +125,12 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     }
   }
   // Two ranges per station, keel to deck (section coordinates, z = 0 at the still water line)
-  // widened for the motions: a narrow one (3/4 of the height below the keel, 1/4 above the deck:
+  // widened for the motions: a narrow one (half the height below the keel, 1/4 above the deck:
   // no wet point lies above the deck or the free surface) for nearly every call, and a wide one
   // (twice the height below, once above) for stations moved beyond it; beyond that the exact
   // evaluation. The range sets the node count through e^{k z_high} and its width, so the
   // narrow one is kept no wider than the usual motions need.
-  constexpr double below[2] = {0.75, 2.0}, above[2] = {0.25, 1.0};
+  constexpr double below[2] = {0.5, 2.0}, above[2] = {0.25, 1.0};
   for (int l = 0; l < 2; ++l) {
     auto& level = tables_.levels[l];
     for (const auto& st : stations_) {
@@ -144,7 +144,7 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
       level.z_high.push_back(high + above[l] * height);
     }
     // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest
-    // range, 2 (k h / 2)^M / M! e^{k z_high}, below 1e-9 (relative to rho g a of the shortest
+    // range, 2 (k h / 2)^M / M! e^{k z_high}, below 1e-8 (relative to rho g a of the shortest
     // component).
     double half_height = 0.0, top = 0.0;
     for (std::size_t s = 0; s < stations_.size(); ++s) {
@@ -156,7 +156,7 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
     for (; nodes < 64; ++nodes) {
       double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
                          std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
-      if (log_bound < std::log(1e-9)) break;
+      if (log_bound < std::log(1e-8)) break;
     }
     level.nodes = nodes;
     std::vector<double> to_coefficients(nodes * nodes);  // node values -> Chebyshev c_n

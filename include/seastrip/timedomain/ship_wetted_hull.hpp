@@ -59,9 +59,9 @@ class ShipWettedHull {
   /// change from call to call), what the Froude-Krylov pressure needs when every component
   /// travels along x (long-crested head or following seas): per station the phase factors
   /// e^{-i k x cos(beta)} and the Chebyshev coefficients of e^{k z} over two depth ranges: the
-  /// station's keel to deck widened by 3/4 of its height below and 1/4 above, and a wide one (2
+  /// station's keel to deck widened by half its height below and 1/4 above, and a wide one (2
   /// heights below, 1 above). forces() then sums the components once per station into a depth
-  /// profile (a Chebyshev series of 16-64 terms, truncation < 1e-9 rho g a) instead of one
+  /// profile (a Chebyshev series of 16-64 terms, truncation < 1e-8 rho g a) instead of one
   /// exponential per component and wet vertex; a station with a wet point outside the narrow
   /// range takes the wide one, outside both the exact evaluation. Without it (or for oblique
   /// components) every vertex is evaluated exactly.
