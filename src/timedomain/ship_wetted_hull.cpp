@@ -198,7 +198,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
   const double sin_pitch = std::sin(pitch), sin_yaw = std::sin(yaw);
-  const double rho_g = water_density_ * gravity_;
+  const double rho_g = water_density_ * gravity_, inverse_rho_g = 1.0 / rho_g;
   // Tabulated path (prepare_waves): rho g a e^{i phase} at O, moved by the surge, once per call.
   const bool tabulated = froude_krylov && tables_.matches(components);
   const std::size_t count = components.size();
@@ -287,7 +287,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
           side1 += (d[1] * time_factor[j]).real();
         }
       }
-      const FreeSurfaceLine surface{y0, (level + side0) / rho_g, y1, (level + side1) / rho_g};
+      const FreeSurfaceLine surface{y0, (level + side0) * inverse_rho_g, y1, (level + side1) * inverse_rho_g};
       for (const auto& table : tables_.levels) {
         if (done) break;
         // c = D_s r: one matrix-vector product.

@@ -107,6 +107,9 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
   const double half = 0.5 * range;
   const bool exact = profile.second_integral != nullptr;
   const double level_limit = 1e-3 * range;
+  // u = (2 z - z_low - z_high) / range, with the division taken once (a division per point or
+  // piece costs more than the rest of its arithmetic).
+  const double inverse_range = 1.0 / range, z_sum = profile.z_low + profile.z_high;
   thread_local std::vector<double> u_ends, u_gauss, q_ends, r_ends, p_gauss, b1;
   thread_local std::vector<std::size_t> start_point;  // per exact piece: index of its start in u_ends (end: + 1)
   u_ends.clear();
@@ -116,12 +119,12 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
   for (const auto& piece : pieces) {
     const double rise = piece.z_end - piece.z_start;
     if (exact && std::abs(rise) > level_limit) {
-      if (!(piece.z_start == last_end)) u_ends.push_back(profile.to_u(piece.z_start));
+      if (!(piece.z_start == last_end)) u_ends.push_back((2.0 * piece.z_start - z_sum) * inverse_range);
       start_point.push_back(u_ends.size() - 1);
-      u_ends.push_back(profile.to_u(piece.z_end));
+      u_ends.push_back((2.0 * piece.z_end - z_sum) * inverse_range);
       last_end = piece.z_end;
     } else {
-      for (double s : gauss_nodes) u_gauss.push_back(profile.to_u(piece.z_start + s * rise));
+      for (double s : gauss_nodes) u_gauss.push_back((2.0 * (piece.z_start + s * rise) - z_sum) * inverse_range);
     }
   }
   if (!u_ends.empty()) {
@@ -144,8 +147,9 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
       const std::size_t start = start_point[exact_index++];
       const double q_start = half * q_ends[start], q_end = half * q_ends[start + 1];
       const double r_start = half * half * r_ends[start], r_end = half * half * r_ends[start + 1];
-      mean = (q_end - q_start) / rise;
-      first_moment = (q_end - (r_end - r_start) / rise) / rise;
+      const double inverse_rise = 1.0 / rise;
+      mean = (q_end - q_start) * inverse_rise;
+      first_moment = (q_end - (r_end - r_start) * inverse_rise) * inverse_rise;
     } else {
       for (int g = 0; g < 5; ++g) {
         mean += gauss_weights[g] * p_gauss[gauss_index];
@@ -370,7 +374,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
         const double mean_z = 0.5 * (p.z + q.z);
         result.hydrostatic(0) += rho_g * mean_z * ny * length;
         result.hydrostatic(1) += rho_g * mean_z * nz * length;
-        result.hydrostatic(2) += rho_g * length / 6.0 * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
+        result.hydrostatic(2) += rho_g * length * (1.0 / 6.0) * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
         if (component_count > 0) {
           if (have_pressure_point && pressure_point.y == p.y && pressure_point.z == p.z) {
             std::swap(values_start, values_end);
