@@ -420,6 +420,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto ramp_at = [&](double t) {
     return options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
   };
+  double frozen_surge_time = std::numeric_limits<double>::quiet_NaN(), frozen_surge = 0.0;
   // Exciting and restoring forces at time t for the motions x (every model; see the header).
   const auto wave_and_restoring = [&](double t, const Vector6& x) {
     Vector6 f = Vector6::Zero();
@@ -435,7 +436,12 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
                      phasor[c]};
     }
     if (wetted_hull_) {
-      const auto nonlinear = wetted_hull_->forces(x, incident, nonlinear_fk, capture_station_force);
+      // ABM4: the corrector's evaluation (the next step's first) takes the predictor's surge for
+      // the wave phases, so the wetted hull reuses the predictor's depth profiles (the surge
+      // only shifts the phases; the two differ by the corrector's change, O(h^5)).
+      Vector6 hull_motion = x;
+      if (t == frozen_surge_time) hull_motion(0) = frozen_surge;
+      const auto nonlinear = wetted_hull_->forces(hull_motion, incident, nonlinear_fk, capture_station_force);
       f += nonlinear.hydrostatic + nonlinear.froude_krylov;
     } else {
       f -= ship_.restoring() * x;
@@ -679,6 +685,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
         z_stage = z + c * (55.0 * pz[0] - 59.0 * pz[1] + 37.0 * pz[2] - 9.0 * pz[3]);
       }
       const Vector6 a_predicted = acceleration(n, 1.0, x_predicted, v_predicted, z_stage);
+      frozen_surge_time = static_cast<double>(n + 1) * h;
+      frozen_surge = x_predicted(0);
       if (state_space_) {
         state_rate(x_predicted, v_predicted, z_stage, predicted_state_rate);
         const auto& pz = past_state_rate;

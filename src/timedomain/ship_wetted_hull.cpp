@@ -204,13 +204,19 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   const std::size_t count = components.size();
   const std::size_t nodes = std::max(tables_.levels[0].nodes, tables_.levels[1].nodes);
   thread_local std::vector<std::complex<double>> time_factor;
-  thread_local std::vector<double> station_amplitude, coefficients, first_integral, second_integral;
+  thread_local std::vector<double> station_amplitude;
+  struct StationProfiles {
+    std::uint64_t generation = 0;
+    std::vector<std::complex<double>> time_factor;  ///< of the call the rest belongs to
+    std::vector<char> level_valid, series_valid;    ///< [station], [station][table]
+    std::vector<double> side;                       ///< [station][side]: free-surface heights [m]
+    std::vector<double> series;                     ///< [station][table]: c, Q, R (stride profile_stride)
+  };
+  thread_local StationProfiles profiles;
+  const std::size_t profile_stride = 3 * nodes + 3;
   if (tabulated) {
     time_factor.resize(count);
     station_amplitude.resize(count);
-    coefficients.resize(nodes);
-    first_integral.resize(nodes + 1);
-    second_integral.resize(nodes + 2);
     // rho g a e^{i phase} e^{-i k cos(beta) surge} from per-thread phasors of the last call: the
     // phase factors only where a phase changed (a predictor and its corrector share the time),
     // the surge factors by the Taylor series of the change when that is small.
@@ -261,7 +267,18 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     for (std::size_t j = 0; j < count; ++j) {
       time_factor[j] = rho_g * components[j].amplitude * complex_product(cache.phase_factors[j], cache.surge_factors[j]);
     }
+    // The stations' levels and profile series of the last call stay valid if its waves (time,
+    // amplitudes, surge: all in time_factor) were the same, bit for bit.
+    if (profiles.generation != tables_.generation || profiles.time_factor != time_factor) {
+      profiles.generation = tables_.generation;
+      profiles.time_factor = time_factor;
+      profiles.level_valid.assign(stations_.size(), 0);
+      profiles.series_valid.assign(2 * stations_.size(), 0);
+      profiles.side.resize(2 * stations_.size());
+      profiles.series.resize(2 * stations_.size() * profile_stride);
+    }
   }
+  std::size_t amplitude_station = stations_.size();  // whose amplitudes station_amplitude holds
   for (std::size_t si = 0; si < stations_.size(); ++si) {
     const auto& st = stations_[si];
     const double x = st.x + eta(0);
@@ -272,32 +289,51 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     SectionForces f;
     bool done = false;
     if (tabulated) {
-      // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}.
-      const std::complex<double>* factor = &tables_.station_factor[si * count];
-      double level = 0.0;
-      for (std::size_t j = 0; j < count; ++j) {
-        station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
-        level += station_amplitude[j];
-      }
-      double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
-      if (side_components_ == count) {
+      // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}
+      // (its sum is the elevation), and from it the profile series of the narrow and, if a point
+      // lies outside that, the wide table; kept for a next call with the same waves and surge.
+      if (!profiles.level_valid[si]) {
+        const std::complex<double>* factor = &tables_.station_factor[si * count];
+        double level = 0.0;
         for (std::size_t j = 0; j < count; ++j) {
-          const std::complex<double>* d = &side_diffraction_[(j * stations_.size() + si) * 2];
-          side0 += (d[0] * time_factor[j]).real();
-          side1 += (d[1] * time_factor[j]).real();
+          station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
+          level += station_amplitude[j];
         }
+        double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
+        if (side_components_ == count) {
+          for (std::size_t j = 0; j < count; ++j) {
+            const std::complex<double>* d = &side_diffraction_[(j * stations_.size() + si) * 2];
+            side0 += (d[0] * time_factor[j]).real();
+            side1 += (d[1] * time_factor[j]).real();
+          }
+        }
+        profiles.side[2 * si] = (level + side0) * inverse_rho_g;
+        profiles.side[2 * si + 1] = (level + side1) * inverse_rho_g;
+        profiles.level_valid[si] = 1;
+        amplitude_station = si;
       }
-      const FreeSurfaceLine surface{y0, (level + side0) * inverse_rho_g, y1, (level + side1) * inverse_rho_g};
-      for (const auto& table : tables_.levels) {
-        if (done) break;
-        // c = D_s r: one matrix-vector product.
-        profile_coefficients(&table.node_decay[si * table.nodes * count], station_amplitude.data(), table.nodes, count,
-                             coefficients.data());
-        chebyshev_antiderivative(coefficients.data(), table.nodes, first_integral.data());
-        chebyshev_antiderivative(first_integral.data(), table.nodes + 1, second_integral.data());
+      const FreeSurfaceLine surface{y0, profiles.side[2 * si], y1, profiles.side[2 * si + 1]};
+      for (std::size_t l = 0; l < tables_.levels.size() && !done; ++l) {
+        const auto& table = tables_.levels[l];
+        double* series = &profiles.series[(si * 2 + l) * profile_stride];
+        double* first = series + table.nodes;
+        double* second = first + table.nodes + 1;
+        if (!profiles.series_valid[si * 2 + l]) {
+          if (amplitude_station != si) {  // the level was kept, the amplitudes not: form them again
+            const std::complex<double>* factor = &tables_.station_factor[si * count];
+            for (std::size_t j = 0; j < count; ++j) {
+              station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
+            }
+            amplitude_station = si;
+          }
+          // c = D_s r: one matrix-vector product; then the two antiderivatives.
+          profile_coefficients(&table.node_decay[si * table.nodes * count], station_amplitude.data(), table.nodes, count, series);
+          chebyshev_antiderivative(series, table.nodes, first);
+          chebyshev_antiderivative(first, table.nodes + 1, second);
+          profiles.series_valid[si * 2 + l] = 1;
+        }
         f = st.section.forces(motion, surface, water_density_, gravity_,
-                              PressureProfile{table.z_low[si], table.z_high[si], coefficients.data(), table.nodes,
-                                              first_integral.data(), second_integral.data()});
+                              PressureProfile{table.z_low[si], table.z_high[si], series, table.nodes, first, second});
         done = !f.outside_profile;
       }
     }

@@ -52,7 +52,10 @@ enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostati
 /// eigenvalues lambda of the linearised system with |lambda| h < 0.9 off the imaginary axis and
 /// grows by 1e-8 per step at lambda h = 0.063 i (undamped oscillation, 100 steps per period),
 /// which any hydrodynamic damping outweighs; the simulator checks |lambda| h <= 0.8 for the
-/// mechanical system and the state-space realisations and refuses larger steps.
+/// mechanical system and the state-space realisations and refuses larger steps. The corrector's
+/// evaluation takes the predictor's surge for the incident-wave phases on the wetted hull (it
+/// differs from the corrected surge by the corrector's change, O(h^5)), so it reuses the
+/// predictor's depth profiles.
 enum class ShipIntegrator { rk4, abm4 };
 
 struct ShipSimulationOptions {
