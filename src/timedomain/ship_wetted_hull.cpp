@@ -247,13 +247,17 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     }
     const double surge_change = eta(0) - cache.surge;
     if (surge_change != 0.0) {
-      if (std::abs(surge_change) * tables_.k_max <= 1e-3 && cache.chained < 64) {
-        // e^{-i theta}, |theta| <= 1e-3, to theta^5: truncation < 1e-21.
+      if (std::abs(surge_change) * tables_.k_max <= 0.05 && cache.chained < 32) {
+        // e^{-i theta}, |theta| <= 0.05, to theta^9: truncation < 3e-20 (a step's surge change,
+        // u h, keeps k |Delta x| within this; 32 updates at most between exact evaluations).
         for (std::size_t j = 0; j < count; ++j) {
           const double theta = components[j].wave_number * components[j].cos_heading * surge_change;
           const double t2 = theta * theta;
-          const std::complex<double> step{1.0 - t2 / 2.0 + t2 * t2 / 24.0, -theta * (1.0 - t2 / 6.0 + t2 * t2 / 120.0)};
-          cache.surge_factors[j] = complex_product(cache.surge_factors[j], step);
+          const double cosine =
+              1.0 - t2 * (1.0 / 2.0) * (1.0 - t2 * (1.0 / 12.0) * (1.0 - t2 * (1.0 / 30.0) * (1.0 - t2 * (1.0 / 56.0))));
+          const double sine =
+              theta * (1.0 - t2 * (1.0 / 6.0) * (1.0 - t2 * (1.0 / 20.0) * (1.0 - t2 * (1.0 / 42.0) * (1.0 - t2 * (1.0 / 72.0)))));
+          cache.surge_factors[j] = complex_product(cache.surge_factors[j], {cosine, -sine});
         }
         ++cache.chained;
       } else {
