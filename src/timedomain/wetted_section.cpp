@@ -58,20 +58,22 @@ SEASTRIP_VECTOR_CLONES void chebyshev_series_at_points(const double* a, std::siz
                                                        const double* u, std::size_t count, double* out_a, double* out_b) {
   constexpr std::size_t block = 8;
   for (std::size_t start = 0; start < count; start += block) {
-    double x[block], a1[block], a2[block], b1[block], b2[block];
+    double x[block], two_x[block], a1[block], a2[block], b1[block], b2[block];
     const std::size_t size = std::min(block, count - start);
     for (std::size_t i = 0; i < block; ++i) {
       x[i] = i < size ? u[start + i] : 0.0;
+      two_x[i] = 2.0 * x[i];
       a1[i] = a2[i] = b1[i] = b2[i] = 0.0;
     }
     for (std::size_t n = terms_b; n-- > 1;) {
       const double cb = b[n];
       const double ca = n < terms_a ? a[n] : 0.0;
       for (std::size_t i = 0; i < block; ++i) {
-        const double nb = 2.0 * x[i] * b1[i] - b2[i] + cb;
+        // (c_n - b_{n+2}) does not wait for b_{n+1}: one multiply-add on each recurrence's path.
+        const double nb = (cb - b2[i]) + two_x[i] * b1[i];
         b2[i] = b1[i];
         b1[i] = nb;
-        const double na = 2.0 * x[i] * a1[i] - a2[i] + ca;
+        const double na = (ca - a2[i]) + two_x[i] * a1[i];
         a2[i] = a1[i];
         a1[i] = na;
       }
