@@ -78,7 +78,6 @@ SEASTRIP_VECTOR_CLONES double dot(const double* a, const double* x, std::size_t 
   return sum;
 }
 
-
 // Trapezoidal sum over the history y_0..y_n of sum_i w K(2 i + parity + 2 skip) y_{n-i} (lags
 // below the kernel's length; w = h, h/2 at i = 0 and at m = 0, so 0 for n = 0), the velocity
 // and displacement kernels of one run together.

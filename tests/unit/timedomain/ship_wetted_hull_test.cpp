@@ -170,3 +170,45 @@ TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(ShipWettedHull, KeptProfilesAndPhasorsGiveTheFreshResult) {
+  // forces() keeps, per thread, the stations' depth profiles while the waves (time, amplitudes,
+  // surge) stay bit for bit the same, and updates the surge phase factors by a Taylor series for
+  // small surge changes; a caller may pass the phase factors e^{i phase}. Every such shortcut must
+  // give what a freshly prepared hull computes from scratch: here after calls with other motions,
+  // a small and a large surge change, and with the phasors passed in.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  waves::SeaSpectrum sea;
+  sea.significant_height = 0.1;
+  sea.peak_period = 2.0 * pi / std::sqrt(9.81 * 2.0 * pi / 3.0);
+  const double wp = 2.0 * pi / sea.peak_period;
+  std::vector<timedomain::IncidentComponent> components;
+  for (const auto& c : waves::equal_area_components(sea, 0.3 * wp, 4.0 * wp, 100, 5)) {
+    components.push_back({c.amplitude, c.omega * c.omega / 9.81, -1.0, 0.0, c.phase});
+  }
+  timedomain::ShipWettedHull kept(ship);
+  kept.prepare_waves(components);
+  strip::Vector6 first, second;
+  first << 0.01, 0.0, 0.012, 0.05, -0.02, 0.0;
+  second << 0.01, 0.0, -0.008, -0.03, 0.015, 0.0;  // other heave, roll, pitch; same surge
+  (void)kept.forces(first, components, true);
+  for (double surge : {0.01, 0.0101, 0.05}) {  // same, a Taylor update, an exact one
+    second(0) = surge;
+    auto with_phasors = components;
+    for (auto& c : with_phasors) c.unit_phasor = std::polar(1.0, c.phase_at_origin);
+    const auto a = kept.forces(second, surge == 0.05 ? with_phasors : components, true);
+    timedomain::ShipWettedHull fresh(ship);
+    fresh.prepare_waves(components);
+    const auto b = fresh.forces(second, components, true);
+    const double scale = b.froude_krylov.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT((a.froude_krylov - b.froude_krylov).cwiseAbs().maxCoeff(), 1e-13 * scale) << surge;
+    // (The surface levels differ by rounding only, ~1e-16 m, where the Taylor update was used.)
+    EXPECT_LT((a.hydrostatic - b.hydrostatic).cwiseAbs().maxCoeff(), 1e-12 * b.hydrostatic.cwiseAbs().maxCoeff()) << surge;
+    (void)kept.forces(first, components, true);  // and back, with the first motions' profiles kept
+  }
+}
+
+}  // namespace
