@@ -13,6 +13,12 @@
 namespace seastrip::timedomain {
 namespace {
 
+// A number no earlier wave tables or side elevations had, for the per-thread caches of forces().
+std::uint64_t next_generation() {
+  static std::atomic<std::uint64_t> generation{0};
+  return ++generation;
+}
+
 // Product without std::complex's inf/NaN recovery (a library call per product otherwise).
 std::complex<double> complex_product(std::complex<double> a, std::complex<double> b) {
   return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
@@ -80,6 +86,7 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
 
 void ShipWettedHull::set_side_diffraction(const std::vector<std::vector<std::array<std::complex<double>, 2>>>& per_component) {
   side_components_ = per_component.size();
+  tables_.generation = next_generation();  // the kept free-surface levels include these elevations
   side_diffraction_.assign(side_components_ * stations_.size() * 2, 0.0);
   for (std::size_t j = 0; j < side_components_; ++j) {
     for (std::size_t si = 0; si < stations_.size(); ++si) {
@@ -111,8 +118,7 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
   }
   const std::size_t count = components.size();
   tables_.k_max = k_max;
-  static std::atomic<std::uint64_t> generation{0};
-  tables_.generation = ++generation;
+  tables_.generation = next_generation();
   for (const auto& w : components) {
     tables_.wave_numbers.push_back(w.wave_number);
     tables_.cos_heading.push_back(w.cos_heading);
