@@ -372,7 +372,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   const auto active = active_entries(memory_);
   const std::size_t kernel_samples = memory_.samples();
 
-  std::vector<Vector6> history_position{options_.initial_motions}, history_velocity{Vector6::Zero()};
+  // The state at the start of the current step (the history itself is kept mode by mode below).
+  Vector6 start_position = options_.initial_motions, start_velocity = Vector6::Zero();
   const bool nonlinear_fk = options_.force_model == ShipForceModel::nonlinear_hydrostatics_fk;
   std::vector<IncidentComponent> incident(waves_.size());
   std::vector<double> station_force;           // per hull station, filled when captured
@@ -526,7 +527,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     }
   };
   // Memory force at t_n + fraction h for the stage state (x, v).
-  const auto memory_force = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v) {
+  const auto memory_force = [&](double fraction, const Vector6& x, const Vector6& v) {
     const auto offset = static_cast<std::size_t>(std::lround(2.0 * fraction));  // in kernel steps
     Vector6 f = -history_sums[offset];
     const auto add = [&](std::size_t lag, double weight, const Vector6& xm, const Vector6& vm) {
@@ -535,7 +536,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
       const Matrix6& kd = memory_.displacement_kernel(lag);
       for (const auto& [k, j] : active) f(k) -= weight * (kv(k, j) * vm(j) + kd(k, j) * xm(j));
     };
-    add(offset, 0.5 * fraction * h, history_position[n], history_velocity[n]);
+    add(offset, 0.5 * fraction * h, start_position, start_velocity);
     add(0, 0.5 * fraction * h, x, v);
     return f;
   };
@@ -563,7 +564,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   };
   const auto acceleration = [&](std::size_t n, double fraction, const Vector6& x, const Vector6& v, const Eigen::VectorXd& z) {
     const double t = (static_cast<double>(n) + fraction) * h;
-    const Vector6 radiation_memory = state_space_ ? state_force(z) : memory_force(n, fraction, x, v);
+    const Vector6 radiation_memory = state_space_ ? state_force(z) : memory_force(fraction, x, v);
     Vector6 rhs = wave_and_restoring(t, x) - damping * v - stiffness * x + radiation_memory;
     rhs(3) -= (options_.roll_linear_damping + options_.roll_quadratic_damping * std::abs(v(3))) * v(3);
     if (!surge) rhs(0) = 0.0;
@@ -727,8 +728,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     if (!x.allFinite() || !v.allFinite() || x.cwiseAbs().maxCoeff() > 1e6) {
       throw NumericalError(fmt::format("ship simulation diverged at t = {:.4g} s; reduce the time step", static_cast<double>(n + 1) * h));
     }
-    history_position.push_back(x);
-    history_velocity.push_back(v);
+    start_position = x;
+    start_velocity = v;
     for (int j = 0; j < 6; ++j) {
       position_by_mode[j].push_back(x(j));
       velocity_by_mode[j].push_back(v(j));
