@@ -24,7 +24,7 @@ namespace {
 // The bundled example (identical to examples/triangle-cylinder/triangle.toml; a unit test keeps
 // them equal), run when no case file is given.
 constexpr const char* embedded_example_case = R"(# seastrip example: the seed thesis' triangular cylinder in regular beam waves (thesis chapter 6;
-# ../shared/validation/thesis-cases.md). A 45-degree V section, University of Glasgow tank model.
+# tests/data/seed-thesis/README.md). A 45-degree V section, University of Glasgow tank model.
 # Run: seastrip motions2d examples/triangle-cylinder/triangle.toml
 
 [section]

@@ -47,7 +47,7 @@ struct S175 {
 const S175& s175() {
   static const S175 data = [] {
     S175 d;
-    const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+    const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SOURCE_DIR "/examples/s175/s175.seaway"));
     const geometry::LoadingCondition loading{9.5, 0.0};
     auto mass = strip::ShipModel::default_mass_properties(hull, loading, 9.54, 1025.0);
     mass.roll_gyradius = 9.652;

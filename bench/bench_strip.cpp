@@ -15,7 +15,7 @@ namespace {
 
 using namespace seastrip;
 
-const char* const s175_path = SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway";
+const char* const s175_path = SEASTRIP_SOURCE_DIR "/examples/s175/s175.seaway";
 
 strip::ShipModel build_s175() {
   const geometry::Hull hull(io::read_seaway_hull(s175_path));

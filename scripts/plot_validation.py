@@ -2,9 +2,9 @@
 """Validation plots for docs/validation/, made from seastrip's own output.
 
 1. docs/validation/vugts1968_semicircle.png: `seastrip hydro2d` on the unit semicircle
-   (examples/sections/semicircle.csv) against Vugts (1968) (../shared/validation/vugts1968).
+   (examples/sections/semicircle.csv) against Vugts (1968) (tests/data/vugts1968).
 2. docs/validation/ikeda1978_eddy.png: Ikeda's eddy damping formula against his 2D-cylinder
-   measurements (../shared/validation/ikeda1978-sections), from the table the validation test
+   measurements (tests/data/ikeda1978), from the table the validation test
    writes (tests/validation/roll_ikeda1978_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
 3. docs/validation/motions2d_rao.png: `seastrip motions2d` RAOs of the thesis' triangle and of
    Ikeda's box, with wave damping only and with the Ikeda viscous components.
@@ -17,11 +17,11 @@
    thesis' figures 6.x), from `seastrip simulate2d` runs.
 7. docs/validation/wigley_journee1992.png: strip-theory heave and pitch of the Wigley hulls in
    head waves and the Fn 0.3 coefficients and wave loads against Journee (1992)
-   (../shared/validation/wigley-journee1992), from tests/validation/strip_wigley_journee1992_test.cpp.
+   (tests/data/journee1992-wigley), from tests/validation/strip_wigley_journee1992_test.cpp.
 8. docs/validation/s175_rao.png: `seastrip rao examples/s175/s175.toml` (Fn 0.2, five headings),
    and the beam-sea roll RAO with wave damping only and with the Ikeda ship components.
 
-Usage: scripts/plot_validation.py [--build build/release] [--shared ../shared] [--only NAME ...]
+Usage: scripts/plot_validation.py [--build build/release] [--only NAME ...]
 (NAME: vugts ikeda motions memory timedomain transfer wigley s175)
 """
 import argparse
@@ -43,6 +43,8 @@ def read_curve(path):
     xs, ys = [], []
     with open(path) as handle:
         for line in handle:
+            if line.startswith("#"):  # citation lines
+                continue
             parts = line.replace(",", " ").split()
             if len(parts) >= 2:
                 xs.append(float(parts[0]))
@@ -53,7 +55,6 @@ def read_curve(path):
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--build", default=os.path.join(ROOT, "build/release"))
-    parser.add_argument("--shared", default=os.path.join(ROOT, "..", "shared"))
     parser.add_argument("--only", nargs="*", default=None, help="make only these plots")
     args = parser.parse_args()
     args.seastrip = os.path.join(args.build, "apps/seastrip")
@@ -100,7 +101,7 @@ def plot_vugts(args, out):
     }
     figure, axes = plt.subplots(2, 4, figsize=(16, 7.5))
     for ax, key in zip(axes.flat, ours):
-        base = os.path.join(args.shared, "validation/vugts1968", key)
+        base = os.path.join(ROOT, "tests/data/vugts1968", key)
         x, y = read_curve(base + "_analytical.csv")
         ax.plot(x, y, "k--", lw=1.2, label="Vugts (1968) theory")
         x, y = read_curve(base + "_experimental.csv")

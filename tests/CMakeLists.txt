@@ -7,7 +7,7 @@ function(seastrip_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE seastrip::io seastrip::strip seastrip::timedomain seastrip::memory seastrip::motions2d seastrip::roll seastrip::bem2d GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
-    SEASTRIP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    SEASTRIP_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SEASTRIP_BINARY="$<TARGET_FILE:seastrip>")
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)

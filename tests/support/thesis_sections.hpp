@@ -4,7 +4,7 @@
 
 namespace seastrip::testing {
 
-/// The seed thesis' triangular cylinder (../shared/validation/thesis-cases.md): a 45-degree V,
+/// The seed thesis' triangular cylinder (tests/data/seed-thesis/README.md): a 45-degree V,
 /// waterline beam 0.293 m, draught 0.1465 m, as a half-section.
 inline geometry::Section thesis_triangle() {
   geometry::SectionInput input;

@@ -1,7 +1,7 @@
 #pragma once
 // Journee's (1992) Wigley models as strip-theory ships for tests: model scale (L 3 m, d 0.1875 m),
 // fresh water, KG 0.12 m, k_yy = 0.25 L as in the experiments
-// (../shared/validation/wigley-journee1992/wigley_particulars.csv).
+// (tests/data/journee1992-wigley/wigley_particulars.csv).
 #include <string>
 
 #include "seastrip/strip/ship.hpp"

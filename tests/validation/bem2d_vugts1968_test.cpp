@@ -1,5 +1,5 @@
 // Semicircle (half-immersed circular cylinder) against Vugts (1968) theory curves.
-// Data: ../shared/validation/vugts1968 (J.H. Vugts, "The hydrodynamic coefficients for swaying,
+// Data: tests/data/vugts1968 (J.H. Vugts, "The hydrodynamic coefficients for swaying,
 // heaving and rolling cylinders in a free surface", Int. Shipbuilding Progress 15(167), 1968;
 // digitised by R. Castro, see the folder's README). Non-dimensionalisation as in that README.
 // Tolerance: 3 % of each curve's full scale, the stated accuracy of the digitised figures.
@@ -50,8 +50,8 @@ TEST(Vugts1968Semicircle, AllCoefficientsWithinThreePercentOfFullScale) {
   std::map<std::string, std::vector<std::pair<double, double>>> curves;
   std::vector<double> omegas;
   for (const auto& q : quantities) {
-    auto curve = validation::read_curve(std::string("validation/vugts1968/") + q.file + "_analytical.csv");
-    ASSERT_GT(curve.size(), 10u) << q.file << ": data not found in " << SEASTRIP_SHARED_DIR;
+    auto curve = validation::read_curve(std::string("vugts1968/") + q.file + "_analytical.csv");
+    ASSERT_GT(curve.size(), 10u) << q.file << ": data not found in " << SEASTRIP_DATA_DIR;
     for (const auto& [ws, value] : curve) {
       if (ws >= 0.1 && ws <= 2.0) omegas.push_back(ws / time_scale());
     }

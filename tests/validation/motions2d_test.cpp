@@ -36,7 +36,7 @@ motions2d::SectionBody triangle_body() {
   return motions2d::SectionBody::freely_floating(properties, fresh_water, -0.040, std::sqrt(0.79 / 1.5 / mass));
 }
 
-// Sundsdal, Greco, Hanssen & Lugni (2025), ../shared/validation/sundsdal2025-lewis: B 0.40 m,
+// Sundsdal, Greco, Hanssen & Lugni (2025), tests/data/sundsdal2025-lewis: B 0.40 m,
 // d 0.20 m, bilge radius 0.0512 m, KG 0.106 m (measured), roll radius of gyration 0.36 B, on soft
 // sway springs of 59.2-60.9 N/m over the 0.586 m model. Decay tests: heave 1.17 s, roll 1.26 s.
 // Tolerance 5 % (the issue's), on the periods with the added mass at the natural frequency.

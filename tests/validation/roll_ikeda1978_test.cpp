@@ -1,6 +1,6 @@
 // Ikeda's (1978) eddy-making roll damping of 2D cylinders against his measurements.
 //
-// Data: ../shared/validation/ikeda1978-sections/ikeda_sections.csv, digitised by Alexandersson
+// Data: tests/data/ikeda1978/ikeda_sections.csv, digitised by Alexandersson
 // (Mendeley Data doi:10.17632/p3r9nmtvyj.1) from Ikeda, "On eddy making component of roll
 // damping force on naked hull", Univ. Osaka Prefecture Rep. 00403 (1978). 16 forced-roll cases
 // of 10 models (A-D: one box with bilge radius 0-30 mm; G-L: ship-like sections whose bilge
@@ -22,6 +22,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seastrip/core/constants.hpp"
@@ -41,11 +42,13 @@ struct Case {
 };
 
 std::vector<Case> read_cases() {
-  std::ifstream file(std::string(SEASTRIP_SHARED_DIR) + "/validation/ikeda1978-sections/ikeda_sections.csv");
+  std::ifstream file(std::string(SEASTRIP_DATA_DIR) + "/ikeda1978/ikeda_sections.csv");
   std::vector<Case> cases;
   std::string line;
-  std::getline(file, line);  // header
+  bool header = true;
   while (std::getline(file, line)) {
+    if (line.empty() || line[0] == '#') continue;  // citation lines
+    if (std::exchange(header, false)) continue;    // column names
     std::vector<std::string> f;
     std::stringstream fields(line);
     std::string cell;

@@ -1,5 +1,5 @@
 // Strip theory against Journee's (1992) Wigley experiments (Delft Report 909), as transcribed in
-// ../shared/validation/wigley-journee1992 (README there: subsets of tables 2, 3, 6, 8, 10 via
+// tests/data/journee1992-wigley (README there: subsets of tables 2, 3, 6, 8, 10 via
 // risingtideresearch/michell; pitch normalised by 2 pi zeta_a / L). Hulls from the analytic form
 // (geometry::Hull::wigley_model), 41 stations, fresh water, k_yy = 0.25 L.
 //
@@ -30,7 +30,7 @@ using namespace seastrip::strip;
 
 constexpr double g = 9.81;
 constexpr double L = 3.0;
-const std::string data_dir = SEASTRIP_SHARED_DIR "/validation/wigley-journee1992/";
+const std::string data_dir = SEASTRIP_DATA_DIR "/journee1992-wigley/";
 
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& name) {
   std::ifstream file(data_dir + name);

@@ -165,11 +165,11 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
 namespace {
 
 TEST(ShipTimeDomain, ParametricRollOfTheS175InHeadSeas) {
-  // Issue 6: parametric roll. S-175 (../shared/data/hulls), GM 1.0 m, at Fn 0 in regular head
+  // Issue 6: parametric roll. S-175 (examples/s175/s175.seaway), GM 1.0 m, at Fn 0 in regular head
   // waves of steepness H/lambda = 1/40 with omega_e = 2 omega_roll (lambda ~ L): from a 2 deg heel
   // the roll grows with the non-linear hydrostatics + Froude-Krylov (the GM varies as crests and
   // troughs pass), decays with linear restoring, and decays when the encounter ratio is 1.3.
-  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SOURCE_DIR "/examples/s175/s175.seaway"));
   const geometry::LoadingCondition loading{9.5, 0.0};
   const auto h = geometry::compute_hydrostatics(hull, loading, 9.5, 1025.0);
   auto mass = strip::ShipModel::default_mass_properties(hull, loading, h.km_transverse - 1.0, 1025.0);

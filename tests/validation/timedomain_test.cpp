@@ -1,5 +1,5 @@
 // 2D time domain (Cummins) against the frequency domain and physics, for the thesis triangle
-// (../shared/validation/thesis-cases.md) and wall-sided sections. Tolerances are the issue's:
+// (tests/data/seed-thesis/README.md) and wall-sided sections. Tolerances are the issue's:
 // TD = FD within 1 % in amplitude and 2 deg in phase; irregular significant amplitude within 5 %;
 // non-linear = linear within 1 % for a wall-sided section at small amplitude; halving dt changes
 // amplitudes by less than 0.5 %.

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for reading the published data in ../shared/validation (two-column CSV, no header).
+// Helpers for reading the published data in tests/data (two-column CSV, '#' citation lines, no header row).
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -10,7 +10,7 @@
 namespace seastrip::validation {
 
 inline std::vector<std::pair<double, double>> read_curve(const std::string& relative_path) {
-  const std::string path = std::string(SEASTRIP_SHARED_DIR) + "/" + relative_path;
+  const std::string path = std::string(SEASTRIP_DATA_DIR) + "/" + relative_path;
   std::ifstream file(path);
   std::vector<std::pair<double, double>> curve;
   std::string line;

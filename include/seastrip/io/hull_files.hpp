@@ -9,7 +9,7 @@
 /// consecutive, run from the keel up to the deck and share the same x; `station` is a label.
 /// Lines starting with '#' are comments.
 ///
-/// SEAWAY (as read; Journee & Adegeest 2003; `../shared/data/hulls/README.md`): line 1 a format
+/// SEAWAY (as read; Journee & Adegeest 2003; examples/s175/README.md): line 1 a format
 /// number; line 2 the title; line 3 the depth of the offsets, an ignored value, Lpp and an ignored
 /// value; then the number N of station intervals and their N widths [m]; a flag (ignored); then
 /// N + 1 stations aft to forward, each `station_number n value` (value ignored) followed by n + 1

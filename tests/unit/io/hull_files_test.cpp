@@ -1,4 +1,4 @@
-// Hull readers: the S-175 SEAWAY offsets of ../shared/data/hulls (README: Cb about 0.57 and about
+// Hull readers: the S-175 SEAWAY offsets of examples/s175/s175.seaway (examples/s175/README.md: Cb about 0.57 and about
 // 24,000 m^3 at T = 9.5 m) and the native CSV, with their error reports.
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@ namespace {
 using namespace seastrip;
 
 TEST(SeawayHull, S175HasItsPublishedBlockCoefficient) {
-  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SOURCE_DIR "/examples/s175/s175.seaway"));
   ASSERT_EQ(hull.stations().size(), 25u);
   EXPECT_DOUBLE_EQ(hull.length(), 175.0);
   EXPECT_NEAR(hull.stations().front().x, -3.25, 0.01);  // station -0.38

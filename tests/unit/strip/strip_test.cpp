@@ -166,8 +166,8 @@ TEST(StripTheory, ResponseIsContinuousThroughZeroEncounterFrequency) {
 }
 
 TEST(StripTheory, ViscousRollDampingLowersTheBeamSeaRollPeakAndGrowsWithSpeed) {
-  // S-175 (../shared/data/hulls), GM 1 m: the undamped roll peak is set by the small wave damping.
-  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SHARED_DIR "/data/hulls/s175.seaway"));
+  // S-175 (examples/s175/s175.seaway), GM 1 m: the undamped roll peak is set by the small wave damping.
+  const geometry::Hull hull(io::read_seaway_hull(SEASTRIP_SOURCE_DIR "/examples/s175/s175.seaway"));
   const geometry::LoadingCondition loading{9.5, 0.0};
   const auto h = geometry::compute_hydrostatics(hull, loading, 9.5, 1025.0);
   auto mass = ShipModel::default_mass_properties(hull, loading, h.km_transverse - 1.0, 1025.0);
