@@ -1,11 +1,14 @@
 cmake_minimum_required(VERSION 3.25)
-project(seastrip VERSION 0.1.0 LANGUAGES CXX
+project(seastrip VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Ship and floating-body motions in waves: 2D BEM, strip theory, time domain")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent static libraries, so that they can be linked into shared objects too
+# (language bindings, plug-ins).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(SEASTRIP_BUILD_TESTS "Build the unit and validation tests" ON)
 option(SEASTRIP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -26,6 +29,7 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(apps)
 

@@ -7,7 +7,4 @@ namespace seastrip::apps {
 /// Registers the motions2d subcommand on `app`; the callback runs it and sets `exit_code`.
 void add_motions2d_command(CLI::App& app, int& exit_code);
 
-/// The bundled example case (the thesis' triangular cylinder).
-const char* motions2d_embedded_example();
-
 }  // namespace seastrip::apps

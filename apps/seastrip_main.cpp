@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "hydro2d_command.hpp"
+#include "seastrip/core/version.hpp"
 #include "motions2d_command.hpp"
 #include "ship_commands.hpp"
 #include "simulate2d_command.hpp"
@@ -10,7 +11,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"seastrip: motions of ships and floating bodies in waves (2D BEM, strip theory, time domain)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "seastrip 0.1.0");
+  app.set_version_flag("--version", seastrip::version_string());
   int exit_code = 0;
   seastrip::apps::add_hydro2d_command(app, exit_code);
   seastrip::apps::add_motions2d_command(app, exit_code);

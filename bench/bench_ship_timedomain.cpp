@@ -16,7 +16,6 @@
 #include "../tests/support/wigley.hpp"
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/ship_case.hpp"
-#include "seastrip/io/ship_setup.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
 #include "seastrip/waves/spectrum.hpp"
 
@@ -115,35 +114,23 @@ void BM_S175Irregular(benchmark::State& state) {
 BENCHMARK(BM_S175Irregular)->Args({0, 1})->Args({1, 0})->Args({1, 1})->Args({2, 1})->Unit(benchmark::kMillisecond);
 
 // The README's main example exactly as `seastrip simulate` runs it (examples/s175/
-// simulate_irregular.toml through io::prepare_ship_simulation: S-175 with the 15.4 m deck,
+// simulate_irregular.toml through scenario::prepare_simulation: S-175 with the 15.4 m deck,
 // Fn 0.2, JONSWAP Hs 4 m Tp 10 s, 100 components, dt = T_p,e / 100, the default 25 sqrt(L/g)
 // memory window, Ikeda roll damping, course keeping, loads at three cuts), 300 s per iteration;
 // the setup (sections' memory) outside the timing. Args: integrator (0 ABM4, the default;
 // 1 RK4), radiation engine (0 convolution, the default; 1 state space).
-struct MainExample {
-  io::ShipCase input;
-  io::PreparedShip prepared;
-  io::ShipSimulationSetup setup;
-};
-
-const MainExample& main_example() {
-  static const MainExample data = [] {
-    MainExample d;
-    d.input = io::read_ship_case(SEASTRIP_SOURCE_DIR "/examples/s175/simulate_irregular.toml");
-    d.prepared = io::prepare_ship(d.input, true);
-    d.setup = io::prepare_ship_simulation(d.input, *d.prepared.model);
-    return d;
-  }();
-  return data;
+const scenario::PreparedShipSimulation& main_example() {
+  static const scenario::PreparedShipSimulation prepared =
+      scenario::prepare_simulation(io::read_ship_case(SEASTRIP_SOURCE_DIR "/examples/s175/simulate_irregular.toml").scenario);
+  return prepared;
 }
 
 void BM_MainExample(benchmark::State& state) {
   const auto& d = main_example();
-  auto options = d.setup.options;
+  auto options = d.options;
   options.integrator = state.range(0) == 0 ? timedomain::ShipIntegrator::abm4 : timedomain::ShipIntegrator::rk4;
   options.engine = state.range(1) == 0 ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
-  const timedomain::ShipSimulator simulator(*d.prepared.model, *d.setup.memory, d.setup.waves, options,
-                                            d.setup.loads ? &*d.setup.loads : nullptr);
+  const timedomain::ShipSimulator simulator(*d.ship.model, *d.memory, d.waves, options, d.loads ? &*d.loads : nullptr);
   for (auto _ : state) benchmark::DoNotOptimize(simulator.run());
   const double steps = std::ceil(options.duration / options.time_step);
   state.counters["steps"] = steps;

@@ -1,20 +1,38 @@
 # One library per module; links express the one-way dependencies
 # (core <- geometry, waves <- bem2d <- strip <- memory <- timedomain; geometry <- roll;
-# bem2d, roll <- motions2d <- timedomain; roll <- strip; io reads and writes them).
+# bem2d, roll <- motions2d <- timedomain; roll <- strip; timedomain, strip <- scenario <- io).
+include(GNUInstallDirs)
+
 function(seastrip_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
   add_library(seastrip_${name} ${ARG_SOURCES})
   add_library(seastrip::${name} ALIAS seastrip_${name})
-  target_include_directories(seastrip_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  set_target_properties(seastrip_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(seastrip_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(seastrip_${name} PUBLIC ${ARG_DEPENDS})
+  set_property(GLOBAL APPEND PROPERTY SEASTRIP_MODULES seastrip_${name})
 endfunction()
 
-seastrip_module(core SOURCES core/error.cpp core/quadrature.cpp DEPENDS fmt::fmt)
+# The version and `git describe`, refreshed at every build (cmake/write_version.cmake).
+set(version_source ${CMAKE_CURRENT_BINARY_DIR}/generated/version.cpp)
+set(version_command ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${version_source}
+    -DVERSION=${PROJECT_VERSION} -DTEMPLATE=${CMAKE_CURRENT_SOURCE_DIR}/core/version.cpp.in
+    -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake)
+execute_process(COMMAND ${version_command})
+add_custom_target(seastrip_version COMMAND ${version_command} BYPRODUCTS ${version_source}
+                  COMMENT "Version: git describe" VERBATIM)
+
+seastrip_module(core SOURCES core/error.cpp core/quadrature.cpp ${version_source} DEPENDS fmt::fmt)
+add_dependencies(seastrip_core seastrip_version)
 
 add_library(seastrip_waves INTERFACE)
 add_library(seastrip::waves ALIAS seastrip_waves)
-target_include_directories(seastrip_waves INTERFACE ${PROJECT_SOURCE_DIR}/include)
+set_target_properties(seastrip_waves PROPERTIES EXPORT_NAME waves)
+target_include_directories(seastrip_waves INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(seastrip_waves INTERFACE seastrip::core)
+set_property(GLOBAL APPEND PROPERTY SEASTRIP_MODULES seastrip_waves)
 
 seastrip_module(geometry SOURCES geometry/section.cpp geometry/hull.cpp geometry/hydrostatics.cpp DEPENDS seastrip::core)
 
@@ -44,10 +62,17 @@ seastrip_module(timedomain
   SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_wetted_hull.cpp
   DEPENDS seastrip::memory seastrip::motions2d)
 
+# Typed scenarios and the run policies of every analysis (scenario/*.hpp).
+seastrip_module(scenario
+  SOURCES scenario/section_scenario.cpp scenario/section_frequency_domain.cpp scenario/section_simulation.cpp
+    scenario/ship_scenario.cpp scenario/ship_frequency_domain.cpp scenario/ship_simulation.cpp
+  DEPENDS seastrip::timedomain seastrip::strip seastrip::motions2d)
+
 seastrip_module(io
-  SOURCES io/atomic_file.cpp io/section_csv.cpp io/hydro2d_output.cpp io/hydro2d_case.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
-    io/motions2d_case.cpp io/motions2d_output.cpp io/simulate2d_case.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp io/ship_simulation_output.cpp io/ship_setup.cpp
-  DEPENDS seastrip::timedomain seastrip::motions2d seastrip::strip seastrip::bem2d netCDF::netcdf)
+  SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
+    io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp
+  DEPENDS seastrip::scenario netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
@@ -57,3 +82,10 @@ target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
 # `#pragma omp simd` reductions in the time-stepping kernels (memory convolutions) vectorise
 # without the OpenMP runtime, also in builds with SEASTRIP_OPENMP off.
 target_compile_options(seastrip_timedomain PRIVATE -fopenmp-simd)
+
+# The whole library as one target: seastrip::seastrip (also for find_package consumers).
+add_library(seastrip_all INTERFACE)
+add_library(seastrip::seastrip ALIAS seastrip_all)
+set_target_properties(seastrip_all PROPERTIES EXPORT_NAME seastrip)
+target_link_libraries(seastrip_all INTERFACE seastrip::io seastrip::scenario)
+set_property(GLOBAL APPEND PROPERTY SEASTRIP_MODULES seastrip_all)

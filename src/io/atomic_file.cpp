@@ -1,5 +1,7 @@
 #include "seastrip/io/atomic_file.hpp"
 
+#include "seastrip/core/version.hpp"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -45,6 +47,13 @@ void write_text_file_atomically(const std::filesystem::path& path,
     if (!stream) throw std::runtime_error(fmt::format("{}: write failed (disk full?)", path.string()));
   }
   atomic.commit();
+}
+
+void write_csv_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer) {
+  write_text_file_atomically(path, [&](std::ostream& out) {
+    out << "# " << version_string() << '\n';
+    writer(out);
+  });
 }
 
 }  // namespace seastrip::io

@@ -68,8 +68,8 @@ std::vector<std::string> hydro2d_csv_columns() {
   return columns;
 }
 
-void write_hydro2d_csv(const std::filesystem::path& path, const Hydro2dRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_hydro2d_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     const auto columns = hydro2d_csv_columns();
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
@@ -90,9 +90,9 @@ std::filesystem::path infinite_frequency_csv_path(const std::filesystem::path& r
   return path;
 }
 
-void write_hydro2d_infinite_csv(const std::filesystem::path& path, const Hydro2dRun& run) {
+void write_hydro2d_infinite_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run) {
   const auto& a = run.infinite_frequency_added_mass;
-  write_text_file_atomically(path, [&](std::ostream& out) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "a22,a24,a42,a33,a44,a23,a34,a32,a43\n";
     out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
                        a(sway, sway), a(sway, roll), a(roll, sway), a(heave, heave), a(roll, roll),
@@ -106,8 +106,8 @@ std::filesystem::path elevation_csv_path(const std::filesystem::path& result) {
   return path;
 }
 
-void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2dRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_hydro2d_elevation_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "omega,y,eta2_re,eta2_im,eta3_re,eta3_im,eta4_re,eta4_im,etaD_re,etaD_im\n";
     for (const auto& r : run.results) {
       for (std::size_t q = 0; q < run.elevation_points_y.size(); ++q) {
@@ -123,7 +123,7 @@ void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2
   });
 }
 
-void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& run) {
+void write_hydro2d_netcdf(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run) {
   AtomicPath atomic(path);
   detail::NetcdfWriter nc(atomic.temporary(), path);
   const auto n_freq = run.results.size();
@@ -131,6 +131,7 @@ void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& r
   const int dim_mode = nc.dimension("mode", 3);
   const int dim_motion = nc.dimension("motion_mode", 3);
   nc.global_text("title", "seastrip hydro2d: 2D section hydrodynamics (Frank close-fit)");
+  nc.provenance("hydro2d of " + run.section_source);
   nc.global_text("section", run.section_source);
   nc.global_text("conventions",
                  "per unit length, SI; time factor exp(+i omega t); phases relative to the incident "

@@ -14,11 +14,11 @@ namespace {
 
 double phase_deg(std::complex<double> value) { return std::arg(value) * 180.0 / pi; }
 
-Eigen::Vector3cd motion_of_g(const Motions2dRun& run, const motions2d::MotionResult& r) {
+Eigen::Vector3cd motion_of_g(const scenario::SectionMotionsResult& run, const motions2d::MotionResult& r) {
   return motions2d::motion_of_point(r.rao, run.reference_point, run.body.centre_of_gravity);
 }
 
-std::vector<double> row_values(const Motions2dRun& run, double amplitude, const motions2d::MotionResult& r) {
+std::vector<double> row_values(const scenario::SectionMotionsResult& run, double amplitude, const motions2d::MotionResult& r) {
   const Eigen::Vector3cd x = motion_of_g(run, r);
   const auto& d = r.roll_damping;
   return {r.omega,
@@ -41,8 +41,8 @@ std::vector<std::string> motions2d_csv_columns() {
           "heave_re",        "heave_im",          "roll_re",               "roll_im"};
 }
 
-void write_motions2d_csv(const std::filesystem::path& path, const Motions2dRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_motions2d_csv(const std::filesystem::path& path, const scenario::SectionMotionsResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     const auto columns = motions2d_csv_columns();
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
@@ -56,7 +56,7 @@ void write_motions2d_csv(const std::filesystem::path& path, const Motions2dRun& 
   });
 }
 
-void write_motions2d_netcdf(const std::filesystem::path& path, const Motions2dRun& run) {
+void write_motions2d_netcdf(const std::filesystem::path& path, const scenario::SectionMotionsResult& run) {
   AtomicPath atomic(path);
   detail::NetcdfWriter nc(atomic.temporary(), path);
   const std::size_t n_amplitude = run.wave_amplitudes.size();
@@ -64,13 +64,14 @@ void write_motions2d_netcdf(const std::filesystem::path& path, const Motions2dRu
   const int dim_amplitude = nc.dimension("wave_amplitude", n_amplitude);
   const int dim_omega = nc.dimension("omega", n_omega);
   nc.global_text("title", "seastrip motions2d: sway, heave and roll of a 2D section in regular waves");
+  nc.provenance("motions2d of " + run.case_source);
   nc.global_text("case", run.case_source);
   nc.global_text("section", run.section_source);
   nc.global_text("conventions",
                  "SI; time factor exp(+i omega t); phases relative to the incident wave crest at the origin; y to "
                  "port, z up; sway and heave of the centre of gravity, roll about it (positive starboard down); "
                  "roll damping per metre of section about G");
-  nc.global_text("roll_damping_model", run.roll_damping_model);
+  nc.global_text("roll_damping_model", to_string(run.roll_damping_model));
   nc.global_numbers("water_density", {run.water_density});
   nc.global_numbers("gravity", {run.gravity});
   nc.global_numbers("heading_deg", {run.heading_deg});

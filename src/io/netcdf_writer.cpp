@@ -5,6 +5,8 @@
 
 #include <stdexcept>
 
+#include "seastrip/core/version.hpp"
+
 namespace seastrip::io::detail {
 
 NetcdfWriter::NetcdfWriter(const std::filesystem::path& file, std::filesystem::path target)
@@ -49,6 +51,12 @@ void NetcdfWriter::global_numbers(const char* name, const std::vector<double>& v
 
 void NetcdfWriter::global_integers(const char* name, const std::vector<int>& values) {
   check(nc_put_att_int(id_, NC_GLOBAL, name, NC_INT, values.size(), values.data()), "writing attributes");
+}
+
+void NetcdfWriter::provenance(const std::string& what) {
+  global_text("Conventions", "CF-1.8");
+  global_text("source", version_string());
+  global_text("history", version_string() + ": " + what);
 }
 
 void NetcdfWriter::end_definitions() { check(nc_enddef(id_), "finishing the header"); }

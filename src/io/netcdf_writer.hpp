@@ -23,6 +23,10 @@ class NetcdfWriter {
   void global_text(const char* name, const std::string& value);
   void global_numbers(const char* name, const std::vector<double>& values);
   void global_integers(const char* name, const std::vector<int>& values);
+  /// The global attributes every seastrip file carries: Conventions (CF-1.8), source (the
+  /// version, core/version.hpp) and history ("seastrip 0.2.0 (git ...): `what`"). No time stamp,
+  /// so that the same run gives the same file.
+  void provenance(const std::string& what);
   void end_definitions();
   void put(int variable, const double* values, const char* what);
   void close();

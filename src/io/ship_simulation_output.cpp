@@ -19,7 +19,7 @@ struct Column {
   std::function<double(std::size_t)> value;
 };
 
-std::vector<Column> columns(const ShipSimulationRun& run) {
+std::vector<Column> columns(const scenario::ShipSimulationResult& run) {
   const auto& s = run.series;
   std::vector<Column> c{{"t", "s", "time", [&s](std::size_t i) { return s.time[i]; }},
                         {"zeta", "m", "incident wave elevation at the origin of the moving frame",
@@ -41,36 +41,17 @@ std::vector<Column> columns(const ShipSimulationRun& run) {
 
 }  // namespace
 
-std::vector<ShipSimulationRun::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,
-                                                            const std::vector<strip::LoadCut>& cuts, double start,
-                                                            double exposure) {
-  std::vector<ShipSimulationRun::Row> rows;
-  for (int m = 0; m < 6; ++m) {
-    rows.push_back({mode_names[m], mode_units[m], timedomain::peak_statistics(series, m, start, exposure)});
-  }
-  for (std::size_t k = 0; k < cuts.size(); ++k) {
-    std::vector<double> shear, moment;
-    for (std::size_t i = 0; i < series.shear.size(); ++i) {
-      shear.push_back(series.shear[i][k]);
-      moment.push_back(series.moment[i][k]);
-    }
-    rows.push_back({cuts[k].name + "_shear", "N", timedomain::peak_statistics(series.time, shear, start, exposure)});
-    rows.push_back({cuts[k].name + "_moment", "N m", timedomain::peak_statistics(series.time, moment, start, exposure)});
-  }
-  return rows;
-}
-
 std::vector<std::string> ship_timeseries_csv_columns(const std::vector<strip::LoadCut>& cuts) {
-  ShipSimulationRun run;
+  scenario::ShipSimulationResult run;
   run.load_cuts = cuts;
   std::vector<std::string> names;
   for (const auto& c : columns(run)) names.push_back(c.name);
   return names;
 }
 
-void write_ship_timeseries_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
+void write_ship_timeseries_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run) {
   const auto c = columns(run);
-  write_text_file_atomically(path, [&](std::ostream& out) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     for (std::size_t j = 0; j < c.size(); ++j) out << (j ? "," : "") << c[j].name;
     out << '\n';
     for (std::size_t i = 0; i < run.series.time.size(); ++i) {
@@ -80,12 +61,13 @@ void write_ship_timeseries_csv(const std::filesystem::path& path, const ShipSimu
   });
 }
 
-void write_ship_timeseries_netcdf(const std::filesystem::path& path, const ShipSimulationRun& run) {
+void write_ship_timeseries_netcdf(const std::filesystem::path& path, const scenario::ShipSimulationResult& run) {
   const auto c = columns(run);
   AtomicPath atomic(path);
   detail::NetcdfWriter nc(atomic.temporary(), path);
   const int time = nc.dimension("time", run.series.time.size());
   nc.global_text("title", "seastrip simulate: time-domain strip theory of a ship at forward speed");
+  nc.provenance("simulate of " + run.case_source);
   nc.global_text("case", run.case_source);
   nc.global_text("run", run.description);
   nc.global_text("conventions",
@@ -121,8 +103,8 @@ std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result)
   return summary;
 }
 
-void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_ship_summary_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "quantity,unit,mean,positive_mean,negative_mean,positive_max,negative_max,positive_significant,"
            "negative_significant,positive_extreme,negative_extreme,exposure_h,zero_crossing_period,cycles,from_t\n";
     for (const auto& row : run.summary) {
@@ -141,8 +123,8 @@ std::filesystem::path ship_peaks_csv_path(const std::filesystem::path& result) {
   return peaks;
 }
 
-void write_ship_peaks_csv(const std::filesystem::path& path, const ShipSimulationRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_ship_peaks_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "quantity,cycle,positive_peak,negative_peak\n";
     for (const auto& row : run.summary) {
       const auto& p = row.statistics;

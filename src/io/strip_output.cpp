@@ -45,8 +45,8 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
   return c;
 }
 
-void write_rao_csv(const std::filesystem::path& path, const RaoRun& run) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     const auto columns = rao_csv_columns(run.points, run.load_cuts);
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
@@ -80,7 +80,7 @@ void write_rao_csv(const std::filesystem::path& path, const RaoRun& run) {
   });
 }
 
-void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run) {
+void write_rao_netcdf(const std::filesystem::path& path, const scenario::ShipRaoResult& run) {
   AtomicPath atomic(path);
   detail::NetcdfWriter nc(atomic.temporary(), path);
   const std::size_t ns = run.speeds.size(), nh = run.headings_deg.size(), nw = run.omegas.size();
@@ -90,6 +90,7 @@ void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run) {
   const int dm = nc.dimension("mode", 6);
   const int dj = nc.dimension("motion_mode", 6);
   nc.global_text("title", "seastrip rao: strip-theory (Salvesen-Tuck-Faltinsen) coefficients, exciting forces and RAOs");
+  nc.provenance("rao of " + run.case_source);
   nc.global_text("case", run.case_source);
   nc.global_text("hull", run.hull_title);
   nc.global_text("conventions",
@@ -104,7 +105,7 @@ void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run) {
   nc.global_numbers("gravity", {run.gravity});
   nc.global_numbers("mass", {run.mass.mass});
   nc.global_numbers("centre_of_gravity", {run.mass.centre_of_gravity.x(), run.mass.centre_of_gravity.y(), run.mass.centre_of_gravity.z()});
-  nc.global_numbers("gm_transverse", {run.hydrostatics.gm_transverse});
+  nc.global_numbers("gm_transverse", {run.ship.hydrostatics.gm_transverse});
   const int v_speed = nc.variable("speed", {ds}, "m/s", "ship speed");
   const int v_heading = nc.variable("heading", {dh}, "degree", "wave heading (180 = head seas)");
   const int v_omega = nc.variable("omega", {dw}, "rad/s", "wave frequency");
@@ -167,7 +168,7 @@ void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run) {
 }
 
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "sea,spectrum,hs,tp,heading_deg,spreading,speed,quantity,unit,significant_amplitude,zero_crossing_period,"
            "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std\n";
     for (const auto& r : results) {
@@ -184,7 +185,7 @@ void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::S
 }
 
 void write_sea_spectra_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results) {
-  write_text_file_atomically(path, [&](std::ostream& out) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "sea,omega,omega_e,wave_spectrum";
     if (!results.empty()) {
       for (const auto& q : results.front().responses) out << ',' << q.quantity;
@@ -196,6 +197,21 @@ void write_sea_spectra_csv(const std::filesystem::path& path, const std::vector<
         for (const auto& spectrum : r.response_spectra) out << fmt::format(",{:.10g}", spectrum[i]);
         out << '\n';
       }
+    }
+  });
+}
+
+std::filesystem::path sea_spectra_csv_path(const std::filesystem::path& statistics) {
+  auto spectra = statistics;
+  spectra.replace_filename(statistics.stem().string() + "_spectra.csv");
+  return spectra;
+}
+
+void write_righting_arm_csv(const std::filesystem::path& path, const std::vector<geometry::RightingArm>& curve) {
+  write_csv_file_atomically(path, [&](std::ostream& out) {
+    out << "heel_deg,gz,sinkage,trim_deg,deck_immersed\n";
+    for (const auto& p : curve) {
+      out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.heel_deg, p.gz, p.sinkage, p.trim_deg, p.deck_immersed ? 1 : 0);
     }
   });
 }

@@ -1,5 +1,6 @@
 #include "toml_case_reader.hpp"
 
+#include "seastrip/io/ranges.hpp"
 #include "seastrip/io/section_csv.hpp"
 
 namespace seastrip::io::detail {
@@ -25,8 +26,9 @@ toml::table parse_toml_file(const std::filesystem::path& path) {
   return parse([&] { return toml::parse_file(source); }, source, !std::filesystem::exists(path));
 }
 
-void read_section_table(CaseReader& reader, IssueList& issues, const toml::table& section, const std::string& source,
+void read_section_table(CaseReader& reader, IssueList& issues, const toml::table& section,
                         const std::filesystem::path& base_directory, geometry::SectionInput& input) {
+  const std::string& source = reader.source();
   reader.check_keys(section, "section.", {"file", "points", "symmetric"});
   const bool symmetric = reader.boolean(section, "section.", "symmetric").value_or(false);
   const auto file = reader.string(section, "section.", "file");
@@ -36,11 +38,7 @@ void read_section_table(CaseReader& reader, IssueList& issues, const toml::table
   } else if (file) {
     std::filesystem::path section_path(*file);
     if (section_path.is_relative()) section_path = base_directory / section_path;
-    try {
-      input = read_section_csv(section_path, symmetric);
-    } catch (const InputError& error) {
-      for (const auto& i : error.issues()) issues.add(i);
-    }
+    issues.collect([&] { input = read_section_csv(section_path, symmetric); });
   } else if (points != nullptr) {
     input.source = source + " [section.points]";
     input.symmetric_half = symmetric;
@@ -66,48 +64,26 @@ void read_section_table(CaseReader& reader, IssueList& issues, const toml::table
   }
 }
 
-void read_frequencies_table(CaseReader& reader, const toml::table& frequencies, std::optional<std::string>& range,
-                            std::vector<double>& values) {
+std::vector<double> read_range_or_values(CaseReader& reader, const toml::table& table, const std::string& prefix,
+                                         const char* key, bool positive) {
+  const toml::node* node = table.get(key);
+  if (node == nullptr || !node->is_string()) return reader.numbers(table, prefix, key);
+  const auto text = reader.string(table, prefix, key);
+  try {
+    return parse_range(*text, prefix + key, positive);
+  } catch (const InputError& error) {
+    for (const auto& i : error.issues()) reader.issue(node, prefix + key, *text, fmt::format("{} '{}': {}", i.field, i.value, i.rule));
+  }
+  return {};
+}
+
+std::vector<double> read_frequencies_table(CaseReader& reader, const toml::table& frequencies) {
   reader.check_keys(frequencies, "frequencies.", {"omega", "values"});
-  range = reader.string(frequencies, "frequencies.", "omega");
-  values = reader.numbers(frequencies, "frequencies.", "values");
-  if (range && !values.empty()) {
+  if (frequencies.get("omega") != nullptr && frequencies.get("values") != nullptr) {
     reader.issue(frequencies.get("values"), "frequencies.values", "", "give either omega or values, not both");
   }
-  for (double w : values) {
-    if (!(w > 0.0)) {
-      reader.issue(frequencies.get("values"), "frequencies.values", fmt::format("{}", w), "frequencies must be > 0 rad/s");
-    }
-  }
-}
-
-void read_numerics_table(CaseReader& reader, const toml::table& numerics, const std::set<std::string>& extra_keys,
-                         bem2d::SolverOptions& options) {
-  std::set<std::string> allowed{"panels", "lid", "lid_panels", "richardson"};
-  allowed.insert(extra_keys.begin(), extra_keys.end());
-  reader.check_keys(numerics, "numerics.", allowed);
-  if (const auto panels = reader.integer(numerics, "numerics.", "panels")) {
-    options.panelling.panel_count = static_cast<int>(*panels);
-  }
-  if (const auto lid = reader.boolean(numerics, "numerics.", "lid")) options.remove_irregular_frequencies = *lid;
-  if (const auto lid_panels = reader.integer(numerics, "numerics.", "lid_panels")) {
-    options.lid_panel_count = static_cast<int>(*lid_panels);
-  }
-  if (const auto richardson = reader.boolean(numerics, "numerics.", "richardson")) {
-    options.richardson_extrapolation = *richardson;
-  }
-}
-
-void read_environment_table(CaseReader& reader, const toml::table& environment, bem2d::SolverOptions& options) {
-  reader.check_keys(environment, "environment.", {"rho", "g", "reference_point"});
-  if (const auto rho = reader.number(environment, "environment.", "rho")) options.water_density = *rho;
-  if (const auto g = reader.number(environment, "environment.", "g")) options.gravity = *g;
-  const auto reference = reader.numbers(environment, "environment.", "reference_point");
-  if (reference.size() == 2) {
-    options.reference_point = {reference[0], reference[1]};
-  } else if (environment.get("reference_point") != nullptr) {
-    reader.issue(environment.get("reference_point"), "environment.reference_point", "", "must be [y, z] in metres");
-  }
+  if (frequencies.get("omega") != nullptr) return read_range_or_values(reader, frequencies, "frequencies.", "omega", true);
+  return reader.numbers(frequencies, "frequencies.", "values");
 }
 
 std::vector<std::string> read_output_files(CaseReader& reader, const toml::table& output) {

@@ -283,16 +283,4 @@ RollDampingComponents RollDampingModel::evaluate(const SectionParticulars& secti
   return components;
 }
 
-const char* to_string(RollDampingModel::Kind kind) {
-  switch (kind) {
-    case RollDampingModel::Kind::none:
-      return "none";
-    case RollDampingModel::Kind::ikeda:
-      return "ikeda";
-    case RollDampingModel::Kind::linear_quadratic:
-      return "linear-quadratic";
-  }
-  return "?";
-}
-
 }  // namespace seastrip::roll

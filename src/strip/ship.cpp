@@ -64,10 +64,6 @@ void StripOptions::validate(const std::string& source) const {
   issues.throw_if_any();
 }
 
-const char* to_string(StripOptions::Excitation method) {
-  return method == StripOptions::Excitation::haskind ? "haskind" : "direct";
-}
-
 Matrix36 section_motion_map(double x) {
   Matrix36 p = Matrix36::Zero();
   p(0, 1) = 1.0;

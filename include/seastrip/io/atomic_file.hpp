@@ -15,6 +15,11 @@ namespace seastrip::io {
 void write_text_file_atomically(const std::filesystem::path& path,
                                 const std::function<void(std::ostream&)>& writer);
 
+/// A CSV result: the first line is the provenance comment "# seastrip 0.2.0 (git 62346b3)"
+/// (core/version.hpp; CSV readers skip it as a comment: pandas `comment='#'`, numpy, MATLAB
+/// `readtable(..., 'CommentStyle', '#')`), then what `writer` writes. Atomic as above.
+void write_csv_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& writer);
+
 /// Temporary sibling path for writers that need a file name (netCDF): call `commit()` when the
 /// file is complete; the destructor removes the temporary file if `commit()` was not reached.
 class AtomicPath {

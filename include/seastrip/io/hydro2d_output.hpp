@@ -9,47 +9,30 @@
 #include <string>
 #include <vector>
 
-#include "seastrip/bem2d/section_solver.hpp"
+#include "seastrip/scenario/section.hpp"
 
 namespace seastrip::io {
-
-/// Everything one hydro2d run produced.
-struct Hydro2dRun {
-  std::string section_source;
-  bool symmetric = false;
-  int hull_panels = 0;   ///< panels on the stored contour (half for symmetric)
-  int lid_panels = 0;    ///< lid panels on the stored contour (0: lid off)
-  double water_density = 0.0;
-  double gravity = 0.0;
-  Point2 reference_point;
-  double heading_deg = 90.0;
-  geometry::SectionProperties properties;
-  bem2d::Matrix3 infinite_frequency_added_mass = bem2d::Matrix3::Zero();
-  std::vector<double> irregular_frequencies;  ///< estimated, rad/s
-  std::vector<double> elevation_points_y;     ///< free-surface points of the elevation output [m]
-  std::vector<bem2d::FrequencyResult> results;
-};
 
 /// Column names of the hydro2d CSV, in order (the first 18 are the documented contract).
 [[nodiscard]] std::vector<std::string> hydro2d_csv_columns();
 
 /// Writes the per-frequency CSV atomically.
-void write_hydro2d_csv(const std::filesystem::path& path, const Hydro2dRun& run);
+void write_hydro2d_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
 /// `RESULT.csv` -> `RESULT_inf.csv`.
 [[nodiscard]] std::filesystem::path infinite_frequency_csv_path(const std::filesystem::path& result);
 
 /// Writes the infinite-frequency added mass (`a22,a24,a42,a33,a44,a23,a34,a32,a43`) atomically.
-void write_hydro2d_infinite_csv(const std::filesystem::path& path, const Hydro2dRun& run);
+void write_hydro2d_infinite_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
 /// `RESULT.csv` -> `RESULT_elevation.csv`.
 [[nodiscard]] std::filesystem::path elevation_csv_path(const std::filesystem::path& result);
 
 /// Writes the radiated (per unit motion amplitude) and diffracted (per unit wave amplitude)
 /// free-surface elevations, one row per (omega, y), atomically.
-void write_hydro2d_elevation_csv(const std::filesystem::path& path, const Hydro2dRun& run);
+void write_hydro2d_elevation_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
 /// Writes all results to netCDF-4 classic atomically.
-void write_hydro2d_netcdf(const std::filesystem::path& path, const Hydro2dRun& run);
+void write_hydro2d_netcdf(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
 }  // namespace seastrip::io

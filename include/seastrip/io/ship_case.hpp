@@ -1,8 +1,11 @@
 #pragma once
 /// \file
-/// TOML case files for `seastrip rao CASE.toml` and `seastrip sea CASE.toml`: a ship (hull,
-/// loading, mass), the strip-theory options and the conditions. Every key is documented in
-/// docs/user-guide.md ("Ship cases"); a complete example is examples/s175/s175.toml.
+/// TOML ship cases (`seastrip hydrostatics`, `rao`, `sea`, `simulate`), read into a
+/// scenario::ShipScenario: a ship (hull, loading, mass), the strip-theory options, the conditions,
+/// sea states, loads and the time-domain simulation. Every key is documented in
+/// docs/user-guide.md ("Ship cases"); a complete example is examples/s175/s175.toml. Types,
+/// unknown keys and names are checked here, the values' rules by the scenario, all problems
+/// reported at once with the file, line and key.
 ///
 /// ```toml
 /// [hull]
@@ -72,64 +75,17 @@
 
 #include <filesystem>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "seastrip/geometry/hull.hpp"
-#include "seastrip/strip/irregular.hpp"
-#include "seastrip/strip/loads.hpp"
-#include "seastrip/strip/seakeeping.hpp"
+#include "seastrip/scenario/ship.hpp"
 
 namespace seastrip::io {
 
+/// A ship case: the scenario and the case's output.files.
 struct ShipCase {
-  std::string source;
-  geometry::HullInput hull;
-  std::optional<double> deck_height;  ///< [hull] deck_height, applied after reading the offsets
-  geometry::LoadingCondition loading;
-  std::optional<double> kg, gm, lcg, mass, roll_gyradius, pitch_gyradius, yaw_gyradius;
-  /// Ship speeds [m/s] (from speeds or froude_numbers = U / sqrt(g Lpp)); headings [deg].
-  std::vector<double> speeds, headings_deg, omega_values, wave_length_ratios;
-  std::optional<std::string> omega_range, wave_length_range;
-  strip::ShipRollDampingModel roll_damping;
-  strip::RollLinearisation linearisation;
-  strip::StripOptions options;
-  std::vector<strip::MotionPoint> points;
-  strip::ExternalTerms external;
-  std::vector<strip::SeaState> sea_states;
+  scenario::ShipScenario scenario;
   std::vector<std::string> output_files;
-  /// [loads]: cuts and (optionally) the mass distribution; without one the distribution is
-  /// strip::MassDistribution::matching the loading.
-  struct Loads {
-    bool present = false;
-    std::vector<strip::LoadCut> cuts;
-    std::optional<strip::MassDistribution> distribution;
-  } loads;
-  /// [simulation] of `seastrip simulate` (time domain; docs/user-guide.md).
-  struct Simulation {
-    bool present = false;
-    std::optional<double> speed;         ///< [m/s] (from speed or froude_number)
-    std::string force_model = "nonlinear-hydrostatics+fk";  ///< "linear", "nonlinear-hydrostatics"
-    /// "convolution" or "state-space" (faster; heave and pitch validated, see docs/user-guide.md).
-    std::string engine = "convolution";
-    std::string integrator = "abm4";     ///< or "rk4" (timedomain::ShipIntegrator)
-    bool diffraction_elevation = false;  ///< clip by incident + diffracted elevation (non-linear models)
-    double duration = 0.0;               ///< [s], required
-    double time_step = 0.0;              ///< [s]; 0 = T_e/100 of the wave (regular) or of the spectral peak (irregular)
-    std::optional<double> ramp_time;     ///< [s]; default 3 encounter periods (regular) or 5 T_p
-    double initial_roll_deg = 0.0;
-    std::optional<bool> course_keeping;  ///< yaw spring/damper; default on when U > 0
-    std::string wave = "regular";        ///< or "irregular"
-    double wave_amplitude = 0.0;         ///< regular [m]
-    std::optional<double> wave_omega, wave_length_ratio;  ///< regular: one of them
-    double heading_deg = 180.0;          ///< regular
-    std::string sea_state;               ///< irregular: name of a [[sea_states]] entry
-    int components = 100;                ///< irregular: per direction
-    long seed = 1;
-    int memory_frequencies = 200;        ///< BEM frequencies per section for the memory
-    double memory_window = 0.0;          ///< [s]; 0 = 25 sqrt(Lpp / g)
-  } simulation;
 };
 
 /// Reads a ship case; throws InputError with every problem found (file, line, key, rule).

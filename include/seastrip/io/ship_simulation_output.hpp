@@ -17,36 +17,18 @@
 #include <string>
 #include <vector>
 
-#include "seastrip/strip/loads.hpp"
-#include "seastrip/timedomain/ship_simulation.hpp"
+#include "seastrip/scenario/ship.hpp"
 
 namespace seastrip::io {
 
-struct ShipSimulationRun {
-  std::string case_source;
-  std::string description;  ///< speed, waves, force model, time step (netCDF attribute)
-  timedomain::ShipTimeSeries series;
-  std::vector<strip::LoadCut> load_cuts;
-  struct Row {
-    std::string quantity, unit;
-    timedomain::PeakStatistics statistics;
-  };
-  std::vector<Row> summary;
-  double statistics_from = 0.0;  ///< [s]
-};
-
-/// Statistics of the six motions and every load record after `start` [s].
-[[nodiscard]] std::vector<ShipSimulationRun::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,
-                                                                          const std::vector<strip::LoadCut>& cuts,
-                                                                          double start, double exposure);
 [[nodiscard]] std::vector<std::string> ship_timeseries_csv_columns(const std::vector<strip::LoadCut>& cuts);
-void write_ship_timeseries_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
-void write_ship_timeseries_netcdf(const std::filesystem::path& path, const ShipSimulationRun& run);
+void write_ship_timeseries_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
+void write_ship_timeseries_netcdf(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
 /// `<stem>_summary.csv` beside `result`.
 [[nodiscard]] std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result);
-void write_ship_summary_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
+void write_ship_summary_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
 /// `<stem>_peaks.csv` beside `result`.
 [[nodiscard]] std::filesystem::path ship_peaks_csv_path(const std::filesystem::path& result);
-void write_ship_peaks_csv(const std::filesystem::path& path, const ShipSimulationRun& run);
+void write_ship_peaks_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
 
 }  // namespace seastrip::io

@@ -26,33 +26,14 @@
 #include <vector>
 
 #include "seastrip/geometry/hydrostatics.hpp"
-#include "seastrip/strip/irregular.hpp"
-#include "seastrip/strip/loads.hpp"
-#include "seastrip/strip/seakeeping.hpp"
+#include "seastrip/scenario/ship.hpp"
 
 namespace seastrip::io {
 
-/// Everything `seastrip rao` computed, for the writers.
-struct RaoRun {
-  std::string case_source;
-  std::string hull_title;
-  double length = 0.0;
-  double gravity = default_gravity;
-  double water_density = default_water_density;
-  geometry::Hydrostatics hydrostatics;
-  strip::MassProperties mass;
-  std::vector<double> speeds, headings_deg, omegas;
-  std::vector<strip::MotionPoint> points;
-  std::vector<strip::ConditionResult> results;  ///< index (speed * n_heading + heading) * n_omega + omega
-  std::vector<strip::LoadCut> load_cuts;         ///< empty without [loads]
-  std::vector<strip::VerticalLoadResponse> loads;  ///< per result, when load_cuts is not empty
-  std::string options_summary;
-};
-
 [[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
                                                      const std::vector<strip::LoadCut>& load_cuts = {});
-void write_rao_csv(const std::filesystem::path& path, const RaoRun& run);
-void write_rao_netcdf(const std::filesystem::path& path, const RaoRun& run);
+void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
+void write_rao_netcdf(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
 
 /// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,
 /// spreading, speed, quantity, unit, significant_amplitude, zero_crossing_period,
@@ -61,5 +42,12 @@ void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::S
 /// Response spectra per unit wave frequency: sea, omega, omega_e, wave_spectrum, then one column
 /// per response.
 void write_sea_spectra_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results);
+
+/// `<stem>_spectra.csv` beside the statistics file.
+[[nodiscard]] std::filesystem::path sea_spectra_csv_path(const std::filesystem::path& statistics);
+
+/// The GZ curve of `seastrip hydrostatics`: heel_deg, gz [m], sinkage [m], trim_deg,
+/// deck_immersed (1 when the deck edge is under water).
+void write_righting_arm_csv(const std::filesystem::path& path, const std::vector<geometry::RightingArm>& curve);
 
 }  // namespace seastrip::io

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/core/point2.hpp"
 #include "seastrip/geometry/section.hpp"
 
@@ -148,7 +149,11 @@ struct RollDampingModel {
                                                double omega, double water_density) const;
 };
 
-/// "none", "ikeda" or "linear-quadratic".
-[[nodiscard]] const char* to_string(RollDampingModel::Kind kind);
-
 }  // namespace seastrip::roll
+
+template <>
+struct seastrip::EnumNames<seastrip::roll::RollDampingModel::Kind> {
+  using E = roll::RollDampingModel::Kind;
+  static constexpr std::array<EnumName<E>, 3> table{
+      {{E::ikeda, "ikeda"}, {E::linear_quadratic, "linear-quadratic"}, {E::none, "none"}}};
+};

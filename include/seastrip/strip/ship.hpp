@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/geometry/hull.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
@@ -134,7 +135,10 @@ class ShipModel {
 [[nodiscard]] double encounter_frequency(double omega, double speed, double heading_deg,
                                          double gravity = default_gravity);
 
-/// "haskind" or "direct".
-[[nodiscard]] const char* to_string(StripOptions::Excitation method);
-
 }  // namespace seastrip::strip
+
+template <>
+struct seastrip::EnumNames<seastrip::strip::StripOptions::Excitation> {
+  using E = strip::StripOptions::Excitation;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::haskind, "haskind"}, {E::direct, "direct"}}};
+};

@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/roll/ikeda.hpp"
 
 namespace seastrip::strip {
@@ -68,3 +69,9 @@ struct ShipRollDampingModel {
                                                 double wave_damping_about_g);
 
 }  // namespace seastrip::strip
+
+template <>
+struct seastrip::EnumNames<seastrip::strip::ShipRollDampingModel::Kind> {
+  using E = strip::ShipRollDampingModel::Kind;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::ikeda, "ikeda"}, {E::none, "none"}}};
+};

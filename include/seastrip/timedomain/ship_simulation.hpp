@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 #include "seastrip/timedomain/ship_wetted_hull.hpp"
@@ -57,6 +58,23 @@ enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostati
 /// differs from the corrected surge by the corrector's change, O(h^5)), so it reuses the
 /// predictor's depth profiles.
 enum class ShipIntegrator { rk4, abm4 };
+
+}  // namespace seastrip::timedomain
+
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::ShipForceModel> {
+  using E = timedomain::ShipForceModel;
+  static constexpr std::array<EnumName<E>, 3> table{{{E::linear, "linear"},
+                                                     {E::nonlinear_hydrostatics, "nonlinear-hydrostatics"},
+                                                     {E::nonlinear_hydrostatics_fk, "nonlinear-hydrostatics+fk"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::ShipIntegrator> {
+  using E = timedomain::ShipIntegrator;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::rk4, "rk4"}, {E::abm4, "abm4"}}};
+};
+
+namespace seastrip::timedomain {
 
 struct ShipSimulationOptions {
   ShipForceModel force_model = ShipForceModel::linear;

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/memory/retardation.hpp"
 #include "seastrip/memory/state_space.hpp"
 #include "seastrip/motions2d/section_body.hpp"
@@ -43,6 +44,43 @@ enum class Start { rest, frequency_domain };
 /// none; quadratic: -(B1 + B2 |phi'|) phi'; amplitude_dependent: -B(phi_a, omega) phi' with phi_a
 /// from the last wave period's roll extremes (thesis 6.1, regular waves only).
 enum class ViscousRollModel { none, quadratic, amplitude_dependent };
+
+}  // namespace seastrip::timedomain
+
+// Names as case files and outputs spell them (core/enum_names.hpp).
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::RadiationEngine> {
+  using E = timedomain::RadiationEngine;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::convolution, "convolution"}, {E::state_space, "state-space"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::RestoringModel> {
+  using E = timedomain::RestoringModel;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::linear, "linear"}, {E::nonlinear, "nonlinear"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::FreeSurfaceModel> {
+  using E = timedomain::FreeSurfaceModel;
+  static constexpr std::array<EnumName<E>, 3> table{{{E::still_water, "still"}, {E::incident, "incident"}, {E::full, "full"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::Integrator> {
+  using E = timedomain::Integrator;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::rk4, "rk4"}, {E::adaptive, "adaptive"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::Start> {
+  using E = timedomain::Start;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::rest, "rest"}, {E::frequency_domain, "frequency-domain"}}};
+};
+template <>
+struct seastrip::EnumNames<seastrip::timedomain::ViscousRollModel> {
+  using E = timedomain::ViscousRollModel;
+  static constexpr std::array<EnumName<E>, 3> table{
+      {{E::none, "none"}, {E::quadratic, "quadratic"}, {E::amplitude_dependent, "amplitude-dependent"}}};
+};
+
+namespace seastrip::timedomain {
 
 struct SimulationOptions {
   double time_step = 0.0;        ///< [s]; 0 = T_min / 60, T_min the shortest wave period

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "seastrip/core/constants.hpp"
+#include "seastrip/core/enum_names.hpp"
 
 namespace seastrip::waves {
 
@@ -155,3 +156,10 @@ struct DirectionalComponent {
 }
 
 }  // namespace seastrip::waves
+
+template <>
+struct seastrip::EnumNames<seastrip::waves::SeaSpectrum::Kind> {
+  using E = waves::SeaSpectrum::Kind;
+  static constexpr std::array<EnumName<E>, 3> table{
+      {{E::jonswap, "jonswap"}, {E::pierson_moskowitz, "pierson-moskowitz"}, {E::bretschneider, "bretschneider"}}};
+};

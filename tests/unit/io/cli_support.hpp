@@ -36,6 +36,14 @@ inline std::string read(const std::filesystem::path& path) {
   return buffer.str();
 }
 
+/// The contents of an output CSV after its provenance comment ("# seastrip VERSION (git ...)"),
+/// which must be its first line.
+inline std::string read_csv(const std::filesystem::path& path) {
+  const std::string text = read(path);
+  if (text.rfind("# seastrip ", 0) != 0) return "(no provenance line) " + text;
+  return text.substr(text.find('\n') + 1);
+}
+
 /// A path in a per-process scratch directory (ctest runs every test in its own process).
 inline std::filesystem::path scratch(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("seastrip_test_" + std::to_string(::getpid()));

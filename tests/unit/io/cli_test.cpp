@@ -22,7 +22,7 @@ TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
   const auto r = run("hydro2d --section " + section + " --symmetric --omega 0.5:2.0:4 --panels 16 --quiet --out " +
                      out.string() + " --out " + scratch("semi.nc").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto text = read(out);
+  const auto text = read_csv(out);
   const std::string contract = "omega,a22,a24,a42,a33,a44,a23,a34,b22,b24,b42,b33,b44,b23,b34,absF2,absF3,absF4";
   EXPECT_EQ(text.substr(0, contract.size()), contract);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 5);  // header + 4 frequencies
@@ -31,7 +31,7 @@ TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
   std::getline(lines, line);
   const auto columns = std::count(line.begin(), line.end(), ',');
   while (std::getline(lines, line)) EXPECT_EQ(std::count(line.begin(), line.end(), ','), columns) << line;
-  const auto inf = read(scratch("semi_inf.csv"));
+  const auto inf = read_csv(scratch("semi_inf.csv"));
   EXPECT_EQ(inf.substr(0, 15), "a22,a24,a42,a33");
   EXPECT_TRUE(fs::exists(scratch("semi.nc")));
 }
@@ -45,7 +45,7 @@ TEST(Hydro2dCli, EmbeddedExampleEqualsTheBundledFile) {
                 bundled.string())
                 .status,
             0);
-  EXPECT_EQ(read(embedded), read(bundled));
+  EXPECT_EQ(read_csv(embedded), read_csv(bundled));
 }
 
 TEST(Hydro2dCli, CaseFileGivesTheSameResultAsTheFlags) {
@@ -59,13 +59,13 @@ TEST(Hydro2dCli, CaseFileGivesTheSameResultAsTheFlags) {
                 scratch("from_flags.csv").string())
                 .status,
             0);
-  EXPECT_EQ(read(scratch("from_case.csv")), read(scratch("from_flags.csv")));
+  EXPECT_EQ(read_csv(scratch("from_case.csv")), read_csv(scratch("from_flags.csv")));
   // A flag overrides the case file.
   ASSERT_EQ(run("hydro2d --quiet --case " + case_path.string() + " --omega 0.5:0.5:1 --out " +
                 scratch("override.csv").string())
                 .status,
             0);
-  const auto text = read(scratch("override.csv"));
+  const auto text = read_csv(scratch("override.csv"));
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 2);
 }
 

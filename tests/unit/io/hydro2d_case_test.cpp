@@ -1,4 +1,4 @@
-#include "seastrip/io/hydro2d_case.hpp"
+#include "seastrip/io/section_case.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,14 +35,16 @@ reference_point = [0.0, -0.2]
 files = ["a.csv"]
 )");
   const auto c = seastrip::io::read_hydro2d_case(path);
-  EXPECT_EQ(c.section.points.size(), 3u);
-  EXPECT_TRUE(c.section.symmetric_half);
-  EXPECT_EQ(c.section.source_lines.front(), 3);
-  EXPECT_EQ(c.omega_values, (std::vector<double>{0.5, 1.0}));
-  EXPECT_EQ(c.options.panelling.panel_count, 24);
-  EXPECT_FALSE(c.options.remove_irregular_frequencies);
-  EXPECT_DOUBLE_EQ(c.options.water_density, 1000.0);
-  EXPECT_DOUBLE_EQ(c.options.reference_point.z, -0.2);
+  const auto& s = c.scenario;
+  EXPECT_EQ(s.section.points.size(), 3u);
+  EXPECT_TRUE(s.section.symmetric_half);
+  EXPECT_EQ(s.section.source_lines.front(), 3);
+  EXPECT_EQ(s.omegas, (std::vector<double>{0.5, 1.0}));
+  EXPECT_EQ(s.numerics.panels, 24);
+  EXPECT_FALSE(s.numerics.lid);
+  EXPECT_DOUBLE_EQ(s.environment.water_density, 1000.0);
+  EXPECT_DOUBLE_EQ(s.reference_point.z, -0.2);
+  EXPECT_EQ(c.output_files, (std::vector<std::string>{"a.csv"}));
 }
 
 TEST(Hydro2dCase, ReportsEveryProblemWithLineAndKey) {

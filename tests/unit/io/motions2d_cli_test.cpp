@@ -12,7 +12,7 @@
 #include <string>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/io/motions2d_case.hpp"
+#include "seastrip/io/section_case.hpp"
 
 namespace {
 
@@ -27,7 +27,7 @@ TEST(Motions2dCli, WritesTheDocumentedColumnsForEveryAmplitude) {
   const auto r = run("motions2d " + triangle_case + " --quiet --out " + out.string() + " --out " +
                      scratch("tri.nc").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto text = read(out);
+  const auto text = read_csv(out);
   const std::string contract =
       "omega,sway_amp,sway_phase_deg,heave_amp,heave_phase_deg,roll_amp,roll_phase_deg,roll_damping_total";
   EXPECT_EQ(text.substr(0, contract.size()), contract);
@@ -42,7 +42,7 @@ TEST(Motions2dCli, EmbeddedExampleEqualsTheBundledFile) {
   const auto bundled = scratch("bundled_rao.csv");
   ASSERT_EQ(run("motions2d --quiet --out " + embedded.string()).status, 0);
   ASSERT_EQ(run("motions2d " + triangle_case + " --quiet --out " + bundled.string()).status, 0);
-  EXPECT_EQ(read(embedded), read(bundled));
+  EXPECT_EQ(read_csv(embedded), read_csv(bundled));
 }
 
 TEST(Motions2dCase, WholeBodyValuesArePerMetreAndProblemsAreAllReported) {
@@ -73,10 +73,11 @@ TEST(Motions2dCase, WholeBodyValuesArePerMetreAndProblemsAreAllReported) {
                       << "[roll_damping]\nmodel = \"linear-quadratic\"\nlinear = 3.0\nquadratic = 8.0\n"
                       << "bilge_keel_breadth = 0.01\nbilge_keel_length = 1.0\n";
   const auto c = seastrip::io::read_motions2d_case(good);
-  EXPECT_DOUBLE_EQ(c.roll_damping.linear, 1.5);
-  EXPECT_DOUBLE_EQ(c.roll_damping.quadratic, 4.0);
-  EXPECT_DOUBLE_EQ(c.roll_damping.bilge_keels.length_fraction, 0.5);
-  EXPECT_DOUBLE_EQ(*c.kg, 0.1);
+  const auto per_metre = seastrip::scenario::section_roll_damping(c.scenario);
+  EXPECT_DOUBLE_EQ(per_metre.linear, 1.5);
+  EXPECT_DOUBLE_EQ(per_metre.quadratic, 4.0);
+  EXPECT_DOUBLE_EQ(per_metre.bilge_keels.length_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(*c.scenario.body->kg, 0.1);
 }
 
 TEST(Motions2dCli, UnstableBodyAndBadOutputAreClearErrors) {
@@ -108,10 +109,10 @@ TEST(Simulate2dCli, WritesTheTimeSeriesAndSummary) {
   const auto r = run("simulate2d " + case_path.string() + " --quiet --out " + out.string() + " --out " +
                      scratch("ts.nc").string());
   ASSERT_EQ(r.status, 0) << r.output;
-  const auto text = read(out);
+  const auto text = read_csv(out);
   EXPECT_EQ(text.substr(0, 22), "t,zeta,sway,heave,roll");
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 300);
-  EXPECT_EQ(read(scratch("ts_summary.csv")).substr(0, 18), "quantity,unit,posi");
+  EXPECT_EQ(read_csv(scratch("ts_summary.csv")).substr(0, 18), "quantity,unit,posi");
   EXPECT_TRUE(std::filesystem::exists(scratch("ts.nc")));
 }
 

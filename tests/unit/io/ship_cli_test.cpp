@@ -11,6 +11,7 @@
 namespace {
 
 using seastrip::testing::read;
+using seastrip::testing::read_csv;
 using seastrip::testing::run;
 using seastrip::testing::scratch;
 
@@ -34,7 +35,7 @@ TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
   const auto nc = scratch("wigley_rao.nc");
   const auto r = run(fmt::format("rao {}wigley-iii/wigley3.toml --quiet --out {} --out {}", examples, csv.string(), nc.string()));
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string text = read(csv);
+  const std::string text = read_csv(csv);
   EXPECT_EQ(text.rfind("froude,speed,heading_deg,omega,omega_e,heave_amp,heave_phase_deg,pitch_amp,pitch_phase_deg,"
                        "sway_amp,sway_phase_deg,roll_amp,roll_phase_deg,yaw_amp,yaw_phase_deg,",
                        0),
@@ -71,7 +72,7 @@ froude_number = 0.1
   const auto out = scratch("sea.csv");
   const auto r = run(fmt::format("sea {} --quiet --out {}", case_path.string(), out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string text = read(out);
+  const std::string text = read_csv(out);
   EXPECT_NE(text.find("oblique,jonswap,0.05,1.6,150,1,"), std::string::npos);
   EXPECT_NE(text.find(",heave,m,"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(scratch("sea_spectra.csv")));
@@ -82,7 +83,7 @@ TEST(HydrostaticsCli, PrintsTheTableAndWritesTheGzCurve) {
   const auto r = run(fmt::format("hydrostatics {}s175/s175.toml --heel 0:30:4 --out {}", examples, out.string()));
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("block coefficient Cb"), std::string::npos);
-  const std::string gz = read(out);
+  const std::string gz = read_csv(out);
   EXPECT_EQ(std::count(gz.begin(), gz.end(), '\n'), 5);
 }
 
@@ -147,14 +148,14 @@ cuts = [{ name = "midship", x = 0.0 }]
   const auto nc = scratch("ts.nc");
   const auto r = run(fmt::format("simulate {} --quiet --out {} --out {}", case_path.string(), out.string(), nc.string()));
   ASSERT_EQ(r.status, 0) << r.output;
-  const std::string text = read(out);
+  const std::string text = read_csv(out);
   EXPECT_EQ(text.rfind("t,zeta,surge,sway,heave,roll,pitch,yaw,midship_shear,midship_moment\n", 0), 0u);
   EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 900);  // dt = T_e/100 over 10 s
-  const std::string summary = read(scratch("ts_summary.csv"));
+  const std::string summary = read_csv(scratch("ts_summary.csv"));
   EXPECT_EQ(summary.rfind("quantity,unit,mean,positive_mean,negative_mean", 0), 0u);
   EXPECT_NE(summary.find("\nheave,m,"), std::string::npos);
   EXPECT_NE(summary.find("\nmidship_moment,N m,"), std::string::npos);
-  const std::string peaks = read(scratch("ts_peaks.csv"));
+  const std::string peaks = read_csv(scratch("ts_peaks.csv"));
   EXPECT_EQ(peaks.rfind("quantity,cycle,positive_peak,negative_peak\n", 0), 0u);
   EXPECT_NE(peaks.find("\nheave,1,"), std::string::npos) << peaks.substr(0, 200);
   EXPECT_TRUE(std::filesystem::exists(nc));
@@ -199,8 +200,8 @@ mass_x = [0.0, 1.0]
 mass_per_length = [1.0]
 )";
   const std::string all = issues_of(text, "loads.toml");
-  EXPECT_NE(all.find("loads.cuts.name"), std::string::npos) << all;
-  EXPECT_NE(all.find("loads.cuts.x"), std::string::npos) << all;
+  EXPECT_NE(all.find("loads.cuts[1].name"), std::string::npos) << all;
+  EXPECT_NE(all.find("loads.cuts[2].x"), std::string::npos) << all;
   EXPECT_NE(all.find("same length"), std::string::npos) << all;
   const auto d = seastrip::io::parse_mass_distribution_csv("x,mass_per_length\n-1.5, 10\n# comment\n1.5,30\n", "m.csv");
   EXPECT_NEAR(d.mass(), 60.0, 1e-12);

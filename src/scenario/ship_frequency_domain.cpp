@@ -1,0 +1,147 @@
+// The frequency-domain analyses of a ship: hydrostatics and GZ, RAOs, sea-state statistics.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "seastrip/scenario/ship.hpp"
+
+namespace seastrip::scenario {
+namespace {
+
+std::function<void(std::size_t, std::size_t)> station_progress(const Progress& progress, const char* stage) {
+  if (!progress) return {};
+  return [progress, stage](std::size_t done, std::size_t total) {
+    progress({stage, static_cast<double>(done), static_cast<double>(total), "stations"});
+  };
+}
+
+std::string roll_damping_summary(const ShipScenario& s) {
+  const auto& r = s.roll_damping;
+  return fmt::format("panels {}, excitation {}, transom terms {}, surge {}, roll damping {}, {}", s.numerics.panels,
+                     to_string(s.numerics.excitation), s.numerics.transom_terms, s.numerics.surge, to_string(r.model),
+                     r.wave_amplitude > 0.0 ? fmt::format("iterated in waves of {:g} m", r.wave_amplitude)
+                                            : fmt::format("linearised at {:g} deg", r.roll_amplitude_deg));
+}
+
+// Rejected conditions one warning each; the section warnings summarised in one line.
+void collect_condition_warnings(ShipRaoResult& run) {
+  std::size_t rejected = 0, warned = 0;
+  const std::string* first_warning = nullptr;
+  for (const auto& r : run.results) {
+    if (!r.valid) {
+      ++rejected;
+      run.warnings.push_back(r.message);
+    } else if (!r.message.empty() && warned++ == 0) {
+      first_warning = &r.message;
+    }
+  }
+  if (warned > 0) {
+    run.warnings.push_back(fmt::format("{} of {} conditions used section results with physics warnings, e.g. {}", warned,
+                                       run.results.size(), *first_warning));
+  }
+  if (rejected > 0) run.warnings.push_back(fmt::format("{} of {} conditions rejected (see above)", rejected, run.results.size()));
+}
+
+}  // namespace
+
+PreparedShip prepare_ship(const ShipScenario& scenario, bool build_model) {
+  const geometry::Hull hull = scenario.built_hull();
+  const geometry::LoadingCondition loading{scenario.loading.draft, scenario.loading.trim};
+  hull.check_loading(loading, scenario.source + " [loading]");
+  const double rho = scenario.environment.water_density;
+  const auto& l = scenario.loading;
+  PreparedShip prepared;
+  if (l.kg) {
+    prepared.kg = *l.kg;
+  } else {
+    const auto h = geometry::compute_hydrostatics(hull, loading, 0.0, rho);
+    prepared.kg = h.km_transverse - *l.gm;
+  }
+  prepared.hydrostatics = geometry::compute_hydrostatics(hull, loading, prepared.kg, rho);
+  if (!build_model) return prepared;
+  auto mass = strip::ShipModel::default_mass_properties(hull, loading, prepared.kg, rho);
+  if (l.mass) mass.mass = *l.mass;
+  if (l.lcg) mass.centre_of_gravity.x() = *l.lcg;
+  if (l.roll_gyradius) mass.roll_gyradius = *l.roll_gyradius;
+  if (l.pitch_gyradius) mass.pitch_gyradius = *l.pitch_gyradius;
+  if (l.yaw_gyradius) mass.yaw_gyradius = *l.yaw_gyradius;
+  prepared.model.emplace(hull, loading, mass, scenario.strip_options());
+  return prepared;
+}
+
+ShipHydrostaticsResult hydrostatics(const ShipScenario& scenario, std::vector<double> heels_deg) {
+  scenario.validate(ShipAnalysis::hydrostatics);
+  if (heels_deg.empty()) {
+    for (int i = 0; i <= 16; ++i) heels_deg.push_back(5.0 * i);
+  }
+  ShipHydrostaticsResult result;
+  result.ship = prepare_ship(scenario, false);
+  const double lcg = scenario.loading.lcg.value_or(result.ship.hydrostatics.lcb);
+  result.righting_arms = geometry::righting_arm_curve(scenario.built_hull(), {scenario.loading.draft, scenario.loading.trim},
+                                                      result.ship.kg, lcg, heels_deg);
+  return result;
+}
+
+ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
+  scenario.validate(ShipAnalysis::raos);
+  ShipRaoResult run;
+  run.ship = prepare_ship(scenario, true);
+  const strip::ShipModel& ship = *run.ship.model;
+  run.speeds = scenario.speeds();
+  run.headings_deg = scenario.headings_deg();
+  run.omegas = scenario.wave_frequencies();
+  std::vector<strip::WaveCondition> conditions;
+  for (double u : run.speeds) {
+    for (double h : run.headings_deg) {
+      for (double w : run.omegas) conditions.push_back({u, h, w});
+    }
+  }
+  run.results = strip::solve_conditions(ship, conditions, scenario.roll_damping_model(), scenario.roll_linearisation(),
+                                        scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
+  run.case_source = scenario.source;
+  run.hull_title = scenario.hull.offsets.title;
+  run.length = scenario.hull.offsets.length_between_perpendiculars;
+  run.gravity = scenario.environment.gravity;
+  run.water_density = scenario.environment.water_density;
+  run.mass = ship.mass();
+  run.points = scenario.points;
+  if (scenario.loads) {
+    const strip::VerticalLoadModel loads(ship, scenario.loads->distribution.value_or(strip::MassDistribution::matching(ship)),
+                                         scenario.loads->cuts);
+    run.load_cuts = scenario.loads->cuts;
+    run.loads = strip::vertical_load_raos(ship, loads, run.results);
+  }
+  run.options_summary = roll_damping_summary(scenario);
+  collect_condition_warnings(run);
+  return run;
+}
+
+SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress& progress) {
+  scenario.validate(ShipAnalysis::sea_statistics);
+  const auto seas = scenario.strip_sea_states();
+  // The sea's own wave-frequency grid ([conditions] omega is for `raos`): 100 frequencies from 0.3
+  // to 5 times the lowest and highest spectral peak frequency (the variance left out is below
+  // 0.3 % for Pierson-Moskowitz and JONSWAP shapes; checked below).
+  SeaStatisticsResult result;
+  double lo = 1e9, hi = 0.0;
+  for (const auto& s : seas) {
+    lo = std::min(lo, 0.3 * 2.0 * pi / s.spectrum.peak_period);
+    hi = std::max(hi, 5.0 * 2.0 * pi / s.spectrum.peak_period);
+  }
+  for (int i = 0; i < 100; ++i) result.omegas.push_back(lo + (hi - lo) * i / 99.0);
+  result.ship = prepare_ship(scenario, true);
+  result.results = strip::evaluate_sea_states(*result.ship.model, seas, result.omegas, scenario.roll_damping_model(),
+                                              scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
+  for (const auto& r : result.results) {
+    if (std::abs(r.wave_significant_height / r.sea.spectrum.significant_height - 1.0) > 0.01) {
+      result.warnings.push_back(fmt::format(
+          "sea state '{}': the spectrum integrates to Hs {:.4g} m on the frequency grid, not {:g} m "
+          "(the JONSWAP normalisation is approximate for extreme gamma)",
+          r.sea.name, r.wave_significant_height, r.sea.spectrum.significant_height));
+    }
+  }
+  return result;
+}
+
+}  // namespace seastrip::scenario

@@ -1,0 +1,291 @@
+// The rules of a ship scenario (scenario/ship.hpp) and its conversions to the strip module's
+// types: every value checked once, here, for the case files, the command line and the library.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+
+#include "seastrip/scenario/ship.hpp"
+
+namespace seastrip::scenario {
+namespace {
+
+bool plain_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+  });
+}
+
+std::string entry(const char* table, std::size_t index) { return fmt::format("{}[{}]", table, index + 1); }
+
+class ShipRules {
+ public:
+  ShipRules(const ShipScenario& s, IssueList& issues) : s_(s), issues_(issues) {}
+
+  void add(const std::string& field, const std::string& value, const std::string& rule) {
+    issues_.add({s_.source, 0, field, value, rule});
+  }
+  void check(const std::string& field, double value, bool ok, const char* rule) {
+    if (!ok || !std::isfinite(value)) add(field, fmt::format("{}", value), std::isfinite(value) ? rule : "must be a finite number");
+  }
+  void positive(const std::string& field, const std::optional<double>& value) {
+    if (value) check(field, *value, *value > 0.0, "must be > 0");
+  }
+  void non_negative(const std::string& field, const std::optional<double>& value) {
+    if (value) check(field, *value, *value >= 0.0, "must be >= 0");
+  }
+
+  void hull_and_loading() {
+    const auto& l = s_.loading;
+    if (s_.hull.deck_height) check("hull.deck_height", *s_.hull.deck_height, *s_.hull.deck_height > 0.0, "must be > 0 m above base");
+    if (l.kg && l.gm) add("loading.gm", "", "give kg or gm, not both");
+    if (!l.kg && !l.gm) add("loading.kg", "", "give the centre of gravity as kg [m above base] or gm [m]");
+    non_negative("loading.kg", l.kg);
+    if (l.gm) check("loading.gm", *l.gm, true, "");
+    if (l.lcg) check("loading.lcg", *l.lcg, true, "");
+    positive("loading.mass", l.mass);
+    positive("loading.roll_gyradius", l.roll_gyradius);
+    positive("loading.pitch_gyradius", l.pitch_gyradius);
+    positive("loading.yaw_gyradius", l.yaw_gyradius);
+    if (s_.hull.offsets.stations.empty()) {
+      add("hull", "", "the hull has no stations: give hull.file (offsets) or hull.generator (\"wigley\" or \"box\")");
+      return;
+    }
+    collect_prefixed(issues_, "", [&] {
+      const geometry::Hull hull = s_.built_hull();
+      hull.check_loading({l.draft, l.trim}, s_.source);
+    }, {{"draft", "loading.draft"}, {"trim", "loading.trim"}});
+  }
+
+  void conditions() {
+    const auto& c = s_.conditions;
+    if (!c.froude_numbers.empty() && !c.speeds.empty()) add("conditions.speeds", "", "give froude_numbers or speeds, not both");
+    for (double fn : c.froude_numbers) check("conditions.froude_numbers", fn, fn >= 0.0, "must be >= 0");
+    for (double u : c.speeds) check("conditions.speeds", u, u >= 0.0, "must be >= 0");
+    for (double h : c.headings_deg) check("conditions.headings_deg", h, true, "");
+    if (!c.omegas.empty() && !c.wave_length_ratios.empty()) {
+      add("conditions.wave_length_ratio", "", "give omega or wave_length_ratio, not both");
+    }
+    for (double w : c.omegas) check("conditions.omega", w, w > 0.0, "must be > 0");
+    for (double r : c.wave_length_ratios) check("conditions.wave_length_ratio", r, r > 0.0, "must be > 0");
+  }
+
+  void strip_numerics_and_roll_damping() {
+    const auto& r = s_.roll_damping;
+    check("roll_damping.roll_amplitude_deg", r.roll_amplitude_deg, r.roll_amplitude_deg > 0.0 && r.roll_amplitude_deg < 90.0,
+          "must be in (0, 90)");
+    check("roll_damping.wave_amplitude", r.wave_amplitude, r.wave_amplitude >= 0.0, "must be >= 0");
+    collect_prefixed(issues_, "roll_damping.", [&] { s_.roll_damping_model().validate(s_.source); });
+    collect_prefixed(issues_, "numerics.", [&] { s_.strip_options().validate(s_.source); },
+                     {{"rho", "environment.rho"}, {"g", "environment.g"}});
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < s_.points.size(); ++i) {
+      const auto& p = s_.points[i];
+      if (!plain_name(p.name)) {
+        add(entry("points", i) + ".name", p.name, "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
+      } else if (!names.insert(p.name).second) {
+        add(entry("points", i) + ".name", p.name, "another [[points]] entry has this name");
+      }
+      if (!p.position.allFinite()) add(entry("points", i), p.name, "x, y and z must be finite");
+    }
+    if (!s_.external.damping.allFinite()) add("external.damping", "", "must be finite");
+    if (!s_.external.stiffness.allFinite()) add("external.stiffness", "", "must be finite");
+  }
+
+  void sea_states() {
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < s_.sea_states.size(); ++i) {
+      const auto& sea = s_.sea_states[i];
+      const std::string at = entry("sea_states", i) + ".";
+      if (!names.insert(sea.name).second) add(at + "name", sea.name, "another [[sea_states]] entry has this name");
+      check(at + "hs", sea.hs, sea.hs > 0.0, "the significant wave height hs [m] must be > 0");
+      if (sea.tp && sea.tz) add(at + "tz", "", "give tp or tz, not both");
+      if (!sea.tp && !sea.tz) add(at + "tp", "", "give the peak period tp or the zero-crossing period tz [s]");
+      positive(at + "tp", sea.tp);
+      positive(at + "tz", sea.tz);
+      positive(at + "gamma", sea.gamma);
+      check(at + "heading_deg", sea.heading_deg, true, "");
+      check(at + "spreading", sea.spreading, sea.spreading >= 0.0, "must be >= 0 (0 = long-crested)");
+      if (sea.directions < 1) add(at + "directions", fmt::format("{}", sea.directions), "must be >= 1");
+      check(at + "duration_h", sea.duration_h, sea.duration_h > 0.0, "must be > 0");
+      if (sea.froude_number && sea.speed) add(at + "speed", "", "give froude_number or speed, not both");
+      non_negative(at + "froude_number", sea.froude_number);
+      non_negative(at + "speed", sea.speed);
+    }
+  }
+
+  void loads() {
+    if (!s_.loads) return;
+    const auto& l = *s_.loads;
+    if (l.cuts.empty()) add("loads.cuts", "", "give the cuts as an array of tables, e.g. cuts = [{ name = \"midship\", x = 0.0 }]");
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < l.cuts.size(); ++i) {
+      const auto& cut = l.cuts[i];
+      const std::string at = entry("loads.cuts", i);
+      if (!plain_name(cut.name)) {
+        add(at + ".name", cut.name, "use letters, digits, '_' or '-' only (it names CSV columns)");
+      } else if (!names.insert(cut.name).second) {
+        add(at + ".name", cut.name, "another cut has this name");
+      }
+      check(at + ".x", cut.x, true, "");
+    }
+    if (l.distribution) {
+      collect_prefixed(issues_, "loads.", [&] { l.distribution->validate(s_.source); });
+    }
+  }
+
+  void simulation() {
+    if (!s_.simulation) {
+      add("simulation", "", "the case has no [simulation] table (see docs/user-guide.md)");
+      return;
+    }
+    const auto& m = *s_.simulation;
+    const std::string at = "simulation.";
+    if (m.froude_number && m.speed) add(at + "speed", "", "give froude_number or speed, not both");
+    non_negative(at + "froude_number", m.froude_number);
+    non_negative(at + "speed", m.speed);
+    check(at + "duration", m.duration, m.duration > 0.0, "the duration [s] must be > 0");
+    positive(at + "time_step", m.time_step);
+    non_negative(at + "ramp_time", m.ramp_time);
+    check(at + "initial_roll_deg", m.initial_roll_deg, std::abs(m.initial_roll_deg) < 90.0, "must be in (-90, 90)");
+    if (m.memory_frequencies < 20 || m.memory_frequencies > 5000) {
+      add(at + "memory_frequencies", fmt::format("{}", m.memory_frequencies), "must be in [20, 5000]");
+    }
+    positive(at + "memory_window", m.memory_window);
+    if (m.wave == WaveKind::regular) {
+      check(at + "wave_amplitude", m.wave_amplitude, m.wave_amplitude >= 0.0, "must be >= 0");
+      check(at + "heading_deg", m.heading_deg, true, "");
+      if (m.wave_omega.has_value() == m.wave_length_ratio.has_value()) {
+        add(at + "wave_omega", "", "a regular wave needs one of wave_omega [rad/s] or wave_length_ratio (lambda/Lpp)");
+      }
+      positive(at + "wave_omega", m.wave_omega);
+      positive(at + "wave_length_ratio", m.wave_length_ratio);
+    } else {
+      const bool found = std::any_of(s_.sea_states.begin(), s_.sea_states.end(), [&](const auto& sea) { return sea.name == m.sea_state; });
+      if (!found) add(at + "sea_state", m.sea_state, "must name one of the [[sea_states]]");
+      if (m.components < 10 || m.components > 100000) add(at + "components", std::to_string(m.components), "must be in [10, 100000]");
+    }
+  }
+
+ private:
+  const ShipScenario& s_;
+  IssueList& issues_;
+};
+
+}  // namespace
+
+void ShipScenario::validate(std::optional<ShipAnalysis> analysis) const {
+  IssueList issues;
+  ShipRules rules(*this, issues);
+  rules.hull_and_loading();
+  rules.strip_numerics_and_roll_damping();
+  rules.conditions();
+  rules.sea_states();
+  rules.loads();
+  if (analysis == ShipAnalysis::sea_statistics && sea_states.empty()) {
+    issues.add({source, 0, "sea_states", "", "the case has no [[sea_states]]"});
+  }
+  if (simulation || analysis == ShipAnalysis::simulation) rules.simulation();
+  issues.throw_if_any();
+}
+
+geometry::Hull ShipScenario::built_hull() const {
+  geometry::HullInput offsets = hull.offsets;
+  if (hull.deck_height) geometry::extend_to_deck(offsets, *hull.deck_height);
+  return geometry::Hull(std::move(offsets));
+}
+
+strip::StripOptions ShipScenario::strip_options() const {
+  strip::StripOptions o;
+  o.panels = numerics.panels;
+  o.remove_irregular_frequencies = numerics.lid;
+  o.transom_terms = numerics.transom_terms;
+  o.excitation = numerics.excitation;
+  o.include_surge = numerics.surge;
+  o.surge_added_mass_fraction = numerics.surge_added_mass_fraction;
+  o.frequency_grid_count = numerics.frequency_grid;
+  o.water_density = environment.water_density;
+  o.gravity = environment.gravity;
+  return o;
+}
+
+strip::ShipRollDampingModel ShipScenario::roll_damping_model() const {
+  strip::ShipRollDampingModel m;
+  m.kind = roll_damping.model;
+  m.friction = roll_damping.friction;
+  m.eddy = roll_damping.eddy;
+  m.lift = roll_damping.lift;
+  m.wave_speed_correction = roll_damping.wave_speed_correction;
+  m.bilge_keels = {roll_damping.bilge_keel_breadth, roll_damping.bilge_keel_x_aft, roll_damping.bilge_keel_x_fore};
+  m.kinematic_viscosity = roll_damping.kinematic_viscosity;
+  m.user_linear = roll_damping.linear;
+  return m;
+}
+
+strip::RollLinearisation ShipScenario::roll_linearisation() const {
+  strip::RollLinearisation l;
+  l.roll_amplitude = roll_damping.roll_amplitude_deg * pi / 180.0;
+  l.wave_amplitude = roll_damping.wave_amplitude;
+  return l;
+}
+
+namespace {
+double froude_to_speed(const ShipScenario& s, double froude) {
+  return froude * std::sqrt(s.environment.gravity * std::max(s.hull.offsets.length_between_perpendiculars, 0.0));
+}
+}  // namespace
+
+std::vector<double> ShipScenario::speeds() const {
+  std::vector<double> u;
+  for (double fn : conditions.froude_numbers) u.push_back(froude_to_speed(*this, fn));
+  u.insert(u.end(), conditions.speeds.begin(), conditions.speeds.end());
+  if (u.empty()) u = {0.0};
+  return u;
+}
+
+std::vector<double> ShipScenario::headings_deg() const {
+  return conditions.headings_deg.empty() ? std::vector<double>{180.0} : conditions.headings_deg;
+}
+
+std::vector<double> ShipScenario::wave_frequencies() const {
+  const double g = environment.gravity;
+  const double length = hull.offsets.length_between_perpendiculars;
+  std::vector<double> omegas = conditions.omegas;
+  std::vector<double> ratios = conditions.wave_length_ratios;
+  if (omegas.empty() && ratios.empty()) {
+    for (int i = 0; i < 40; ++i) ratios.push_back(0.3 * std::pow(10.0, i / 39.0));  // 0.3 L to 3 L
+  }
+  for (double r : ratios) omegas.push_back(std::sqrt(g * 2.0 * pi / (r * length)));
+  std::sort(omegas.begin(), omegas.end());
+  return omegas;
+}
+
+std::vector<strip::SeaState> ShipScenario::strip_sea_states() const {
+  const double default_speed = speeds().front();
+  std::vector<strip::SeaState> seas;
+  for (const auto& in : sea_states) {
+    strip::SeaState sea;
+    sea.name = in.name;
+    auto& s = sea.spectrum;
+    s.kind = in.spectrum;
+    s.significant_height = in.hs;
+    s.gamma = in.gamma.value_or(s.kind == waves::SeaSpectrum::Kind::jonswap ? 3.3 : 1.0);
+    if (in.tp) {
+      s.peak_period = *in.tp;
+    } else if (in.tz) {
+      s.peak_period = s.kind == waves::SeaSpectrum::Kind::jonswap ? *in.tz / waves::jonswap_zero_crossing_over_peak(s.gamma)
+                                                                   : *in.tz * waves::pierson_moskowitz_peak_to_zero_crossing();
+    }
+    s.mean_direction_deg = in.heading_deg;
+    s.spreading_exponent = in.spreading;
+    s.direction_count = in.directions;
+    sea.duration = 3600.0 * in.duration_h;
+    sea.speed = in.froude_number ? froude_to_speed(*this, *in.froude_number) : in.speed.value_or(default_speed);
+    seas.push_back(sea);
+  }
+  return seas;
+}
+
+}  // namespace seastrip::scenario
