@@ -40,3 +40,26 @@ endif()
 if(SEASTRIP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install`: headers, the module libraries, the program, a CMake package
+# (find_package(seastrip) gives seastrip::seastrip) and a pkg-config file (seastrip.pc).
+include(CMakePackageConfigHelpers)
+get_property(seastrip_modules GLOBAL PROPERTY SEASTRIP_MODULES)
+install(TARGETS ${seastrip_modules} EXPORT seastripTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/seastrip DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(seastrip_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/seastrip)
+install(EXPORT seastripTargets NAMESPACE seastrip:: DESTINATION ${seastrip_cmake_dir})
+configure_package_config_file(cmake/seastripConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/seastripConfig.cmake
+                              INSTALL_DESTINATION ${seastrip_cmake_dir})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/seastripConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/seastripConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/seastripConfigVersion.cmake
+        DESTINATION ${seastrip_cmake_dir})
+set(SEASTRIP_PC_OPENMP "")
+if(SEASTRIP_OPENMP)
+  set(SEASTRIP_PC_OPENMP "${OpenMP_CXX_FLAGS}")
+endif()
+string(REGEX REPLACE "[^/]+" ".." SEASTRIP_PC_UP "${CMAKE_INSTALL_LIBDIR}/pkgconfig")  # back to the prefix
+configure_file(cmake/seastrip.pc.in ${CMAKE_CURRENT_BINARY_DIR}/seastrip.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/seastrip.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -17,3 +17,4 @@ add_executable(seastrip seastrip_main.cpp hydro2d_command.cpp motions2d_command.
 target_include_directories(seastrip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seastrip PRIVATE seastrip::io seastrip::scenario CLI11::CLI11)
 
+install(TARGETS seastrip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -48,3 +48,9 @@ seastrip_test(validation_strip validation
 
 seastrip_test(validation_timedomain_ship validation
   validation/timedomain_ship_test.cpp)
+
+# The installed tree as a downstream project sees it: `cmake --install` into a temporary prefix,
+# then tests/install/consumer.cpp built with find_package(seastrip) and with pkg-config, and run.
+add_test(NAME Install.ConsumerBuildsAndRunsAgainstTheInstalledTree
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTIES LABELS install TIMEOUT 600)

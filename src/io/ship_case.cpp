@@ -64,8 +64,7 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
   issues.collect([&] {
     if (*generator == "wigley") {
       if (const auto model = reader.string(hull, "hull.", "model")) {
-        const geometry::Hull h = geometry::Hull::wigley_model(*model, n);
-        out.offsets = {h.source(), h.title(), h.length(), h.stations()};
+        out.offsets = geometry::Hull::wigley_model(*model, n).input();
       } else {
         const auto beam = reader.number(hull, "hull.", "beam");
         const auto draft = reader.number(hull, "hull.", "draft");
@@ -73,9 +72,9 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
           reader.issue(hull.get("generator"), "hull.generator", "wigley", "needs model, or length, beam and draft");
           return;
         }
-        const geometry::Hull h = geometry::Hull::wigley(*length, *beam, *draft, reader.number(hull, "hull.", "alpha").value_or(0.0),
-                                                        reader.number(hull, "hull.", "depth").value_or(1.5 * *draft), n);
-        out.offsets = {h.source(), h.title(), h.length(), h.stations()};
+        out.offsets = geometry::Hull::wigley(*length, *beam, *draft, reader.number(hull, "hull.", "alpha").value_or(0.0),
+                                             reader.number(hull, "hull.", "depth").value_or(1.5 * *draft), n)
+                          .input();
       }
     } else if (*generator == "box") {
       const auto beam = reader.number(hull, "hull.", "beam");
@@ -84,10 +83,9 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
         reader.issue(hull.get("generator"), "hull.generator", "box", "needs length, beam and depth");
         return;
       }
-      const geometry::Hull h = geometry::Hull::box_barge(*length, *beam, *depth,
-                                                         reader.number(hull, "hull.", "bilge_radius").value_or(0.0),
-                                                         stations.value_or(21));
-      out.offsets = {h.source(), h.title(), h.length(), h.stations()};
+      out.offsets = geometry::Hull::box_barge(*length, *beam, *depth, reader.number(hull, "hull.", "bilge_radius").value_or(0.0),
+                                              stations.value_or(21))
+                        .input();
     } else {
       reader.issue(hull.get("generator"), "hull.generator", *generator, "must be \"wigley\" or \"box\"");
     }

@@ -79,6 +79,8 @@ class Hull {
   [[nodiscard]] double midship_x() const noexcept { return 0.5 * length_; }
   [[nodiscard]] const std::string& source() const noexcept { return source_; }
   [[nodiscard]] const std::string& title() const noexcept { return title_; }
+  /// The hull as offsets again (for a generated hull: to extend, edit or give to a scenario).
+  [[nodiscard]] HullInput input() const { return {source_, title_, length_, stations_}; }
   /// Height of the highest offset of station i (its deck) [m above base].
   [[nodiscard]] double deck_height(std::size_t i) const;
   /// Largest half-breadth below height z over all stations [m].
