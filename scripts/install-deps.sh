@@ -7,7 +7,7 @@ packages=(
   libeigen3-dev                      # dense linear algebra
   libfmt-dev libcli11-dev            # formatting, command line
   libtomlplusplus-dev                # TOML case files
-  libnetcdf-dev                      # netCDF output
+  libnetcdf-dev netcdf-bin           # netCDF output (ncdump: tests/examples/compare.sh)
   libboost-dev                       # Boost.Math (root finding, reference values in tests), odeint later
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks

@@ -54,3 +54,9 @@ seastrip_test(validation_timedomain_ship validation
 add_test(NAME Install.ConsumerBuildsAndRunsAgainstTheInstalledTree
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTIES LABELS install TIMEOUT 600)
+
+# The C++ examples of the scenario API (examples/library) write the same files as the command
+# line on the same cases (CSV byte for byte, netCDF data exactly).
+add_test(NAME Examples.LibraryProgramsWriteWhatTheCommandsWrite
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/examples/compare.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Examples.LibraryProgramsWriteWhatTheCommandsWrite PROPERTIES LABELS examples TIMEOUT 900)
