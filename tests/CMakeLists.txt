@@ -5,7 +5,7 @@ include(GoogleTest)
 # analytic limits, label "validation". Both run by `ctest --preset release`.
 function(seastrip_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE seastrip::io seastrip::strip seastrip::timedomain seastrip::memory seastrip::motions2d seastrip::roll seastrip::bem2d GTest::gtest_main GTest::gmock)
+  target_link_libraries(${name} PRIVATE seastrip::seastrip GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
     SEASTRIP_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -13,7 +13,7 @@ function(seastrip_test name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-seastrip_test(unit_core unit unit/core/error_test.cpp)
+seastrip_test(unit_core unit unit/core/error_test.cpp unit/core/enum_names_test.cpp)
 seastrip_test(unit_geometry unit unit/geometry/section_test.cpp unit/geometry/hull_test.cpp)
 seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp
@@ -24,6 +24,7 @@ seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/timedomain/ship_wetted_hull_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
+seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp)
 add_dependencies(unit_io seastrip)

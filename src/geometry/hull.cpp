@@ -129,15 +129,20 @@ void Hull::check_loading(const LoadingCondition& loading, const std::string& sou
   if (!std::isfinite(loading.trim)) issues.add({source, 0, "trim", fmt::format("{}", loading.trim), "must be finite"});
   issues.throw_if_any();
   bool any_immersed = false;
+  std::vector<std::size_t> flooded;  // one issue for all of them, naming the first
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     const double h = loading.waterline_height(stations_[i].x, length_);
-    if (h >= deck_height(i)) {
-      issues.add({source, 0, "draft", fmt::format("{:g}", loading.draft),
-                  fmt::format("the waterline ({:.4g} m above base) is at or above the deck of {} ({:.4g} m at x "
-                              "= {:g} m); reduce the draft or trim, or give offsets up to the deck",
-                              h, stations_[i].label, deck_height(i), stations_[i].x)});
-    }
+    if (h >= deck_height(i)) flooded.push_back(i);
     any_immersed |= h > stations_[i].offsets.front().z;
+  }
+  if (!flooded.empty()) {
+    const std::size_t i = flooded.front();
+    const double h = loading.waterline_height(stations_[i].x, length_);
+    issues.add({source, 0, "draft", fmt::format("{:g}", loading.draft),
+                fmt::format("the waterline ({:.4g} m above base) is at or above the deck of {} ({:.4g} m at x = {:g} m){}; "
+                            "reduce the draft or trim, or give offsets up to the deck",
+                            h, stations_[i].label, deck_height(i), stations_[i].x,
+                            flooded.size() > 1 ? fmt::format(" and of {} more stations", flooded.size() - 1) : "")});
   }
   if (!any_immersed) {
     issues.add({source, 0, "draft", fmt::format("{:g}", loading.draft), "the waterline is below the keel of every station"});

@@ -16,6 +16,21 @@ namespace {
 
 using detail::CaseReader;
 
+/// The hull generators of `hull.generator`.
+enum class HullGenerator { wigley, box };
+
+}  // namespace
+}  // namespace seastrip::io
+
+template <>
+struct seastrip::EnumNames<seastrip::io::HullGenerator> {
+  using E = io::HullGenerator;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::wigley, "wigley"}, {E::box, "box"}}};
+};
+
+namespace seastrip::io {
+namespace {
+
 void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, const std::filesystem::path& base,
                const std::map<std::string, std::string>& embedded, scenario::ShipHull& out) {
   reader.check_keys(hull, "hull.", {"file", "format", "generator", "model", "length", "beam", "draft", "alpha", "depth",
@@ -39,19 +54,17 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
   if (file) {
     std::filesystem::path path(*file);
     if (path.is_relative()) path = base / path;
-    std::string format = reader.string(hull, "hull.", "format").value_or(path.extension() == ".csv" ? "csv" : "seaway");
+    const auto by_extension = path.extension() == ".csv" ? HullFormat::csv : HullFormat::seaway;
+    const toml::node* format_node = hull.get("format");
+    const auto format = format_node != nullptr ? reader.choice<HullFormat>(hull, "hull.", "format") : by_extension;
     issues.collect([&] {
-      if (format == "seaway") {
+      if (format == HullFormat::seaway) {
         out.offsets = read_seaway_hull(path);
         if (length) out.offsets.length_between_perpendiculars = *length;
-      } else if (format == "csv") {
-        if (!length) {
-          reader.issue(hull.get("file"), "hull.length", "", "a CSV hull needs hull.length (Lpp [m])");
-          return;
-        }
+      } else if (format == HullFormat::csv && !length) {
+        reader.issue(hull.get("file"), "hull.length", "", "a CSV hull needs hull.length (Lpp [m])");
+      } else if (format == HullFormat::csv) {
         out.offsets = read_hull_csv(path, *length);
-      } else {
-        reader.issue(hull.get("format"), "hull.format", format, "must be \"seaway\" or \"csv\"");
       }
     });
     return;
@@ -60,9 +73,10 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
     reader.issue(nullptr, "hull", "", "give hull.file (offsets) or hull.generator (\"wigley\" or \"box\")");
     return;
   }
+  const auto kind = reader.choice<HullGenerator>(hull, "hull.", "generator");
   const int n = stations.value_or(41);
   issues.collect([&] {
-    if (*generator == "wigley") {
+    if (kind == HullGenerator::wigley) {
       if (const auto model = reader.string(hull, "hull.", "model")) {
         out.offsets = geometry::Hull::wigley_model(*model, n).input();
       } else {
@@ -76,7 +90,7 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
                                              reader.number(hull, "hull.", "depth").value_or(1.5 * *draft), n)
                           .input();
       }
-    } else if (*generator == "box") {
+    } else if (kind == HullGenerator::box) {
       const auto beam = reader.number(hull, "hull.", "beam");
       const auto depth = reader.number(hull, "hull.", "depth");
       if (!length || !beam || !depth) {
@@ -86,8 +100,6 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
       out.offsets = geometry::Hull::box_barge(*length, *beam, *depth, reader.number(hull, "hull.", "bilge_radius").value_or(0.0),
                                               stations.value_or(21))
                         .input();
-    } else {
-      reader.issue(hull.get("generator"), "hull.generator", *generator, "must be \"wigley\" or \"box\"");
     }
   });
 }

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <string>
 
+#include "seastrip/core/enum_names.hpp"
 #include "seastrip/geometry/hull.hpp"
 
 namespace seastrip::io {
@@ -36,4 +37,13 @@ namespace seastrip::io {
 /// Writes a hull's offsets as native CSV (for checking a conversion).
 [[nodiscard]] std::string format_hull_csv(const geometry::Hull& hull);
 
+/// The hull file formats (`hull.format`; by default from the extension: .csv native, else SEAWAY).
+enum class HullFormat { seaway, csv };
+
 }  // namespace seastrip::io
+
+template <>
+struct seastrip::EnumNames<seastrip::io::HullFormat> {
+  using E = io::HullFormat;
+  static constexpr std::array<EnumName<E>, 2> table{{{E::seaway, "seaway"}, {E::csv, "csv"}}};
+};

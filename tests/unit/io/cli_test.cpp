@@ -7,8 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <netcdf.h>
+
 #include <sstream>
 #include <string>
+
+#include "seastrip/core/version.hpp"
 
 namespace {
 
@@ -34,6 +38,38 @@ TEST(Hydro2dCli, WritesTheDocumentedColumnsAndInfiniteFrequencyFile) {
   const auto inf = read_csv(scratch("semi_inf.csv"));
   EXPECT_EQ(inf.substr(0, 15), "a22,a24,a42,a33");
   EXPECT_TRUE(fs::exists(scratch("semi.nc")));
+}
+
+std::string netcdf_global_text(const fs::path& path, const char* name) {
+  int id = 0;
+  if (nc_open(path.c_str(), NC_NOWRITE, &id) != NC_NOERR) return "(cannot open)";
+  std::size_t length = 0;
+  std::string value;
+  if (nc_inq_attlen(id, NC_GLOBAL, name, &length) == NC_NOERR) {
+    value.resize(length);
+    if (nc_get_att_text(id, NC_GLOBAL, name, value.data()) != NC_NOERR) value = "(unreadable)";
+  } else {
+    value = "(missing)";
+  }
+  nc_close(id);
+  return value;
+}
+
+TEST(Provenance, EveryOutputCarriesTheVersion) {
+  const auto out = scratch("provenance.csv");
+  const auto nc = scratch("provenance.nc");
+  const auto r = run("hydro2d --omega 0.5:0.5:1 --panels 16 --quiet --out " + out.string() + " --out " + nc.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string line = "# " + seastrip::version_string() + "\n";
+  EXPECT_EQ(read(out).substr(0, line.size()), line);
+  EXPECT_EQ(read(scratch("provenance_inf.csv")).substr(0, line.size()), line);
+  EXPECT_EQ(netcdf_global_text(nc, "Conventions"), "CF-1.8");
+  EXPECT_EQ(netcdf_global_text(nc, "source"), seastrip::version_string());
+  EXPECT_EQ(netcdf_global_text(nc, "history").rfind(seastrip::version_string() + ": hydro2d of ", 0), 0u);
+  const auto version = run("--version");
+  EXPECT_EQ(version.status, 0);
+  EXPECT_EQ(version.output, seastrip::version_string() + "\n");
+  EXPECT_NE(std::string(seastrip::git_describe()), "");
 }
 
 TEST(Hydro2dCli, EmbeddedExampleEqualsTheBundledFile) {

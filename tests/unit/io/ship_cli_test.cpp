@@ -101,8 +101,19 @@ froude_numbers = [-0.1]
 colour = "red"
 [numerics]
 excitation = "guess"
+[[sea_states]]
+name = "a"
+hs = 2.0
+tp = 8.0
+[[sea_states]]
+name = "a"
+hs = -2.0
+tp = 8.0
 )";
   const std::string all = issues_of(text, "bad.toml");
+  // The scenario's rules (validate) get the line of the key they name, in the right entry.
+  EXPECT_NE(all.find("bad.toml:20: field 'sea_states[2].hs' = '-2'"), std::string::npos) << all;
+  EXPECT_NE(all.find("bad.toml:19: field 'sea_states[2].name' = 'a': another [[sea_states]] entry"), std::string::npos) << all;
   EXPECT_NE(all.find("model"), std::string::npos) << all;
   EXPECT_NE(all.find("give kg or gm, not both"), std::string::npos) << all;
   EXPECT_NE(all.find("bad.toml:10"), std::string::npos) << all;  // froude_numbers < 0
