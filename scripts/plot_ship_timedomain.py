@@ -38,6 +38,11 @@ OUT = os.path.join(ROOT, "docs/validation")
 LENGTH, BEAM, RHO, G = 175.0, 25.4, 1025.0, 9.81
 
 
+
+def data_lines(handle):
+    """The lines of a seastrip CSV output without its provenance comment ("# seastrip ...")."""
+    return (line for line in handle if not line.startswith("#"))
+
 def case_with(base_file, simulation=None, extra=""):
     """The text of `base_file` with [simulation] keys replaced (or added), hull file made absolute."""
     with open(base_file) as handle:
@@ -63,11 +68,11 @@ def simulate(args, text, name):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     subprocess.run([args.seastrip, "simulate", path, "--quiet", "--out", out], check=True, env=env)
     with open(out[:-4] + "_summary.csv") as handle:
-        summary = {row["quantity"]: row for row in csv.DictReader(handle)}
+        summary = {row["quantity"]: row for row in csv.DictReader(data_lines(handle))}
     with open(out) as handle:
-        series = {key: [] for key in next(csv.reader(handle))}
+        series = {key: [] for key in next(csv.reader(data_lines(handle)))}
     with open(out) as handle:
-        for row in csv.DictReader(handle):
+        for row in csv.DictReader(data_lines(handle)):
             for key, value in row.items():
                 series[key].append(float(value))
     return summary, series
@@ -83,7 +88,7 @@ def rao(args, fn, name):
     out = os.path.join(args.tmp, name + ".csv")
     subprocess.run([args.seastrip, "rao", path, "--quiet", "--out", out], check=True)
     with open(out) as handle:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(data_lines(handle))]
 
 
 def amplitude(summary, quantity, side):

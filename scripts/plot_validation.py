@@ -39,6 +39,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
+
+def data_lines(handle):
+    """The lines of a seastrip CSV output without its provenance comment ("# seastrip ...")."""
+    return (line for line in handle if not line.startswith("#"))
+
 def read_curve(path):
     xs, ys = [], []
     with open(path) as handle:
@@ -80,7 +85,7 @@ def plot_vugts(args, out):
                         "--symmetric", "--omega", f"{omega_min}:{omega_max}:{count}", "--rho", str(rho), "--g", str(g),
                         "--quiet", "--out", result], check=True)
         with open(result) as handle:
-            rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(handle)]
+            rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(data_lines(handle))]
 
     omega_star = [r["omega"] * scale for r in rows]
     ours = {
@@ -122,7 +127,7 @@ def plot_vugts(args, out):
 
 def read_rows(path):
     with open(path) as handle:
-        return list(csv.DictReader(handle))
+        return list(csv.DictReader(data_lines(handle)))
 
 
 def plot_ikeda(args, out):
