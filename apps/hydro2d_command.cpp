@@ -16,7 +16,7 @@ namespace seastrip::apps {
 namespace {
 
 struct Hydro2dArguments {
-  std::string case_file, section_file, omega = "0.2:2.0:46";
+  std::string case_file, section_file, omega;
   bool symmetric = false, no_lid = false, no_richardson = false, progress = false, quiet = false;
   double heading_deg = 90.0, rho = default_water_density, g = default_gravity;
   int panels = 0, lid_panels = 0;
@@ -38,7 +38,7 @@ io::SectionCase scenario_from(const Hydro2dArguments& a, IssueList& issues) {
   } else if (!from_case) {
     s.section = io::parse_section_csv(midship_example_section(), "embedded example (examples/sections/midship.csv)", true);
   }
-  if (flag("--omega")) issues.collect([&] { s.omegas = io::parse_range(a.omega, "--omega", true); });
+  if (a.explicitly("--omega")) issues.collect([&] { s.omegas = io::parse_range(a.omega, "--omega", true); });
   if (flag("--heading")) s.waves.heading_deg = a.heading_deg;
   if (flag("--panels")) s.numerics.panels = a.panels;
   if (flag("--lid-panels")) s.numerics.lid_panels = a.lid_panels;
@@ -49,9 +49,6 @@ io::SectionCase scenario_from(const Hydro2dArguments& a, IssueList& issues) {
   if (flag("--reference-point")) s.reference_point = {a.reference_point[0], a.reference_point[1]};
   if (flag("--elevation")) s.elevation_points_y = a.elevation_points;
   if (flag("--out")) c.output_files = a.outputs;
-  if (from_case && !a.explicitly("--omega") && s.omegas.empty()) {
-    issues.collect([&] { s.omegas = io::parse_range(a.omega, "--omega", true); });
-  }
   s.source = from_case ? a.case_file : "command line";
   if (issues.empty()) issues.collect([&] { s.validate(); });  // the values' rules, once the inputs could be read
   return c;
@@ -97,7 +94,8 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
                   "section offsets, two columns y,z in metres (z up, z = 0 the waterline); full contour starboard WL -> "
                   "keel -> port WL, or a half-section with --symmetric");
   cmd->add_flag("--symmetric", args->symmetric, "the file is a symmetric half-section: waterline -> keel on the centreline");
-  cmd->add_option("--omega", args->omega, "wave frequencies START:STOP:COUNT in rad/s, both ends included")->capture_default_str();
+  cmd->add_option("--omega", args->omega,
+                  "wave frequencies START:STOP:COUNT in rad/s, both ends included (default: the case's, else 0.2:2.0:46)");
   cmd->add_option("--heading", args->heading_deg,
                   "wave heading relative to the section in degrees (90 = beam waves travelling towards +y, port)")
       ->capture_default_str();

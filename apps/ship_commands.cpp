@@ -16,7 +16,7 @@ namespace {
 struct ShipArguments {
   std::string case_file;
   std::vector<std::string> outputs;
-  std::string heel = "0:80:17";
+  std::string heel;  ///< empty: the scenario's default, 0 to 80 deg in steps of 5
   bool progress = false;
   bool quiet = false;
 };
@@ -30,7 +30,7 @@ int run_hydrostatics(const ShipArguments& args) {
   const auto input = io::read_ship_case(args.case_file);
   IssueList issues;
   std::vector<double> heels;
-  issues.collect([&] { heels = io::parse_range(args.heel, "--heel", false); });
+  if (!args.heel.empty()) issues.collect([&] { heels = io::parse_range(args.heel, "--heel", false); });
   const auto outputs = checked_outputs(args.outputs, {}, input.scenario.source, "gz.csv", issues, {".csv"});
   issues.throw_if_any();
   const auto result = scenario::hydrostatics(input.scenario, heels);
