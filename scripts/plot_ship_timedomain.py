@@ -12,7 +12,7 @@ Every run is `seastrip simulate examples/s175/regular_head.toml` (or parametric_
    how crest/trough and hogging/sagging amplitudes part as the waves steepen.
 3. s175_sag_hog.png: midship bending moment over three encounter periods, linear and non-linear,
    at H/lambda = 1/40 and 1/20.
-4. s175_parametric_roll.png: roll of examples/s175/parametric_roll.toml (Fn 0, omega_e = 1.8
+4. s175_parametric_roll.png: roll of examples/s175/parametric_roll.toml (Fn 0, omega_e = 2.0
    omega_roll) non-linear and linear, and non-linear with the encounter frequency moved to 1.3.
 
 Usage: scripts/plot_ship_timedomain.py [--build build/release] [--jobs 2] [--only NAME ...]
@@ -249,8 +249,8 @@ def plot_sag_hog(args):
 
 def plot_parametric(args):
     base = os.path.join(EXAMPLES, "parametric_roll.toml")
-    cases = {"non-linear, $\\omega_e = 1.8\\,\\omega_{roll}$": {},
-             "linear, $\\omega_e = 1.8\\,\\omega_{roll}$": {"force_model": "linear"},
+    cases = {"non-linear, $\\omega_e = 2.0\\,\\omega_{roll}$": {},
+             "linear, $\\omega_e = 2.0\\,\\omega_{roll}$": {"force_model": "linear"},
              "non-linear, $\\omega_e = 1.3\\,\\omega_{roll}$": {"wave_omega": 1.3 * 0.3066,
                                                                 "wave_amplitude": math.pi * G / (1.3 * 0.3066) ** 2 / 40}}
     results = {}
