@@ -188,6 +188,11 @@ SectionCase read_hydro2d_case(const std::filesystem::path& path) {
   return parse(detail::parse_toml_file(path), path.string(), directory_of(path), Flavour::hydro2d);
 }
 
+SectionCase parse_hydro2d_case(const std::string& text, const std::string& source,
+                               const std::filesystem::path& base_directory) {
+  return parse(detail::parse_toml(text, source), source, base_directory, Flavour::hydro2d);
+}
+
 SectionCase read_motions2d_case(const std::filesystem::path& path) {
   return parse(detail::parse_toml_file(path), path.string(), directory_of(path), Flavour::motions2d);
 }

@@ -31,17 +31,58 @@ struct seastrip::EnumNames<seastrip::io::HullGenerator> {
 namespace seastrip::io {
 namespace {
 
+// hull.offsets = [{ x = 0.0, y = [...], z = [...] }, ...]: stations aft to forward, x [m from the
+// aft perpendicular], half-breadths y and heights z above base from the keel up to the deck.
+void read_inline_offsets(CaseReader& reader, const toml::node& node, const std::string& source, double length,
+                         geometry::HullInput& out) {
+  out.source = source + " [hull.offsets]";
+  out.title = "inline offsets";
+  out.length_between_perpendiculars = length;
+  const toml::array* stations = node.as_array();
+  if (stations == nullptr) {
+    reader.issue(&node, "hull.offsets", "", "must be an array of stations { x = ..., y = [...], z = [...] }");
+    return;
+  }
+  for (std::size_t i = 0; i < stations->size(); ++i) {
+    const toml::table* t = (*stations)[i].as_table();
+    const std::string at = fmt::format("hull.offsets[{}].", i + 1);
+    if (t == nullptr) {
+      reader.issue(&(*stations)[i], "hull.offsets", "", "every station must be a table { x = ..., y = [...], z = [...] }");
+      continue;
+    }
+    reader.check_keys(*t, at, {"x", "y", "z"});
+    geometry::HullStation station;
+    station.label = fmt::format("station {}", i + 1);
+    station.source_line = static_cast<int>(t->source().begin.line);
+    station.x = reader.number(*t, at, "x").value_or(0.0);
+    if (t->get("x") == nullptr) reader.issue(t, at + "x", "", "every station needs x [m from the aft perpendicular]");
+    const auto ys = reader.numbers(*t, at, "y");
+    const auto zs = reader.numbers(*t, at, "z");
+    if (ys.size() != zs.size()) {
+      reader.issue(t, at + "y", fmt::format("{} y, {} z", ys.size(), zs.size()), "y and z must have the same length");
+    }
+    for (std::size_t p = 0; p < std::min(ys.size(), zs.size()); ++p) station.offsets.push_back({ys[p], zs[p]});
+    out.stations.push_back(station);
+  }
+}
+
 void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, const std::filesystem::path& base,
                const std::map<std::string, std::string>& embedded, scenario::ShipHull& out) {
-  reader.check_keys(hull, "hull.", {"file", "format", "generator", "model", "length", "beam", "draft", "alpha", "depth",
-                                    "bilge_radius", "stations", "deck_height"});
+  reader.check_keys(hull, "hull.", {"file", "format", "offsets", "generator", "model", "length", "beam", "draft", "alpha",
+                                    "depth", "bilge_radius", "stations", "deck_height"});
   out.deck_height = reader.number(hull, "hull.", "deck_height");
   const auto file = reader.string(hull, "hull.", "file");
   const auto generator = reader.string(hull, "hull.", "generator");
   const auto length = reader.number(hull, "hull.", "length");
   const auto stations = reader.count(hull, "hull.", "stations");
-  if (file && generator) {
-    reader.issue(hull.get("generator"), "hull.generator", *generator, "give either hull.file or hull.generator, not both");
+  const toml::node* offsets = hull.get("offsets");
+  if (static_cast<int>(file.has_value()) + static_cast<int>(generator.has_value()) + static_cast<int>(offsets != nullptr) > 1) {
+    reader.issue(&hull, "hull", "", "give one of hull.file, hull.offsets or hull.generator");
+    return;
+  }
+  if (offsets != nullptr) {
+    if (!length) reader.issue(offsets, "hull.length", "", "inline offsets need hull.length (Lpp [m])");
+    read_inline_offsets(reader, *offsets, reader.source(), length.value_or(0.0), out.offsets);
     return;
   }
   if (file && embedded.count(*file) != 0) {
@@ -70,7 +111,7 @@ void read_hull(CaseReader& reader, IssueList& issues, const toml::table& hull, c
     return;
   }
   if (!generator) {
-    reader.issue(nullptr, "hull", "", "give hull.file (offsets) or hull.generator (\"wigley\" or \"box\")");
+    reader.issue(nullptr, "hull", "", "give hull.file (offsets), hull.offsets (inline) or hull.generator (\"wigley\" or \"box\")");
     return;
   }
   const auto kind = reader.choice<HullGenerator>(hull, "hull.", "generator");

@@ -99,6 +99,8 @@ struct SectionCase {
 
 /// Reads and checks a hydro2d case file; throws InputError listing every problem.
 [[nodiscard]] SectionCase read_hydro2d_case(const std::filesystem::path& path);
+[[nodiscard]] SectionCase parse_hydro2d_case(const std::string& text, const std::string& source,
+                                             const std::filesystem::path& base_directory);
 
 /// Reads and checks a motions2d case; relative section files are taken from `base_directory`.
 [[nodiscard]] SectionCase read_motions2d_case(const std::filesystem::path& path);

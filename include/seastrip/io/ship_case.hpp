@@ -13,7 +13,9 @@
 ///                               # to the case file. Or: generator = "wigley" with model = "III"
 ///                               # (Journee 1992), or length/beam/draft/alpha/depth; generator = "box"
 ///                               # with length, beam, depth, bilge_radius.
-/// length = 175.0                # Lpp [m]: required for CSV; overrides a SEAWAY file's value
+/// # or inline: offsets = [{ x = 0.0, y = [0.0, 5.0], z = [0.0, 4.0] }, ...] (x from the AP,
+/// #   half-breadths y, heights z above base, keel to deck; needs length)
+/// length = 175.0                # Lpp [m]: required for CSV and inline offsets; overrides a SEAWAY file's value
 /// stations = 41                 # stations of a generated hull
 /// deck_height = 15.4            # [m above base]: extend offsets that stop lower wall-sided to it
 ///
