@@ -6,6 +6,7 @@
 
 #include "command_support.hpp"
 #include "embedded_examples.hpp"
+#include "seastrip/io/dataset.hpp"
 #include "seastrip/io/hydro2d_output.hpp"
 #include "seastrip/io/ranges.hpp"
 #include "seastrip/io/reports.hpp"
@@ -65,7 +66,7 @@ int run_hydro2d(const Hydro2dArguments& args) {
   print_warnings(run.warnings);
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
-      io::write_hydro2d_netcdf(path, run);
+      io::write_netcdf(path, io::hydrodynamics_dataset(run));
       if (!args.quiet) fmt::print("wrote {}\n", path.string());
       continue;
     }

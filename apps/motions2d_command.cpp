@@ -4,6 +4,7 @@
 
 #include "command_support.hpp"
 #include "embedded_examples.hpp"
+#include "seastrip/io/dataset.hpp"
 #include "seastrip/io/motions2d_output.hpp"
 #include "seastrip/io/reports.hpp"
 #include "seastrip/io/section_case.hpp"
@@ -33,7 +34,7 @@ int run_motions2d(const Motions2dArguments& args) {
   print_warnings(run.warnings);
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
-      io::write_motions2d_netcdf(path, run);
+      io::write_netcdf(path, io::section_motions_dataset(run));
     } else {
       io::write_motions2d_csv(path, run);
     }

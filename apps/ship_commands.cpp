@@ -4,6 +4,7 @@
 
 #include "command_support.hpp"
 #include "embedded_examples.hpp"
+#include "seastrip/io/dataset.hpp"
 #include "seastrip/io/ranges.hpp"
 #include "seastrip/io/reports.hpp"
 #include "seastrip/io/ship_case.hpp"
@@ -54,7 +55,7 @@ int run_rao(const ShipArguments& args) {
   print_warnings(run.warnings);
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
-      io::write_rao_netcdf(path, run);
+      io::write_netcdf(path, io::rao_dataset(run));
     } else {
       io::write_rao_csv(path, run);
     }
@@ -99,7 +100,7 @@ int run_simulate(const ShipArguments& args) {
   if (!args.quiet) fmt::print("{}", io::simulation_report(run));
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
-      io::write_ship_timeseries_netcdf(path, run);
+      io::write_netcdf(path, io::ship_simulation_dataset(run));
       if (!args.quiet) fmt::print("wrote {}\n", path.string());
       continue;
     }

@@ -2,6 +2,7 @@
 #include "simulate2d_command.hpp"
 
 #include "command_support.hpp"
+#include "seastrip/io/dataset.hpp"
 #include "seastrip/io/reports.hpp"
 #include "seastrip/io/section_case.hpp"
 #include "seastrip/io/simulate2d_output.hpp"
@@ -27,7 +28,7 @@ int run_simulate2d(const Simulate2dArguments& args) {
   print_warnings(run.warnings);
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {
-      io::write_timeseries_netcdf(path, run);
+      io::write_netcdf(path, io::section_simulation_dataset(run));
       if (!args.quiet) fmt::print("wrote {}\n", path.string());
     } else {
       io::write_timeseries_csv(path, run.series);

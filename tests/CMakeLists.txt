@@ -26,7 +26,7 @@ seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/moti
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
 seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
-  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp)
+  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation
@@ -55,6 +55,9 @@ seastrip_test(validation_timedomain_ship validation
 add_test(NAME Install.ConsumerBuildsAndRunsAgainstTheInstalledTree
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTIES LABELS install TIMEOUT 600)
+if(SEASTRIP_PYTHON)  # the installed Python package imports too
+  set_property(TEST Install.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTY ENVIRONMENT "SEASTRIP_PYTHON=${Python3_EXECUTABLE}")
+endif()
 
 # The C++ examples of the scenario API (examples/library) write the same files as the command
 # line on the same cases (CSV byte for byte, netCDF data exactly).

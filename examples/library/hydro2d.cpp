@@ -1,6 +1,7 @@
 // `seastrip hydro2d` as a C++ program: the midship section of examples/hydro2d/midship.toml
 // described in code, its coefficients through the scenario API, the same files as the command.
 // Usage: hydro2d EXAMPLES_DIR OUTPUT_DIR
+#include <seastrip/io/dataset.hpp>
 #include <seastrip/io/hydro2d_output.hpp>
 #include <seastrip/io/section_csv.hpp>
 #include <seastrip/scenario/section.hpp>
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
     seastrip::io::write_hydro2d_csv(out / "midship.csv", result);
     seastrip::io::write_hydro2d_infinite_csv(out / "midship_inf.csv", result);
     seastrip::io::write_hydro2d_elevation_csv(out / "midship_elevation.csv", result);
-    seastrip::io::write_hydro2d_netcdf(out / "midship.nc", result);
+    seastrip::io::write_netcdf(out / "midship.nc", seastrip::io::hydrodynamics_dataset(result));
   } catch (const std::exception& error) {  // InputError lists every problem, one per line
     std::fprintf(stderr, "%s\n", error.what());
     return 1;

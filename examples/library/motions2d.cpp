@@ -1,6 +1,7 @@
 // `seastrip motions2d` as a C++ program: the seed thesis' triangular cylinder of
 // examples/triangle-cylinder/triangle.toml in code, its RAOs through the scenario API.
 // Usage: motions2d OUTPUT_DIR
+#include <seastrip/io/dataset.hpp>
 #include <seastrip/io/motions2d_output.hpp>
 #include <seastrip/scenario/section.hpp>
 
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     std::printf("GM %.4g m, roll natural frequency %.4g rad/s\n", result.metacentric_height, result.natural.roll);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     seastrip::io::write_motions2d_csv(out / "triangle_rao.csv", result);
-    seastrip::io::write_motions2d_netcdf(out / "triangle_rao.nc", result);
+    seastrip::io::write_netcdf(out / "triangle_rao.nc", seastrip::io::section_motions_dataset(result));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 1;

@@ -1,6 +1,7 @@
 // `seastrip rao` as a C++ program: the S-175 of examples/s175/s175.toml at Fn 0.2 in five
 // headings, RAOs with Ikeda roll damping iterated in 1 m waves, motions at two points.
 // Usage: rao EXAMPLES_DIR OUTPUT_DIR
+#include <seastrip/io/dataset.hpp>
 #include <seastrip/io/strip_output.hpp>
 
 #include <cmath>
@@ -26,7 +27,7 @@ int main(int argc, char** argv) {
                 std::abs(beam.motions_at_g(3)) * 180.0 / 3.141592653589793);
     for (const auto& w : result.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     io::write_rao_csv(out / "s175_rao.csv", result);
-    io::write_rao_netcdf(out / "s175_rao.nc", result);
+    io::write_netcdf(out / "s175_rao.nc", io::rao_dataset(result));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 1;

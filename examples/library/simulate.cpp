@@ -2,6 +2,7 @@
 // in code: the S-175 at Fn 0.2 in irregular head seas (JONSWAP Hs 4 m, Tp 10 s, 100 components),
 // non-linear hydrostatics and Froude-Krylov forces over the exact wetted hull, loads at three cuts.
 // Usage: simulate EXAMPLES_DIR OUTPUT_DIR
+#include <seastrip/io/dataset.hpp>
 #include <seastrip/io/ship_simulation_output.hpp>
 
 #include <cstdio>
@@ -44,7 +45,7 @@ int main(int argc, char** argv) {
     io::write_ship_timeseries_csv(out / "ts_main.csv", result);
     io::write_ship_summary_csv(io::ship_summary_csv_path(out / "ts_main.csv"), result);
     io::write_ship_peaks_csv(io::ship_peaks_csv_path(out / "ts_main.csv"), result);
-    io::write_ship_timeseries_netcdf(out / "ts_main.nc", result);
+    io::write_netcdf(out / "ts_main.nc", io::ship_simulation_dataset(result));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 1;

@@ -1,6 +1,7 @@
 // `seastrip simulate2d` as a C++ program: examples/triangle-cylinder/simulate.toml in code, the
 // non-linear time domain of the triangular cylinder in 3 cm waves through the scenario API.
 // Usage: simulate2d OUTPUT_DIR
+#include <seastrip/io/dataset.hpp>
 #include <seastrip/io/simulate2d_output.hpp>
 #include <seastrip/scenario/section.hpp>
 
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
     }
     io::write_timeseries_csv(out / "triangle_ts.csv", result.series);
     io::write_summary_csv(out / "triangle_ts_summary.csv", result.summary);
-    io::write_timeseries_netcdf(out / "triangle_ts.nc", result);
+    io::write_netcdf(out / "triangle_ts.nc", io::section_simulation_dataset(result));
   } catch (const std::exception& error) {
     std::fprintf(stderr, "%s\n", error.what());
     return 1;

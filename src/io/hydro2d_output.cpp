@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "seastrip/core/constants.hpp"
-#include "netcdf_writer.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
 namespace seastrip::io {
@@ -121,90 +120,6 @@ void write_hydro2d_elevation_csv(const std::filesystem::path& path, const scenar
       }
     }
   });
-}
-
-void write_hydro2d_netcdf(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run) {
-  AtomicPath atomic(path);
-  detail::NetcdfWriter nc(atomic.temporary(), path);
-  const auto n_freq = run.results.size();
-  const int dim_omega = nc.dimension("omega", n_freq);
-  const int dim_mode = nc.dimension("mode", 3);
-  const int dim_motion = nc.dimension("motion_mode", 3);
-  nc.global_text("title", "seastrip hydro2d: 2D section hydrodynamics (Frank close-fit)");
-  nc.provenance("hydro2d of " + run.section_source);
-  nc.global_text("section", run.section_source);
-  nc.global_text("conventions",
-                 "per unit length, SI; time factor exp(+i omega t); phases relative to the incident "
-                 "wave crest at the origin; y to port, z up; modes 2 sway, 3 heave, 4 roll (about "
-                 "reference_point, positive starboard down); matrices [omega, force mode, motion mode]");
-  nc.global_text("irregular_frequency_lid", run.lid_panels > 0 ? "on" : "off");
-  nc.global_numbers("water_density", {run.water_density});
-  nc.global_numbers("gravity", {run.gravity});
-  nc.global_numbers("heading_deg", {run.heading_deg});
-  nc.global_numbers("reference_point_yz", {run.reference_point.y, run.reference_point.z});
-  nc.global_integers("hull_panels", {run.hull_panels});
-  nc.global_integers("lid_panels", {run.lid_panels});
-  if (!run.irregular_frequencies.empty()) nc.global_numbers("estimated_irregular_frequencies", run.irregular_frequencies);
-
-  const int v_omega = nc.variable("omega", {dim_omega}, "rad/s", "wave frequency");
-  const int v_mode = nc.variable("mode", {dim_mode}, "1", "mode number (2 sway, 3 heave, 4 roll)");
-  const int v_a = nc.variable("added_mass", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "added mass a_kj");
-  const int v_b = nc.variable("damping", {dim_omega, dim_mode, dim_motion}, "SI per unit length", "damping b_kj");
-  const int v_ainf = nc.variable("added_mass_infinite_frequency", {dim_mode, dim_motion}, "SI per unit length",
-                                 "infinite-frequency added mass");
-  struct ComplexVariable {
-    const char* name;
-    int re = 0;
-    int im = 0;
-  };
-  ComplexVariable complex_vars[] = {{"excitation"}, {"excitation_froude_krylov"}, {"excitation_diffraction"},
-                                    {"excitation_haskind"}, {"far_field_port"}, {"far_field_starboard"}};
-  for (auto& v : complex_vars) {
-    const bool far = std::string(v.name).rfind("far_field", 0) == 0;
-    const std::string units = far ? "m per unit motion amplitude" : "N/m (N m/m) per m wave amplitude";
-    v.re = nc.variable((std::string(v.name) + "_re").c_str(), {dim_omega, dim_mode}, units,
-                       std::string(v.name) + ", real part");
-    v.im = nc.variable((std::string(v.name) + "_im").c_str(), {dim_omega, dim_mode}, units,
-                       std::string(v.name) + ", imaginary part");
-  }
-  nc.end_definitions();
-
-  std::vector<double> omega(n_freq);
-  std::vector<double> a(n_freq * 9), b(n_freq * 9);
-  std::vector<std::vector<double>> re(6, std::vector<double>(n_freq * 3)), im(6, std::vector<double>(n_freq * 3));
-  for (std::size_t f = 0; f < n_freq; ++f) {
-    const auto& r = run.results[f];
-    omega[f] = r.omega;
-    for (int k = 0; k < 3; ++k) {
-      for (int j = 0; j < 3; ++j) {
-        a[f * 9 + k * 3 + j] = r.added_mass(k, j);
-        b[f * 9 + k * 3 + j] = r.damping(k, j);
-      }
-      const auto& e = r.excitation.front();
-      const std::complex<double> values[] = {e.total(k), e.froude_krylov(k), e.diffraction(k),
-                                             e.total_haskind(k), r.far_field_port(k), r.far_field_starboard(k)};
-      for (int v = 0; v < 6; ++v) {
-        re[v][f * 3 + k] = values[v].real();
-        im[v][f * 3 + k] = values[v].imag();
-      }
-    }
-  }
-  const double modes[] = {2.0, 3.0, 4.0};
-  double ainf[9];
-  for (int k = 0; k < 3; ++k) {
-    for (int j = 0; j < 3; ++j) ainf[k * 3 + j] = run.infinite_frequency_added_mass(k, j);
-  }
-  nc.put(v_omega, omega.data(), "writing omega");
-  nc.put(v_mode, modes, "writing mode");
-  nc.put(v_a, a.data(), "writing added_mass");
-  nc.put(v_b, b.data(), "writing damping");
-  nc.put(v_ainf, ainf, "writing added_mass_infinite_frequency");
-  for (int v = 0; v < 6; ++v) {
-    nc.put(complex_vars[v].re, re[v].data(), complex_vars[v].name);
-    nc.put(complex_vars[v].im, im[v].data(), complex_vars[v].name);
-  }
-  nc.close();
-  atomic.commit();
 }
 
 }  // namespace seastrip::io

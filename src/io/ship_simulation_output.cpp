@@ -4,7 +4,6 @@
 
 #include <functional>
 
-#include "netcdf_writer.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
 namespace seastrip::io {
@@ -59,42 +58,6 @@ void write_ship_timeseries_csv(const std::filesystem::path& path, const scenario
       out << '\n';
     }
   });
-}
-
-void write_ship_timeseries_netcdf(const std::filesystem::path& path, const scenario::ShipSimulationResult& run) {
-  const auto c = columns(run);
-  AtomicPath atomic(path);
-  detail::NetcdfWriter nc(atomic.temporary(), path);
-  const int time = nc.dimension("time", run.series.time.size());
-  nc.global_text("title", "seastrip simulate: time-domain strip theory of a ship at forward speed");
-  nc.provenance("simulate of " + run.case_source);
-  nc.global_text("case", run.case_source);
-  nc.global_text("run", run.description);
-  nc.global_text("conventions",
-                 "SI; frame moving with the ship at its mean speed, x forward, y to port, z up, origin O on the waterline "
-                 "at midship; motions of O, rotations in rad (roll starboard down +, pitch bow down +, yaw bow to port "
-                 "+); zeta = incident wave elevation at O; loads wave-induced (still-water value subtracted), bending "
-                 "moment positive hogging");
-  for (std::size_t k = 0; k < run.load_cuts.size(); ++k) {
-    nc.global_numbers(fmt::format("{}_still_water_shear", run.load_cuts[k].name).c_str(), {run.series.still_water_shear[k]});
-    nc.global_numbers(fmt::format("{}_still_water_moment", run.load_cuts[k].name).c_str(), {run.series.still_water_moment[k]});
-  }
-  nc.global_numbers("statistics_from", {run.statistics_from});
-  for (const auto& row : run.summary) {
-    const auto& p = row.statistics;
-    nc.global_numbers(fmt::format("{}_positive_negative_mean", row.quantity).c_str(), {p.positive_mean, p.negative_mean});
-    nc.global_numbers(fmt::format("{}_positive_negative_extreme", row.quantity).c_str(), {p.positive_extreme, p.negative_extreme});
-  }
-  std::vector<int> ids;
-  for (const auto& column : c) ids.push_back(nc.variable(column.name == "t" ? "time" : column.name.c_str(), {time}, column.unit, column.description));
-  nc.end_definitions();
-  std::vector<double> data(run.series.time.size());
-  for (std::size_t j = 0; j < c.size(); ++j) {
-    for (std::size_t i = 0; i < data.size(); ++i) data[i] = c[j].value(i);
-    nc.put(ids[j], data.data(), c[j].name.c_str());
-  }
-  nc.close();
-  atomic.commit();
 }
 
 std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result) {

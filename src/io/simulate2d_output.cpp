@@ -6,7 +6,6 @@
 #include <cmath>
 #include <functional>
 
-#include "netcdf_writer.hpp"
 #include "seastrip/core/constants.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
@@ -27,48 +26,6 @@ void write_timeseries_csv(const std::filesystem::path& path, const timedomain::T
                          series.wave_elevation[i], x(0), x(1), x(2), v(0), v(1), v(2));
     }
   });
-}
-
-void write_timeseries_netcdf(const std::filesystem::path& path, const scenario::SectionSimulationResult& run) {
-  const auto& series = run.series;
-  AtomicPath atomic(path);
-  detail::NetcdfWriter nc(atomic.temporary(), path);
-  const int dim_time = nc.dimension("time", series.time.size());
-  nc.global_text("title", "seastrip simulate2d: time-domain motions of a 2D section");
-  nc.provenance("simulate2d of " + run.case_source);
-  nc.global_text("case", run.case_source);
-  nc.global_text("conventions", "SI; sway and heave of the centre of gravity, roll about it (rad, positive starboard "
-                                "down); zeta = incident wave elevation at the origin");
-  for (const auto& row : run.summary) {
-    nc.global_numbers(fmt::format("{}_positive_amplitude", row.quantity).c_str(), {row.positive});
-    nc.global_numbers(fmt::format("{}_negative_amplitude", row.quantity).c_str(), {row.negative});
-  }
-  struct Variable {
-    const char* name;
-    const char* unit;
-    const char* description;
-    std::function<double(std::size_t)> get;
-    int id = 0;
-  };
-  std::vector<Variable> variables{
-      {"time", "s", "time", [&](std::size_t i) { return series.time[i]; }},
-      {"zeta", "m", "incident wave elevation at the origin", [&](std::size_t i) { return series.wave_elevation[i]; }},
-      {"sway", "m", "sway of G", [&](std::size_t i) { return series.motion[i](0); }},
-      {"heave", "m", "heave of G", [&](std::size_t i) { return series.motion[i](1); }},
-      {"roll", "rad", "roll about G", [&](std::size_t i) { return series.motion[i](2); }},
-      {"sway_velocity", "m/s", "sway velocity", [&](std::size_t i) { return series.velocity[i](0); }},
-      {"heave_velocity", "m/s", "heave velocity", [&](std::size_t i) { return series.velocity[i](1); }},
-      {"roll_velocity", "rad/s", "roll velocity", [&](std::size_t i) { return series.velocity[i](2); }},
-  };
-  for (auto& v : variables) v.id = nc.variable(v.name, {dim_time}, v.unit, v.description);
-  nc.end_definitions();
-  std::vector<double> data(series.time.size());
-  for (auto& v : variables) {
-    for (std::size_t i = 0; i < data.size(); ++i) data[i] = v.get(i);
-    nc.put(v.id, data.data(), v.name);
-  }
-  nc.close();
-  atomic.commit();
 }
 
 std::filesystem::path summary_csv_path(const std::filesystem::path& result) {

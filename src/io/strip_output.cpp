@@ -6,7 +6,6 @@
 #include <functional>
 #include <limits>
 
-#include "netcdf_writer.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
 namespace seastrip::io {
@@ -78,93 +77,6 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
       out << '\n';
     }
   });
-}
-
-void write_rao_netcdf(const std::filesystem::path& path, const scenario::ShipRaoResult& run) {
-  AtomicPath atomic(path);
-  detail::NetcdfWriter nc(atomic.temporary(), path);
-  const std::size_t ns = run.speeds.size(), nh = run.headings_deg.size(), nw = run.omegas.size();
-  const int ds = nc.dimension("speed", ns);
-  const int dh = nc.dimension("heading", nh);
-  const int dw = nc.dimension("omega", nw);
-  const int dm = nc.dimension("mode", 6);
-  const int dj = nc.dimension("motion_mode", 6);
-  nc.global_text("title", "seastrip rao: strip-theory (Salvesen-Tuck-Faltinsen) coefficients, exciting forces and RAOs");
-  nc.provenance("rao of " + run.case_source);
-  nc.global_text("case", run.case_source);
-  nc.global_text("hull", run.hull_title);
-  nc.global_text("conventions",
-                 "SI; x forward, y to port, z up, origin on the waterline at midship; modes 1..6 surge, sway, heave, "
-                 "roll, pitch (bow down +), yaw (bow to port +); time factor exp(+i omega_e t) with the signed "
-                 "encounter frequency; phases relative to the incident crest at the origin; heading 180 deg = head "
-                 "seas. A, B and forces about the origin; RAOs are motions of G per unit wave amplitude (rad/m for "
-                 "rotations). Rejected conditions (valid = 0) hold NaN.");
-  nc.global_text("options", run.options_summary);
-  nc.global_numbers("length_between_perpendiculars", {run.length});
-  nc.global_numbers("water_density", {run.water_density});
-  nc.global_numbers("gravity", {run.gravity});
-  nc.global_numbers("mass", {run.mass.mass});
-  nc.global_numbers("centre_of_gravity", {run.mass.centre_of_gravity.x(), run.mass.centre_of_gravity.y(), run.mass.centre_of_gravity.z()});
-  nc.global_numbers("gm_transverse", {run.ship.hydrostatics.gm_transverse});
-  const int v_speed = nc.variable("speed", {ds}, "m/s", "ship speed");
-  const int v_heading = nc.variable("heading", {dh}, "degree", "wave heading (180 = head seas)");
-  const int v_omega = nc.variable("omega", {dw}, "rad/s", "wave frequency");
-  const int v_mode = nc.variable("mode", {dm}, "1", "force mode 1..6");
-  const int v_jmode = nc.variable("motion_mode", {dj}, "1", "motion mode 1..6");
-  const int v_we = nc.variable("omega_e", {ds, dh, dw}, "rad/s", "encounter frequency (signed)");
-  const int v_valid = nc.variable("valid", {ds, dh, dw}, "1", "1 computed, 0 rejected (|omega_e| too small)");
-  const int v_a = nc.variable("added_mass", {ds, dh, dw, dm, dj}, "SI", "A_kj(omega_e; U) about the origin");
-  const int v_b = nc.variable("damping", {ds, dh, dw, dm, dj}, "SI", "B_kj(omega_e; U) about the origin (potential)");
-  const std::vector<std::pair<std::string, std::function<strip::Vector6c(const strip::ConditionResult&)>>> complex_vars{
-      {"excitation", [](const strip::ConditionResult& r) { return r.excitation; }},
-      {"froude_krylov", [](const strip::ConditionResult& r) { return r.froude_krylov; }},
-      {"diffraction", [](const strip::ConditionResult& r) { return r.diffraction; }},
-      {"diffraction_haskind", [](const strip::ConditionResult& r) { return r.diffraction_haskind; }},
-      {"rao", [](const strip::ConditionResult& r) { return r.motions_at_g; }}};
-  std::vector<std::pair<int, int>> complex_ids;
-  for (const auto& [name, get] : complex_vars) {
-    const std::string units = name == "rao" ? "m/m or rad/m" : "N/m or N m/m";
-    const std::string description = name == "rao" ? "motions of G per unit wave amplitude" : name + " force per unit wave amplitude";
-    complex_ids.emplace_back(nc.variable((name + "_re").c_str(), {ds, dh, dw, dm}, units, description + " (real part)"),
-                             nc.variable((name + "_im").c_str(), {ds, dh, dw, dm}, units, description + " (imaginary part)"));
-  }
-  nc.end_definitions();
-  nc.put(v_speed, run.speeds.data(), "speed");
-  nc.put(v_heading, run.headings_deg.data(), "heading");
-  nc.put(v_omega, run.omegas.data(), "omega");
-  const std::vector<double> modes{1, 2, 3, 4, 5, 6};
-  nc.put(v_mode, modes.data(), "mode");
-  nc.put(v_jmode, modes.data(), "motion_mode");
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  std::vector<double> we, valid, a, b;
-  for (const auto& r : run.results) {
-    we.push_back(r.encounter_frequency);
-    valid.push_back(r.valid ? 1.0 : 0.0);
-    for (int i = 0; i < 6; ++i) {
-      for (int j = 0; j < 6; ++j) {
-        a.push_back(r.valid ? r.added_mass(i, j) : nan);
-        b.push_back(r.valid ? r.damping(i, j) : nan);
-      }
-    }
-  }
-  nc.put(v_we, we.data(), "omega_e");
-  nc.put(v_valid, valid.data(), "valid");
-  nc.put(v_a, a.data(), "added_mass");
-  nc.put(v_b, b.data(), "damping");
-  for (std::size_t q = 0; q < complex_vars.size(); ++q) {
-    std::vector<double> re, im;
-    for (const auto& r : run.results) {
-      const strip::Vector6c v = complex_vars[q].second(r);
-      for (int i = 0; i < 6; ++i) {
-        re.push_back(r.valid ? v(i).real() : nan);
-        im.push_back(r.valid ? v(i).imag() : nan);
-      }
-    }
-    nc.put(complex_ids[q].first, re.data(), complex_vars[q].first.c_str());
-    nc.put(complex_ids[q].second, im.data(), complex_vars[q].first.c_str());
-  }
-  nc.close();
-  atomic.commit();
 }
 
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results) {

@@ -4,6 +4,7 @@
 /// netCDF. Conventions written into every file: SI units per unit length, time factor
 /// e^{+i omega t}, phases relative to the incident wave crest at the origin, moments about the
 /// reference point. Complex quantities are stored as real and imaginary parts (and |.|, phase).
+/// The netCDF files are the datasets of io/dataset.hpp written by io::write_netcdf.
 
 #include <filesystem>
 #include <string>
@@ -32,7 +33,5 @@ void write_hydro2d_infinite_csv(const std::filesystem::path& path, const scenari
 /// free-surface elevations, one row per (omega, y), atomically.
 void write_hydro2d_elevation_csv(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
-/// Writes all results to netCDF-4 classic atomically.
-void write_hydro2d_netcdf(const std::filesystem::path& path, const scenario::SectionHydrodynamicsResult& run);
 
 }  // namespace seastrip::io

@@ -5,6 +5,7 @@
 /// amplitude [m/m], roll about G per unit wave amplitude [rad/m] (also per wave slope k zeta).
 /// Phases in degrees relative to the incident wave crest at the origin, time factor e^{+i omega t}
 /// (a positive phase leads the wave). Roll damping per metre of section [N m s/rad per m], about G.
+/// The netCDF files are the datasets of io/dataset.hpp written by io::write_netcdf.
 
 #include <filesystem>
 #include <string>
@@ -20,8 +21,5 @@ namespace seastrip::io {
 /// Writes the RAO CSV atomically.
 void write_motions2d_csv(const std::filesystem::path& path, const scenario::SectionMotionsResult& run);
 
-/// Writes the RAOs and damping components to netCDF-4 classic atomically, with dimensions
-/// (wave_amplitude, omega).
-void write_motions2d_netcdf(const std::filesystem::path& path, const scenario::SectionMotionsResult& run);
 
 }  // namespace seastrip::io

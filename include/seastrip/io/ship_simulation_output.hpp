@@ -12,6 +12,7 @@
 /// zero_crossing_period, cycles, from_t (timedomain::PeakStatistics; for loads positive =
 /// hogging, negative = sagging). Peaks CSV (`<stem>_peaks.csv`): quantity, cycle, positive_peak,
 /// negative_peak: every cycle's crest and trough after from_t, for peak distributions.
+/// The netCDF files are the datasets of io/dataset.hpp written by io::write_netcdf.
 
 #include <filesystem>
 #include <string>
@@ -23,7 +24,6 @@ namespace seastrip::io {
 
 [[nodiscard]] std::vector<std::string> ship_timeseries_csv_columns(const std::vector<strip::LoadCut>& cuts);
 void write_ship_timeseries_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
-void write_ship_timeseries_netcdf(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);
 /// `<stem>_summary.csv` beside `result`.
 [[nodiscard]] std::filesystem::path ship_summary_csv_path(const std::filesystem::path& result);
 void write_ship_summary_csv(const std::filesystem::path& path, const scenario::ShipSimulationResult& run);

@@ -16,10 +16,7 @@
 /// slope k zeta_a [rad/rad]; phases in degrees relative to the incident crest at the origin,
 /// x(t) = amp cos(omega_e t + phase). B44 components are about G [N m s/rad].
 ///
-/// RAO netCDF: dimensions speed, heading, omega, mode (1..6), motion_mode (1..6); A, B [speed,
-/// heading, omega, mode, motion_mode] about the origin; excitation, Froude-Krylov, diffraction
-/// (direct and Haskind) and RAOs (of G, per unit wave amplitude) as _re/_im [speed, heading,
-/// omega, mode]; omega_e and `valid` (1 computed, 0 rejected: |omega_e| too small, values NaN).
+/// The RAO netCDF file is io::rao_dataset written by io::write_netcdf (io/dataset.hpp).
 
 #include <filesystem>
 #include <string>
@@ -33,7 +30,6 @@ namespace seastrip::io {
 [[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
                                                      const std::vector<strip::LoadCut>& load_cuts = {});
 void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
-void write_rao_netcdf(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
 
 /// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,
 /// spreading, speed, quantity, unit, significant_amplitude, zero_crossing_period,
