@@ -21,3 +21,9 @@ export PKG_CONFIG_PATH="$(dirname "$pc")${PKG_CONFIG_PATH:+:$PKG_CONFIG_PATH}"
 # shellcheck disable=SC2046
 g++ -O2 -o "$work/consumer_pc" "$here/consumer.cpp" $(pkg-config --cflags --libs seastrip)
 "$work/consumer_pc"
+if [ -n "${SEASTRIP_PYTHON:-}" ]; then
+  echo "== Python package"
+  module=$(find "$work/prefix" -name '_seastrip*.so' | head -1)
+  [ -n "$module" ] || { echo "install: no Python module under $work/prefix"; exit 1; }
+  (cd "$work" && PYTHONPATH="$(dirname "$(dirname "$module")")" "$SEASTRIP_PYTHON" -c "import seastrip; print('seastrip', seastrip.__version__, 'from', seastrip.__file__)")
+fi
