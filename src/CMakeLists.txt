@@ -1,6 +1,7 @@
 # One library per module; links express the one-way dependencies
 # (core <- geometry, waves <- bem2d <- strip <- memory <- timedomain; geometry <- roll;
-# bem2d, roll <- motions2d <- timedomain; roll <- strip; timedomain, strip <- scenario <- io).
+# bem2d, roll <- motions2d <- timedomain; roll <- strip; core <- hydrodb;
+# timedomain, strip, hydrodb <- scenario <- io).
 include(GNUInstallDirs)
 
 function(seastrip_module name)
@@ -34,6 +35,9 @@ target_include_directories(seastrip_waves INTERFACE $<BUILD_INTERFACE:${PROJECT_
 target_link_libraries(seastrip_waves INTERFACE seastrip::core)
 set_property(GLOBAL APPEND PROPERTY SEASTRIP_MODULES seastrip_waves)
 
+# A rigid body's frequency-domain hydrodynamic database (from a 3D panel code or the strips).
+seastrip_module(hydrodb SOURCES hydrodb/database.cpp DEPENDS seastrip::core Eigen3::Eigen)
+
 seastrip_module(geometry SOURCES geometry/section.cpp geometry/hull.cpp geometry/hydrostatics.cpp DEPENDS seastrip::core)
 
 seastrip_module(bem2d
@@ -65,8 +69,8 @@ seastrip_module(timedomain
 # Typed scenarios and the run policies of every analysis (scenario/*.hpp).
 seastrip_module(scenario
   SOURCES scenario/section_scenario.cpp scenario/section_frequency_domain.cpp scenario/section_simulation.cpp
-    scenario/ship_scenario.cpp scenario/ship_frequency_domain.cpp scenario/ship_simulation.cpp
-  DEPENDS seastrip::timedomain seastrip::strip seastrip::motions2d)
+    scenario/ship_scenario.cpp scenario/ship_frequency_domain.cpp scenario/ship_database.cpp scenario/ship_simulation.cpp
+  DEPENDS seastrip::timedomain seastrip::strip seastrip::motions2d seastrip::hydrodb)
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp

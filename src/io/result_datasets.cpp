@@ -77,6 +77,13 @@ void append_transposed(std::vector<double>& out, const Matrix& m, int n) {
   }
 }
 
+// [influenced][radiating] = M(force, motion).
+void append_row_major(std::vector<double>& out, const strip::Matrix6& m) {
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < 6; ++j) out.push_back(m(k, j));
+  }
+}
+
 void add_environment(Dataset& d, double rho, double g) {
   d.variables.push_back(scalar("rho", rho, "kg/m^3", "water density"));
   d.variables.push_back(scalar("g", g, "m/s^2", "gravitational acceleration"));
@@ -247,7 +254,8 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
   d.attributes.emplace_back("mass", run.mass.mass);
   d.attributes.emplace_back("centre_of_gravity", std::vector<double>{run.mass.centre_of_gravity.x(), run.mass.centre_of_gravity.y(),
                                                                      run.mass.centre_of_gravity.z()});
-  d.attributes.emplace_back("gm_transverse", run.ship.hydrostatics.gm_transverse);
+  if (run.ship.model) d.attributes.emplace_back("gm_transverse", run.ship.hydrostatics.gm_transverse);
+  d.attributes.emplace_back("hydrodynamics", run.hydrodynamics_source);
   std::vector<double> directions;
   for (double h : run.headings_deg) directions.push_back(h * pi / 180.0);
   d.coordinates = {numbers("forward_speed", run.speeds, "m/s", "ship speed"),
@@ -289,16 +297,16 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
                  complex("diffraction_force_haskind", force, haskind, "", "diffraction part by the Haskind relation"),
                  complex("RAO", {"forward_speed", "wave_direction", "omega", "radiating_dof"}, rao, "",
                          "motions of G per unit wave amplitude (m/m, rad/m)")};
-  const auto& ship = *run.ship.model;
   std::vector<double> c, m, a_inf;
-  append_transposed(c, ship.restoring(), 6);
-  append_transposed(m, ship.mass_matrix(), 6);
-  append_transposed(a_inf, strip::infinite_frequency_terms(ship, 0.0).added_mass, 6);
-  // Capytaine writes hydrostatic_stiffness and inertia_matrix as [influenced_dof, radiating_dof];
-  // both are symmetric here, so the order is the same.
+  // Capytaine writes hydrostatic_stiffness and inertia_matrix as [influenced_dof, radiating_dof].
+  append_row_major(c, run.restoring);
+  append_row_major(m, run.mass_matrix);
   d.variables.push_back(real("hydrostatic_stiffness", {"influenced_dof", "radiating_dof"}, c, "", "linear hydrostatic restoring about O (N/m, N, N m/rad)"));
   d.variables.push_back(real("inertia_matrix", {"influenced_dof", "radiating_dof"}, m, "", "rigid-body mass matrix about O: " + si));
-  d.variables.push_back(real("infinite_frequency_added_mass", {"radiating_dof", "influenced_dof"}, a_inf, "", "added mass at infinite frequency about O: " + si));
+  if (run.infinite_added_mass) {
+    append_transposed(a_inf, *run.infinite_added_mass, 6);
+    d.variables.push_back(real("infinite_frequency_added_mass", {"radiating_dof", "influenced_dof"}, a_inf, "", "added mass at infinite frequency about O: " + si));
+  }
   if (!run.points.empty()) {
     std::vector<std::string> names;
     for (const auto& p : run.points) names.push_back(p.name);

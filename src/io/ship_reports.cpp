@@ -42,6 +42,10 @@ std::string ship_report(const scenario::ShipScenario& scenario, const scenario::
   std::string out;
   const auto& hull = scenario.hull.offsets;
   put(out, "case        {}\n", scenario.source);
+  if (!scenario.has_hull()) {
+    put(out, "hull        none: a body given by its hydrodynamic database and [body]\n");
+    return out;
+  }
   put(out, "hull        {} ({} stations, Lpp {:g} m)\n", hull.title.empty() ? hull.source : hull.title, hull.stations.size(),
       hull.length_between_perpendiculars);
   put(out, "loading     draft {:g} m at midship, trim {:g} m (by the stern +), KG {:.4g} m\n\nhydrostatics\n{}",
@@ -73,6 +77,14 @@ std::string righting_arm_report(const std::vector<geometry::RightingArm>& curve)
 std::string rao_report(const scenario::ShipScenario& scenario, const scenario::ShipRaoResult& run) {
   std::string out;
   const double length = run.length;
+  if (scenario.hydrodynamics) put(out, "hydrodynamics {}\n", run.hydrodynamics_source);
+  if (scenario.hydrodynamics && !scenario.has_hull()) {
+    const auto& m = run.mass;
+    put(out, "mass        {:.6g} kg, G = ({:.4g}, {:.4g}, {:.4g}) m from the origin, radii of gyration roll {:.4g} m, "
+             "pitch {:.4g} m, yaw {:.4g} m; reference length {:g} m\n",
+        m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(), m.centre_of_gravity.z(), m.roll_gyradius, m.pitch_gyradius,
+        m.yaw_gyradius, length);
+  }
   for (std::size_t s = 0; s < run.speeds.size(); ++s) {
     for (std::size_t h = 0; h < run.headings_deg.size(); ++h) {
       put(out, "\nFn {:.3f} (U {:.3g} m/s), heading {:g} deg: motions of G; pitch, roll, yaw per wave slope k zeta\n",
@@ -89,7 +101,7 @@ std::string rao_report(const scenario::ShipScenario& scenario, const scenario::S
             std::abs(x(3)) / k, std::abs(x(5)) / k, std::abs(x(0)));
       }
       const auto* peak = roll_peak(run, s, h);
-      if (peak != nullptr && scenario.roll_damping.model == strip::ShipRollDampingModel::Kind::ikeda) {
+      if (peak != nullptr && scenario.roll_damping.model == strip::ShipRollDampingModel::Kind::ikeda && run.ship.model) {
         put_roll_damping_at_peak(out, *peak);
       }
     }

@@ -84,6 +84,7 @@ ShipHydrostaticsResult hydrostatics(const ShipScenario& scenario, std::vector<do
 }
 
 ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
+  if (scenario.hydrodynamics) return database_raos(scenario);
   scenario.validate(ShipAnalysis::raos);
   ShipRaoResult run;
   run.ship = prepare_ship(scenario, true);
@@ -105,6 +106,11 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
   run.gravity = scenario.environment.gravity;
   run.water_density = scenario.environment.water_density;
   run.mass = ship.mass();
+  run.mass_matrix = ship.mass_matrix();
+  run.restoring = ship.restoring();
+  run.infinite_added_mass = strip::infinite_frequency_terms(ship, 0.0).added_mass;
+  if (ship.options().include_surge) (*run.infinite_added_mass)(0, 0) += ship.options().surge_added_mass_fraction * run.mass.mass;
+  run.hydrodynamics_source = "strip theory (Salvesen-Tuck-Faltinsen)";
   run.points = scenario.points;
   if (scenario.loads) {
     const strip::VerticalLoadModel loads(ship, scenario.loads->distribution.value_or(strip::MassDistribution::matching(ship)),

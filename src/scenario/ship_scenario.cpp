@@ -7,6 +7,8 @@
 #include <cmath>
 #include <set>
 
+#include <Eigen/Eigenvalues>
+
 #include "seastrip/scenario/ship.hpp"
 
 namespace seastrip::scenario {
@@ -38,6 +40,7 @@ class ShipRules {
   }
 
   void hull_and_loading() {
+    if (s_.hydrodynamics && !s_.has_hull()) return;  // a database with [body] (database())
     const auto& l = s_.loading;
     if (s_.hull.deck_height) check("hull.deck_height", *s_.hull.deck_height, *s_.hull.deck_height > 0.0, "must be > 0 m above base");
     if (l.kg && l.gm) add("loading.gm", "", "give kg or gm, not both");
@@ -57,6 +60,61 @@ class ShipRules {
       const geometry::Hull hull = s_.built_hull();
       hull.check_loading({l.draft, l.trim}, s_.source);
     }, {{"draft", "loading.draft"}, {"trim", "loading.trim"}});
+  }
+
+  // [hydrodynamics] and [body]: what a database case needs instead of (or besides) the hull.
+  void database() {
+    if (!s_.hydrodynamics) {
+      if (s_.body) add("body", "", "[body] goes with a [hydrodynamics] database; a hull's mass comes from [loading]");
+      return;
+    }
+    const auto& h = *s_.hydrodynamics;
+    check("hydrodynamics.ulen", h.wamit_ulen, h.wamit_ulen > 0.0, "must be > 0 m");
+    const auto* d = s_.database();
+    if (d == nullptr) {
+      add("hydrodynamics.database", h.database, "the database was not read (io::read_hydrodynamic_database fills it)");
+      return;
+    }
+    for (double u : s_.speeds()) {
+      if (u != 0.0) {
+        add(s_.conditions.speeds.empty() ? "conditions.froude_numbers" : "conditions.speeds", fmt::format("{:g} m/s", u),
+            "a hydrodynamic database is for zero forward speed (strip theory, without [hydrodynamics], takes any speed)");
+        break;
+      }
+    }
+    if (s_.loads) add("loads", "", "the wave loads need the strips' sectional forces; they are not available from a database");
+    if (s_.has_hull()) {
+      if (s_.body) add("body", "", "give [body] or a hull with [loading], not both (the hull's mass comes from [loading])");
+      return;
+    }
+    if (!s_.body && !d->inertia_matrix) {
+      add("body", "", "a database without a hull needs [body] (mass, centre_of_gravity, radii_of_gyration or inertia)");
+    }
+    if (!d->hydrostatic_stiffness) {
+      add("hydrodynamics.database", h.database,
+          "the database has no hydrostatic stiffness (WAMIT .hst, netCDF hydrostatic_stiffness) and the case no hull to compute it");
+    }
+    if (s_.body) body(*s_.body);
+  }
+
+  void body(const ShipBody& b) {
+    check("body.mass", b.mass, b.mass > 0.0, "the mass [kg] must be > 0");
+    if (!b.centre_of_gravity.allFinite()) add("body.centre_of_gravity", "", "x, y and z must be finite");
+    if (b.radii_of_gyration.has_value() == b.inertia.has_value()) {
+      add("body.radii_of_gyration", "", "give radii_of_gyration [m] or inertia (3x3 about G [kg m^2]), one of them");
+    }
+    if (b.radii_of_gyration) {
+      for (int i = 0; i < 3; ++i) check("body.radii_of_gyration", (*b.radii_of_gyration)(i), (*b.radii_of_gyration)(i) > 0.0, "must be > 0");
+    }
+    if (b.inertia) {
+      const Eigen::Matrix3d& i = *b.inertia;
+      if (!i.allFinite() || (i - i.transpose()).cwiseAbs().maxCoeff() > 1e-9 * i.cwiseAbs().maxCoeff()) {
+        add("body.inertia", "", "must be finite and symmetric");
+      } else if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues().minCoeff() <= 0.0) {
+        add("body.inertia", "", "must be positive definite (an inertia tensor about G)");
+      }
+    }
+    positive("body.length", b.length);
   }
 
   void conditions() {
@@ -180,6 +238,14 @@ void ShipScenario::validate(std::optional<ShipAnalysis> analysis) const {
   IssueList issues;
   ShipRules rules(*this, issues);
   rules.hull_and_loading();
+  rules.database();
+  if (hydrodynamics && !has_hull() && analysis == ShipAnalysis::hydrostatics) {
+    issues.add({source, 0, "hull", "", "hydrostatics need a hull"});
+  }
+  if (hydrodynamics && analysis == ShipAnalysis::sea_statistics) {
+    issues.add({source, 0, "hydrodynamics", "", "sea-state statistics from a database are not available yet; use the strips "
+                                               "(no [hydrodynamics]) or the database's RAOs (seastrip rao)"});
+  }
   rules.strip_numerics_and_roll_damping();
   rules.conditions();
   rules.sea_states();
@@ -231,9 +297,35 @@ strip::RollLinearisation ShipScenario::roll_linearisation() const {
   return l;
 }
 
+strip::Matrix6 ShipBody::mass_matrix() const {
+  Eigen::Matrix3d inertia_about_g = Eigen::Matrix3d::Zero();
+  if (inertia) {
+    inertia_about_g = *inertia;
+  } else if (radii_of_gyration) {
+    inertia_about_g.diagonal() = mass * radii_of_gyration->cwiseProduct(*radii_of_gyration);
+  }
+  const strip::Vector3& r = centre_of_gravity;
+  Eigen::Matrix3d skew;  // S(r_G): S(r) a = r x a
+  skew << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
+  strip::Matrix6 m = strip::Matrix6::Zero();
+  m.topLeftCorner<3, 3>() = mass * Eigen::Matrix3d::Identity();
+  m.topRightCorner<3, 3>() = -mass * skew;
+  m.bottomLeftCorner<3, 3>() = mass * skew;
+  // I_O = I_G - m S(r_G)^2 (parallel axes).
+  m.bottomRightCorner<3, 3>() = inertia_about_g - mass * skew * skew;
+  return m;
+}
+
+double ShipScenario::reference_length() const {
+  if (has_hull()) return hull.offsets.length_between_perpendiculars;
+  if (body && body->length) return *body->length;
+  if (const auto* d = database(); d != nullptr && d->reference_length > 0.0) return d->reference_length;
+  return 1.0;
+}
+
 namespace {
 double froude_to_speed(const ShipScenario& s, double froude) {
-  return froude * std::sqrt(s.environment.gravity * std::max(s.hull.offsets.length_between_perpendiculars, 0.0));
+  return froude * std::sqrt(s.environment.gravity * std::max(s.reference_length(), 0.0));
 }
 }  // namespace
 
@@ -246,14 +338,17 @@ std::vector<double> ShipScenario::speeds() const {
 }
 
 std::vector<double> ShipScenario::headings_deg() const {
-  return conditions.headings_deg.empty() ? std::vector<double>{180.0} : conditions.headings_deg;
+  if (!conditions.headings_deg.empty()) return conditions.headings_deg;
+  if (const auto* d = database()) return d->headings_deg;
+  return {180.0};
 }
 
 std::vector<double> ShipScenario::wave_frequencies() const {
   const double g = environment.gravity;
-  const double length = hull.offsets.length_between_perpendiculars;
+  const double length = reference_length();
   std::vector<double> omegas = conditions.omegas;
   std::vector<double> ratios = conditions.wave_length_ratios;
+  if (omegas.empty() && ratios.empty() && database() != nullptr) return database()->omegas;
   if (omegas.empty() && ratios.empty()) {
     for (int i = 0; i < 40; ++i) ratios.push_back(0.3 * std::pow(10.0, i / 39.0));  // 0.3 L to 3 L
   }

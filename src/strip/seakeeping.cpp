@@ -317,50 +317,96 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   return results;
 }
 
+MotionEquations motion_equations(const ShipModel& ship, const ShipRollDampingModel& roll_model) {
+  roll_model.validate();
+  MotionEquations e;
+  e.mass_matrix = ship.mass_matrix();
+  e.restoring = ship.restoring();
+  e.centre_of_gravity = ship.mass().centre_of_gravity;
+  e.include_surge = ship.options().include_surge;
+  if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+    e.amplitude_dependent_roll_damping = true;
+    e.roll_damping = [&ship, roll_model](double amplitude, double omega_e, double speed, double wave_damping_about_g) {
+      return ship_roll_damping(ship, roll_model, amplitude, omega_e, speed, wave_damping_about_g);
+    };
+  } else {
+    e.roll_damping = [linear = roll_model.user_linear](double, double, double, double) {
+      ShipRollDamping viscous;
+      viscous.user_linear = linear;
+      return viscous;
+    };
+  }
+  return e;
+}
+
 void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results, const ShipRollDampingModel& roll_model,
                    const RollLinearisation& linearisation, const ExternalTerms& external,
                    const std::vector<MotionPoint>& points) {
-  roll_model.validate();
-  {
-    IssueList issues;
-    if (!(linearisation.roll_amplitude > 0.0) || !(linearisation.wave_amplitude >= 0.0)) {
-      issues.add({"roll damping", 0, "roll_amplitude / wave_amplitude", "", "roll amplitude must be > 0, wave amplitude >= 0"});
-    }
-    if (!linearisation.roll_amplitudes.empty() && linearisation.roll_amplitudes.size() != results.size()) {
-      issues.add({"roll damping", 0, "roll_amplitudes", std::to_string(linearisation.roll_amplitudes.size()),
-                  "give one roll amplitude per condition or none"});
-    }
-    issues.throw_if_any();
+  solve_motions(motion_equations(ship, roll_model), results, linearisation, external, points);
+}
+
+namespace {
+
+void check_linearisation(const RollLinearisation& linearisation, std::size_t conditions) {
+  IssueList issues;
+  if (!(linearisation.roll_amplitude > 0.0) || !(linearisation.wave_amplitude >= 0.0)) {
+    issues.add({"roll damping", 0, "roll_amplitude / wave_amplitude", "", "roll amplitude must be > 0, wave amplitude >= 0"});
   }
-  const auto& options = ship.options();
-  const Matrix6& mass_matrix = ship.mass_matrix();
-  const Matrix6& restoring = ship.restoring();
-  const Vector3 g_position = ship.mass().centre_of_gravity;
+  if (!linearisation.roll_amplitudes.empty() && linearisation.roll_amplitudes.size() != conditions) {
+    issues.add({"roll damping", 0, "roll_amplitudes", std::to_string(linearisation.roll_amplitudes.size()),
+                "give one roll amplitude per condition or none"});
+  }
+  issues.throw_if_any();
+}
+
+// The motions of G and of the points from the motions of O.
+void record_motions(ConditionResult& r, const Vector6c& motions, const Vector3& g_position, const std::vector<MotionPoint>& points) {
+  const double omega_e = r.encounter_frequency;
+  const double k = r.wave_number;
+  const double beta = r.condition.heading_deg * pi / 180.0;
+  r.motions = motions;
+  r.point_vertical_motion.clear();
+  r.point_vertical_acceleration.clear();
+  r.point_relative_motion.clear();
+  const Eigen::Vector3cd rotation = motions.tail<3>();
+  const Eigen::Vector3cd translation = motions.head<3>() + rotation.cross(g_position.cast<complex>());
+  r.motions_at_g.head<3>() = translation;
+  r.motions_at_g.tail<3>() = rotation;
+  for (const auto& point : points) {
+    const Vector3& p = point.position;
+    const complex vertical = motions(2) + motions(3) * p.y() - motions(4) * p.x();
+    const complex incident = std::polar(1.0, -k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)));
+    r.point_vertical_motion.push_back(vertical);
+    r.point_vertical_acceleration.push_back(-omega_e * omega_e * vertical);
+    r.point_relative_motion.push_back(incident - vertical);
+  }
+}
+
+}  // namespace
+
+void solve_motions(const MotionEquations& equations, std::vector<ConditionResult>& results,
+                   const RollLinearisation& linearisation, const ExternalTerms& external,
+                   const std::vector<MotionPoint>& points) {
+  check_linearisation(linearisation, results.size());
+  const Vector3& g_position = equations.centre_of_gravity;
   const double z_g = g_position.z();
-  const std::size_t n_conditions = results.size();
-  parallel_for(n_conditions, [&](std::size_t c) {
+  parallel_for(results.size(), [&](std::size_t c) {
     auto& r = results[c];
     if (!r.valid) return;
     const double omega_e = r.encounter_frequency;
     const double speed = r.condition.speed;
-    const double k = r.wave_number;
-    const double beta = r.condition.heading_deg * pi / 180.0;
     // Equations of motion about O.
     const double b44_about_g = r.damping(3, 3) + z_g * (r.damping(3, 1) + r.damping(1, 3)) + z_g * z_g * r.damping(1, 1);
-    Matrix6c base = (-omega_e * omega_e * (mass_matrix + r.added_mass) + restoring + external.stiffness).cast<complex>() +
+    Matrix6c base = (-omega_e * omega_e * (equations.mass_matrix + r.added_mass) + equations.restoring + external.stiffness).cast<complex>() +
                     imaginary_unit * omega_e * (r.damping + external.damping).cast<complex>();
-    if (!options.include_surge) {
+    if (!equations.include_surge) {
       base.row(0).setZero();
       base.col(0).setZero();
       base(0, 0) = 1.0;
     }
     const auto solve_with = [&](double roll_amplitude) {
       ShipRollDamping viscous;
-      if (roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
-        viscous = ship_roll_damping(ship, roll_model, roll_amplitude, std::abs(omega_e), speed, b44_about_g);
-      } else {
-        viscous.user_linear = roll_model.user_linear;
-      }
+      if (equations.roll_damping) viscous = equations.roll_damping(roll_amplitude, std::abs(omega_e), speed, b44_about_g);
       Matrix6c system = base;
       system(3, 3) += imaginary_unit * omega_e * viscous.added();
       const Eigen::PartialPivLU<Matrix6c> lu(system);
@@ -376,7 +422,7 @@ void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results,
     double amplitude = linearisation.roll_amplitudes.empty() ? linearisation.roll_amplitude : linearisation.roll_amplitudes[c];
     auto [motions, viscous] = solve_with(amplitude);
     int iterations = 1;
-    if (linearisation.wave_amplitude > 0.0 && roll_model.kind == ShipRollDampingModel::Kind::ikeda) {
+    if (linearisation.wave_amplitude > 0.0 && equations.amplitude_dependent_roll_damping) {
       const double zeta = linearisation.wave_amplitude;
       const double floor = 1e-5;
       const auto residual = [&](double phi) {
@@ -400,25 +446,10 @@ void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results,
       }
       std::tie(motions, viscous) = solve_with(amplitude);
     }
-    r.motions = motions;
-    r.point_vertical_motion.clear();
-    r.point_vertical_acceleration.clear();
-    r.point_relative_motion.clear();
     r.roll_damping = viscous;
     r.roll_amplitude = amplitude;
     r.roll_iterations = iterations;
-    const Eigen::Vector3cd rotation = motions.tail<3>();
-    const Eigen::Vector3cd translation = motions.head<3>() + rotation.cross(g_position.cast<complex>());
-    r.motions_at_g.head<3>() = translation;
-    r.motions_at_g.tail<3>() = rotation;
-    for (const auto& point : points) {
-      const Vector3& p = point.position;
-      const complex vertical = motions(2) + motions(3) * p.y() - motions(4) * p.x();
-      const complex incident = std::polar(1.0, -k * (p.x() * std::cos(beta) + p.y() * std::sin(beta)));
-      r.point_vertical_motion.push_back(vertical);
-      r.point_vertical_acceleration.push_back(-omega_e * omega_e * vertical);
-      r.point_relative_motion.push_back(incident - vertical);
-    }
+    record_motions(r, motions, g_position, points);
   });
 }
 

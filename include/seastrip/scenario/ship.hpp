@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "seastrip/geometry/hull.hpp"
+#include "seastrip/hydrodb/database.hpp"
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/scenario/common.hpp"
@@ -130,6 +131,32 @@ struct ShipSimulation {
   std::optional<double> memory_window;   ///< [s]; default 25 sqrt(Lpp / g)
 };
 
+/// [body]: the mass properties of a body given by a hydrodynamic database alone (no hull).
+struct ShipBody {
+  double mass = 0.0;                                     ///< [kg]
+  strip::Vector3 centre_of_gravity = strip::Vector3::Zero();  ///< G [m] from the origin O (the database's reference point)
+  std::optional<strip::Vector3> radii_of_gyration;       ///< k_xx, k_yy, k_zz about G [m]; or
+  std::optional<Eigen::Matrix3d> inertia;                ///< inertia tensor about G [kg m^2]
+  /// Reference length [m] for lambda / L and Froude numbers; default the database's (WAMIT ulen),
+  /// else 1 m.
+  std::optional<double> length;
+  /// The 6x6 rigid-body mass matrix about O (Fossen 2011, eq. 3.44 with r_G from O and the
+  /// inertia tensor moved from G to O by the parallel-axis theorem).
+  [[nodiscard]] strip::Matrix6 mass_matrix() const;
+};
+
+/// [hydrodynamics]: a hydrodynamic database (a 3D panel code's, or seastrip's own export) in
+/// place of the strips, at zero speed.
+struct ShipHydrodynamics {
+  /// The file as the case gives it: NAME.1 (WAMIT; NAME.3, .3fk, .3sc and .hst are read when
+  /// present) or NAME.nc (Capytaine's or seastrip's netCDF).
+  std::string database;
+  double wamit_ulen = 1.0;  ///< ulen [m] the WAMIT files were made non-dimensional with
+  /// The database read from `database` (io::read_hydrodynamic_database, which the case reader
+  /// calls); a program may also fill it directly.
+  std::shared_ptr<const hydrodb::HydrodynamicDatabase> data;
+};
+
 /// The analysis a ship scenario is checked for.
 enum class ShipAnalysis { hydrostatics, raos, sea_statistics, simulation };
 
@@ -146,6 +173,17 @@ struct ShipScenario {
   std::vector<ShipSeaState> sea_states;
   std::optional<ShipLoads> loads;
   std::optional<ShipSimulation> simulation;
+  std::optional<ShipHydrodynamics> hydrodynamics;  ///< a database instead of the strips
+  std::optional<ShipBody> body;                    ///< mass properties without a hull
+
+  /// True when the case has hull offsets (a database case may have none).
+  [[nodiscard]] bool has_hull() const { return !hull.offsets.stations.empty(); }
+  /// The database of [hydrodynamics], or null for strip theory.
+  [[nodiscard]] const hydrodb::HydrodynamicDatabase* database() const {
+    return hydrodynamics ? hydrodynamics->data.get() : nullptr;
+  }
+  /// Lpp of the hull, else [body] length, else the database's reference length, else 1 m.
+  [[nodiscard]] double reference_length() const;
 
   /// Throws InputError with every problem found in the tables present (the hull offsets, the
   /// loading against the hull, ...) and, given an analysis, with what that analysis needs besides
@@ -157,10 +195,12 @@ struct ShipScenario {
   [[nodiscard]] strip::StripOptions strip_options() const;
   [[nodiscard]] strip::ShipRollDampingModel roll_damping_model() const;
   [[nodiscard]] strip::RollLinearisation roll_linearisation() const;
-  /// Ship speeds of [conditions] [m/s] (default [0]) and headings (default [180]).
+  /// Ship speeds of [conditions] [m/s] (default [0]) and headings (default [180], with a
+  /// database its headings).
   [[nodiscard]] std::vector<double> speeds() const;
   [[nodiscard]] std::vector<double> headings_deg() const;
-  /// Sorted wave frequencies of [conditions] [rad/s] (default 40 wave lengths from 0.3 to 3 Lpp).
+  /// Sorted wave frequencies of [conditions] [rad/s] (default 40 wave lengths from 0.3 to 3 Lpp;
+  /// with a database its frequencies).
   [[nodiscard]] std::vector<double> wave_frequencies() const;
   /// The sea states as the strip module takes them (Tp from Tz, speeds from Froude numbers).
   [[nodiscard]] std::vector<strip::SeaState> strip_sea_states() const;
@@ -198,6 +238,12 @@ struct ShipRaoResult {
   std::vector<strip::ConditionResult> results;  ///< index (speed * n_heading + heading) * n_omega + omega
   std::vector<strip::LoadCut> load_cuts;         ///< empty without [loads]
   std::vector<strip::VerticalLoadResponse> loads;  ///< per result, when load_cuts is not empty
+  /// The equations' rigid-body mass matrix and linear restoring about O.
+  strip::Matrix6 mass_matrix = strip::Matrix6::Zero(), restoring = strip::Matrix6::Zero();
+  /// A(infinity) about O (strip theory: the sections' limit with the surge model's added mass).
+  std::optional<strip::Matrix6> infinite_added_mass;
+  /// Where the hydrodynamics came from: "strip theory (Salvesen-Tuck-Faltinsen)" or the database.
+  std::string hydrodynamics_source;
   std::string options_summary;
   std::vector<std::string> warnings;
   /// The condition index (speed, heading, omega).
@@ -206,7 +252,19 @@ struct ShipRaoResult {
   }
 };
 /// RAOs of every speed x heading x wave frequency of [conditions], loads at the [loads] cuts.
+/// With [hydrodynamics] the equations take A, B and X from the database (interpolated linearly
+/// between its frequencies and headings; outside them an input error), the mass from [loading]
+/// with a hull or from [body], the restoring from the hull or the database's, and the viscous roll
+/// damping from Ikeda with a hull (else roll_damping.linear only); headings and frequencies
+/// default to the database's.
 [[nodiscard]] ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress = {});
+/// The [hydrodynamics] branch of `raos` (called by it).
+[[nodiscard]] ShipRaoResult database_raos(const ShipScenario& scenario);
+/// The equations of motion of a database case: mass from [loading] (with the hull's model in
+/// `ship`) or [body] or the database's inertia matrix; restoring from the hull or the database;
+/// Ikeda's roll damping with a hull, else the user's linear B44. Warnings are appended.
+[[nodiscard]] strip::MotionEquations database_motion_equations(const ShipScenario& scenario, const PreparedShip* ship,
+                                                               std::vector<std::string>& warnings);
 
 /// What `sea_statistics` computed (`seastrip sea`).
 struct SeaStatisticsResult {

@@ -114,6 +114,29 @@ void solve_motions(const ShipModel& ship, std::vector<ConditionResult>& results,
                    const RollLinearisation& linearisation, const ExternalTerms& external = {},
                    const std::vector<MotionPoint>& points = {});
 
+/// The body terms of the 6-DOF equations of motion about O, whatever the hydrodynamics came from
+/// (the strips, or a 3D hydrodynamic database):
+///   [-omega_e^2 (M + A) + i omega_e (B + B_ext + B_visc) + C + C_ext] x = X.
+struct MotionEquations {
+  Matrix6 mass_matrix = Matrix6::Zero();  ///< rigid-body M about O
+  Matrix6 restoring = Matrix6::Zero();    ///< linear restoring C about O (hydrostatics and gravity)
+  Vector3 centre_of_gravity = Vector3::Zero();  ///< G [m], for the roll axis and the motions of G
+  bool include_surge = true;              ///< false: surge held (row and column 0 removed)
+  /// Viscous roll damping added to B44 (e.g. Ikeda's components) for a roll amplitude [rad] at
+  /// the encounter frequency |omega_e| [rad/s] and speed [m/s], given the potential B44 about G;
+  /// empty: none.
+  std::function<ShipRollDamping(double roll_amplitude, double omega_e, double speed, double wave_damping_about_g)> roll_damping;
+  /// The roll damping depends on the roll amplitude (RollLinearisation::wave_amplitude iterates it).
+  bool amplitude_dependent_roll_damping = false;
+};
+/// The equations of a strip-theory ship: its mass matrix, hydrostatic restoring, G and surge
+/// option, and the roll damping model (Ikeda's components, or the user's linear B44).
+[[nodiscard]] MotionEquations motion_equations(const ShipModel& ship, const ShipRollDampingModel& roll_model);
+/// solve_motions for any equations (`results` need A, B, X, omega_e, k and the condition).
+void solve_motions(const MotionEquations& equations, std::vector<ConditionResult>& results,
+                   const RollLinearisation& linearisation, const ExternalTerms& external = {},
+                   const std::vector<MotionPoint>& points = {});
+
 /// Sectional hydrodynamics at one encounter frequency: the global A, B of STF from the sectional
 /// a, b of each station (exposed for tests of the speed terms).
 struct GlobalCoefficients {
