@@ -20,6 +20,7 @@ struct ShipArguments {
   std::string heel;  ///< empty: the scenario's default, 0 to 80 deg in steps of 5
   bool progress = false;
   bool quiet = false;
+  std::optional<double> wamit_ulen;  ///< --wamit-ulen; default output.wamit_ulen
 };
 
 void print_ship(const io::ShipCase& input, const scenario::PreparedShip& ship, bool quiet) {
@@ -46,20 +47,20 @@ int run_hydrostatics(const ShipArguments& args) {
 int run_rao(const ShipArguments& args) {
   const auto input = io::read_ship_case(args.case_file);
   IssueList issues;
-  const auto outputs = checked_outputs(args.outputs, input.output_files, input.scenario.source, "rao.csv", issues);
+  const auto outputs = checked_outputs(args.outputs, input.output_files, input.scenario.source, "rao.csv", issues,
+                                       {".csv", ".nc", ".1", ".3", ".3fk", ".3sc", ".hst"});
+  const double ulen = args.wamit_ulen.value_or(input.wamit_ulen);
+  if (!(ulen > 0.0)) issues.add({"--wamit-ulen", 0, "ulen", fmt::format("{}", ulen), "must be > 0 m"});
   issues.throw_if_any();
   ProgressLine progress("rao", args.progress, args.quiet);
   const auto run = scenario::raos(input.scenario, progress.callback());
   print_ship(input, run.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::rao_report(input.scenario, run));
   print_warnings(run.warnings);
-  for (const auto& path : outputs) {
-    if (path.extension() == ".nc") {
-      io::write_netcdf(path, io::rao_dataset(run));
-    } else {
-      io::write_rao_csv(path, run);
-    }
-    if (!args.quiet) fmt::print("wrote {}\n", path.string());
+  const auto written = io::write_rao_files(outputs, run, ulen);
+  print_warnings(written.notes);
+  for (const auto& file : written.files) {
+    if (!args.quiet) fmt::print("wrote {}\n", file.string());
   }
   return 0;
 }
@@ -140,7 +141,10 @@ void add_rao_command(CLI::App& app, int& exit_code) {
                            "with Ikeda roll damping.",
                            run_rao, args);
   cmd->add_option("CASE", args->case_file, "TOML ship case (see docs/user-guide.md, examples/s175/s175.toml)")->required();
-  cmd->add_option("--out", args->outputs, "RAO.csv and/or RAO.nc; repeatable (default: output.files, else rao.csv)");
+  cmd->add_option("--out", args->outputs,
+                  "RAO.csv, RAO.nc and/or WAMIT files NAME.1, .3, .3fk, .3sc, .hst (one per speed at speed: NAME_U<speed>.1); "
+                  "repeatable (default: output.files, else rao.csv)");
+  cmd->add_option("--wamit-ulen", args->wamit_ulen, "length ulen [m] of the WAMIT files (default output.wamit_ulen, else 1)");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }

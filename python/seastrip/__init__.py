@@ -167,10 +167,14 @@ def hydrostatics(case, *, heel_deg=None, outputs=None):
     return _dataset(_seastrip.hydrostatics(_case(case), heels, _outputs(outputs)))
 
 
-def raos(case, *, outputs=None):
-    """Strip-theory coefficients, exciting forces and RAOs of a ship over speeds, wave directions
-    and frequencies (``seastrip rao``)."""
-    return _dataset(_seastrip.raos(_case(case), _outputs(outputs)))
+def raos(case, *, outputs=None, wamit_ulen=None):
+    """Coefficients, exciting forces and RAOs of a ship over speeds, wave directions and
+    frequencies (``seastrip rao``): strip theory, or the case's [hydrodynamics] database.
+
+    ``outputs``: files by extension, .csv, .nc and the WAMIT files .1, .3, .3fk, .3sc, .hst
+    (non-dimensional with ``wamit_ulen`` [m], default the case's output.wamit_ulen, else 1)."""
+    ulen = None if wamit_ulen is None else float(wamit_ulen)
+    return _dataset(_seastrip.raos(_case(case), _outputs(outputs), ulen))
 
 
 def sea_statistics(case, *, outputs=None):

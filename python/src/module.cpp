@@ -184,18 +184,14 @@ py::dict run_hydrostatics(const Case& c, const std::vector<double>& heels_deg, c
   });
 }
 
-py::dict run_raos(const Case& c, const Paths& outputs) {
+py::dict run_raos(const Case& c, const Paths& outputs, std::optional<double> wamit_ulen) {
   return run_released([&] {
-    const auto result = scenario::raos(ship_case(c).scenario);
-    Computed out{io::rao_dataset(result), result.ship.model->warnings()};
+    const auto input = ship_case(c);
+    const auto result = scenario::raos(input.scenario);
+    Computed out{io::rao_dataset(result), result.ship.model ? result.ship.model->warnings() : std::vector<std::string>{}};
     out.warnings.insert(out.warnings.end(), result.warnings.begin(), result.warnings.end());
-    for (const auto& path : outputs) {
-      if (path.extension() == ".nc") {
-        io::write_netcdf(path, out.dataset);
-      } else {
-        io::write_rao_csv(path, result);
-      }
-    }
+    const auto written = io::write_rao_files(outputs, result, wamit_ulen.value_or(input.wamit_ulen));
+    out.warnings.insert(out.warnings.end(), written.notes.begin(), written.notes.end());
     return out;
   });
 }
@@ -264,7 +260,7 @@ PYBIND11_MODULE(_seastrip, m) {
   m.def("motions2d", &run_motions2d, py::arg("case"), py::arg("outputs"));
   m.def("simulate2d", &run_simulate2d, py::arg("case"), py::arg("outputs"));
   m.def("hydrostatics", &run_hydrostatics, py::arg("case"), py::arg("heels_deg"), py::arg("outputs"));
-  m.def("raos", &run_raos, py::arg("case"), py::arg("outputs"));
+  m.def("raos", &run_raos, py::arg("case"), py::arg("outputs"), py::arg("wamit_ulen") = py::none());
   m.def("sea_statistics", &run_sea_statistics, py::arg("case"), py::arg("outputs"));
   m.def("simulate", &run_simulate, py::arg("case"), py::arg("outputs"));
 }

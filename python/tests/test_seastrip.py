@@ -194,3 +194,96 @@ def test_bad_input_raises_input_error_with_every_issue():
         seastrip.raos("/no/such/case.toml")
     with pytest.raises(seastrip.InputError, match=r"toml:\d+: field 'loading.kg'"):
         seastrip.raos(os.path.join(SOURCE, "python", "tests", "data", "bad_ship.toml"))
+
+
+def read_wamit(stem, ulen, rho, g):
+    """A small WAMIT reader written for this test (not seastrip's): the .1, .3 and .hst files as
+    dimensional arrays, following the WAMIT manual's non-dimensional forms."""
+    def rotations(i, j):
+        return (i >= 3) + (j >= 3)
+
+    with open(f"{stem}.1") as handle:  # rows of PER -1 and 0 have 4 fields, the others 5
+        regular = np.array([row for row in (line.split() for line in handle) if len(row) == 5], dtype=float)
+    periods = np.unique(regular[:, 0])[::-1]          # ascending frequency
+    omega = 2 * np.pi / periods
+    added_mass = np.zeros((len(periods), 6, 6))
+    damping = np.zeros((len(periods), 6, 6))
+    for period, i, j, a, b in regular:
+        w = int(np.argmin(abs(periods - period)))
+        i, j = int(i) - 1, int(j) - 1
+        scale = rho * ulen ** (3 + rotations(i, j))
+        added_mass[w, i, j] = a * scale
+        damping[w, i, j] = b * scale * omega[w]
+    three = np.loadtxt(f"{stem}.3", ndmin=2)
+    headings = np.unique(three[:, 1])
+    force = np.zeros((len(periods), len(headings), 6), dtype=complex)
+    for period, beta, i, _, _, re, im in three:
+        w = int(np.argmin(abs(periods - period)))
+        h = int(np.argmin(abs(headings - beta)))
+        force[w, h, int(i) - 1] = (re + 1j * im) * rho * g * ulen ** (2 if i <= 3 else 3)
+    stiffness = np.zeros((6, 6))
+    for i, j, c in np.loadtxt(f"{stem}.hst", ndmin=2):
+        i, j = int(i) - 1, int(j) - 1
+        stiffness[i, j] = c * rho * g * ulen ** (2 + rotations(i, j))
+    return omega, headings, added_mass, damping, force, stiffness
+
+
+def test_wamit_export_read_by_an_independent_reader(tmp_path):
+    """The WAMIT files of `rao` hold the coefficients of the same run's xarray Dataset."""
+    case = seastrip.load_case(os.path.join(EXAMPLES, "wigley-iii/wigley3.toml"))
+    case["conditions"] = {"froude_numbers": [0.0], "headings_deg": [180.0, 90.0], "omega": "0.5:2.5:9"}
+    case.pop("output", None)
+    stem = tmp_path / "wigley"
+    ulen = 3.0
+    ds = seastrip.raos(case, outputs=[f"{stem}.{e}" for e in ("1", "3", "hst")], wamit_ulen=ulen)
+    omega, headings, a, b, x, c = read_wamit(stem, ulen, float(ds.rho), float(ds.g))
+    np.testing.assert_allclose(omega, ds.omega.values, rtol=1e-8)
+    np.testing.assert_allclose(headings, seastrip.degrees(np.sort(ds.wave_direction.values)), rtol=1e-9)
+    first = ds.isel(forward_speed=0, wave_direction=0)
+    # The Dataset is [radiating_dof, influenced_dof]; WAMIT's I J are (force, motion).
+    ours_a = first.added_mass.transpose("omega", "influenced_dof", "radiating_dof").values
+    ours_b = first.radiation_damping.transpose("omega", "influenced_dof", "radiating_dof").values
+    np.testing.assert_allclose(a, ours_a, rtol=1e-7, atol=1e-7 * abs(ours_a).max())
+    np.testing.assert_allclose(b, ours_b, rtol=1e-7, atol=1e-7 * abs(ours_b).max())
+    # Both exp(+i omega t) in WAMIT; the Dataset is in Capytaine's exp(-i omega t).
+    ours_x = np.conj(ds.excitation_force.isel(forward_speed=0).sortby("wave_direction")
+                     .transpose("omega", "wave_direction", "influenced_dof").values)
+    np.testing.assert_allclose(x, ours_x, rtol=1e-7, atol=1e-7 * abs(ours_x).max())
+    np.testing.assert_allclose(c, ds.hydrostatic_stiffness.transpose("influenced_dof", "radiating_dof").values,
+                               rtol=1e-7, atol=1e-7 * abs(c).max())
+
+
+def capytaine_style_file(ds, path):
+    """`ds` (a zero-speed rao Dataset) saved as Capytaine saves its datasets: no forward_speed
+    dimension, radiation over (omega, radiating_dof, influenced_dof), complex values split along
+    a *last* dimension `complex`, the dof names as strings, a capytaine_version attribute."""
+    zero = ds.isel(forward_speed=0, drop=True)
+    out = xr.Dataset(
+        {"added_mass": zero.added_mass.isel(wave_direction=0, drop=True).transpose("omega", "radiating_dof", "influenced_dof"),
+         "radiation_damping": zero.radiation_damping.isel(wave_direction=0, drop=True)
+         .transpose("omega", "radiating_dof", "influenced_dof"),
+         "hydrostatic_stiffness": zero.hydrostatic_stiffness,
+         "inertia_matrix": zero.inertia_matrix},
+        coords={"rho": float(ds.rho), "g": float(ds.g), "water_depth": np.inf, "forward_speed": 0.0},
+        attrs={"capytaine_version": "2.2"})
+    for name in ("excitation_force", "Froude_Krylov_force", "diffraction_force"):
+        force = zero[name].transpose("omega", "wave_direction", "influenced_dof")
+        out[name] = xr.concat([force.real, force.imag], dim="complex").transpose(..., "complex")
+    out = out.assign_coords(complex=["re", "im"])
+    out.to_netcdf(path, engine="netcdf4")
+
+
+def test_a_capytaine_dataset_is_a_database(tmp_path):
+    """`[hydrodynamics] database = "x.nc"` with Capytaine's layout gives the RAOs of the strips it
+    came from (dimension order, complex dimension and time convention handled by name)."""
+    case = seastrip.load_case(os.path.join(EXAMPLES, "wigley-iii/wigley3.toml"))
+    case["conditions"] = {"froude_numbers": [0.0], "headings_deg": [180.0, 135.0, 90.0], "omega": "0.8:3.0:12"}
+    case.pop("output", None)
+    native = seastrip.raos(case)
+    capytaine_style_file(native, tmp_path / "wigley_capytaine.nc")
+    case["hydrodynamics"] = {"database": str(tmp_path / "wigley_capytaine.nc")}
+    imported = seastrip.raos(case)
+    assert "wigley_capytaine.nc" in imported.attrs["hydrodynamics"]
+    scale = abs(native.RAO).max(dim=["forward_speed", "wave_direction", "omega"])
+    difference = abs(imported.RAO - native.RAO).max(dim=["forward_speed", "wave_direction", "omega"])
+    assert float((difference / np.maximum(scale, 1e-300)).max()) < 1e-6

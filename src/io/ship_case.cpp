@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "seastrip/io/hull_files.hpp"
+#include "seastrip/io/hydrodynamic_database.hpp"
 #include "toml_case_reader.hpp"
 
 namespace seastrip::io {
@@ -361,6 +362,74 @@ void read_loads(CaseReader& reader, IssueList& issues, const toml::table& loads,
   }
 }
 
+// A 3-vector key ([x, y, z]).
+std::optional<strip::Vector3> read_vector3(CaseReader& reader, const toml::table& table, const std::string& prefix, const char* key) {
+  if (table.get(key) == nullptr) return std::nullopt;
+  const auto values = reader.numbers(table, prefix, key);
+  if (values.size() != 3) {
+    reader.issue(table.get(key), prefix + key, fmt::format("{} numbers", values.size()), "must be three numbers [x, y, z]");
+    return std::nullopt;
+  }
+  return strip::Vector3(values[0], values[1], values[2]);
+}
+
+std::optional<Eigen::Matrix3d> read_matrix3(CaseReader& reader, const toml::table& table, const std::string& prefix, const char* key) {
+  const toml::node* node = table.get(key);
+  if (node == nullptr) return std::nullopt;
+  reader.remember(prefix + key, node);
+  const toml::array* rows = node->as_array();
+  Eigen::Matrix3d m;
+  bool ok = rows != nullptr && rows->size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) {
+    const toml::array* row = (*rows)[i].as_array();
+    ok = row != nullptr && row->size() == 3;
+    for (std::size_t j = 0; ok && j < 3; ++j) {
+      const auto v = (*row)[j].value<double>();
+      ok = v.has_value();
+      if (ok) m(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = *v;
+    }
+  }
+  if (!ok) {
+    reader.issue(node, prefix + key, "", "must be a 3x3 array of arrays of numbers [kg m^2]");
+    return std::nullopt;
+  }
+  return m;
+}
+
+void read_body(CaseReader& reader, const toml::table& t, scenario::ShipBody& b) {
+  const std::string p = "body.";
+  reader.check_keys(t, p, {"mass", "centre_of_gravity", "radii_of_gyration", "inertia", "length"});
+  if (auto v = reader.number(t, p, "mass")) b.mass = *v;
+  else reader.issue(&t, "body.mass", "", "the mass [kg] is required");
+  if (auto g = read_vector3(reader, t, p, "centre_of_gravity")) b.centre_of_gravity = *g;
+  else if (t.get("centre_of_gravity") == nullptr) reader.issue(&t, "body.centre_of_gravity", "", "G = [x, y, z] [m from the origin] is required");
+  b.radii_of_gyration = read_vector3(reader, t, p, "radii_of_gyration");
+  b.inertia = read_matrix3(reader, t, p, "inertia");
+  b.length = reader.number(t, p, "length");
+}
+
+// [hydrodynamics]: the database is read here (relative to the case file), with the case's rho
+// and g for WAMIT files (which carry neither).
+void read_hydrodynamics(CaseReader& reader, IssueList& issues, const toml::table& t, const std::filesystem::path& base,
+                        const scenario::Environment& environment, scenario::ShipHydrodynamics& h) {
+  const std::string p = "hydrodynamics.";
+  reader.check_keys(t, p, {"database", "ulen"});
+  if (auto v = reader.number(t, p, "ulen")) h.wamit_ulen = *v;
+  const auto file = reader.string(t, p, "database");
+  if (!file) {
+    reader.issue(&t, "hydrodynamics.database", "", "name the database: a WAMIT .1 file or a netCDF .nc file");
+    return;
+  }
+  h.database = *file;
+  if (!(h.wamit_ulen > 0.0)) return;  // the scenario reports it
+  std::filesystem::path path(*file);
+  if (path.is_relative()) path = base / path;
+  issues.collect([&] {
+    h.data = std::make_shared<const hydrodb::HydrodynamicDatabase>(
+        read_hydrodynamic_database(path, h.wamit_ulen, environment.water_density, environment.gravity));
+  });
+}
+
 }  // namespace
 
 ShipCase parse_ship_case(const std::string& text, const std::string& source, const std::filesystem::path& base,
@@ -372,20 +441,25 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   scenario::ShipScenario& s = out.scenario;
   s.source = source;
   reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points",
-                               "external", "sea_states", "output", "simulation", "loads"});
+                               "external", "sea_states", "output", "simulation", "loads", "hydrodynamics", "body"});
   if (const auto* environment = reader.subtable(root, "environment")) {
     reader.check_keys(*environment, "environment.", {"rho", "g"});
     if (auto v = reader.number(*environment, "environment.", "rho")) s.environment.water_density = *v;
     if (auto v = reader.number(*environment, "environment.", "g")) s.environment.gravity = *v;
   }
-  if (const auto* hull = reader.subtable(root, "hull")) {
+  if (const auto* t = reader.subtable(root, "hydrodynamics")) {
+    reader.read_part("hydrodynamics", [&] { read_hydrodynamics(reader, issues, *t, base, s.environment, s.hydrodynamics.emplace()); });
+  }
+  if (const auto* t = reader.subtable(root, "body")) read_body(reader, *t, s.body.emplace());
+  const toml::table* hull = reader.subtable(root, "hull");
+  if (hull != nullptr) {
     reader.read_part("hull", [&] { read_hull(reader, issues, *hull, base, embedded_files, s.hull); });
-  } else {
-    reader.issue(nullptr, "hull", "", "the case needs a [hull] table");
+  } else if (!s.hydrodynamics) {
+    reader.issue(nullptr, "hull", "", "the case needs a [hull] table (or a [hydrodynamics] database with [body])");
   }
   if (const auto* loading = reader.subtable(root, "loading")) {
     read_loading(reader, *loading, s.loading);
-  } else {
+  } else if (hull != nullptr) {
     reader.issue(nullptr, "loading", "", "the case needs a [loading] table (draft, kg or gm)");
   }
   if (const auto* t = reader.subtable(root, "conditions")) read_conditions(reader, *t, s.conditions);
@@ -406,8 +480,12 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   if (const auto* t = reader.subtable(root, "simulation")) read_simulation(reader, *t, s.simulation.emplace());
   if (const auto* t = reader.subtable(root, "loads")) read_loads(reader, issues, *t, base, s.loads.emplace());
   if (const auto* output = reader.subtable(root, "output")) {
-    reader.check_keys(*output, "output.", {"files"});
+    reader.check_keys(*output, "output.", {"files", "wamit_ulen"});
     out.output_files = detail::read_output_files(reader, *output);
+    if (auto v = reader.number(*output, "output.", "wamit_ulen")) {
+      out.wamit_ulen = *v;
+      if (!(*v > 0.0)) reader.issue(output->get("wamit_ulen"), "output.wamit_ulen", fmt::format("{}", *v), "must be > 0 m");
+    }
   }
   reader.finish([&] { s.validate(); });
   return out;

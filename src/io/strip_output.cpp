@@ -1,5 +1,8 @@
 #include "seastrip/io/strip_output.hpp"
 
+#include "seastrip/io/dataset.hpp"
+#include "seastrip/io/wamit.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -126,6 +129,25 @@ void write_righting_arm_csv(const std::filesystem::path& path, const std::vector
       out << fmt::format("{:.10g},{:.10g},{:.10g},{:.10g},{}\n", p.heel_deg, p.gz, p.sinkage, p.trim_deg, p.deck_immersed ? 1 : 0);
     }
   });
+}
+
+RaoFiles write_rao_files(const std::vector<std::filesystem::path>& paths, const scenario::ShipRaoResult& run, double wamit_ulen) {
+  RaoFiles out;
+  for (const auto& path : paths) {
+    if (wamit_file_kind(path)) {
+      auto written = write_wamit(path, run, wamit_ulen);
+      out.files.insert(out.files.end(), written.files.begin(), written.files.end());
+      out.notes.insert(out.notes.end(), written.notes.begin(), written.notes.end());
+      continue;
+    }
+    if (path.extension() == ".nc") {
+      write_netcdf(path, rao_dataset(run));
+    } else {
+      write_rao_csv(path, run);
+    }
+    out.files.push_back(path);
+  }
+  return out;
 }
 
 }  // namespace seastrip::io

@@ -71,8 +71,19 @@
 ///                               # mass_per_length = [...]; default: shaped like the displacement
 ///                               # with the loading's mass, LCG and pitch gyradius
 ///
+/// [hydrodynamics]               # optional: a database instead of the strips (zero speed)
+/// database = "body.1"           # WAMIT .1 (with .3, .3fk, .3sc, .hst beside it) or netCDF .nc
+/// ulen = 1.0                    # [m] length the WAMIT files are non-dimensional with
+///
+/// [body]                        # with [hydrodynamics] and no hull: the mass properties
+/// mass = 1.0e6                  # [kg]
+/// centre_of_gravity = [0.0, 0.0, -1.0]   # [m from the origin]
+/// radii_of_gyration = [5.0, 10.0, 10.0]  # [m] about G; or inertia = [[Ixx, Ixy, Ixz], ...] [kg m^2]
+/// length = 20.0                 # [m] reference length (lambda / L); default ulen
+///
 /// [output]
-/// files = ["s175_rao.csv", "s175_rao.nc"]
+/// files = ["s175_rao.csv", "s175_rao.nc", "s175.1", "s175.3", "s175.hst"]
+/// wamit_ulen = 1.0              # [m] ulen of the WAMIT files written
 /// ```
 
 #include <filesystem>
@@ -88,6 +99,7 @@ namespace seastrip::io {
 struct ShipCase {
   scenario::ShipScenario scenario;
   std::vector<std::string> output_files;
+  double wamit_ulen = 1.0;  ///< output.wamit_ulen [m]
 };
 
 /// Reads a ship case; throws InputError with every problem found (file, line, key, rule).

@@ -27,6 +27,15 @@
 
 namespace seastrip::io {
 
+/// Writes every file of `paths` by its extension: .csv (write_rao_csv), .nc (rao_dataset) or a
+/// WAMIT file .1, .3, .3fk, .3sc, .hst (io::write_wamit with `wamit_ulen` [m]). Returns the files
+/// written (a WAMIT path at speed becomes one file per speed) and the WAMIT writer's notes.
+struct RaoFiles {
+  std::vector<std::filesystem::path> files;
+  std::vector<std::string> notes;
+};
+RaoFiles write_rao_files(const std::vector<std::filesystem::path>& paths, const scenario::ShipRaoResult& run, double wamit_ulen = 1.0);
+
 [[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
                                                      const std::vector<strip::LoadCut>& load_cuts = {});
 void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
