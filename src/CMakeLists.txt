@@ -60,7 +60,8 @@ if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-seastrip_module(memory SOURCES memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp DEPENDS seastrip::bem2d seastrip::strip)
+seastrip_module(memory SOURCES memory/radiation_kernels.cpp memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp memory/database_memory.cpp
+  DEPENDS seastrip::bem2d seastrip::strip seastrip::hydrodb)
 
 seastrip_module(timedomain
   SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_wetted_hull.cpp

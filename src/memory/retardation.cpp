@@ -157,7 +157,10 @@ Tail fit_tail(const std::vector<double>& omegas, const std::vector<double>& valu
     ++count;
   }
   const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
-  if (!std::isfinite(slope) || slope >= -1.0) return tail;  // not decaying fast enough to fit
+  if (!std::isfinite(slope) || slope >= 0.0) return tail;  // not decaying: the grid stops too early to guess
+  // A slower decay than omega^-2 (deep narrow sections whose flare keeps b up, when the panels
+  // limit the grid) still gets the omega^-2 tail through the last value: leaving it out loses
+  // its whole share of K(t) (an S-175 stern section's a33 then misses 20 %).
   tail.exponent = std::clamp(static_cast<int>(std::lround(-slope)), 2, 12);
   tail.coefficient = values.back() * std::pow(omegas.back(), tail.exponent);
   return tail;

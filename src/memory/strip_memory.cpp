@@ -24,7 +24,8 @@ void StripMemoryOptions::validate(const std::string& source) const {
 
 StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const StripMemoryOptions& options,
                          const std::function<void(std::size_t, std::size_t)>& progress)
-    : dt_(options.time_step), speed_(speed) {
+    : speed_(speed) {
+  kernels_.time_step = options.time_step;
   options.validate();
   if (!(speed >= 0.0) || !std::isfinite(speed)) {
     throw InputError({{"strip memory", 0, "speed", fmt::format("{}", speed), "must be >= 0"}});
@@ -67,9 +68,12 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     section_kk_damping_ = std::max(section_kk_damping_, largest_b > 0.0 ? b_error / largest_b : 0.0);
     section_kk_added_mass_ = std::max(section_kk_added_mass_, largest_a > 0.0 ? a_error / largest_a : 0.0);
   }
-  infinite_ = strip::infinite_frequency_terms(ship, speed);
+  kernels_.infinite = strip::infinite_frequency_terms(ship, speed);
+  const double dt_ = kernels_.time_step;
   const double window = options.window > 0.0 ? options.window : 3.0 * longest;
   const auto count = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
+  auto& velocity_kernel_ = kernels_.velocity;
+  auto& displacement_kernel_ = kernels_.displacement;
   velocity_kernel_.assign(count, strip::Matrix6::Zero());
   displacement_kernel_.assign(count, strip::Matrix6::Zero());
   const strip::Matrix36 slope = strip::section_motion_slope();
@@ -106,8 +110,8 @@ LoadRadiation StripMemory::vertical_load_radiation(const strip::VerticalLoadMode
   LoadRadiation out;
   for (const auto& cut : loads.cuts()) {
     LoadRadiation::Cut c;
-    c.velocity_kernel.assign(velocity_kernel_.size(), LoadRadiation::Rows::Zero());
-    c.displacement_kernel.assign(velocity_kernel_.size(), LoadRadiation::Rows::Zero());
+    c.velocity_kernel.assign(kernels_.samples(), LoadRadiation::Rows::Zero());
+    c.displacement_kernel.assign(kernels_.samples(), LoadRadiation::Rows::Zero());
     for (const auto& section : sections_) {
       if (section.hull_index >= cut.shear_weights.size()) {
         throw InputError({{"vertical loads", 0, "ship", "", "the load model was built for another ship"}});
@@ -136,57 +140,29 @@ LoadRadiation StripMemory::vertical_load_radiation(const strip::VerticalLoadMode
   return out;
 }
 
-strip::Matrix6c StripMemory::response(double omega) const {
-  // omega^2 A - i omega B of the model: A_inf, B_inf, C' and the transforms of the sampled kernels.
-  using complex = std::complex<double>;
-  const complex i_omega(0.0, omega);
-  strip::Matrix6c h = (omega * omega * infinite_.added_mass - infinite_.stiffness).cast<complex>() -
-                      i_omega * infinite_.damping.cast<complex>();
-  std::vector<double> series(velocity_kernel_.size());
-  for (int k = 0; k < 6; ++k) {
-    for (int j = 0; j < 6; ++j) {
-      for (int which = 0; which < 2; ++which) {
-        const auto& kernel = which == 0 ? velocity_kernel_ : displacement_kernel_;
-        double scale = 0.0;
-        for (std::size_t n = 0; n < kernel.size(); ++n) {
-          series[n] = kernel[n](k, j);
-          scale = std::max(scale, std::abs(series[n]));
-        }
-        if (scale == 0.0) continue;
-        const auto [c, s] = detail::fourier_of_samples(series, dt_, omega);
-        const complex transform(c, -s);  // int K e^{-i omega t} dt
-        h(k, j) -= (which == 0 ? i_omega : complex(1.0, 0.0)) * transform;
-      }
-    }
-  }
-  return h;
-}
-
-strip::Matrix6 StripMemory::model_added_mass(double omega) const { return response(omega).real() / (omega * omega); }
-
-strip::Matrix6 StripMemory::model_damping(double omega) const { return -response(omega).imag() / omega; }
-
-ShipStateSpace::ShipStateSpace(const StripMemory& memory, const StateSpaceOptions& options) : infinite_(memory.infinite()) {
+ShipStateSpace::ShipStateSpace(const RadiationKernels& memory, const StateSpaceOptions& options) : infinite_(memory.infinite) {
   options.validate();
   // Entries below 1e-6 of the largest entry of their kernel family are left out (numerical zeros
   // of couplings that vanish by symmetry).
   for (int which = 0; which < 2; ++which) {
     double largest = 0.0;
     for (std::size_t n = 0; n < memory.samples(); ++n) {
-      const auto& kernel = which == 0 ? memory.velocity_kernel(n) : memory.displacement_kernel(n);
+      if (which == 1 && !memory.has_displacement_kernel()) break;
+      const auto& kernel = which == 0 ? memory.velocity[n] : memory.displacement[n];
       largest = std::max(largest, kernel.cwiseAbs().maxCoeff());
     }
     for (int k = 0; k < 6; ++k) {
       for (int j = 0; j < 6; ++j) {
+        if (which == 1 && !memory.has_displacement_kernel()) continue;
         std::vector<double> values(memory.samples());
         double entry_largest = 0.0;
         for (std::size_t n = 0; n < values.size(); ++n) {
-          values[n] = which == 0 ? memory.velocity_kernel(n)(k, j) : memory.displacement_kernel(n)(k, j);
+          values[n] = which == 0 ? memory.velocity[n](k, j) : memory.displacement[n](k, j);
           entry_largest = std::max(entry_largest, std::abs(values[n]));
         }
         if (!(entry_largest > 1e-6 * largest)) continue;
         Entry e{k, j, which == 0,
-                realise_kernel(values, memory.time_step(), options, fmt::format("ship {}{}{}", which == 0 ? "K_v" : "K_d", k + 1, j + 1))};
+                realise_kernel(values, memory.time_step, options, fmt::format("ship {}{}{}", which == 0 ? "K_v" : "K_d", k + 1, j + 1))};
         total_order_ += e.realisation.order();
         entries_.push_back(std::move(e));
       }

@@ -22,6 +22,7 @@
 #include <functional>
 #include <vector>
 
+#include "seastrip/memory/radiation_kernels.hpp"
 #include "seastrip/memory/retardation.hpp"
 #include "seastrip/memory/state_space.hpp"
 #include "seastrip/strip/loads.hpp"
@@ -58,17 +59,19 @@ class StripMemory {
   StripMemory(const strip::ShipModel& ship, double speed, const StripMemoryOptions& options,
               const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-  [[nodiscard]] double time_step() const noexcept { return dt_; }
-  [[nodiscard]] std::size_t samples() const noexcept { return velocity_kernel_.size(); }
+  [[nodiscard]] double time_step() const noexcept { return kernels_.time_step; }
+  [[nodiscard]] std::size_t samples() const noexcept { return kernels_.samples(); }
   [[nodiscard]] double speed() const noexcept { return speed_; }
-  [[nodiscard]] const strip::InfiniteFrequencyTerms& infinite() const noexcept { return infinite_; }
+  [[nodiscard]] const strip::InfiniteFrequencyTerms& infinite() const noexcept { return kernels_.infinite; }
+  /// The global 6x6 memory: K_v, K_d, A_inf, B_inf(U), C'(U) about O.
+  [[nodiscard]] const RadiationKernels& kernels() const noexcept { return kernels_; }
   /// K_v(n dt), K_d(n dt) [6x6 about O].
-  [[nodiscard]] const strip::Matrix6& velocity_kernel(std::size_t n) const { return velocity_kernel_[n]; }
-  [[nodiscard]] const strip::Matrix6& displacement_kernel(std::size_t n) const { return displacement_kernel_[n]; }
+  [[nodiscard]] const strip::Matrix6& velocity_kernel(std::size_t n) const { return kernels_.velocity[n]; }
+  [[nodiscard]] const strip::Matrix6& displacement_kernel(std::size_t n) const { return kernels_.displacement[n]; }
   /// The added mass and damping the time-domain model has at omega_e (exact transforms of the
   /// sampled kernels), to compare with strip::radiation_coefficients.
-  [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
-  [[nodiscard]] strip::Matrix6 model_damping(double omega) const;
+  [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const { return kernels_.model_added_mass(omega); }
+  [[nodiscard]] strip::Matrix6 model_damping(double omega) const { return kernels_.model_damping(omega); }
   /// Radiation terms of the vertical loads at the cuts of `loads` (same ship, speed and sampling).
   [[nodiscard]] LoadRadiation vertical_load_radiation(const strip::VerticalLoadModel& loads) const;
   /// Worst Kramers-Kronig error of the sections' heave damping and added mass above 0.1 of their
@@ -77,11 +80,8 @@ class StripMemory {
   [[nodiscard]] double section_kramers_kronig_added_mass() const noexcept { return section_kk_added_mass_; }
 
  private:
-  [[nodiscard]] strip::Matrix6c response(double omega) const;
-  double dt_ = 0.0;
   double speed_ = 0.0;
-  strip::InfiniteFrequencyTerms infinite_;
-  std::vector<strip::Matrix6> velocity_kernel_, displacement_kernel_;
+  RadiationKernels kernels_;
   /// Per immersed station: x [m from midship], hull index, K_2D(n dt) and Lambda(n dt) (3x3), a_inf.
   struct SectionMemory {
     double x = 0.0;
@@ -107,7 +107,9 @@ class ShipStateSpace {
   /// Default fit target 1 % (relative L2 error of each kernel entry: the Lambda tails of the pitch
   /// and yaw rows, cut at the memory window, cannot be fitted to the 2D kernels' 0.1 %), orders
   /// up to 40; the resulting A, B are checked against strip theory in the validation tests.
-  explicit ShipStateSpace(const StripMemory& memory, const StateSpaceOptions& options = {0.01, 40});
+  explicit ShipStateSpace(const RadiationKernels& kernels, const StateSpaceOptions& options = {0.01, 40});
+  explicit ShipStateSpace(const StripMemory& memory, const StateSpaceOptions& options = {0.01, 40})
+      : ShipStateSpace(memory.kernels(), options) {}
   struct Entry {
     int row = 0, column = 0;
     bool velocity = true;  ///< K_v (driven by eta') or K_d (by eta)
@@ -115,6 +117,8 @@ class ShipStateSpace {
   };
   [[nodiscard]] const std::vector<Entry>& entries() const noexcept { return entries_; }
   [[nodiscard]] int total_order() const noexcept { return total_order_; }
+  /// A_inf, B_inf(U), C'(U) of the memory it realises.
+  [[nodiscard]] const strip::InfiniteFrequencyTerms& infinite() const noexcept { return infinite_; }
   /// Added mass and damping of the time-domain model with this engine (compare with
   /// StripMemory::model_added_mass / model_damping and strip theory).
   [[nodiscard]] strip::Matrix6 model_added_mass(double omega) const;
