@@ -10,118 +10,17 @@
 #include <limits>
 
 #include "seastrip/core/error.hpp"
-#include "seastrip/core/vector_clones.hpp"
+#include "convolution_history.hpp"
+#include "heading.hpp"
+#include "seastrip/timedomain/rigid_body.hpp"
 
 namespace seastrip::timedomain {
 namespace {
 
-using strip::Matrix6;
-using strip::Vector6;
-
-// cos and sin of a heading [deg], exact at multiples of 90 deg (head and following seas then have
-// sin = 0, which the wetted hull's long-crested paths test for).
-std::pair<double, double> heading_direction(double heading_deg) {
-  const double quarter_turns = heading_deg / 90.0;
-  if (quarter_turns == std::round(quarter_turns)) {
-    const long q = ((static_cast<long>(std::round(quarter_turns)) % 4) + 4) % 4;
-    const double c[4] = {1.0, 0.0, -1.0, 0.0}, s[4] = {0.0, 1.0, 0.0, -1.0};
-    return {c[q], s[q]};
-  }
-  const double beta = heading_deg * pi / 180.0;
-  return {std::cos(beta), std::sin(beta)};
-}
-
-// Entries of a 6x6 kernel that are not identically zero.
-std::vector<std::pair<int, int>> active_entries(const memory::StripMemory& memory) {
-  std::vector<std::pair<int, int>> active;
-  for (int k = 0; k < 6; ++k) {
-    for (int j = 0; j < 6; ++j) {
-      bool any = false;
-      for (std::size_t n = 0; n < memory.samples() && !any; ++n) {
-        any = memory.velocity_kernel(n)(k, j) != 0.0 || memory.displacement_kernel(n)(k, j) != 0.0;
-      }
-      if (any) active.emplace_back(k, j);
-    }
-  }
-  return active;
-}
-
-// One kernel entry's samples at even (parity 0) or odd (parity 1) lags in reverse,
-// velocity[r] = K_v(2 (top - r) + parity), for dot products with a contiguous history.
-// A kernel that is zero at every lag (many K_d entries) stays empty and costs nothing.
-struct KernelRun {
-  int row = 0, column = 0;
-  std::vector<double> velocity, displacement;
-};
-
-template <class Sample>
-KernelRun kernel_run(int row, int column, std::size_t parity, std::size_t samples, const Sample& sample) {
-  KernelRun run{row, column, {}, {}};
-  if (samples <= parity) return run;
-  const std::size_t top = (samples - 1 - parity) / 2;  // largest i with 2 i + parity < samples
-  bool any_velocity = false, any_displacement = false;
-  for (std::size_t r = 0; r <= top; ++r) {
-    run.velocity.push_back(sample(2 * (top - r) + parity, true));
-    run.displacement.push_back(sample(2 * (top - r) + parity, false));
-    any_velocity |= run.velocity.back() != 0.0;
-    any_displacement |= run.displacement.back() != 0.0;
-  }
-  if (!any_velocity) run.velocity.clear();
-  if (!any_displacement) run.displacement.clear();
-  return run;
-}
-
-SEASTRIP_VECTOR_CLONES double dot(const double* a, const double* x, std::size_t count) {
-  double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-  for (std::size_t i = 0; i < count; ++i) sum += a[i] * x[i];
-  return sum;
-}
-
-// Trapezoidal sum over the history y_0..y_n of sum_i w K(2 i + parity + 2 skip) y_{n-i} (lags
-// below the kernel's length; w = h, h/2 at i = 0 and at m = 0, so 0 for n = 0), the velocity
-// and displacement kernels of one run together.
-double history_sum(const KernelRun& run, std::size_t skip, const std::vector<double>& velocity,
-                   const std::vector<double>& position, std::size_t n, double h) {
-  const std::size_t size = std::max(run.velocity.size(), run.displacement.size());
-  if (size <= skip) return 0.0;
-  const std::size_t top = size - 1 - skip;         // sample of i = 0
-  const std::size_t count = std::min(n, top) + 1;  // i = 0 .. count - 1
-  const std::size_t first = top + 1 - count;       // sample of the oldest term
-  const std::size_t oldest = n + 1 - count;
-  double sum = 0.0;
-  // One kernel against its history: the dot product, minus half of its two end terms.
-  const auto add = [&](const std::vector<double>& kernel, const std::vector<double>& history) {
-    if (kernel.empty()) return;
-    const double* k = kernel.data();
-    sum += dot(k + first, history.data() + oldest, count) - 0.5 * k[top] * history[n];
-    if (oldest == 0) sum -= 0.5 * k[first] * history[0];
-  };
-  add(run.velocity, velocity);
-  add(run.displacement, position);
-  return h * sum;
-}
-
-// Largest |lambda| of the linearised mechanical system x' = v, (M + A_inf) v' = -K x - B v (with
-// surge held when it is not a degree of freedom), for the ABM4 stability check.
-double largest_mechanical_rate(Matrix6 inertia, const Matrix6& stiffness, const Matrix6& damping, bool surge) {
-  if (!surge) {
-    inertia.row(0).setZero();
-    inertia.col(0).setZero();
-    inertia(0, 0) = 1.0;
-  }
-  const Eigen::PartialPivLU<Matrix6> lu(inertia);
-  Matrix6 k = lu.solve(stiffness), b = lu.solve(damping);
-  if (!surge) {
-    k.row(0).setZero();
-    b.row(0).setZero();
-  }
-  Eigen::Matrix<double, 12, 12> system = Eigen::Matrix<double, 12, 12>::Zero();
-  system.topRightCorner<6, 6>().setIdentity();
-  system.bottomLeftCorner<6, 6>() = -k;
-  system.bottomRightCorner<6, 6>() = -b;
-  return Eigen::EigenSolver<Eigen::Matrix<double, 12, 12>>(system, false).eigenvalues().cwiseAbs().maxCoeff();
-}
+using detail::heading_direction;
+using detail::history_sum;
+using detail::kernel_run;
+using detail::KernelRun;
 
 }  // namespace
 
@@ -277,7 +176,7 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     Matrix6 damping = inf.damping + options_.external.damping;
     damping(3, 3) += options_.roll_linear_damping;
     double rate = largest_mechanical_rate(inertia, ship.restoring() + inf.stiffness + options_.external.stiffness, damping,
-                                          ship.options().include_surge);
+                                          {!ship.options().include_surge, false, false, false, false, false});
     std::string what = "the motions (natural frequencies and damping)";
     if (state_space_) {
       for (const auto& e : state_space_->entries()) {
@@ -369,7 +268,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     solve_matrix(0, 0) = 1.0;
   }
   const Eigen::PartialPivLU<Matrix6> lu(solve_matrix);
-  const auto active = active_entries(memory_);
+  const auto active = detail::active_entries(memory_.kernels());
   const std::size_t kernel_samples = memory_.samples();
 
   // The state at the start of the current step (the history itself is kept mode by mode below).

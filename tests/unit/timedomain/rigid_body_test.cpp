@@ -1,0 +1,182 @@
+// The rigid-body time-domain core: each stepper against the closed form of a spring-mass-damper,
+// forced steady states, composition of force models, repeatable runs, observers, held modes, the
+// ABM4 stability check, and the two radiation engines against each other.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <complex>
+
+#include "seastrip/memory/strip_memory.hpp"
+#include "seastrip/timedomain/forces/linear_excitation.hpp"
+#include "seastrip/timedomain/forces/linear_spring_damper.hpp"
+#include "seastrip/timedomain/forces/radiation_convolution.hpp"
+#include "seastrip/timedomain/forces/radiation_state_space.hpp"
+#include "seastrip/timedomain/rigid_body.hpp"
+
+namespace {
+
+using namespace seastrip;
+using namespace seastrip::timedomain;
+
+constexpr double mass = 2.0e3, stiffness = 8.0e3, damping = 400.0;  // omega_n = 2 rad/s, zeta = 0.05
+const double omega_n = std::sqrt(stiffness / mass), zeta = damping / (2.0 * std::sqrt(stiffness * mass));
+
+Matrix6 heave_only(double value) {
+  Matrix6 m = Matrix6::Zero();
+  m(2, 2) = value;
+  return m;
+}
+
+std::shared_ptr<const ForceModel> spring(double k, double b) {
+  return std::make_shared<LinearSpringDamper>("heave spring", heave_only(k), heave_only(b));
+}
+
+RigidBodyOptions decay_options(ShipIntegrator integrator) {
+  RigidBodyOptions o;
+  o.time_step = 2.0 * pi / omega_n / 100.0;
+  o.duration = 30.0;
+  o.integrator = integrator;
+  o.initial_motions(2) = 0.5;
+  return o;
+}
+
+// x(t) of the free decay from x0 at rest (underdamped).
+double decay(double x0, double t) {
+  const double omega_d = omega_n * std::sqrt(1.0 - zeta * zeta);
+  return x0 * std::exp(-zeta * omega_n * t) * (std::cos(omega_d * t) + zeta * omega_n / omega_d * std::sin(omega_d * t));
+}
+
+class Steppers : public ::testing::TestWithParam<ShipIntegrator> {};
+
+TEST_P(Steppers, FreeDecayConvergesToTheClosedFormAtFourthOrder) {
+  // Ten periods of free decay at h = T/50 and T/100: both steppers are fourth order (the error
+  // falls about 16 times when h halves) and at T/100 within 1e-5 of the amplitude (ABM4's error
+  // constant, 251/720, is larger than RK4's).
+  std::array<double, 2> worst{};
+  for (int refine = 0; refine < 2; ++refine) {
+    auto options = decay_options(GetParam());
+    options.time_step = 2.0 * pi / omega_n / (50.0 * (refine + 1));
+    const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+    const auto record = sim.run();
+    for (std::size_t i = 0; i < record.time.size(); ++i) {
+      worst[refine] = std::max(worst[refine], std::abs(record.motions[i](2) - decay(0.5, record.time[i])));
+    }
+  }
+  EXPECT_LT(worst[1], 1e-5 * 0.5) << to_string(GetParam());
+  EXPECT_GT(worst[0] / worst[1], 12.0) << to_string(GetParam());
+}
+
+TEST_P(Steppers, ForcedResponseReachesTheFrequencyDomainAmplitude) {
+  const double omega = 1.5;
+  ExcitationComponent wave{1.0, omega, 0.3, strip::Vector6c::Zero()};
+  wave.force(2) = {1.0e3, -500.0};
+  auto options = decay_options(GetParam());
+  options.initial_motions.setZero();
+  options.duration = 200.0;
+  const RigidBodySimulator sim(Matrix6::Identity() * mass,
+                               {spring(stiffness, damping), std::make_shared<LinearExcitation>(std::vector{wave}, 20.0)}, options);
+  const auto record = sim.run();
+  ShipTimeSeries series;
+  series.time = record.time;
+  series.motions = record.motions;
+  const std::complex<double> expected =
+      wave.force(2) * std::polar(1.0, 0.3) / std::complex<double>(stiffness - mass * omega * omega, omega * damping);
+  const auto fitted = first_harmonic(series, 2, omega, 10);
+  EXPECT_LT(std::abs(fitted - expected), 1e-5 * std::abs(expected));
+}
+
+INSTANTIATE_TEST_SUITE_P(RigidBody, Steppers, ::testing::Values(ShipIntegrator::rk4, ShipIntegrator::abm4),
+                         [](const auto& info) { return std::string(to_string(info.param)); });
+
+TEST(RigidBody, ModelsComposeAndRunsRepeat) {
+  const auto options = decay_options(ShipIntegrator::abm4);
+  const RigidBodySimulator one(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+  const RigidBodySimulator two(Matrix6::Identity() * mass, {spring(0.5 * stiffness, 0.25 * damping), spring(0.5 * stiffness, 0.75 * damping)},
+                               options);
+  const auto a = one.run(), b = two.run(), again = two.run();
+  ASSERT_EQ(a.motions.size(), b.motions.size());
+  for (std::size_t i = 0; i < a.motions.size(); ++i) {
+    EXPECT_NEAR(a.motions[i](2), b.motions[i](2), 1e-12);
+    EXPECT_EQ(b.motions[i](2), again.motions[i](2));  // the same simulator twice: the same record
+  }
+}
+
+TEST(RigidBody, TheObserverSeesEveryRecordedStateWithItsAcceleration) {
+  auto options = decay_options(ShipIntegrator::rk4);
+  options.record_every = 5;
+  const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+  std::size_t calls = 0;
+  const auto record = sim.run({}, [&](const Evaluation& e, const Vector6& a) {
+    EXPECT_EQ(e.step % 5, 0u);
+    EXPECT_NEAR(a(2), -(stiffness * e.x(2) + damping * e.v(2)) / mass, 1e-9);
+    ++calls;
+  });
+  EXPECT_EQ(calls, record.time.size());
+}
+
+TEST(RigidBody, HeldModesStayAtRest) {
+  ExcitationComponent push{1.0, 1.0, 0.0, strip::Vector6c::Constant({100.0, 0.0})};
+  auto options = decay_options(ShipIntegrator::abm4);
+  options.held[0] = true;
+  Matrix6 k = Matrix6::Identity() * stiffness;
+  const RigidBodySimulator sim(Matrix6::Identity() * mass,
+                               {std::make_shared<LinearSpringDamper>("springs", k), std::make_shared<LinearExcitation>(std::vector{push}, 0.0)},
+                               options);
+  const auto record = sim.run();
+  double surge = 0.0, sway = 0.0;
+  for (const auto& x : record.motions) {
+    surge = std::max(surge, std::abs(x(0)));
+    sway = std::max(sway, std::abs(x(1)));
+  }
+  EXPECT_EQ(surge, 0.0);
+  EXPECT_GT(sway, 1e-3);
+}
+
+TEST(RigidBody, Abm4RefusesAStepBeyondItsStabilityLimit) {
+  auto options = decay_options(ShipIntegrator::abm4);
+  options.time_step = 0.5;  // |lambda| h = 2 x 0.5 = 1 > 0.8
+  try {
+    (void)RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.issues().front().rule.find("reduce the time step to 0.4"), std::string::npos) << e.issues().front().rule;
+  }
+  options.integrator = ShipIntegrator::rk4;
+  EXPECT_NO_THROW((void)RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options));
+}
+
+TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
+  // K33(t) = c e^{-alpha t}: the convolution over the history and its order-1 realisation must
+  // give the same decay (and both a damped one: the kernel is a damper at low frequency).
+  auto options = decay_options(ShipIntegrator::abm4);
+  auto kernels = std::make_shared<memory::RadiationKernels>();
+  kernels->time_step = 0.5 * options.time_step;
+  kernels->infinite.added_mass = heave_only(500.0);
+  const double c = 600.0, alpha = 1.5;
+  for (std::size_t n = 0; n * kernels->time_step < 25.0; ++n) kernels->velocity.push_back(heave_only(c * std::exp(-alpha * n * kernels->time_step)));
+  const auto realisation = std::make_shared<memory::ShipStateSpace>(*kernels, memory::StateSpaceOptions{1e-4, 8});
+  ASSERT_EQ(realisation->total_order(), 1);
+  const RigidBodySimulator convolution(Matrix6::Identity() * mass,
+                                       {spring(stiffness, 0.0), std::make_shared<RadiationConvolution>(kernels)}, options);
+  const RigidBodySimulator state_space(Matrix6::Identity() * mass,
+                                       {spring(stiffness, 0.0), std::make_shared<RadiationStateSpace>(realisation)}, options);
+  const auto a = convolution.run(), b = state_space.run();
+  // The trapezoidal rule of the convolution errs by ~(alpha h)^2 / 12 = 2e-4 of the memory force.
+  double worst = 0.0, last = 0.0;
+  for (std::size_t i = 0; i < a.motions.size(); ++i) worst = std::max(worst, std::abs(a.motions[i](2) - b.motions[i](2)));
+  for (std::size_t i = a.motions.size() - 60; i < a.motions.size(); ++i) last = std::max(last, std::abs(a.motions[i](2)));
+  EXPECT_LT(worst, 1e-3 * 0.5);
+  // The kernel's A(omega) = A_inf - c / (alpha^2 + omega^2) and B(omega) = c alpha / (alpha^2 + omega^2)
+  // give omega_n = 1.824 rad/s and zeta = 0.0184: after 30 s the amplitude is exp(-zeta omega_n t) = 0.365 of x0.
+  const double added = 500.0 - c / (alpha * alpha + 1.824 * 1.824), b33 = c * alpha / (alpha * alpha + 1.824 * 1.824);
+  const double decay_rate = b33 / (2.0 * (mass + added));
+  EXPECT_NEAR(last / 0.5, std::exp(-decay_rate * 30.0), 0.05 * std::exp(-decay_rate * 30.0));
+  IssueList issues;
+  auto wrong = options;
+  wrong.time_step *= 2.0;
+  RadiationConvolution(kernels).check(wrong, issues);
+  EXPECT_FALSE(issues.empty());  // sampled at another step
+}
+
+}  // namespace
