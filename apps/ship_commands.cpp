@@ -98,6 +98,7 @@ int run_simulate(const ShipArguments& args) {
   print_ship(input, prepared.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::simulation_setup_report(prepared));
   const auto run = scenario::simulate(prepared, progress.callback());
+  print_warnings(run.warnings);
   if (!args.quiet) fmt::print("{}", io::simulation_report(run));
   for (const auto& path : outputs) {
     if (path.extension() == ".nc") {

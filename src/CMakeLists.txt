@@ -74,6 +74,7 @@ seastrip_module(timedomain
 seastrip_module(scenario
   SOURCES scenario/section_scenario.cpp scenario/section_frequency_domain.cpp scenario/section_simulation.cpp
     scenario/ship_scenario.cpp scenario/ship_frequency_domain.cpp scenario/ship_database.cpp scenario/ship_simulation.cpp
+    scenario/ship_database_simulation.cpp
   DEPENDS seastrip::timedomain seastrip::strip seastrip::motions2d seastrip::hydrodb)
 
 seastrip_module(io

@@ -54,7 +54,7 @@ seastrip_test(validation_timedomain_ship validation
   validation/timedomain_ship_test.cpp)
 
 seastrip_test(validation_hydrodb validation
-  validation/hydrodb_hemisphere_test.cpp)
+  validation/hydrodb_hemisphere_test.cpp validation/hydrodb_timedomain_test.cpp)
 
 # The installed tree as a downstream project sees it: `cmake --install` into a temporary prefix,
 # then tests/install/consumer.cpp built with find_package(seastrip) and with pkg-config, and run.

@@ -210,7 +210,7 @@ py::dict run_sea_statistics(const Case& c, const Paths& outputs) {
 py::dict run_simulate(const Case& c, const Paths& outputs) {
   return run_released([&] {
     const auto result = scenario::simulate(ship_case(c).scenario);
-    Computed out{io::ship_simulation_dataset(result), {}};
+    Computed out{io::ship_simulation_dataset(result), result.warnings};
     for (const auto& path : outputs) {
       if (path.extension() == ".nc") {
         io::write_netcdf(path, out.dataset);

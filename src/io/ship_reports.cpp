@@ -52,6 +52,13 @@ std::string ship_report(const scenario::ShipScenario& scenario, const scenario::
       scenario.loading.draft, scenario.loading.trim, ship.kg, geometry::format_hydrostatics(ship.hydrostatics));
   if (ship.model) {
     const auto& m = ship.model->mass();
+    if (scenario.hydrodynamics) {
+      put(out, "mass        {:.6g} kg, G = ({:.4g}, {:.4g}, {:.4g}) m from the midship waterline, radii of gyration "
+               "roll {:.4g} m, pitch {:.4g} m, yaw {:.4g} m\nhydrodynamics from the database {}\n",
+          m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(), m.centre_of_gravity.z(), m.roll_gyradius, m.pitch_gyradius,
+          m.yaw_gyradius, scenario.hydrodynamics->database);
+      return out;
+    }
     put(out, "mass        {:.6g} kg, G = ({:.4g}, {:.4g}, {:.4g}) m from the midship waterline, radii of gyration "
              "roll {:.4g} m, pitch {:.4g} m, yaw {:.4g} m\n",
         m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(), m.centre_of_gravity.z(), m.roll_gyradius, m.pitch_gyradius,
@@ -77,8 +84,8 @@ std::string righting_arm_report(const std::vector<geometry::RightingArm>& curve)
 std::string rao_report(const scenario::ShipScenario& scenario, const scenario::ShipRaoResult& run) {
   std::string out;
   const double length = run.length;
-  if (scenario.hydrodynamics) put(out, "hydrodynamics {}\n", run.hydrodynamics_source);
   if (scenario.hydrodynamics && !scenario.has_hull()) {
+    put(out, "hydrodynamics {}\n", run.hydrodynamics_source);
     const auto& m = run.mass;
     put(out, "mass        {:.6g} kg, G = ({:.4g}, {:.4g}, {:.4g}) m from the origin, radii of gyration roll {:.4g} m, "
              "pitch {:.4g} m, yaw {:.4g} m; reference length {:g} m\n",
@@ -128,9 +135,7 @@ std::string sea_report(const scenario::SeaStatisticsResult& result) {
 }
 
 std::string simulation_setup_report(const scenario::PreparedShipSimulation& prepared) {
-  return fmt::format("\nsimulate    {}\n            sections' Kramers-Kronig error b {:.2f} %, a {:.2f} %\n", prepared.description,
-                     100.0 * prepared.memory->section_kramers_kronig_damping(),
-                     100.0 * prepared.memory->section_kramers_kronig_added_mass());
+  return fmt::format("\nsimulate    {}\n            {}\n", prepared.description, prepared.memory_quality);
 }
 
 std::string simulation_report(const scenario::ShipSimulationResult& run) {

@@ -8,26 +8,22 @@
 
 #include "seastrip/scenario/ship.hpp"
 #include "seastrip/waves/spectrum.hpp"
+#include "ship_simulation_setup.hpp"
 
 namespace seastrip::scenario {
-namespace {
 
-constexpr const char* mode_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-constexpr const char* mode_units[6] = {"m", "m", "m", "rad", "rad", "rad"};
+namespace detail {
 
 double simulation_speed(const ShipScenario& s) {
   const auto& m = *s.simulation;
-  if (m.froude_number) {
-    return *m.froude_number * std::sqrt(s.environment.gravity * std::max(s.hull.offsets.length_between_perpendiculars, 0.0));
-  }
+  if (m.froude_number) return *m.froude_number * std::sqrt(s.environment.gravity * std::max(s.reference_length(), 0.0));
   return m.speed.value_or(s.speeds().front());
 }
 
-// The waves and the representative encounter frequency (time step, ramp, roll-damping fit).
 double set_waves(const ShipScenario& s, PreparedShipSimulation& out) {
   const auto& sim = *s.simulation;
   const double g = s.environment.gravity;
-  const double length = s.hull.offsets.length_between_perpendiculars;
+  const double length = s.reference_length();
   if (sim.wave == WaveKind::regular) {
     const double omega = sim.wave_omega ? *sim.wave_omega : std::sqrt(g * 2.0 * pi / (*sim.wave_length_ratio * length));
     out.waves.push_back({sim.wave_amplitude, omega, sim.heading_deg, 0.0});
@@ -50,9 +46,35 @@ double set_waves(const ShipScenario& s, PreparedShipSimulation& out) {
   return std::abs(strip::encounter_frequency(wp, out.speed, sea->spectrum.mean_direction_deg, g));
 }
 
-// Viscous roll damping: Ikeda's components as B1 + B2 |phi'| at the representative frequency.
+void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimulationOptions& options) {
+  const auto& sim = *s.simulation;
+  options.force_model = sim.force_model;
+  options.engine = sim.engine;
+  options.integrator = sim.integrator;
+  options.diffraction_elevation = sim.diffraction_elevation;
+  options.time_step = sim.time_step.value_or(period / 100.0);
+  options.duration = sim.duration;
+  options.ramp_time = sim.ramp_time.value_or(sim.wave == WaveKind::regular ? 3.0 * period : 5.0 * period);
+  options.initial_motions(3) = sim.initial_roll_deg * pi / 180.0;
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::set_waves;
+using detail::simulation_speed;
+
+constexpr const char* mode_names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+constexpr const char* mode_units[6] = {"m", "m", "m", "rad", "rad", "rad"};
+
+// Viscous roll damping: Ikeda's components (with roll_damping.linear) as B1 + B2 |phi'| at the
+// representative frequency; without Ikeda, roll_damping.linear alone (as the frequency domain).
 void fit_roll_damping(const ShipScenario& s, const strip::ShipModel& ship, double omega_fit, PreparedShipSimulation& out) {
-  if (s.roll_damping.model != strip::ShipRollDampingModel::Kind::ikeda) return;
+  if (s.roll_damping.model != strip::ShipRollDampingModel::Kind::ikeda) {
+    out.options.roll_linear_damping = s.roll_damping.linear;
+    return;
+  }
   const auto c = strip::radiation_coefficients(ship, {omega_fit}, out.speed)[0];
   const double zg = ship.mass().centre_of_gravity.z();
   const double b44_g = c.damping(3, 3) + zg * (c.damping(3, 1) + c.damping(1, 3)) + zg * zg * c.damping(1, 1);
@@ -88,6 +110,7 @@ std::string describe(const ShipScenario& s, const PreparedShipSimulation& p) {
 }  // namespace
 
 PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress) {
+  if (scenario.hydrodynamics) return prepare_database_simulation(scenario, progress);
   scenario.validate(ShipAnalysis::simulation);
   const auto& sim = *scenario.simulation;
   PreparedShipSimulation out;
@@ -104,14 +127,7 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   }
   const double period = 2.0 * pi / omega_fit;
   auto& options = out.options;
-  options.force_model = sim.force_model;
-  options.engine = sim.engine;
-  options.integrator = sim.integrator;
-  options.diffraction_elevation = sim.diffraction_elevation;
-  options.time_step = sim.time_step.value_or(period / 100.0);
-  options.duration = sim.duration;
-  options.ramp_time = sim.ramp_time.value_or(sim.wave == WaveKind::regular ? 3.0 * period : 5.0 * period);
-  options.initial_motions(3) = sim.initial_roll_deg * pi / 180.0;
+  detail::set_time_options(scenario, period, options);
   memory::StripMemoryOptions memory_options;
   memory_options.time_step = 0.5 * options.time_step;
   memory_options.frequencies = sim.memory_frequencies;
@@ -127,17 +143,25 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   }
   out.representative_period = period;
   out.description = describe(scenario, out);
+  out.memory_quality = fmt::format("sections' Kramers-Kronig error b {:.2f} %, a {:.2f} %", 100.0 * out.memory->section_kramers_kronig_damping(),
+                                   100.0 * out.memory->section_kramers_kronig_added_mass());
   return out;
 }
 
 ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Progress& progress) {
   const auto& options = prepared.options;
-  const timedomain::ShipSimulator simulator(*prepared.ship.model, *prepared.memory, prepared.waves, options,
-                                            prepared.loads ? &*prepared.loads : nullptr);
   ShipSimulationResult run;
-  run.series = simulator.run([&](double t, double total) {
+  const auto report = [&](double t, double total) {
     if (progress) progress({"time stepping", t, total, "s"});
-  });
+  };
+  if (prepared.rigid_body) {
+    run.series = detail::database_time_series(prepared, report, run.warnings);
+  } else {
+    const timedomain::ShipSimulator simulator(*prepared.ship.model, *prepared.memory, prepared.waves, options,
+                                              prepared.loads ? &*prepared.loads : nullptr);
+    run.series = simulator.run(report);
+  }
+  run.warnings.insert(run.warnings.begin(), prepared.warnings.begin(), prepared.warnings.end());
   run.case_source = prepared.case_source;
   run.description = prepared.description;
   run.load_cuts = prepared.load_cuts;

@@ -10,6 +10,8 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -84,7 +86,7 @@ void write_hemisphere_files(const std::filesystem::path& dir, const std::vector<
 TEST(HemisphereDatabase, HeaveNaturalFrequencyAndRaoPeakFollowHulme1982) {
   const auto table = hulme_table();
   ASSERT_EQ(table.size(), 25u);
-  const auto dir = std::filesystem::temp_directory_path() / "seastrip_hemisphere";
+  const auto dir = std::filesystem::temp_directory_path() / ("seastrip_hemisphere_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   write_hemisphere_files(dir, table);
 

@@ -29,6 +29,8 @@
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
+#include "seastrip/timedomain/forces/linear_excitation.hpp"
+#include "seastrip/timedomain/rigid_body.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
 
 namespace seastrip::scenario {
@@ -294,8 +296,22 @@ struct PreparedShipSimulation {
   double exposure = 0.0;               ///< [s] for the extreme-value estimates (0: regular wave)
   std::string wave_description;
   std::string description;             ///< speed, waves, models, time step, memory, roll damping
+  std::string memory_quality;          ///< how well the memory reproduces its frequency-domain data
+  std::vector<std::string> warnings;   ///< found while preparing (components outside a database, ...)
+  /// With [hydrodynamics]: the simulator composed on the database (`memory` is then empty), and
+  /// its excitation (the waves the record shows).
+  std::shared_ptr<const timedomain::RigidBodySimulator> rigid_body;
+  std::shared_ptr<const timedomain::LinearExcitation> excitation;
 };
+/// The simulation of a case: strip theory, or with [hydrodynamics] the database's (zero speed):
+/// K(t) and A(inf) from the database (memory/database_memory.hpp), the excitation interpolated
+/// at each component (components outside the database's frequencies get none, with a warning
+/// giving their share of the wave variance), linear restoring from the hull or the database, or
+/// with a hull the non-linear hydrostatics and Froude-Krylov force over the exact wetted hull,
+/// Ikeda's roll damping with a hull (else roll_damping.linear).
 [[nodiscard]] PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress = {});
+/// The [hydrodynamics] branch of prepare_simulation (called by it).
+[[nodiscard]] PreparedShipSimulation prepare_database_simulation(const ShipScenario& scenario, const Progress& progress = {});
 
 /// What `simulate` computed: the record, still-water loads and statistics.
 struct ShipSimulationResult {
@@ -311,6 +327,7 @@ struct ShipSimulationResult {
   double statistics_from = 0.0;  ///< [s]: regular waves the last ten encounter periods, irregular after the ramp
   double exposure = 0.0;         ///< [s] of the extremes (0: regular wave, extremes = largest peaks)
   WaveKind wave = WaveKind::regular;
+  std::vector<std::string> warnings;  ///< of the preparation and the run (deck under water, ...)
 };
 /// Runs a prepared simulation (may be called more than once).
 [[nodiscard]] ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Progress& progress = {});

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,7 +20,7 @@ namespace {
 using namespace seastrip;
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("seastrip_wamit_" + name);
+  const auto dir = std::filesystem::temp_directory_path() / ("seastrip_wamit_" + name + "_" + std::to_string(::getpid()));  // ctest runs tests in parallel processes
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -115,7 +117,9 @@ TEST_F(S175Export, RaosFromTheDatabaseEqualTheNativeRaos) {
   s.hydrodynamics->data = std::make_shared<const hydrodb::HydrodynamicDatabase>(read());
   const auto from_database = scenario::raos(s);
   ASSERT_EQ(from_database.results.size(), native_->results.size());
-  EXPECT_LT(worst_rao_difference(*native_, from_database), 1e-6);
+  const double worst = worst_rao_difference(*native_, from_database);
+  RecordProperty("worst_rao_difference", fmt::format("{:.3g}", worst));
+  EXPECT_LT(worst, 1e-6);
   // Ikeda's damping was linearised at the same roll amplitudes.
   for (std::size_t c = 0; c < native_->results.size(); ++c) {
     EXPECT_NEAR(from_database.results[c].roll_amplitude, native_->results[c].roll_amplitude, 1e-6 * native_->results[c].roll_amplitude + 1e-12);
@@ -141,7 +145,9 @@ TEST_F(S175Export, ABodyWithoutAHullMovesAsTheShipOfTheSameMass) {
   s.body->length = 175.0;
   const auto from_database = scenario::raos(s);
   EXPECT_LT((from_database.mass_matrix - native.mass_matrix).cwiseAbs().maxCoeff(), 1e-9 * largest(native.mass_matrix));
-  EXPECT_LT(worst_rao_difference(native, from_database), 1e-6);
+  const double worst = worst_rao_difference(native, from_database);
+  RecordProperty("worst_rao_difference", fmt::format("{:.3g}", worst));
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST_F(S175Export, ItsNetcdfFileReadsBackAsTheSameDatabase) {
