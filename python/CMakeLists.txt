@@ -2,15 +2,34 @@
 # (pybind11) beside the package's Python files in <build>/python/seastrip, so that
 # PYTHONPATH=<build>/python imports it from the build tree; `cmake --install` puts the package
 # into the interpreter's site-packages under the install prefix (SEASTRIP_PYTHON_INSTALL_DIR).
+# The interpreter: the one given (-DPython3_EXECUTABLE=...), else the first python3 on PATH that
+# has the package's modules, else the system's /usr/bin/python3 when it has them (a pyenv or venv
+# interpreter without numpy often comes first on PATH; the Debian packages of
+# scripts/install-deps.sh are the system interpreter's), else whatever FindPython3 finds.
+set(seastrip_python_modules "import numpy, xarray, netCDF4, tomli_w, pytest")
+if(NOT DEFINED Python3_EXECUTABLE)
+  find_program(seastrip_path_python NAMES python3 NO_CACHE)
+  foreach(candidate IN ITEMS "${seastrip_path_python}" /usr/bin/python3)
+    if(candidate AND EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "${seastrip_python_modules}"
+                      RESULT_VARIABLE candidate_lacks_modules OUTPUT_QUIET ERROR_QUIET)
+      if(NOT candidate_lacks_modules)
+        set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH "Python interpreter of the seastrip package")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+message(STATUS "seastrip Python package for ${Python3_EXECUTABLE}")
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 2.10 CONFIG REQUIRED)
 # The tests and the package need numpy, xarray (with netCDF4) and tomli_w: scripts/install-deps.sh.
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, xarray, netCDF4, tomli_w"
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "${seastrip_python_modules}"
                 RESULT_VARIABLE python_modules_missing OUTPUT_QUIET ERROR_QUIET)
 if(python_modules_missing)
-  message(WARNING "${Python3_EXECUTABLE} lacks numpy, xarray, netCDF4 or tomli_w (scripts/install-deps.sh): "
-                  "the seastrip Python package builds but will not import")
+  message(WARNING "${Python3_EXECUTABLE} lacks numpy, xarray, netCDF4, tomli_w or pytest "
+                  "(scripts/install-deps.sh): the seastrip Python package builds but may not import")
 endif()
 
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/seastrip)
