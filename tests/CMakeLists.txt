@@ -15,6 +15,7 @@ endfunction()
 
 seastrip_test(unit_core unit unit/core/error_test.cpp unit/core/enum_names_test.cpp)
 seastrip_test(unit_hydrodb unit unit/hydrodb/database_test.cpp)
+seastrip_test(unit_waves unit unit/waves/seeded_sea_test.cpp)
 seastrip_test(unit_geometry unit unit/geometry/section_test.cpp unit/geometry/hull_test.cpp)
 seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp

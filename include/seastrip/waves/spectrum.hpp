@@ -88,6 +88,13 @@ struct DirectionShare {
   return shares;
 }
 
+/// A uniform number in [0, 1) from the engine's raw 64-bit output, (x >> 11) 2^-53: the same on
+/// every platform (std::mt19937_64's sequence is fixed by the C++ standard; the conversion of
+/// std::uniform_real_distribution is not), so a seed gives the same sea everywhere.
+[[nodiscard]] inline double unit_interval(std::mt19937_64& engine) {
+  return static_cast<double>(engine() >> 11) * 0x1.0p-53;
+}
+
 /// One regular component of an irregular sea: zeta(0, t) = amplitude cos(omega t + phase).
 struct WaveComponent {
   double amplitude = 0.0;  ///< [m]
@@ -103,12 +110,11 @@ template <class Spectrum>
 [[nodiscard]] std::vector<WaveComponent> discretise(Spectrum&& spectrum, double omega_min, double omega_max, int count,
                                                     std::uint64_t seed) {
   std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<WaveComponent> components;
   const double band = (omega_max - omega_min) / count;
   for (int i = 0; i < count; ++i) {
-    const double omega = omega_min + (i + unit(random)) * band;
-    const double phase = 2.0 * pi * unit(random);
+    const double omega = omega_min + (i + unit_interval(random)) * band;
+    const double phase = 2.0 * pi * unit_interval(random);
     components.push_back({std::sqrt(2.0 * spectrum(omega) * band), omega, phase});
   }
   return components;
@@ -144,12 +150,11 @@ struct DirectionalComponent {
     return omegas[i - 1] + t * (omegas[i] - omegas[i - 1]);
   };
   std::mt19937_64 random(seed);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<DirectionalComponent> components;
   for (const auto& direction : spreading_directions(sea)) {
     const double amplitude = std::sqrt(2.0 * m0 * direction.weight / count);
     for (int n = 0; n < count; ++n) {
-      components.push_back({amplitude, invert(m0 * (n + 0.5) / count), direction.heading_deg, 2.0 * pi * unit(random)});
+      components.push_back({amplitude, invert(m0 * (n + 0.5) / count), direction.heading_deg, 2.0 * pi * unit_interval(random)});
     }
   }
   return components;
