@@ -86,7 +86,9 @@ target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.
-target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(seastrip_bem2d PRIVATE -fcx-fortran-rules)
+endif()
 
 # `#pragma omp simd` reductions in the time-stepping kernels (memory convolutions) vectorise
 # without the OpenMP runtime, also in builds with SEASTRIP_OPENMP off.

@@ -126,8 +126,11 @@ Coefficients interpolate(const HydrodynamicDatabase& d, double omega, double hea
     throw InputError({{d.source, 0, "heading", fmt::format("{:g} deg", heading_deg),
                        fmt::format("outside the database's headings, {:g} to {:g} deg", d.headings_deg.front(), d.headings_deg.back())}});
   }
-  const auto [i, wi] = bracket(d.omegas, omega);
-  const auto [j, wj] = bracket(d.headings_deg, heading);
+  // (not structured bindings: the lambda below captures them)
+  const auto omega_bracket = bracket(d.omegas, omega);
+  const auto heading_bracket = bracket(d.headings_deg, heading);
+  const std::size_t i = omega_bracket.first, j = heading_bracket.first;
+  const double wi = omega_bracket.second, wj = heading_bracket.second;
   // Bilinear in (omega, heading) on the real and imaginary parts.
   const auto blend = [&](const std::vector<Vector6c>& values) {
     const auto at = [&](std::size_t a, std::size_t b) -> const Vector6c& { return values[d.index(a, b)]; };

@@ -356,13 +356,13 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   // needs no pass of its own: it has the lags of the previous step's offset-2 sum, whose weights
   // differ at m = n - 1 only, so sums[0](n) = sums[2](n - 1) + h/2 (K(2) y_{n-1} + K(0) y_n).
   std::vector<KernelRun> even_runs, odd_runs;
-  for (const auto& [k, j] : active) {
-    even_runs.push_back(kernel_run(k, j, 0, kernel_samples, [&](std::size_t lag, bool velocity) {
+  for (const auto& entry : active) {
+    const int k = entry.first, j = entry.second;
+    const auto sample = [&, k, j](std::size_t lag, bool velocity) {
       return velocity ? memory_.velocity_kernel(lag)(k, j) : memory_.displacement_kernel(lag)(k, j);
-    }));
-    odd_runs.push_back(kernel_run(k, j, 1, kernel_samples, [&](std::size_t lag, bool velocity) {
-      return velocity ? memory_.velocity_kernel(lag)(k, j) : memory_.displacement_kernel(lag)(k, j);
-    }));
+    };
+    even_runs.push_back(kernel_run(k, j, 0, kernel_samples, sample));
+    odd_runs.push_back(kernel_run(k, j, 1, kernel_samples, sample));
   }
   std::array<std::vector<double>, 6> position_by_mode, velocity_by_mode;  // the history, mode by mode
   for (int j = 0; j < 6; ++j) {
