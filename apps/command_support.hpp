@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,16 @@
 
 namespace seastrip::apps {
 
+/// The stage the command is in ("reading the input", then the library's progress stages), for
+/// the message of an out-of-memory failure.
+inline std::string& current_stage() {
+  static std::string stage = "reading the input";
+  return stage;
+}
+
 /// Runs `command` and maps failures to exit codes: 2 invalid input (every issue, one line each),
-/// 3 numerical failure, 4 anything else (I/O).
+/// 3 the computation failed (numerical trouble, or out of memory: with the stage), 4 anything
+/// else (I/O).
 template <class Command>
 int run_reporting_errors(Command&& command) {
   try {
@@ -28,6 +37,11 @@ int run_reporting_errors(Command&& command) {
     return 2;
   } catch (const NumericalError& error) {
     fmt::print(stderr, "error: {}\n", error.what());
+    return 3;
+  } catch (const std::bad_alloc&) {
+    fmt::print(stderr, "error: out of memory during {}: make the case smaller (frequencies, stations, wave components, "
+                       "duration over time step) or run it on a machine with more memory\n",
+               current_stage());
     return 3;
   } catch (const std::exception& error) {
     fmt::print(stderr, "error: {}\n", error.what());
@@ -69,8 +83,10 @@ class ProgressLine {
       : command_(command), terminal_(::isatty(STDERR_FILENO) != 0), show_(progress_flag || (!quiet && terminal_)) {}
 
   [[nodiscard]] scenario::Progress callback() {
-    if (!show_) return {};
-    return [this](const scenario::ProgressReport& report) { update(report); };
+    return [this](const scenario::ProgressReport& report) {
+      if (current_stage() != report.stage) current_stage() = report.stage;
+      if (show_) update(report);
+    };
   }
 
  private:

@@ -20,10 +20,23 @@ int main(int argc, char** argv) {
   seastrip::apps::add_rao_command(app, exit_code);
   seastrip::apps::add_sea_command(app, exit_code);
   seastrip::apps::add_simulate_command(app, exit_code);
+  // CLI11 reports an unknown first word only as "A subcommand is required"; name it instead.
+  std::string known;
+  bool found = false;
+  for (const auto* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+    known += (known.empty() ? "" : ", ") + command->get_name();
+    found = found || (argc > 1 && command->check_name(argv[1]));
+  }
+  if (argc > 1 && argv[1][0] != '-' && !found) {
+    fmt::print(stderr, "error: unknown command '{}'; expected one of: {} (seastrip --help)\n", argv[1], known);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
-    return app.exit(error);
+    // --help and --version exit 0; any command-line syntax error is invalid input: exit 2 (as
+    // every other input error), with CLI11's message and the hint to --help.
+    return app.exit(error) == 0 ? 0 : 2;
   }
   return exit_code;
 }

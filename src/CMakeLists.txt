@@ -24,7 +24,7 @@ execute_process(COMMAND ${version_command})
 add_custom_target(seastrip_version COMMAND ${version_command} BYPRODUCTS ${version_source}
                   COMMENT "Version: git describe" VERBATIM)
 
-seastrip_module(core SOURCES core/error.cpp core/quadrature.cpp ${version_source} DEPENDS fmt::fmt)
+seastrip_module(core SOURCES core/error.cpp core/limits.cpp core/quadrature.cpp ${version_source} DEPENDS fmt::fmt)
 add_dependencies(seastrip_core seastrip_version)
 
 add_library(seastrip_waves INTERFACE)
@@ -80,7 +80,7 @@ seastrip_module(scenario
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
-    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_database.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp
   DEPENDS seastrip::scenario netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 

@@ -29,7 +29,7 @@ seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/moti
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
 seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
-  unit/io/motions2d_cli_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
+  unit/io/motions2d_cli_test.cpp unit/io/hostile_input_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
   unit/io/wamit_test.cpp)
 add_dependencies(unit_io seastrip)
 

@@ -10,6 +10,7 @@
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/green_function.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/limits.hpp"
 #include "seastrip/waves/deep_water.hpp"
 
 namespace seastrip::bem2d {
@@ -85,13 +86,13 @@ void SolverOptions::validate(const std::string& source) const {
                 fmt::format("panel count must be >= {} (or 0 for the default){}", minimum_panels,
                             richardson_extrapolation ? " with Richardson extrapolation" : "")});
   }
-  if (panelling.panel_count > 4000) {
+  if (panelling.panel_count > limits::panels) {
     issues.add({source, 0, "panels", fmt::format("{}", panelling.panel_count),
-                "panel count must be <= 4000 (dense O(N^3) solver)"});
+                fmt::format("panel count must be <= {} (dense O(N^3) solver)", limits::panels)});
   }
-  if (lid_panel_count < 0) {
+  if (lid_panel_count < 0 || lid_panel_count > limits::lid_panels) {
     issues.add({source, 0, "lid_panels", fmt::format("{}", lid_panel_count),
-                "lid panel count must be >= 0 (0 = automatic)"});
+                fmt::format("lid panel count must be in [0, {}] (0 = automatic)", limits::lid_panels)});
   }
   if (!std::isfinite(reference_point.y) || !std::isfinite(reference_point.z)) {
     issues.add({source, 0, "reference_point", "", "reference point must be finite"});
@@ -597,9 +598,24 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     }
   }
 
-  if (!result.added_mass.allFinite() || !result.damping.allFinite()) {
+  // No non-finite value leaves the solver: every output is checked, the first bad one named.
+  const char* bad = nullptr;
+  if (!result.added_mass.allFinite()) bad = "added mass";
+  else if (!result.damping.allFinite()) bad = "damping";
+  else if (!result.far_field_port.allFinite() || !result.far_field_starboard.allFinite()) bad = "far-field wave amplitude";
+  else if (!result.radiated_elevation.allFinite()) bad = "radiated elevation";
+  for (const auto& e : result.excitation) {
+    if (bad != nullptr) break;
+    if (!e.froude_krylov.allFinite() || !e.diffraction.allFinite() || !e.diffraction_haskind.allFinite()) bad = "exciting force";
+    for (const auto& z : e.diffracted_elevation) {
+      if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) bad = "diffracted elevation";
+    }
+  }
+  if (bad != nullptr) {
     throw NumericalError(fmt::format(
-        "bem2d: non-finite coefficients at omega = {:g} rad/s; check the section for degenerate panels", omega));
+        "bem2d: the {} is not finite at omega = {:g} rad/s (wavelength {:.3g} m, longest panel {:.3g} m); check the section for "
+        "degenerate panels, and the frequency against the panel size",
+        bad, omega, waves::deep_water_wavelength(omega, g), max_panel_length_));
   }
 
   // Physics warnings.

@@ -7,6 +7,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/limits.hpp"
 
 namespace seastrip::geometry {
 
@@ -22,6 +23,13 @@ Hull::Hull(HullInput input)
   if (stations_.size() < 3) {
     issues.add({source_, 0, "stations", std::to_string(stations_.size()), "a hull needs at least 3 stations"});
   }
+  if (stations_.size() > limits::stations) {
+    issues.add({source_, 0, "stations", std::to_string(stations_.size()), fmt::format("at most {} stations", limits::stations)});
+    issues.throw_if_any();
+  }
+  if (length_ > limits::coordinate) {
+    issues.add({source_, 0, "Lpp", fmt::format("{}", length_), fmt::format("must be at most {:g} m", limits::coordinate)});
+  }
   for (std::size_t i = 0; i < stations_.size(); ++i) {
     auto& s = stations_[i];
     if (s.label.empty()) s.label = fmt::format("station {}", i + 1);
@@ -29,6 +37,11 @@ Hull::Hull(HullInput input)
       issues.add({source_, s.source_line, fmt::format("{} {}", s.label, field), value, rule});
     };
     if (!std::isfinite(s.x)) where("x", fmt::format("{}", s.x), "must be a finite number");
+    if (std::abs(s.x) > limits::coordinate) where("x", fmt::format("{}", s.x), fmt::format("must lie within +/-{:g} m", limits::coordinate));
+    if (s.offsets.size() > limits::contour_points) {
+      where("offsets", std::to_string(s.offsets.size()), fmt::format("at most {} points per station", limits::contour_points));
+      continue;
+    }
     if (i > 0 && !(s.x > stations_[i - 1].x)) {
       where("x", fmt::format("{:g}", s.x),
             fmt::format("stations must be in order aft to forward with increasing x (previous x = {:g})",
@@ -40,6 +53,10 @@ Hull::Hull(HullInput input)
       const std::string value = fmt::format("(y {:g}, z {:g})", p.y, p.z);
       if (!std::isfinite(p.y) || !std::isfinite(p.z)) {
         where(fmt::format("point {}", j + 1), value, "coordinates must be finite");
+        continue;
+      }
+      if (std::abs(p.y) > limits::coordinate || std::abs(p.z) > limits::coordinate) {
+        where(fmt::format("point {}", j + 1), value, fmt::format("coordinates must lie within +/-{:g} m", limits::coordinate));
         continue;
       }
       if (p.y < 0.0) where(fmt::format("point {}", j + 1), value, "half-breadths must be >= 0");
@@ -200,8 +217,15 @@ Hull Hull::wigley(double length, double beam, double draft, double alpha, double
   positive("draft", draft);
   if (!(depth > draft)) issues.add({"Wigley hull", 0, "depth", fmt::format("{}", depth), "must exceed the draft"});
   if (!(alpha >= 0.0 && alpha <= 1.0)) issues.add({"Wigley hull", 0, "alpha", fmt::format("{}", alpha), "must be in [0, 1]"});
-  if (stations < 5) issues.add({"Wigley hull", 0, "stations", std::to_string(stations), "must be >= 5"});
-  if (points < 5) issues.add({"Wigley hull", 0, "points", std::to_string(points), "must be >= 5"});
+  if (stations < 5 || static_cast<std::size_t>(stations) > limits::stations) {
+    issues.add({"Wigley hull", 0, "stations", std::to_string(stations), fmt::format("must be in [5, {}]", limits::stations)});
+  }
+  if (points < 5 || static_cast<std::size_t>(points) > limits::contour_points) {
+    issues.add({"Wigley hull", 0, "points", std::to_string(points), fmt::format("must be in [5, {}]", limits::contour_points)});
+  }
+  if (length > limits::coordinate || beam > limits::coordinate || depth > limits::coordinate) {
+    issues.add({"Wigley hull", 0, "length", fmt::format("{}", length), fmt::format("dimensions must be at most {:g} m", limits::coordinate)});
+  }
   issues.throw_if_any();
   HullInput input;
   input.source = fmt::format("Wigley hull L {:g} B {:g} d {:g} alpha {:g}", length, beam, draft, alpha);
@@ -250,7 +274,12 @@ Hull Hull::box_barge(double length, double beam, double depth, double bilge_radi
   if (!(bilge_radius >= 0.0 && bilge_radius < 0.5 * beam && bilge_radius < depth)) {
     issues.add({"box barge", 0, "bilge_radius", fmt::format("{}", bilge_radius), "must be >= 0 and below B/2 and the depth"});
   }
-  if (stations < 3) issues.add({"box barge", 0, "stations", std::to_string(stations), "must be >= 3"});
+  if (stations < 3 || static_cast<std::size_t>(stations) > limits::stations) {
+    issues.add({"box barge", 0, "stations", std::to_string(stations), fmt::format("must be in [3, {}]", limits::stations)});
+  }
+  if (length > limits::coordinate || beam > limits::coordinate || depth > limits::coordinate) {
+    issues.add({"box barge", 0, "length", fmt::format("{}", length), fmt::format("dimensions must be at most {:g} m", limits::coordinate)});
+  }
   issues.throw_if_any();
   HullInput input;
   input.source = input.title = fmt::format("box barge L {:g} B {:g} D {:g} R {:g}", length, beam, depth, bilge_radius);

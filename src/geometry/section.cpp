@@ -8,6 +8,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/limits.hpp"
 
 namespace seastrip::geometry {
 namespace {
@@ -76,11 +77,18 @@ Section::Section(const SectionInput& input) : symmetric_(input.symmetric_half), 
                             minimum)});
     issues.throw_if_any();
   }
+  if (raw.size() > limits::contour_points) {
+    issues.add({input.source, 0, "points", std::to_string(raw.size()), fmt::format("at most {} points", limits::contour_points)});
+    issues.throw_if_any();
+  }
   bool finite = true;
   double scale = 0.0;
   for (std::size_t i = 0; i < raw.size(); ++i) {
     if (!std::isfinite(raw[i].y) || !std::isfinite(raw[i].z)) {
       add(i, raw[i], "coordinates must be finite numbers (NaN or infinity found)");
+      finite = false;
+    } else if (std::abs(raw[i].y) > limits::coordinate || std::abs(raw[i].z) > limits::coordinate) {
+      add(i, raw[i], fmt::format("coordinates must lie within +/-{:g} m (metres, not millimetres?)", limits::coordinate));
       finite = false;
     } else {
       scale = std::max({scale, std::abs(raw[i].y), std::abs(raw[i].z)});

@@ -1,5 +1,8 @@
 #include "seastrip/io/hull_files.hpp"
 
+#include "input_file.hpp"
+#include "seastrip/core/limits.hpp"
+
 #include <fmt/format.h>
 
 #include <cmath>
@@ -12,13 +15,7 @@
 namespace seastrip::io {
 namespace {
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError({{path.string(), 0, "", "", "cannot open the hull file (does it exist?)"}});
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+std::string read_text(const std::filesystem::path& path) { return detail::read_input_file(path, "hull file"); }
 
 std::vector<std::string> split(const std::string& line, bool commas) {
   std::vector<std::string> fields;
@@ -78,7 +75,23 @@ geometry::HullInput parse_hull_csv(const std::string& text, const std::string& s
       }
     }
     if (!ok) continue;
+    const double xyz[3] = {x, y, z};
+    for (int c = 0; c < 3; ++c) {
+      if (!std::isfinite(xyz[c])) {
+        issues.add({source, line_number, c == 0 ? "x" : (c == 1 ? "y" : "z"), fields[static_cast<std::size_t>(c + 1)], "must be a finite number"});
+        ok = false;
+      } else if (std::abs(xyz[c]) > limits::coordinate) {
+        issues.add({source, line_number, c == 0 ? "x" : (c == 1 ? "y" : "z"), fields[static_cast<std::size_t>(c + 1)],
+                    fmt::format("must lie within +/-{:g} m", limits::coordinate)});
+        ok = false;
+      }
+    }
+    if (!ok) continue;
     if (input.stations.empty() || input.stations.back().label != fields[0]) {
+      if (input.stations.size() >= limits::stations) {
+        issues.add({source, line_number, "station", fields[0], fmt::format("at most {} stations", limits::stations)});
+        break;
+      }
       for (const auto& s : input.stations) {
         if (s.label == fields[0]) {
           issues.add({source, line_number, "station", fields[0],
@@ -93,6 +106,10 @@ geometry::HullInput parse_hull_csv(const std::string& text, const std::string& s
     } else if (std::abs(x - input.stations.back().x) > 1e-9 * std::max(1.0, std::abs(x))) {
       issues.add({source, line_number, "x", fields[1],
                   fmt::format("every row of station {} must have the same x ({:g})", fields[0], input.stations.back().x)});
+    }
+    if (input.stations.back().offsets.size() >= limits::contour_points) {
+      issues.add({source, line_number, "row", "", fmt::format("at most {} points per station", limits::contour_points)});
+      break;
     }
     input.stations.back().offsets.push_back({y, z});
   }

@@ -3,11 +3,15 @@
 #include <fmt/format.h>
 #include <netcdf.h>
 
+#include "input_file.hpp"
+#include "netcdf_header_check.hpp"
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::io::detail {
 
 NetcdfReader::NetcdfReader(const std::filesystem::path& file) : source_(file.string()) {
+  check_input_file(file, "netCDF file");
+  check_netcdf_classic_header(file, std::filesystem::file_size(file));
   const int status = nc_open(file.c_str(), NC_NOWRITE, &id_);
   if (status != NC_NOERR) {
     id_ = -1;

@@ -111,17 +111,13 @@ void read_simulation(CaseReader& reader, const toml::table& simulation, SectionS
   reader.check_keys(simulation, p, {"duration", "time_step", "output_interval", "engine", "integrator", "restoring",
                                     "free_surface", "froude_krylov", "start", "ramp_time", "freeboard", "summary_periods"});
   auto& m = *s.simulation;
-  // Documented "automatic" values (0, or < 0 for the ramp) are read as not given.
-  const auto automatic_if = [&](const char* key, bool negative_too) -> std::optional<double> {
-    const auto v = reader.number(simulation, p, key);
-    if (!v || *v == 0.0 || (negative_too && *v < 0.0)) return std::nullopt;
-    return v;
-  };
-  m.duration = automatic_if("duration", false);
-  m.time_step = automatic_if("time_step", false);
-  m.output_interval = automatic_if("output_interval", false);
-  m.freeboard = automatic_if("freeboard", false);
-  if (const auto ramp = reader.number(simulation, p, "ramp_time"); ramp && *ramp >= 0.0) m.ramp_time = ramp;
+  // A key left out takes its documented default; a value given is checked by the scenario (as
+  // every command checks it: duration and time_step > 0, ramp_time >= 0).
+  m.duration = reader.number(simulation, p, "duration");
+  m.time_step = reader.number(simulation, p, "time_step");
+  m.output_interval = reader.number(simulation, p, "output_interval");
+  m.freeboard = reader.number(simulation, p, "freeboard");
+  m.ramp_time = reader.number(simulation, p, "ramp_time");
   if (const auto v = reader.count(simulation, p, "summary_periods")) m.summary_periods = *v;
   if (const auto v = reader.choice<timedomain::RadiationEngine>(simulation, p, "engine")) m.engine = *v;
   if (const auto v = reader.choice<timedomain::Integrator>(simulation, p, "integrator")) m.integrator = *v;

@@ -1,5 +1,7 @@
 #include "seastrip/io/section_csv.hpp"
 
+#include "input_file.hpp"
+
 #include <fmt/format.h>
 
 #include <fstream>
@@ -83,13 +85,7 @@ geometry::SectionInput parse_section_csv(const std::string& text, const std::str
 }
 
 geometry::SectionInput read_section_csv(const std::filesystem::path& path, bool symmetric_half) {
-  std::ifstream file(path);
-  if (!file) {
-    throw InputError({{path.string(), 0, "", "", "cannot open the section file (does it exist?)"}});
-  }
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return parse_section_csv(buffer.str(), path.string(), symmetric_half);
+  return parse_section_csv(detail::read_input_file(path, "section file"), path.string(), symmetric_half);
 }
 
 }  // namespace seastrip::io

@@ -10,6 +10,7 @@
 
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/hydrodynamic_database.hpp"
+#include "input_file.hpp"
 #include "toml_case_reader.hpp"
 
 namespace seastrip::io {
@@ -297,8 +298,7 @@ void read_simulation(CaseReader& reader, const toml::table& sim, scenario::ShipS
   if (auto v = reader.choice<timedomain::ShipIntegrator>(sim, p, "integrator")) m.integrator = *v;
   m.diffraction_elevation = reader.boolean(sim, p, "diffraction_elevation").value_or(false);
   if (auto v = reader.number(sim, p, "duration")) m.duration = *v;
-  // time_step = 0 and memory_window = 0 are the documented "automatic".
-  if (auto v = reader.number(sim, p, "time_step"); v && *v != 0.0) m.time_step = v;
+  m.time_step = reader.number(sim, p, "time_step");  // left out: T_e / 100
   m.ramp_time = reader.number(sim, p, "ramp_time");
   m.initial_roll_deg = reader.number(sim, p, "initial_roll_deg").value_or(0.0);
   m.course_keeping = reader.boolean(sim, p, "course_keeping");
@@ -311,7 +311,7 @@ void read_simulation(CaseReader& reader, const toml::table& sim, scenario::ShipS
   m.components = reader.count(sim, p, "components").value_or(100);
   m.seed = reader.integer(sim, p, "seed").value_or(1);
   m.memory_frequencies = reader.count(sim, p, "memory_frequencies").value_or(200);
-  if (auto v = reader.number(sim, p, "memory_window"); v && *v != 0.0) m.memory_window = v;
+  m.memory_window = reader.number(sim, p, "memory_window");
 }
 
 void read_loads(CaseReader& reader, IssueList& issues, const toml::table& loads, const std::filesystem::path& base,
@@ -347,16 +347,7 @@ void read_loads(CaseReader& reader, IssueList& issues, const toml::table& loads,
   } else if (file) {
     std::filesystem::path path(*file);
     if (path.is_relative()) path = base / path;
-    issues.collect([&] {
-      std::ifstream in(path);
-      if (!in) {
-        reader.issue(loads.get("mass_file"), "loads.mass_file", path.string(), "cannot open the mass distribution file");
-        return;
-      }
-      std::ostringstream text_stream;
-      text_stream << in.rdbuf();
-      l.distribution = parse_mass_distribution_csv(text_stream.str(), path.string());
-    });
+    issues.collect([&] { l.distribution = parse_mass_distribution_csv(detail::read_input_file(path, "mass distribution file"), path.string()); });
   } else if (!xs.empty() || !masses.empty()) {
     l.distribution = strip::MassDistribution{xs, masses};
   }
@@ -527,12 +518,8 @@ strip::MassDistribution parse_mass_distribution_csv(const std::string& text, con
 }
 
 ShipCase read_ship_case(const std::filesystem::path& path) {
-  std::ifstream file(path);
-  if (!file) throw InputError({{path.string(), 0, "", "", "cannot open the case file (does it exist?)"}});
-  std::ostringstream text;
-  text << file.rdbuf();
   const auto base = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  return parse_ship_case(text.str(), path.string(), base);
+  return parse_ship_case(detail::read_input_file(path, "case file"), path.string(), base);
 }
 
 }  // namespace seastrip::io

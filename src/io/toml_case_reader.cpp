@@ -1,5 +1,7 @@
 #include "toml_case_reader.hpp"
 
+#include "input_file.hpp"
+
 #include "seastrip/io/ranges.hpp"
 #include "seastrip/io/section_csv.hpp"
 
@@ -22,8 +24,8 @@ toml::table parse_toml(const std::string& text, const std::string& source) {
 }
 
 toml::table parse_toml_file(const std::filesystem::path& path) {
-  const std::string source = path.string();
-  return parse([&] { return toml::parse_file(source); }, source, !std::filesystem::exists(path));
+  const std::string text = read_input_file(path, "case file");
+  return parse_toml(text, path.string());
 }
 
 void read_section_table(CaseReader& reader, IssueList& issues, const toml::table& section,

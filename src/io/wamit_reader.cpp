@@ -11,6 +11,7 @@
 #include <map>
 #include <sstream>
 
+#include "input_file.hpp"
 #include "seastrip/io/wamit.hpp"
 
 namespace seastrip::io {
@@ -325,11 +326,9 @@ void place_forces(const ForceTable& table, const std::vector<double>& periods_by
 }
 
 std::optional<WamitText> read_if_present(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  return WamitText{text.str(), path.string()};
+  auto text = detail::read_input_file_if_present(path, "WAMIT file");
+  if (!text) return std::nullopt;
+  return WamitText{std::move(*text), path.string()};
 }
 
 }  // namespace

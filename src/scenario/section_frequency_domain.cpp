@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/section.hpp"
 
 namespace seastrip::scenario {
@@ -47,6 +48,26 @@ void warn_about_eddy_range(const SectionScenario& scenario, const motions2d::Sec
       model.roll_section.roll_axis_below_waterline / properties.draft));
 }
 
+// Frequencies whose wavelength is shorter than limits::panels_per_wavelength times the longest
+// panel of the mesh (the coarse one of a Richardson pair) give no meaningful solution (the
+// results go to noise and then NaN): refused, with the highest frequency the mesh supports.
+void check_resolved_frequencies(const SectionScenario& scenario, const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
+  const auto* mesh = solver.coarse_mesh_solver() != nullptr ? solver.coarse_mesh_solver() : &solver;
+  double longest = 0.0;
+  for (const auto& p : mesh->hull_panels()) longest = std::max(longest, p.length);
+  const double g = scenario.environment.gravity;
+  const double omega_limit = std::sqrt(2.0 * pi * g / (limits::panels_per_wavelength * longest));
+  std::vector<double> refused;
+  for (double w : omegas) {
+    if (w > omega_limit) refused.push_back(w);
+  }
+  if (refused.empty()) return;
+  throw InputError({{scenario.source, 0, "frequencies.omega", fmt::format("{:g}{}", refused.front(), refused.size() > 1 ? fmt::format(" (and {} more)", refused.size() - 1) : ""),
+                     fmt::format("a wavelength shorter than {:g} of the longest panels ({:.3g} m) cannot be resolved: at most "
+                                 "{:.4g} rad/s with these panels (more panels, numerics.panels, resolve higher)",
+                                 limits::panels_per_wavelength, longest, omega_limit)}});
+}
+
 }  // namespace
 
 SectionHydrodynamicsResult hydrodynamics(const SectionScenario& scenario, const Progress& progress) {
@@ -70,6 +91,7 @@ SectionHydrodynamicsResult hydrodynamics(const SectionScenario& scenario, const 
   run.infinite_frequency_added_mass = solver.infinite_frequency_added_mass();
   run.elevation_points_y = scenario.elevation_points_y;
   const auto omegas = scenario.omegas.empty() ? default_hydrodynamic_frequencies() : scenario.omegas;
+  check_resolved_frequencies(scenario, solver, omegas);
   run.results = solver.solve_all(omegas, {run.heading_deg}, run.elevation_points_y,
                                  frequency_progress(progress, "section hydrodynamics"));
   for (const auto& r : run.results) run.warnings.insert(run.warnings.end(), r.warnings.begin(), r.warnings.end());
@@ -99,6 +121,7 @@ SectionMotionsResult motions(const SectionScenario& scenario, const Progress& pr
   warn_about_eddy_range(scenario, model, properties, run.warnings);
 
   const auto omegas = scenario.omegas.empty() ? default_motion_frequencies(properties.waterline_beam, g) : scenario.omegas;
+  check_resolved_frequencies(scenario, solver, omegas);
   const auto hydrodynamics = solver.solve_all(omegas, {scenario.waves.heading_deg}, {},
                                               frequency_progress(progress, "section hydrodynamics"));
   for (const auto& h : hydrodynamics) run.warnings.insert(run.warnings.end(), h.warnings.begin(), h.warnings.end());

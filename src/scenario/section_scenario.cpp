@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/section.hpp"
 
 namespace seastrip::scenario {
@@ -32,12 +33,20 @@ class SectionRules {
                       {"rho", "environment.rho"},
                       {"g", "environment.g"},
                       {"reference_point", "environment.reference_point"}});
+    if (s_.omegas.size() > limits::frequencies) {
+      add("frequencies.omega", std::to_string(s_.omegas.size()), fmt::format("at most {} frequencies", limits::frequencies));
+    }
     for (double w : s_.omegas) {
       if (!(w > 0.0) || !std::isfinite(w)) add("frequencies.omega", fmt::format("{}", w), "frequencies must be > 0 rad/s");
     }
     if (!std::isfinite(s_.waves.heading_deg)) add("waves.heading_deg", fmt::format("{}", s_.waves.heading_deg), "must be finite");
+    if (s_.elevation_points_y.size() > limits::points) {
+      add("output.elevation_points", std::to_string(s_.elevation_points_y.size()), fmt::format("at most {} points", limits::points));
+    }
     for (double y : s_.elevation_points_y) {
-      if (!std::isfinite(y)) add("output.elevation_points", fmt::format("{}", y), "must be finite");
+      if (!std::isfinite(y) || std::abs(y) > limits::coordinate) {
+        add("output.elevation_points", fmt::format("{}", y), fmt::format("must be finite and within +/-{:g} m", limits::coordinate));
+      }
     }
   }
 
@@ -111,6 +120,12 @@ class SectionRules {
     positive("simulation.output_interval", m.output_interval);
     positive("simulation.ramp_time", m.ramp_time, true);
     positive("simulation.freeboard", m.freeboard);
+    if (m.duration && m.time_step) {
+      limits::check_run_size(issues_, s_.source, "simulation.", *m.duration, *m.time_step, 11.0 * sizeof(double));
+    }
+    if (m.output_interval && m.time_step && *m.output_interval < *m.time_step) {
+      add("simulation.output_interval", fmt::format("{}", *m.output_interval), fmt::format("must be >= the time step ({:g} s)", *m.time_step));
+    }
     const bool irregular = s_.waves.type == WaveKind::irregular;
     if (irregular && s_.roll_damping.model == SectionRollDampingModel::ikeda) {
       add("roll_damping.model", "ikeda",

@@ -209,7 +209,23 @@ SectionSimulationResult simulate(const SectionScenario& scenario, const Progress
   if (scenario.roll_damping.model == SectionRollDampingModel::ikeda_quadratic) {
     result.notes.push_back(fit_ikeda_quadratic(scenario, section, body, options));
   }
-  timedomain::Simulator simulator(section, body, hydro, components, options, rho, g);
+  // The simulator resolves the automatic time step and duration and checks the run's size:
+  // its issues are reported under the case's keys.
+  auto simulator = [&] {
+    try {
+      return timedomain::Simulator(section, body, hydro, components, options, rho, g);
+    } catch (const InputError& error) {
+      std::vector<InputIssue> issues;
+      for (auto issue : error.issues()) {
+        if (issue.source == "simulation") {
+          issue.source = scenario.source;
+          issue.field = "simulation." + issue.field;
+        }
+        issues.push_back(std::move(issue));
+      }
+      throw InputError(std::move(issues));
+    }
+  }();
   result.series = simulator.run([&](double t, double duration) {
     if (progress) progress({"time stepping", t, duration, "s"});
   });

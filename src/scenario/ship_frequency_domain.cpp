@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
+#include "ship_simulation_setup.hpp"
 
 namespace seastrip::scenario {
 namespace {
@@ -83,6 +85,27 @@ ShipHydrostaticsResult hydrostatics(const ShipScenario& scenario, std::vector<do
   return result;
 }
 
+namespace detail {
+
+double highest_resolved_frequency(const strip::ShipModel& ship, double gravity) {
+  double longest = 0.0;
+  for (const auto& station : ship.stations()) {
+    const auto* mesh = station.solver->coarse_mesh_solver() != nullptr ? station.solver->coarse_mesh_solver() : station.solver.get();
+    for (const auto& p : mesh->hull_panels()) longest = std::max(longest, p.length);
+  }
+  return std::sqrt(2.0 * pi * gravity / (limits::panels_per_wavelength * longest));
+}
+
+void refuse_unresolved(const ShipScenario& scenario, const std::string& key, double value, double encounter_frequency, double limit) {
+  if (std::abs(encounter_frequency) <= limit) return;
+  throw InputError({{scenario.source, 0, key, fmt::format("{:g}", value),
+                     fmt::format("gives the encounter frequency {:.4g} rad/s, above {:.4g} rad/s where a wavelength spans {:g} "
+                                 "of the stations' longest panel: refused (more panels, numerics.panels, resolve higher)",
+                                 std::abs(encounter_frequency), limit, limits::panels_per_wavelength)}});
+}
+
+}  // namespace detail
+
 ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
   if (scenario.hydrodynamics) return database_raos(scenario);
   scenario.validate(ShipAnalysis::raos);
@@ -97,6 +120,11 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
     for (double h : run.headings_deg) {
       for (double w : run.omegas) conditions.push_back({u, h, w});
     }
+  }
+  const double resolved = detail::highest_resolved_frequency(ship, scenario.environment.gravity);
+  for (const auto& c : conditions) {
+    detail::refuse_unresolved(scenario, "conditions.omega", c.omega,
+                              strip::encounter_frequency(c.omega, c.speed, c.heading_deg, scenario.environment.gravity), resolved);
   }
   run.results = strip::solve_conditions(ship, conditions, scenario.roll_damping_model(), scenario.roll_linearisation(),
                                         scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
@@ -137,6 +165,15 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
   }
   for (int i = 0; i < 100; ++i) result.omegas.push_back(lo + (hi - lo) * i / 99.0);
   result.ship = prepare_ship(scenario, true);
+  // A sea whose spectral peak the stations cannot resolve is refused (its tail beyond the limit
+  // carries little variance and gets the panel-size warnings). Every direction of a spread sea is
+  // evaluated: |omega_e| is bounded by head seas, omega + k U.
+  const double resolved = detail::highest_resolved_frequency(*result.ship.model, scenario.environment.gravity);
+  for (std::size_t i = 0; i < seas.size(); ++i) {
+    const double peak = 2.0 * pi / seas[i].spectrum.peak_period;
+    detail::refuse_unresolved(scenario, fmt::format("sea_states[{}].tp", i + 1), seas[i].spectrum.peak_period,
+                              peak + peak * peak / scenario.environment.gravity * seas[i].speed, resolved);
+  }
   result.results = strip::evaluate_sea_states(*result.ship.model, seas, result.omegas, scenario.roll_damping_model(),
                                               scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
   for (const auto& r : result.results) {

@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
 
 namespace seastrip::scenario {
@@ -21,6 +22,17 @@ bool plain_name(const std::string& name) {
 }
 
 std::string entry(const char* table, std::size_t index) { return fmt::format("{}[{}]", table, index + 1); }
+
+}  // namespace
+
+double ship_bytes_per_step(const ShipScenario& s) {
+  // The record (time, wave, six motions), the history of the motions and velocities (12) and the
+  // loads (shear and moment per cut).
+  const double cuts = s.loads ? static_cast<double>(s.loads->cuts.size()) : 0.0;
+  return (20.0 + 2.0 * cuts) * sizeof(double);
+}
+
+namespace {
 
 class ShipRules {
  public:
@@ -128,6 +140,18 @@ class ShipRules {
     }
     for (double w : c.omegas) check("conditions.omega", w, w > 0.0, "must be > 0");
     for (double r : c.wave_length_ratios) check("conditions.wave_length_ratio", r, r > 0.0, "must be > 0");
+    const auto at_most = [&](const char* key, std::size_t count, std::size_t limit) {
+      if (count > limit) add(key, std::to_string(count), fmt::format("at most {} values", limit));
+    };
+    at_most("conditions.speeds", c.froude_numbers.size() + c.speeds.size(), limits::speeds);
+    at_most("conditions.headings_deg", c.headings_deg.size(), limits::headings);
+    at_most("conditions.omega", c.omegas.size() + c.wave_length_ratios.size(), limits::frequencies);
+    const std::size_t conditions = std::max<std::size_t>(1, c.froude_numbers.size() + c.speeds.size()) *
+                                   std::max<std::size_t>(1, c.headings_deg.size()) *
+                                   std::max<std::size_t>(1, c.omegas.size() + c.wave_length_ratios.size());
+    if (conditions > limits::conditions) {
+      add("conditions", std::to_string(conditions), fmt::format("speeds x headings x frequencies must be at most {}", limits::conditions));
+    }
   }
 
   void strip_numerics_and_roll_damping() {
@@ -146,13 +170,17 @@ class ShipRules {
       } else if (!names.insert(p.name).second) {
         add(entry("points", i) + ".name", p.name, "another [[points]] entry has this name");
       }
-      if (!p.position.allFinite()) add(entry("points", i), p.name, "x, y and z must be finite");
+      if (!p.position.allFinite() || p.position.cwiseAbs().maxCoeff() > limits::coordinate) {
+        add(entry("points", i), p.name, fmt::format("x, y and z must be finite and within +/-{:g} m", limits::coordinate));
+      }
     }
     if (!s_.external.damping.allFinite()) add("external.damping", "", "must be finite");
     if (!s_.external.stiffness.allFinite()) add("external.stiffness", "", "must be finite");
   }
 
   void sea_states() {
+    if (s_.sea_states.size() > limits::sea_states) add("sea_states", std::to_string(s_.sea_states.size()), fmt::format("at most {}", limits::sea_states));
+    if (s_.points.size() > limits::points) add("points", std::to_string(s_.points.size()), fmt::format("at most {}", limits::points));
     std::set<std::string> names;
     for (std::size_t i = 0; i < s_.sea_states.size(); ++i) {
       const auto& sea = s_.sea_states[i];
@@ -166,7 +194,9 @@ class ShipRules {
       positive(at + "gamma", sea.gamma);
       check(at + "heading_deg", sea.heading_deg, true, "");
       check(at + "spreading", sea.spreading, sea.spreading >= 0.0, "must be >= 0 (0 = long-crested)");
-      if (sea.directions < 1) add(at + "directions", fmt::format("{}", sea.directions), "must be >= 1");
+      if (sea.directions < 1 || sea.directions > limits::directions) {
+        add(at + "directions", fmt::format("{}", sea.directions), fmt::format("must be in [1, {}]", limits::directions));
+      }
       check(at + "duration_h", sea.duration_h, sea.duration_h > 0.0, "must be > 0");
       if (sea.froude_number && sea.speed) add(at + "speed", "", "give froude_number or speed, not both");
       non_negative(at + "froude_number", sea.froude_number);
@@ -187,7 +217,7 @@ class ShipRules {
       } else if (!names.insert(cut.name).second) {
         add(at + ".name", cut.name, "another cut has this name");
       }
-      check(at + ".x", cut.x, true, "");
+      check(at + ".x", cut.x, std::abs(cut.x) <= limits::coordinate, "must lie within the coordinate limit (1e4 m)");
     }
     if (l.distribution) {
       collect_prefixed(issues_, "loads.", [&] { l.distribution->validate(s_.source); });
@@ -208,10 +238,16 @@ class ShipRules {
     positive(at + "time_step", m.time_step);
     non_negative(at + "ramp_time", m.ramp_time);
     check(at + "initial_roll_deg", m.initial_roll_deg, std::abs(m.initial_roll_deg) < 90.0, "must be in (-90, 90)");
-    if (m.memory_frequencies < 20 || m.memory_frequencies > 5000) {
-      add(at + "memory_frequencies", fmt::format("{}", m.memory_frequencies), "must be in [20, 5000]");
+    if (m.memory_frequencies < 20 || m.memory_frequencies > limits::memory_frequencies) {
+      add(at + "memory_frequencies", fmt::format("{}", m.memory_frequencies), fmt::format("must be in [20, {}]", limits::memory_frequencies));
     }
     positive(at + "memory_window", m.memory_window);
+    if (m.time_step && m.memory_window && *m.memory_window / (0.5 * *m.time_step) > limits::kernel_samples) {
+      add(at + "memory_window", fmt::format("{}", *m.memory_window),
+          fmt::format("gives {:.3g} kernel samples of half the time step; at most {:.0e}", *m.memory_window / (0.5 * *m.time_step),
+                      limits::kernel_samples));
+    }
+    if (m.time_step) limits::check_run_size(issues_, s_.source, at, m.duration, *m.time_step, ship_bytes_per_step(s_));
     if (m.wave == WaveKind::regular) {
       check(at + "wave_amplitude", m.wave_amplitude, m.wave_amplitude >= 0.0, "must be >= 0");
       check(at + "heading_deg", m.heading_deg, true, "");
@@ -223,7 +259,9 @@ class ShipRules {
     } else {
       const bool found = std::any_of(s_.sea_states.begin(), s_.sea_states.end(), [&](const auto& sea) { return sea.name == m.sea_state; });
       if (!found) add(at + "sea_state", m.sea_state, "must name one of the [[sea_states]]");
-      if (m.components < 10 || m.components > 100000) add(at + "components", std::to_string(m.components), "must be in [10, 100000]");
+      if (m.components < 10 || m.components > limits::components) {
+        add(at + "components", std::to_string(m.components), fmt::format("must be in [10, {}]", limits::components));
+      }
     }
   }
 

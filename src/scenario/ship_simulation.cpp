@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
 #include "seastrip/waves/spectrum.hpp"
 #include "ship_simulation_setup.hpp"
@@ -48,6 +49,12 @@ double set_waves(const ShipScenario& s, PreparedShipSimulation& out) {
 
 void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimulationOptions& options) {
   const auto& sim = *s.simulation;
+  {
+    // The automatic time step, before anything is allocated: the run and its records must fit.
+    IssueList issues;
+    limits::check_run_size(issues, s.source, "simulation.", sim.duration, sim.time_step.value_or(period / 100.0), ship_bytes_per_step(s));
+    issues.throw_if_any();
+  }
   options.force_model = sim.force_model;
   options.engine = sim.engine;
   options.integrator = sim.integrator;
@@ -125,6 +132,13 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   if (!(omega_fit > 0.01 * std::sqrt(g / length))) {
     throw InputError({{scenario.source, 0, "simulation", "", "the encounter frequency of the waves is ~0 (they ride with the ship)"}});
   }
+  // The regular wave, or the spectral peak of an irregular sea (its tail gets the panel warnings),
+  // must be resolved by the stations' panels.
+  if (sim.wave == WaveKind::regular) {
+    detail::refuse_unresolved(scenario, "simulation.wave_omega", out.waves.front().omega, omega_fit, detail::highest_resolved_frequency(ship, g));
+  } else {
+    detail::refuse_unresolved(scenario, "simulation.sea_state", omega_fit, omega_fit, detail::highest_resolved_frequency(ship, g));
+  }
   const double period = 2.0 * pi / omega_fit;
   auto& options = out.options;
   detail::set_time_options(scenario, period, options);
@@ -132,6 +146,11 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   memory_options.time_step = 0.5 * options.time_step;
   memory_options.frequencies = sim.memory_frequencies;
   memory_options.window = sim.memory_window.value_or(25.0 * std::sqrt(length / g));
+  if (memory_options.window / memory_options.time_step > limits::kernel_samples) {
+    throw InputError({{scenario.source, 0, "simulation.memory_window", fmt::format("{:g}", memory_options.window),
+                       fmt::format("gives {:.3g} kernel samples of {:g} s; at most {:.0e}", memory_options.window / memory_options.time_step,
+                                   memory_options.time_step, limits::kernel_samples)}});
+  }
   out.memory = std::make_unique<memory::StripMemory>(ship, out.speed, memory_options, [&](std::size_t done, std::size_t total) {
     if (progress) progress({"radiation memory", static_cast<double>(done), static_cast<double>(total), "stations"});
   });

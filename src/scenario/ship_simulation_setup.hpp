@@ -17,6 +17,12 @@ double set_waves(const ShipScenario& s, PreparedShipSimulation& out);
 /// Integrator, force model, time step (default period / 100), duration, ramp (3 periods regular,
 /// 5 irregular), initial roll.
 void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimulationOptions& options);
+/// The highest |encounter frequency| [rad/s] whose wavelength spans limits::panels_per_wavelength
+/// of the longest panel of every station (the 2D commands' rule): above it the section solutions
+/// go to noise and then NaN.
+double highest_resolved_frequency(const strip::ShipModel& ship, double gravity);
+/// Throws an InputError naming `key` = `value` when |encounter_frequency| > `limit` [rad/s].
+void refuse_unresolved(const ShipScenario& scenario, const std::string& key, double value, double encounter_frequency, double limit);
 /// Runs a prepared database simulation into the ship's time series (the ramped wave at O).
 timedomain::ShipTimeSeries database_time_series(const PreparedShipSimulation& prepared,
                                                 const std::function<void(double, double)>& progress,

@@ -10,6 +10,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/core/limits.hpp"
 #include "seastrip/motions2d/beam_sea_motions.hpp"
 
 namespace seastrip::timedomain {
@@ -195,6 +196,12 @@ void Simulator::prepare() {
   dt_ = options_.time_step > 0.0 ? options_.time_step : 2.0 * pi / omega_max / 60.0;
   duration_ = options_.duration > 0.0 ? options_.duration : 40.0 * reference_period_;
   ramp_time_ = options_.ramp_time >= 0.0 ? options_.ramp_time : 4.0 * reference_period_;
+  {
+    // The record (time, wave, 3 motions, 3 velocities) and the velocity history: ~11 doubles a step.
+    IssueList issues;
+    limits::check_run_size(issues, "simulation", "", duration_, dt_, 11.0 * sizeof(double));
+    issues.throw_if_any();
+  }
   if (options_.start == Start::frequency_domain) ramp_time_ = 0.0;
 
   // Excitation and diffracted elevation of each component, per unit amplitude.

@@ -208,6 +208,9 @@ struct ShipScenario {
   [[nodiscard]] std::vector<strip::SeaState> strip_sea_states() const;
 };
 
+/// Bytes a ship simulation stores per time step (record, history, loads), for the run-size limit.
+[[nodiscard]] double ship_bytes_per_step(const ShipScenario& scenario);
+
 /// The ship model of a scenario: hydrostatics with the KG given or from GM, and (on request) the
 /// strip-theory model with the loading's mass properties.
 struct PreparedShip {

@@ -188,6 +188,28 @@ TEST(NetcdfDatabase, ADatabaseAtForwardSpeedIsRefused) {
   std::filesystem::remove_all(dir);
 }
 
+// Found by fuzzing: a netCDF classic header whose variable count (10^9) cannot fit the file made
+// the netCDF-C library allocate 8 GB before failing. The counts are now checked against the file.
+TEST(NetcdfDatabase, AHeaderWhoseCountsExceedTheFileIsRefusedBeforeTheLibraryAllocates) {
+  const auto path = scratch("lying_header") / "header.nc";
+  // CDF-1: magic, numrecs 0, one dimension "omega" of 6, no attributes, then 10^9 variables.
+  const unsigned char header[] = {'C', 'D', 'F', 1,   0, 0, 0, 0,   0, 0, 0, 0x0A, 0, 0, 0, 1,   0, 0, 0, 5,
+                                  'o', 'm', 'e', 'g', 'a', 0, 0, 0, 0, 0, 0, 6,    0, 0, 0, 0,   0, 0, 0, 0,
+                                  0, 0, 0, 0x0B, 0x3B, 0x9A, 0xCA, 0x00};
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(header), sizeof(header));
+    out << std::string(64, '\0');
+  }
+  try {
+    (void)io::read_netcdf_database(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.issues().front().to_string().find("variable count 1000000000 exceeds the file"), std::string::npos)
+        << e.issues().front().to_string();
+  }
+}
+
 TEST(WamitFiles, TheNonDimensionalFormsAreTheManuals) {
   // One row of each kind with ulen L = 2, rho = 1000, g = 10 (WAMIT manual, numeric output):
   // A = Abar rho L^k, B = Bbar rho omega L^k (k = 3, 4, 5), X = Xbar rho g L^m (m = 2, 3),
