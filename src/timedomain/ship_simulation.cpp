@@ -11,6 +11,7 @@
 
 #include "seastrip/core/error.hpp"
 #include "convolution_history.hpp"
+#include "deck_wetness.hpp"
 #include "heading.hpp"
 #include "seastrip/timedomain/rigid_body.hpp"
 
@@ -320,6 +321,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     return options_.ramp_time > 0.0 && t < options_.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options_.ramp_time)) : 1.0;
   };
   double frozen_surge_time = std::numeric_limits<double>::quiet_NaN(), frozen_surge = 0.0;
+  long deck_wet_evaluations = 0;
+  double first_deck_wet = 0.0;
   // Exciting and restoring forces at time t for the motions x (every model; see the header).
   const auto wave_and_restoring = [&](double t, const Vector6& x) {
     Vector6 f = Vector6::Zero();
@@ -342,6 +345,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
       if (t == frozen_surge_time) hull_motion(0) = frozen_surge;
       const auto nonlinear = wetted_hull_->forces(hull_motion, incident, nonlinear_fk, capture_station_force);
       f += nonlinear.hydrostatic + nonlinear.froude_krylov;
+      if (nonlinear.deck_wet && deck_wet_evaluations++ == 0) first_deck_wet = t;
     } else {
       f -= ship_.restoring() * x;
     }
@@ -544,6 +548,7 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     double zeta = 0.0;
     const auto& phasor = phasors_at(t);
     for (std::size_t c = 0; c < waves_.size(); ++c) zeta += waves_[c].amplitude * phasor[c].real();
+    zeta *= ramp_at(t);  // the wave the forces see
     out.time.push_back(t);
     out.wave.push_back(zeta);
     out.motions.push_back(x);
@@ -637,6 +642,9 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
     if (progress && (n + 1) % report == 0) progress(static_cast<double>(n + 1) * h, options_.duration);
   }
   if (loads_ && steps % static_cast<std::size_t>(options_.record_every) == 0) (void)first_stage(steps, x, v, z);
+  if (deck_wet_evaluations > 0) {
+    out.warnings.push_back(detail::deck_wet_warning(first_deck_wet, deck_wet_evaluations));
+  }
   return out;
 }
 

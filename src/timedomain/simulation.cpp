@@ -228,7 +228,7 @@ void Simulator::prepare() {
   }
   if (options_.restoring == RestoringModel::nonlinear || options_.nonlinear_froude_krylov) {
     const double freeboard = options_.freeboard > 0.0 ? options_.freeboard : properties.draft;
-    wetted_ = std::make_unique<WettedSection>(section_, g_point, freeboard);
+    wetted_ = std::make_shared<const WettedSection>(section_, g_point, freeboard);
   }
   roll_section_ = roll::SectionParticulars::from_section(section_, g_point, options_.roll_damping.bilge_radius);
 
@@ -480,7 +480,12 @@ void Simulator::derivatives(double t, double stage, const Eigen::Vector3d& x, co
   acceleration = inertia_inverse_ * (force - memory_force - restoring);
 }
 
-TimeSeries Simulator::run(const std::function<void(double, double)>& progress) {
+TimeSeries Simulator::run(const std::function<void(double, double)>& progress) const {
+  Simulator work(*this);  // the histories, sums, roll-damping estimate and warnings of this run
+  return work.integrate(progress);
+}
+
+TimeSeries Simulator::integrate(const std::function<void(double, double)>& progress) {
   TimeSeries series;
   const auto steps = static_cast<std::size_t>(std::ceil(duration_ / dt_));
   const std::size_t output_every =

@@ -164,6 +164,32 @@ TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelAsTheWaveAmplitudeVanish
 
 namespace {
 
+// Waves higher than the freeboard (Wigley III: depth 1.5 d, freeboard 0.094 m; amplitude 0.12 m
+// at the pitch resonance in head seas) put the deck edge under water: the run warns with the
+// first time. The recorded wave is the wave the forces saw: ramped like them.
+TEST(ShipTimeDomain, DeckImmersionWarnsAndTheRecordedWaveIsTheRampedOne) {
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const auto memory = wigley_memory(ship, 0.0, dt);
+  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
+  const double period = 2.0 * pi / omega;
+  auto options = regular_wave_options(dt, period, 8.0);
+  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  const timedomain::ShipSimulator steep(ship, memory, {{0.12, omega, 180.0, 0.0}}, options);
+  const auto series = steep.run();
+  ASSERT_EQ(series.warnings.size(), 1u);
+  EXPECT_NE(series.warnings.front().find("deck edge went under water"), std::string::npos) << series.warnings.front();
+  options.force_model = timedomain::ShipForceModel::linear;
+  const timedomain::ShipSimulator gentle(ship, memory, {{0.01, omega, 180.0, 0.3}}, options);
+  const auto linear = gentle.run();
+  EXPECT_TRUE(linear.warnings.empty());
+  for (std::size_t i = 0; i < linear.time.size(); ++i) {
+    const double t = linear.time[i];
+    const double ramp = t < options.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options.ramp_time)) : 1.0;
+    ASSERT_NEAR(linear.wave[i], ramp * 0.01 * std::cos(omega * t + 0.3), 1e-12) << "t = " << t;
+  }
+}
+
 TEST(ShipTimeDomain, ParametricRollOfTheS175InHeadSeas) {
   // Issue 6: parametric roll. S-175 (examples/s175/s175.seaway), GM 1.0 m, at Fn 0 in regular head
   // waves of steepness H/lambda = 1/40 with omega_e = 2 omega_roll (lambda ~ L): from a 2 deg heel

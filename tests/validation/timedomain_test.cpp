@@ -146,6 +146,23 @@ TEST(TimeDomain, AmplitudeDependentIkedaDampingEqualsTheFrequencyDomain) {
                  fmt::format("amplitude-dependent Ikeda, box A at roll resonance {:.3f} rad/s", omega));
 }
 
+// A simulator runs twice to the same record: the amplitude-dependent roll damping's estimate,
+// the velocity histories and the warnings belong to the run, not to the simulator (they carried
+// over from one run to the next).
+TEST(TimeDomain, RunningTwiceGivesTheSameRecord) {
+  const auto& m = box_body();
+  SimulationOptions options;
+  options.viscous_roll = timedomain::ViscousRollModel::amplitude_dependent;
+  options.restoring = timedomain::RestoringModel::nonlinear;
+  options.duration = 20.0;
+  const timedomain::Simulator simulator(m.section, m.body, m.hydro, {{0.01, 6.0, 0.0}}, options, rho, g);
+  const auto first = simulator.run();
+  const auto second = simulator.run();
+  ASSERT_EQ(first.motion.size(), second.motion.size());
+  for (std::size_t i = 0; i < first.motion.size(); ++i) ASSERT_EQ(first.motion[i], second.motion[i]) << "record " << i;
+  EXPECT_EQ(first.warnings, second.warnings);
+}
+
 TEST(TimeDomain, AdaptiveIntegratorAgreesWithRk4) {
   const auto& m = triangle_body();
   SimulationOptions rk4;

@@ -23,6 +23,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "seastrip/core/enum_names.hpp"
@@ -107,13 +108,15 @@ struct ShipSimulationOptions {
 
 struct ShipTimeSeries {
   std::vector<double> time;
-  std::vector<double> wave;           ///< incident elevation at O [m]
+  std::vector<double> wave;           ///< incident elevation at O with the ramp (what the forces see) [m]
   std::vector<strip::Vector6> motions;  ///< surge..yaw of O [m, rad]
   /// With a load model: wave-induced vertical shear force [N] and bending moment [N m] (M > 0
   /// hogging) per record and cut, i.e. the total minus the still-water value of the same force
   /// model at rest, which is given separately.
   std::vector<std::vector<double>> shear, moment;
   std::vector<double> still_water_shear, still_water_moment;
+  /// What the run noticed, with the time and a hint (the deck edge under water, ...).
+  std::vector<std::string> warnings;
 };
 
 /// Least-squares first harmonic at `omega` (with a constant and a linear drift) of one motion over

@@ -132,18 +132,21 @@ struct TimeSeries {
 };
 
 /// Integrates the equations of motion. `progress(t, duration)` is called now and then.
-/// Throws NumericalError (with the time and a hint) on divergence or capsize.
+/// Throws NumericalError (with the time and a hint) on divergence or capsize. Running is const:
+/// every run starts from the state the constructor prepared, so two runs give the same record.
 class Simulator {
  public:
   Simulator(const geometry::Section& section, const motions2d::SectionBody& body, const SectionHydrodynamics& hydro,
             std::vector<waves::WaveComponent> waves, const SimulationOptions& options, double water_density,
             double gravity);
-  [[nodiscard]] TimeSeries run(const std::function<void(double, double)>& progress = {});
+  [[nodiscard]] TimeSeries run(const std::function<void(double, double)>& progress = {}) const;
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] double duration() const noexcept { return duration_; }
 
  private:
   void prepare();
+  /// The run on this copy's histories and roll-damping estimate (run() integrates a copy).
+  [[nodiscard]] TimeSeries integrate(const std::function<void(double, double)>& progress);
   [[nodiscard]] Eigen::Vector3d exciting_force(double t, double ramp) const;
   // Right-hand side: acceleration and the state-space state derivative.
   void derivatives(double t, double stage, const Eigen::Vector3d& x, const Eigen::Vector3d& v, const Eigen::VectorXd& z,
@@ -164,7 +167,7 @@ class Simulator {
   std::vector<Eigen::Vector3cd> component_force_;               ///< per wave component, per unit amplitude
   std::vector<std::array<std::complex<double>, 2>> component_diffracted_;  ///< side elevations
   std::vector<double> component_wave_number_;
-  std::unique_ptr<WettedSection> wetted_;
+  std::shared_ptr<const WettedSection> wetted_;  ///< immutable: shared by the copies runs integrate
   roll::SectionParticulars roll_section_;
   // Convolution: velocity history per mode (prefilled with the past) and the exact weights of
   // the piecewise-linear velocity against each kernel (hat_weights in simulation.cpp).

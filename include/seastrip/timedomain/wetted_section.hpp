@@ -20,11 +20,10 @@
 
 namespace seastrip::timedomain {
 
-/// A straight free surface z = elevation_at(y) through (y0, z0) and (y1, z1).
+/// A straight free surface through (y0, z0) and (y1, z1) in the section's plane [m].
 struct FreeSurfaceLine {
   double y0 = -1.0, z0 = 0.0;
   double y1 = 1.0, z1 = 0.0;
-  [[nodiscard]] double elevation_at(double y) const { return z0 + (z1 - z0) * (y - y0) / (y1 - y0); }
 };
 
 /// One regular incident-wave component for the Froude-Krylov pressure
@@ -50,23 +49,6 @@ struct PressureProfile {
   const double* second_integral = nullptr;
   [[nodiscard]] double to_u(double z) const { return (2.0 * z - z_low - z_high) / (z_high - z_low); }
   [[nodiscard]] double operator()(double z) const { return series(coefficients, count, to_u(z)); }
-  /// sum_n a_n T_n(u) and sum_n b_n T_n(u) (n_a <= n_b terms) by two interleaved Clenshaw
-  /// recurrences (independent chains: twice the speed of two calls, which are latency-bound).
-  static std::pair<double, double> series_pair(const double* a, std::size_t n_a, const double* b, std::size_t n_b, double u) {
-    double a1 = 0.0, a2 = 0.0, b1 = 0.0, b2 = 0.0;
-    const double two_u = 2.0 * u;
-    for (std::size_t n = n_b; n-- > 1;) {
-      const double b0 = two_u * b1 - b2 + b[n];
-      b2 = b1;
-      b1 = b0;
-      if (n < n_a) {
-        const double a0 = two_u * a1 - a2 + a[n];
-        a2 = a1;
-        a1 = a0;
-      }
-    }
-    return {u * a1 - a2 + a[0], u * b1 - b2 + b[0]};
-  }
   /// sum_n a_n T_n(u) by Clenshaw's recurrence.
   static double series(const double* a, std::size_t n_terms, double u) {
     double b1 = 0.0, b2 = 0.0;
@@ -121,7 +103,6 @@ class WettedSection {
 
   /// Closed contour in body coordinates (hull from the starboard deck edge round to the port deck edge).
   [[nodiscard]] const std::vector<Point2>& contour() const noexcept { return contour_; }
-  [[nodiscard]] std::size_t deck_start() const noexcept { return deck_start_; }
 
  private:
   void subdivide(const std::vector<Point2>& outline, int panel_count);
@@ -133,8 +114,8 @@ class WettedSection {
     Point2 normal;  ///< outward unit normal in body coordinates
     double length = 0.0;
   };
-  std::vector<Point2> contour_;
-  std::vector<Edge> edges_;      ///< edge i runs from contour_[i] to contour_[i + 1] (the last closes the deck)  ///< hull vertices, starboard deck edge -> keel -> port deck edge
+  std::vector<Point2> contour_;  ///< hull vertices, starboard deck edge -> keel -> port deck edge
+  std::vector<Edge> edges_;      ///< edge i runs from contour_[i] to contour_[i + 1] (the last closes the deck)
   std::size_t deck_start_ = 0;   ///< index of the port deck edge (deck runs back to vertex 0)
   Point2 centre_of_gravity_;
 };

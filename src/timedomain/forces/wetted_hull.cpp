@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "../deck_wetness.hpp"
 #include "../heading.hpp"
 #include "../phasor_clock.hpp"
 #include "seastrip/timedomain/forces/linear_excitation.hpp"
@@ -58,10 +59,7 @@ class WettedHullRun final : public ForceModel::Run {
 
   void report(std::vector<std::string>& warnings) const override {
     if (deck_wet_evaluations_ == 0) return;
-    warnings.push_back(fmt::format("the deck edge went under water (green water) first at t = {:.4g} s, in {} evaluations; the "
-                                   "forces take the hull up to its deck only (give hull.deck_height if the offsets stop "
-                                   "below the deck, or smaller waves)",
-                                   first_deck_wet_, deck_wet_evaluations_));
+    warnings.push_back(detail::deck_wet_warning(first_deck_wet_, deck_wet_evaluations_));
   }
 
  private:

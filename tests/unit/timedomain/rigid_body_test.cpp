@@ -87,7 +87,7 @@ TEST_P(Steppers, ForcedResponseReachesTheFrequencyDomainAmplitude) {
 }
 
 INSTANTIATE_TEST_SUITE_P(RigidBody, Steppers, ::testing::Values(ShipIntegrator::rk4, ShipIntegrator::abm4),
-                         [](const auto& info) { return std::string(to_string(info.param)); });
+                         [](const ::testing::TestParamInfo<ShipIntegrator>& stepper) { return std::string(to_string(stepper.param)); });
 
 TEST(RigidBody, ModelsComposeAndRunsRepeat) {
   const auto options = decay_options(ShipIntegrator::abm4);
@@ -154,7 +154,7 @@ TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
   kernels->time_step = 0.5 * options.time_step;
   kernels->infinite.added_mass = heave_only(500.0);
   const double c = 600.0, alpha = 1.5;
-  for (std::size_t n = 0; n * kernels->time_step < 25.0; ++n) kernels->velocity.push_back(heave_only(c * std::exp(-alpha * n * kernels->time_step)));
+  for (int n = 0; n * kernels->time_step < 25.0; ++n) kernels->velocity.push_back(heave_only(c * std::exp(-alpha * n * kernels->time_step)));
   const auto realisation = std::make_shared<memory::ShipStateSpace>(*kernels, memory::StateSpaceOptions{1e-4, 8});
   ASSERT_EQ(realisation->total_order(), 1);
   const RigidBodySimulator convolution(Matrix6::Identity() * mass,
