@@ -64,7 +64,7 @@ seastrip_module(memory SOURCES memory/radiation_kernels.cpp memory/retardation.c
   DEPENDS seastrip::bem2d seastrip::strip seastrip::hydrodb)
 
 seastrip_module(timedomain
-  SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_wetted_hull.cpp
+  SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_simulator.cpp timedomain/vertical_load_observer.cpp timedomain/ship_wetted_hull.cpp
     timedomain/rigid_body_simulator.cpp timedomain/forces/linear_excitation.cpp timedomain/forces/linear_spring_damper.cpp
     timedomain/forces/viscous_roll_damping.cpp timedomain/forces/radiation_convolution.cpp
     timedomain/forces/radiation_state_space.cpp timedomain/forces/wetted_hull.cpp

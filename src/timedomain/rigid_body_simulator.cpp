@@ -65,6 +65,7 @@ class Integration {
   void report(std::vector<std::string>& warnings) const {
     for (const auto& r : runs_) r->report(warnings);
   }
+  [[nodiscard]] const std::vector<std::unique_ptr<ForceModel::Run>>& runs() const { return runs_; }
 
  private:
   std::array<bool, 6> held_;
@@ -225,7 +226,7 @@ RigidBodySimulator::RigidBodySimulator(Matrix6 mass_matrix, std::vector<std::sha
 }
 
 RigidBodyRecord RigidBodySimulator::run(const std::function<void(double, double)>& progress,
-                                        const std::function<void(const Evaluation&, const Vector6&)>& observer) const {
+                                        const std::function<void(const Observation&)>& observer) const {
   const double h = options_.time_step;
   const auto steps = static_cast<std::size_t>(std::ceil(options_.duration / h - 1e-9));
   const auto every = static_cast<std::size_t>(options_.record_every);
@@ -249,7 +250,10 @@ RigidBodyRecord RigidBodySimulator::run(const std::function<void(double, double)
     in.step_starting(n, runge_kutta);
     const Vector6 a1 = in.acceleration(n, 0.0, h, s.x, s.v, s.z);
     if (s.z.size() > 0) in.state_rates(n, 0.0, h, s.x, s.v, s.z, rate1);
-    if (observer && n % every == 0) observer(Evaluation{n, 0.0, static_cast<double>(n) * h, s.x, s.v, s.z}, a1);
+    if (observer) {
+      const Evaluation e{n, 0.0, static_cast<double>(n) * h, s.x, s.v, s.z};
+      observer(Observation{e, a1, n % every == 0, in.runs()});
+    }
     if (multistep) past.push(s.v, a1, rate1);
     if (runge_kutta) {
       runge_kutta_step(in, n, h, s, a1, rate1, work);
@@ -261,10 +265,11 @@ RigidBodyRecord RigidBodySimulator::run(const std::function<void(double, double)
     if ((n + 1) % every == 0) record(n + 1);
     if (progress && (n + 1) % report == 0) progress(static_cast<double>(n + 1) * h, options_.duration);
   }
-  if (observer && steps % every == 0) {
+  if (observer) {
     in.step_starting(steps, !multistep);
     const Vector6 a = in.acceleration(steps, 0.0, h, s.x, s.v, s.z);
-    observer(Evaluation{steps, 0.0, static_cast<double>(steps) * h, s.x, s.v, s.z}, a);
+    const Evaluation e{steps, 0.0, static_cast<double>(steps) * h, s.x, s.v, s.z};
+    observer(Observation{e, a, steps % every == 0, in.runs()});
   }
   in.report(out.warnings);
   return out;

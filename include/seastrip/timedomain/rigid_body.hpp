@@ -104,6 +104,16 @@ class ForceModel {
   }
 };
 
+/// What an observer sees at the first stage of every step n = 0 .. steps (the last at the end
+/// of the run): the state at t_n, its acceleration, whether t_n is recorded, and every model's
+/// run (in the order of the models), for what a run publishes (WettedHullRun's station forces).
+struct Observation {
+  const Evaluation& evaluation;
+  const Vector6& acceleration;  ///< x'' [m/s^2, rad/s^2]
+  bool recorded = false;        ///< n is a multiple of record_every
+  const std::vector<std::unique_ptr<ForceModel::Run>>& runs;
+};
+
 /// What a run records every `record_every` steps.
 struct RigidBodyRecord {
   std::vector<double> time;        ///< [s]
@@ -118,11 +128,11 @@ class RigidBodySimulator {
   /// each model's check, and for ABM4 the stability limit (with the step that would do).
   RigidBodySimulator(Matrix6 mass_matrix, std::vector<std::shared_ptr<const ForceModel>> models, RigidBodyOptions options);
 
-  /// Integrates from rest; `progress(t, duration)` every 1 % of the run; `observer(e, x'')` at
-  /// every recorded step's first stage. Throws NumericalError with the time on capsize (|roll| >
-  /// 90 deg) or divergence.
+  /// Integrates from rest; `progress(t, duration)` every 1 % of the run; `observer` at every
+  /// step's first stage and at the end (Observation). Throws NumericalError with the time on
+  /// capsize (|roll| > 90 deg) or divergence.
   [[nodiscard]] RigidBodyRecord run(const std::function<void(double, double)>& progress = {},
-                                    const std::function<void(const Evaluation&, const Vector6&)>& observer = {}) const;
+                                    const std::function<void(const Observation&)>& observer = {}) const;
 
   [[nodiscard]] const RigidBodyOptions& options() const noexcept { return options_; }
   /// M + sum of the models' added inertia.

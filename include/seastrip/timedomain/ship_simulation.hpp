@@ -161,38 +161,50 @@ struct PeakStatistics {
 [[nodiscard]] PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& values, double start,
                                              double exposure = 3.0 * 3600.0);
 
+class RigidBodySimulator;
+class LinearExcitation;
+
+/// The ship's time domain as a composition of force models on the rigid-body core
+/// (timedomain/rigid_body.hpp): the linear excitation (without its Froude-Krylov part when the
+/// exact wetted hull integrates it), the linear restoring or the exact wetted hull, the radiation
+/// memory (convolution or state space), the viscous roll damping and the external terms; the
+/// vertical loads are an observer of the run.
 class ShipSimulator {
  public:
   /// Computes the exciting forces of every component (strip::compute_hydrodynamics at the
-  /// memory's speed). Throws InputError for inconsistent options.
+  /// memory's speed) and composes the models. Throws InputError for inconsistent options (and
+  /// for an ABM4 step beyond its stability limit).
   ///
   /// With `loads` (kept by reference) the vertical shear force and bending moment at its cuts
   /// are recorded too: inertia of the mass distribution minus the sectional forces of the same
   /// force model (exact wetted hull or linear restoring and Froude-Krylov, linear diffraction
   /// with STF's speed terms, radiation from the sections' memory with the momentum flux through
-  /// the cut; strip/loads.hpp, memory::LoadRadiation).
+  /// the cut; strip/loads.hpp, memory::LoadRadiation). `memory` is kept by reference too.
   ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
                 const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads = nullptr);
 
-  /// Runs from rest; `progress(t, duration)` is called every 1 % of the run. Throws NumericalError
-  /// with the time if the motions diverge.
+  /// Runs from rest (or the initial motions); `progress(t, duration)` is called every 1 % of the
+  /// run. Const: two runs give the same record. Throws NumericalError with the time if the
+  /// motions diverge or the ship capsizes.
   [[nodiscard]] ShipTimeSeries run(const std::function<void(double, double)>& progress = {}) const;
 
  private:
+  void compose_models(const std::vector<strip::ConditionResult>& hydrodynamics);
+  void prepare_loads(const std::vector<strip::ConditionResult>& hydrodynamics);
+
   const strip::ShipModel& ship_;
   const memory::StripMemory& memory_;
   std::vector<ShipWave> waves_;
-  std::vector<double> encounter_;
-  std::vector<strip::Vector6c> excitation_;
-  std::vector<strip::Vector6c> froude_krylov_;
-  std::vector<double> wave_numbers_;
   ShipSimulationOptions options_;
-  std::unique_ptr<ShipWettedHull> wetted_hull_;
-  std::unique_ptr<memory::ShipStateSpace> state_space_;
+  std::shared_ptr<ShipWettedHull> wetted_hull_;  ///< the non-linear models' hull (shared with its force model)
+  std::shared_ptr<const LinearExcitation> excitation_;
+  std::shared_ptr<const RigidBodySimulator> core_;
+  std::size_t wetted_hull_model_ = 0;  ///< index of the wetted hull among the models (with wetted_hull_)
   const strip::VerticalLoadModel* loads_ = nullptr;
   memory::LoadRadiation load_radiation_;
   /// [component][cut]: complex shear and moment of the linear wave forces per unit amplitude.
   std::vector<std::vector<std::complex<double>>> wave_shear_, wave_moment_;
+  std::vector<double> encounter_;  ///< omega_e per component [rad/s]
 };
 
 }  // namespace seastrip::timedomain

@@ -24,9 +24,9 @@ std::vector<double> phases_of(const std::vector<HullWave>& waves) {
   return out;
 }
 
-class WettedHullRun final : public ForceModel::Run {
+class HullRun final : public WettedHullRun {
  public:
-  WettedHullRun(const WettedHull& model, double time_step)
+  HullRun(const WettedHull& model, double time_step)
       : model_(model), clock_(omegas_of(model.waves()), phases_of(model.waves()), time_step), incident_(model.waves().size()) {
     for (const auto& w : model.waves()) direction_.push_back(detail::heading_direction(w.heading_deg));
   }
@@ -50,12 +50,15 @@ class WettedHullRun final : public ForceModel::Run {
       frozen_time_ = e.time;
       frozen_surge_ = e.x(0);
     }
-    const auto f = model_.hull().forces(motion, incident_, model_.froude_krylov());
+    const bool keep = model_.keeps_station_forces() && e.fraction == 0.0;
+    const auto f = model_.hull().forces(motion, incident_, model_.froude_krylov(), keep ? &station_forces_ : nullptr);
     force += f.hydrostatic + f.froude_krylov;
     if (f.deck_wet) {
       if (deck_wet_evaluations_++ == 0) first_deck_wet_ = e.time;
     }
   }
+
+  [[nodiscard]] const std::vector<double>& station_forces() const override { return station_forces_; }
 
   void report(std::vector<std::string>& warnings) const override {
     if (deck_wet_evaluations_ == 0) return;
@@ -71,21 +74,22 @@ class WettedHullRun final : public ForceModel::Run {
   double frozen_time_ = std::numeric_limits<double>::quiet_NaN(), frozen_surge_ = 0.0;
   long deck_wet_evaluations_ = 0;
   double first_deck_wet_ = 0.0;
+  std::vector<double> station_forces_;
 };
 
 }  // namespace
 
 WettedHull::WettedHull(std::shared_ptr<const ShipWettedHull> hull, std::vector<HullWave> waves, double ramp_time, bool froude_krylov,
-                       Matrix6 linear_restoring)
+                       Matrix6 linear_restoring, bool keep_station_forces)
     : hull_(std::move(hull)), waves_(std::move(waves)), ramp_time_(ramp_time), froude_krylov_(froude_krylov),
-      linear_restoring_(std::move(linear_restoring)) {}
+      linear_restoring_(std::move(linear_restoring)), keep_station_forces_(keep_station_forces) {}
 
 std::string WettedHull::name() const {
   return froude_krylov_ ? "exact wetted hull (hydrostatics and Froude-Krylov)" : "exact wetted hull (hydrostatics)";
 }
 
 std::unique_ptr<ForceModel::Run> WettedHull::start(const Vector6&, double time_step, std::size_t) const {
-  return std::make_unique<WettedHullRun>(*this, time_step);
+  return std::make_unique<HullRun>(*this, time_step);
 }
 
 }  // namespace seastrip::timedomain

@@ -102,17 +102,22 @@ TEST(RigidBody, ModelsComposeAndRunsRepeat) {
   }
 }
 
-TEST(RigidBody, TheObserverSeesEveryRecordedStateWithItsAcceleration) {
+TEST(RigidBody, TheObserverSeesEveryStepWithItsAccelerationAndKnowsTheRecordedOnes) {
   auto options = decay_options(ShipIntegrator::rk4);
   options.record_every = 5;
   const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
   std::size_t calls = 0;
-  const auto record = sim.run({}, [&](const Evaluation& e, const Vector6& a) {
-    EXPECT_EQ(e.step % 5, 0u);
-    EXPECT_NEAR(a(2), -(stiffness * e.x(2) + damping * e.v(2)) / mass, 1e-9);
+  std::vector<Vector6> observed;
+  const auto record = sim.run({}, [&](const timedomain::Observation& o) {
+    EXPECT_EQ(o.evaluation.step, calls);  // every step, in order
+    EXPECT_EQ(o.recorded, o.evaluation.step % 5 == 0);
+    EXPECT_EQ(o.runs.size(), 1u);
+    EXPECT_NEAR(o.acceleration(2), -(stiffness * o.evaluation.x(2) + damping * o.evaluation.v(2)) / mass, 1e-9);
+    if (o.recorded) observed.push_back(o.evaluation.x);
     ++calls;
   });
-  EXPECT_EQ(calls, record.time.size());
+  ASSERT_EQ(observed.size(), record.time.size());
+  for (std::size_t i = 0; i < observed.size(); ++i) EXPECT_EQ(observed[i], record.motions[i]);
 }
 
 TEST(RigidBody, HeldModesStayAtRest) {
