@@ -14,6 +14,7 @@
 
 #include <filesystem>
 
+#include "../support/s175_scenario.hpp"
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/wamit.hpp"
 #include "seastrip/memory/database_memory.hpp"
@@ -23,17 +24,7 @@ namespace {
 
 using namespace seastrip;
 
-scenario::ShipScenario s175() {
-  scenario::ShipScenario s;
-  s.source = "S-175";
-  s.hull.offsets = io::read_seaway_hull(std::string(SEASTRIP_SOURCE_DIR) + "/examples/s175/s175.seaway");
-  s.loading.draft = 9.5;
-  s.loading.gm = 1.0;
-  s.loading.roll_gyradius = 9.652;
-  s.loading.pitch_gyradius = 42.0;
-  s.loading.yaw_gyradius = 42.0;
-  return s;
-}
+scenario::ShipScenario s175() { return seastrip::testing::s175_scenario("S-175"); }
 
 // One regular wave at zero speed for 400 s (ramp 3 periods; the fits take the last 10 periods).
 scenario::ShipSimulation regular_wave(double omega, double heading_deg, timedomain::ShipForceModel model) {

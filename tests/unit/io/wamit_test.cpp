@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../../support/s175_scenario.hpp"
 #include "seastrip/io/dataset.hpp"
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/hydrodynamic_database.hpp"
@@ -29,14 +30,7 @@ std::filesystem::path scratch(const std::string& name) {
 // The S-175 at zero speed in head, bow-quartering and beam seas (examples/s175), Ikeda's roll
 // damping iterated in 1 m waves: every mode and coupling of the export is exercised.
 scenario::ShipScenario s175() {
-  scenario::ShipScenario s;
-  s.source = "S-175 test";
-  s.hull.offsets = io::read_seaway_hull(std::string(SEASTRIP_SOURCE_DIR) + "/examples/s175/s175.seaway");
-  s.loading.draft = 9.5;
-  s.loading.gm = 1.0;
-  s.loading.roll_gyradius = 9.652;
-  s.loading.pitch_gyradius = 42.0;
-  s.loading.yaw_gyradius = 42.0;
+  auto s = seastrip::testing::s175_scenario("S-175 test");
   s.conditions.headings_deg = {180.0, 135.0, 90.0};
   for (int i = 0; i < 12; ++i) s.conditions.omegas.push_back(0.25 + 0.09 * i);
   s.roll_damping.wave_amplitude = 1.0;
