@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -122,6 +124,28 @@ TEST(HostileInput, TheSameKeyGetsTheSameRuleInEveryCommand) {
   const auto duplicates = write("dup.toml", wigley_case("[[sea_states]]\nname = \"s\"\nhs = 0.05\ntp = 1.6\n"
                                                         "[[sea_states]]\nname = \"s\"\nhs = 0.05\ntp = 1.8\n"));
   expect_refused(run("sea " + duplicates.string() + " --quiet"), 2, "sea_states[2].name");
+}
+
+// Out of memory is exit 3 naming the stage (was: exit 4 "I/O failure" with a bare std::bad_alloc):
+// a run within every limit in a process limited to 1 GB of address space (ulimit -v), which the
+// sanitizers' shadow memory cannot run under.
+TEST(HostileInput, OutOfMemoryNamesTheStage) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "ulimit -v and AddressSanitizer do not mix";
+#else
+  const auto big = write("oom.toml", wigley_case("[simulation]\nwave = \"regular\"\nwave_amplitude = 0.01\nwave_omega = 5.0\n"
+                                                 "duration = 200.0\ntime_step = 1e-5\nmemory_window = 1.0\n"
+                                                 "memory_frequencies = 20\n"));
+  const auto shell = "bash -c 'ulimit -v 1000000; " + std::string(SEASTRIP_BINARY) + " simulate " + big.string() + " --quiet --out " +
+                     scratch("oom.csv").string() + "'";
+  seastrip::testing::Run r;
+  FILE* pipe = popen((shell + " 2>&1").c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  expect_refused(r, 3, "out of memory during ");
+#endif
 }
 
 TEST(HostileInput, DevicesAndHugeFilesAreNotReadForever) {
