@@ -10,6 +10,7 @@
 #include <set>
 
 #include "netcdf_reader.hpp"
+#include "seastrip/core/limits.hpp"
 #include "seastrip/io/hydrodynamic_database.hpp"
 #include "seastrip/io/wamit.hpp"
 
@@ -72,6 +73,9 @@ void frequency_axis(const NetcdfReader& nc, Layout& layout) {
   if (info.dimensions.size() != 1) throw InputError({{nc.source(), 0, "omega", "", "must be one-dimensional"}});
   layout.frequency_dimension = info.dimensions.front();
   const auto omegas = nc.doubles("omega");
+  if (omegas.size() > limits::frequencies) {
+    throw InputError({{nc.source(), 0, "omega", std::to_string(omegas.size()), fmt::format("at most {} frequencies", limits::frequencies)}});
+  }
   IssueList issues;
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     const double w = omegas[i];
@@ -100,12 +104,18 @@ void heading_axis(const NetcdfReader& nc, Layout& layout) {
     throw InputError({{nc.source(), 0, "wave_direction", "", "the wave headings (wave_direction [rad]) are missing"}});
   }
   const auto directions = nc.doubles("wave_direction");
+  if (directions.size() > limits::headings) {
+    throw InputError({{nc.source(), 0, "wave_direction", std::to_string(directions.size()), fmt::format("at most {} headings", limits::headings)}});
+  }
+  // Finite before sorting: a NaN breaks the sort's ordering (found by fuzzing: an endless sort).
+  for (double d : directions) {
+    if (!std::isfinite(d * 180.0 / pi)) throw InputError({{nc.source(), 0, "wave_direction", fmt::format("{}", d), "must be finite"}});
+  }
   layout.heading_order.resize(directions.size());
   std::iota(layout.heading_order.begin(), layout.heading_order.end(), 0);
   std::sort(layout.heading_order.begin(), layout.heading_order.end(), [&](std::size_t a, std::size_t b) { return directions[a] < directions[b]; });
   for (std::size_t i : layout.heading_order) {
     const double deg = directions[i] * 180.0 / pi;
-    if (!std::isfinite(deg)) throw InputError({{nc.source(), 0, "wave_direction", fmt::format("{}", directions[i]), "must be finite"}});
     if (!layout.headings_deg.empty() && deg == layout.headings_deg.back()) {
       throw InputError({{nc.source(), 0, "wave_direction", fmt::format("{:g}", directions[i]), "appears twice"}});
     }

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "input_file.hpp"
+#include "seastrip/core/limits.hpp"
 #include "seastrip/io/wamit.hpp"
 
 namespace seastrip::io {
@@ -258,7 +259,13 @@ ForceTable parse_forces(const WamitText& file, double rho, double g, double ulen
     lines[static_cast<std::size_t>(*i)] = row.line;
     auto& x = table.values.try_emplace(key, Vector6c::Zero()).first->second;
     x(*i) = std::complex<double>(row.fields[5], row.fields[6]) * rho * g * std::pow(ulen, *i < 3 ? 2 : 3);
-    if (std::find(table.headings.begin(), table.headings.end(), heading) == table.headings.end()) table.headings.push_back(heading);
+    if (std::find(table.headings.begin(), table.headings.end(), heading) == table.headings.end()) {
+      if (table.headings.size() >= limits::headings) {
+        problems.add(file.source, row.line, "BETA", fmt::format("{:g}", heading), fmt::format("more than {} headings", limits::headings));
+        break;
+      }
+      table.headings.push_back(heading);
+    }
   }
   table.periods = order.periods();
   std::sort(table.headings.begin(), table.headings.end());

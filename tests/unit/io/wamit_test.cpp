@@ -204,6 +204,16 @@ TEST(NetcdfDatabase, AHeaderWhoseCountsExceedTheFileIsRefusedBeforeTheLibraryAll
   }
 }
 
+// Found by fuzzing: a NaN heading made the sort of the headings run forever; it is refused first.
+TEST(NetcdfDatabase, ANonFiniteHeadingIsRefusedBeforeSorting) {
+  try {
+    (void)io::read_netcdf_database(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/fuzz-regressions/netcdf_nan_wave_direction.nc");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(e.issues().front().to_string().find("wave_direction"), std::string::npos) << e.issues().front().to_string();
+  }
+}
+
 TEST(WamitFiles, TheNonDimensionalFormsAreTheManuals) {
   // One row of each kind with ulen L = 2, rho = 1000, g = 10 (WAMIT manual, numeric output):
   // A = Abar rho L^k, B = Bbar rho omega L^k (k = 3, 4, 5), X = Xbar rho g L^m (m = 2, 3),
