@@ -14,6 +14,7 @@ option(SEASTRIP_BUILD_TESTS "Build the unit and validation tests" ON)
 option(SEASTRIP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SEASTRIP_OPENMP "Parallelise over frequencies with OpenMP" ON)
 option(SEASTRIP_PYTHON "Build the Python package (pybind11; on in the release preset)" OFF)
+option(SEASTRIP_FUZZ "Build the libFuzzer targets of the readers (clang; the fuzz preset)" OFF)
 
 # All dependencies come from Debian 12 packages (scripts/install-deps.sh); nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -45,6 +46,9 @@ if(SEASTRIP_BUILD_TESTS)
 endif()
 if(SEASTRIP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SEASTRIP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # `cmake --install`: headers, the module libraries, the program, a CMake package

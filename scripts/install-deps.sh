@@ -14,6 +14,7 @@ packages=(
   python3 python3-numpy python3-matplotlib  # validation plots (scripts/plot_validation.py)
   python3-dev pybind11-dev python3-pybind11  # the Python package (python/)
   python3-xarray python3-netcdf4 python3-tomli-w python3-pytest  # its results, case dicts and tests
+  clang-14 libclang-rt-14-dev         # the readers' fuzz targets (libFuzzer, `fuzz` preset, scripts/fuzz.sh)
 )
 missing=()
 for p in "${packages[@]}"; do
