@@ -667,6 +667,12 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   return results;
 }
 
+double SectionSolver::highest_resolved_frequency() const {
+  const double longest = coarse_ ? coarse_->max_panel_length_ : max_panel_length_;
+  // lambda = 2 pi g / omega^2 >= panels_per_wavelength * longest (deep water).
+  return std::sqrt(2.0 * pi * options_.gravity / (limits::panels_per_wavelength * longest));
+}
+
 std::vector<double> SectionSolver::estimated_irregular_frequencies(int count) const {
   std::vector<double> frequencies;
   const double beam = properties_.waterline_beam;

@@ -52,20 +52,16 @@ void warn_about_eddy_range(const SectionScenario& scenario, const motions2d::Sec
 // panel of the mesh (the coarse one of a Richardson pair) give no meaningful solution (the
 // results go to noise and then NaN): refused, with the highest frequency the mesh supports.
 void check_resolved_frequencies(const SectionScenario& scenario, const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
-  const auto* mesh = solver.coarse_mesh_solver() != nullptr ? solver.coarse_mesh_solver() : &solver;
-  double longest = 0.0;
-  for (const auto& p : mesh->hull_panels()) longest = std::max(longest, p.length);
-  const double g = scenario.environment.gravity;
-  const double omega_limit = std::sqrt(2.0 * pi * g / (limits::panels_per_wavelength * longest));
+  const double omega_limit = solver.highest_resolved_frequency();
   std::vector<double> refused;
   for (double w : omegas) {
     if (w > omega_limit) refused.push_back(w);
   }
   if (refused.empty()) return;
   throw InputError({{scenario.source, 0, "frequencies.omega", fmt::format("{:g}{}", refused.front(), refused.size() > 1 ? fmt::format(" (and {} more)", refused.size() - 1) : ""),
-                     fmt::format("a wavelength shorter than {:g} of the longest panels ({:.3g} m) cannot be resolved: at most "
-                                 "{:.4g} rad/s with these panels (more panels, numerics.panels, resolve higher)",
-                                 limits::panels_per_wavelength, longest, omega_limit)}});
+                     fmt::format("a wavelength shorter than {:g} of the longest panels cannot be resolved: at most {:.4g} rad/s "
+                                 "with these panels (more panels, numerics.panels, resolve higher)",
+                                 limits::panels_per_wavelength, omega_limit)}});
 }
 
 }  // namespace

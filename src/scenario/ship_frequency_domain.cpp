@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
@@ -87,13 +88,10 @@ ShipHydrostaticsResult hydrostatics(const ShipScenario& scenario, std::vector<do
 
 namespace detail {
 
-double highest_resolved_frequency(const strip::ShipModel& ship, double gravity) {
-  double longest = 0.0;
-  for (const auto& station : ship.stations()) {
-    const auto* mesh = station.solver->coarse_mesh_solver() != nullptr ? station.solver->coarse_mesh_solver() : station.solver.get();
-    for (const auto& p : mesh->hull_panels()) longest = std::max(longest, p.length);
-  }
-  return std::sqrt(2.0 * pi * gravity / (limits::panels_per_wavelength * longest));
+double highest_resolved_frequency(const strip::ShipModel& ship) {
+  double limit = std::numeric_limits<double>::infinity();
+  for (const auto& station : ship.stations()) limit = std::min(limit, station.solver->highest_resolved_frequency());
+  return limit;
 }
 
 void refuse_unresolved(const ShipScenario& scenario, const std::string& key, double value, double encounter_frequency, double limit) {
@@ -121,7 +119,7 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
       for (double w : run.omegas) conditions.push_back({u, h, w});
     }
   }
-  const double resolved = detail::highest_resolved_frequency(ship, scenario.environment.gravity);
+  const double resolved = detail::highest_resolved_frequency(ship);
   for (const auto& c : conditions) {
     detail::refuse_unresolved(scenario, "conditions.omega", c.omega,
                               strip::encounter_frequency(c.omega, c.speed, c.heading_deg, scenario.environment.gravity), resolved);
@@ -168,7 +166,7 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
   // A sea whose spectral peak the stations cannot resolve is refused (its tail beyond the limit
   // carries little variance and gets the panel-size warnings). Every direction of a spread sea is
   // evaluated: |omega_e| is bounded by head seas, omega + k U.
-  const double resolved = detail::highest_resolved_frequency(*result.ship.model, scenario.environment.gravity);
+  const double resolved = detail::highest_resolved_frequency(*result.ship.model);
   for (std::size_t i = 0; i < seas.size(); ++i) {
     const double peak = 2.0 * pi / seas[i].spectrum.peak_period;
     detail::refuse_unresolved(scenario, fmt::format("sea_states[{}].tp", i + 1), seas[i].spectrum.peak_period,

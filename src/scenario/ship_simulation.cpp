@@ -135,9 +135,9 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   // The regular wave, or the spectral peak of an irregular sea (its tail gets the panel warnings),
   // must be resolved by the stations' panels.
   if (sim.wave == WaveKind::regular) {
-    detail::refuse_unresolved(scenario, "simulation.wave_omega", out.waves.front().omega, omega_fit, detail::highest_resolved_frequency(ship, g));
+    detail::refuse_unresolved(scenario, "simulation.wave_omega", out.waves.front().omega, omega_fit, detail::highest_resolved_frequency(ship));
   } else {
-    detail::refuse_unresolved(scenario, "simulation.sea_state", omega_fit, omega_fit, detail::highest_resolved_frequency(ship, g));
+    detail::refuse_unresolved(scenario, "simulation.sea_state", omega_fit, omega_fit, detail::highest_resolved_frequency(ship));
   }
   const double period = 2.0 * pi / omega_fit;
   auto& options = out.options;

@@ -20,7 +20,7 @@ void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimu
 /// The highest |encounter frequency| [rad/s] whose wavelength spans limits::panels_per_wavelength
 /// of the longest panel of every station (the 2D commands' rule): above it the section solutions
 /// go to noise and then NaN.
-double highest_resolved_frequency(const strip::ShipModel& ship, double gravity);
+double highest_resolved_frequency(const strip::ShipModel& ship);
 /// Throws an InputError naming `key` = `value` when |encounter_frequency| > `limit` [rad/s].
 void refuse_unresolved(const ShipScenario& scenario, const std::string& key, double value, double encounter_frequency, double limit);
 /// Runs a prepared database simulation into the ship's time series (the ramped wave at O).

@@ -122,6 +122,11 @@ class SectionSolver {
   /// (John 1950; exact for a rectangle).
   [[nodiscard]] std::vector<double> estimated_irregular_frequencies(int count = 3) const;
 
+  /// The highest frequency [rad/s] whose deep-water wavelength spans limits::panels_per_wavelength
+  /// of the longest hull panel (of the coarse mesh with Richardson extrapolation): above it the
+  /// solution goes to noise and then NaN, so callers refuse such frequencies.
+  [[nodiscard]] double highest_resolved_frequency() const;
+
   [[nodiscard]] const std::vector<geometry::Panel>& hull_panels() const noexcept { return hull_; }
   [[nodiscard]] const std::vector<geometry::Panel>& lid_panels() const noexcept { return lid_; }
   /// Hull panels of the full contour (mirrored for symmetric sections).
