@@ -152,6 +152,14 @@ class ShipRules {
     if (conditions > limits::conditions) {
       add("conditions", std::to_string(conditions), fmt::format("speeds x headings x frequencies must be at most {}", limits::conditions));
     }
+    // The results a run holds: per condition its motions and coefficients (~1 kB) and each
+    // station's section coefficients and forces (~300 B), against the stated memory budget.
+    const double bytes = static_cast<double>(conditions) * (1024.0 + 300.0 * static_cast<double>(s_.hull.offsets.stations.size()));
+    if (bytes > limits::record_bytes) {
+      add("conditions", std::to_string(conditions),
+          fmt::format("the results would take about {:.3g} GB (at most {:.3g} GB): fewer speeds, headings or frequencies", bytes * 1e-9,
+                      limits::record_bytes * 1e-9));
+    }
   }
 
   void strip_numerics_and_roll_damping() {

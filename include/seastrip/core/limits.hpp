@@ -39,7 +39,7 @@ inline constexpr int memory_frequencies = 5000;
 inline constexpr double kernel_samples = 1.0e6;
 /// Time steps of a simulation (duration / time step).
 inline constexpr double time_steps = 1.0e8;
-/// Bytes the stored records of one simulation may take (4 GB).
+/// Bytes the stored records of one simulation, or the results of one `rao` run, may take (4 GB).
 inline constexpr double record_bytes = 4.0e9;
 /// A wavelength must span at least this many of the longest panel (beyond it the boundary
 /// element solution is meaningless; below 8 it is only inaccurate, which is a warning).

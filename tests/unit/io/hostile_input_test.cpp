@@ -98,6 +98,11 @@ TEST(HostileInput, CountsAboveTheirLimitsAreRefusedBeforeAllocation) {
   const auto r = run("simulate " + memory.string() + " --quiet");
   expect_refused(r, 2, "simulation.memory_frequencies");
   EXPECT_NE(r.output.find("simulation.memory_window"), std::string::npos) << r.output;  // all issues at once
+  // 1000 frequencies x 1000 headings: within the count limit (1e6), but ~4.3 GB of results for 11 stations.
+  std::string headings = "[0.0";
+  for (int i = 1; i < 1000; ++i) headings += fmt::format(", {}", 0.36 * i);
+  const auto budget = write("budget.toml", wigley_case("[conditions]\nomega = \"0.5:5.0:1000\"\nheadings_deg = " + headings + "]\n"));
+  expect_refused(run("rao " + budget.string() + " --quiet"), 2, "the results would take about");
   const auto steps = write("steps.toml", wigley_case("[simulation]\nwave = \"regular\"\nwave_amplitude = 0.01\n"
                                                      "wave_omega = 5.0\nduration = 1e9\ntime_step = 0.001\n"));
   expect_refused(run("simulate " + steps.string() + " --quiet"), 2, "'simulation.time_step' = '0.001': gives 1e+12 steps");
