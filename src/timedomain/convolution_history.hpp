@@ -1,8 +1,8 @@
 #pragma once
 // Private to the timedomain module: the memory integrals of a 6x6 radiation memory over the
-// stored history, by the trapezoidal rule with the kernels sampled at half the time step (so that
-// RK4's half-step stages fall on samples). Shared by the ship simulator and the radiation
-// convolution force model.
+// stored history, by product integration with the kernels sampled at half the time step (so that
+// RK4's half-step stages fall on samples). Shared by the radiation convolution force model and
+// the vertical load observer.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -46,27 +46,41 @@ SEASTRIP_VECTOR_CLONES inline double dot(const double* a, const double* x, std::
   return sum;
 }
 
-/// Trapezoidal sum over the history y_0..y_n of sum_i w K(2 i + parity + 2 skip) y_{n-i} (lags
-/// below the kernel's length; w = h, h/2 at i = 0 and at m = 0, so 0 for n = 0), the velocity
-/// and displacement kernels of one run together.
-inline double history_sum(const KernelRun& run, std::size_t skip, const std::vector<double>& velocity,
+/// Product integration of int_0^T K(T - tau) y(tau) d tau with y linear over each step h and K
+/// linear between its samples at h/2 (`K(lag)`, 0 beyond its end). A history point at lag l
+/// (in samples) weighs h F(l), the kernel filtered by the hat of y's interpolation,
+///   F(l) = 5/12 K(l) + 1/4 (K(l - 1) + K(l + 1)) + 1/24 (K(l - 2) + K(l + 2)),   l >= 2,
+/// the sum of its older half (h/2) (5/12 K(l) + 1/2 K(l + 1) + 1/12 K(l + 2)) and its newer
+/// half (the same towards l - 1, l - 2). The oldest point (t = 0) has only its newer half.
+template <class Sample>
+double hat_filtered(const Sample& K, std::size_t l) {
+  if (l < 2) return 0.0;  // the interior lags are >= 2
+  return 5.0 / 12.0 * K(l) + 0.25 * (K(l - 1) + K(l + 1)) + (K(l - 2) + K(l + 2)) / 24.0;
+}
+template <class Sample>
+double older_half_hat(const Sample& K, std::size_t l, double h) {
+  return 0.5 * h * (5.0 / 12.0 * K(l) + 0.5 * K(l + 1) + K(l + 2) / 12.0);
+}
+template <class Sample>
+double newer_half_hat(const Sample& K, std::size_t l, double h) {
+  return 0.5 * h * (5.0 / 12.0 * K(l) + 0.5 * K(l - 1) + K(l - 2) / 12.0);
+}
+
+/// h sum_m F(2 (q0 + n - m) + parity) y_m over the history points m = 0 .. n - 1 whose lags lie
+/// inside the run (F the run's samples, velocity and displacement kernels together): the
+/// interior of a product-integration sum, the ends corrected by the caller.
+inline double history_dot(const KernelRun& run, std::size_t q0, const std::vector<double>& velocity,
                           const std::vector<double>& position, std::size_t n, double h) {
   const std::size_t size = std::max(run.velocity.size(), run.displacement.size());
-  if (size <= skip) return 0.0;
-  const std::size_t top = size - 1 - skip;         // sample of i = 0
-  const std::size_t count = std::min(n, top) + 1;  // i = 0 .. count - 1
-  const std::size_t first = top + 1 - count;       // sample of the oldest term
-  const std::size_t oldest = n + 1 - count;
+  if (size == 0 || n == 0) return 0.0;
+  const std::size_t top = size - 1;                             // run[r] holds q = top - r
+  const std::size_t oldest = q0 + n > top ? q0 + n - top : 0;  // q <= top
+  if (oldest >= n) return 0.0;
+  const std::size_t count = n - oldest;
+  const std::size_t first = top + oldest - q0 - n;
   double sum = 0.0;
-  // One kernel against its history: the dot product, minus half of its two end terms.
-  const auto add = [&](const std::vector<double>& kernel, const std::vector<double>& history) {
-    if (kernel.empty()) return;
-    const double* k = kernel.data();
-    sum += dot(k + first, history.data() + oldest, count) - 0.5 * k[top] * history[n];
-    if (oldest == 0) sum -= 0.5 * k[first] * history[0];
-  };
-  add(run.velocity, velocity);
-  add(run.displacement, position);
+  if (!run.velocity.empty()) sum += dot(run.velocity.data() + first, velocity.data() + oldest, count);
+  if (!run.displacement.empty()) sum += dot(run.displacement.data() + first, position.data() + oldest, count);
   return h * sum;
 }
 

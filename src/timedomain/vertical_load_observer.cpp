@@ -36,8 +36,8 @@ VerticalLoadObserver::VerticalLoadObserver(const strip::ShipModel& ship, const s
           any = kernels.velocity_kernel[lag](r, j) != 0.0 || kernels.displacement_kernel[lag](r, j) != 0.0;
         }
         if (!any) continue;
-        runs_[c].push_back(kernel_run(r, j, 0, kernels.velocity_kernel.size(), [&](std::size_t lag, bool velocity) {
-          return velocity ? kernels.velocity_kernel[lag](r, j) : kernels.displacement_kernel[lag](r, j);
+        runs_[c].push_back(kernel_run(r, j, 0, kernels.velocity_kernel.size() + 2, [&](std::size_t lag, bool velocity) {
+          return hat_filtered([&](std::size_t l) { return sample(c, r, j, l, velocity); }, lag);
         }));
       }
     }
@@ -71,11 +71,27 @@ void VerticalLoadObserver::station_forces(const Observation& o) {
   }
 }
 
+double VerticalLoadObserver::sample(std::size_t cut, int row, int column, std::size_t lag, bool velocity) const {
+  const auto& k = radiation_.cuts[cut];
+  if (lag >= k.velocity_kernel.size()) return 0.0;
+  return velocity ? k.velocity_kernel[lag](row, column) : k.displacement_kernel[lag](row, column);
+}
+
+// Product integration at the step's start (convolution_history.hpp): the history points
+// 0 .. n - 1 by the filtered kernel, the oldest without its older half, the newest (y_n) with its
+// older half only.
 void VerticalLoadObserver::form_history_sums(std::size_t n) {
   for (std::size_t c = 0; c < runs_.size(); ++c) {
     history_sums_[c].setZero();
+    if (n == 0) continue;
     for (const auto& run : runs_[c]) {
-      history_sums_[c](run.row) += history_sum(run, 0, velocity_by_mode_[run.column], position_by_mode_[run.column], n, h_);
+      const auto& velocity = velocity_by_mode_[run.column];
+      const auto& position = position_by_mode_[run.column];
+      const auto older = [&](std::size_t lag, std::size_t m) {
+        return older_half_hat([&](std::size_t l) { return sample(c, run.row, run.column, l, true); }, lag, h_) * velocity[m] +
+               older_half_hat([&](std::size_t l) { return sample(c, run.row, run.column, l, false); }, lag, h_) * position[m];
+      };
+      history_sums_[c](run.row) += history_dot(run, 0, velocity, position, n, h_) - older(2 * n, 0) + older(0, n);
     }
   }
 }

@@ -41,6 +41,8 @@ class VerticalLoadObserver {
   void add_history(const Vector6& x, const Vector6& v);
   void station_forces(const Observation& o);
   void form_history_sums(std::size_t n);
+  /// K_v or K_d entry (row, column) of a cut's memory at a lag, 0 beyond its end.
+  [[nodiscard]] double sample(std::size_t cut, int row, int column, std::size_t lag, bool velocity) const;
 
   const strip::VerticalLoadModel& loads_;
   const memory::LoadRadiation& radiation_;
@@ -51,7 +53,7 @@ class VerticalLoadObserver {
   ShipTimeSeries& out_;
   PhasorClock clock_;
   std::vector<double> station_x_, station_force_;
-  std::vector<std::vector<KernelRun>> runs_;  ///< per cut: the rows' (0 shear, 1 moment) even-lag runs
+  std::vector<std::vector<KernelRun>> runs_;  ///< per cut: the rows' (0 shear, 1 moment) even-lag hat-filtered runs
   std::vector<Eigen::Vector2d> history_sums_;
   std::array<std::vector<double>, 6> position_by_mode_, velocity_by_mode_;
   std::vector<double> shear_now_, moment_now_;

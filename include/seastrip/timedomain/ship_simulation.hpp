@@ -8,9 +8,10 @@
 ///
 /// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
 /// each regular wave component, in the frame moving with the ship (encounter frequency exact).
-/// Integrated by ABM4 (default) or RK4 (ShipIntegrator); the memory integrals by the trapezoidal
-/// rule over the stored history plus the current stage (kernels sampled at half the time step,
-/// for RK4's half-step stages), or by the state-space realisation of the kernels
+/// Integrated by ABM4 (default) or RK4 (ShipIntegrator); the memory integrals by product
+/// integration over the stored history plus the current stage (motions linear over a step,
+/// kernels linear between their samples at half the time step, for RK4's half-step stages;
+/// timedomain/forces/radiation_convolution.hpp), or by the state-space realisation of the kernels
 /// (memory::ShipStateSpace) integrated with the motions. Optionally the vertical
 /// shear force and bending moment at cuts (strip/loads.hpp) are recorded.
 ///

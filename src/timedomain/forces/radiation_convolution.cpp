@@ -9,19 +9,28 @@
 namespace seastrip::timedomain {
 namespace {
 
-using detail::history_sum;
 using detail::KernelRun;
 
+// The memory integrals by product integration (convolution_history.hpp: the history linear
+// over each step, the kernels linear between their samples at h/2, every product exact): the
+// history points weigh the hat-filtered kernel, the oldest only its newer half-hat, the newest
+// only its older one, and the stage's own segment [t_n, t_n + f h] (y linear from y_n to the
+// stage's) is integrated in add_force. The time domain then has the kernels' own A(omega),
+// B(omega) (memory::RadiationKernels::model_added_mass, model_damping) up to the interpolation of
+// y over a step, O((omega h)^2 / 12) at omega, however much high-frequency content K carries
+// (the trapezoidal rule on K(tau) y(t - tau) errs by K's own (omega_K h)^2).
 class ConvolutionRun final : public ForceModel::Run {
  public:
   ConvolutionRun(const memory::RadiationKernels& kernels, const Vector6& x0, double h, std::size_t steps)
       : k_(kernels), h_(h), active_(detail::active_entries(kernels)), start_position_(x0) {
-    const auto sample = [&](int k, int j) {
-      return [&, k, j](std::size_t lag, bool velocity) { return detail::kernel_sample(k_, k, j, lag, velocity); };
+    const auto filtered = [&](int k, int j) {
+      return [&, k, j](std::size_t lag, bool velocity) {
+        return detail::hat_filtered([&](std::size_t l) { return K(k, j, l, velocity); }, lag);
+      };
     };
     for (const auto& [k, j] : active_) {
-      even_.push_back(detail::kernel_run(k, j, 0, k_.samples(), sample(k, j)));
-      odd_.push_back(detail::kernel_run(k, j, 1, k_.samples(), sample(k, j)));
+      even_.push_back(detail::kernel_run(k, j, 0, k_.samples() + 2, filtered(k, j)));
+      odd_.push_back(detail::kernel_run(k, j, 1, k_.samples() + 2, filtered(k, j)));
     }
     for (int j = 0; j < 6; ++j) {
       position_[j].reserve(steps + 2);
@@ -31,23 +40,26 @@ class ConvolutionRun final : public ForceModel::Run {
     }
   }
 
-  // sums[o] = sum_m w_m (K_v(2 (n - m) + o) v_m + K_d(...) x_m), w = h inside, h/2 at m = 0 and
-  // m = n (0 at m = n = 0); the stage's own part is added in add_force. The offset-0 sum needs no
-  // pass of its own: it has the lags of the previous step's offset-2 sum, whose weights differ at
-  // m = n - 1 only, so sums[0](n) = sums[2](n - 1) + h/2 (K(2) y_{n-1} + K(0) y_n).
+  // sums[o](n) = sum_{m=1}^{n-1} h F(2 (n - m) + o) y_m + newer(2 n + o) y_0 + older(o) y_n for
+  // n >= 1 (0 at n = 0). The offset-0 sum needs no pass of its own: it has the lags of the
+  // previous step's offset-2 sum but for its newest point, sums[0](n) = sums[2](n - 1) +
+  // newer(2) y_{n-1} + older(0) y_n.
   void step_starting(std::size_t n, bool half_steps) override {
     for (auto& sum : sums_) sum.setZero();
-    if (n > 0) {
-      sums_[0] = previous_offset2_;
-      for (const auto& [k, j] : active_) {
-        if (k_.samples() > 2) sums_[0](k) += 0.5 * h_ * term(k, j, 2, n - 1);
-        sums_[0](k) += 0.5 * h_ * term(k, j, 0, n);
-      }
+    if (n == 0) {
+      previous_offset2_.setZero();
+      return;
     }
+    sums_[0] = previous_offset2_;
     for (std::size_t e = 0; e < active_.size(); ++e) {
       const auto [k, j] = active_[e];
-      sums_[2](k) += history_sum(even_[e], 1, velocity_[j], position_[j], n, h_);
-      if (half_steps) sums_[1](k) += history_sum(odd_[e], 0, velocity_[j], position_[j], n, h_);
+      sums_[0](k) += newer(k, j, 2, n - 1) + older(k, j, 0, n);
+      for (std::size_t o = 1; o <= 2; ++o) {
+        if (o == 1 && !half_steps) continue;
+        const auto& run = o == 1 ? odd_[e] : even_[e];
+        // The oldest point's older half lies before t = 0; the newest's newer half is the stage's.
+        sums_[o](k) += detail::history_dot(run, o / 2, velocity_[j], position_[j], n, h_) - older(k, j, 2 * n + o, 0) + older(k, j, o, n);
+      }
     }
     previous_offset2_ = sums_[2];
   }
@@ -55,14 +67,21 @@ class ConvolutionRun final : public ForceModel::Run {
   void add_force(const Evaluation& e, Vector6& force) override {
     const auto offset = static_cast<std::size_t>(std::lround(2.0 * e.fraction));  // in kernel steps
     Vector6 f = -sums_[offset] - k_.infinite.damping * e.v - k_.infinite.stiffness * e.x;
-    const auto add = [&](std::size_t lag, double weight, const Vector6& x, const Vector6& v) {
-      if (lag >= k_.samples() || weight == 0.0) return;
+    // The stage's segment: K linear over `offset` samples, y linear from the step's start.
+    double start_weight[3] = {0.0, 0.0, 0.0}, stage_weight[3] = {0.0, 0.0, 0.0};  // per K(0), K(1), K(2)
+    if (offset == 1) {
+      start_weight[0] = h_ / 12.0, start_weight[1] = h_ / 6.0;
+      stage_weight[0] = h_ / 6.0, stage_weight[1] = h_ / 12.0;
+    } else if (offset == 2) {
+      start_weight[0] = h_ / 24.0, start_weight[1] = h_ / 4.0, start_weight[2] = 5.0 * h_ / 24.0;
+      stage_weight[0] = 5.0 * h_ / 24.0, stage_weight[1] = h_ / 4.0, stage_weight[2] = h_ / 24.0;
+    }
+    for (std::size_t lag = 0; lag <= offset; ++lag) {
       for (const auto& [k, j] : active_) {
-        f(k) -= weight * (detail::kernel_sample(k_, k, j, lag, true) * v(j) + detail::kernel_sample(k_, k, j, lag, false) * x(j));
+        f(k) -= start_weight[lag] * (K(k, j, lag, true) * start_velocity_(j) + K(k, j, lag, false) * start_position_(j)) +
+                stage_weight[lag] * (K(k, j, lag, true) * e.v(j) + K(k, j, lag, false) * e.x(j));
       }
-    };
-    add(offset, 0.5 * e.fraction * h_, start_position_, start_velocity_);
-    add(0, 0.5 * e.fraction * h_, e.x, e.v);
+    }
     force += f;
   }
 
@@ -76,9 +95,18 @@ class ConvolutionRun final : public ForceModel::Run {
   }
 
  private:
-  // K(lag) y_m of entry (k, j) for the history index m.
-  double term(int k, int j, std::size_t lag, std::size_t m) const {
-    return detail::kernel_sample(k_, k, j, lag, true) * velocity_[j][m] + detail::kernel_sample(k_, k, j, lag, false) * position_[j][m];
+  // K_v or K_d of entry (k, j) at a lag, 0 beyond the kernel's end.
+  double K(int k, int j, std::size_t lag, bool velocity) const {
+    return lag < k_.samples() ? detail::kernel_sample(k_, k, j, lag, velocity) : 0.0;
+  }
+  // The older (lags l .. l + 2) and newer (l .. l - 2) half-hat weights times history point m.
+  double older(int k, int j, std::size_t l, std::size_t m) const {
+    return detail::older_half_hat([&](std::size_t i) { return K(k, j, i, true); }, l, h_) * velocity_[j][m] +
+           detail::older_half_hat([&](std::size_t i) { return K(k, j, i, false); }, l, h_) * position_[j][m];
+  }
+  double newer(int k, int j, std::size_t l, std::size_t m) const {
+    return detail::newer_half_hat([&](std::size_t i) { return K(k, j, i, true); }, l, h_) * velocity_[j][m] +
+           detail::newer_half_hat([&](std::size_t i) { return K(k, j, i, false); }, l, h_) * position_[j][m];
   }
 
   const memory::RadiationKernels& k_;

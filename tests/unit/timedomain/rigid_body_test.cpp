@@ -86,6 +86,42 @@ TEST_P(Steppers, ForcedResponseReachesTheFrequencyDomainAmplitude) {
   EXPECT_LT(std::abs(fitted - expected), 1e-5 * std::abs(expected));
 }
 
+TEST_P(Steppers, ConvolutionReproducesItsKernelsFrequencyResponseWhateverTheirHighFrequencyContent) {
+  // K33(t) = c e^{-alpha t} cos(beta t) with beta = 12 omega: at h = T/100 the kernel turns by
+  // beta h = 0.75 rad per step, so the trapezoidal rule on K(tau) x'(t - tau) would be 5 % off in
+  // the memory force (the response 4.8 % off); product integration (x' linear over a step, K
+  // linear between its samples) must reach the steady state of the kernels' own A(omega),
+  // B(omega) within 5e-4 (RK4 2.4e-4, ABM4 less).
+  const double omega = 1.5, beta = 12.0 * omega, alpha = 0.8, c = 1.0e5;
+  ExcitationComponent wave{1.0, omega, 0.0, strip::Vector6c::Zero()};
+  wave.force(2) = {1.0e3, 0.0};
+  auto options = decay_options(GetParam());
+  options.initial_motions.setZero();
+  options.time_step = 2.0 * pi / omega / 100.0;
+  options.duration = 120.0;
+  auto kernels = std::make_shared<memory::RadiationKernels>();
+  kernels->time_step = 0.5 * options.time_step;
+  kernels->infinite.added_mass = heave_only(500.0);
+  for (int n = 0; n * kernels->time_step < 30.0; ++n) {
+    const double t = n * kernels->time_step;
+    kernels->velocity.push_back(heave_only(c * std::exp(-alpha * t) * std::cos(beta * t)));
+  }
+  const RigidBodySimulator sim(Matrix6::Identity() * mass,
+                               {spring(stiffness, damping), std::make_shared<RadiationConvolution>(kernels),
+                                std::make_shared<LinearExcitation>(std::vector{wave}, 15.0)},
+                               options);
+  const auto record = sim.run();
+  ShipTimeSeries series;
+  series.time = record.time;
+  series.motions = record.motions;
+  const double a33 = kernels->model_added_mass(omega)(2, 2), b33 = kernels->model_damping(omega)(2, 2);
+  const std::complex<double> expected = wave.force(2) / std::complex<double>(stiffness - (mass + a33) * omega * omega, omega * (damping + b33));
+  // The memory must matter: its A and B move the response by more than 10 %.
+  const std::complex<double> without = wave.force(2) / std::complex<double>(stiffness - (mass + 500.0) * omega * omega, omega * damping);
+  ASSERT_GT(std::abs(expected - without), 0.1 * std::abs(expected));
+  EXPECT_LT(std::abs(first_harmonic(series, 2, omega, 10) - expected), 5e-4 * std::abs(expected)) << to_string(GetParam());
+}
+
 INSTANTIATE_TEST_SUITE_P(RigidBody, Steppers, ::testing::Values(ShipIntegrator::rk4, ShipIntegrator::abm4),
                          [](const ::testing::TestParamInfo<ShipIntegrator>& stepper) { return std::string(to_string(stepper.param)); });
 
@@ -167,7 +203,7 @@ TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
   const RigidBodySimulator state_space(Matrix6::Identity() * mass,
                                        {spring(stiffness, 0.0), std::make_shared<RadiationStateSpace>(realisation)}, options);
   const auto a = convolution.run(), b = state_space.run();
-  // The trapezoidal rule of the convolution errs by ~(alpha h)^2 / 12 = 2e-4 of the memory force.
+  // The two engines differ by the realisation's fit and the convolution's interpolation of x' over a step.
   double worst = 0.0, last = 0.0;
   for (std::size_t i = 0; i < a.motions.size(); ++i) worst = std::max(worst, std::abs(a.motions[i](2) - b.motions[i](2)));
   for (std::size_t i = a.motions.size() - 60; i < a.motions.size(); ++i) last = std::max(last, std::abs(a.motions[i](2)));

@@ -5,11 +5,14 @@
 ///
 ///   F = -B_inf x' - C' x - int_0^t K_v(t - tau) x'(tau) d tau - int_0^t K_d(t - tau) x(tau) d tau,
 ///
-/// with A_inf moved to the left-hand side. The integrals use the trapezoidal rule over the
-/// history and the current stage, the kernels sampled at half the time step (so RK4's half-step
-/// stages fall on samples); the history part does not depend on the stage and is formed once per
-/// step as dot products of each active entry's reversed even- or odd-lag samples with the history
-/// of its mode. Cost per step O(active entries x window / h).
+/// with A_inf moved to the left-hand side. The integrals are product integrations: the history
+/// linear over each step, the kernels (sampled at half the time step, so RK4's half-step stages
+/// fall on samples) linear between samples, each product integrated exactly, so the time domain
+/// reproduces the kernels' own A(omega), B(omega) (RadiationKernels::model_added_mass,
+/// model_damping) to O((omega h)^2 / 12) whatever the kernels' high-frequency content. The
+/// history part does not depend on the stage and is formed once per step as dot products of each
+/// active entry's reversed even- or odd-lag hat-filtered samples with the history of its mode.
+/// Cost per step O(active entries x window / h).
 
 #include <memory>
 
