@@ -1,6 +1,7 @@
 #include "seastrip/memory/database_memory.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,34 @@ strip::Matrix6 ogilvie_infinite_added_mass(const hydrodb::HydrodynamicDatabase& 
   return mean;
 }
 
+// Entries whose damping has not started to decay at the database's last frequencies: |B| larger
+// at the last frequency than at the start of the last 15 % of the grid and still above 5 % of
+// the entry's peak. Their tail beyond the grid is a guess, and so are their K(t) and the A(omega)
+// the time domain rebuilds from it (with A(inf) from the file, a constant offset).
+std::vector<std::string> undecayed_damping(const hydrodb::HydrodynamicDatabase& d, double length) {
+  static const char* const mode[] = {"1", "2", "3", "4", "5", "6"};
+  const std::size_t n = d.omegas.size();
+  const std::size_t window_start = n - std::max<std::size_t>(3, (n * 15 + 99) / 100);
+  double overall = 0.0;
+  const auto unit = [&](int k, int j) { return (k >= 3 ? length : 1.0) * (j >= 3 ? length : 1.0); };
+  for (const auto& b : d.damping) {
+    for (int k = 0; k < 6; ++k) {
+      for (int j = 0; j < 6; ++j) overall = std::max(overall, std::abs(b(k, j)) / unit(k, j));
+    }
+  }
+  std::vector<std::string> entries;
+  for (int k = 0; k < 6; ++k) {
+    for (int j = k; j < 6; ++j) {
+      double peak = 0.0;
+      for (const auto& b : d.damping) peak = std::max(peak, std::abs(b(k, j)));
+      const double last = std::abs(d.damping.back()(k, j));
+      if (peak / unit(k, j) < 1e-3 * overall || last < 0.05 * peak) continue;
+      if (last > std::abs(d.damping[window_start](k, j))) entries.push_back(fmt::format("B{}{}", mode[k], mode[j]));
+    }
+  }
+  return entries;
+}
+
 }  // namespace
 
 void DatabaseMemoryOptions::validate(const std::string& source) const {
@@ -73,6 +102,12 @@ DatabaseMemory database_memory(const hydrodb::HydrodynamicDatabase& d, const Dat
                                          "(too few frequencies, or too low a highest one?); give the PER = 0 rows",
                                          100.0 * out.ogilvie_residual));
     }
+  }
+  if (const auto entries = undecayed_damping(d, options.length); !entries.empty()) {
+    out.warnings.push_back(fmt::format("{} still grow at the database's last frequency ({:g} rad/s): the memory's tail beyond it is a "
+                                       "guess, and the A(omega) the time domain rebuilds from B and A(inf) may differ from the file's "
+                                       "(see the Kramers-Kronig error); give the database up to where the damping decays",
+                                       fmt::join(entries, ", "), d.omegas.back()));
   }
   const auto data = radiation_data(d, infinite, options.length);
   const ShipRetardation memory(data, retardation);

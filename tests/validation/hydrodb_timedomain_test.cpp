@@ -40,12 +40,17 @@ scenario::ShipSimulation regular_wave(double omega, double heading_deg, timedoma
 
 class S175Database : public ::testing::Test {
  protected:
-  // The export: zero speed, 117 frequencies from 0.1 to 3 rad/s (the memory needs B(omega) well
-  // past its peak), head, bow-quartering and beam seas.
+  // The export: zero speed, 157 frequencies from 0.1 to 4 rad/s, head, bow-quartering and beam
+  // seas, on 48 panels per half-section. The memory needs every B(omega) entry past its peak and
+  // decaying: with the default 24 panels up to 3 rad/s the strips' B24 still grows at the last
+  // frequency (the coarse mesh of the Richardson pair has 3.7 panels per wavelength there), the
+  // fitted tail misses what follows, and A24 rebuilt from B24 and A(inf) is 2 % off, beam-sea
+  // roll 1.5-2.7 % (the memory warns of it).
   static void SetUpTestSuite() {
     auto s = s175();
+    s.numerics.panels = 48;
     s.conditions.headings_deg = {180.0, 135.0, 90.0};
-    for (int i = 0; i < 117; ++i) s.conditions.omegas.push_back(0.1 + 0.025 * i);
+    for (int i = 0; i < 157; ++i) s.conditions.omegas.push_back(0.1 + 0.025 * i);
     const auto run = scenario::raos(s);
     const auto dir = std::filesystem::temp_directory_path() / ("seastrip_s175_database_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
@@ -100,8 +105,10 @@ void expect_same_motions(const scenario::ShipScenario& native, const scenario::S
 
 TEST_F(S175Database, LinearSimulationEqualsTheStripsLinearSimulation) {
   // Linear, regular bow-quartering waves, a fixed B44 (Ikeda's fit would differ between the
-  // domains): the database's run against the strips' own, both against the strips' RAOs.
+  // domains), the export's 48 panels: the database's run against the strips' own within 0.5 %,
+  // both against the strips' RAOs.
   auto native = s175();
+  native.numerics.panels = 48;
   native.roll_damping.model = strip::ShipRollDampingModel::Kind::none;
   native.roll_damping.linear = 1.6e8;
   native.simulation = regular_wave(0.5, 135.0, timedomain::ShipForceModel::linear);
@@ -122,7 +129,7 @@ TEST_F(S175Database, LinearSimulationEqualsTheStripsLinearSimulation) {
                 std::abs(x), std::abs(strips[m]), 100.0 * std::abs(strips[m] - x) / std::abs(x), std::abs(database[m]),
                 100.0 * std::abs(database[m] - x) / std::abs(x), 100.0 * inconsistency);
     EXPECT_LT(std::abs(strips[m] - x), 0.005 * std::abs(x)) << names[m];
-    EXPECT_LT(std::abs(database[m] - strips[m]), (0.005 + inconsistency) * std::abs(strips[m])) << names[m];
+    EXPECT_LT(std::abs(database[m] - strips[m]), 0.005 * std::abs(strips[m])) << names[m];
   }
 }
 
@@ -130,6 +137,7 @@ TEST_F(S175Database, NonlinearHullWithDatabaseRadiationEqualsTheStripsNonlinearS
   // 3D-style radiation and diffraction from the database, exact-surface hydrostatics and
   // Froude-Krylov from the hull: the hybrid must give the strips' own non-linear run.
   auto native = s175();
+  native.numerics.panels = 48;
   native.simulation = regular_wave(0.5, 135.0, timedomain::ShipForceModel::nonlinear_hydrostatics_fk);
   expect_same_motions(native, with_database(native), 0.5, 0.01);
 }
@@ -137,10 +145,10 @@ TEST_F(S175Database, NonlinearHullWithDatabaseRadiationEqualsTheStripsNonlinearS
 TEST_F(S175Database, TimeDomainEqualsFrequencyDomainOnTheDatabase) {
   // A body with the ship's mass properties and no hull (linear restoring and potential damping
   // from the database, a user B44 of ~10 % of critical roll damping in both domains), head and
-  // beam seas at three frequencies: the time domain within 1 % of the frequency domain of its own
-  // memory (the identity), and of the database's RAOs within 1 % plus the data's own
-  // Kramers-Kronig inconsistency (the strips' sway-roll coupling A24 differs by 1-2 % from the A24
-  // the relations give from B; it moves beam-sea roll by 1.5-2 %, 0 elsewhere).
+  // beam seas at three frequencies: the time domain within 1 % of the database's RAOs (the
+  // issue's evidence), and within 0.2 % of the frequency domain of its own memory (K(t) from B,
+  // A(inf) from the file: the identity of the product-integrated convolution, which differs from
+  // it by the interpolation of the motions over a step only).
   scenario::ShipScenario s;
   s.source = "body";
   s.hydrodynamics.emplace();
@@ -163,15 +171,15 @@ TEST_F(S175Database, TimeDomainEqualsFrequencyDomainOnTheDatabase) {
       auto td_case = s;
       td_case.simulation = regular_wave(omega, heading, timedomain::ShipForceModel::linear);
       const auto td = scenario::simulate(td_case);
+      EXPECT_TRUE(td.warnings.empty()) << td.warnings.front();  // every damping entry decays before 4 rad/s
       // The modes the waves excite (head: surge, heave, pitch; beam: sway, heave, roll).
       for (int m : heading == 180.0 ? std::vector<int>{0, 2, 4} : std::vector<int>{1, 2, 3}) {
         const auto harmonic = timedomain::first_harmonic(td.series, m, omega, 10);
-        const double inconsistency = std::abs(fd_model(m) - fd(m)) / std::abs(fd(m));
-        std::printf("heading %g omega %g mode %d: FD %.5g, TD %.5g (%.2f %%; against its memory's FD %.2f %%)\n", heading, omega, m + 1,
+        std::printf("heading %g omega %g mode %d: FD %.5g, TD %.5g (%.2f %%; against its memory's FD %.3f %%)\n", heading, omega, m + 1,
                     std::abs(fd(m)), std::abs(harmonic), 100.0 * std::abs(harmonic - fd(m)) / std::abs(fd(m)),
                     100.0 * std::abs(harmonic - fd_model(m)) / std::abs(fd_model(m)));
-        EXPECT_LT(std::abs(harmonic - fd_model(m)), 0.01 * std::abs(fd_model(m))) << "heading " << heading << ", omega " << omega << ", mode " << m + 1;
-        EXPECT_LT(std::abs(harmonic - fd(m)), (0.01 + inconsistency) * std::abs(fd(m))) << "heading " << heading << ", omega " << omega << ", mode " << m + 1;
+        EXPECT_LT(std::abs(harmonic - fd_model(m)), 0.002 * std::abs(fd_model(m))) << "heading " << heading << ", omega " << omega << ", mode " << m + 1;
+        EXPECT_LT(std::abs(harmonic - fd(m)), 0.01 * std::abs(fd(m))) << "heading " << heading << ", omega " << omega << ", mode " << m + 1;
       }
     }
   }

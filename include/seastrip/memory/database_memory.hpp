@@ -6,7 +6,9 @@
 /// beyond the last one; memory::ShipRetardation), and A(inf) from the database's PER = 0 rows (or
 /// omega = inf entries) when it has them, else by Ogilvie's (1964) relation
 ///   A(inf) = A(omega) + (1/omega) int_0^inf K(t) sin(omega t) dt,
-/// averaged over the database's frequencies, the spread reported as the residual.
+/// averaged over the database's frequencies, the spread reported as the residual. A damping
+/// entry that still grows at the database's last frequency (its tail is then a guess) is named
+/// in a warning.
 
 #include <string>
 #include <vector>
