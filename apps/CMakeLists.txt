@@ -12,7 +12,7 @@ while(embedded_example_files)
 endwhile()
 configure_file(embedded_examples.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp @ONLY)
 
-add_executable(seastrip seastrip_main.cpp hydro2d_command.cpp motions2d_command.cpp simulate2d_command.cpp ship_commands.cpp
+add_executable(seastrip seastrip_main.cpp hydro2d_command.cpp motions2d_command.cpp simulate2d_command.cpp ship_commands.cpp sweep_command.cpp
                ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp)
 target_include_directories(seastrip PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(seastrip PRIVATE seastrip::io seastrip::scenario CLI11::CLI11)

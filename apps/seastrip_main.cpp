@@ -4,14 +4,16 @@
 
 #include "hydro2d_command.hpp"
 #include "seastrip/core/version.hpp"
+#include "seastrip/scenario/sweep.hpp"
 #include "motions2d_command.hpp"
 #include "ship_commands.hpp"
 #include "simulate2d_command.hpp"
+#include "sweep_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"seastrip: motions of ships and floating bodies in waves (2D BEM, strip theory, time domain)"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", seastrip::version_string());
+  app.set_version_flag("--version", seastrip::version_string() + (seastrip::scenario::sweep_has_mpi() ? ", with MPI" : ""));
   int exit_code = 0;
   seastrip::apps::add_hydro2d_command(app, exit_code);
   seastrip::apps::add_motions2d_command(app, exit_code);
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
   seastrip::apps::add_rao_command(app, exit_code);
   seastrip::apps::add_sea_command(app, exit_code);
   seastrip::apps::add_simulate_command(app, exit_code);
+  seastrip::apps::add_sweep_command(app, exit_code);
   // CLI11 reports an unknown first word only as "A subcommand is required"; name it instead.
   std::string known;
   bool found = false;

@@ -15,6 +15,7 @@ packages=(
   python3-dev pybind11-dev python3-pybind11  # the Python package (python/)
   python3-xarray python3-netcdf4 python3-tomli-w python3-pytest  # its results, case dicts and tests
   clang-14 libclang-rt-14-dev         # the readers' fuzz targets (libFuzzer, `fuzz` preset, scripts/fuzz.sh)
+  libopenmpi-dev openmpi-bin         # `seastrip sweep` over MPI ranks (optional: without it, threads)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -74,13 +74,22 @@ seastrip_module(timedomain
 seastrip_module(scenario
   SOURCES scenario/section_scenario.cpp scenario/section_frequency_domain.cpp scenario/section_simulation.cpp
     scenario/ship_scenario.cpp scenario/ship_frequency_domain.cpp scenario/ship_database.cpp scenario/ship_simulation.cpp
-    scenario/ship_database_simulation.cpp
+    scenario/ship_database_simulation.cpp scenario/sweep_plan.cpp scenario/sweep_units.cpp scenario/sweep_results.cpp
+    scenario/sweep_executor.cpp
   DEPENDS seastrip::timedomain seastrip::strip seastrip::motions2d seastrip::hydrodb)
+# Sweeps over MPI ranks when CMake finds MPI (libopenmpi-dev); without it, threads alone.
+if(SEASTRIP_WITH_MPI)
+  target_link_libraries(seastrip_scenario PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(seastrip_scenario PRIVATE SEASTRIP_HAVE_MPI)
+endif()
+if(SEASTRIP_OPENMP)
+  target_link_libraries(seastrip_scenario PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
-    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp
   DEPENDS seastrip::scenario netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 

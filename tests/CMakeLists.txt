@@ -27,7 +27,7 @@ seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/
   unit/timedomain/rigid_body_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
-seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp)
+seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp unit/scenario/sweep_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hostile_input_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
   unit/io/wamit_test.cpp)
@@ -59,6 +59,10 @@ seastrip_test(validation_hydrodb validation
 
 # The installed tree as a downstream project sees it: `cmake --install` into a temporary prefix,
 # then tests/install/consumer.cpp built with find_package(seastrip) and with pkg-config, and run.
+# `seastrip sweep`: threads, MPI ranks and a killed-and-restarted run give the same tables.
+add_test(NAME Sweep.ThreadsRanksAndRestartGiveTheSameTables COMMAND ${PROJECT_SOURCE_DIR}/tests/sweep/run.sh $<TARGET_FILE:seastrip>)
+set_tests_properties(Sweep.ThreadsRanksAndRestartGiveTheSameTables PROPERTIES LABELS sweep TIMEOUT 900)
+
 add_test(NAME Install.ConsumerBuildsAndRunsAgainstTheInstalledTree
          COMMAND ${PROJECT_SOURCE_DIR}/tests/install/run.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.ConsumerBuildsAndRunsAgainstTheInstalledTree PROPERTIES LABELS install TIMEOUT 600)

@@ -10,6 +10,7 @@
 
 #include "seastrip/io/hull_files.hpp"
 #include "seastrip/io/hydrodynamic_database.hpp"
+#include "seastrip/io/sweep_files.hpp"
 #include "input_file.hpp"
 #include "toml_case_reader.hpp"
 
@@ -423,6 +424,91 @@ void read_hydrodynamics(CaseReader& reader, IssueList& issues, const toml::table
 
 }  // namespace
 
+void read_joint_model(CaseReader& reader, const toml::table& t, scenario::JointWaveModel& m) {
+  const std::string p = "sweep.joint_model.";
+  reader.check_keys(t, p, {"alpha", "beta", "gamma", "a0", "a1", "a2", "b0", "b1", "b2", "hs", "tp"});
+  for (auto [key, value] : {std::pair{"alpha", &m.alpha}, {"beta", &m.beta}, {"gamma", &m.gamma}, {"a0", &m.a0}, {"a1", &m.a1},
+                            {"a2", &m.a2}, {"b0", &m.b0}, {"b1", &m.b1}, {"b2", &m.b2}}) {
+    if (auto v = reader.number(t, p, key)) *value = *v;
+    else if (std::string(key) != "gamma") reader.issue(&t, p + key, "", "the joint model needs alpha, beta, a0-a2 and b0-b2");
+  }
+  m.hs = reader.numbers(t, p, "hs");
+  m.periods = reader.numbers(t, p, "tp");
+}
+
+void read_criterion(CaseReader& reader, const toml::table& t, const std::string& p, scenario::OperabilityCriterion& c) {
+  reader.check_keys(t, p, {"response", "statistic", "limit", "threshold"});
+  c.response = reader.string(t, p, "response").value_or("");
+  if (auto v = reader.choice<scenario::OperabilityCriterion::Statistic>(t, p, "statistic")) c.statistic = *v;
+  c.limit = reader.number(t, p, "limit").value_or(0.0);
+  c.threshold = reader.number(t, p, "threshold").value_or(0.0);
+}
+
+// [sweep]: the scatter diagram (a CSV file, or a joint model), headings, speeds, spectrum, the
+// time domain's seeds and duration, the long-term and operability requests.
+void read_sweep(CaseReader& reader, IssueList& issues, const toml::table& t, const std::filesystem::path& base, scenario::SweepSpec& w,
+                std::string& scatter_text) {
+  const std::string p = "sweep.";
+  reader.check_keys(t, p, {"mode", "scatter_file", "joint_model", "headings_deg", "heading_probabilities", "froude_numbers", "speeds",
+                           "spectrum", "gamma", "spreading", "directions", "minimum_probability", "seeds", "duration", "seed",
+                           "long_term", "exceedance_probabilities", "return_periods_years", "criteria", "force_model", "engine",
+                           "integrator", "components"});
+  if (auto v = reader.choice<scenario::SweepMode>(t, p, "mode")) w.mode = *v;
+  const auto file = reader.string(t, p, "scatter_file");
+  const auto* joint = t.get("joint_model");
+  if (file && joint != nullptr) reader.issue(joint, p + "joint_model", "", "give scatter_file or joint_model, not both");
+  if (file) {
+    issues.collect([&] {
+      const auto path = std::filesystem::path(*file).is_absolute() ? std::filesystem::path(*file) : base / *file;
+      scatter_text = detail::read_input_file(path, "scatter diagram");
+      w.scatter = parse_scatter_csv(scatter_text, path.string());
+    });
+  } else if (joint != nullptr) {
+    if (const auto* jt = joint->as_table()) {
+      scenario::JointWaveModel model;
+      read_joint_model(reader, *jt, model);
+      const std::size_t before = issues.issues().size();
+      model.validate(issues, reader.source());
+      if (issues.issues().size() == before) w.scatter = model.discretised();
+    } else {
+      reader.issue(joint, p + "joint_model", "", "must be a table");
+    }
+  } else {
+    reader.issue(&t, p + "scatter_file", "", "the sweep needs a scatter diagram: scatter_file = \"FILE.csv\" or a [sweep.joint_model]");
+  }
+  if (t.get("headings_deg")) w.headings_deg = reader.numbers(t, p, "headings_deg");
+  w.heading_probabilities = reader.numbers(t, p, "heading_probabilities");
+  w.froude_numbers = reader.numbers(t, p, "froude_numbers");
+  w.speeds = reader.numbers(t, p, "speeds");
+  if (auto v = reader.choice<waves::SeaSpectrum::Kind>(t, p, "spectrum")) w.spectrum = *v;
+  w.gamma = reader.number(t, p, "gamma");
+  w.spreading = reader.number(t, p, "spreading").value_or(0.0);
+  w.directions = reader.count(t, p, "directions").value_or(15);
+  w.minimum_probability = reader.number(t, p, "minimum_probability").value_or(0.0);
+  w.seeds = reader.count(t, p, "seeds").value_or(1);
+  w.duration = reader.number(t, p, "duration").value_or(3.0 * 3600.0);
+  w.seed = reader.integer(t, p, "seed").value_or(1);
+  if (auto v = reader.choice<timedomain::ShipForceModel>(t, p, "force_model")) w.force_model = *v;
+  if (auto v = reader.choice<timedomain::RadiationEngine>(t, p, "engine")) w.engine = *v;
+  if (auto v = reader.choice<timedomain::ShipIntegrator>(t, p, "integrator")) w.integrator = *v;
+  w.components = reader.count(t, p, "components").value_or(100);
+  if (const auto* names = t.get("long_term")) {
+    if (const auto* a = names->as_array()) {
+      for (const auto& e : *a) {
+        if (auto v = e.value_exact<std::string>()) w.long_term.push_back(*v);
+        else reader.issue(&e, p + "long_term", "", "must be an array of response names");
+      }
+    } else {
+      reader.issue(names, p + "long_term", "", "must be an array of response names");
+    }
+  }
+  if (t.get("exceedance_probabilities")) w.exceedance_probabilities = reader.numbers(t, p, "exceedance_probabilities");
+  if (t.get("return_periods_years")) w.return_periods_years = reader.numbers(t, p, "return_periods_years");
+  read_entries(reader, t, "criteria", [&](const toml::table& c, const std::string& prefix, std::size_t) {
+    read_criterion(reader, c, "sweep." + prefix, w.criteria.emplace_back());
+  });
+}
+
 ShipCase parse_ship_case(const std::string& text, const std::string& source, const std::filesystem::path& base,
                          const std::map<std::string, std::string>& embedded_files) {
   const toml::table root = detail::parse_toml(text, source);
@@ -432,7 +518,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   scenario::ShipScenario& s = out.scenario;
   s.source = source;
   reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points",
-                               "external", "sea_states", "output", "simulation", "loads", "hydrodynamics", "body"});
+                               "external", "sea_states", "output", "simulation", "loads", "hydrodynamics", "body", "sweep"});
   if (const auto* environment = reader.subtable(root, "environment")) {
     reader.check_keys(*environment, "environment.", {"rho", "g"});
     if (auto v = reader.number(*environment, "environment.", "rho")) s.environment.water_density = *v;
@@ -470,6 +556,9 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   });
   if (const auto* t = reader.subtable(root, "simulation")) read_simulation(reader, *t, s.simulation.emplace());
   if (const auto* t = reader.subtable(root, "loads")) read_loads(reader, issues, *t, base, s.loads.emplace());
+  std::string scatter_text;
+  if (const auto* t = reader.subtable(root, "sweep")) reader.read_part("sweep", [&] { read_sweep(reader, issues, *t, base, out.sweep.emplace(), scatter_text); });
+  out.fingerprint = sweep_fingerprint({text, scatter_text});
   if (const auto* output = reader.subtable(root, "output")) {
     reader.check_keys(*output, "output.", {"files", "wamit_ulen"});
     out.output_files = detail::read_output_files(reader, *output);
@@ -478,7 +567,12 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
       if (!(*v > 0.0)) reader.issue(output->get("wamit_ulen"), "output.wamit_ulen", fmt::format("{}", *v), "must be > 0 m");
     }
   }
-  reader.finish([&] { s.validate(); });
+  reader.finish([&] {
+    IssueList found;
+    found.collect([&] { s.validate(); });
+    if (out.sweep) out.sweep->validate(found, source);
+    found.throw_if_any();
+  });
   return out;
 }
 

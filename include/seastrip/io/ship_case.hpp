@@ -92,6 +92,7 @@
 #include <vector>
 
 #include "seastrip/scenario/ship.hpp"
+#include "seastrip/scenario/sweep.hpp"
 
 namespace seastrip::io {
 
@@ -100,6 +101,9 @@ struct ShipCase {
   scenario::ShipScenario scenario;
   std::vector<std::string> output_files;
   double wamit_ulen = 1.0;  ///< output.wamit_ulen [m]
+  std::optional<scenario::SweepSpec> sweep;  ///< [sweep] for `seastrip sweep`
+  /// A hash of the case's text and its scatter file's (io::sweep_fingerprint): the sweep store's key.
+  std::string fingerprint;
 };
 
 /// Reads a ship case; throws InputError with every problem found (file, line, key, rule).

@@ -64,6 +64,23 @@ struct SeaSpectrum {
   return 0.6673 + 0.05037 * gamma - 0.006230 * gamma * gamma + 0.0003341 * gamma * gamma * gamma;
 }
 
+/// T1 / Tp of a spectrum's shape (kind and gamma), T1 = 2 pi m0 / m1 the mean period, by Simpson's
+/// rule from 0.2 to 50 omega_p (the tails beyond carry below 1e-5 of m1): Pierson-Moskowitz
+/// 0.7718, JONSWAP gamma 3.3 0.8343.
+[[nodiscard]] inline double mean_period_over_peak(SeaSpectrum shape) {
+  shape.significant_height = 1.0;
+  shape.peak_period = 2.0 * pi;  // omega_p = 1
+  const int n = 20000;
+  const double lo = 0.2, hi = 50.0, h = (hi - lo) / n;
+  double m0 = 0.0, m1 = 0.0;
+  for (int i = 0; i <= n; ++i) {
+    const double w = lo + h * i, weight = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    m0 += weight * shape(w);
+    m1 += weight * w * shape(w);
+  }
+  return 2.0 * pi * m0 / m1 / shape.peak_period;
+}
+
 /// One direction of a spread sea: heading [deg] and its share of the variance (shares sum to 1).
 struct DirectionShare {
   double heading_deg = 0.0;

@@ -1,6 +1,8 @@
 // The hydro2d command-line contract: columns, files, exit codes and one-line errors.
 #include <gtest/gtest.h>
 
+#include "seastrip/scenario/sweep.hpp"
+
 #include "cli_support.hpp"
 
 #include <array>
@@ -68,7 +70,8 @@ TEST(Provenance, EveryOutputCarriesTheVersion) {
   EXPECT_EQ(netcdf_global_text(nc, "history").rfind(seastrip::version_string() + ": hydro2d of ", 0), 0u);
   const auto version = run("--version");
   EXPECT_EQ(version.status, 0);
-  EXPECT_EQ(version.output, seastrip::version_string() + "\n");
+  // The version string, and whether sweeps can run over MPI ranks.
+  EXPECT_EQ(version.output, seastrip::version_string() + (seastrip::scenario::sweep_has_mpi() ? ", with MPI" : "") + "\n");
   EXPECT_NE(std::string(seastrip::git_describe()), "");
 }
 

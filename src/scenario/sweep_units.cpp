@@ -1,0 +1,180 @@
+// One work unit of a sweep: the frequency domain's spectral statistics of every sea state and
+// heading of a period class at one speed (one hydrodynamic pass), or one time-domain simulation.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "seastrip/scenario/sweep.hpp"
+
+namespace seastrip::scenario {
+namespace {
+
+// Tp of a scatter period class for the sweep's spectrum shape.
+double peak_period(const SweepSpec& spec, double period) {
+  waves::SeaSpectrum shape;
+  shape.kind = spec.spectrum;
+  shape.gamma = spec.gamma.value_or(spec.spectrum == waves::SeaSpectrum::Kind::jonswap ? 3.3 : 1.0);
+  switch (spec.scatter.period) {
+    case ScatterPeriod::peak: return period;
+    case ScatterPeriod::zero_crossing:
+      return shape.kind == waves::SeaSpectrum::Kind::jonswap ? period / waves::jonswap_zero_crossing_over_peak(shape.gamma)
+                                                             : period * waves::pierson_moskowitz_peak_to_zero_crossing();
+    case ScatterPeriod::mean: return period / waves::mean_period_over_peak(shape);
+  }
+  return period;
+}
+
+SweepCaseResult describe(const SweepSpec& spec, const SweepPlan& plan, const SweepCaseKey& key) {
+  SweepCaseResult c;
+  c.key = key;
+  c.hs = spec.scatter.hs[key.hs];
+  c.period = spec.scatter.periods[key.period];
+  c.peak_period = peak_period(spec, c.period);
+  c.heading_deg = spec.headings_deg[key.heading];
+  c.speed = plan.speeds[key.speed];
+  const double seeds = spec.mode == SweepMode::time_domain ? spec.seeds : 1.0;
+  c.probability = spec.scatter.at(key.hs, key.period) * plan.heading_probabilities[key.heading] / (static_cast<double>(plan.speeds.size()) * seeds);
+  if (spec.mode == SweepMode::time_domain) c.seed = sweep_case_seed(spec.seed, key);
+  return c;
+}
+
+ShipSeaState sea_state_of(const SweepSpec& spec, const SweepCaseResult& c) {
+  ShipSeaState sea;
+  sea.name = fmt::format("Hs {:g} m, T {:g} s, heading {:g} deg", c.hs, c.period, c.heading_deg);
+  sea.spectrum = spec.spectrum;
+  sea.hs = c.hs;
+  sea.tp = c.peak_period;
+  sea.gamma = spec.gamma;
+  sea.heading_deg = c.heading_deg;
+  sea.spreading = spec.spreading;
+  sea.directions = spec.directions;
+  sea.duration_h = spec.duration / 3600.0;
+  sea.speed = c.speed;
+  return sea;
+}
+
+std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                                   const SweepUnit& unit) {
+  std::vector<SweepCaseResult> cases;
+  ShipScenario s = scenario;
+  s.sea_states.clear();
+  s.simulation.reset();
+  for (const auto& key : unit.cases) {
+    cases.push_back(describe(spec, plan, key));
+    s.sea_states.push_back(sea_state_of(spec, cases.back()));
+  }
+  SeaStatisticsResult statistics;
+  try {
+    statistics = sea_statistics(s);
+  } catch (const InputError& e) {
+    throw InputError({{scenario.source, 0, "sweep.scatter", fmt::format("T = {:g} s", cases.front().period),
+                       fmt::format("the period class cannot be evaluated ({})", e.issues().front().to_string())}});
+  }
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    for (const auto& r : statistics.results[i].responses) {
+      SweepResponse out;
+      out.quantity = r.quantity;
+      out.unit = r.unit;
+      out.sigma = std::sqrt(r.m0);
+      out.upcrossing_rate = r.m0 > 0.0 ? std::sqrt(r.m2 / r.m0) / (2.0 * pi) : 0.0;
+      cases[i].responses.push_back(std::move(out));
+    }
+  }
+  return cases;
+}
+
+// One record's values after `start`: mode m of the motions, or a cut's shear or moment.
+std::vector<double> record(const ShipSimulationResult& r, std::size_t row, double start) {
+  std::vector<double> values;
+  const auto& s = r.series;
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    if (s.time[i] < start) continue;
+    if (row < 6) {
+      values.push_back(s.motions[i](static_cast<Eigen::Index>(row)));
+    } else {
+      const std::size_t cut = (row - 6) / 2;
+      values.push_back((row - 6) % 2 == 0 ? s.shear[i][cut] : s.moment[i][cut]);
+    }
+  }
+  return values;
+}
+
+std::vector<SweepCaseResult> time_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                              const SweepUnit& unit) {
+  auto c = describe(spec, plan, unit.cases.front());
+  ShipScenario s = scenario;
+  s.sea_states = {sea_state_of(spec, c)};
+  ShipSimulation sim;
+  sim.force_model = spec.force_model;
+  sim.engine = spec.engine;
+  sim.integrator = spec.integrator;
+  sim.components = spec.components;
+  sim.wave = WaveKind::irregular;
+  sim.sea_state = s.sea_states.front().name;
+  sim.duration = spec.duration;
+  sim.seed = static_cast<long>(c.seed);
+  sim.speed = c.speed;
+  sim.froude_number.reset();
+  s.simulation = sim;
+  const auto run = simulate(s);
+  for (std::size_t row = 0; row < run.summary.size(); ++row) {
+    const auto& st = run.summary[row].statistics;
+    SweepResponse out;
+    out.quantity = run.summary[row].quantity;
+    out.unit = run.summary[row].unit;
+    out.mean = st.mean;
+    const auto values = record(run, row, run.statistics_from);
+    double variance = 0.0;
+    for (double v : values) variance += (v - st.mean) * (v - st.mean);
+    out.sigma = values.empty() ? 0.0 : std::sqrt(variance / static_cast<double>(values.size()));
+    out.upcrossing_rate = st.zero_crossing_period > 0.0 ? 1.0 / st.zero_crossing_period : 0.0;
+    std::tie(out.positive_scale, out.positive_shape) = fit_weibull(st.positive_peaks);
+    std::tie(out.negative_scale, out.negative_shape) = fit_weibull(st.negative_peaks);
+    out.maximum = st.mean + st.positive_max;
+    out.minimum = st.mean - st.negative_max;
+    out.positive_peaks = st.positive_peaks;
+    out.negative_peaks = st.negative_peaks;
+    c.responses.push_back(std::move(out));
+  }
+  return {c};
+}
+
+}  // namespace
+
+std::pair<double, double> fit_weibull(std::vector<double> peaks) {
+  peaks.erase(std::remove_if(peaks.begin(), peaks.end(), [](double p) { return !(p > 0.0) || !std::isfinite(p); }), peaks.end());
+  if (peaks.size() < 3) return {peaks.empty() ? 0.0 : *std::max_element(peaks.begin(), peaks.end()), 2.0};
+  const double n = static_cast<double>(peaks.size());
+  const double top = *std::max_element(peaks.begin(), peaks.end());
+  double mean_log = 0.0;
+  for (double p : peaks) mean_log += std::log(p / top) / n;  // scaled by the largest: no overflow of x^k
+  // g(k) = sum y^k ln y / sum y^k - 1/k - mean ln y = 0 with y = x / top; g rises with k.
+  const auto g = [&](double k, double& slope) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+    for (double p : peaks) {
+      const double l = std::log(p / top), y = std::exp(k * l);
+      s0 += y, s1 += y * l, s2 += y * l * l;
+    }
+    slope = s2 / s0 - (s1 / s0) * (s1 / s0) + 1.0 / (k * k);
+    return s1 / s0 - 1.0 / k - mean_log;
+  };
+  double k = 2.0;
+  for (int i = 0; i < 100; ++i) {
+    double slope = 0.0;
+    const double step = g(k, slope) / slope;
+    k = std::clamp(k - step, 0.5 * k, 2.0 * k);
+    if (std::abs(step) < 1e-12 * k) break;
+  }
+  double mean_power = 0.0;
+  for (double p : peaks) mean_power += std::pow(p / top, k) / n;
+  return {top * std::pow(mean_power, 1.0 / k), k};
+}
+
+std::vector<SweepCaseResult> run_sweep_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                            const SweepUnit& unit) {
+  return spec.mode == SweepMode::frequency_domain ? frequency_domain_unit(scenario, spec, plan, unit)
+                                                  : time_domain_unit(scenario, spec, plan, unit);
+}
+
+}  // namespace seastrip::scenario
