@@ -13,23 +13,13 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
 printf 'hs,tz,count\n0.02,0.9,10\n0.02,1.2,20\n0.04,1.2,40\n0.04,1.5,15\n0.06,1.5,10\n0.06,1.8,5\n' > scatter.csv
-cat > fd.toml <<'TOML'
-[hull]
-generator = "wigley"
-model = "III"
-stations = 21
-[loading]
-draft = 0.1875
-kg = 0.12
-pitch_gyradius = 0.75
-roll_gyradius = 0.105
-[environment]
-rho = 1000.0
+{ cat "$root/tests/sweep/wigley3_base.toml"; cat <<'TOML'
 [sweep]
 scatter_file = "scatter.csv"
 headings_deg = [180.0, 150.0, 120.0, 90.0, 60.0, 30.0, 0.0]
 froude_numbers = [0.1, 0.2, 0.3]
 TOML
+} > fd.toml
 run() {  # run RANKS DIR: seconds
   local start end
   start=$(date +%s.%N)

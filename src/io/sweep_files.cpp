@@ -230,6 +230,15 @@ std::vector<std::filesystem::path> write_sweep_results(const std::filesystem::pa
                          l.level);
     }
   });
+  written.push_back(directory / "long_term_exceedance.csv");
+  write_csv_file_atomically(written.back(), [&](std::ostream& out) {
+    out << "quantity,unit,branch,basis,level,probability_per_cycle\n";
+    for (const auto& c : result.exceedance_curves) {
+      for (std::size_t i = 0; i < c.level.size(); ++i) {
+        out << fmt::format("{},{},{},{},{:.8g},{:.6g}\n", c.quantity, c.unit, c.branch, c.basis, c.level[i], c.probability[i]);
+      }
+    }
+  });
   if (!result.cases.empty()) {
     written.push_back(directory / "cases.nc");
     write_cases_netcdf(written.back(), result);

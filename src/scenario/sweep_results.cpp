@@ -92,10 +92,23 @@ void long_term_levels(const SweepSpec& spec, SweepResult& result) {
         for (double q : spec.exceedance_probabilities) {
           result.long_term.push_back({name, first->unit, branch, basis_name, q, 0.0, level_at(result.cases, name, branch, q, empirical)});
         }
+        double smallest = 1.0;
         for (double years : spec.return_periods_years) {
           const double q = rate > 0.0 ? 1.0 / (years * 365.25 * 86400.0 * rate) : 0.0;
           result.long_term.push_back({name, first->unit, branch, basis_name, q, years, level_at(result.cases, name, branch, q, empirical)});
+          if (q > 0.0) smallest = std::min(smallest, q);
         }
+        for (double q : spec.exceedance_probabilities) smallest = std::min(smallest, q);
+        // The curve up to 1.25 times the level of the smallest probability (the largest fitted
+        // level when the recorded peaks do not reach it).
+        double top = level_at(result.cases, name, branch, smallest, false);
+        if (!(top > 0.0)) top = level_at(result.cases, name, branch, 1e-3, empirical);
+        LongTermCurve curve{name, first->unit, branch, basis_name, {}, {}};
+        for (int i = 0; i <= 40 && top > 0.0; ++i) {
+          curve.level.push_back(1.25 * top * i / 40.0);
+          curve.probability.push_back(long_term_exceedance(result.cases, name, branch, curve.level.back(), empirical));
+        }
+        result.exceedance_curves.push_back(std::move(curve));
       }
     }
   }
@@ -186,6 +199,7 @@ double long_term_exceedance(const std::vector<SweepCaseResult>& cases, const std
 void assemble_sweep(const SweepSpec& spec, SweepResult& result) {
   std::sort(result.cases.begin(), result.cases.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
   result.long_term.clear();
+  result.exceedance_curves.clear();
   result.operability.clear();
   if (result.cases.empty()) return;
   check_response_names(spec, result);

@@ -9,6 +9,7 @@
 # Usage: tests/sweep/run.sh SEASTRIP_BINARY
 set -euo pipefail
 seastrip=$1
+here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work"
@@ -22,26 +23,7 @@ hs,tz,count
 0.06,1.5,10
 0.06,1.8,5
 CSV
-cat > base.toml <<'TOML'
-[hull]
-generator = "wigley"
-model = "III"
-stations = 21
-[loading]
-draft = 0.1875
-kg = 0.12
-pitch_gyradius = 0.75
-roll_gyradius = 0.105
-[roll_damping]
-model = "ikeda"
-[environment]
-rho = 1000.0
-[[points]]
-name = "bow"
-x = 1.5
-y = 0.0
-z = 0.0
-TOML
+cp "$here/wigley3_base.toml" base.toml
 { cat base.toml; cat <<'TOML'
 [sweep]
 scatter_file = "scatter.csv"

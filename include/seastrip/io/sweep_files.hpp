@@ -11,7 +11,8 @@
 /// Results in DIR: `cases.csv` (one row per case and response: keys, Hs, periods, heading,
 /// speed, probability, seed, sigma, significant = 2 sigma, up-crossing rate, mean, extremes),
 /// `cases.nc` (the same as netCDF-4: dimensions case x response, xarray-friendly),
-/// `long_term.csv` (levels at the probabilities per cycle and return periods), `operability.csv`
+/// `long_term.csv` (levels at the probabilities per cycle and return periods),
+/// `long_term_exceedance.csv` (the curves Q(x): level, probability per cycle), `operability.csv`
 /// (per heading and speed, percent operable and per criterion percent failed), `cases/` (one
 /// file per finished unit, the text of scenario::serialize_sweep_results).
 
@@ -42,7 +43,7 @@ class DirectorySweepStore final : public scenario::SweepStore {
 /// FNV-1a 64-bit hash of the texts, as 16 hex digits (the store's fingerprint).
 [[nodiscard]] std::string sweep_fingerprint(const std::vector<std::string>& texts);
 
-/// Writes cases.csv, cases.nc, long_term.csv and operability.csv (atomically) into `directory`; returns
+/// Writes cases.csv, cases.nc, long_term.csv, long_term_exceedance.csv and operability.csv (atomically) into `directory`; returns
 /// their paths.
 std::vector<std::filesystem::path> write_sweep_results(const std::filesystem::path& directory, const scenario::SweepSpec& spec,
                                                        const scenario::SweepResult& result);

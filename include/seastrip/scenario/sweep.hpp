@@ -180,6 +180,13 @@ struct LongTermLevel {
   double level = 0.0;                  ///< [unit]; NaN when the data cannot reach the probability
 };
 
+/// The long-term exceedance curve Q(x) of a response: 41 levels from 0 to 1.25 times its level
+/// at the smallest probability asked for.
+struct LongTermCurve {
+  std::string quantity, unit, branch, basis;
+  std::vector<double> level, probability;  ///< [unit], per cycle
+};
+
 /// Operability of one heading and speed: the probability of the sea states where every
 /// criterion holds (of the cells the sweep took).
 struct Operability {
@@ -194,6 +201,7 @@ struct SweepResult {
   SweepPlan plan;
   std::vector<SweepCaseResult> cases;  ///< ordered by key
   std::vector<LongTermLevel> long_term;
+  std::vector<LongTermCurve> exceedance_curves;
   std::vector<Operability> operability;
   std::size_t units_computed = 0, units_reused = 0;
   std::vector<std::string> warnings;

@@ -55,6 +55,13 @@ TEST(Sweep, LongTermExceedanceIsTheCycleWeightedRayleighMixture) {
   ASSERT_EQ(result.long_term.size(), 1u);
   const double level = result.long_term.front().level;
   EXPECT_NEAR(closed_form(level) / 1e-8, 1.0, 0.01);
+  // The exceedance curve: Q(0) = 1, falling, through 1e-8 between its last levels.
+  ASSERT_EQ(result.exceedance_curves.size(), 1u);
+  const auto& curve = result.exceedance_curves.front();
+  EXPECT_DOUBLE_EQ(curve.probability.front(), 1.0);
+  for (std::size_t i = 1; i < curve.probability.size(); ++i) EXPECT_LT(curve.probability[i], curve.probability[i - 1]);
+  EXPECT_NEAR(curve.level.back(), 1.25 * level, 1e-9 * level);
+  EXPECT_LT(curve.probability.back(), 1e-8);
   // The largest sea state dominates: close to 2 sqrt(2 ln(0.01 / 0.145 / 1e-8)), a bound from below.
   EXPECT_GT(level, 2.0 * std::sqrt(2.0 * std::log(0.01 / 0.145 / 1e-8)) * 0.99);
 }
