@@ -22,7 +22,8 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/green_function_test.cpp
   unit/bem2d/section_solver_test.cpp)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
-seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp)
+seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp
+  unit/memory/strip_memory_cache_test.cpp)
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/timedomain/ship_wetted_hull_test.cpp
   unit/timedomain/rigid_body_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)

@@ -11,6 +11,68 @@
 
 namespace seastrip::memory {
 
+namespace {
+
+// The bytes of everything a section's radiation data depend on.
+std::string section_key(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
+  std::string key;
+  const auto add = [&](double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  const auto& o = solver.options();
+  for (double v : {o.water_density, o.gravity, o.reference_point.y, o.reference_point.z, o.remove_irregular_frequencies ? 1.0 : 0.0,
+                   static_cast<double>(o.lid_panel_count), o.richardson_extrapolation ? 1.0 : 0.0,
+                   static_cast<double>(solver.hull_panels().size()), static_cast<double>(omegas.size())}) {
+    add(v);
+  }
+  for (const auto& p : solver.full_hull_panels()) {
+    for (double v : {p.start.y, p.start.z, p.end.y, p.end.z}) add(v);
+  }
+  for (double w : omegas) add(w);
+  return key;
+}
+
+}  // namespace
+
+std::shared_ptr<const RadiationData> SectionRadiationCache::get(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
+  const auto key = section_key(solver, omegas);
+  std::promise<std::shared_ptr<const RadiationData>> promise;
+  std::shared_future<std::shared_ptr<const RadiationData>> future;
+  bool compute = false;
+  {
+    std::lock_guard lock(mutex_);
+    if (const auto it = entries_.find(key); it != entries_.end()) {
+      future = it->second;
+      ++reused_;
+    } else {
+      future = promise.get_future().share();
+      entries_.emplace(key, future);
+      compute = true;
+      ++computed_;
+    }
+  }
+  if (compute) {
+    try {
+      promise.set_value(std::make_shared<const RadiationData>(compute_radiation_data(solver, omegas)));
+    } catch (...) {
+      {
+        std::lock_guard lock(mutex_);
+        entries_.erase(key);  // a later request tries again
+      }
+      promise.set_exception(std::current_exception());
+    }
+  }
+  return future.get();
+}
+
+std::size_t SectionRadiationCache::computed() const {
+  std::lock_guard lock(mutex_);
+  return computed_;
+}
+
+std::size_t SectionRadiationCache::reused() const {
+  std::lock_guard lock(mutex_);
+  return reused_;
+}
+
 void StripMemoryOptions::validate(const std::string& source) const {
   IssueList issues;
   if (!(time_step > 0.0) || !std::isfinite(time_step)) issues.add({source, 0, "time_step", fmt::format("{}", time_step), "must be > 0"});
@@ -39,7 +101,10 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
   double largest_a = 0.0, largest_b = 0.0;
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const auto& solver = *stations[s].solver;
-    const auto data = compute_radiation_data(solver, automatic_frequency_grid(solver, options.frequencies));
+    const auto grid = automatic_frequency_grid(solver, options.frequencies);
+    const auto shared = options.cache ? options.cache->get(solver, grid) : nullptr;
+    const RadiationData computed = shared ? RadiationData{} : compute_radiation_data(solver, grid);
+    const RadiationData& data = shared ? *shared : computed;
     kernels.emplace_back(data, section_options);
     longest = std::max(longest, kernels.back().cutoff_time());
     double peak = data.omegas.front(), peak_b = 0.0;

@@ -116,7 +116,8 @@ std::string describe(const ShipScenario& s, const PreparedShipSimulation& p) {
 
 }  // namespace
 
-PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress) {
+PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress,
+                                          std::shared_ptr<memory::SectionRadiationCache> sections) {
   if (scenario.hydrodynamics) return prepare_database_simulation(scenario, progress);
   scenario.validate(ShipAnalysis::simulation);
   const auto& sim = *scenario.simulation;
@@ -146,6 +147,7 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
   memory_options.time_step = 0.5 * options.time_step;
   memory_options.frequencies = sim.memory_frequencies;
   memory_options.window = sim.memory_window.value_or(25.0 * std::sqrt(length / g));
+  memory_options.cache = std::move(sections);
   if (memory_options.window / memory_options.time_step > limits::kernel_samples) {
     throw InputError({{scenario.source, 0, "simulation.memory_window", fmt::format("{:g}", memory_options.window),
                        fmt::format("gives {:.3g} kernel samples of {:g} s; at most {:.0e}", memory_options.window / memory_options.time_step,
@@ -196,8 +198,9 @@ ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Prog
   return run;
 }
 
-ShipSimulationResult simulate(const ShipScenario& scenario, const Progress& progress) {
-  return simulate(prepare_simulation(scenario, progress), progress);
+ShipSimulationResult simulate(const ShipScenario& scenario, const Progress& progress,
+                              std::shared_ptr<memory::SectionRadiationCache> sections) {
+  return simulate(prepare_simulation(scenario, progress, std::move(sections)), progress);
 }
 
 std::vector<ShipSimulationResult::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,

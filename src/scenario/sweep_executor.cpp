@@ -20,6 +20,8 @@
 #include <omp.h>
 #endif
 #ifdef SEASTRIP_HAVE_MPI
+#define OMPI_SKIP_MPICXX 1  // the C API only: no deprecated C++ bindings
+#define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
 
@@ -155,10 +157,11 @@ struct UnitRunner {
   const SweepPlan& plan;
   SweepStore& store;
   std::vector<std::vector<SweepCaseResult>> results;  // per unit
-  std::mutex mutex;
-  std::condition_variable finished;
+  std::shared_ptr<memory::SectionRadiationCache> sections = std::make_shared<memory::SectionRadiationCache>();
+  std::mutex mutex{};
+  std::condition_variable finished{};
   std::size_t done = 0;
-  std::exception_ptr error;
+  std::exception_ptr error{};
 
   void worker(const std::function<long()>& next, bool single_threaded_inside) {
 #ifdef _OPENMP
@@ -168,7 +171,7 @@ struct UnitRunner {
 #endif
     for (long u = next(); u >= 0; u = next()) {
       try {
-        auto unit_results = run_sweep_unit(scenario, spec, plan, plan.units[static_cast<std::size_t>(u)]);
+        auto unit_results = run_sweep_unit(scenario, spec, plan, plan.units[static_cast<std::size_t>(u)], sections);
         std::lock_guard lock(mutex);
         store.save(plan.units[static_cast<std::size_t>(u)], unit_results);
         results[static_cast<std::size_t>(u)] = std::move(unit_results);
@@ -228,7 +231,7 @@ void run_on_ranks(UnitRunner& runner, const std::vector<long>& pending, int rank
   if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);  // the ranks are the parallelism
 #endif
   const auto compute = [&](long u) {
-    auto unit_results = run_sweep_unit(runner.scenario, runner.spec, runner.plan, runner.plan.units[static_cast<std::size_t>(u)]);
+    auto unit_results = run_sweep_unit(runner.scenario, runner.spec, runner.plan, runner.plan.units[static_cast<std::size_t>(u)], runner.sections);
     std::lock_guard lock(runner.mutex);
     runner.store.save(runner.plan.units[static_cast<std::size_t>(u)], unit_results);
     runner.results[static_cast<std::size_t>(u)] = std::move(unit_results);
@@ -329,16 +332,17 @@ SweepResult run_sweep(const ShipScenario& scenario, const SweepSpec& spec, Sweep
   result.mode = spec.mode;
   result.plan = plan_sweep(scenario, spec);
   const auto& plan = result.plan;
-  UnitRunner runner{scenario, spec, plan, store, std::vector<std::vector<SweepCaseResult>>(plan.units.size()), {}, {}, 0, nullptr};
-  if (execution.mpi && !sweep_has_mpi()) throw InputError({{"--mpi", 0, "mpi", "", "this seastrip was built without MPI"}});
-  int rank = 0, ranks = 1;
+  UnitRunner runner{scenario, spec, plan, store, std::vector<std::vector<SweepCaseResult>>(plan.units.size())};
+  if (execution.mpi && !sweep_has_mpi()) throw InputError({{"sweep execution", 0, "mpi", "", "this seastrip was built without MPI"}});
+  int rank = 0;
+  [[maybe_unused]] int ranks = 1;
 #ifdef SEASTRIP_HAVE_MPI
   if (execution.mpi) {
     ensure_mpi();
     std::tie(rank, ranks) = sweep_mpi_rank();
   }
 #endif
-  // Rank 0 decides which units are still to run; the others learn it from the broadcast.
+  // Rank 0 decides which units are still to run (and hands them out under MPI).
   std::vector<long> pending;
   if (rank == 0) {
     for (std::size_t u = 0; u < plan.units.size(); ++u) {

@@ -101,7 +101,7 @@ std::vector<double> record(const ShipSimulationResult& r, std::size_t row, doubl
 }
 
 std::vector<SweepCaseResult> time_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                              const SweepUnit& unit) {
+                                              const SweepUnit& unit, const std::shared_ptr<memory::SectionRadiationCache>& sections) {
   auto c = describe(spec, plan, unit.cases.front());
   ShipScenario s = scenario;
   s.sea_states = {sea_state_of(spec, c)};
@@ -117,7 +117,7 @@ std::vector<SweepCaseResult> time_domain_unit(const ShipScenario& scenario, cons
   sim.speed = c.speed;
   sim.froude_number.reset();
   s.simulation = sim;
-  const auto run = simulate(s);
+  const auto run = simulate(s, {}, sections);
   for (std::size_t row = 0; row < run.summary.size(); ++row) {
     const auto& st = run.summary[row].statistics;
     SweepResponse out;
@@ -172,9 +172,9 @@ std::pair<double, double> fit_weibull(std::vector<double> peaks) {
 }
 
 std::vector<SweepCaseResult> run_sweep_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                            const SweepUnit& unit) {
+                                            const SweepUnit& unit, const std::shared_ptr<memory::SectionRadiationCache>& sections) {
   return spec.mode == SweepMode::frequency_domain ? frequency_domain_unit(scenario, spec, plan, unit)
-                                                  : time_domain_unit(scenario, spec, plan, unit);
+                                                  : time_domain_unit(scenario, spec, plan, unit, sections);
 }
 
 }  // namespace seastrip::scenario

@@ -20,6 +20,11 @@
 /// `model_damping` give the frequency response of exactly what the time domain integrates.
 
 #include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
 #include <vector>
 
 #include "seastrip/memory/radiation_kernels.hpp"
@@ -30,6 +35,23 @@
 
 namespace seastrip::memory {
 
+/// The sections' radiation data (compute_radiation_data on the automatic frequency grid) kept
+/// across memory builds, so that the cases of a sweep solve each section once whatever their
+/// speed, waves or time step (the 2D data do not depend on them; the kernels are sampled from
+/// the data for each build). Keyed by the section's panels, the solver's options and the
+/// frequencies; thread-safe: a key is computed once, concurrent requests for it wait.
+class SectionRadiationCache {
+ public:
+  [[nodiscard]] std::shared_ptr<const RadiationData> get(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
+  [[nodiscard]] std::size_t computed() const;  ///< sections solved (cache misses)
+  [[nodiscard]] std::size_t reused() const;    ///< requests served from the cache
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_future<std::shared_ptr<const RadiationData>>> entries_;
+  std::size_t computed_ = 0, reused_ = 0;
+};
+
 struct StripMemoryOptions {
   /// Kernel sampling step [s] (the time integrator uses half its step); required > 0.
   double time_step = 0.0;
@@ -37,6 +59,8 @@ struct StripMemoryOptions {
   double relative_cutoff = 1e-4;  ///< per-section K cut-off (RetardationOptions)
   /// Length of the kernels [s]; 0 = the longest section cut-off times 3 (Lambda decays slowly).
   double window = 0.0;
+  /// Shared sections' data (a sweep's); null: every build solves its sections.
+  std::shared_ptr<SectionRadiationCache> cache;
   void validate(const std::string& source = "strip memory options") const;
 };
 

@@ -312,7 +312,10 @@ struct PreparedShipSimulation {
 /// giving their share of the wave variance), linear restoring from the hull or the database, or
 /// with a hull the non-linear hydrostatics and Froude-Krylov force over the exact wetted hull,
 /// Ikeda's roll damping with a hull (else roll_damping.linear).
-[[nodiscard]] PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress = {});
+/// `sections` (optional) shares the sections' radiation data with other simulations of the same
+/// hull and numerics (a sweep's cases): each section is then solved once.
+[[nodiscard]] PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Progress& progress = {},
+                                                        std::shared_ptr<memory::SectionRadiationCache> sections = nullptr);
 /// The [hydrodynamics] branch of prepare_simulation (called by it).
 [[nodiscard]] PreparedShipSimulation prepare_database_simulation(const ShipScenario& scenario, const Progress& progress = {});
 
@@ -335,7 +338,8 @@ struct ShipSimulationResult {
 /// Runs a prepared simulation (may be called more than once).
 [[nodiscard]] ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Progress& progress = {});
 /// prepare_simulation and simulate.
-[[nodiscard]] ShipSimulationResult simulate(const ShipScenario& scenario, const Progress& progress = {});
+[[nodiscard]] ShipSimulationResult simulate(const ShipScenario& scenario, const Progress& progress = {},
+                                            std::shared_ptr<memory::SectionRadiationCache> sections = nullptr);
 
 /// Statistics of the six motions and every load record after `start` [s].
 [[nodiscard]] std::vector<ShipSimulationResult::Row> ship_simulation_summary(const timedomain::ShipTimeSeries& series,

@@ -143,9 +143,12 @@ struct SweepPlan {
 };
 [[nodiscard]] SweepPlan plan_sweep(const ShipScenario& scenario, const SweepSpec& spec);
 
-/// Computes one unit (thread-safe: every call builds its own ship model).
+/// Computes one unit (thread-safe: every call builds its own ship model). `sections` shares the
+/// sections' radiation data between the time-domain units (run_sweep passes one per process):
+/// the hull's sections are solved once, whatever the speeds, sea states and seeds.
 [[nodiscard]] std::vector<SweepCaseResult> run_sweep_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                                          const SweepUnit& unit);
+                                                          const SweepUnit& unit,
+                                                          const std::shared_ptr<memory::SectionRadiationCache>& sections = nullptr);
 
 /// Maximum-likelihood two-parameter Weibull P(peak > x) = exp(-(x / scale)^shape) of the positive
 /// peaks (others left out): shape from sum x^k ln x / sum x^k - 1/k = mean ln x (Newton), scale
