@@ -28,9 +28,10 @@ double short_term_exceedance(const SweepResponse& r, const std::string& branch, 
   const bool positive = branch == "positive";
   const double y = positive ? x - r.mean : x + r.mean;  // above (below) the record's mean
   if (empirical) {
+    // Sorted ascending (assemble_sweep): a binary search, as the level search asks ~200 times.
     const auto& peaks = positive ? r.positive_peaks : r.negative_peaks;
     if (peaks.empty()) return 0.0;
-    const auto above = std::count_if(peaks.begin(), peaks.end(), [&](double p) { return p > y; });
+    const auto above = peaks.end() - std::upper_bound(peaks.begin(), peaks.end(), y);
     return static_cast<double>(above) / static_cast<double>(peaks.size());
   }
   const double scale = positive ? r.positive_scale : r.negative_scale, shape = positive ? r.positive_shape : r.negative_shape;
@@ -198,6 +199,12 @@ double long_term_exceedance(const std::vector<SweepCaseResult>& cases, const std
 
 void assemble_sweep(const SweepSpec& spec, SweepResult& result) {
   std::sort(result.cases.begin(), result.cases.end(), [](const auto& a, const auto& b) { return a.key < b.key; });
+  for (auto& c : result.cases) {
+    for (auto& r : c.responses) {
+      std::sort(r.positive_peaks.begin(), r.positive_peaks.end());
+      std::sort(r.negative_peaks.begin(), r.negative_peaks.end());
+    }
+  }
   result.long_term.clear();
   result.exceedance_curves.clear();
   result.operability.clear();

@@ -117,7 +117,7 @@ struct SweepResponse {
   /// the mean and of the magnitudes of the negative ones (hogging, trough), and their extremes.
   double positive_scale = 0.0, positive_shape = 2.0, negative_scale = 0.0, negative_shape = 2.0;
   double maximum = 0.0, minimum = 0.0;
-  std::vector<double> positive_peaks, negative_peaks;  ///< time domain, for the empirical distribution
+  std::vector<double> positive_peaks, negative_peaks;  ///< time domain, for the empirical distribution (sorted once assembled)
 };
 
 struct SweepCaseResult {
@@ -211,7 +211,8 @@ struct SweepResult {
 };
 
 /// P(peak > x) over the sweep for one response and branch ("amplitude", "positive",
-/// "negative"), the fitted short-term distributions or (empirical = true) the recorded peaks.
+/// "negative"), the fitted short-term distributions or (empirical = true) the recorded peaks,
+/// which must then be sorted ascending (assemble_sweep sorts them).
 [[nodiscard]] double long_term_exceedance(const std::vector<SweepCaseResult>& cases, const std::string& quantity,
                                           const std::string& branch, double x, bool empirical = false);
 
