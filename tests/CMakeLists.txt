@@ -28,10 +28,10 @@ seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/
   unit/timedomain/rigid_body_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp)
-seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp unit/scenario/sweep_test.cpp)
+seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp unit/scenario/sweep_test.cpp unit/scenario/sweep_pipeline_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hostile_input_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
-  unit/io/wamit_test.cpp)
+  unit/io/wamit_test.cpp unit/io/sweep_files_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation
@@ -57,6 +57,9 @@ seastrip_test(validation_timedomain_ship validation
 
 seastrip_test(validation_hydrodb validation
   validation/hydrodb_hemisphere_test.cpp validation/hydrodb_timedomain_test.cpp)
+
+seastrip_test(validation_sweep validation
+  validation/sweep_frequency_grid_test.cpp)
 
 # The installed tree as a downstream project sees it: `cmake --install` into a temporary prefix,
 # then tests/install/consumer.cpp built with find_package(seastrip) and with pkg-config, and run.

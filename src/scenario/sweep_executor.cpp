@@ -1,5 +1,5 @@
-// Running a sweep's units: on a thread pool, or over MPI ranks (every rank takes its next unit
-// from a counter held by rank 0, so the ranks balance themselves), with the finished units kept
+// Running a sweep's units: on a thread pool, or over MPI ranks (every rank asks rank 0 for its
+// next unit, so the ranks balance themselves), with the finished units kept
 // in the store; the units' text form for the store and the transfers between ranks.
 #include <fmt/format.h>
 
@@ -10,7 +10,9 @@
 #include <condition_variable>
 #include <cstdlib>
 #include <exception>
+#include <list>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -157,7 +159,7 @@ struct UnitRunner {
   const SweepPlan& plan;
   SweepStore& store;
   std::vector<std::vector<SweepCaseResult>> results;  // per unit
-  std::shared_ptr<memory::SectionRadiationCache> sections = std::make_shared<memory::SectionRadiationCache>();
+  std::unique_ptr<SweepShared> shared{};
   std::mutex mutex{};
   std::condition_variable finished{};
   std::size_t done = 0;
@@ -171,7 +173,7 @@ struct UnitRunner {
 #endif
     for (long u = next(); u >= 0; u = next()) {
       try {
-        auto unit_results = run_sweep_unit(scenario, spec, plan, plan.units[static_cast<std::size_t>(u)], sections);
+        auto unit_results = run_sweep_unit(scenario, spec, plan, plan.units[static_cast<std::size_t>(u)], shared.get());
         std::lock_guard lock(mutex);
         store.save(plan.units[static_cast<std::size_t>(u)], unit_results);
         results[static_cast<std::size_t>(u)] = std::move(unit_results);
@@ -222,31 +224,71 @@ constexpr int request_tag = 1, work_tag = 2;
   std::abort();
 }
 
+// Hands out the pending units to ranks, each preferring the speeds it has the hydrodynamics of
+// (frequency domain: a rank computes a speed's shared pass once, SweepShared), then a speed no
+// rank has begun, then any. Called by rank 0's two threads.
+class UnitDispatcher {
+ public:
+  UnitDispatcher(const SweepPlan& plan, const std::vector<long>& pending, int ranks)
+      : plan_(plan), pending_(pending.begin(), pending.end()), speeds_(static_cast<std::size_t>(ranks)) {}
+  long next(int rank) {
+    std::lock_guard lock(mutex_);
+    auto& mine = speeds_[static_cast<std::size_t>(rank)];
+    const auto speed = [&](long u) { return plan_.units[static_cast<std::size_t>(u)].cases.front().speed; };
+    const auto take = [&](const auto& wanted) {
+      for (auto it = pending_.begin(); it != pending_.end(); ++it) {
+        if (!wanted(*it)) continue;
+        const long u = *it;
+        pending_.erase(it);
+        mine.insert(speed(u)), begun_.insert(speed(u));
+        return u;
+      }
+      return -1L;
+    };
+    long u = take([&](long v) { return mine.count(speed(v)) > 0; });
+    if (u < 0) u = take([&](long v) { return begun_.count(speed(v)) == 0; });
+    if (u < 0) u = take([](long) { return true; });
+    if (u >= 0) ++handed_;
+    return u;
+  }
+  [[nodiscard]] std::size_t handed() {
+    std::lock_guard lock(mutex_);
+    return handed_;
+  }
+
+ private:
+  const SweepPlan& plan_;
+  std::list<long> pending_;
+  std::vector<std::set<std::size_t>> speeds_;
+  std::set<std::size_t> begun_;
+  std::size_t handed_ = 0;
+  std::mutex mutex_;
+};
+
 // Rank 0 dispatches: its main thread answers the other ranks' requests for work with the next
-// pending unit (or -1 when none is left) while a second thread of its own computes units from
-// the same counter; the other ranks ask, compute and save until told -1. Only main threads call
+// pending unit for them (or -1 when none is left) while a second thread of its own computes units
+// from the same dispatcher; the other ranks ask, compute and save until told -1. Only main threads call
 // MPI (MPI_THREAD_FUNNELED). Then every rank's results go to every rank in their exact text form.
 void run_on_ranks(UnitRunner& runner, const std::vector<long>& pending, int rank, int ranks, const Progress& progress) {
 #ifdef _OPENMP
   if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);  // the ranks are the parallelism
 #endif
   const auto compute = [&](long u) {
-    auto unit_results = run_sweep_unit(runner.scenario, runner.spec, runner.plan, runner.plan.units[static_cast<std::size_t>(u)], runner.sections);
+    auto unit_results = run_sweep_unit(runner.scenario, runner.spec, runner.plan, runner.plan.units[static_cast<std::size_t>(u)], runner.shared.get());
     std::lock_guard lock(runner.mutex);
     runner.store.save(runner.plan.units[static_cast<std::size_t>(u)], unit_results);
     runner.results[static_cast<std::size_t>(u)] = std::move(unit_results);
     ++runner.done;
   };
   if (rank == 0) {
-    std::atomic<std::size_t> counter{0};
-    const auto next = [&]() -> long { const auto i = counter++; return i < pending.size() ? pending[i] : -1; };
+    UnitDispatcher dispatcher(runner.plan, pending, ranks);
     std::atomic<bool> failed{false};
     std::thread local([&] {
 #ifdef _OPENMP
       if (std::getenv("OMP_NUM_THREADS") == nullptr) omp_set_num_threads(1);
 #endif
       try {
-        for (long u = next(); u >= 0; u = next()) compute(u);
+        for (long u = dispatcher.next(0); u >= 0; u = dispatcher.next(0)) compute(u);
       } catch (...) {
         std::lock_guard lock(runner.mutex);
         runner.error = std::current_exception();
@@ -267,11 +309,11 @@ void run_on_ranks(UnitRunner& runner, const std::vector<long>& pending, int rank
         local.join();
         abort_ranks(0, runner.error);
       }
-      const long u = next();
+      const long u = dispatcher.next(status.MPI_SOURCE);
       MPI_Send(&u, 1, MPI_LONG, status.MPI_SOURCE, work_tag, MPI_COMM_WORLD);
       if (u < 0) ++finished_ranks;
       // Units handed out so far (the local thread's included): an estimate of the progress.
-      if (progress) progress({"running", static_cast<double>(std::min(counter.load(), pending.size())), static_cast<double>(pending.size()), "units"});
+      if (progress) progress({"running", static_cast<double>(dispatcher.handed()), static_cast<double>(pending.size()), "units"});
     }
     local.join();
     if (runner.error) abort_ranks(0, runner.error);
@@ -356,6 +398,9 @@ SweepResult run_sweep(const ShipScenario& scenario, const SweepSpec& spec, Sweep
   }
   const int threads = execution.threads > 0 ? execution.threads
                                             : (execution.mpi ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  // What the units share takes the pool's threads while the units waiting for it idle (under
+  // MPI each rank computes its own with the rank's threads).
+  runner.shared = std::make_unique<SweepShared>(execution.mpi ? 0 : threads);
   if (!execution.mpi) {
     std::atomic<std::size_t> counter{0};
     const auto next = [&]() -> long { const auto i = counter++; return i < pending.size() ? pending[i] : -1; };

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "seastrip/scenario/sweep.hpp"
@@ -37,7 +38,38 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// The plan's one wave-frequency grid (SweepPlan::wave_frequencies): geometric, so that its
+// resolution relative to every sea state's peak is the same.
+std::vector<double> sweep_wave_frequencies(const SweepSpec& spec, const SweepPlan& plan) {
+  double longest = 0.0, shortest = std::numeric_limits<double>::infinity();
+  for (const auto& unit : plan.units) {
+    for (const auto& key : unit.cases) {
+      const double tp = sweep_peak_period(spec, spec.scatter.periods[key.period]);
+      longest = std::max(longest, tp), shortest = std::min(shortest, tp);
+    }
+  }
+  const double lo = 0.3 * 2.0 * pi / longest, hi = 5.0 * 2.0 * pi / shortest;
+  const auto steps = std::max<std::size_t>(99, static_cast<std::size_t>(std::ceil(std::log(hi / lo) / std::log(1.02))));
+  std::vector<double> omegas;
+  for (std::size_t i = 0; i <= steps; ++i) omegas.push_back(lo * std::pow(hi / lo, static_cast<double>(i) / static_cast<double>(steps)));
+  return omegas;
+}
+
 }  // namespace
+
+double sweep_peak_period(const SweepSpec& spec, double period) {
+  waves::SeaSpectrum shape;
+  shape.kind = spec.spectrum;
+  shape.gamma = spec.gamma.value_or(spec.spectrum == waves::SeaSpectrum::Kind::jonswap ? 3.3 : 1.0);
+  switch (spec.scatter.period) {
+    case ScatterPeriod::peak: return period;
+    case ScatterPeriod::zero_crossing:
+      return shape.kind == waves::SeaSpectrum::Kind::jonswap ? period / waves::jonswap_zero_crossing_over_peak(shape.gamma)
+                                                             : period * waves::pierson_moskowitz_peak_to_zero_crossing();
+    case ScatterPeriod::mean: return period / waves::mean_period_over_peak(shape);
+  }
+  return period;
+}
 
 ScatterDiagram JointWaveModel::discretised() const {
   // DNV-RP-C205 eqs. 3.6.3-3.6.5: F_Hs Weibull, ln Tp | Hs normal (mu, sigma) at the class's Hs.
@@ -193,6 +225,7 @@ SweepPlan plan_sweep(const ShipScenario& scenario, const SweepSpec& spec) {
     }
   }
   if (plan.units.empty()) throw InputError({{scenario.source, 0, "sweep.scatter", s.source, "no sea state is left to run (all cells have zero probability or are below minimum_probability)"}});
+  if (!per_case) plan.wave_frequencies = sweep_wave_frequencies(spec, plan);
   return plan;
 }
 

@@ -6,31 +6,21 @@
 #include <cmath>
 
 #include "seastrip/scenario/sweep.hpp"
+#include "ship_simulation_setup.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace seastrip::scenario {
 namespace {
-
-// Tp of a scatter period class for the sweep's spectrum shape.
-double peak_period(const SweepSpec& spec, double period) {
-  waves::SeaSpectrum shape;
-  shape.kind = spec.spectrum;
-  shape.gamma = spec.gamma.value_or(spec.spectrum == waves::SeaSpectrum::Kind::jonswap ? 3.3 : 1.0);
-  switch (spec.scatter.period) {
-    case ScatterPeriod::peak: return period;
-    case ScatterPeriod::zero_crossing:
-      return shape.kind == waves::SeaSpectrum::Kind::jonswap ? period / waves::jonswap_zero_crossing_over_peak(shape.gamma)
-                                                             : period * waves::pierson_moskowitz_peak_to_zero_crossing();
-    case ScatterPeriod::mean: return period / waves::mean_period_over_peak(shape);
-  }
-  return period;
-}
 
 SweepCaseResult describe(const SweepSpec& spec, const SweepPlan& plan, const SweepCaseKey& key) {
   SweepCaseResult c;
   c.key = key;
   c.hs = spec.scatter.hs[key.hs];
   c.period = spec.scatter.periods[key.period];
-  c.peak_period = peak_period(spec, c.period);
+  c.peak_period = sweep_peak_period(spec, c.period);
   c.heading_deg = spec.headings_deg[key.heading];
   c.speed = plan.speeds[key.speed];
   const double seeds = spec.mode == SweepMode::time_domain ? spec.seeds : 1.0;
@@ -54,9 +44,9 @@ ShipSeaState sea_state_of(const SweepSpec& spec, const SweepCaseResult& c) {
   return sea;
 }
 
-std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                                   const SweepUnit& unit) {
-  std::vector<SweepCaseResult> cases;
+// The cases of a frequency-domain unit as the sea states of a scenario `s`.
+ShipScenario unit_scenario(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan, const SweepUnit& unit,
+                           std::vector<SweepCaseResult>& cases) {
   ShipScenario s = scenario;
   s.sea_states.clear();
   s.simulation.reset();
@@ -64,15 +54,29 @@ std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario,
     cases.push_back(describe(spec, plan, key));
     s.sea_states.push_back(sea_state_of(spec, cases.back()));
   }
-  SeaStatisticsResult statistics;
+  return s;
+}
+
+std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                                   const SweepUnit& unit, SweepShared& shared) {
+  std::vector<SweepCaseResult> cases;
+  std::vector<strip::SeaStateResult> statistics;
   try {
-    statistics = sea_statistics(s);
+    const ShipScenario s = unit_scenario(scenario, spec, plan, unit, cases);
+    s.validate(ShipAnalysis::sea_statistics);
+    const auto& ship = shared.ship(scenario);
+    // A sea whose spectral peak the stations cannot resolve is refused, as by `seastrip sea`.
+    const double peak = 2.0 * pi / cases.front().peak_period, g = scenario.environment.gravity;
+    detail::refuse_unresolved(scenario, "sweep.scatter", cases.front().period, peak + peak * peak / g * cases.front().speed,
+                              detail::highest_resolved_frequency(ship));
+    statistics = strip::evaluate_sea_states(ship, s.strip_sea_states(), shared.hydrodynamics(scenario, spec, plan, unit.cases.front().speed),
+                                            s.roll_damping_model(), s.external, s.points);
   } catch (const InputError& e) {
     throw InputError({{scenario.source, 0, "sweep.scatter", fmt::format("T = {:g} s", cases.front().period),
                        fmt::format("the period class cannot be evaluated ({})", e.issues().front().to_string())}});
   }
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    for (const auto& r : statistics.results[i].responses) {
+    for (const auto& r : statistics[i].responses) {
       SweepResponse out;
       out.quantity = r.quantity;
       out.unit = r.unit;
@@ -101,7 +105,7 @@ std::vector<double> record(const ShipSimulationResult& r, std::size_t row, doubl
 }
 
 std::vector<SweepCaseResult> time_domain_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                              const SweepUnit& unit, const std::shared_ptr<memory::SectionRadiationCache>& sections) {
+                                              const SweepUnit& unit, SweepShared& shared) {
   auto c = describe(spec, plan, unit.cases.front());
   ShipScenario s = scenario;
   s.sea_states = {sea_state_of(spec, c)};
@@ -117,7 +121,7 @@ std::vector<SweepCaseResult> time_domain_unit(const ShipScenario& scenario, cons
   sim.speed = c.speed;
   sim.froude_number.reset();
   s.simulation = sim;
-  const auto run = simulate(s, {}, sections);
+  const auto run = simulate(s, {}, shared.sections());
   for (std::size_t row = 0; row < run.summary.size(); ++row) {
     const auto& st = run.summary[row].statistics;
     SweepResponse out;
@@ -171,10 +175,72 @@ std::pair<double, double> fit_weibull(std::vector<double> peaks) {
   return {top * std::pow(mean_power, 1.0 / k), k};
 }
 
+namespace {
+
+// The first caller of `slot` computes its value with `make` (outside the lock); the others wait
+// for it. A failure reaches every caller.
+template <class T, class Make>
+std::shared_ptr<const T> computed_once(std::mutex& mutex, std::shared_future<std::shared_ptr<const T>>& slot, Make make) {
+  std::unique_lock lock(mutex);
+  if (slot.valid()) {
+    const auto ready = slot;
+    lock.unlock();
+    return ready.get();
+  }
+  std::promise<std::shared_ptr<const T>> promise;
+  const auto result = promise.get_future().share();
+  slot = result;
+  lock.unlock();
+  try {
+    promise.set_value(std::make_shared<const T>(make()));
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+  }
+  return result.get();
+}
+
+}  // namespace
+
+const strip::ShipModel& SweepShared::ship(const ShipScenario& scenario) {
+  return *computed_once(mutex_, ship_, [&] { return prepare_ship(scenario, true); })->model;
+}
+
+const strip::SeaHydrodynamics& SweepShared::hydrodynamics(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                                          std::size_t speed) {
+  const auto& model = ship(scenario);
+  std::shared_future<std::shared_ptr<const strip::SeaHydrodynamics>>* slot = nullptr;
+  {
+    std::lock_guard lock(mutex_);
+    slot = &speeds_[speed];  // std::map: the reference stays valid as others are added
+  }
+  return *computed_once(mutex_, *slot, [&] {
+    // One sea state per heading stands for all of them: the spreading directions depend on the
+    // heading and spreading alone.
+    ShipScenario s = scenario;
+    s.sea_states.clear();
+    for (std::size_t b = 0; b < spec.headings_deg.size(); ++b) {
+      SweepCaseResult c;
+      c.hs = 1.0, c.period = 10.0, c.peak_period = 10.0, c.heading_deg = spec.headings_deg[b], c.speed = plan.speeds[speed];
+      s.sea_states.push_back(sea_state_of(spec, c));
+    }
+#ifdef _OPENMP
+    const int before = omp_get_max_threads();
+    if (threads_ > 0) omp_set_num_threads(threads_);  // the units waiting for it leave their cores to it
+#endif
+    auto computed = strip::compute_sea_hydrodynamics(model, s.strip_sea_states(), plan.wave_frequencies);
+#ifdef _OPENMP
+    omp_set_num_threads(before);
+#endif
+    return computed;
+  });
+}
+
 std::vector<SweepCaseResult> run_sweep_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                            const SweepUnit& unit, const std::shared_ptr<memory::SectionRadiationCache>& sections) {
-  return spec.mode == SweepMode::frequency_domain ? frequency_domain_unit(scenario, spec, plan, unit)
-                                                  : time_domain_unit(scenario, spec, plan, unit, sections);
+                                            const SweepUnit& unit, SweepShared* shared) {
+  SweepShared own;
+  SweepShared& use = shared != nullptr ? *shared : own;
+  return spec.mode == SweepMode::frequency_domain ? frequency_domain_unit(scenario, spec, plan, unit, use)
+                                                  : time_domain_unit(scenario, spec, plan, unit, use);
 }
 
 }  // namespace seastrip::scenario

@@ -18,15 +18,19 @@
 /// return period R years q = 1 / (R 365.25 86400 sum_i p_i nu_i). Operability: the probability
 /// of the sea states in which every criterion holds, per heading and speed.
 ///
-/// Execution (`SweepExecutor`): the work units (frequency domain: one per speed and period class,
-/// all its sea states and headings in one hydrodynamic pass; time domain: one per case) run on a
-/// thread pool, or on MPI ranks (`mpirun -np N seastrip sweep ...`, rank 0 holding the counter
-/// every rank takes its next unit from), their results kept in a `SweepStore` as they finish; a
-/// restarted sweep takes the units the store has. Each case's seed follows from the sweep seed
+/// Execution: the work units (frequency domain: one per speed and period class, all its sea
+/// states and headings, on the hydrodynamics of its speed computed once per process and shared;
+/// time domain: one per case) run on a thread pool, or on MPI ranks (`mpirun -np N seastrip
+/// sweep ...`, rank 0 handing out the units on request), their results kept in a `SweepStore`
+/// as they finish; a restarted sweep takes the units the store has. Each case's seed follows from the sweep seed
 /// and the case key alone, so the table is the same whatever the rank count or order.
 
 #include <cstdint>
 #include <functional>
+#include <future>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -140,15 +144,46 @@ struct SweepPlan {
   std::vector<double> heading_probabilities;
   std::vector<SweepUnit> units;
   double left_out_probability = 0.0;  ///< of the cells below minimum_probability
+  /// Frequency domain: the one wave-frequency grid every sea state is evaluated on [rad/s],
+  /// geometric (steps of at most 2 %, at least 100 frequencies) from 0.3 times the lowest to 5
+  /// times the highest spectral peak frequency of the cases, so that each sea state has at least
+  /// the resolution of `seastrip sea`'s own grid (100 frequencies over 0.3-5 omega_p) near and
+  /// below its peak.
+  std::vector<double> wave_frequencies;
 };
 [[nodiscard]] SweepPlan plan_sweep(const ShipScenario& scenario, const SweepSpec& spec);
 
-/// Computes one unit (thread-safe: every call builds its own ship model). `sections` shares the
-/// sections' radiation data between the time-domain units (run_sweep passes one per process):
-/// the hull's sections are solved once, whatever the speeds, sea states and seeds.
+/// Tp [s] of a scatter period class (Tp, Tz or T1) for the sweep's spectrum shape.
+[[nodiscard]] double sweep_peak_period(const SweepSpec& spec, double period);
+
+/// What the units of one process share, each part built by the first unit that needs it while
+/// the others wait (thread-safe): the ship model; per speed, the hydrodynamics of every heading
+/// and spreading direction on the plan's wave-frequency grid (frequency domain: the hull's
+/// sections are solved once per speed, whatever the sea states); the sections' radiation data
+/// (time domain: solved once, whatever the speeds, sea states and seeds). One per scenario,
+/// spec and plan.
+class SweepShared {
+ public:
+  /// `threads`: the OpenMP threads a shared computation may take while the units needing it
+  /// wait (0: the calling thread's setting).
+  explicit SweepShared(int threads = 0) : threads_(threads) {}
+  [[nodiscard]] const strip::ShipModel& ship(const ShipScenario& scenario);
+  [[nodiscard]] const strip::SeaHydrodynamics& hydrodynamics(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
+                                                             std::size_t speed);
+  [[nodiscard]] const std::shared_ptr<memory::SectionRadiationCache>& sections() const { return sections_; }
+
+ private:
+  int threads_;
+  std::mutex mutex_;
+  std::shared_future<std::shared_ptr<const PreparedShip>> ship_;
+  std::map<std::size_t, std::shared_future<std::shared_ptr<const strip::SeaHydrodynamics>>> speeds_;
+  std::shared_ptr<memory::SectionRadiationCache> sections_ = std::make_shared<memory::SectionRadiationCache>();
+};
+
+/// Computes one unit (thread-safe). `shared` holds what the units of a process share (run_sweep
+/// passes one per process); null: the unit builds its own.
 [[nodiscard]] std::vector<SweepCaseResult> run_sweep_unit(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
-                                                          const SweepUnit& unit,
-                                                          const std::shared_ptr<memory::SectionRadiationCache>& sections = nullptr);
+                                                          const SweepUnit& unit, SweepShared* shared = nullptr);
 
 /// Maximum-likelihood two-parameter Weibull P(peak > x) = exp(-(x / scale)^shape) of the positive
 /// peaks (others left out): shape from sum x^k ln x / sum x^k - 1/k = mean ln x (Newton), scale

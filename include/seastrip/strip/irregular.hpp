@@ -10,7 +10,9 @@
 /// (Rayleigh) statistics: significant amplitude 2 sqrt(m0), Tz = 2 pi sqrt(m0/m2), most probable
 /// largest of N = duration / Tz amplitudes sqrt(2 m0 ln N) (Ochi 1998).
 
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "seastrip/strip/seakeeping.hpp"
@@ -48,10 +50,36 @@ struct SeaStateResult {
   std::vector<std::vector<double>> response_spectra;  ///< [response][omega] [unit^2 s/rad]
 };
 
-/// Evaluates sea states on the wave-frequency grid `omegas` (rad/s, increasing). RAOs are computed
-/// for each speed and direction the sea states need (one hydrodynamic pass). The Ikeda roll
-/// damping is linearised at phi_a(omega_e) = (3 pi / 8) sqrt(8 / pi) sigma_phidot / |omega_e|,
+/// The hydrodynamics (A, B, exciting forces; motions left zero) of every (speed, direction) the
+/// spread of some sea states needs, on one wave-frequency grid: the expensive part of the
+/// statistics (the 2D sections, solved once for all of them), shared by every sea state of those
+/// speeds and directions whatever its Hs, Tp or spectrum shape (a sweep evaluates a scatter
+/// diagram on one per speed).
+struct SeaHydrodynamics {
+  std::vector<double> omegas;                         ///< wave frequencies [rad/s], increasing
+  std::vector<std::pair<double, double>> directions;  ///< (speed [m/s], heading [deg]) pairs
+  std::vector<ConditionResult> conditions;            ///< [direction * omegas.size() + omega]
+  /// The first of the omegas.size() conditions of a (speed, heading), or nullptr.
+  [[nodiscard]] const ConditionResult* find(double speed, double heading_deg) const;
+};
+
+/// Solves the sections once for every speed and spreading direction of `seas` at the wave
+/// frequencies `omegas` (rad/s, increasing, at least 3).
+[[nodiscard]] SeaHydrodynamics compute_sea_hydrodynamics(const ShipModel& ship, const std::vector<SeaState>& seas,
+                                                         const std::vector<double>& omegas,
+                                                         const std::function<void(std::size_t, std::size_t)>& progress = {});
+
+/// Evaluates sea states on the hydrodynamics computed for them (their speeds and directions must
+/// be among `hydrodynamics.directions`, else InputError), on its wave-frequency grid. The Ikeda
+/// roll damping is linearised at phi_a(omega_e) = (3 pi / 8) sqrt(8 / pi) sigma_phidot / |omega_e|,
 /// which makes its quadratic parts the stochastic linearisation sqrt(8/pi) sigma B2.
+[[nodiscard]] std::vector<SeaStateResult> evaluate_sea_states(
+    const ShipModel& ship, const std::vector<SeaState>& seas, const SeaHydrodynamics& hydrodynamics,
+    const ShipRollDampingModel& roll_model, const ExternalTerms& external = {},
+    const std::vector<MotionPoint>& points = {});
+
+/// Evaluates sea states on the wave-frequency grid `omegas` (rad/s, increasing): the two steps
+/// above, the RAOs of each speed and direction the sea states need in one hydrodynamic pass.
 [[nodiscard]] std::vector<SeaStateResult> evaluate_sea_states(
     const ShipModel& ship, const std::vector<SeaState>& seas, const std::vector<double>& omegas,
     const ShipRollDampingModel& roll_model, const ExternalTerms& external = {},
