@@ -37,7 +37,8 @@ add_dependencies(unit_io seastrip)
 seastrip_test(validation_bem2d validation
   validation/bem2d_vugts1968_test.cpp
   validation/bem2d_identities_test.cpp
-  validation/bem2d_irregular_frequency_test.cpp)
+  validation/bem2d_irregular_frequency_test.cpp
+  validation/bem2d_drift_test.cpp)
 
 seastrip_test(validation_motions2d validation
   validation/roll_ikeda1978_test.cpp

@@ -70,6 +70,146 @@ void zero_symmetry_couplings(Matrix& matrix) {
   }
 }
 
+
+// d(phi)/ds at the panel midpoints along the contour (arc length between midpoints), by the
+// three-point formula of unequal steps within each smooth run of panels (one-sided at its ends):
+// second order in the panel size. A corner (normals turning by more than 30 degrees) ends a run,
+// so that no stencil differences across it, where the velocity is singular.
+Eigen::VectorXcd tangential_derivative(const std::vector<Panel>& contour, const Eigen::VectorXcd& phi) {
+  const auto n = static_cast<Eigen::Index>(contour.size());
+  const auto corner_after = [&](Eigen::Index k) {
+    const auto& a = contour[k].normal;
+    const auto& b = contour[k + 1].normal;
+    return a.y * b.y + a.z * b.z < std::cos(pi / 6.0);
+  };
+  Eigen::VectorXcd d(n);
+  const auto gap = [&](Eigen::Index k) { return 0.5 * (contour[k].length + contour[k + 1].length); };  // midpoint k to k+1
+  Eigen::Index run_start = 0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    if (k > 0 && corner_after(k - 1)) run_start = k;
+    Eigen::Index run_end = k;
+    while (run_end + 1 < n && !corner_after(run_end)) ++run_end;
+    if (run_end - run_start < 2) {  // fewer than three panels between corners: the whole contour's stencil
+      run_start = 0;
+      run_end = n - 1;
+    }
+    const Eigen::Index c = std::clamp<Eigen::Index>(k, run_start + 1, run_end - 1);  // the centre of the three points used
+    const double h1 = gap(c - 1), h2 = gap(c);
+    const complex a = phi(c - 1), b = phi(c), e = phi(c + 1);
+    // Quadratic through (-h1, a), (0, b), (h2, e): its slope at x = 0, -h1 or h2.
+    const complex slope = (h1 * h1 * (e - b) + h2 * h2 * (b - a)) / (h1 * h2 * (h1 + h2));
+    const complex curvature = 2.0 * (h1 * (e - b) - h2 * (b - a)) / (h1 * h2 * (h1 + h2));
+    const double x = k < c ? -h1 : (k > c ? h2 : 0.0);
+    d(k) = slope + curvature * x;
+  }
+  return d;
+}
+
+// The exponent nu = pi / alpha of the corner between panels k and k + 1 (alpha the fluid's angle
+// there, phi ~ r^nu), or 0 when the contour turns by less than 30 degrees or the corner is
+// concave (alpha < pi: no singularity).
+double corner_exponent(const std::vector<Panel>& contour, std::size_t k) {
+  const auto& a = contour[k].normal;
+  const auto& b = contour[k + 1].normal;
+  const double turn = std::acos(std::clamp(a.y * b.y + a.z * b.z, -1.0, 1.0));
+  // Normals into the fluid: at a convex corner they turn the way the contour runs.
+  const Point2 t = contour[k].end - contour[k].start;
+  const bool convex = (t.y * b.y + t.z * b.z) > 0.0;
+  if (turn < pi / 6.0 || !convex) return 0.0;
+  return pi / (pi + turn);
+}
+
+// int |phi_s|^2 ds over [s0, s1] of a face leaving a convex corner (at s = 0) of exponent nu,
+// with phi = c0 + c1 s^nu + c2 s + c3 s^(2 nu) fitted to the midpoints `s` of the face's first
+// four panels (the corner expansion: the midpoint rule misses the singular velocity
+// nu c1 s^(nu - 1)); every product of the powers integrated exactly.
+double corner_face_velocity_integral(const std::array<double, 3>& s, const std::array<complex, 3>& phi, double nu, double s0, double s1) {
+  const std::array<double, 2> power{nu, 1.0};
+  Eigen::Matrix3cd m;
+  Eigen::Vector3cd rhs;
+  for (int i = 0; i < 3; ++i) {
+    m(i, 0) = 1.0;
+    for (int j = 0; j < 2; ++j) m(i, j + 1) = std::pow(s[i], power[j]);
+    rhs(i) = phi[i];
+  }
+  const Eigen::Vector3cd c = m.partialPivLu().solve(rhs);
+  double integral = 0.0;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double p = power[i] + power[j] - 1.0;  // > 0 for nu > 1/2
+      integral += std::real(c(i + 1) * std::conj(c(j + 1))) * power[i] * power[j] * (std::pow(s1, p) - std::pow(s0, p)) / p;
+    }
+  }
+  return integral;
+}
+
+// Mean second-order force on the fixed section per unit length and squared incident amplitude
+// (Pinkster 1980, near field, body at rest): p2 = -rho <|grad Phi|^2> / 2 = -rho |grad phi|^2 / 4
+// on the mean wetted contour (phi_n = 0 there: |grad phi| = |phi_s|), and the relative elevation
+// zeta = (i omega / g) phi at the two waterline points wetting a strip between z = 0 and zeta:
+// F = (rho / 4) int |phi_s|^2 n ds - (rho g / 4) sum |zeta|^2 n / |n_y| (n into the fluid; the
+// strip's length is dz / |n_y|). Returns (F_y, F_z) [N/m per m^2].
+Eigen::Vector2d fixed_section_mean_force(const std::vector<Panel>& contour, const Eigen::VectorXcd& phi, double omega, double rho, double g) {
+  const auto slope = tangential_derivative(contour, phi);
+  const std::size_t count = contour.size();
+  std::vector<double> exponent_after(count, 0.0);  // of the corner between k and k + 1
+  for (std::size_t k = 0; k + 1 < count; ++k) exponent_after[k] = corner_exponent(contour, k);
+  // Panels 0 and 1 of a face leaving a corner (at panel k's start, step +1 along the contour, or
+  // at its end, step -1), by the corner expansion; -1 when k is not one or the face is too short.
+  const auto corner_panel = [&](std::size_t k, int step) {
+    for (int offset = 0; offset < 2; ++offset) {
+      const long first = static_cast<long>(k) - step * offset;  // the face's corner panel
+      if (first < 0 || first >= static_cast<long>(count)) continue;
+      const long before = step > 0 ? first - 1 : first;  // exponent_after index of the corner
+      if (before < 0 || before + 1 >= static_cast<long>(count)) continue;
+      const double nu = exponent_after[static_cast<std::size_t>(before)];
+      if (nu == 0.0) continue;
+      std::array<long, 3> index{};
+      std::array<double, 3> mid{};
+      double arc = 0.0;
+      bool ok = true;
+      for (int j = 0; j < 3 && ok; ++j) {
+        index[j] = first + step * j;
+        if (index[j] < 0 || index[j] >= static_cast<long>(count)) { ok = false; break; }
+        const long after = step > 0 ? index[j] : index[j] - 1;  // the next joint along the face
+        if (j < 2 && (after < 0 || after >= static_cast<long>(count) - 1 || exponent_after[static_cast<std::size_t>(after)] != 0.0)) ok = false;
+        mid[j] = arc + 0.5 * contour[static_cast<std::size_t>(index[j])].length;
+        arc += contour[static_cast<std::size_t>(index[j])].length;
+      }
+      if (!ok) continue;
+      std::array<complex, 3> values{};
+      for (int j = 0; j < 3; ++j) values[j] = phi(index[j]);
+      const double s0 = offset == 0 ? 0.0 : contour[static_cast<std::size_t>(first)].length;
+      const double s1 = s0 + contour[k].length;
+      return corner_face_velocity_integral(mid, values, nu, s0, s1);
+    }
+    return -1.0;
+  };
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < count; ++k) {
+    double integral = corner_panel(k, +1);
+    if (integral < 0.0) integral = corner_panel(k, -1);
+    if (integral < 0.0) integral = std::norm(slope(static_cast<Eigen::Index>(k))) * contour[k].length;
+    force += 0.25 * rho * integral * Eigen::Vector2d(contour[k].normal.y, contour[k].normal.z);
+  }
+  // phi at the waterline ends, extrapolated from the two panels next to them (quadratic).
+  const auto n = static_cast<Eigen::Index>(contour.size());
+  const auto at_end = [&](Eigen::Index first, Eigen::Index step, const Panel& end_panel) {
+    const double h0 = 0.5 * end_panel.length;
+    const complex a = phi(first), b = phi(first + step), c = phi(first + 2 * step);
+    const double h1 = 0.5 * (contour[first].length + contour[first + step].length);
+    const double h2 = 0.5 * (contour[first + step].length + contour[first + 2 * step].length);
+    // Lagrange through (0, a), (h1, b), (h1 + h2, c) at x = -h0.
+    const double x = -h0, x1 = h1, x2 = h1 + h2;
+    return a * (x - x1) * (x - x2) / (x1 * x2) + b * x * (x - x2) / (x1 * (x1 - x2)) + c * x * (x - x1) / (x2 * (x2 - x1));
+  };
+  for (const auto& [value, panel] : {std::pair{at_end(0, 1, contour.front()), contour.front()}, std::pair{at_end(n - 1, -1, contour.back()), contour.back()}}) {
+    const double zeta2 = omega * omega / (g * g) * std::norm(value);
+    const double ny = std::max(std::abs(panel.normal.y), 1e-3);
+    force -= 0.25 * rho * g * zeta2 * Eigen::Vector2d(panel.normal.y, panel.normal.z) / ny;
+  }
+  return force;
+}
 }  // namespace
 
 void SolverOptions::validate(const std::string& source) const {
@@ -252,6 +392,9 @@ FrequencyResult extrapolate(FrequencyResult fine, const FrequencyResult& coarse)
     f.diffraction_haskind = 2.0 * f.diffraction_haskind - c.diffraction_haskind;
     f.total = f.froude_krylov + f.diffraction;
     f.total_haskind = f.froude_krylov + f.diffraction_haskind;
+    f.scattered_far_field_port = 2.0 * f.scattered_far_field_port - c.scattered_far_field_port;
+    f.scattered_far_field_starboard = 2.0 * f.scattered_far_field_starboard - c.scattered_far_field_starboard;
+    f.mean_drift_fixed = 2.0 * f.mean_drift_fixed - c.mean_drift_fixed;
     for (std::size_t q = 0; q < f.diffracted_elevation.size(); ++q) {
       f.diffracted_elevation[q] = 2.0 * f.diffracted_elevation[q] - c.diffracted_elevation[q];
     }
@@ -570,6 +713,19 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     excitation.diffraction_haskind = to_public(haskind);
     excitation.total = excitation.froude_krylov + excitation.diffraction;
     excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
+    // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
+    complex scattered_port = 0.0, scattered_starboard = 0.0;
+    for (std::size_t k = 0; k < full_source_count; ++k) {
+      scattered_port += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * kochin_port[k];
+      scattered_starboard += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
+    }
+    excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
+    excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
+    if (request.near_field_drift) {
+      Eigen::VectorXcd total_potential = diffraction_potential[h];
+      for (std::size_t k = 0; k < full_hull_count; ++k) total_potential(static_cast<Eigen::Index>(k)) += incident_potential(full_hull_[k].midpoint, h);
+      excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
+    }
     result.excitation.push_back(std::move(excitation));
   }
 
@@ -607,6 +763,8 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   for (const auto& e : result.excitation) {
     if (bad != nullptr) break;
     if (!e.froude_krylov.allFinite() || !e.diffraction.allFinite() || !e.diffraction_haskind.allFinite()) bad = "exciting force";
+    if (!std::isfinite(std::abs(e.scattered_far_field_port)) || !std::isfinite(std::abs(e.scattered_far_field_starboard))) bad = "scattered far field";
+    if (!e.mean_drift_fixed.allFinite()) bad = "mean drift force";
     for (const auto& z : e.diffracted_elevation) {
       if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) bad = "diffracted elevation";
     }
@@ -642,7 +800,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
 std::vector<FrequencyResult> SectionSolver::solve_all(
     const std::vector<double>& omegas, const std::vector<double>& headings_deg,
     const std::vector<double>& elevation_points_y,
-    const std::function<void(std::size_t, std::size_t)>& progress) const {
+    const std::function<void(std::size_t, std::size_t)>& progress, bool near_field_drift) const {
   std::vector<FrequencyResult> results(omegas.size());
   std::vector<std::exception_ptr> errors(omegas.size());
   std::size_t done = 0;
@@ -651,7 +809,7 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   for (long f = 0; f < count; ++f) {
     const auto index = static_cast<std::size_t>(f);
     try {
-      results[index] = solve({omegas[index], headings_deg, elevation_points_y, {}});
+      results[index] = solve({omegas[index], headings_deg, elevation_points_y, {}, near_field_drift});
     } catch (...) {
       errors[index] = std::current_exception();  // rethrown below, outside the parallel region
     }

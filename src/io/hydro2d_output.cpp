@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
+#include "seastrip/bem2d/drift.hpp"
 #include "seastrip/core/constants.hpp"
 #include "seastrip/io/atomic_file.hpp"
 
@@ -22,7 +24,7 @@ const char* mode_digit(int mode) {
   return digits[mode];
 }
 
-std::vector<double> row_values(const bem2d::FrequencyResult& r) {
+std::vector<double> row_values(const bem2d::FrequencyResult& r, double rho, double g) {
   const auto& a = r.added_mass;
   const auto& b = r.damping;
   const auto& f = r.excitation.front();
@@ -43,8 +45,19 @@ std::vector<double> row_values(const bem2d::FrequencyResult& r) {
   for (int m = 0; m < 3; ++m) v.push_back(std::abs(r.far_field_port(m)));
   for (int m = 0; m < 3; ++m) v.push_back(std::abs(r.far_field_starboard(m)));
   v.push_back(r.wave_number);
+  // Beam seas: the fixed section's far-field waves and mean drift force (empty cells otherwise).
+  if (bem2d::is_beam_sea_heading(f.heading_deg)) {
+    const auto waves = bem2d::fixed_section_waves(r, 0);
+    v.insert(v.end(), {std::abs(waves.reflected), std::abs(waves.transmitted), waves.direction * bem2d::far_field_drift_force(waves, rho, g),
+                       f.mean_drift_fixed(0), f.mean_drift_fixed(1)});
+  } else {
+    v.insert(v.end(), 5, std::numeric_limits<double>::quiet_NaN());
+  }
   return v;
 }
+
+// A value, or an empty cell for a quantity the case does not define (NaN marks it).
+std::string cell(double value) { return std::isnan(value) ? std::string() : fmt::format("{:.10g}", value); }
 
 
 }  // namespace
@@ -64,6 +77,7 @@ std::vector<std::string> hydro2d_csv_columns() {
   for (int m = 0; m < 3; ++m) columns.push_back(fmt::format("Abar{}_port", mode_digit(m)));
   for (int m = 0; m < 3; ++m) columns.push_back(fmt::format("Abar{}_starboard", mode_digit(m)));
   columns.push_back("wave_number");
+  columns.insert(columns.end(), {"reflection", "transmission", "drift_far_field", "drift_near_field", "drift_near_field_z"});
   return columns;
 }
 
@@ -73,11 +87,11 @@ void write_hydro2d_csv(const std::filesystem::path& path, const scenario::Sectio
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
     for (const auto& result : run.results) {
-      const auto values = row_values(result);
+      const auto values = row_values(result, run.water_density, run.gravity);
       if (values.size() != columns.size()) {
         throw std::logic_error(fmt::format("hydro2d CSV: {} values for {} columns", values.size(), columns.size()));
       }
-      for (std::size_t c = 0; c < values.size(); ++c) out << (c ? "," : "") << fmt::format("{:.10g}", values[c]);
+      for (std::size_t c = 0; c < values.size(); ++c) out << (c ? "," : "") << cell(values[c]);
       out << '\n';
     }
   });

@@ -1,5 +1,7 @@
 #include "seastrip/motions2d/beam_sea_motions.hpp"
 
+#include "seastrip/bem2d/drift.hpp"
+
 #include <fmt/format.h>
 
 #include <Eigen/Eigenvalues>
@@ -47,6 +49,7 @@ SectionMotionModel SectionMotionModel::build(const geometry::Section& section, c
   model.restoring = hydrostatic_restoring(properties, body, water_density, gravity, reference);
   model.reference_point = reference;
   model.water_density = water_density;
+  model.gravity = gravity;
   model.roll_axis = body.centre_of_gravity;
   model.roll_section = roll::SectionParticulars::from_section(section, model.roll_axis, bilge_radius);
   return model;
@@ -149,6 +152,12 @@ MotionResult solve_motions(const bem2d::FrequencyResult& hydrodynamics, std::siz
   result.roll_damping = components;
   result.roll_damping.wave = roll_damping_about(hydrodynamics.damping, model.reference_point, model.roll_axis);
   result.iterations = evaluations;
+  if (bem2d::is_beam_sea_heading(hydrodynamics.excitation[heading_index].heading_deg)) {
+    const auto waves = bem2d::floating_section_waves(hydrodynamics, heading_index, result.rao);
+    result.reflection = std::abs(waves.reflected);
+    result.transmission = std::abs(waves.transmitted);
+    result.mean_drift_force = waves.direction * bem2d::far_field_drift_force(waves, model.water_density, model.gravity);
+  }
   return result;
 }
 

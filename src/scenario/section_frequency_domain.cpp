@@ -7,6 +7,8 @@
 #include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/section.hpp"
 
+#include "seastrip/bem2d/drift.hpp"
+
 namespace seastrip::scenario {
 namespace {
 
@@ -89,7 +91,7 @@ SectionHydrodynamicsResult hydrodynamics(const SectionScenario& scenario, const 
   const auto omegas = scenario.omegas.empty() ? default_hydrodynamic_frequencies() : scenario.omegas;
   check_resolved_frequencies(scenario, solver, omegas);
   run.results = solver.solve_all(omegas, {run.heading_deg}, run.elevation_points_y,
-                                 frequency_progress(progress, "section hydrodynamics"));
+                                 frequency_progress(progress, "section hydrodynamics"), bem2d::is_beam_sea_heading(run.heading_deg));
   for (const auto& r : run.results) run.warnings.insert(run.warnings.end(), r.warnings.begin(), r.warnings.end());
   return run;
 }

@@ -66,6 +66,16 @@ struct WaveExcitation {
   ComplexVector3 total_haskind = ComplexVector3::Zero();
   /// Diffracted-wave elevation per unit incident amplitude at the requested free-surface points.
   std::vector<std::complex<double>> diffracted_elevation;
+  /// Far-field amplitude of the scattered (diffracted) wave per unit incident amplitude on the
+  /// port (y -> +inf) and starboard (y -> -inf) side: elevation ~ A e^{i(omega t - K|y|)}, the
+  /// incident wave's crest at the origin at t = 0 (the reflected and transmitted waves of a fixed
+  /// section in beam seas, bem2d/drift.hpp). Zero speed (incident k0 = K) only.
+  std::complex<double> scattered_far_field_port = 0.0, scattered_far_field_starboard = 0.0;
+  /// Mean (second-order) force (F_y, F_z) on the fixed section per unit length and squared
+  /// incident amplitude [N/m per m^2] (FrequencyRequest::near_field_drift), by direct pressure integration (Pinkster 1980 near field:
+  /// the quadratic velocity term over the mean wetted contour and the waterline term of the
+  /// relative elevation; docs/theory/bem2d.md). Zero speed only.
+  Eigen::Vector2d mean_drift_fixed = Eigen::Vector2d::Zero();
 };
 
 /// Result at one wave frequency.
@@ -95,6 +105,9 @@ struct FrequencyRequest {
   /// frequency `omega`, while the incident wave keeps k0 (its pressure is rho g e^{k0 z}, its
   /// normal velocity drives the diffraction). Empty: k0 = omega^2 / g for every heading.
   std::vector<double> incident_wave_numbers;
+  /// Compute WaveExcitation::mean_drift_fixed (the near-field pressure integration; off by
+  /// default: strip theory's many headings per frequency do not need it).
+  bool near_field_drift = false;
 };
 
 /// Solves the 2D radiation-diffraction problem of one section. Construction panels the section
@@ -112,10 +125,11 @@ class SectionSolver {
   [[nodiscard]] FrequencyResult solve(const FrequencyRequest& request) const;
 
   /// Solves many frequencies in parallel (OpenMP). `progress(done, total)` is called after each.
+  /// `near_field_drift` as in FrequencyRequest.
   [[nodiscard]] std::vector<FrequencyResult> solve_all(
       const std::vector<double>& omegas, const std::vector<double>& headings_deg,
       const std::vector<double>& elevation_points_y = {},
-      const std::function<void(std::size_t, std::size_t)>& progress = {}) const;
+      const std::function<void(std::size_t, std::size_t)>& progress = {}, bool near_field_drift = false) const;
 
   /// First `count` irregular frequencies [rad/s] of the section without the lid, estimated from
   /// the rectangle of the same waterline beam B and draft T: K_n = (n pi/B) coth(n pi T/B)

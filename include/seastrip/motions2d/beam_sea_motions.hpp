@@ -12,6 +12,7 @@
 /// about any reference point.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 #include "seastrip/bem2d/section_solver.hpp"
@@ -43,6 +44,13 @@ struct MotionResult {
   /// Roll damping components at phi_a; `wave` is the BEM damping about the roll axis.
   roll::RollDampingComponents roll_damping{};
   int iterations = 0;  ///< evaluations of the linear system in the equivalent linearisation
+  /// Beam seas (heading 90 or 270 deg) only: the moving section's far-field waves |R|, |T| per
+  /// unit wave amplitude (scattered plus radiated) and Maruo's mean drift force in sway
+  /// +-(rho g / 4)(1 + |R|^2 - |T|^2) per unit length and squared wave amplitude [N/m per m^2],
+  /// positive towards +y (the wave's direction of travel at 90 deg; bem2d/drift.hpp; the viscous
+  /// roll damping's dissipation makes |R|^2 + |T|^2 < 1).
+  std::optional<double> mean_drift_force;
+  double reflection = 0.0, transmission = 0.0;
 };
 
 /// What the solution needs besides the hydrodynamic coefficients, built once per section.
@@ -51,7 +59,8 @@ struct SectionMotionModel {
   Eigen::Matrix3d restoring = Eigen::Matrix3d::Zero();  ///< hydrostatic, about the reference point
   Point2 reference_point{0.0, 0.0};  ///< the hydrodynamic reference point (bem2d options)
   Point2 roll_axis{0.0, 0.0};        ///< axis of the viscous damping, normally G
-  double water_density = default_water_density;  ///< rho [kg/m^3] for the viscous damping
+  double water_density = default_water_density;  ///< rho [kg/m^3] for the viscous damping and the drift force
+  double gravity = default_gravity;              ///< g [m/s^2] for the drift force
   roll::SectionParticulars roll_section{};
 
   /// Mass and restoring of `body` about `reference`; Ikeda particulars about G.

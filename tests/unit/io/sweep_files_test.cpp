@@ -61,7 +61,11 @@ TEST(SweepStore, ReadsBackItsUnitsAndRefusesAnotherSweepsDirectory) {
   scenario::SweepCaseResult c;
   c.key = unit.cases.front();
   c.hs = 2.5, c.period = 8.5, c.peak_period = 10.1, c.probability = 0.125;
-  c.responses.push_back({"heave", "m", 0.1 + 0.2, 0.1});  // not exactly 0.3: kept bit for bit
+  scenario::SweepResponse heave;
+  heave.quantity = "heave", heave.unit = "m";
+  heave.sigma = 0.1 + 0.2;  // not exactly 0.3: kept bit for bit
+  heave.upcrossing_rate = 0.1;
+  c.responses.push_back(heave);
   {
     io::DirectorySweepStore store(dir, "sweep A");
     EXPECT_FALSE(store.load(unit).has_value());
