@@ -44,6 +44,7 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
   for (const auto& cut : load_cuts) {
     for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
   }
+  c.insert(c.end(), {"added_resistance", "sigma_aw"});
   return c;
 }
 
@@ -76,7 +77,11 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
         const auto& l = run.loads[index];
         v.insert(v.end(), {std::abs(l.shear[c]), phase_deg(l.shear[c]), std::abs(l.moment[c]), phase_deg(l.moment[c])});
       }
-      for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << fmt::format("{:.10g}", v[c]);
+      // Added resistance: strip theory only (empty cells for a database's RAOs).
+      const bool resistance = index < run.added_resistance.size();
+      v.push_back(resistance ? run.added_resistance[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.added_resistance_coefficient[index] : std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << (std::isnan(v[c]) ? std::string() : fmt::format("{:.10g}", v[c]));
       out << '\n';
     }
   });

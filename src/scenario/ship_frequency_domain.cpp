@@ -7,6 +7,7 @@
 
 #include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
+#include "seastrip/strip/added_resistance.hpp"
 #include "ship_simulation_setup.hpp"
 
 namespace seastrip::scenario {
@@ -143,6 +144,10 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
                                          scenario.loads->cuts);
     run.load_cuts = scenario.loads->cuts;
     run.loads = strip::vertical_load_raos(ship, loads, run.results);
+  }
+  for (const auto& r : run.results) {
+    run.added_resistance.push_back(strip::added_resistance_gerritsma_beukelman(ship, r));
+    run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, run.added_resistance.back()));
   }
   run.options_summary = roll_damping_summary(scenario);
   collect_condition_warnings(run);

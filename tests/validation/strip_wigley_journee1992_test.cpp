@@ -9,6 +9,12 @@
 //  - pitch within 15 % on the slender model III (model IV, L/B = 5, is reported only), forced-heave A33 and B33 within 15 %, wave loads X3, X5 within 12 %: the
 //    accuracy class of strip theory for these hulls (Journee 1992 reports similar deviations for
 //    his own strip-theory code); chosen after a first comparison, see docs/validation/strip.md;
+//  - added-resistance peaks (Gerritsma & Beukelman 1972, table 8) of models I and III at Fn 0.2
+//    within 15 % (the pitch class above); the other models and speeds are reported, not tested:
+//    at Fn 0.3-0.4 the method gives 1.8-4.2 times the measured peaks of I and III (the heave and
+//    pitch peaks there are within 2-5 %, so the radiated-energy model itself, with STF's
+//    speed terms, over-predicts; docs/validation/strip.md), and II and IV (L/B 5-7) are
+//    under-predicted by 20-48 %;
 //  - pitch damping B55 at Fn 0.2-0.4 is reported, not tested: STF's (U/omega_e)^2 B33 term makes
 //    it 1.5-2.5 times the measured value at omega_e sqrt(L/g) = 2.2 (a known limitation).
 #include <gtest/gtest.h>
@@ -20,6 +26,7 @@
 #include <map>
 #include <sstream>
 
+#include "seastrip/strip/added_resistance.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 #include "../support/wigley.hpp"
 
@@ -167,6 +174,38 @@ TEST(WigleyJournee1992, WaveLoadsOnTheRestrainedModelAtFroude03) {
     EXPECT_NEAR(x5 / std::stod(row.at("X5_nd")), 1.0, 0.12);
     EXPECT_NEAR(x3_direct / x3, 1.0, 0.02);  // Haskind = direct (issue 4: within 2 %)
     if (table.is_open()) table << ratio << ',' << row.at("X3_nd") << ',' << x3 << ',' << x3_direct << ',' << row.at("X5_nd") << ',' << x5 << '\n';
+  }
+}
+
+TEST(WigleyJournee1992, AddedResistancePeaksInHeadWaves) {
+  std::map<std::string, ShipModel> ships;
+  auto table = output("wigley_added_resistance.csv");
+  if (table.is_open()) table << "model,Fn,measured_peak,computed_peak,lambda_over_L_at_peak\n";
+  for (const auto& row : read_csv("wigley_added_resistance_peaks_and_pitch_damping.csv")) {
+    if (row.at("quantity") != "Raw_peak") continue;
+    const std::string model = row.at("model");
+    if (!ships.count(model)) ships.emplace(model, wigley(model));
+    const auto& ship = ships.at(model);
+    const double fn = std::stod(row.at("Fn"));
+    std::vector<WaveCondition> conditions;
+    for (int i = 0; i <= 60; ++i) conditions.push_back({fn * std::sqrt(g * L), 180.0, std::sqrt(g * 2.0 * pi / ((0.5 + 2.0 * i / 60.0) * L))});
+    const auto results = solve_conditions(ship, conditions, {}, {});
+    double peak = 0.0, at = 0.0;
+    for (const auto& r : results) {
+      const double sigma = added_resistance_coefficient(ship, added_resistance_gerritsma_beukelman(ship, r));
+      if (sigma > peak) peak = sigma, at = 2.0 * pi / r.wave_number / L;
+    }
+    const double measured = std::stod(row.at("value"));
+    std::printf("Wigley %s Fn %.1f: measured %.1f computed %.1f at lambda/L %.2f\n", model.c_str(), fn, measured, peak, at);
+    if ((model == "I" || model == "III") && fn == 0.2) {
+      EXPECT_NEAR(peak / measured, 1.0, 0.15) << model;
+    }
+    EXPECT_GT(at, 0.8) << model;  // the peak near the pitch resonance, lambda/L ~ 1
+    EXPECT_LT(at, 1.5) << model;
+    // Long waves: the hull follows the wave, no relative motion radiates.
+    const auto slow = solve_conditions(ship, {{fn * std::sqrt(g * L), 180.0, std::sqrt(g * 2.0 * pi / (6.0 * L))}}, {}, {})[0];
+    EXPECT_LT(added_resistance_coefficient(ship, added_resistance_gerritsma_beukelman(ship, slow)), 0.05 * peak) << model;
+    if (table.is_open()) table << model << ',' << fn << ',' << measured << ',' << peak << ',' << at << '\n';
   }
 }
 
