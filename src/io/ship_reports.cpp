@@ -130,6 +130,7 @@ std::string sea_report(const scenario::SeaStatisticsResult& result) {
       put(out, "{:<30} {:>8} {:14.5g} {:10.4g} {:14.5g}\n", q.quantity, q.unit, q.significant_amplitude(),
           q.zero_crossing_period(), q.most_probable_maximum(r.sea.duration));
     }
+    put(out, "mean added resistance (Gerritsma-Beukelman) {:.5g} N\n", r.mean_added_resistance);
   }
   return out;
 }

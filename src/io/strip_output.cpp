@@ -90,15 +90,15 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results) {
   write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "sea,spectrum,hs,tp,heading_deg,spreading,speed,quantity,unit,significant_amplitude,zero_crossing_period,"
-           "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std\n";
+           "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std,mean_added_resistance\n";
     for (const auto& r : results) {
       const auto& s = r.sea.spectrum;
       for (const auto& q : r.responses) {
-        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
                            r.sea.name, spectrum_name(s.kind), s.significant_height, s.peak_period, s.mean_direction_deg,
                            s.spreading_exponent, r.sea.speed, q.quantity, q.unit, q.significant_amplitude(),
                            q.zero_crossing_period(), q.most_probable_maximum(r.sea.duration), r.sea.duration / 3600.0, q.m0,
-                           q.m2, q.m4, r.roll_velocity_std);
+                           q.m2, q.m4, r.roll_velocity_std, r.mean_added_resistance);
       }
     }
   });

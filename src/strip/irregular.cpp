@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/strip/added_resistance.hpp"
 
 namespace seastrip::strip {
 
@@ -133,6 +134,13 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
   }
   result.roll_velocity_std = sigma;
   result.roll_iterations = iterations;
+  // zeta_a^2 = 2 S d omega per component: the mean of a force quadratic in the amplitude.
+  for (std::size_t d = 0; d < directions.size(); ++d) {
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      const auto& c = subset[d * omegas.size() + i];
+      if (c.valid) result.mean_added_resistance += directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i] * added_resistance_gerritsma_beukelman(ship, c);
+    }
+  }
   double wave_m0 = 0.0;
   for (std::size_t i = 0; i < omegas.size(); ++i) wave_m0 += dw[i] * sea.spectrum(omegas[i]);
   result.wave_significant_height = 4.0 * std::sqrt(wave_m0);

@@ -44,6 +44,9 @@ struct SeaStateResult {
   std::vector<ResponseStatistics> responses;
   double wave_significant_height = 0.0;  ///< 4 sqrt(m0) of the discretised spectrum (check) [m]
   double roll_velocity_std = 0.0;        ///< sigma of the roll rate used for the damping [rad/s]
+  /// Mean added resistance in the sea state, 2 sum_dirs D int S(omega) R_aw(omega) d omega with
+  /// R_aw per unit squared amplitude of Gerritsma & Beukelman (strip/added_resistance.hpp) [N].
+  double mean_added_resistance = 0.0;
   int roll_iterations = 0;
   /// Long-crested response spectra per unit wave frequency (rows = omegas), for plotting.
   std::vector<double> omegas, encounter_frequencies, wave_spectrum;

@@ -7,6 +7,7 @@
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/hull_files.hpp"
+#include "seastrip/strip/added_resistance.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/seakeeping.hpp"
 #include "../../support/wigley.hpp"
@@ -255,6 +256,38 @@ TEST(IrregularSeas, SpectralRollLinearisationConverges) {
   EXPECT_GT(ikeda.roll_velocity_std, 0.0);
   EXPECT_NEAR(std::sqrt(ikeda.responses[3].m2), ikeda.roll_velocity_std, 1e-4 * ikeda.roll_velocity_std);
   EXPECT_LT(ikeda.responses[3].significant_amplitude(), inviscid.responses[3].significant_amplitude());
+}
+
+TEST(IrregularSeas, MeanAddedResistanceIsTheSpectralIntegralOfTheRegularWaveOne) {
+  // R_bar = 2 int S(omega) R_aw(omega) d omega: against the regular-wave R_aw on an independent,
+  // four times finer grid (Simpson), and exactly quadratic in Hs.
+  const ShipModel ship = wigley();
+  SeaState sea;
+  sea.name = "head";
+  sea.spectrum.significant_height = 0.05;
+  sea.spectrum.peak_period = 1.4;  // lambda_p / L = 1.0
+  sea.spectrum.mean_direction_deg = 180.0;
+  sea.speed = 0.3 * std::sqrt(9.81 * 3.0);
+  std::vector<double> omegas;
+  for (int i = 0; i < 80; ++i) omegas.push_back(2.0 + 0.1 * i);
+  ShipRollDampingModel none;
+  none.kind = ShipRollDampingModel::Kind::none;
+  const double mean = evaluate_sea_states(ship, {sea}, omegas, none)[0].mean_added_resistance;
+  std::vector<WaveCondition> fine;
+  const int n = 320;
+  for (int i = 0; i <= n; ++i) fine.push_back({sea.speed, 180.0, omegas.front() + (omegas.back() - omegas.front()) * i / n});
+  const auto results = solve_conditions(ship, fine, none, {});
+  double integral = 0.0;
+  const double h = (omegas.back() - omegas.front()) / n;
+  for (int i = 0; i <= n; ++i) {
+    const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    integral += weight * h / 3.0 * 2.0 * sea.spectrum(fine[static_cast<std::size_t>(i)].omega) *
+                added_resistance_gerritsma_beukelman(ship, results[static_cast<std::size_t>(i)]);
+  }
+  EXPECT_GT(mean, 0.0);
+  EXPECT_NEAR(mean / integral, 1.0, 0.01);
+  sea.spectrum.significant_height = 0.1;
+  EXPECT_NEAR(evaluate_sea_states(ship, {sea}, omegas, none)[0].mean_added_resistance / mean, 4.0, 1e-9);
 }
 
 TEST(Spectra, MomentsAndSpreadingAreNormalised) {
