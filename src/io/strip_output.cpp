@@ -44,7 +44,7 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
   for (const auto& cut : load_cuts) {
     for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
   }
-  c.insert(c.end(), {"added_resistance", "sigma_aw"});
+  c.insert(c.end(), {"added_resistance", "sigma_aw", "added_resistance_reflection"});
   return c;
 }
 
@@ -81,6 +81,7 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
       const bool resistance = index < run.added_resistance.size();
       v.push_back(resistance ? run.added_resistance[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.added_resistance_coefficient[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.added_resistance_reflection[index] : std::numeric_limits<double>::quiet_NaN());
       for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << (std::isnan(v[c]) ? std::string() : fmt::format("{:.10g}", v[c]));
       out << '\n';
     }

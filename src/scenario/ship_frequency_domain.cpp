@@ -146,7 +146,8 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
     run.loads = strip::vertical_load_raos(ship, loads, run.results);
   }
   for (const auto& r : run.results) {
-    run.added_resistance.push_back(strip::added_resistance_gerritsma_beukelman(ship, r));
+    run.added_resistance.push_back(strip::added_resistance(ship, r));
+    run.added_resistance_reflection.push_back(strip::added_resistance_short_wave(ship, r));
     run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, run.added_resistance.back()));
   }
   run.options_summary = roll_damping_summary(scenario);

@@ -1,6 +1,8 @@
 // Gerritsma & Beukelman's (1972) radiated-energy added resistance (strip/added_resistance.hpp).
 #include "seastrip/strip/added_resistance.hpp"
 
+#include <boost/math/special_functions/bessel.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -37,6 +39,57 @@ double added_resistance_gerritsma_beukelman(const ShipModel& ship, const Conditi
     radiated += st.weight * b_star * std::norm(velocity);
   }
   return -k * cos_beta / (2.0 * omega_e) * radiated;
+}
+
+namespace {
+
+// The waterline polyline of the starboard side, aft to fore: the hull's aft end on the centreline,
+// the stations' half-breadths, the forward end on the centreline [m, x from midship].
+std::vector<Point2> starboard_waterline(const ShipModel& ship) {
+  const auto& stations = ship.stations();
+  std::vector<std::pair<double, double>> points;  // (x, half-breadth)
+  for (const auto& st : stations) points.emplace_back(st.x, 0.5 * st.section.properties().waterline_beam);
+  std::sort(points.begin(), points.end());
+  const auto& hull = ship.hull().stations();
+  const double offset = stations.front().x - hull[stations.front().hull_index].x;  // hull x (from AP) to midship x
+  std::vector<Point2> line{{hull.front().x + offset, 0.0}};
+  for (const auto& [x, y] : points) line.push_back({x, y});
+  line.push_back({hull.back().x + offset, 0.0});
+  return line;
+}
+
+}  // namespace
+
+double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& r) {
+  if (!r.valid || ship.stations().empty()) return 0.0;
+  const double g = ship.options().gravity, rho = ship.options().water_density;
+  const double k = r.wave_number, omega = std::sqrt(g * k), u = r.condition.speed;
+  const double beta = r.condition.heading_deg * pi / 180.0;
+  const double kt = k * ship.hydrostatics().draft;
+  const double i1 = boost::math::cyl_bessel_i(1, kt), k1 = boost::math::cyl_bessel_k(1, kt);
+  const double alpha = pi * pi * i1 * i1 / (pi * pi * i1 * i1 + k1 * k1);
+  const double dx = std::cos(beta), dy = std::sin(beta);  // the direction the wave travels
+  const auto line = starboard_waterline(ship);
+  double sum = 0.0;
+  for (double side : {-1.0, 1.0}) {  // starboard (y < 0), port
+    for (std::size_t i = 0; i + 1 < line.size(); ++i) {
+      const double x0 = line[i].y, y0 = side * line[i].z, x1 = line[i + 1].y, y1 = side * line[i + 1].z;
+      const double length = std::hypot(x1 - x0, y1 - y0);
+      if (!(length > 0.0)) continue;
+      const double tx = (x1 - x0) / length, ty = (y1 - y0) / length;
+      // Outward normal: the tangent (aft to fore) turned towards the side's outside, left on
+      // port, right on starboard.
+      const double nx = -side * ty, ny = side * tx;
+      const double facing = nx * dx + ny * dy;
+      if (facing >= 0.0) continue;  // in the shadow
+      sum += (facing * facing + 2.0 * omega * u / g * (1.0 + tx * (tx * dx + ty * dy))) * nx * length;
+    }
+  }
+  return 0.5 * rho * g * alpha * sum;
+}
+
+double added_resistance(const ShipModel& ship, const ConditionResult& result) {
+  return added_resistance_gerritsma_beukelman(ship, result) + added_resistance_short_wave(ship, result);
 }
 
 double added_resistance_coefficient(const ShipModel& ship, double added_resistance) {

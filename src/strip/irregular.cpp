@@ -138,7 +138,7 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
   for (std::size_t d = 0; d < directions.size(); ++d) {
     for (std::size_t i = 0; i < omegas.size(); ++i) {
       const auto& c = subset[d * omegas.size() + i];
-      if (c.valid) result.mean_added_resistance += directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i] * added_resistance_gerritsma_beukelman(ship, c);
+      if (c.valid) result.mean_added_resistance += directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i] * added_resistance(ship, c);
     }
   }
   double wave_m0 = 0.0;

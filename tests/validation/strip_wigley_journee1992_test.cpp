@@ -192,7 +192,7 @@ TEST(WigleyJournee1992, AddedResistancePeaksInHeadWaves) {
     const auto results = solve_conditions(ship, conditions, {}, {});
     double peak = 0.0, at = 0.0;
     for (const auto& r : results) {
-      const double sigma = added_resistance_coefficient(ship, added_resistance_gerritsma_beukelman(ship, r));
+      const double sigma = added_resistance_coefficient(ship, added_resistance(ship, r));
       if (sigma > peak) peak = sigma, at = 2.0 * pi / r.wave_number / L;
     }
     const double measured = std::stod(row.at("value"));
@@ -204,7 +204,7 @@ TEST(WigleyJournee1992, AddedResistancePeaksInHeadWaves) {
     EXPECT_LT(at, 1.5) << model;
     // Long waves: the hull follows the wave, no relative motion radiates.
     const auto slow = solve_conditions(ship, {{fn * std::sqrt(g * L), 180.0, std::sqrt(g * 2.0 * pi / (6.0 * L))}}, {}, {})[0];
-    EXPECT_LT(added_resistance_coefficient(ship, added_resistance_gerritsma_beukelman(ship, slow)), 0.05 * peak) << model;
+    EXPECT_LT(added_resistance_coefficient(ship, added_resistance(ship, slow)), 0.05 * peak) << model;
     if (table.is_open()) table << model << ',' << fn << ',' << measured << ',' << peak << ',' << at << '\n';
   }
 }

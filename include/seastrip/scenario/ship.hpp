@@ -243,10 +243,11 @@ struct ShipRaoResult {
   std::vector<strip::ConditionResult> results;  ///< index (speed * n_heading + heading) * n_omega + omega
   std::vector<strip::LoadCut> load_cuts;         ///< empty without [loads]
   std::vector<strip::VerticalLoadResponse> loads;  ///< per result, when load_cuts is not empty
-  /// Per result (strip theory; empty from a database): the added resistance R_aw of Gerritsma &
-  /// Beukelman [N per m^2 of wave amplitude] and sigma_aw = R_aw / (rho g B^2 / L)
+  /// Per result (strip theory; empty from a database): the added resistance R_aw [N per m^2 of
+  /// wave amplitude], Gerritsma & Beukelman's radiated energy plus the short-wave reflection at
+  /// the bow (its part given apart), and sigma_aw = R_aw / (rho g B^2 / L)
   /// (strip/added_resistance.hpp).
-  std::vector<double> added_resistance, added_resistance_coefficient;
+  std::vector<double> added_resistance, added_resistance_reflection, added_resistance_coefficient;
   /// The equations' rigid-body mass matrix and linear restoring about O.
   strip::Matrix6 mass_matrix = strip::Matrix6::Zero(), restoring = strip::Matrix6::Zero();
   /// A(infinity) about O (strip theory: the sections' limit with the surge model's added mass).

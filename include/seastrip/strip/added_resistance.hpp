@@ -12,7 +12,8 @@
 /// Smith-corrected incident elevation at the station (T_m = immersed area / waterline beam) and
 /// (i omega_e - U d/dx) zeta* = i omega zeta*, the water's vertical velocity. The factor
 /// -cos beta extends the head-sea method to oblique waves (Loukakis & Sclavounos 1978); it is
-/// a long-to-intermediate-wave method: the short-wave reflection off the bow is not in it.
+/// a long-to-intermediate-wave method: the short-wave reflection off the bow is
+/// added_resistance_short_wave.
 
 #include "seastrip/strip/seakeeping.hpp"
 
@@ -21,6 +22,24 @@ namespace seastrip::strip {
 /// R_aw [N per m^2 of wave amplitude] of a solved condition (its motions and the per-station
 /// coefficients of compute_hydrodynamics); 0 for an invalid condition.
 [[nodiscard]] double added_resistance_gerritsma_beukelman(const ShipModel& ship, const ConditionResult& result);
+
+/// The added resistance of short waves reflected at the bow (Faltinsen, Minsaas, Liapis &
+/// Skjordal 1980) [N per m^2 of wave amplitude]: each element dl of the waterline the wave
+/// reaches (outward normal n, unit tangent t, n . d < 0 for the propagation direction d) is a wall
+/// reflecting it,
+///
+///   R = (rho g / 2) alpha_d sum [ (n . d)^2 + (2 omega U / g)(1 + t_x (t . d)) ] n_x dl,
+///
+/// with the draught factor alpha_d = pi^2 I1^2(k T) / (pi^2 I1^2(k T) + K1^2(k T)) (Fujii &
+/// Takahashi 1975; the part of the wave that does not pass under the keel). The waterline is the
+/// stations' half-breadths closed to the centreline at the hull's ends (a flat bow or transom is
+/// a transverse element); both sides.
+[[nodiscard]] double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& result);
+
+/// R_aw of a solved condition: the radiated-energy part plus the short-wave reflection, the sum
+/// ITTC's procedure 7.5-02-07-02.2 (2014) uses (R_awm + R_awr); each vanishes where the other
+/// dominates (the reflection in long waves by alpha_d, the radiation in short waves by e^{-k T_m}).
+[[nodiscard]] double added_resistance(const ShipModel& ship, const ConditionResult& result);
 
 /// The non-dimensional sigma_aw = R_aw / (rho g B^2 / L) [-] per unit squared amplitude.
 [[nodiscard]] double added_resistance_coefficient(const ShipModel& ship, double added_resistance);

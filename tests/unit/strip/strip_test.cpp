@@ -282,12 +282,47 @@ TEST(IrregularSeas, MeanAddedResistanceIsTheSpectralIntegralOfTheRegularWaveOne)
   for (int i = 0; i <= n; ++i) {
     const double weight = (i == 0 || i == n) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
     integral += weight * h / 3.0 * 2.0 * sea.spectrum(fine[static_cast<std::size_t>(i)].omega) *
-                added_resistance_gerritsma_beukelman(ship, results[static_cast<std::size_t>(i)]);
+                added_resistance(ship, results[static_cast<std::size_t>(i)]);
   }
   EXPECT_GT(mean, 0.0);
   EXPECT_NEAR(mean / integral, 1.0, 0.01);
   sea.spectrum.significant_height = 0.1;
   EXPECT_NEAR(evaluate_sea_states(ship, {sea}, omegas, none)[0].mean_added_resistance / mean, 4.0, 1e-9);
+}
+
+// A box barge, L 20 m, B 4 m, T 1 m: flat bow and transom.
+ShipModel box_barge() {
+  geometry::HullInput input;
+  input.source = "box barge";
+  input.length_between_perpendiculars = 20.0;
+  for (int i = 0; i <= 20; ++i) input.stations.push_back({double(i), {{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 0, ""});
+  const geometry::Hull hull(input);
+  const geometry::LoadingCondition loading{1.0, 0.0};
+  return ShipModel(hull, loading, ShipModel::default_mass_properties(hull, loading, 1.0), {});
+}
+
+TEST(AddedResistance, ShortWavesOnAFlatBowGiveTheWallsReflection) {
+  // Head seas, zero speed, k T = 20: the flat bow of beam B reflects rho g zeta^2 B / 2, the sides
+  // (parallel to the waves' travel) and the transom (in the shadow) nothing.
+  const ShipModel ship = box_barge();
+  ConditionResult r;
+  r.condition = {0.0, 180.0, std::sqrt(9.81 * 20.0)};
+  r.wave_number = 20.0;
+  const double wall = 0.5 * default_water_density * 9.81 * 4.0;
+  EXPECT_NEAR(added_resistance_short_wave(ship, r) / wall, 1.0, 1e-6);
+  // At speed the reflection grows by 1 + 2 omega U / g (t_x = 0 on the bow).
+  r.condition.speed = 2.0;
+  EXPECT_NEAR(added_resistance_short_wave(ship, r) / wall, 1.0 + 2.0 * r.condition.omega * 2.0 / 9.81, 1e-6);
+  // Following seas: the transom reflects, pushing the barge ahead.
+  r.condition = {0.0, 0.0, std::sqrt(9.81 * 20.0)};
+  EXPECT_NEAR(added_resistance_short_wave(ship, r) / wall, -1.0, 1e-6);
+  // Beam seas: the side wall's reflection pushes sideways, not against the motion.
+  r.condition = {0.0, 90.0, std::sqrt(9.81 * 20.0)};
+  EXPECT_NEAR(added_resistance_short_wave(ship, r), 0.0, 1e-9 * wall);
+  // Long waves pass under the keel: alpha_d(kT) -> 0.
+  r.condition = {0.0, 180.0, std::sqrt(9.81 * 0.01)};
+  r.wave_number = 0.01;
+  EXPECT_LT(added_resistance_short_wave(ship, r), 1e-3 * wall);
 }
 
 TEST(Spectra, MomentsAndSpreadingAreNormalised) {
