@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "../support/bem2d_options.hpp"
 #include "seastrip/bem2d/drift.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/motions2d/beam_sea_motions.hpp"
@@ -16,21 +17,16 @@ namespace {
 
 using namespace seastrip;
 
-constexpr double rho = 1025.0;
-constexpr double g = 9.81;
+constexpr double rho = seastrip::testing::sea_water_density;
+constexpr double g = seastrip::testing::test_gravity;
 
-bem2d::SolverOptions defaults() {
-  bem2d::SolverOptions options;
-  options.water_density = rho;
-  options.gravity = g;
-  return options;
-}
 
+// A section, its draught (for K T) and its panel count (0: the default).
 struct Shape {
   std::string name;
   geometry::Section section;
   double draft;
-  int panels;  ///< 0: the default
+  int panels;
 };
 
 // The sections with sharp corners get twice the default panels: there the velocity is singular
@@ -52,9 +48,7 @@ std::vector<Shape> shapes() {
 
 TEST(SectionDrift, FixedSectionsConserveEnergyAndTheirNearAndFarFieldForcesAgree) {
   for (const auto& shape : shapes()) {
-    auto options = defaults();
-    options.panelling.panel_count = shape.panels;
-    const bem2d::SectionSolver solver(shape.section, options);
+    const bem2d::SectionSolver solver(shape.section, seastrip::testing::sea_water_solver_options(shape.panels));
     for (double kt : {0.2, 0.5, 1.0, 1.5, 2.5}) {  // K T, draught-based wave number
       const double omega = std::sqrt(g * kt / shape.draft);
       const auto result = solver.solve({omega, {90.0, 270.0}, {}, {}, true});
@@ -76,9 +70,7 @@ TEST(SectionDrift, TheNearFieldOfASharpCorneredBoxConvergesToTheFarField) {
   const double omega = std::sqrt(g * 0.5);
   double previous = 1.0;
   for (int panels : {30, 60, 120, 240}) {
-    auto options = defaults();
-    options.panelling.panel_count = panels;
-    const auto result = bem2d::SectionSolver(geometry::Section::rectangle(2.0, 1.0), options).solve({omega, {90.0}, {}, {}, true});
+    const auto result = bem2d::SectionSolver(geometry::Section::rectangle(2.0, 1.0), seastrip::testing::sea_water_solver_options(panels)).solve({omega, {90.0}, {}, {}, true});
     const double far = bem2d::far_field_drift_force(bem2d::fixed_section_waves(result, 0), rho, g);
     const double error = std::abs(result.excitation[0].mean_drift_fixed(0) / far - 1.0);
     EXPECT_LT(error, previous) << panels << " panels";
@@ -89,7 +81,7 @@ TEST(SectionDrift, TheNearFieldOfASharpCorneredBoxConvergesToTheFarField) {
 
 TEST(SectionDrift, ADeepWallSidedBoxInShortWavesReflectsLikeAWall) {
   // B = 2 m, T = 4 m: at K B = 8 the wave decays to e^{-KT} = 1e-14 at the keel.
-  const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 4.0), defaults());
+  const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 4.0), seastrip::testing::sea_water_solver_options());
   const double omega = std::sqrt(g * 8.0 / 2.0);
   const auto result = solver.solve({omega, {90.0}, {}, {}, true});
   const auto waves = bem2d::fixed_section_waves(result, 0);
@@ -100,7 +92,7 @@ TEST(SectionDrift, ADeepWallSidedBoxInShortWavesReflectsLikeAWall) {
 
 TEST(SectionDrift, InLongWavesTheReflectionVanishesLinearlyAndTheForceQuadratically) {
   // A fixed body scatters long waves by the dipole of its blockage: R = O(K R) as K R -> 0.
-  const bem2d::SectionSolver solver(geometry::Section::semicircle(1.0), defaults());
+  const bem2d::SectionSolver solver(geometry::Section::semicircle(1.0), seastrip::testing::sea_water_solver_options());
   const auto reflected = [&](double kr) {
     const auto result = solver.solve({std::sqrt(g * kr), {90.0}, {}, {}});
     return bem2d::fixed_section_waves(result, 0);
@@ -115,14 +107,9 @@ struct FloatingBox {
   geometry::Section section = geometry::Section::rectangle(2.0, 1.0);
   bem2d::SectionSolver solver;
   motions2d::SectionMotionModel model;
-  explicit FloatingBox(int panels = 0) : solver(section, options(panels)) {
+  explicit FloatingBox(int panels = 0) : solver(section, seastrip::testing::sea_water_solver_options(panels)) {
     const auto body = motions2d::SectionBody::freely_floating(solver.section_properties(), rho, -0.2, 0.7);
     model = motions2d::SectionMotionModel::build(section, body, rho, g, {0.0, 0.0});
-  }
-  static bem2d::SolverOptions options(int panels) {
-    auto o = defaults();
-    o.panelling.panel_count = panels;
-    return o;
   }
   static motions2d::MotionOptions inviscid() {
     motions2d::MotionOptions o;
@@ -186,7 +173,7 @@ TEST(SectionDrift, AtTheUndampedRollResonanceEnergyConvergesAndTheViscousDamping
 }
 
 TEST(SectionDrift, OnlyBeamSeasHaveASectionDriftForce) {
-  const bem2d::SectionSolver solver(geometry::Section::semicircle(1.0), defaults());
+  const bem2d::SectionSolver solver(geometry::Section::semicircle(1.0), seastrip::testing::sea_water_solver_options());
   const auto result = solver.solve({2.0, {45.0}, {}, {}});
   EXPECT_THROW((void)bem2d::fixed_section_waves(result, 0), InputError);
   EXPECT_THROW((void)bem2d::fixed_section_waves(result, 1), InputError);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "seastrip/bem2d/section_solver.hpp"
+#include "../support/bem2d_options.hpp"
 
 namespace {
 
@@ -16,15 +17,10 @@ using bem2d::heave;
 using bem2d::roll;
 using bem2d::sway;
 
-constexpr double rho = 1025.0;
-constexpr double g = 9.81;
+constexpr double rho = seastrip::testing::sea_water_density;
+constexpr double g = seastrip::testing::test_gravity;
 
-bem2d::SolverOptions defaults() {
-  bem2d::SolverOptions options;
-  options.water_density = rho;
-  options.gravity = g;
-  return options;
-}
+bem2d::SolverOptions defaults(int panels = 0) { return seastrip::testing::sea_water_solver_options(panels); }
 
 struct Shape {
   std::string name;
