@@ -43,19 +43,24 @@ double added_resistance_gerritsma_beukelman(const ShipModel& ship, const Conditi
 
 namespace {
 
-// The waterline polyline of the starboard side, aft to fore: the hull's aft end on the centreline,
-// the stations' half-breadths, the forward end on the centreline [m, x from midship].
-std::vector<Point2> starboard_waterline(const ShipModel& ship) {
+// The waterline of one side, aft to fore: the hull's aft end on the centreline, the stations'
+// half-breadths, the forward end on the centreline.
+struct WaterlinePoint {
+  double x = 0.0;             ///< from midship [m]
+  double half_breadth = 0.0;  ///< [m]
+  auto operator<=>(const WaterlinePoint&) const = default;
+};
+
+std::vector<WaterlinePoint> waterline(const ShipModel& ship) {
   const auto& stations = ship.stations();
-  std::vector<std::pair<double, double>> points;  // (x, half-breadth)
-  for (const auto& st : stations) points.emplace_back(st.x, 0.5 * st.section.properties().waterline_beam);
+  std::vector<WaterlinePoint> points;
+  for (const auto& st : stations) points.push_back({st.x, 0.5 * st.section.properties().waterline_beam});
   std::sort(points.begin(), points.end());
   const auto& hull = ship.hull().stations();
   const double offset = stations.front().x - hull[stations.front().hull_index].x;  // hull x (from AP) to midship x
-  std::vector<Point2> line{{hull.front().x + offset, 0.0}};
-  for (const auto& [x, y] : points) line.push_back({x, y});
-  line.push_back({hull.back().x + offset, 0.0});
-  return line;
+  points.insert(points.begin(), {hull.front().x + offset, 0.0});
+  points.push_back({hull.back().x + offset, 0.0});
+  return points;
 }
 
 }  // namespace
@@ -66,14 +71,18 @@ double added_resistance_short_wave(const ShipModel& ship, const ConditionResult&
   const double k = r.wave_number, omega = std::sqrt(g * k), u = r.condition.speed;
   const double beta = r.condition.heading_deg * pi / 180.0;
   const double kt = k * ship.hydrostatics().draft;
-  const double i1 = boost::math::cyl_bessel_i(1, kt), k1 = boost::math::cyl_bessel_k(1, kt);
-  const double alpha = pi * pi * i1 * i1 / (pi * pi * i1 * i1 + k1 * k1);
+  // K1 / I1 ~ pi e^{-2 k T}: beyond k T = 30 alpha_d is 1 to 1e-25 (and I1 overflows at ~700).
+  double alpha = 1.0;
+  if (kt < 30.0) {
+    const double i1 = boost::math::cyl_bessel_i(1, kt), k1 = kt > 0.0 ? boost::math::cyl_bessel_k(1, kt) : 1.0;
+    alpha = kt > 0.0 ? pi * pi * i1 * i1 / (pi * pi * i1 * i1 + k1 * k1) : 0.0;
+  }
   const double dx = std::cos(beta), dy = std::sin(beta);  // the direction the wave travels
-  const auto line = starboard_waterline(ship);
+  const auto line = waterline(ship);
   double sum = 0.0;
   for (double side : {-1.0, 1.0}) {  // starboard (y < 0), port
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
-      const double x0 = line[i].y, y0 = side * line[i].z, x1 = line[i + 1].y, y1 = side * line[i + 1].z;
+      const double x0 = line[i].x, y0 = side * line[i].half_breadth, x1 = line[i + 1].x, y1 = side * line[i + 1].half_breadth;
       const double length = std::hypot(x1 - x0, y1 - y0);
       if (!(length > 0.0)) continue;
       const double tx = (x1 - x0) / length, ty = (y1 - y0) / length;

@@ -319,6 +319,10 @@ TEST(AddedResistance, ShortWavesOnAFlatBowGiveTheWallsReflection) {
   // Beam seas: the side wall's reflection pushes sideways, not against the motion.
   r.condition = {0.0, 90.0, std::sqrt(9.81 * 20.0)};
   EXPECT_NEAR(added_resistance_short_wave(ship, r), 0.0, 1e-9 * wall);
+  // Very short waves (k T = 1000, where I1 overflows a double): still the wall.
+  r.condition = {0.0, 180.0, std::sqrt(9.81 * 1000.0)};
+  r.wave_number = 1000.0;
+  EXPECT_NEAR(added_resistance_short_wave(ship, r) / wall, 1.0, 1e-9);
   // Long waves pass under the keel: alpha_d(kT) -> 0.
   r.condition = {0.0, 180.0, std::sqrt(9.81 * 0.01)};
   r.wave_number = 0.01;
