@@ -199,6 +199,30 @@ std::shared_ptr<const T> computed_once(std::mutex& mutex, std::shared_future<std
   return result.get();
 }
 
+// Sets this thread's OpenMP team size for its lifetime (0: unchanged), restored even when the
+// computation throws.
+class OpenMpThreads {
+ public:
+  explicit OpenMpThreads(int threads) {
+#ifdef _OPENMP
+    before_ = omp_get_max_threads();
+    if (threads > 0) omp_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+  }
+  ~OpenMpThreads() {
+#ifdef _OPENMP
+    omp_set_num_threads(before_);
+#endif
+  }
+  OpenMpThreads(const OpenMpThreads&) = delete;
+  OpenMpThreads& operator=(const OpenMpThreads&) = delete;
+
+ private:
+  [[maybe_unused]] int before_ = 0;
+};
+
 }  // namespace
 
 const strip::ShipModel& SweepShared::ship(const ShipScenario& scenario) {
@@ -223,15 +247,8 @@ const strip::SeaHydrodynamics& SweepShared::hydrodynamics(const ShipScenario& sc
       c.hs = 1.0, c.period = 10.0, c.peak_period = 10.0, c.heading_deg = spec.headings_deg[b], c.speed = plan.speeds[speed];
       s.sea_states.push_back(sea_state_of(spec, c));
     }
-#ifdef _OPENMP
-    const int before = omp_get_max_threads();
-    if (threads_ > 0) omp_set_num_threads(threads_);  // the units waiting for it leave their cores to it
-#endif
-    auto computed = strip::compute_sea_hydrodynamics(model, s.strip_sea_states(), plan.wave_frequencies);
-#ifdef _OPENMP
-    omp_set_num_threads(before);
-#endif
-    return computed;
+    const OpenMpThreads widened(threads_);  // the units waiting for it leave their cores to it
+    return strip::compute_sea_hydrodynamics(model, s.strip_sea_states(), plan.wave_frequencies);
   });
 }
 
