@@ -10,10 +10,14 @@
 #include <exception>
 #include <map>
 
+#include "frequency_plan.hpp"
+#include "parallel_for.hpp"
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::strip {
 namespace {
+
+using detail::parallel_for;
 
 using complex = std::complex<double>;
 constexpr complex imaginary_unit{0.0, 1.0};
@@ -37,30 +41,6 @@ complex incident_area_integral(const std::vector<Point2>& contour, double k, dou
     }
   }
   return sum;
-}
-
-struct NodeWeight {
-  std::size_t condition = 0;
-  double weight = 0.0;
-};
-
-// Runs body(i) for i in [0, count) in parallel (OpenMP, dynamic schedule), collecting exceptions
-// and rethrowing the first after the loop (exceptions may not leave a parallel region).
-template <class Body>
-void parallel_for(std::size_t count, Body&& body) {
-  std::vector<std::exception_ptr> errors(count);
-#pragma omp parallel for schedule(dynamic)
-  for (long index = 0; index < static_cast<long>(count); ++index) {
-    const auto i = static_cast<std::size_t>(index);
-    try {
-      body(i);
-    } catch (...) {
-      errors[i] = std::current_exception();
-    }
-  }
-  for (const auto& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
 }
 
 }  // namespace
@@ -96,6 +76,10 @@ GlobalCoefficients strip_coefficients(const ShipModel& ship, const std::vector<b
   return result;
 }
 
+double section_heading_deg(const ConditionResult& result) {
+  return result.condition.heading_deg + (result.encounter_frequency < 0.0 ? 180.0 : 0.0);
+}
+
 double station_side_offset(const ShipModel& ship, std::size_t hull_index) {
   double half_width = 0.0;
   for (const auto& p : ship.hull().closed_contour(hull_index)) half_width = std::max(half_width, std::abs(p.y));
@@ -127,65 +111,28 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
 
   std::vector<ConditionResult> results(n_conditions);
   std::vector<double> encounter_abs(n_conditions, 0.0), heading_eff(n_conditions, 0.0);
+  std::vector<bool> valid(n_conditions, true);
   const double min_encounter = options.min_encounter_fraction * std::sqrt(g / ship.length());
-  std::vector<double> needed;
   for (std::size_t c = 0; c < n_conditions; ++c) {
     auto& r = results[c];
     r.condition = conditions[c];
     r.wave_number = conditions[c].omega * conditions[c].omega / g;
     r.encounter_frequency = encounter_frequency(conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, g);
     encounter_abs[c] = std::abs(r.encounter_frequency);
-    heading_eff[c] = conditions[c].heading_deg + (r.encounter_frequency < 0.0 ? 180.0 : 0.0);
+    heading_eff[c] = section_heading_deg(r);
     if (encounter_abs[c] < min_encounter) {
-      r.valid = false;
+      r.valid = valid[c] = false;
       r.message = fmt::format(
           "omega = {:g} rad/s, U = {:g} m/s, heading {:g} deg: encounter frequency {:.3g} rad/s is below {:.3g} "
           "rad/s (the waves ride with the ship); strip theory has no answer there, row left out",
           conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, r.encounter_frequency, min_encounter);
-      continue;
     }
-    needed.push_back(encounter_abs[c]);
   }
-  std::sort(needed.begin(), needed.end());
-  needed.erase(std::unique(needed.begin(), needed.end(),
-                           [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(a, b); }),
-               needed.end());
-
   // Frequencies at which the sections are solved, and each condition's interpolation weights.
-  std::vector<double> nodes;
-  std::vector<std::vector<NodeWeight>> node_conditions;
-  std::vector<std::vector<std::pair<std::size_t, double>>> condition_nodes(n_conditions);
-  const auto grid_count = static_cast<std::size_t>(options.frequency_grid_count);
-  if (needed.size() <= grid_count) {
-    nodes = needed;
-    for (std::size_t c = 0; c < n_conditions; ++c) {
-      if (!results[c].valid) continue;
-      const auto it = std::lower_bound(nodes.begin(), nodes.end(), encounter_abs[c] * (1.0 - 1e-12));
-      condition_nodes[c].push_back({static_cast<std::size_t>(it - nodes.begin()), 1.0});
-    }
-  } else {
-    const double lo = std::log(needed.front());
-    const double hi = std::log(needed.back());
-    const double steps = static_cast<double>(grid_count - 1);
-    for (std::size_t j = 0; j < grid_count; ++j) nodes.push_back(std::exp(lo + (hi - lo) * static_cast<double>(j) / steps));
-    nodes.front() = needed.front();
-    nodes.back() = needed.back();
-    for (std::size_t c = 0; c < n_conditions; ++c) {
-      if (!results[c].valid) continue;
-      // Linear interpolation in ln(omega_e) between the two nodes either side (the grid step is
-      // a few per cent, over which a(omega), b(omega) and the forces are smooth; tested against
-      // exact solves in tests/unit/strip).
-      const double u = (std::log(encounter_abs[c]) - lo) / (hi - lo) * steps;
-      const auto first = static_cast<std::size_t>(std::clamp(std::floor(u), 0.0, steps - 1.0));
-      const double t = u - double(first);
-      condition_nodes[c].push_back({first, 1.0 - t});
-      condition_nodes[c].push_back({first + 1, t});
-    }
-  }
-  node_conditions.resize(nodes.size());
-  for (std::size_t c = 0; c < n_conditions; ++c) {
-    for (const auto& [node, w] : condition_nodes[c]) node_conditions[node].push_back({c, w});
-  }
+  const auto plan = detail::plan_section_frequencies(encounter_abs, valid, static_cast<std::size_t>(options.frequency_grid_count));
+  const auto& nodes = plan.nodes;
+  const auto& node_conditions = plan.node_conditions;
+  const auto& condition_nodes = plan.condition_nodes;
 
   // Section hydrodynamics, in parallel over stations.
   std::vector<std::vector<bem2d::Matrix3>> node_added_mass(nodes.size(), std::vector<bem2d::Matrix3>(n_stations));

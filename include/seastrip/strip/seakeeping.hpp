@@ -104,6 +104,11 @@ struct ExternalTerms {
     const ShipModel& ship, const std::vector<WaveCondition>& conditions,
     const std::function<void(std::size_t, std::size_t)>& progress = {}, bool side_elevations = false);
 
+/// The wave heading [deg] the 2D sections of a condition are solved for: its heading, turned by
+/// 180 deg when following waves overtake the ship (omega_e < 0: the sections see the mirrored
+/// wave at |omega_e|, and the results are turned back to e^{i omega_e t} by conjugation).
+[[nodiscard]] double section_heading_deg(const ConditionResult& result);
+
 /// y [m] of the free-surface points beside a station where the time domain places its straight
 /// free surface: 1.2 times the largest half-breadth of the hull station up to its deck.
 [[nodiscard]] double station_side_offset(const ShipModel& ship, std::size_t hull_index);
