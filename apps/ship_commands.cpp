@@ -21,6 +21,7 @@ struct ShipArguments {
   bool progress = false;
   bool quiet = false;
   std::optional<double> wamit_ulen;  ///< --wamit-ulen; default output.wamit_ulen
+  std::string hull_pressures;        ///< --hull-pressures FILE.nc: the pressure on every hull panel
 };
 
 void print_ship(const io::ShipCase& input, const scenario::PreparedShip& ship, bool quiet) {
@@ -51,15 +52,26 @@ int run_rao(const ShipArguments& args) {
                                        {".csv", ".nc", ".1", ".3", ".3fk", ".3sc", ".hst"});
   const double ulen = args.wamit_ulen.value_or(input.wamit_ulen);
   if (!(ulen > 0.0)) issues.add({"--wamit-ulen", 0, "ulen", fmt::format("{}", ulen), "must be > 0 m"});
+  std::vector<std::filesystem::path> panel_file;
+  if (!args.hull_pressures.empty()) {
+    panel_file.emplace_back(args.hull_pressures);
+    if (panel_file.front().extension() != ".nc") {
+      issues.add({"--hull-pressures", 0, "output file", args.hull_pressures, "the panel pressures are netCDF: the file must end in .nc"});
+    }
+  }
   issues.throw_if_any();
   ProgressLine progress("rao", args.progress, args.quiet);
-  const auto run = scenario::raos(input.scenario, progress.callback());
+  const auto run = scenario::raos(input.scenario, progress.callback(), {.hull_panel_pressures = !panel_file.empty()});
   print_ship(input, run.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::rao_report(input.scenario, run));
   print_warnings(run.warnings);
   const auto written = io::write_rao_files(outputs, run, ulen);
   print_warnings(written.notes);
   for (const auto& file : written.files) {
+    if (!args.quiet) fmt::print("wrote {}\n", file.string());
+  }
+  for (const auto& file : panel_file) {
+    io::write_netcdf(file, io::hull_pressure_dataset(run));
     if (!args.quiet) fmt::print("wrote {}\n", file.string());
   }
   return 0;
@@ -146,6 +158,8 @@ void add_rao_command(CLI::App& app, int& exit_code) {
                   "RAO.csv, RAO.nc and/or WAMIT files NAME.1, .3, .3fk, .3sc, .hst (one per speed at speed: NAME_U<speed>.1); "
                   "repeatable (default: output.files, else rao.csv)");
   cmd->add_option("--wamit-ulen", args->wamit_ulen, "length ulen [m] of the WAMIT files (default output.wamit_ulen, else 1)");
+  cmd->add_option("--hull-pressures", args->hull_pressures,
+                  "FILE.nc: the first-order pressure transfer function on every hull panel of every station (strip theory)");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }

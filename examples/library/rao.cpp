@@ -1,5 +1,6 @@
 // `seastrip rao` as a C++ program: the S-175 of examples/s175/s175.toml at Fn 0.2 in five
-// headings, RAOs with Ikeda roll damping iterated in 1 m waves, motions at two points.
+// headings, RAOs with Ikeda roll damping iterated in 1 m waves, motions at two points, pressures
+// at three points of the hull.
 // Usage: rao EXAMPLES_DIR OUTPUT_DIR
 #include <seastrip/io/dataset.hpp>
 #include <seastrip/io/strip_output.hpp>
@@ -20,6 +21,9 @@ int main(int argc, char** argv) {
     for (int i = 0; i < 45; ++i) s.conditions.omegas.push_back(0.20 + (1.30 - 0.20) * i / 44.0);  // [rad/s]
     s.roll_damping.wave_amplitude = 1.0;  // iterate the roll amplitude in waves of 1 m
     s.points = {{"bow", {87.5, 0.0, 1.5}}, {"bridge", {-60.0, 0.0, 20.0}}};  // ship frame [m]
+    // Hull pressures: by girth from the keel [m] (> 0 to port), or by a point (y, z) on the hull.
+    s.pressure_points = {{"keel_midship", 0.0, 0.0, {}, {}}, {"bilge_port", 0.0, 11.0, {}, {}},
+                         {"bow_starboard", 70.0, {}, -2.65, -1.78}};
     const auto result = scenario::raos(s);
 
     const auto& beam = result.results[result.index(0, 2, 30)];  // Fn 0.2, 90 deg, omega 0.95 rad/s

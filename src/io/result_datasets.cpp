@@ -238,36 +238,101 @@ Dataset section_simulation_dataset(const scenario::SectionSimulationResult& run)
   return d;
 }
 
-Dataset rao_dataset(const scenario::ShipRaoResult& run) {
+namespace {
+
+// The condition axes of the `rao` outputs (forward_speed, wave_direction [rad], omega) with the
+// encounter frequency and the valid flag of each condition, and the attributes naming the run.
+Dataset rao_condition_frame(const scenario::ShipRaoResult& run, const std::string& title) {
   Dataset d;
-  d.attributes = global("seastrip rao: strip-theory (Salvesen-Tuck-Faltinsen) coefficients, exciting forces and RAOs",
-                        "rao of " + run.case_source);
+  d.attributes = global(title, "rao of " + run.case_source);
   d.attributes.emplace_back("case", run.case_source);
   d.attributes.emplace_back("hull", run.hull_title);
   d.attributes.emplace_back("options", run.options_summary);
-  d.attributes.emplace_back("dofs", std::string("about the origin O (waterline, midship, centreline); RAO: motions of G, "
-                                                "translations per unit wave amplitude, rotations in rad per m"));
   d.attributes.emplace_back("frequencies", std::string("omega is the wave frequency; the coefficients and forces are at the "
                                                        "encounter frequency encounter_frequency (signed; < 0 when following "
                                                        "waves overtake the ship), and exp(-i omega_e t) uses the signed value"));
+  std::vector<double> directions;
+  for (double h : run.headings_deg) directions.push_back(h * pi / 180.0);
+  d.coordinates = {numbers("forward_speed", run.speeds, "m/s", "ship speed"),
+                   numbers("wave_direction", directions, "rad", "direction the waves travel towards (pi = head seas)"),
+                   numbers("omega", run.omegas, "rad/s", "wave frequency (earth frame)")};
+  std::vector<double> we, valid;
+  for (const auto& r : run.results) {
+    we.push_back(r.encounter_frequency);
+    valid.push_back(r.valid ? 1.0 : 0.0);
+  }
+  const std::vector<std::string> condition{"forward_speed", "wave_direction", "omega"};
+  d.variables = {real("encounter_frequency", condition, we, "rad/s", "encounter frequency (signed)"),
+                 real("valid", condition, valid, "1", "1 computed, 0 rejected (|omega_e| too small; values NaN)")};
+  return d;
+}
+
+
+// The parts of the pressure transfer functions over the condition dimensions and `at` (the last).
+void add_pressure_parts(Dataset& d, const std::vector<std::string>& dims, const std::vector<strip::PressureComponents>& values) {
+  std::vector<Complex> total, incident, diffraction, radiation, hydrostatic;
+  for (const auto& p : values) {
+    total.push_back(p.total());
+    incident.push_back(p.incident);
+    diffraction.push_back(p.diffraction);
+    radiation.push_back(p.radiation);
+    hydrostatic.push_back(p.hydrostatic);
+  }
+  const std::string per = " per unit wave amplitude (strip/hull_pressure.hpp)";
+  d.variables.push_back(complex("pressure", dims, total, "Pa/m", "first-order hull pressure" + per));
+  d.variables.push_back(complex("pressure_incident", dims, incident, "Pa/m", "incident-wave (Froude-Krylov) part" + per));
+  d.variables.push_back(complex("pressure_diffraction", dims, diffraction, "Pa/m", "diffracted-wave part" + per));
+  d.variables.push_back(complex("pressure_radiation", dims, radiation, "Pa/m", "radiated-wave part (the motions')" + per));
+  d.variables.push_back(complex("pressure_hydrostatic", dims, hydrostatic, "Pa/m", "hydrostatic change of the moving hull point" + per));
+}
+
+const strip::PressureComponents& missing_pressure() {
+  static const double nan = std::numeric_limits<double>::quiet_NaN();
+  static const strip::PressureComponents value{Complex(nan, nan), Complex(nan, nan), Complex(nan, nan), Complex(nan, nan)};
+  return value;
+}
+
+
+void add_pressure_points(Dataset& d, const scenario::ShipRaoResult& run) {
+  if (run.pressure_points.empty()) return;
+  std::vector<std::string> names;
+  std::vector<double> x, y, z;
+  for (std::size_t i = 0; i < run.pressure_points.size(); ++i) {
+    names.push_back(run.pressure_points[i].name);
+    x.push_back(run.pressure_locations[i].station_x);
+    y.push_back(run.pressure_locations[i].y);
+    z.push_back(run.pressure_locations[i].z);
+  }
+  d.coordinates.push_back(labels("pressure_point", names, "hull point of a pressure transfer function ([[pressure_points]])"));
+  d.variables.push_back(real("pressure_point_x", {"pressure_point"}, x, "m", "x of the station the point lies on (ship frame)"));
+  d.variables.push_back(real("pressure_point_y", {"pressure_point"}, y, "m", "y of the point on the paneled hull (ship frame)"));
+  d.variables.push_back(real("pressure_point_z", {"pressure_point"}, z, "m", "z of the point on the paneled hull (ship frame)"));
+  std::vector<strip::PressureComponents> values;
+  for (std::size_t c = 0; c < run.results.size(); ++c) {
+    for (std::size_t i = 0; i < run.pressure_points.size(); ++i) {
+      values.push_back(run.results[c].valid ? run.pressures[c].points[i] : missing_pressure());
+    }
+  }
+  add_pressure_parts(d, {"forward_speed", "wave_direction", "omega", "pressure_point"}, values);
+}
+
+}  // namespace
+
+Dataset rao_dataset(const scenario::ShipRaoResult& run) {
+  Dataset d = rao_condition_frame(run, "seastrip rao: strip-theory (Salvesen-Tuck-Faltinsen) coefficients, exciting forces and RAOs");
+  d.attributes.emplace_back("dofs", std::string("about the origin O (waterline, midship, centreline); RAO: motions of G, "
+                                                "translations per unit wave amplitude, rotations in rad per m"));
   d.attributes.emplace_back("length_between_perpendiculars", run.length);
   d.attributes.emplace_back("mass", run.mass.mass);
   d.attributes.emplace_back("centre_of_gravity", std::vector<double>{run.mass.centre_of_gravity.x(), run.mass.centre_of_gravity.y(),
                                                                      run.mass.centre_of_gravity.z()});
   if (run.ship.model) d.attributes.emplace_back("gm_transverse", run.ship.hydrostatics.gm_transverse);
   d.attributes.emplace_back("hydrodynamics", run.hydrodynamics_source);
-  std::vector<double> directions;
-  for (double h : run.headings_deg) directions.push_back(h * pi / 180.0);
-  d.coordinates = {numbers("forward_speed", run.speeds, "m/s", "ship speed"),
-                   numbers("wave_direction", directions, "rad", "direction the waves travel towards (pi = head seas)"),
-                   numbers("omega", run.omegas, "rad/s", "wave frequency (earth frame)"),
-                   labels("radiating_dof", ship_dofs, "mode of the motion"),
-                   labels("influenced_dof", ship_dofs, "mode of the force")};
-  std::vector<double> a, b, we, valid;
+  d.coordinates.push_back(labels("radiating_dof", ship_dofs, "mode of the motion"));
+  d.coordinates.push_back(labels("influenced_dof", ship_dofs, "mode of the force"));
+  std::vector<double> a, b;
   std::vector<Complex> excitation, fk, diffraction, haskind, rao;
   for (const auto& r : run.results) {
-    we.push_back(r.encounter_frequency);
-    valid.push_back(r.valid ? 1.0 : 0.0);
     for (int j = 0; j < 6; ++j) {
       for (int k = 0; k < 6; ++k) {
         a.push_back(r.valid ? r.added_mass(k, j) : nan);
@@ -283,12 +348,10 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
       rao.push_back(value(r.motions_at_g(k)));
     }
   }
-  const std::vector<std::string> condition{"forward_speed", "wave_direction", "omega"};
   const std::vector<std::string> matrix{"forward_speed", "wave_direction", "omega", "radiating_dof", "influenced_dof"};
   const std::vector<std::string> force{"forward_speed", "wave_direction", "omega", "influenced_dof"};
   const std::string si = "kg, kg m or kg m^2 (translation, coupling, rotation)";
-  d.variables = {real("encounter_frequency", condition, we, "rad/s", "encounter frequency (signed)"),
-                 real("valid", condition, valid, "1", "1 computed, 0 rejected (|omega_e| too small; values NaN)"),
+  d.variables.insert(d.variables.end(), {
                  real("added_mass", matrix, a, "", "added mass A[radiating, influenced](omega_e; U) about O: " + si),
                  real("radiation_damping", matrix, b, "", "radiation damping B(omega_e; U) about O (potential): " + si + " per s"),
                  complex("excitation_force", force, excitation, "", "exciting force per unit wave amplitude (N/m, N m/m)"),
@@ -296,7 +359,7 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
                  complex("diffraction_force", force, diffraction, "", "diffraction part (direct 2D diffraction, STF speed terms)"),
                  complex("diffraction_force_haskind", force, haskind, "", "diffraction part by the Haskind relation"),
                  complex("RAO", {"forward_speed", "wave_direction", "omega", "radiating_dof"}, rao, "",
-                         "motions of G per unit wave amplitude (m/m, rad/m)")};
+                         "motions of G per unit wave amplitude (m/m, rad/m)")});
   std::vector<double> c, m, a_inf;
   // Capytaine writes hydrostatic_stiffness and inertia_matrix as [influenced_dof, radiating_dof].
   append_row_major(c, run.restoring);
@@ -340,6 +403,46 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
     d.variables.push_back(complex("vertical_shear_force", at, shear, "N/m", "vertical shear force per unit wave amplitude"));
     d.variables.push_back(complex("vertical_bending_moment", at, moment, "N", "vertical bending moment per unit wave amplitude (N m/m; > 0 hogging)"));
   }
+  add_pressure_points(d, run);
+  add_environment(d, run.water_density, run.gravity);
+  return d;
+}
+
+
+Dataset hull_pressure_dataset(const scenario::ShipRaoResult& run) {
+  if (!run.ship.model || run.pressures.empty() || run.pressures.size() != run.results.size()) {
+    throw std::logic_error("hull_pressure_dataset: the run has no panel pressures (scenario::RaoOptions::hull_panel_pressures)");
+  }
+  Dataset d = rao_condition_frame(run, "seastrip rao: first-order pressure on every hull panel of every station (strip theory)");
+  const auto& stations = run.ship.model->stations();
+  std::vector<double> index, x, y, z, ny, nz, length;
+  for (const auto& station : stations) {
+    for (const auto& panel : station.solver->full_hull_panels()) {
+      index.push_back(static_cast<double>(index.size()));
+      x.push_back(station.x);
+      y.push_back(panel.midpoint.y);
+      z.push_back(panel.midpoint.z + station.waterline_z);
+      ny.push_back(panel.normal.y);
+      nz.push_back(panel.normal.z);
+      length.push_back(panel.length);
+    }
+  }
+  d.coordinates.push_back(numbers("panel", index, "1", "hull panel: stations aft to fore, each from the starboard waterline round the keel to port"));
+  d.variables.push_back(real("panel_x", {"panel"}, x, "m", "x of the panel's station (ship frame)"));
+  d.variables.push_back(real("panel_y", {"panel"}, y, "m", "y of the panel's midpoint (ship frame)"));
+  d.variables.push_back(real("panel_z", {"panel"}, z, "m", "z of the panel's midpoint (ship frame)"));
+  d.variables.push_back(real("panel_normal_y", {"panel"}, ny, "1", "unit normal into the fluid, y"));
+  d.variables.push_back(real("panel_normal_z", {"panel"}, nz, "1", "unit normal into the fluid, z"));
+  d.variables.push_back(real("panel_length", {"panel"}, length, "m", "girth length of the panel (its strip is the station's weight long)"));
+  std::vector<strip::PressureComponents> values;
+  for (std::size_t c = 0; c < run.results.size(); ++c) {
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      for (std::size_t k = 0; k < stations[s].solver->full_hull_panels().size(); ++k) {
+        values.push_back(run.results[c].valid ? run.pressures[c].panels[s][k] : missing_pressure());
+      }
+    }
+  }
+  add_pressure_parts(d, {"forward_speed", "wave_direction", "omega", "panel"}, values);
   add_environment(d, run.water_density, run.gravity);
   return d;
 }

@@ -265,6 +265,20 @@ void read_point(CaseReader& reader, const toml::table& t, const std::string& p, 
   points.push_back(point);
 }
 
+void read_pressure_point(CaseReader& reader, const toml::table& t, const std::string& p, std::size_t i,
+                         std::vector<strip::PressurePoint>& points) {
+  reader.check_keys(t, p, {"name", "x", "girth", "y", "z"});
+  strip::PressurePoint point;
+  point.name = reader.string(t, p, "name").value_or(fmt::format("pressure{}", i + 1));
+  const auto x = reader.number(t, p, "x");
+  if (!x) reader.issue(&t, p + "x", "", "give the station's x [m from midship]");
+  point.x = x.value_or(0.0);
+  point.girth = reader.number(t, p, "girth");
+  point.y = reader.number(t, p, "y");
+  point.z = reader.number(t, p, "z");
+  points.push_back(point);
+}
+
 void read_sea_state(CaseReader& reader, const toml::table& t, const std::string& p, std::size_t i,
                     std::vector<scenario::ShipSeaState>& seas) {
   reader.check_keys(t, p, {"name", "spectrum", "hs", "tp", "tz", "gamma", "heading_deg", "spreading", "directions",
@@ -517,7 +531,7 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   ShipCase out;
   scenario::ShipScenario& s = out.scenario;
   s.source = source;
-  reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points",
+  reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points", "pressure_points",
                                "external", "sea_states", "output", "simulation", "loads", "hydrodynamics", "body", "sweep"});
   if (const auto* environment = reader.subtable(root, "environment")) {
     reader.check_keys(*environment, "environment.", {"rho", "g"});
@@ -542,6 +556,9 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   if (const auto* t = reader.subtable(root, "conditions")) read_conditions(reader, *t, s.conditions);
   if (const auto* t = reader.subtable(root, "roll_damping")) read_roll_damping(reader, *t, s.roll_damping);
   if (const auto* t = reader.subtable(root, "numerics")) read_numerics(reader, *t, s.numerics);
+  read_entries(reader, root, "pressure_points", [&](const toml::table& t, const std::string& p, std::size_t i) {
+    read_pressure_point(reader, t, p, i, s.pressure_points);
+  });
   read_entries(reader, root, "points", [&](const toml::table& t, const std::string& p, std::size_t i) {
     read_point(reader, t, p, i, s.points);
   });

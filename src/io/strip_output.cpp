@@ -28,7 +28,8 @@ const char* spectrum_name(waves::SeaSpectrum::Kind kind) {
 }  // namespace
 
 std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
-                                         const std::vector<strip::LoadCut>& load_cuts) {
+                                         const std::vector<strip::LoadCut>& load_cuts,
+                                         const std::vector<strip::PressurePoint>& pressure_points) {
   std::vector<std::string> c{"froude", "speed", "heading_deg", "omega", "omega_e", "heave_amp", "heave_phase_deg",
                              "pitch_amp", "pitch_phase_deg", "sway_amp", "sway_phase_deg", "roll_amp", "roll_phase_deg",
                              "yaw_amp", "yaw_phase_deg", "surge_amp", "surge_phase_deg", "wave_number", "wave_length_ratio",
@@ -45,12 +46,15 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
     for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
   }
   c.insert(c.end(), {"added_resistance", "sigma_aw", "added_resistance_reflection"});
+  for (const auto& p : pressure_points) {
+    for (const char* suffix : {"_pressure_amp", "_pressure_phase_deg"}) c.push_back(p.name + suffix);
+  }
   return c;
 }
 
 void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run) {
   write_csv_file_atomically(path, [&](std::ostream& out) {
-    const auto columns = rao_csv_columns(run.points, run.load_cuts);
+    const auto columns = rao_csv_columns(run.points, run.load_cuts, run.pressure_points);
     for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c];
     out << '\n';
     for (std::size_t index = 0; index < run.results.size(); ++index) {
@@ -82,6 +86,10 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
       v.push_back(resistance ? run.added_resistance[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.added_resistance_coefficient[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.added_resistance_reflection[index] : std::numeric_limits<double>::quiet_NaN());
+      for (std::size_t i = 0; i < run.pressure_points.size(); ++i) {
+        const auto p = run.pressures[index].points[i].total();
+        v.insert(v.end(), {std::abs(p), phase_deg(p)});
+      }
       for (std::size_t c = 0; c < v.size(); ++c) out << (c ? "," : "") << (std::isnan(v[c]) ? std::string() : fmt::format("{:.10g}", v[c]));
       out << '\n';
     }

@@ -105,8 +105,13 @@ void refuse_unresolved(const ShipScenario& scenario, const std::string& key, dou
 
 }  // namespace detail
 
-ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
-  if (scenario.hydrodynamics) return database_raos(scenario);
+ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const RaoOptions& options) {
+  if (scenario.hydrodynamics) {
+    if (options.hull_panel_pressures) {
+      throw InputError({{scenario.source, 0, "hull pressures", "", "the hull pressures need the strips; a database has none"}});
+    }
+    return database_raos(scenario);
+  }
   scenario.validate(ShipAnalysis::raos);
   ShipRaoResult run;
   run.ship = prepare_ship(scenario, true);
@@ -149,6 +154,12 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress) {
     run.added_resistance.push_back(strip::added_resistance(ship, r));
     run.added_resistance_reflection.push_back(strip::added_resistance_short_wave(ship, r));
     run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, run.added_resistance.back()));
+  }
+  run.pressure_points = scenario.pressure_points;
+  if (!scenario.pressure_points.empty() || options.hull_panel_pressures) {
+    run.pressure_locations = strip::locate_pressure_points(ship, scenario.pressure_points, scenario.source);
+    run.pressures = strip::hull_pressure_transfer(ship, run.results, run.pressure_locations, options.hull_panel_pressures,
+                                                  station_progress(progress, "hull pressures"));
   }
   run.options_summary = roll_damping_summary(scenario);
   collect_condition_warnings(run);

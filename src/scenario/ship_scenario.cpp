@@ -95,6 +95,9 @@ class ShipRules {
       }
     }
     if (s_.loads) add("loads", "", "the wave loads need the strips' sectional forces; they are not available from a database");
+    if (!s_.pressure_points.empty()) {
+      add("pressure_points", "", "the hull pressures need the strips' sections; they are not available from a database");
+    }
     if (s_.has_hull()) {
       if (s_.body) add("body", "", "give [body] or a hull with [loading], not both (the hull's mass comes from [loading])");
       return;
@@ -181,6 +184,18 @@ class ShipRules {
       if (!p.position.allFinite() || p.position.cwiseAbs().maxCoeff() > limits::coordinate) {
         add(entry("points", i), p.name, fmt::format("x, y and z must be finite and within +/-{:g} m", limits::coordinate));
       }
+    }
+    std::set<std::string> pressure_names;
+    for (std::size_t i = 0; i < s_.pressure_points.size(); ++i) {
+      const auto& p = s_.pressure_points[i];
+      if (!plain_name(p.name)) {
+        add(entry("pressure_points", i) + ".name", p.name, "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
+      } else if (!pressure_names.insert(p.name).second) {
+        add(entry("pressure_points", i) + ".name", p.name, "another [[pressure_points]] entry has this name");
+      }
+    }
+    if (s_.pressure_points.size() > limits::points) {
+      add("pressure_points", std::to_string(s_.pressure_points.size()), fmt::format("at most {}", limits::points));
     }
     if (!s_.external.damping.allFinite()) add("external.damping", "", "must be finite");
     if (!s_.external.stiffness.allFinite()) add("external.stiffness", "", "must be finite");

@@ -71,8 +71,16 @@ void write_netcdf(const std::filesystem::path& path, const Dataset& dataset);
 /// `seastrip simulate2d`: dim time; wave, motions of G, velocities; the summary as attributes.
 [[nodiscard]] Dataset section_simulation_dataset(const scenario::SectionSimulationResult& run);
 /// `seastrip rao`: dims forward_speed, wave_direction, omega, radiating_dof, influenced_dof (and
-/// point, load_cut); A, B, forces, RAO, encounter frequency, hydrostatics and inertia.
+/// point, load_cut, pressure_point); A, B, forces, RAO, encounter frequency, hydrostatics and
+/// inertia; the pressure transfer functions of [[pressure_points]] (pressure and its parts
+/// pressure_incident, _diffraction, _radiation, _hydrostatic [Pa/m]) with the points' x, y, z.
 [[nodiscard]] Dataset rao_dataset(const scenario::ShipRaoResult& run);
+/// `seastrip rao --hull-pressures FILE.nc`: dims forward_speed, wave_direction, omega, panel; the
+/// pressure on every hull panel of every station (pressure and its parts, as rao_dataset's) with
+/// the panels' station x, midpoint y, z, normal into the fluid and girth length, from which
+/// -sum p n length weight gives the sectional forces (strip/hull_pressure.hpp). Needs a run with
+/// scenario::RaoOptions::hull_panel_pressures (throws std::logic_error otherwise).
+[[nodiscard]] Dataset hull_pressure_dataset(const scenario::ShipRaoResult& run);
 /// `seastrip sea`: dims sea_state, response; significant amplitudes, periods, extremes, moments.
 [[nodiscard]] Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result);
 /// `seastrip hydrostatics`: dim heel; GZ, sinkage, trim; the hydrostatic table as attributes.

@@ -56,6 +56,11 @@
 /// [[points]]                    # optional points for vertical motion / acceleration / relative motion
 /// name = "bow"; x = 80.0; y = 0.0; z = 2.0   # ship frame [m]
 ///
+/// [[pressure_points]]           # optional hull points for pressure transfer functions (rao)
+/// name = "bilge"; x = 0.0       # [m from midship]: the immersed station nearest to x
+/// girth = 12.0                  # [m] along the hull from the keel, > 0 to port, < 0 to starboard; or
+/// y = -12.5; z = -8.0           # a point within 2 % of the girth of the station's immersed hull
+///
 /// [external]                    # optional 6x6 matrices about the origin (surge..yaw)
 /// damping = [[...], ...]; stiffness = [[...], ...]
 ///

@@ -11,7 +11,10 @@
 ///   then per point <name>_vertical_amp, _vertical_phase_deg, _acceleration_amp,
 ///   _relative_motion_amp, _relative_motion_phase_deg, then per load cut ([loads])
 ///   <name>_shear_amp [N/m], _shear_phase_deg, _moment_amp [N m/m], _moment_phase_deg (vertical
-///   shear force and bending moment per unit wave amplitude, M > 0 hogging; strip/loads.hpp).
+///   shear force and bending moment per unit wave amplitude, M > 0 hogging; strip/loads.hpp),
+///   added_resistance [N/m^2], sigma_aw, added_resistance_reflection, then per pressure point
+///   ([[pressure_points]]) <name>_pressure_amp [Pa/m], _pressure_phase_deg (the total first-order
+///   pressure on the hull per unit wave amplitude, strip/hull_pressure.hpp).
 /// Motions of G: surge, sway, heave per unit wave amplitude [m/m]; pitch, roll, yaw per wave
 /// slope k zeta_a [rad/rad]; phases in degrees relative to the incident crest at the origin,
 /// x(t) = amp cos(omega_e t + phase). B44 components are about G [N m s/rad].
@@ -37,7 +40,8 @@ struct RaoFiles {
 RaoFiles write_rao_files(const std::vector<std::filesystem::path>& paths, const scenario::ShipRaoResult& run, double wamit_ulen = 1.0);
 
 [[nodiscard]] std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& points,
-                                                     const std::vector<strip::LoadCut>& load_cuts = {});
+                                                     const std::vector<strip::LoadCut>& load_cuts = {},
+                                                     const std::vector<strip::PressurePoint>& pressure_points = {});
 void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoResult& run);
 
 /// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,

@@ -26,6 +26,7 @@
 #include "seastrip/geometry/hydrostatics.hpp"
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/scenario/common.hpp"
+#include "seastrip/strip/hull_pressure.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
@@ -171,6 +172,8 @@ struct ShipScenario {
   ShipRollDamping roll_damping;
   ShipNumerics numerics;
   std::vector<strip::MotionPoint> points;   ///< [[points]]: vertical motion, acceleration, relative motion
+  /// [[pressure_points]]: hull points for pressure transfer functions (strip theory only).
+  std::vector<strip::PressurePoint> pressure_points;
   strip::ExternalTerms external;            ///< [external] 6x6 damping and stiffness about O
   std::vector<ShipSeaState> sea_states;
   std::optional<ShipLoads> loads;
@@ -248,6 +251,12 @@ struct ShipRaoResult {
   /// the bow (its part given apart), and sigma_aw = R_aw / (rho g B^2 / L)
   /// (strip/added_resistance.hpp).
   std::vector<double> added_resistance, added_resistance_reflection, added_resistance_coefficient;
+  /// [[pressure_points]] and where they lie on the stations (strip/hull_pressure.hpp).
+  std::vector<strip::PressurePoint> pressure_points;
+  std::vector<strip::PressurePointLocation> pressure_locations;
+  /// Per result: the pressures at the points and (RaoOptions::hull_panel_pressures) at every hull
+  /// panel of every station [Pa per m of wave amplitude]; empty without either.
+  std::vector<strip::ConditionPressures> pressures;
   /// The equations' rigid-body mass matrix and linear restoring about O.
   strip::Matrix6 mass_matrix = strip::Matrix6::Zero(), restoring = strip::Matrix6::Zero();
   /// A(infinity) about O (strip theory: the sections' limit with the surge model's added mass).
@@ -261,13 +270,20 @@ struct ShipRaoResult {
     return (speed * headings_deg.size() + heading) * omegas.size() + omega;
   }
 };
-/// RAOs of every speed x heading x wave frequency of [conditions], loads at the [loads] cuts.
+/// What `raos` computes besides the RAOs, loads and added resistance.
+struct RaoOptions {
+  /// The pressure transfer functions at every hull panel of every station (ShipRaoResult::pressures;
+  /// strip theory only): costs one more solve of the sections.
+  bool hull_panel_pressures = false;
+};
+/// RAOs of every speed x heading x wave frequency of [conditions], loads at the [loads] cuts, the
+/// pressures at the [[pressure_points]] (and with `options` at every panel).
 /// With [hydrodynamics] the equations take A, B and X from the database (interpolated linearly
 /// between its frequencies and headings; outside them an input error), the mass from [loading]
 /// with a hull or from [body], the restoring from the hull or the database's, and the viscous roll
 /// damping from Ikeda with a hull (else roll_damping.linear only); headings and frequencies
 /// default to the database's.
-[[nodiscard]] ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress = {});
+[[nodiscard]] ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress = {}, const RaoOptions& options = {});
 /// The [hydrodynamics] branch of `raos` (called by it).
 [[nodiscard]] ShipRaoResult database_raos(const ShipScenario& scenario);
 /// The equations of motion of a database case: mass from [loading] (with the hull's model in

@@ -44,6 +44,26 @@ TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
   EXPECT_TRUE(std::filesystem::exists(nc));
 }
 
+// [[pressure_points]] give two columns each; --hull-pressures writes every panel's pressure as
+// netCDF (the values are checked in tests/unit/strip/hull_pressure_test.cpp) and must end in .nc.
+TEST(RaoCli, WritesThePressuresOfThePointsAndOfEveryHullPanel) {
+  const auto csv = scratch("s175_pressure_rao.csv");
+  const auto panels = scratch("s175_panels.nc");
+  const auto r = run(fmt::format("rao {}s175/s175.toml --quiet --out {} --hull-pressures {}", examples, csv.string(), panels.string()));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::string header = read_csv(csv).substr(0, read_csv(csv).find('\n'));
+  EXPECT_NE(header.find(",added_resistance_reflection,keel_midship_pressure_amp,keel_midship_pressure_phase_deg,"
+                        "bilge_port_pressure_amp,bilge_port_pressure_phase_deg,bow_starboard_pressure_amp,"
+                        "bow_starboard_pressure_phase_deg"),
+            std::string::npos)
+      << header;
+  EXPECT_GT(std::filesystem::file_size(panels), 0u);
+  const auto refused = run(fmt::format("rao {}s175/s175.toml --quiet --out {} --hull-pressures {}", examples, csv.string(),
+                                       scratch("panels.csv").string()));
+  EXPECT_NE(refused.status, 0);
+  EXPECT_NE(refused.output.find("--hull-pressures"), std::string::npos) << refused.output;
+}
+
 TEST(SeaCli, WritesStatisticsAndSpectra) {
   const std::string case_text = R"(
 [hull]
