@@ -65,8 +65,8 @@ std::vector<WaterlinePoint> waterline(const ShipModel& ship) {
 
 }  // namespace
 
-double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& r) {
-  if (!r.valid || ship.stations().empty()) return 0.0;
+ReflectionDrift short_wave_drift(const ShipModel& ship, const ConditionResult& r) {
+  if (!r.valid || ship.stations().empty()) return {};
   const double g = ship.options().gravity, rho = ship.options().water_density;
   const double k = r.wave_number, omega = std::sqrt(g * k), u = r.condition.speed;
   const double beta = r.condition.heading_deg * pi / 180.0;
@@ -79,7 +79,7 @@ double added_resistance_short_wave(const ShipModel& ship, const ConditionResult&
   }
   const double dx = std::cos(beta), dy = std::sin(beta);  // the direction the wave travels
   const auto line = waterline(ship);
-  double sum = 0.0;
+  ReflectionDrift sum;
   for (double side : {-1.0, 1.0}) {  // starboard (y < 0), port
     for (std::size_t i = 0; i + 1 < line.size(); ++i) {
       const double x0 = line[i].x, y0 = side * line[i].half_breadth, x1 = line[i + 1].x, y1 = side * line[i + 1].half_breadth;
@@ -91,11 +91,18 @@ double added_resistance_short_wave(const ShipModel& ship, const ConditionResult&
       const double nx = -side * ty, ny = side * tx;
       const double facing = nx * dx + ny * dy;
       if (facing >= 0.0) continue;  // in the shadow
-      sum += (facing * facing + 2.0 * omega * u / g * (1.0 + tx * (tx * dx + ty * dy))) * nx * length;
+      const double pressure = (facing * facing + 2.0 * omega * u / g * (1.0 + tx * (tx * dx + ty * dy))) * length;
+      const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
+      sum.surge += pressure * nx;
+      sum.sway += pressure * ny;
+      sum.yaw += pressure * (xm * ny - ym * nx);
     }
   }
-  return 0.5 * rho * g * alpha * sum;
+  const double factor = -0.5 * rho * g * alpha;
+  return {factor * sum.surge, factor * sum.sway, factor * sum.yaw};
 }
+
+double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& r) { return -short_wave_drift(ship, r).surge; }
 
 double added_resistance(const ShipModel& ship, const ConditionResult& result) {
   return added_resistance_gerritsma_beukelman(ship, result) + added_resistance_short_wave(ship, result);

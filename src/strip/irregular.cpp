@@ -138,7 +138,12 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
   for (std::size_t d = 0; d < directions.size(); ++d) {
     for (std::size_t i = 0; i < omegas.size(); ++i) {
       const auto& c = subset[d * omegas.size() + i];
-      if (c.valid) result.mean_added_resistance += directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i] * added_resistance(ship, c);
+      if (!c.valid) continue;
+      const double squared_amplitude = directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i];
+      result.mean_added_resistance += squared_amplitude * added_resistance(ship, c);
+      const auto reflection = short_wave_drift(ship, c);
+      result.mean_drift_sway_reflection += squared_amplitude * reflection.sway;
+      result.mean_drift_yaw_reflection += squared_amplitude * reflection.yaw;
     }
   }
   double wave_m0 = 0.0;

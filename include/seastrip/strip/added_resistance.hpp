@@ -36,6 +36,23 @@ namespace seastrip::strip {
 /// a transverse element); both sides.
 [[nodiscard]] double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& result);
 
+/// The mean horizontal loads of the short waves the waterline reflects (Faltinsen et al. 1980,
+/// who give the same integrand for the force's three horizontal components), per unit squared
+/// wave amplitude, in the ship frame:
+///
+///   (F_x, F_y, M_z) = -(rho g / 2) alpha_d sum [ (n . d)^2 + (2 omega U / g)(1 + t_x (t . d)) ] (n_x, n_y, x n_y - y n_x) dl,
+///
+/// the yaw moment about O with (x, y) the element's midpoint. R_awr = -F_x
+/// (added_resistance_short_wave). In beam seas on a wall-sided hull F_y tends to (rho g / 2) L:
+/// the 2D wall. This is the reflection part only: the transverse drift of the ship's own motions,
+/// which dominates in waves longer than the beam, is not in it.
+struct ReflectionDrift {
+  double surge = 0.0;  ///< F_x [N per m^2 of wave amplitude]
+  double sway = 0.0;   ///< F_y [N/m^2]
+  double yaw = 0.0;    ///< M_z about O [N m/m^2]
+};
+[[nodiscard]] ReflectionDrift short_wave_drift(const ShipModel& ship, const ConditionResult& result);
+
 /// R_aw of a solved condition: the radiated-energy part plus the short-wave reflection, the sum
 /// ITTC's procedure 7.5-02-07-02.2 (2014) uses (R_awm + R_awr); each vanishes where the other
 /// dominates (the reflection in long waves by alpha_d, the radiation in short waves by e^{-k T_m}).

@@ -47,6 +47,9 @@ struct SeaStateResult {
   /// Mean added resistance in the sea state, 2 sum_dirs D int S(omega) R_aw(omega) d omega with
   /// R_aw per unit squared amplitude of Gerritsma & Beukelman (strip/added_resistance.hpp) [N].
   double mean_added_resistance = 0.0;
+  /// Mean transverse drift force [N] and yaw drift moment about O [N m] of the short waves the
+  /// waterline reflects (short_wave_drift, strip/added_resistance.hpp), integrated alike.
+  double mean_drift_sway_reflection = 0.0, mean_drift_yaw_reflection = 0.0;
   int roll_iterations = 0;
   /// Long-crested response spectra per unit wave frequency (rows = omegas), for plotting.
   std::vector<double> omegas, encounter_frequencies, wave_spectrum;

@@ -329,6 +329,46 @@ TEST(AddedResistance, ShortWavesOnAFlatBowGiveTheWallsReflection) {
   EXPECT_LT(added_resistance_short_wave(ship, r), 1e-3 * wall);
 }
 
+TEST(ReflectionDrift, ShortWavesPushTheSideWallAsThe2DWall) {
+  // Zero speed, k T = 20 (alpha_d = 1). The starboard side of the box (L 20 m) reflects a wave
+  // travelling towards port with (rho g / 2) L sin^2(beta), the 2D wall of docs/theory/bem2d.md
+  // at beam incidence; a wave from the bow quarter also meets the flat bow (B 4 m), which pushes
+  // aft with (rho g / 2) B cos^2(beta). The box is fore-aft symmetric: no yaw moment.
+  const ShipModel ship = box_barge();
+  const double side = 0.5 * default_water_density * 9.81 * 20.0, bow = 0.5 * default_water_density * 9.81 * 4.0;
+  ConditionResult r;
+  r.wave_number = 20.0;
+  for (double heading : {90.0, 120.0, 270.0}) {
+    r.condition = {0.0, heading, std::sqrt(9.81 * 20.0)};
+    const auto drift = short_wave_drift(ship, r);
+    const double beta = heading * pi / 180.0;
+    const double s = std::sin(beta), c = std::cos(beta);
+    EXPECT_NEAR(drift.sway / side, (s > 0.0 ? 1.0 : -1.0) * s * s, 1e-6) << heading;
+    EXPECT_NEAR(drift.surge / bow, c < 0.0 ? -c * c : 0.0, 1e-6) << heading;
+    EXPECT_NEAR(drift.yaw / (side * 10.0), 0.0, 1e-9) << heading;
+    EXPECT_NEAR(added_resistance_short_wave(ship, r), -drift.surge, 1e-9 * bow);
+  }
+}
+
+TEST(ReflectionDrift, TheYawMomentOfAForeAftSymmetricHullChangesSignWithTheMirroredHeading) {
+  // Wigley III at zero speed, k T = 20. Mirroring x -> -x maps heading beta to 180 - beta and
+  // changes the sign of the yaw moment, not of the sway force. Waves from the starboard bow
+  // (beta = 120 deg, travelling towards -x and +y) push the forebody to port: bow to port, M_z > 0.
+  const ShipModel ship = wigley();
+  ConditionResult r;
+  r.wave_number = 20.0 / 0.1875;
+  const auto at = [&](double heading) {
+    r.condition = {0.0, heading, std::sqrt(9.81 * r.wave_number)};
+    return short_wave_drift(ship, r);
+  };
+  const auto bow_quarter = at(120.0), stern_quarter = at(60.0);
+  EXPECT_GT(bow_quarter.sway, 0.0);
+  EXPECT_GT(bow_quarter.yaw, 0.0);
+  EXPECT_NEAR(stern_quarter.sway / bow_quarter.sway, 1.0, 1e-9);
+  EXPECT_NEAR(stern_quarter.yaw / bow_quarter.yaw, -1.0, 1e-9);
+  EXPECT_NEAR(stern_quarter.surge / bow_quarter.surge, -1.0, 1e-9);
+}
+
 TEST(Spectra, MomentsAndSpreadingAreNormalised) {
   for (auto kind : {waves::SeaSpectrum::Kind::pierson_moskowitz, waves::SeaSpectrum::Kind::jonswap}) {
     waves::SeaSpectrum s;
