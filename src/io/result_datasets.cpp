@@ -7,6 +7,7 @@
 #include <complex>
 #include <limits>
 
+#include "seastrip/bem2d/drift.hpp"
 #include "seastrip/core/version.hpp"
 #include "seastrip/io/dataset.hpp"
 
@@ -92,6 +93,30 @@ void add_environment(Dataset& d, double rho, double g) {
 
 }  // namespace
 
+namespace {
+
+// Beam seas: the fixed section's far-field waves and mean drift force, as the hydro2d CSV's
+// reflection, transmission, drift_far_field, drift_near_field and drift_near_field_z columns.
+void add_fixed_section_drift(Dataset& d, const scenario::SectionHydrodynamicsResult& run) {
+  std::vector<double> reflection, transmission, far_field, near_field, near_field_z;
+  for (const auto& r : run.results) {
+    const auto waves = bem2d::fixed_section_waves(r, 0);
+    reflection.push_back(std::abs(waves.reflected));
+    transmission.push_back(std::abs(waves.transmitted));
+    far_field.push_back(waves.direction * bem2d::far_field_drift_force(waves, run.water_density, run.gravity));
+    near_field.push_back(r.excitation.front().mean_drift_fixed(0));
+    near_field_z.push_back(r.excitation.front().mean_drift_fixed(1));
+  }
+  const std::string per = " of the fixed section, per unit length and squared wave amplitude (bem2d/drift.hpp)";
+  d.variables.push_back(real("reflection_coefficient", {"omega"}, reflection, "1", "|R|, reflected wave amplitude of the fixed section"));
+  d.variables.push_back(real("transmission_coefficient", {"omega"}, transmission, "1", "|T|, transmitted wave amplitude (incident included)"));
+  d.variables.push_back(real("drift_force_far_field", {"omega"}, far_field, "N/m3", "mean sway drift force by Maruo's far field" + per));
+  d.variables.push_back(real("drift_force_near_field", {"omega"}, near_field, "N/m3", "mean sway drift force by pressure integration" + per));
+  d.variables.push_back(real("drift_force_near_field_z", {"omega"}, near_field_z, "N/m3", "mean heave force by pressure integration" + per));
+}
+
+}  // namespace
+
 Dataset hydrodynamics_dataset(const scenario::SectionHydrodynamicsResult& run) {
   Dataset d;
   d.attributes = global("seastrip hydro2d: 2D section hydrodynamics (Frank close-fit), per unit length",
@@ -140,6 +165,7 @@ Dataset hydrodynamics_dataset(const scenario::SectionHydrodynamicsResult& run) {
                  complex("far_field_amplitude_port", {"omega", "radiating_dof"}, port, "", "radiated wave amplitude at y -> +inf per unit motion amplitude"),
                  complex("far_field_amplitude_starboard", {"omega", "radiating_dof"}, starboard, "", "radiated wave amplitude at y -> -inf per unit motion amplitude"),
                  real("wavenumber", {"omega"}, k, "rad/m", "deep-water wave number omega^2 / g")};
+  if (bem2d::is_beam_sea_heading(run.heading_deg)) add_fixed_section_drift(d, run);
   if (!run.elevation_points_y.empty()) {
     d.coordinates.push_back(numbers("elevation_point", run.elevation_points_y, "m", "y of the free-surface point"));
     std::vector<Complex> radiated, diffracted;
@@ -176,9 +202,14 @@ Dataset section_motions_dataset(const scenario::SectionMotionsResult& run) {
                    numbers("omega", run.omegas, "rad/s", "wave frequency"),
                    labels("radiating_dof", section_dofs, "Sway, Heave of G, Roll about G")};
   std::vector<Complex> rao;
-  std::vector<double> k, amplitude, wave, friction, eddy, keels, user, total, iterations;
+  std::vector<double> k, amplitude, wave, friction, eddy, keels, user, total, iterations, drift, reflection, transmission;
+  bool any_drift = false;
   for (std::size_t a = 0; a < run.results.size(); ++a) {
     for (const auto& r : run.results[a]) {
+      any_drift = any_drift || r.mean_drift_force.has_value();
+      drift.push_back(r.mean_drift_force.value_or(nan));
+      reflection.push_back(r.mean_drift_force ? r.reflection : nan);
+      transmission.push_back(r.mean_drift_force ? r.transmission : nan);
       const Eigen::Vector3cd x = motions2d::motion_of_point(r.rao, run.reference_point, run.body.centre_of_gravity);
       for (int m = 0; m < 3; ++m) rao.push_back(x(m));
       if (a == 0) k.push_back(r.wave_number);
@@ -205,6 +236,13 @@ Dataset section_motions_dataset(const scenario::SectionMotionsResult& run) {
                  real("roll_damping_user", grid, user, damping, "user linear + quadratic roll damping, equivalent linear"),
                  real("roll_damping_total", grid, total, damping, "total equivalent linear roll damping about G"),
                  real("iterations", grid, iterations, "1", "solutions of the equations in the equivalent linearisation")};
+  if (any_drift) {
+    d.variables.push_back(real("mean_drift_force", grid, drift, "N/m3",
+                               "mean sway drift force of the floating section in beam seas, per unit length and squared wave "
+                               "amplitude (Maruo's far field; NaN where not defined)"));
+    d.variables.push_back(real("reflection_coefficient", grid, reflection, "1", "|R| of the floating section (scattered + radiated)"));
+    d.variables.push_back(real("transmission_coefficient", grid, transmission, "1", "|T| of the floating section (incident included)"));
+  }
   add_environment(d, run.water_density, run.gravity);
   return d;
 }
@@ -287,11 +325,32 @@ void add_pressure_parts(Dataset& d, const std::vector<std::string>& dims, const 
 }
 
 const strip::PressureComponents& missing_pressure() {
-  static const double nan = std::numeric_limits<double>::quiet_NaN();
   static const strip::PressureComponents value{Complex(nan, nan), Complex(nan, nan), Complex(nan, nan), Complex(nan, nan)};
   return value;
 }
 
+
+// Strip theory: the added resistance and the reflection's drift loads per condition, as the CSV.
+void add_mean_wave_loads(Dataset& d, const scenario::ShipRaoResult& run) {
+  if (run.added_resistance.size() != run.results.size()) return;
+  const auto valid_only = [&](const std::vector<double>& values) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < values.size(); ++i) out.push_back(run.results[i].valid ? values[i] : nan);
+    return out;
+  };
+  const std::vector<std::string> condition{"forward_speed", "wave_direction", "omega"};
+  const std::string per = " per unit squared wave amplitude (strip/added_resistance.hpp)";
+  d.variables.push_back(real("added_resistance", condition, valid_only(run.added_resistance), "N/m2",
+                             "added resistance R_aw: radiated energy (Gerritsma-Beukelman) + short-wave reflection" + per));
+  d.variables.push_back(real("added_resistance_coefficient", condition, valid_only(run.added_resistance_coefficient), "1",
+                             "sigma_aw = R_aw / (rho g B^2 / L)"));
+  d.variables.push_back(real("added_resistance_reflection", condition, valid_only(run.added_resistance_reflection), "N/m2",
+                             "short-wave reflection part of R_aw (Faltinsen et al. 1980)" + per));
+  d.variables.push_back(real("drift_force_y_reflection", condition, valid_only(run.drift_sway_reflection), "N/m2",
+                             "transverse drift force of the short-wave reflection" + per));
+  d.variables.push_back(real("drift_moment_z_reflection", condition, valid_only(run.drift_yaw_reflection), "N/m",
+                             "yaw drift moment about O of the short-wave reflection (N m/m^2)" + per));
+}
 
 void add_pressure_points(Dataset& d, const scenario::ShipRaoResult& run) {
   if (run.pressure_points.empty()) return;
@@ -403,6 +462,7 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
     d.variables.push_back(complex("vertical_shear_force", at, shear, "N/m", "vertical shear force per unit wave amplitude"));
     d.variables.push_back(complex("vertical_bending_moment", at, moment, "N", "vertical bending moment per unit wave amplitude (N m/m; > 0 hogging)"));
   }
+  add_mean_wave_loads(d, run);
   add_pressure_points(d, run);
   add_environment(d, run.water_density, run.gravity);
   return d;
@@ -462,7 +522,7 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
   for (std::size_t i = 0; i < responses.size(); ++i) unit_list += (i ? ", " : "") + responses[i] + " " + units[i];
   d.attributes.emplace_back("response_units", unit_list);
   d.coordinates = {labels("sea_state", seas, "[[sea_states]] entry"), labels("response", responses, "response (of G, or at a point)")};
-  std::vector<double> hs, tp, direction, spreading, speed, duration, sig, tz, mpm, m0, m2, m4;
+  std::vector<double> hs, tp, direction, spreading, speed, duration, sig, tz, mpm, m0, m2, m4, resistance, drift_sway, drift_yaw;
   for (const auto& r : result.results) {
     const auto& s = r.sea.spectrum;
     hs.push_back(s.significant_height);
@@ -471,6 +531,9 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
     spreading.push_back(s.spreading_exponent);
     speed.push_back(r.sea.speed);
     duration.push_back(r.sea.duration);
+    resistance.push_back(r.mean_added_resistance);
+    drift_sway.push_back(r.mean_drift_sway_reflection);
+    drift_yaw.push_back(r.mean_drift_yaw_reflection);
     for (const auto& q : r.responses) {
       sig.push_back(q.significant_amplitude());
       tz.push_back(q.zero_crossing_period());
@@ -493,7 +556,10 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
                  real("most_probable_maximum", both, mpm, "", "sqrt(2 m0 ln(duration / Tz))"),
                  real("m0", both, m0, "", "spectral moment of order 0 in encounter frequency"),
                  real("m2", both, m2, "", "spectral moment of order 2"),
-                 real("m4", both, m4, "", "spectral moment of order 4")};
+                 real("m4", both, m4, "", "spectral moment of order 4"),
+                 real("mean_added_resistance", sea, resistance, "N", "mean added resistance in the sea state"),
+                 real("mean_drift_force_y_reflection", sea, drift_sway, "N", "mean transverse drift force of the short-wave reflection"),
+                 real("mean_drift_moment_z_reflection", sea, drift_yaw, "N m", "mean yaw drift moment about O of the short-wave reflection")};
   return d;
 }
 

@@ -45,7 +45,8 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
   for (const auto& cut : load_cuts) {
     for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
   }
-  c.insert(c.end(), {"added_resistance", "sigma_aw", "added_resistance_reflection"});
+  c.insert(c.end(), {"added_resistance", "sigma_aw", "added_resistance_reflection", "drift_force_y_reflection",
+                     "drift_moment_z_reflection"});
   for (const auto& p : pressure_points) {
     for (const char* suffix : {"_pressure_amp", "_pressure_phase_deg"}) c.push_back(p.name + suffix);
   }
@@ -86,6 +87,8 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
       v.push_back(resistance ? run.added_resistance[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.added_resistance_coefficient[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.added_resistance_reflection[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.drift_sway_reflection[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.drift_yaw_reflection[index] : std::numeric_limits<double>::quiet_NaN());
       for (std::size_t i = 0; i < run.pressure_points.size(); ++i) {
         const auto p = run.pressures[index].points[i].total();
         v.insert(v.end(), {std::abs(p), phase_deg(p)});
@@ -99,15 +102,17 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results) {
   write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "sea,spectrum,hs,tp,heading_deg,spreading,speed,quantity,unit,significant_amplitude,zero_crossing_period,"
-           "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std,mean_added_resistance\n";
+           "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std,mean_added_resistance,mean_drift_force_y_reflection,"
+           "mean_drift_moment_z_reflection\n";
     for (const auto& r : results) {
       const auto& s = r.sea.spectrum;
       for (const auto& q : r.responses) {
-        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
                            r.sea.name, spectrum_name(s.kind), s.significant_height, s.peak_period, s.mean_direction_deg,
                            s.spreading_exponent, r.sea.speed, q.quantity, q.unit, q.significant_amplitude(),
                            q.zero_crossing_period(), q.most_probable_maximum(r.sea.duration), r.sea.duration / 3600.0, q.m0,
-                           q.m2, q.m4, r.roll_velocity_std, r.mean_added_resistance);
+                           q.m2, q.m4, r.roll_velocity_std, r.mean_added_resistance, r.mean_drift_sway_reflection,
+                           r.mean_drift_yaw_reflection);
       }
     }
   });

@@ -154,6 +154,9 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
     run.added_resistance.push_back(strip::added_resistance(ship, r));
     run.added_resistance_reflection.push_back(strip::added_resistance_short_wave(ship, r));
     run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, run.added_resistance.back()));
+    const auto reflection = strip::short_wave_drift(ship, r);
+    run.drift_sway_reflection.push_back(reflection.sway);
+    run.drift_yaw_reflection.push_back(reflection.yaw);
   }
   run.pressure_points = scenario.pressure_points;
   if (!scenario.pressure_points.empty() || options.hull_panel_pressures) {

@@ -12,7 +12,9 @@
 ///   _relative_motion_amp, _relative_motion_phase_deg, then per load cut ([loads])
 ///   <name>_shear_amp [N/m], _shear_phase_deg, _moment_amp [N m/m], _moment_phase_deg (vertical
 ///   shear force and bending moment per unit wave amplitude, M > 0 hogging; strip/loads.hpp),
-///   added_resistance [N/m^2], sigma_aw, added_resistance_reflection, then per pressure point
+///   added_resistance [N/m^2], sigma_aw, added_resistance_reflection, drift_force_y_reflection
+///   [N/m^2], drift_moment_z_reflection [N m/m^2] (the short-wave reflection's transverse drift
+///   force and yaw drift moment about O, strip/added_resistance.hpp), then per pressure point
 ///   ([[pressure_points]]) <name>_pressure_amp [Pa/m], _pressure_phase_deg (the total first-order
 ///   pressure on the hull per unit wave amplitude, strip/hull_pressure.hpp).
 /// Motions of G: surge, sway, heave per unit wave amplitude [m/m]; pitch, roll, yaw per wave
@@ -46,7 +48,8 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
 
 /// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,
 /// spreading, speed, quantity, unit, significant_amplitude, zero_crossing_period,
-/// most_probable_maximum, duration_h, m0, m2, m4, roll_velocity_std.
+/// most_probable_maximum, duration_h, m0, m2, m4, roll_velocity_std, mean_added_resistance [N],
+/// mean_drift_force_y_reflection [N], mean_drift_moment_z_reflection [N m].
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results);
 /// Response spectra per unit wave frequency: sea, omega, omega_e, wave_spectrum, then one column
 /// per response.

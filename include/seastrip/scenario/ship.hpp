@@ -251,6 +251,9 @@ struct ShipRaoResult {
   /// the bow (its part given apart), and sigma_aw = R_aw / (rho g B^2 / L)
   /// (strip/added_resistance.hpp).
   std::vector<double> added_resistance, added_resistance_reflection, added_resistance_coefficient;
+  /// Per result (strip theory): the short-wave reflection's transverse drift force [N/m^2] and yaw
+  /// drift moment about O [N m/m^2] (strip::short_wave_drift).
+  std::vector<double> drift_sway_reflection, drift_yaw_reflection;
   /// [[pressure_points]] and where they lie on the stations (strip/hull_pressure.hpp).
   std::vector<strip::PressurePoint> pressure_points;
   std::vector<strip::PressurePointLocation> pressure_locations;

@@ -1,6 +1,7 @@
 // The labelled layout of results (io/dataset.hpp): Capytaine's index order and time convention,
 // and a netCDF file that holds exactly the dataset.
 #include "seastrip/io/dataset.hpp"
+#include "seastrip/io/section_case.hpp"
 
 #include <gtest/gtest.h>
 #include <netcdf.h>
@@ -44,6 +45,51 @@ TEST(Dataset, RadiatingDofFirstAndCapytainesTimeConvention) {
     }
   }
   EXPECT_TRUE(d.variable("rho").scalar_coordinate);
+}
+
+// Beam seas: the fixed section's far-field waves and mean drift force are in the dataset, and they
+// keep the identities of docs/validation/bem2d.md (energy |R|^2 + |T|^2 = 1 within 0.5 %, far
+// field = near field within 2 %) on a box at K T = 0.32 and 0.82, with twice the default panels
+// as the validation test gives sharp corners (tests/validation/bem2d_drift_test.cpp).
+TEST(Dataset, BeamSeasCarryTheFixedSectionsWavesAndDriftForce) {
+  scenario::SectionScenario s;
+  s.section.points = {{1.0, 0.0}, {1.0, -0.5}, {0.0, -0.5}};
+  s.section.symmetric_half = true;
+  s.omegas = {2.5, 4.0};
+  s.numerics.panels = 120;
+  const auto d = io::hydrodynamics_dataset(scenario::hydrodynamics(s));
+  d.check();
+  const auto& r = d.variable("reflection_coefficient");
+  const auto& t = d.variable("transmission_coefficient");
+  const auto& far = d.variable("drift_force_far_field");
+  const auto& near = d.variable("drift_force_near_field");
+  ASSERT_EQ(far.dimensions, std::vector<std::string>{"omega"});
+  for (std::size_t f = 0; f < 2; ++f) {
+    EXPECT_NEAR(r.real[f] * r.real[f] + t.real[f] * t.real[f], 1.0, 5e-3) << f;
+    EXPECT_GT(far.real[f], 0.0) << "the waves push the section towards +y";
+    EXPECT_NEAR(near.real[f], far.real[f], 0.02 * far.real[f]) << f;
+  }
+}
+
+// The floating section in beam seas (the triangle cylinder of examples/triangle-cylinder, with
+// Ikeda's viscous roll damping): its mean drift force is in the motions2d dataset, between 0 and
+// the wall's rho g / 2, and the damping can only lose wave energy, |R|^2 + |T|^2 <= 1.
+TEST(Dataset, TheFloatingSectionsDriftForceIsInTheMotionsDataset) {
+  auto input = io::read_motions2d_case(SEASTRIP_SOURCE_DIR "/examples/triangle-cylinder/triangle.toml");
+  input.scenario.omegas = {4.0, 6.0, 8.0};
+  const auto run = scenario::motions(input.scenario);
+  const auto d = io::section_motions_dataset(run);
+  d.check();
+  const auto& drift = d.variable("mean_drift_force");
+  const auto& r = d.variable("reflection_coefficient");
+  const auto& t = d.variable("transmission_coefficient");
+  ASSERT_EQ(drift.dimensions, (std::vector<std::string>{"wave_amplitude", "omega"}));
+  const double wall = 0.5 * run.water_density * run.gravity;
+  for (std::size_t i = 0; i < drift.real.size(); ++i) {
+    EXPECT_GE(drift.real[i], 0.0) << i;
+    EXPECT_LE(drift.real[i], wall) << i;
+    EXPECT_LE(r.real[i] * r.real[i] + t.real[i] * t.real[i], 1.0 + 1e-9) << i;
+  }
 }
 
 TEST(Dataset, TheNetcdfFileHoldsTheDataset) {
