@@ -89,7 +89,7 @@ endif()
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
-    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp io/radiation_cache.cpp
   DEPENDS seastrip::scenario netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 

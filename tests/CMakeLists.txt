@@ -32,7 +32,7 @@ seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cp
 seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp unit/scenario/sweep_test.cpp unit/scenario/sweep_pipeline_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hostile_input_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
-  unit/io/wamit_test.cpp unit/io/sweep_files_test.cpp)
+  unit/io/wamit_test.cpp unit/io/sweep_files_test.cpp unit/io/radiation_cache_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

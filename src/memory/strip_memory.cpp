@@ -46,12 +46,19 @@ std::shared_ptr<const RadiationData> SectionRadiationCache::get(const bem2d::Sec
       future = promise.get_future().share();
       entries_.emplace(key, future);
       compute = true;
-      ++computed_;
     }
   }
   if (compute) {
     try {
-      promise.set_value(std::make_shared<const RadiationData>(compute_radiation_data(solver, omegas)));
+      std::shared_ptr<const RadiationData> data = store_ ? store_->load(key) : nullptr;
+      const bool from_store = data != nullptr;
+      if (!from_store) data = std::make_shared<const RadiationData>(compute_radiation_data(solver, omegas));
+      {
+        std::lock_guard lock(mutex_);
+        ++(from_store ? loaded_ : computed_);
+      }
+      if (store_ && !from_store) store_->save(key, *data);
+      promise.set_value(std::move(data));
     } catch (...) {
       {
         std::lock_guard lock(mutex_);
@@ -71,6 +78,11 @@ std::size_t SectionRadiationCache::computed() const {
 std::size_t SectionRadiationCache::reused() const {
   std::lock_guard lock(mutex_);
   return reused_;
+}
+
+std::size_t SectionRadiationCache::loaded() const {
+  std::lock_guard lock(mutex_);
+  return loaded_;
 }
 
 void StripMemoryOptions::validate(const std::string& source) const {

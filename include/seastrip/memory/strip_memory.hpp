@@ -35,21 +35,37 @@
 
 namespace seastrip::memory {
 
+/// Where a SectionRadiationCache keeps the sections' data between processes (a directory of
+/// files: io::DirectoryRadiationStore). Called from several threads at once.
+class SectionRadiationStore {
+ public:
+  virtual ~SectionRadiationStore() = default;
+  /// The data saved under `key`, or null when there are none (or none this build can trust).
+  [[nodiscard]] virtual std::shared_ptr<const RadiationData> load(const std::string& key) = 0;
+  /// Keeps `data` under `key`; a store that cannot write says so in its own report, it never
+  /// throws (the cache is an optimisation).
+  virtual void save(const std::string& key, const RadiationData& data) = 0;
+};
+
 /// The sections' radiation data (compute_radiation_data on the automatic frequency grid) kept
 /// across memory builds, so that the cases of a sweep solve each section once whatever their
 /// speed, waves or time step (the 2D data do not depend on them; the kernels are sampled from
-/// the data for each build). Keyed by the section's panels, the solver's options and the
-/// frequencies; thread-safe: a key is computed once, concurrent requests for it wait.
+/// the data for each build), and, with a store, across runs. Keyed by the section's panels, the
+/// solver's options and the frequencies; thread-safe: a key is computed once, concurrent requests
+/// for it wait.
 class SectionRadiationCache {
  public:
+  explicit SectionRadiationCache(std::shared_ptr<SectionRadiationStore> store = nullptr) : store_(std::move(store)) {}
   [[nodiscard]] std::shared_ptr<const RadiationData> get(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
-  [[nodiscard]] std::size_t computed() const;  ///< sections solved (cache misses)
-  [[nodiscard]] std::size_t reused() const;    ///< requests served from the cache
+  [[nodiscard]] std::size_t computed() const;  ///< sections solved (misses of the cache and of the store)
+  [[nodiscard]] std::size_t reused() const;    ///< requests served from memory
+  [[nodiscard]] std::size_t loaded() const;    ///< sections read from the store
 
  private:
+  std::shared_ptr<SectionRadiationStore> store_;
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_future<std::shared_ptr<const RadiationData>>> entries_;
-  std::size_t computed_ = 0, reused_ = 0;
+  std::size_t computed_ = 0, reused_ = 0, loaded_ = 0;
 };
 
 struct StripMemoryOptions {
