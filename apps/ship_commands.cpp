@@ -5,6 +5,7 @@
 #include "command_support.hpp"
 #include "embedded_examples.hpp"
 #include "seastrip/io/dataset.hpp"
+#include "seastrip/io/radiation_cache.hpp"
 #include "seastrip/io/ranges.hpp"
 #include "seastrip/io/reports.hpp"
 #include "seastrip/io/ship_case.hpp"
@@ -22,6 +23,7 @@ struct ShipArguments {
   bool quiet = false;
   std::optional<double> wamit_ulen;  ///< --wamit-ulen; default output.wamit_ulen
   std::string hull_pressures;        ///< --hull-pressures FILE.nc: the pressure on every hull panel
+  std::string cache;                 ///< --cache DIR: the sections' radiation data kept between runs
 };
 
 void print_ship(const io::ShipCase& input, const scenario::PreparedShip& ship, bool quiet) {
@@ -105,8 +107,21 @@ int run_simulate(const ShipArguments& args) {
   const auto outputs = checked_outputs(args.outputs, input.output_files, input.scenario.source, "simulate.csv", issues);
   if (!input.scenario.simulation) issues.add({input.scenario.source, 0, "simulation", "", "the case has no [simulation] table (see docs/user-guide.md)"});
   issues.throw_if_any();
+  std::shared_ptr<io::DirectoryRadiationStore> store;
+  std::shared_ptr<memory::SectionRadiationCache> sections;
+  if (!args.cache.empty()) {
+    store = std::make_shared<io::DirectoryRadiationStore>(args.cache);
+    sections = std::make_shared<memory::SectionRadiationCache>(store);
+  }
   ProgressLine progress("simulate", args.progress, args.quiet);
-  const auto prepared = scenario::prepare_simulation(input.scenario, progress.callback());
+  const auto prepared = scenario::prepare_simulation(input.scenario, progress.callback(), sections);
+  if (store) {
+    print_warnings(store->warnings());
+    if (!args.quiet) {
+      fmt::print("radiation memory: {} sections read from the cache {}, {} solved (and saved there)\n", sections->loaded(), args.cache,
+                 sections->computed());
+    }
+  }
   print_ship(input, prepared.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::simulation_setup_report(prepared));
   const auto run = scenario::simulate(prepared, progress.callback());
@@ -188,6 +203,9 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", args->outputs,
                   "time series .csv (summary in <name>_summary.csv) and/or .nc; repeatable (default: output.files, else "
                   "simulate.csv)");
+  cmd->add_option("--cache", args->cache,
+                  "DIR: keep the sections' radiation data there and reuse them in later runs of the same hull, loading "
+                  "and numerics (any speed, waves or time step); invalidated by any change of those and by a new build");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }
