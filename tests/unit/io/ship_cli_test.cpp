@@ -148,8 +148,10 @@ tp = 8.0
 
 namespace {
 
-TEST(SimulateCli, WritesTheTimeSeriesColumnsAndTheSummary) {
-  const std::string case_text = R"(
+// A Wigley III in regular waves at Fn 0.2, non-linear, 10 s: a simulation of a second or so.
+std::filesystem::path small_simulation_case(const std::string& name) {
+  const auto path = scratch(name);
+  std::ofstream(path) << R"(
 [hull]
 generator = "wigley"
 model = "III"
@@ -173,8 +175,11 @@ memory_frequencies = 32
 [loads]
 cuts = [{ name = "midship", x = 0.0 }]
 )";
-  const auto case_path = scratch("simulate.toml");
-  std::ofstream(case_path) << case_text;
+  return path;
+}
+
+TEST(SimulateCli, WritesTheTimeSeriesColumnsAndTheSummary) {
+  const auto case_path = small_simulation_case("simulate.toml");
   const auto out = scratch("ts.csv");
   const auto nc = scratch("ts.nc");
   const auto r = run(fmt::format("simulate {} --quiet --out {} --out {}", case_path.string(), out.string(), nc.string()));
@@ -191,6 +196,21 @@ cuts = [{ name = "midship", x = 0.0 }]
   EXPECT_NE(peaks.find("\nheave,1,"), std::string::npos) << peaks.substr(0, 200);
   EXPECT_TRUE(std::filesystem::exists(nc));
   EXPECT_EQ(read(nc).rfind("\x89HDF", 0), 0u);  // netCDF-4 (HDF5) signature
+}
+
+// --cache DIR: the second run of the case above reads every section's radiation data and writes
+// the same record to the byte (its exact transforms are tested in radiation_cache_test.cpp).
+TEST(SimulateCli, ASecondRunWithTheCacheSolvesNoSectionAndWritesTheSameRecord) {
+  const auto case_path = small_simulation_case("simulate_cached.toml");
+  const auto cache = scratch("simulate_cache");
+  std::filesystem::remove_all(cache);
+  const auto first = run(fmt::format("simulate {} --out {} --cache {}", case_path.string(), scratch("cached1.csv").string(), cache.string()));
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("0 sections read from the cache"), std::string::npos) << first.output;
+  const auto second = run(fmt::format("simulate {} --out {} --cache {}", case_path.string(), scratch("cached2.csv").string(), cache.string()));
+  ASSERT_EQ(second.status, 0) << second.output;
+  EXPECT_NE(second.output.find(", 0 solved"), std::string::npos) << second.output;
+  EXPECT_EQ(read_csv(scratch("cached1.csv")), read_csv(scratch("cached2.csv")));
 }
 
 TEST(SimulateCli, MissingSimulationTableAndBadKeysAreReported) {
