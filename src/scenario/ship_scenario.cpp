@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -165,6 +166,18 @@ class ShipRules {
     }
   }
 
+  // The names of a [[table]] become CSV column names: plain and unique.
+  void column_names(const char* table, const std::vector<std::string>& names) {
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      if (!plain_name(names[i])) {
+        add(entry(table, i) + ".name", names[i], "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
+      } else if (!seen.insert(names[i]).second) {
+        add(entry(table, i) + ".name", names[i], fmt::format("another [[{}]] entry has this name", table));
+      }
+    }
+  }
+
   void strip_numerics_and_roll_damping() {
     const auto& r = s_.roll_damping;
     check("roll_damping.roll_amplitude_deg", r.roll_amplitude_deg, r.roll_amplitude_deg > 0.0 && r.roll_amplitude_deg < 90.0,
@@ -173,27 +186,27 @@ class ShipRules {
     collect_prefixed(issues_, "roll_damping.", [&] { s_.roll_damping_model().validate(s_.source); });
     collect_prefixed(issues_, "numerics.", [&] { s_.strip_options().validate(s_.source); },
                      {{"rho", "environment.rho"}, {"g", "environment.g"}});
-    std::set<std::string> names;
+    std::vector<std::string> names;
     for (std::size_t i = 0; i < s_.points.size(); ++i) {
       const auto& p = s_.points[i];
-      if (!plain_name(p.name)) {
-        add(entry("points", i) + ".name", p.name, "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
-      } else if (!names.insert(p.name).second) {
-        add(entry("points", i) + ".name", p.name, "another [[points]] entry has this name");
-      }
+      names.push_back(p.name);
       if (!p.position.allFinite() || p.position.cwiseAbs().maxCoeff() > limits::coordinate) {
         add(entry("points", i), p.name, fmt::format("x, y and z must be finite and within +/-{:g} m", limits::coordinate));
       }
     }
-    std::set<std::string> pressure_names;
+    column_names("points", names);
+    names.clear();
     for (std::size_t i = 0; i < s_.pressure_points.size(); ++i) {
       const auto& p = s_.pressure_points[i];
-      if (!plain_name(p.name)) {
-        add(entry("pressure_points", i) + ".name", p.name, "use letters, digits, '_' or '-' only (the name becomes CSV column names)");
-      } else if (!pressure_names.insert(p.name).second) {
-        add(entry("pressure_points", i) + ".name", p.name, "another [[pressure_points]] entry has this name");
+      names.push_back(p.name);
+      for (const auto& value : {std::optional<double>(p.x), p.girth, p.y, p.z}) {
+        if (value && !(std::abs(*value) <= limits::coordinate)) {
+          add(entry("pressure_points", i), p.name, fmt::format("x, girth, y and z must be finite and within +/-{:g} m", limits::coordinate));
+          break;
+        }
       }
     }
+    column_names("pressure_points", names);
     if (s_.pressure_points.size() > limits::points) {
       add("pressure_points", std::to_string(s_.pressure_points.size()), fmt::format("at most {}", limits::points));
     }

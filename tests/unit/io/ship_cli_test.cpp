@@ -44,6 +44,22 @@ TEST(RaoCli, WritesOneRowPerSpeedHeadingAndFrequencyWithTheIssueColumns) {
   EXPECT_TRUE(std::filesystem::exists(nc));
 }
 
+// [[pressure_points]]: a point without its station's x is refused with its line by the reader;
+// names that cannot be column names, or repeat, by the scenario's checks, all at once.
+TEST(ShipCase, PressurePointsWithoutXOrWithBadNamesAreReported) {
+  const std::string hull = "[hull]\ngenerator = \"wigley\"\nmodel = \"III\"\n[loading]\ndraft = 0.1875\nkg = 0.12\n";
+  const auto missing_x = issues_of(hull + "[[pressure_points]]\nname = \"keel\"\ngirth = 0.0\n", "no_x.toml");
+  EXPECT_NE(missing_x.find("no_x.toml:7"), std::string::npos) << missing_x;  // the entry's [[pressure_points]] line
+  EXPECT_NE(missing_x.find("pressure_points[1].x"), std::string::npos) << missing_x;
+  const auto names = issues_of(
+      hull + "[[pressure_points]]\nname = \"a b\"\nx = 0.0\ngirth = 0.0\n[[pressure_points]]\nname = \"k\"\nx = 0.0\ngirth = 0.0\n"
+             "[[pressure_points]]\nname = \"k\"\nx = 1e9\ngirth = 0.0\n",
+      "names.toml");
+  EXPECT_NE(names.find("names.toml:8: field 'pressure_points[1].name'"), std::string::npos) << names;
+  EXPECT_NE(names.find("another [[pressure_points]] entry has this name"), std::string::npos) << names;
+  EXPECT_NE(names.find("must be finite and within"), std::string::npos) << names;
+}
+
 // [[pressure_points]] give two columns each; --hull-pressures writes every panel's pressure as
 // netCDF (the values are checked in tests/unit/strip/hull_pressure_test.cpp) and must end in .nc.
 TEST(RaoCli, WritesThePressuresOfThePointsAndOfEveryHullPanel) {
