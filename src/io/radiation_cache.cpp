@@ -21,13 +21,8 @@ std::string hex(const std::string& bytes) {
   return out;
 }
 
-// The arrays of RadiationData as flat row-major doubles, with their shapes: one table drives both
-// the writer and the reader, so the two cannot disagree.
-struct Field {
-  const char* name;
-  std::vector<std::size_t> shape;  ///< per item (the leading dimension is the item count)
-};
-
+// The arrays of RadiationData are written as flat row-major doubles (complex ones as _re and _im
+// variables), each with its own dimensions; read_data undoes write_data variable by variable.
 std::vector<double> flatten(const std::vector<Eigen::Matrix3d>& items) {
   std::vector<double> out;
   for (const auto& m : items) {

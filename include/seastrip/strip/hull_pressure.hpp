@@ -20,8 +20,9 @@
 /// in integrated form (Tuck's theorem, STF 1970 sec. 4). By that theorem it adds nothing to the
 /// sway, heave and roll forces, so -int p n dS over the hull gives STF's forces 2, 3 and 4; the
 /// pitch and yaw moments of the pressures differ from STF's by its speed terms
-/// -U/(i omega_e) F3 and +U/(i omega_e) F2 of the diffraction and radiation parts (and the transom
-/// terms when selected). docs/theory/strip-theory.md, "Hull pressures".
+/// -U/(i omega_e) F3 and +U/(i omega_e) F2 of the diffraction and radiation parts. STF's transom
+/// terms (StripOptions::transom_terms, off by default) are line integrals at the stern that no
+/// hull pressure carries. docs/theory/strip-theory.md, section 12.
 ///
 /// The pressures are linear: they hold below the mean waterline. Above it a point is wet only
 /// part of the cycle; docs/theory/strip-theory.md gives the relative-motion correction.
