@@ -54,7 +54,7 @@ seastrip_module(motions2d
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
 seastrip_module(strip
-  SOURCES strip/ship.cpp strip/frequency_plan.cpp strip/seakeeping.cpp strip/hull_pressure.cpp strip/ship_roll_damping.cpp strip/irregular.cpp strip/loads.cpp strip/added_resistance.cpp
+  SOURCES strip/ship.cpp strip/frequency_plan.cpp strip/seakeeping.cpp strip/hull_pressure.cpp strip/beam_sea_drift.cpp strip/ship_roll_damping.cpp strip/irregular.cpp strip/loads.cpp strip/added_resistance.cpp
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
