@@ -350,6 +350,10 @@ void add_mean_wave_loads(Dataset& d, const scenario::ShipRaoResult& run) {
                              "transverse drift force of the short-wave reflection" + per));
   d.variables.push_back(real("drift_moment_z_reflection", condition, valid_only(run.drift_yaw_reflection), "N/m",
                              "yaw drift moment about O of the short-wave reflection (N m/m^2)" + per));
+  d.variables.push_back(real("drift_force_y_beam_sea", condition, valid_only(run.drift_sway_beam_sea), "N/m2",
+                             "zero speed, beam seas: the sections' 2D far-field drift force with the motions (NaN elsewhere)" + per));
+  d.variables.push_back(real("drift_moment_z_beam_sea", condition, valid_only(run.drift_yaw_beam_sea), "N/m",
+                             "zero speed, beam seas: its yaw moment about O (N m/m^2; NaN elsewhere)" + per));
 }
 
 void add_pressure_points(Dataset& d, const scenario::ShipRaoResult& run) {

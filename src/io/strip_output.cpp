@@ -46,7 +46,7 @@ std::vector<std::string> rao_csv_columns(const std::vector<strip::MotionPoint>& 
     for (const char* suffix : {"_shear_amp", "_shear_phase_deg", "_moment_amp", "_moment_phase_deg"}) c.push_back(cut.name + suffix);
   }
   c.insert(c.end(), {"added_resistance", "sigma_aw", "added_resistance_reflection", "drift_force_y_reflection",
-                     "drift_moment_z_reflection"});
+                     "drift_moment_z_reflection", "drift_force_y_beam_sea", "drift_moment_z_beam_sea"});
   for (const auto& p : pressure_points) {
     for (const char* suffix : {"_pressure_amp", "_pressure_phase_deg"}) c.push_back(p.name + suffix);
   }
@@ -89,6 +89,8 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
       v.push_back(resistance ? run.added_resistance_reflection[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.drift_sway_reflection[index] : std::numeric_limits<double>::quiet_NaN());
       v.push_back(resistance ? run.drift_yaw_reflection[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.drift_sway_beam_sea[index] : std::numeric_limits<double>::quiet_NaN());
+      v.push_back(resistance ? run.drift_yaw_beam_sea[index] : std::numeric_limits<double>::quiet_NaN());
       for (std::size_t i = 0; i < run.pressure_points.size(); ++i) {
         const auto p = run.pressures[index].points[i].total();
         v.insert(v.end(), {std::abs(p), phase_deg(p)});

@@ -8,6 +8,7 @@
 #include "seastrip/core/limits.hpp"
 #include "seastrip/scenario/ship.hpp"
 #include "seastrip/strip/added_resistance.hpp"
+#include "seastrip/strip/beam_sea_drift.hpp"
 #include "ship_simulation_setup.hpp"
 
 namespace seastrip::scenario {
@@ -157,6 +158,10 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
     const auto reflection = strip::short_wave_drift(ship, r);
     run.drift_sway_reflection.push_back(reflection.sway);
     run.drift_yaw_reflection.push_back(reflection.yaw);
+  }
+  for (const auto& drift : strip::beam_sea_drift(ship, run.results)) {
+    run.drift_sway_beam_sea.push_back(drift ? drift->sway : std::numeric_limits<double>::quiet_NaN());
+    run.drift_yaw_beam_sea.push_back(drift ? drift->yaw : std::numeric_limits<double>::quiet_NaN());
   }
   run.pressure_points = scenario.pressure_points;
   if (!scenario.pressure_points.empty() || options.hull_panel_pressures) {

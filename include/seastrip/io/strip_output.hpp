@@ -14,7 +14,9 @@
 ///   shear force and bending moment per unit wave amplitude, M > 0 hogging; strip/loads.hpp),
 ///   added_resistance [N/m^2], sigma_aw, added_resistance_reflection, drift_force_y_reflection
 ///   [N/m^2], drift_moment_z_reflection [N m/m^2] (the short-wave reflection's transverse drift
-///   force and yaw drift moment about O, strip/added_resistance.hpp), then per pressure point
+///   force and yaw drift moment about O, strip/added_resistance.hpp), drift_force_y_beam_sea
+///   [N/m^2], drift_moment_z_beam_sea [N m/m^2] (zero speed in beam seas only, else empty: the
+///   sections' 2D far-field drift with the motions, strip/beam_sea_drift.hpp), then per pressure point
 ///   ([[pressure_points]]) <name>_pressure_amp [Pa/m], _pressure_phase_deg (the total first-order
 ///   pressure on the hull per unit wave amplitude, strip/hull_pressure.hpp).
 /// Motions of G: surge, sway, heave per unit wave amplitude [m/m]; pitch, roll, yaw per wave

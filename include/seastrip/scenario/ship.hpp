@@ -254,6 +254,10 @@ struct ShipRaoResult {
   /// Per result (strip theory): the short-wave reflection's transverse drift force [N/m^2] and yaw
   /// drift moment about O [N m/m^2] (strip::short_wave_drift).
   std::vector<double> drift_sway_reflection, drift_yaw_reflection;
+  /// Per result: zero speed in beam seas (90 or 270 deg), the sum of the sections' 2D far-field
+  /// drift forces (motions included) [N/m^2] and its yaw moment about O [N m/m^2]
+  /// (strip::beam_sea_drift); NaN for other conditions; empty from a database.
+  std::vector<double> drift_sway_beam_sea, drift_yaw_beam_sea;
   /// [[pressure_points]] and where they lie on the stations (strip/hull_pressure.hpp).
   std::vector<strip::PressurePoint> pressure_points;
   std::vector<strip::PressurePointLocation> pressure_locations;

@@ -68,7 +68,8 @@ TEST(RaoCli, WritesThePressuresOfThePointsAndOfEveryHullPanel) {
   const auto r = run(fmt::format("rao {}s175/s175.toml --quiet --out {} --hull-pressures {}", examples, csv.string(), panels.string()));
   ASSERT_EQ(r.status, 0) << r.output;
   const std::string header = read_csv(csv).substr(0, read_csv(csv).find('\n'));
-  EXPECT_NE(header.find(",added_resistance_reflection,drift_force_y_reflection,drift_moment_z_reflection,keel_midship_pressure_amp,keel_midship_pressure_phase_deg,"
+  EXPECT_NE(header.find(",added_resistance_reflection,drift_force_y_reflection,drift_moment_z_reflection,"
+                        "drift_force_y_beam_sea,drift_moment_z_beam_sea,keel_midship_pressure_amp,keel_midship_pressure_phase_deg,"
                         "bilge_port_pressure_amp,bilge_port_pressure_phase_deg,bow_starboard_pressure_amp,"
                         "bow_starboard_pressure_phase_deg"),
             std::string::npos)
