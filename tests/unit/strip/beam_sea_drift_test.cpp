@@ -11,6 +11,7 @@
 #include "seastrip/bem2d/drift.hpp"
 #include "seastrip/strip/added_resistance.hpp"
 #include "seastrip/strip/beam_sea_drift.hpp"
+#include "../../support/box_barge.hpp"
 #include "../../support/wigley.hpp"
 
 namespace {
@@ -20,20 +21,10 @@ using namespace seastrip::strip;
 
 constexpr double g = 9.81;
 
-// A box barge L 20 m, B 4 m, T 1 m (depth 2 m), 21 stations, 48 panels per half-section (the
-// 2D far field of the box converges as 1/N^2: 0.8 % from the 120-panel section at the default
-// 24 panels and K T = 1.5, 2.3 % too much reflection at K T = 4).
-ShipModel box_barge() {
-  geometry::HullInput input;
-  input.source = "box barge";
-  input.length_between_perpendiculars = 20.0;
-  for (int i = 0; i <= 20; ++i) input.stations.push_back({double(i), {{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 0, ""});
-  const geometry::Hull hull(input);
-  const geometry::LoadingCondition loading{1.0, 0.0};
-  StripOptions options;
-  options.panels = 48;
-  return ShipModel(hull, loading, ShipModel::default_mass_properties(hull, loading, 1.0), options);
-}
+// The box barge at 48 panels per half-section: the 2D far field of the box converges as 1/N^2
+// (0.8 % from the 120-panel section at the default 24 panels and K T = 1.5, 2.3 % too much
+// reflection at K T = 4).
+ShipModel box_barge() { return seastrip::testing::box_barge(48); }
 
 ShipRollDampingModel no_viscous_damping() {
   ShipRollDampingModel none;

@@ -10,6 +10,7 @@
 #include "seastrip/strip/added_resistance.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/seakeeping.hpp"
+#include "../../support/box_barge.hpp"
 #include "../../support/wigley.hpp"
 
 namespace {
@@ -291,15 +292,7 @@ TEST(IrregularSeas, MeanAddedResistanceIsTheSpectralIntegralOfTheRegularWaveOne)
 }
 
 // A box barge, L 20 m, B 4 m, T 1 m: flat bow and transom.
-ShipModel box_barge() {
-  geometry::HullInput input;
-  input.source = "box barge";
-  input.length_between_perpendiculars = 20.0;
-  for (int i = 0; i <= 20; ++i) input.stations.push_back({double(i), {{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}}, 0, ""});
-  const geometry::Hull hull(input);
-  const geometry::LoadingCondition loading{1.0, 0.0};
-  return ShipModel(hull, loading, ShipModel::default_mass_properties(hull, loading, 1.0), {});
-}
+ShipModel box_barge() { return seastrip::testing::box_barge(); }
 
 TEST(AddedResistance, ShortWavesOnAFlatBowGiveTheWallsReflection) {
   // Head seas, zero speed, k T = 20: the flat bow of beam B reflects rho g zeta^2 B / 2, the sides
