@@ -141,7 +141,7 @@ class Array {
   // any other dimension must have one value.
   Array(const NetcdfReader& nc, const std::string& name, const std::set<std::string>& dimensions,
         const std::set<std::string>& first_of = {})
-      : info_(nc.info(name)), values_(nc.doubles(name)) {
+      : source_(nc.source()), info_(nc.info(name)), values_(nc.doubles(name)) {
     for (std::size_t d = 0; d < info_.dimensions.size(); ++d) {
       const auto& dim = info_.dimensions[d];
       if (dimensions.count(dim) == 0 && first_of.count(dim) == 0 && info_.shape[d] != 1) {
@@ -162,12 +162,21 @@ class Array {
       for (const auto& [dim, value] : index) {
         if (dim == info_.dimensions[d]) i = value;
       }
+      // A hostile or damaged file can give a coordinate more values than the variable's dimension.
+      if (i >= info_.shape[d]) {
+        throw InputError({{source_, 0, info_.name, fmt::format("{} has {} values", info_.dimensions[d], info_.shape[d]),
+                           fmt::format("index {} is out of range: the file's coordinates and this variable disagree", i)}});
+      }
       flat = flat * info_.shape[d] + i;
+    }
+    if (flat >= values_.size()) {
+      throw InputError({{source_, 0, info_.name, fmt::format("{} values", values_.size()), "fewer values than its dimensions give"}});
     }
     return values_[flat];
   }
 
  private:
+  std::string source_;
   NetcdfReader::VariableInfo info_;
   std::vector<double> values_;
 };

@@ -214,6 +214,19 @@ TEST(NetcdfDatabase, ANonFiniteHeadingIsRefusedBeforeSorting) {
   }
 }
 
+// Found by fuzzing: a coordinate with more values than a variable's dimension of that name made
+// the reader index past the variable's values; it is an input error naming the variable.
+TEST(NetcdfDatabase, ACoordinateBeyondAVariablesDimensionIsRefused) {
+  try {
+    (void)io::read_netcdf_database(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/fuzz-regressions/netcdf_coordinate_beyond_variable.nc");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    std::string all;
+    for (const auto& issue : e.issues()) all += issue.to_string() + "\n";
+    EXPECT_NE(all.find("out of range"), std::string::npos) << all;
+  }
+}
+
 TEST(WamitFiles, TheNonDimensionalFormsAreTheManuals) {
   // One row of each kind with ulen L = 2, rho = 1000, g = 10 (WAMIT manual, numeric output):
   // A = Abar rho L^k, B = Bbar rho omega L^k (k = 3, 4, 5), X = Xbar rho g L^m (m = 2, 3),
