@@ -104,9 +104,15 @@ ReflectionDrift short_wave_drift(const ShipModel& ship, const ConditionResult& r
 
 double added_resistance_short_wave(const ShipModel& ship, const ConditionResult& r) { return -short_wave_drift(ship, r).surge; }
 
-double added_resistance(const ShipModel& ship, const ConditionResult& result) {
-  return added_resistance_gerritsma_beukelman(ship, result) + added_resistance_short_wave(ship, result);
+MeanWaveLoads mean_wave_loads(const ShipModel& ship, const ConditionResult& result) {
+  MeanWaveLoads loads;
+  loads.reflection = short_wave_drift(ship, result);
+  loads.added_resistance_reflection = -loads.reflection.surge;
+  loads.added_resistance = added_resistance_gerritsma_beukelman(ship, result) + loads.added_resistance_reflection;
+  return loads;
 }
+
+double added_resistance(const ShipModel& ship, const ConditionResult& result) { return mean_wave_loads(ship, result).added_resistance; }
 
 double added_resistance_coefficient(const ShipModel& ship, double added_resistance) {
   const double beam = ship.hydrostatics().beam;

@@ -140,10 +140,10 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
       const auto& c = subset[d * omegas.size() + i];
       if (!c.valid) continue;
       const double squared_amplitude = directions[d].weight * 2.0 * sea.spectrum(omegas[i]) * dw[i];
-      result.mean_added_resistance += squared_amplitude * added_resistance(ship, c);
-      const auto reflection = short_wave_drift(ship, c);
-      result.mean_drift_sway_reflection += squared_amplitude * reflection.sway;
-      result.mean_drift_yaw_reflection += squared_amplitude * reflection.yaw;
+      const auto loads = mean_wave_loads(ship, c);
+      result.mean_added_resistance += squared_amplitude * loads.added_resistance;
+      result.mean_drift_sway_reflection += squared_amplitude * loads.reflection.sway;
+      result.mean_drift_yaw_reflection += squared_amplitude * loads.reflection.yaw;
     }
   }
   double wave_m0 = 0.0;

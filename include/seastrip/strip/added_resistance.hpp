@@ -53,6 +53,15 @@ struct ReflectionDrift {
 };
 [[nodiscard]] ReflectionDrift short_wave_drift(const ShipModel& ship, const ConditionResult& result);
 
+/// The mean horizontal wave loads of a solved condition, each computed once: R_aw (radiated energy
+/// plus reflection, as added_resistance), the reflection's part of it and the reflection's loads.
+struct MeanWaveLoads {
+  double added_resistance = 0.0;             ///< R_aw [N per m^2 of wave amplitude]
+  double added_resistance_reflection = 0.0;  ///< its short-wave reflection part, -reflection.surge
+  ReflectionDrift reflection;
+};
+[[nodiscard]] MeanWaveLoads mean_wave_loads(const ShipModel& ship, const ConditionResult& result);
+
 /// R_aw of a solved condition: the radiated-energy part plus the short-wave reflection, the sum
 /// ITTC's procedure 7.5-02-07-02.2 (2014) uses (R_awm + R_awr); each vanishes where the other
 /// dominates (the reflection in long waves by alpha_d, the radiation in short waves by e^{-k T_m}).
