@@ -131,8 +131,12 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
     detail::refuse_unresolved(scenario, "conditions.omega", c.omega,
                               strip::encounter_frequency(c.omega, c.speed, c.heading_deg, scenario.environment.gravity), resolved);
   }
+  const bool pressures = !scenario.pressure_points.empty() || options.hull_panel_pressures;
+  // Placed before the solve, so that a point off the hull is refused before the work.
+  if (pressures) run.pressure_locations = strip::locate_pressure_points(ship, scenario.pressure_points, scenario.source);
   run.results = strip::solve_conditions(ship, conditions, scenario.roll_damping_model(), scenario.roll_linearisation(),
-                                        scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
+                                        scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"),
+                                        {.hull_pressures = pressures});
   run.case_source = scenario.source;
   run.hull_title = scenario.hull.offsets.title;
   run.length = scenario.hull.offsets.length_between_perpendiculars;
@@ -152,22 +156,21 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
     run.loads = strip::vertical_load_raos(ship, loads, run.results);
   }
   for (const auto& r : run.results) {
-    run.added_resistance.push_back(strip::added_resistance(ship, r));
-    run.added_resistance_reflection.push_back(strip::added_resistance_short_wave(ship, r));
-    run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, run.added_resistance.back()));
-    const auto reflection = strip::short_wave_drift(ship, r);
-    run.drift_sway_reflection.push_back(reflection.sway);
-    run.drift_yaw_reflection.push_back(reflection.yaw);
+    const auto loads = strip::mean_wave_loads(ship, r);
+    run.added_resistance.push_back(loads.added_resistance);
+    run.added_resistance_reflection.push_back(loads.added_resistance_reflection);
+    run.added_resistance_coefficient.push_back(strip::added_resistance_coefficient(ship, loads.added_resistance));
+    run.drift_sway_reflection.push_back(loads.reflection.sway);
+    run.drift_yaw_reflection.push_back(loads.reflection.yaw);
   }
   for (const auto& drift : strip::beam_sea_drift(ship, run.results)) {
     run.drift_sway_beam_sea.push_back(drift ? drift->sway : std::numeric_limits<double>::quiet_NaN());
     run.drift_yaw_beam_sea.push_back(drift ? drift->yaw : std::numeric_limits<double>::quiet_NaN());
   }
   run.pressure_points = scenario.pressure_points;
-  if (!scenario.pressure_points.empty() || options.hull_panel_pressures) {
-    run.pressure_locations = strip::locate_pressure_points(ship, scenario.pressure_points, scenario.source);
-    run.pressures = strip::hull_pressure_transfer(ship, run.results, run.pressure_locations, options.hull_panel_pressures,
-                                                  station_progress(progress, "hull pressures"));
+  if (pressures) {
+    run.pressures = strip::hull_pressure_transfer(ship, run.results, run.pressure_locations, options.hull_panel_pressures);
+    for (auto& r : run.results) r.section_hull_pressures.clear();  // kept in run.pressures, in the ship's terms
   }
   run.options_summary = roll_damping_summary(scenario);
   collect_condition_warnings(run);

@@ -10,6 +10,10 @@
 namespace seastrip::strip {
 
 std::vector<std::optional<BeamSeaDrift>> beam_sea_drift(const ShipModel& ship, const std::vector<ConditionResult>& results) {
+  // The sections are solved again, exactly at each wave frequency, rather than taken from
+  // compute_hydrodynamics: on its frequency grid a node's frequency differs from the condition's
+  // while the incident wave keeps the condition's wave number, and the far-field amplitudes hold
+  // only where the two agree (bem2d::WaveExcitation::scattered_far_field_port).
   // The qualifying conditions, by wave frequency and heading (one 2D solve serves both headings).
   std::map<double, std::vector<std::size_t>> by_omega;
   for (std::size_t c = 0; c < results.size(); ++c) {

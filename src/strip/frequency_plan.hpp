@@ -1,7 +1,6 @@
 #pragma once
-// The encounter frequencies at which the sections of a ship are solved for a set of conditions,
-// and each condition's interpolation weights on them. compute_hydrodynamics and
-// hull_pressure_transfer share one plan, so the hull pressures integrate to the forces.
+// The encounter frequencies at which compute_hydrodynamics solves the sections of a ship for a set
+// of conditions, and each condition's interpolation weights on them.
 #include <cstddef>
 #include <utility>
 #include <vector>

@@ -5,9 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
-#include "frequency_plan.hpp"
-#include "parallel_for.hpp"
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::strip {
@@ -120,20 +119,29 @@ std::optional<PressurePointLocation> locate(const ShipModel& ship, const Pressur
   return location;
 }
 
-// The sectional pressures of one condition at |omega_e| and its section heading, summed over the
-// plan's nodes with their weights (section frame, e^{+i |omega_e| t}).
-struct SectionPressureSums {
-  Eigen::VectorXcd incident, diffraction;
-  Eigen::MatrixX3cd radiation;  ///< per unit motion of sway, heave, roll
-};
+// The hydrostatic pressure change -rho g (eta3 + y eta4 - x eta5) of a hull point at (x, y) that
+// moves up by its vertical displacement with the motions of O (strip/hull_pressure.hpp).
+complex hydrostatic_change(const ShipModel& ship, const Vector6c& motions, double x, double y) {
+  return -ship.options().water_density * ship.options().gravity * (motions(2) + y * motions(3) - x * motions(4));
+}
+
+// Arc length [m] of each panel's midpoint along the panel polyline.
+std::vector<double> midpoint_arcs(const std::vector<geometry::Panel>& panels) {
+  std::vector<double> mid(panels.size());
+  double arc = 0.0;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    mid[k] = arc + 0.5 * panels[k].length;
+    arc += panels[k].length;
+  }
+  return mid;
+}
 
 // The station's pressures of one condition in the ship's terms (strip/hull_pressure.hpp): the
 // incident phase at the station, the overtaking waves' conjugation (as the forces,
 // strip/seakeeping.cpp), the radiation by the section motions s = (P - U/(i omega_e) P') eta and
 // the hydrostatic change -rho g (eta3 + y eta4 - x eta5).
 std::vector<PressureComponents> ship_frame_pressures(const ShipModel& ship, const StripStation& station, const ConditionResult& r,
-                                                     const SectionPressureSums& sums) {
-  const double rho_g = ship.options().water_density * ship.options().gravity;
+                                                     const SectionPressures& sums) {
   const double omega_e = r.encounter_frequency;
   const bool overtaking = omega_e < 0.0;
   const double beta = r.condition.heading_deg * pi / 180.0;
@@ -150,32 +158,24 @@ std::vector<PressureComponents> ship_frame_pressures(const ShipModel& ship, cons
     p.diffraction = phase * (overtaking ? -std::conj(sums.diffraction(i)) : sums.diffraction(i));
     const Eigen::RowVector3cd radiation = overtaking ? Eigen::RowVector3cd(sums.radiation.row(i).conjugate()) : Eigen::RowVector3cd(sums.radiation.row(i));
     p.radiation = radiation * section_motion;
-    p.hydrostatic = -rho_g * (r.motions(2) + panels[k].midpoint.y * r.motions(3) - station.x * r.motions(4));
+    p.hydrostatic = hydrostatic_change(ship, r.motions, station.x, panels[k].midpoint.y);
   }
   return out;
 }
 
-// Linear interpolation in arc length between the panel midpoints either side of `arc` (the
+// Linear interpolation in arc length between the panel midpoints either side of `at.arc` (the
 // pressure, -rho d(phi)/dt, is continuous along the hull); the hydrostatic part exactly at y.
-PressureComponents pressure_at(const ShipModel& ship, const std::vector<geometry::Panel>& panels,
-                               const std::vector<PressureComponents>& values, const PressurePointLocation& at,
-                               const ConditionResult& r) {
-  std::vector<double> mid(panels.size());
-  double arc = 0.0;
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    mid[k] = arc + 0.5 * panels[k].length;
-    arc += panels[k].length;
-  }
+PressureComponents pressure_at(const ShipModel& ship, const std::vector<double>& mid, const std::vector<PressureComponents>& values,
+                               const PressurePointLocation& at, const ConditionResult& r) {
   const auto upper = static_cast<std::size_t>(std::upper_bound(mid.begin(), mid.end(), at.arc) - mid.begin());
-  const std::size_t k0 = upper == 0 ? 0 : std::min(upper - 1, panels.size() - 1);
-  const std::size_t k1 = std::min(k0 + 1, panels.size() - 1);
+  const std::size_t k0 = upper == 0 ? 0 : std::min(upper - 1, mid.size() - 1);
+  const std::size_t k1 = std::min(k0 + 1, mid.size() - 1);
   const double t = k1 == k0 ? 0.0 : std::clamp((at.arc - mid[k0]) / (mid[k1] - mid[k0]), 0.0, 1.0);
   PressureComponents p;
   p.incident = (1.0 - t) * values[k0].incident + t * values[k1].incident;
   p.diffraction = (1.0 - t) * values[k0].diffraction + t * values[k1].diffraction;
   p.radiation = (1.0 - t) * values[k0].radiation + t * values[k1].radiation;
-  const double rho_g = ship.options().water_density * ship.options().gravity;
-  p.hydrostatic = -rho_g * (r.motions(2) + at.y * r.motions(3) - at.station_x * r.motions(4));
+  p.hydrostatic = hydrostatic_change(ship, r.motions, at.station_x, at.y);
   return p;
 }
 
@@ -195,62 +195,27 @@ std::vector<PressurePointLocation> locate_pressure_points(const ShipModel& ship,
 }
 
 std::vector<ConditionPressures> hull_pressure_transfer(const ShipModel& ship, const std::vector<ConditionResult>& results,
-                                                       const std::vector<PressurePointLocation>& points, bool all_panels,
-                                                       const std::function<void(std::size_t, std::size_t)>& progress) {
+                                                       const std::vector<PressurePointLocation>& points, bool all_panels) {
   const auto& stations = ship.stations();
-  std::vector<double> encounter_abs;
-  std::vector<bool> valid;
-  for (const auto& r : results) {
-    encounter_abs.push_back(std::abs(r.encounter_frequency));
-    valid.push_back(r.valid);
-  }
-  const auto plan = detail::plan_section_frequencies(encounter_abs, valid, static_cast<std::size_t>(ship.options().frequency_grid_count));
   std::vector<ConditionPressures> out(results.size());
   for (std::size_t c = 0; c < results.size(); ++c) {
-    if (!results[c].valid) continue;
+    const auto& r = results[c];
+    if (!r.valid) continue;
+    if (r.section_hull_pressures.size() != stations.size()) {
+      throw std::invalid_argument("hull_pressure_transfer: the results have no section hull pressures of this ship "
+                                  "(solve them with SectionOutputs::hull_pressures)");
+    }
     out[c].points.resize(points.size());
     if (all_panels) out[c].panels.resize(stations.size());
-  }
-  std::size_t done = 0;
-  detail::parallel_for(stations.size(), [&](std::size_t s) {
-    const auto& panels = stations[s].solver->full_hull_panels();
-    const auto n = static_cast<Eigen::Index>(panels.size());
-    std::vector<SectionPressureSums> sums(results.size());
-    for (std::size_t c = 0; c < results.size(); ++c) {
-      if (!results[c].valid) continue;
-      sums[c] = {Eigen::VectorXcd::Zero(n), Eigen::VectorXcd::Zero(n), Eigen::MatrixX3cd::Zero(n, 3)};
-    }
-    for (std::size_t j = 0; j < plan.nodes.size(); ++j) {
-      bem2d::FrequencyRequest request;
-      request.omega = plan.nodes[j];
-      request.headings_deg.clear();
-      request.hull_pressures = true;
-      for (const auto& nc : plan.node_conditions[j]) {
-        request.headings_deg.push_back(section_heading_deg(results[nc.condition]));
-        request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
-      }
-      const auto solved = stations[s].solver->solve(request).hull_pressures;
-      for (std::size_t q = 0; q < plan.node_conditions[j].size(); ++q) {
-        const auto [c, w] = plan.node_conditions[j][q];
-        sums[c].incident += w * solved.incident[q];
-        sums[c].diffraction += w * solved.diffraction[q];
-        sums[c].radiation += w * solved.radiation;
-      }
-    }
-    for (std::size_t c = 0; c < results.size(); ++c) {
-      if (!results[c].valid) continue;
-      auto values = ship_frame_pressures(ship, stations[s], results[c], sums[c]);
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      auto values = ship_frame_pressures(ship, stations[s], r, r.section_hull_pressures[s]);
+      const auto mid = midpoint_arcs(stations[s].solver->full_hull_panels());
       for (std::size_t i = 0; i < points.size(); ++i) {
-        if (points[i].station == s) out[c].points[i] = pressure_at(ship, panels, values, points[i], results[c]);
+        if (points[i].station == s) out[c].points[i] = pressure_at(ship, mid, values, points[i], r);
       }
       if (all_panels) out[c].panels[s] = std::move(values);
     }
-#pragma omp critical(hull_pressure_progress)
-    {
-      ++done;
-      if (progress) progress(done, stations.size());
-    }
-  });
+  }
   return out;
 }
 

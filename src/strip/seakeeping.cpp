@@ -22,6 +22,17 @@ using detail::parallel_for;
 using complex = std::complex<double>;
 constexpr complex imaginary_unit{0.0, 1.0};
 
+// pressures += w * (heading q's incident and diffraction pressures, the radiation pressures).
+void add_weighted(SectionPressures& pressures, const bem2d::HullPressures& solved, std::size_t q, double w) {
+  if (pressures.radiation.rows() == 0) {
+    const auto n = solved.radiation.rows();
+    pressures = {Eigen::VectorXcd::Zero(n), Eigen::VectorXcd::Zero(n), Eigen::MatrixX3cd::Zero(n, 3)};
+  }
+  pressures.incident += w * solved.incident[q];
+  pressures.diffraction += w * solved.diffraction[q];
+  pressures.radiation += w * solved.radiation;
+}
+
 // Integral over the immersed section of e^{k z - i k y sin(beta)} dA, by Green's theorem along the
 // hull contour (counter-clockwise, waterline closing it where the integrand's antiderivative
 // (e^{kz} - 1)/k vanishes): int f dA = -oint (e^{kz} - 1)/k e^{-i k y s} dy.
@@ -88,7 +99,8 @@ double station_side_offset(const ShipModel& ship, std::size_t hull_index) {
 
 std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
                                                    const std::function<void(std::size_t, std::size_t)>& progress,
-                                                   bool side_elevations) {
+                                                   const SectionOutputs& outputs) {
+  const bool side_elevations = outputs.side_elevations;
   const auto& options = ship.options();
   const double g = options.gravity;
   const double rho = options.water_density;
@@ -148,6 +160,9 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   if (side_elevations) {
     for (std::size_t s = 0; s < n_stations; ++s) side_offset[s] = station_side_offset(ship, stations[s].hull_index);
   }
+  // [condition][station]: the sections' hull pressures (outputs.hull_pressures only).
+  std::vector<std::vector<SectionPressures>> sectional_pressures(outputs.hull_pressures ? n_conditions : 0,
+                                                                 std::vector<SectionPressures>(n_stations));
   // First physics warning of the 2D solver (panel size vs wavelength, ...) per station and node.
   std::vector<std::vector<std::string>> node_warnings(n_stations, std::vector<std::string>(nodes.size()));
   std::size_t done = 0;
@@ -161,6 +176,7 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
       }
       if (side_elevations) request.elevation_points_y = {-side_offset[s], side_offset[s]};
+      request.hull_pressures = outputs.hull_pressures;
       const auto solved = stations[s].solver->solve(request);
       node_added_mass[j][s] = solved.added_mass;
       node_damping[j][s] = solved.damping;
@@ -175,6 +191,7 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
         if (side_elevations) {
           for (int side = 0; side < 2; ++side) sectional_side[c][s][side] += w * solved.excitation[q].diffracted_elevation[side];
         }
+        if (outputs.hull_pressures) add_weighted(sectional_pressures[c][s], solved.hull_pressures, q, w);
       }
     }
 #pragma omp critical(strip_progress)
@@ -205,6 +222,7 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
     }
     r.section_added_mass = a;
     r.section_damping = b;
+    if (outputs.hull_pressures) r.section_hull_pressures = std::move(sectional_pressures[c]);
     const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
     r.added_mass = coefficients.added_mass;
     r.damping = coefficients.damping;
@@ -404,9 +422,10 @@ std::vector<ConditionResult> solve_conditions(const ShipModel& ship, const std::
                                               const ShipRollDampingModel& roll_model,
                                               const RollLinearisation& linearisation, const ExternalTerms& external,
                                               const std::vector<MotionPoint>& points,
-                                              const std::function<void(std::size_t, std::size_t)>& progress) {
+                                              const std::function<void(std::size_t, std::size_t)>& progress,
+                                              const SectionOutputs& outputs) {
   roll_model.validate();
-  auto results = compute_hydrodynamics(ship, conditions, progress);
+  auto results = compute_hydrodynamics(ship, conditions, progress, outputs);
   solve_motions(ship, results, roll_model, linearisation, external, points);
   return results;
 }

@@ -64,7 +64,7 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
   check_options(memory, options_);
   std::vector<strip::WaveCondition> conditions;
   for (const auto& w : waves_) conditions.push_back({memory.speed(), w.heading_deg, w.omega});
-  const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, options_.diffraction_elevation);
+  const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, {.side_elevations = options_.diffraction_elevation});
   for (const auto& r : hydrodynamics) {
     if (!r.valid) throw InputError({{"ship simulation", 0, "waves", "", r.message}});
     encounter_.push_back(r.encounter_frequency);

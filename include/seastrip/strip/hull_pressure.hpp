@@ -28,7 +28,6 @@
 /// part of the cycle; docs/theory/strip-theory.md gives the relative-motion correction.
 
 #include <complex>
-#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,13 +83,12 @@ struct ConditionPressures {
 };
 
 /// The pressures at `points` (from locate_pressure_points) and, with `all_panels`, at every hull
-/// panel of every station, for every condition of `results` (solved by solve_conditions or
-/// compute_hydrodynamics + solve_motions on the same ship: their motions are used). The sections
-/// are solved again, with the hull pressures, at the frequencies compute_hydrodynamics used and
-/// with its interpolation weights, in parallel over stations; `progress(done, total)` is called as
-/// stations finish.
-[[nodiscard]] std::vector<ConditionPressures> hull_pressure_transfer(
-    const ShipModel& ship, const std::vector<ConditionResult>& results, const std::vector<PressurePointLocation>& points,
-    bool all_panels = false, const std::function<void(std::size_t, std::size_t)>& progress = {});
+/// panel of every station, for every condition of `results`: solved on this ship by
+/// solve_conditions (or compute_hydrodynamics and solve_motions) with
+/// SectionOutputs::hull_pressures, so the sections' pressures come from the pass that gave the
+/// forces, on its frequency grid. Throws std::invalid_argument for results without them.
+[[nodiscard]] std::vector<ConditionPressures> hull_pressure_transfer(const ShipModel& ship, const std::vector<ConditionResult>& results,
+                                                                     const std::vector<PressurePointLocation>& points,
+                                                                     bool all_panels = false);
 
 }  // namespace seastrip::strip

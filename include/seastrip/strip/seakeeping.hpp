@@ -21,6 +21,25 @@
 
 namespace seastrip::strip {
 
+/// A section's first-order hull pressures at the midpoints of its full hull panels
+/// (bem2d::SectionSolver::full_hull_panels()), in the section's own terms: e^{+i |omega_e| t},
+/// the section heading (section_heading_deg), phase reference the section's origin; incident and
+/// diffraction per unit wave amplitude, radiation per unit motion of sway, heave, roll about O.
+/// strip::hull_pressure_transfer turns them into the ship's (strip/hull_pressure.hpp).
+struct SectionPressures {
+  Eigen::VectorXcd incident, diffraction;
+  Eigen::MatrixX3cd radiation;
+};
+
+/// What compute_hydrodynamics keeps per station besides the coefficients and forces.
+struct SectionOutputs {
+  /// The diffracted wave elevation beside every station (ConditionResult::section_side_diffracted_elevation).
+  bool side_elevations = false;
+  /// The sections' hull pressures (ConditionResult::section_hull_pressures), for the pressure
+  /// transfer functions; they cost little to compute but are large to keep.
+  bool hull_pressures = false;
+};
+
 /// One regular-wave condition.
 struct WaveCondition {
   double speed = 0.0;        ///< ship speed U [m/s], >= 0
@@ -74,11 +93,14 @@ struct ConditionResult {
   /// (sway, heave [N/m], roll [N m/m]); for the wave loads (strip/loads.hpp).
   std::vector<bem2d::Matrix3> section_added_mass, section_damping;
   std::vector<bem2d::ComplexVector3> section_froude_krylov, section_diffraction;
-  /// With compute_hydrodynamics(..., side_elevations = true) and omega_e > 0: per immersed station
+  /// With SectionOutputs::side_elevations and omega_e > 0: per immersed station
   /// the diffracted wave elevation per unit incident amplitude at y = -/+ station_side_offset
   /// (starboard, port), with the incident phase at the station (the 2D zero-speed elevation
   /// -(i omega_e / g) phi_D of the section's diffraction problem); empty otherwise.
   std::vector<std::array<std::complex<double>, 2>> section_side_diffracted_elevation;
+  /// With SectionOutputs::hull_pressures: per immersed station the section's hull pressures at
+  /// |omega_e|, interpolated on the frequency grid like the forces; empty otherwise.
+  std::vector<SectionPressures> section_hull_pressures;
 };
 
 /// What to add to the equations besides the hydrodynamics (all about O, 6x6).
@@ -94,15 +116,15 @@ struct ExternalTerms {
     const ShipModel& ship, const std::vector<WaveCondition>& conditions, const ShipRollDampingModel& roll_model,
     const RollLinearisation& linearisation, const ExternalTerms& external = {},
     const std::vector<MotionPoint>& points = {},
-    const std::function<void(std::size_t, std::size_t)>& progress = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {});
 
 /// The hydrodynamic part of solve_conditions: encounter frequencies, A, B and the exciting
 /// forces of every condition (motions left zero). The expensive part (2D sections).
-/// With `side_elevations` each valid condition with omega_e > 0 also gets the diffracted wave
-/// elevation beside every immersed station (ConditionResult::section_side_diffracted_elevation).
+/// `outputs` adds per-station data: the diffracted elevation beside every station (valid
+/// conditions with omega_e > 0), the sections' hull pressures (every valid condition).
 [[nodiscard]] std::vector<ConditionResult> compute_hydrodynamics(
     const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-    const std::function<void(std::size_t, std::size_t)>& progress = {}, bool side_elevations = false);
+    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {});
 
 /// The wave heading [deg] the 2D sections of a condition are solved for: its heading, turned by
 /// 180 deg when following waves overtake the ship (omega_e < 0: the sections see the mirrored

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdio>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,7 @@ const ShipModel& wigley(int panels = 24) {
 }
 
 std::vector<ConditionResult> solved(const std::vector<WaveCondition>& conditions, const ShipModel& ship = wigley()) {
-  return solve_conditions(ship, conditions, ShipRollDampingModel{}, RollLinearisation{});
+  return solve_conditions(ship, conditions, ShipRollDampingModel{}, RollLinearisation{}, {}, {}, {}, {.hull_pressures = true});
 }
 
 double omega_of(double wave_length) { return std::sqrt(g * 2.0 * pi / wave_length); }
@@ -211,6 +212,15 @@ TEST(ShipHullPressures, PointsOffTheImmersedHullAreRefusedTogether) {
     EXPECT_NE(message.find("pressure_points[4]"), std::string::npos) << message;
     EXPECT_NE(message.find("give either girth, or y and z"), std::string::npos) << message;
   }
+}
+
+// The pressures are the ones of the solve that gave the forces: results solved without them are
+// refused, not solved again behind the caller's back.
+TEST(ShipHullPressures, ResultsSolvedWithoutThePressuresAreRefused) {
+  const auto& ship = wigley();
+  const auto plain = solve_conditions(ship, {{0.0, 180.0, omega_of(3.0)}}, ShipRollDampingModel{}, RollLinearisation{});
+  EXPECT_TRUE(plain.front().section_hull_pressures.empty());
+  EXPECT_THROW((void)hull_pressure_transfer(ship, plain, {}), std::invalid_argument);
 }
 
 }  // namespace

@@ -445,7 +445,7 @@ TEST(StripTheory, SideDiffractedElevationIsTheSectionsOwnAndLargerOnTheWeatherSi
   // diffracted wave is higher on the weather (starboard) side than on the lee side.
   const ShipModel ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
   const double omega = std::sqrt(g * 2.0 * pi / 0.6);  // lambda 0.6 m over a 0.3 m beam
-  const auto results = compute_hydrodynamics(ship, {{0.0, 90.0, omega}, {0.0, 135.0, omega}}, {}, true);
+  const auto results = compute_hydrodynamics(ship, {{0.0, 90.0, omega}, {0.0, 135.0, omega}}, {}, {.side_elevations = true});
   const std::size_t mid = ship.stations().size() / 2;
   const auto& station = ship.stations()[mid];
   const double y = station_side_offset(ship, station.hull_index);
