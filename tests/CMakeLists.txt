@@ -20,6 +20,7 @@ seastrip_test(unit_geometry unit unit/geometry/section_test.cpp unit/geometry/hu
 seastrip_test(unit_bem2d unit
   unit/bem2d/exponential_integral_test.cpp
   unit/bem2d/green_function_test.cpp
+  unit/bem2d/finite_depth_green_function_test.cpp
   unit/bem2d/section_solver_test.cpp
   unit/bem2d/hull_pressure_test.cpp)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)

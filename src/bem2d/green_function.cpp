@@ -129,9 +129,8 @@ double log_distance_panel_integral(Point2 field, Point2 q1, Point2 q2) {
   return value;
 }
 
-namespace {
 // d/dn of the integral of ln|p - q| ds: Re[N e^{-i alpha} Log((p - q1)/(p - q2))]
-double log_distance_normal_derivative(Point2 field, Point2 normal, Point2 q1, Point2 q2) {
+double log_distance_panel_normal_derivative(Point2 field, Point2 normal, Point2 q1, Point2 q2) {
   const Point2 chord = q2 - q1;
   const double length = norm(chord);
   const complex conj_direction(chord.y / length, -chord.z / length);
@@ -142,7 +141,6 @@ double log_distance_normal_derivative(Point2 field, Point2 normal, Point2 q1, Po
   const double subtended = std::atan2(cross(d2, d1), dot(d2, d1));
   return factor.real() * log_ratio - factor.imag() * subtended;
 }
-}  // namespace
 
 PanelRankineIntegrals rankine_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2,
                                               bool field_on_panel) {
@@ -152,10 +150,10 @@ PanelRankineIntegrals rankine_panel_integrals(Point2 field, Point2 normal, Point
   result.potential = log_distance_panel_integral(field, q1, q2) -
                      log_distance_panel_integral(field, image1, image2);
   const double direct =
-      field_on_panel ? 0.0 : log_distance_normal_derivative(field, normal, q1, q2);
+      field_on_panel ? 0.0 : log_distance_panel_normal_derivative(field, normal, q1, q2);
   const bool on_image = field.z == 0.0 && q1.z == 0.0 && q2.z == 0.0;
   const double image =
-      on_image ? 0.0 : log_distance_normal_derivative(field, normal, image1, image2);
+      on_image ? 0.0 : log_distance_panel_normal_derivative(field, normal, image1, image2);
   result.normal_derivative = direct - image;
   return result;
 }

@@ -83,6 +83,9 @@ struct PanelRankineIntegrals {
 
 /// Integral of ln|p - q| ds over the straight panel q1 -> q2 (exact).
 [[nodiscard]] double log_distance_panel_integral(Point2 field, Point2 q1, Point2 q2);
+/// Its derivative with respect to the field point along `normal` (exact; the principal value,
+/// 0, when the field point lies on the panel).
+[[nodiscard]] double log_distance_panel_normal_derivative(Point2 field, Point2 normal, Point2 q1, Point2 q2);
 
 /// Full integral of G over the panel (Rankine + wave) and its normal derivative, for tests and
 /// for isolated evaluations such as free-surface elevations. Not for assembly loops.

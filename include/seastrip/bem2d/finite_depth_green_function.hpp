@@ -1,0 +1,122 @@
+#pragma once
+/// \file
+/// The 2D free-surface Green function in water of finite depth h over a flat rigid bottom.
+///
+/// Conventions as green_function.hpp (e^{-i omega t}, y horizontal, z up, the free surface at
+/// z = 0, the bottom at z = -h, K = omega^2 / g). G_h satisfies G_z = K G on z = 0, G_z = 0 on
+/// z = -h, behaves as ln r1 at the source and radiates waves of the wave number k0
+/// (k0 tanh k0 h = K):
+///
+///   G_h ~ -(i pi / (k0 N0)) cosh k0(z + h) cosh k0(zeta + h) e^{i k0 |y - eta|},
+///   N0 = (h / 2)(1 + sinh(2 k0 h) / (2 k0 h))          (John 1950; Wehausen & Laitone 1960, 13).
+///
+/// It is split into parts that the solver integrates over panels in the way each allows:
+///
+///   G_h = G (deep water, green_function.hpp, analytic panel integrals)
+///       + ln(r3 / 2h)   (the bottom image of the source, r3 = |p - (eta, -2h - zeta)|, analytic)
+///       + R             (smooth in the whole fluid layer: Gauss points on panels).
+///
+/// R is the Fourier integral (docs/theory/bem2d.md, "Finite depth", eq. FD-3)
+///
+///   R = PV int_0^inf [rho(s) cos(s (y - eta)) - E] ds / s  +  i pi sum_poles Res,
+///   rho(s) = -[alpha e^{s(z+zeta)} + 2 beta cosh s(z-zeta) + gamma e^{-s(z+zeta)}],
+///   E = e^{-2sh}, P = s + K, M = s - K, D = M - P E,
+///   alpha = E P^2 / (M D), beta = E P / D, gamma = E^2 P / D,
+///
+/// with simple poles at s = K (M = 0: the deep-water wave taken out) and s = k0 (D = 0: the
+/// finite-depth wave). Every term carries E, so the integrand decays as e^{-s (2h - |z - zeta|)}:
+/// R varies on the scale of the depth, not of the panels. The principal value is taken by
+/// subtracting Res / (s - p) over the range of integration (its principal value is a logarithm)
+/// and integrating the smooth rest by composite Gauss-Legendre quadrature. An infinite K
+/// (the infinite-frequency limit, G = 0 on z = 0) has no poles: alpha = E / (1 + E),
+/// beta = -E / (1 + E), gamma = -E^2 / (1 + E).
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "seastrip/bem2d/green_function.hpp"
+#include "seastrip/core/point2.hpp"
+
+namespace seastrip::bem2d {
+
+class FiniteDepthGreenFunction {
+ public:
+  /// K = omega^2 / g [rad/m] (> 0, or +inf for the infinite-frequency limit), depth h [m] (> 0,
+  /// finite), and the largest |y - eta| and |z - zeta| [m] of the pairs to be evaluated, which
+  /// set the quadrature (accuracy about 1e-10 of the value within them).
+  FiniteDepthGreenFunction(double wave_number, double depth, double horizontal_span, double vertical_span);
+
+  [[nodiscard]] double wave_number() const noexcept { return wave_number_; }
+  [[nodiscard]] double depth() const noexcept { return depth_; }
+  /// k0 with k0 tanh(k0 h) = K (+inf for an infinite K).
+  [[nodiscard]] double propagating_wave_number() const noexcept { return propagating_; }
+  [[nodiscard]] std::size_t quadrature_nodes() const noexcept { return nodes_.size(); }
+
+  /// e^{+-s z}, cos(s y) and sin(s y) of a set of points at every quadrature node, so that a pair
+  /// costs a few operations per node (the integrand separates in the field and source points).
+  class Table {
+   public:
+    [[nodiscard]] std::size_t size() const noexcept { return points_.size(); }
+    [[nodiscard]] Point2 point(std::size_t index) const { return points_[index]; }
+
+   private:
+    friend class FiniteDepthGreenFunction;
+    std::vector<Point2> points_;
+    std::size_t node_count_ = 0;
+    std::vector<double> grow_, decay_, cosine_, sine_;  ///< point-major: [point * nodes + node]
+  };
+  [[nodiscard]] Table tabulate(std::span<const Point2> points) const;
+
+  /// R and its gradient with respect to the field point, between two points of a table.
+  [[nodiscard]] GreenValue smooth_part(const Table& table, std::size_t field, std::size_t source) const;
+  /// The same for one pair (tabulates the two points: for tests and isolated evaluations).
+  [[nodiscard]] GreenValue smooth_part(Point2 field, Point2 source) const;
+  /// G_h and its gradient at one pair: deep-water G + ln(r3 / 2h) + R. Requires field != source.
+  [[nodiscard]] GreenValue value(Point2 field, Point2 source) const;
+
+ private:
+  struct Node {
+    double s = 0.0, weight = 0.0;
+    double alpha = 0.0, beta = 0.0, gamma = 0.0, e = 0.0;
+  };
+  struct Pole {
+    double s = 0.0;
+    /// The residue of alpha e^{s(z+zeta)} + 2 beta cosh s(z-zeta) + gamma e^{-s(z+zeta)} at the
+    /// pole is a e^{p(z+zeta)} + b [e^{p(z-zeta)} + e^{-p(z-zeta)}] e^{-2ph} + c e^{-p(z+zeta)} e^{-4ph}
+    /// (the powers of E folded into the exponents, so that nothing overflows).
+    double a = 0.0, b = 0.0, c = 0.0;
+    /// The rule's sum of weight / (s - p) over [0, s_max] minus its principal value
+    /// ln((s_max - p) / p): what the subtracted Res / (s - p) leaves (0 for a pole beyond s_max).
+    double window_sum = 0.0;
+  };
+  void build_nodes(double horizontal_span, double vertical_span);
+  /// Takes each pole's Res / (s - p) out of the real parts and adds i pi Res.
+  void add_poles(Point2 field, Point2 source, GreenValue& value, double& real_value, double& real_dy,
+                 double& real_dz) const;
+
+  double wave_number_ = 0.0, depth_ = 0.0, propagating_ = 0.0;
+  bool infinite_frequency_ = false;
+  std::vector<Node> nodes_;
+  std::vector<Pole> poles_;
+};
+
+/// Integral over the straight panel q1 -> q2 of the finite-depth additions ln(r3 / 2h) + R, and
+/// its derivative along `normal` at the field point: the bottom image analytically, R by the
+/// Gauss-Legendre points `gauss` (table indices, with weights summing to 1 along the panel).
+struct FiniteDepthPanelTerms {
+  std::complex<double> potential;
+  std::complex<double> normal_derivative;
+};
+[[nodiscard]] FiniteDepthPanelTerms finite_depth_panel_terms(const FiniteDepthGreenFunction& green,
+                                                             const FiniteDepthGreenFunction::Table& table,
+                                                             std::size_t field, Point2 normal, Point2 q1, Point2 q2,
+                                                             std::span<const std::size_t> gauss,
+                                                             std::span<const double> gauss_weights);
+
+/// Points and weights (summing to 1) of the Gauss-Legendre rule used on panels for R.
+inline constexpr int finite_depth_panel_gauss_points = 3;
+[[nodiscard]] std::span<const double> finite_depth_panel_gauss_fractions();
+[[nodiscard]] std::span<const double> finite_depth_panel_gauss_weights();
+
+}  // namespace seastrip::bem2d
