@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <limits>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
+#include "seastrip/bem2d/finite_depth_green_function.hpp"
 #include "seastrip/bem2d/green_function.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/core/limits.hpp"
@@ -36,6 +38,17 @@ complex far_field_panel_integral(const Panel& panel, double wave_number, double 
   const complex start = wave_number * complex(panel.start.z, -side * panel.start.y);
   const complex slope = wave_number * complex(chord.z, -side * chord.y) / panel.length;
   return panel.length * std::exp(start) * complex_exprel(panel.length * slope);
+}
+
+// Finite depth: the far-field integrand of a source at depth zeta, Z0(0) Z0(zeta) / (2 k0 N0)
+// e^{-i side k0 eta} (G_h's wave term, finite_depth_green_function.hpp, written as deep water's
+// -2 pi i e^{k0 z} e^{i k0 |y|} times it), = [e^{k0 zeta} + E e^{-k0 zeta}] / norm with
+// E = e^{-2 k0 h}, norm = 1 - E + 4 k0 h E / (1 + E); -> e^{k0 zeta} in deep water.
+complex far_field_panel_integral(const Panel& panel, double wave_number, double side, double depth) {
+  if (!(depth < waves::deep_water)) return far_field_panel_integral(panel, wave_number, side);
+  const double e = std::exp(-2.0 * wave_number * depth);
+  const double norm = 1.0 - e + 4.0 * wave_number * depth * e / (1.0 + e);
+  return (far_field_panel_integral(panel, wave_number, side) + e * far_field_panel_integral(panel, -wave_number, -side)) / norm;
 }
 
 // Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
@@ -233,6 +246,9 @@ void SolverOptions::validate(const std::string& source) const {
     issues.add({source, 0, "lid_panels", fmt::format("{}", lid_panel_count),
                 fmt::format("lid panel count must be in [0, {}] (0 = automatic)", limits::lid_panels)});
   }
+  if (!(water_depth > 0.0)) {
+    issues.add({source, 0, "water_depth", fmt::format("{}", water_depth), "water depth must be > 0 (infinite for deep water)"});
+  }
   if (!std::isfinite(reference_point.y) || !std::isfinite(reference_point.z)) {
     issues.add({source, 0, "reference_point", "", "reference point must be finite"});
   }
@@ -242,6 +258,10 @@ void SolverOptions::validate(const std::string& source) const {
 SectionSolver::SectionSolver(const geometry::Section& section, const SolverOptions& options)
     : options_(options), properties_(section.properties()), symmetric_(section.symmetric()) {
   options_.validate();
+  if (finite_depth() && !(options_.water_depth > properties_.draft)) {
+    throw InputError({{"solver options", 0, "water_depth", fmt::format("{:g}", options_.water_depth),
+                       fmt::format("the water depth must exceed the section's draught T = {:g} m (its keel)", properties_.draft)}});
+  }
   if (options_.richardson_extrapolation) {
     int count = options_.panelling.panel_count > 0
                     ? options_.panelling.panel_count
@@ -423,8 +443,25 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
   // Potentials of the three unit-velocity modes on the full contour.
   std::array<Eigen::VectorXd, 3> mode_potential;
   for (auto& v : mode_potential) v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(full_hull_.size()));
+  // Finite depth: the bottom's terms of the infinite-frequency Green function (phi = 0 on z = 0).
+  Eigen::MatrixXcd depth_potential, depth_derivative, depth_mirror_potential, depth_mirror_derivative;
+  if (finite_depth()) {
+    const auto n = static_cast<Eigen::Index>(hull_.size() + lid_.size());
+    depth_potential = Eigen::MatrixXcd::Zero(n, n);
+    depth_derivative = Eigen::MatrixXcd::Zero(n_hull, n);
+    depth_mirror_potential = depth_potential;
+    depth_mirror_derivative = depth_derivative;
+    add_finite_depth_influence(std::numeric_limits<double>::infinity(), depth_potential, depth_derivative,
+                               depth_mirror_potential, depth_mirror_derivative);
+  }
   for (const auto& block : blocks_) {
     Eigen::MatrixXd system = block.rankine_derivative.leftCols(n_hull);
+    Eigen::MatrixXd rankine_potential = block.rankine_potential.topLeftCorner(n_hull, n_hull);
+    if (finite_depth()) {
+      const double parity = block.parity;
+      system += (depth_derivative + parity * depth_mirror_derivative).real().leftCols(n_hull);
+      rankine_potential += (depth_potential + parity * depth_mirror_potential).real().topLeftCorner(n_hull, n_hull);
+    }
     system.diagonal().array() += pi;
     const std::vector<int> modes = modes_of_block(block.parity);
     Eigen::MatrixXd rhs(n_hull, static_cast<Eigen::Index>(modes.size()));
@@ -434,7 +471,7 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
     }
     const Eigen::PartialPivLU<Eigen::MatrixXd> lu(system);
     const Eigen::MatrixXd sigma = lu.solve(rhs);
-    const Eigen::MatrixXd potential = block.rankine_potential.topLeftCorner(n_hull, n_hull) * sigma;
+    const Eigen::MatrixXd potential = rankine_potential * sigma;
     for (std::size_t c = 0; c < modes.size(); ++c) {
       const int parity = block.parity == 0 ? 1 : block.parity;
       for (std::size_t k = 0; k < full_hull_.size(); ++k) {
@@ -480,6 +517,8 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   const double rho = options_.water_density;
   const double g = options_.gravity;
   const double wave_number = waves::deep_water_wave_number(omega, g);
+  const double depth = options_.water_depth;
+  const double propagating = waves::propagating_wave_number(wave_number, depth);  // k0
   const int n_hull = static_cast<int>(hull_.size());
   const int n_lid = static_cast<int>(lid_.size());
   const int n = n_hull + n_lid;
@@ -489,6 +528,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   FrequencyResult result;
   result.omega = omega;
   result.wave_number = wave_number;
+  result.propagating_wave_number = propagating;
 
   // Wave part of the influence coefficients (direct panels and, for symmetric sections, mirror).
   Eigen::MatrixXcd wave_potential(n, n), wave_derivative(n_hull, n);
@@ -523,23 +563,28 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       }
     }
   }
+  if (finite_depth()) add_finite_depth_influence(wave_number, wave_potential, wave_derivative, mirror_potential, mirror_derivative);
 
-  // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) e^{Kz} e^{i K y sin(beta)}.
-  // With forward speed (strip theory) the incident wave has its own wave number k0 and frequency
-  // omega0 = sqrt(g k0), while the potentials oscillate at the encounter frequency `omega`.
+  // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
+  // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
+  // With forward speed (strip theory) the incident wave has its own wave number k and frequency
+  // omega0 = sqrt(g k tanh kh), while the potentials oscillate at the encounter frequency `omega`.
   std::vector<double> sin_heading(n_headings), incident_k(n_headings), incident_omega(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
     sin_heading[h] = std::sin(request.headings_deg[h] * pi / 180.0);
-    incident_k[h] = request.incident_wave_numbers.empty() ? wave_number : request.incident_wave_numbers[h];
-    incident_omega[h] = std::sqrt(g * incident_k[h]);
+    incident_k[h] = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
+    incident_omega[h] = waves::wave_frequency(incident_k[h], depth, g);
   }
   const auto incident_potential = [&](Point2 p, std::size_t h) {
-    return -imaginary_unit * (g / incident_omega[h]) * std::exp(incident_k[h] * p.z) *
+    return -imaginary_unit * (g / incident_omega[h]) * waves::depth_profile(incident_k[h], p.z, depth) *
            std::polar(1.0, incident_k[h] * p.y * sin_heading[h]);
   };
   const auto incident_normal_velocity = [&](const Panel& p, std::size_t h) {
-    return incident_potential(p.midpoint, h) * incident_k[h] *
-           complex(p.normal.z, sin_heading[h] * p.normal.y);
+    const double k = incident_k[h];
+    const Point2 m = p.midpoint;
+    const complex amplitude = -imaginary_unit * (g / incident_omega[h]) * std::polar(k, k * m.y * sin_heading[h]);
+    return amplitude * complex(p.normal.z * waves::depth_profile_sinh(k, m.z, depth),
+                               sin_heading[h] * p.normal.y * waves::depth_profile(k, m.z, depth));
   };
 
   // Diffraction data -d(phi_I)/dn on the stored contour and, for symmetric sections, on its
@@ -653,15 +698,16 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
   result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
 
-  // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-); elevation per unit motion (omega^2/g) phi.
+  // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-) (finite depth: k0 and the depth
+  // eigenfunction in H, far_field_panel_integral); elevation per unit motion (omega^2/g) phi.
   const complex far_field_factor = (omega * omega / g) * complex(0.0, -2.0 * pi);
   ComplexVector3 port = ComplexVector3::Zero();
   ComplexVector3 starboard = ComplexVector3::Zero();
   std::vector<complex> kochin_port(full_source_count), kochin_starboard(full_source_count);
   for (std::size_t k = 0; k < full_source_count; ++k) {
     const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
-    kochin_port[k] = far_field_panel_integral(source, wave_number, +1.0);
-    kochin_starboard[k] = far_field_panel_integral(source, wave_number, -1.0);
+    kochin_port[k] = far_field_panel_integral(source, propagating, +1.0, depth);
+    kochin_starboard[k] = far_field_panel_integral(source, propagating, -1.0, depth);
   }
   for (int mode = 0; mode < 3; ++mode) {
     for (std::size_t k = 0; k < full_source_count; ++k) {
@@ -738,12 +784,15 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   // Free-surface elevations at the requested points (z = 0).
   const std::size_t n_points = request.elevation_points_y.size();
   result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
+  const Eigen::MatrixXcd depth_influence =
+      finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, request.elevation_points_y) : Eigen::MatrixXcd();
   for (std::size_t q = 0; q < n_points; ++q) {
     const Point2 point{request.elevation_points_y[q], 0.0};
     std::vector<complex> influence(full_source_count);
     for (std::size_t k = 0; k < full_source_count; ++k) {
       const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
       influence[k] = panel_integrals(point, {0.0, 1.0}, source.start, source.end, wave_number).potential;
+      if (finite_depth()) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
     }
     ComplexVector3 radiated = ComplexVector3::Zero();
     for (int mode = 0; mode < 3; ++mode) {
@@ -785,11 +834,11 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     throw NumericalError(fmt::format(
         "bem2d: the {} is not finite at omega = {:g} rad/s (wavelength {:.3g} m, longest panel {:.3g} m); check the section for "
         "degenerate panels, and the frequency against the panel size",
-        bad, omega, waves::deep_water_wavelength(omega, g), max_panel_length_));
+        bad, omega, 2.0 * pi / propagating, max_panel_length_));
   }
 
   // Physics warnings.
-  const double wavelength = waves::deep_water_wavelength(omega, g);
+  const double wavelength = 2.0 * pi / propagating;
   if (max_panel_length_ > wavelength / 8.0) {
     result.warnings.push_back(fmt::format(
         "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
@@ -864,6 +913,88 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
     if (error) std::rethrow_exception(error);  // the lowest frequency that failed
   }
   return results;
+}
+
+namespace {
+// Gauss points of `panels` along each panel (finite_depth_panel_gauss_fractions), mirrored in
+// y = 0 if asked, appended to `points`.
+void append_gauss_points(const std::vector<Panel>& panels, bool mirrored, std::vector<Point2>& points) {
+  for (const auto& p : panels) {
+    for (double f : finite_depth_panel_gauss_fractions()) {
+      const Point2 q{p.start.y + f * (p.end.y - p.start.y), p.start.z + f * (p.end.z - p.start.z)};
+      points.push_back(mirrored ? mirror(q) : q);
+    }
+  }
+}
+
+FiniteDepthGreenFunction green_function_over(double wave_number, double depth, const std::vector<Point2>& points) {
+  double y_min = points.front().y, y_max = y_min, z_min = points.front().z, z_max = z_min;
+  for (const auto& p : points) {
+    y_min = std::min(y_min, p.y);
+    y_max = std::max(y_max, p.y);
+    z_min = std::min(z_min, p.z);
+    z_max = std::max(z_max, p.z);
+  }
+  return FiniteDepthGreenFunction(wave_number, depth, y_max - y_min, z_max - z_min);
+}
+}  // namespace
+
+void SectionSolver::add_finite_depth_influence(double wave_number, Eigen::MatrixXcd& potential, Eigen::MatrixXcd& derivative,
+                                               Eigen::MatrixXcd& mirror_potential, Eigen::MatrixXcd& mirror_derivative) const {
+  std::vector<Panel> panels = hull_;
+  panels.insert(panels.end(), lid_.begin(), lid_.end());
+  const std::size_t n = panels.size();
+  const std::size_t n_hull = hull_.size();
+  const std::size_t per_panel = finite_depth_panel_gauss_fractions().size();
+  // Table: collocation points, then every panel's Gauss points, then (symmetric) their mirrors.
+  std::vector<Point2> points;
+  for (const auto& p : panels) points.push_back(p.midpoint);
+  append_gauss_points(panels, false, points);
+  if (symmetric_) append_gauss_points(panels, true, points);
+  const auto green = green_function_over(wave_number, options_.water_depth, points);
+  const auto table = green.tabulate(points);
+  std::vector<std::size_t> gauss(per_panel);
+  const auto weights = finite_depth_panel_gauss_weights();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto row = static_cast<Eigen::Index>(i);
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto column = static_cast<Eigen::Index>(j);
+      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = n + j * per_panel + q;
+      const auto direct = finite_depth_panel_terms(green, table, i, panels[i].normal, panels[j].start, panels[j].end, gauss, weights);
+      potential(row, column) += direct.potential;
+      if (i < n_hull) derivative(row, column) += direct.normal_derivative;
+      if (!symmetric_) continue;
+      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = n + (n + j) * per_panel + q;
+      const auto image = finite_depth_panel_terms(green, table, i, panels[i].normal, mirror(panels[j].start),
+                                                  mirror(panels[j].end), gauss, weights);
+      mirror_potential(row, column) += image.potential;
+      if (i < n_hull) mirror_derivative(row, column) += image.normal_derivative;
+    }
+  }
+}
+
+Eigen::MatrixXcd SectionSolver::finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const {
+  std::vector<Panel> sources = full_hull_;
+  sources.insert(sources.end(), full_lid_.begin(), full_lid_.end());
+  const std::size_t per_panel = finite_depth_panel_gauss_fractions().size();
+  std::vector<Point2> points;
+  for (double y : points_y) points.push_back({y, 0.0});
+  append_gauss_points(sources, false, points);
+  const auto green = green_function_over(wave_number, options_.water_depth, points);
+  const auto table = green.tabulate(points);
+  const std::size_t m = points_y.size();
+  Eigen::MatrixXcd influence(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(sources.size()));
+  std::vector<std::size_t> gauss(per_panel);
+  for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t j = 0; j < sources.size(); ++j) {
+      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = m + j * per_panel + q;
+      influence(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
+          finite_depth_panel_terms(green, table, i, {0.0, 1.0}, sources[j].start, sources[j].end, gauss,
+                                   finite_depth_panel_gauss_weights())
+              .potential;
+    }
+  }
+  return influence;
 }
 
 double SectionSolver::highest_resolved_frequency() const {

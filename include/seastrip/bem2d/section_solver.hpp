@@ -24,6 +24,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/geometry/section.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::bem2d {
 
@@ -43,6 +44,10 @@ struct SolverOptions {
   int lid_panel_count = 0;
   double water_density = default_water_density;  ///< rho [kg/m^3]
   double gravity = default_gravity;              ///< g [m/s^2]
+  /// Water depth h [m] over a flat rigid bottom; infinite (the default) is deep water. Must exceed
+  /// the section's draught. Finite depth uses bem2d/finite_depth_green_function.hpp and the
+  /// incident wave cosh k(z + h) / cosh(kh) with omega^2 = g k tanh(kh).
+  double water_depth = waves::deep_water;
   /// Reference point (y, z) [m] for roll and for moments; default the centreline at the waterline.
   Point2 reference_point{0.0, 0.0};
   /// Richardson extrapolation in the panel size (default on): every result is 2 R(N) - R(N/2),
@@ -102,7 +107,10 @@ struct HullPressures {
 /// Result at one wave frequency.
 struct FrequencyResult {
   double omega = 0.0;        ///< wave frequency [rad/s]
-  double wave_number = 0.0;  ///< deep-water wave number omega^2/g [rad/m]
+  double wave_number = 0.0;  ///< deep-water wave number K = omega^2/g [rad/m]
+  /// Wave number k0 of the radiated and scattered waves [rad/m]: k0 tanh(k0 h) = K in depth h,
+  /// K in deep water. The far-field amplitudes below are of waves e^{i(omega t - k0 |y|)}.
+  double propagating_wave_number = 0.0;
   Matrix3 added_mass = Matrix3::Zero();  ///< a_kj [kg/m, kg m/m, kg m^2/m]
   Matrix3 damping = Matrix3::Zero();     ///< b_kj [kg/(m s), ...]
   /// Radiated far-field wave amplitude per unit motion amplitude (A-bar) on the port side
@@ -125,8 +133,9 @@ struct FrequencyRequest {
   std::vector<double> elevation_points_y;
   /// Incident wave number k0 [rad/m] of each heading, for a section of a ship with forward speed
   /// (strip theory): the radiation and diffraction potentials oscillate at the encounter
-  /// frequency `omega`, while the incident wave keeps k0 (its pressure is rho g e^{k0 z}, its
-  /// normal velocity drives the diffraction). Empty: k0 = omega^2 / g for every heading.
+  /// frequency `omega`, while the incident wave keeps k0 (its pressure is rho g e^{k0 z}, in
+  /// finite depth rho g cosh k0(z + h) / cosh(k0 h); its normal velocity drives the diffraction).
+  /// Empty: the wave number of `omega` (omega^2 / g in deep water) for every heading.
   std::vector<double> incident_wave_numbers;
   /// Compute WaveExcitation::mean_drift_fixed (the near-field pressure integration; off by
   /// default: strip theory's many headings per frequency do not need it).
@@ -194,6 +203,14 @@ class SectionSolver {
   void build(const geometry::Section& section);
   void precompute_rankine();
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
+  [[nodiscard]] bool finite_depth() const noexcept { return options_.water_depth < waves::deep_water; }
+  /// Adds the finite-depth terms ln(r3 / 2h) + R of every panel pair (rows: hull then lid
+  /// collocation points; derivative rows: hull only) to the wave-part influence matrices, and
+  /// those of the mirrored panels for symmetric sections. K = +inf: the infinite-frequency limit.
+  void add_finite_depth_influence(double wave_number, Eigen::MatrixXcd& potential, Eigen::MatrixXcd& derivative,
+                                  Eigen::MatrixXcd& mirror_potential, Eigen::MatrixXcd& mirror_derivative) const;
+  /// The same terms from every full-contour source panel at free-surface points (y, 0).
+  [[nodiscard]] Eigen::MatrixXcd finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const;
   [[nodiscard]] Matrix3 infinite_frequency_added_mass_single_mesh() const;
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
   [[nodiscard]] HullPressures single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
