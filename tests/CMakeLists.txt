@@ -40,7 +40,8 @@ seastrip_test(validation_bem2d validation
   validation/bem2d_vugts1968_test.cpp
   validation/bem2d_identities_test.cpp
   validation/bem2d_irregular_frequency_test.cpp
-  validation/bem2d_drift_test.cpp)
+  validation/bem2d_drift_test.cpp
+  validation/bem2d_finite_depth_test.cpp)
 
 seastrip_test(validation_motions2d validation
   validation/roll_ikeda1978_test.cpp
