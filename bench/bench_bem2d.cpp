@@ -1,6 +1,6 @@
 // Cost of the 2D section solver: one section-frequency (radiation of all modes + diffraction),
-// symmetric section, panels 20..80 (default 60, Richardson pair N and N/2) + lid; and the
-// kernels it is made of. Report ratios against
+// symmetric section, panels 20..80 (default 60, Richardson pair N and N/2) + lid, in deep water
+// and in finite depth; and the kernels it is made of. Report ratios against
 // BM_ScaledE1 run in the same process (scripts/bench.sh).
 #include <benchmark/benchmark.h>
 
@@ -35,6 +35,21 @@ void BM_SectionFrequency(benchmark::State& state) {
   state.counters["lid_panels"] = static_cast<double>(solver.lid_panels().size());
 }
 BENCHMARK(BM_SectionFrequency)->Arg(20)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMillisecond);
+
+// The same section-frequency in finite depth, h/T = 1.5 (first argument: panels; second:
+// depth in tenths of the draught). Compare with BM_SectionFrequency at the same panel count.
+void BM_SectionFrequencyFiniteDepth(benchmark::State& state) {
+  bem2d::SolverOptions options;
+  options.panelling.panel_count = static_cast<int>(state.range(0));
+  options.water_depth = 8.0 * static_cast<double>(state.range(1)) / 10.0;
+  const bem2d::SectionSolver solver(geometry::Section::lewis(20.0, 8.0, 0.95), options);
+  double omega = 0.6;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve({omega, {90.0}, {}, {}}));
+    omega += 1e-6;
+  }
+}
+BENCHMARK(BM_SectionFrequencyFiniteDepth)->Args({20, 15})->Args({60, 15})->Args({60, 30})->Args({60, 200})->Unit(benchmark::kMillisecond);
 
 void BM_SolverSetup(benchmark::State& state) {
   const auto section = geometry::Section::lewis(20.0, 8.0, 0.95);

@@ -241,34 +241,166 @@ GreenValue FiniteDepthGreenFunction::value(Point2 field, Point2 source) const {
   return total;
 }
 
+std::vector<FiniteDepthGreenFunction::Term> FiniteDepthGreenFunction::terms() const {
+  std::vector<Term> list;
+  list.reserve(nodes_.size() + poles_.size());
+  for (const auto& node : nodes_) list.push_back({node.s, node.weight, node.alpha, node.beta, node.gamma});
+  for (const auto& pole : poles_) {
+    // Res rho_c = -(a e^{p(z+zeta)} + b E [..] + c E^2 e^{-p(z+zeta)}); the E powers underflow to
+    // 0 for deep poles, which then need no e^{-pz} feature (see finite_depth_influence).
+    const double e = std::exp(-2.0 * pole.s * depth_);
+    list.push_back({pole.s, complex(-pole.window_sum, pi), pole.a, pole.b * e, pole.c * e * e});
+  }
+  return list;
+}
+
+double FiniteDepthGreenFunction::constant_term() const {
+  double sum = 0.0;
+  for (const auto& node : nodes_) sum -= node.weight * node.e / node.s;
+  return sum;
+}
+
 namespace {
+
 constexpr std::array<double, 3> panel_fractions{0.5 - 0.5 * 0.7745966692414834, 0.5, 0.5 + 0.5 * 0.7745966692414834};
 constexpr std::array<double, 3> panel_weights{5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+
+struct Span {
+  double horizontal = 0.0, vertical = 0.0;
+};
+Span span_of(std::span<const Point2> fields, std::span<const SourcePanel> sources) {
+  double y_min = fields.front().y, y_max = y_min, z_min = fields.front().z, z_max = z_min;
+  const auto extend = [&](Point2 p) {
+    y_min = std::min(y_min, p.y);
+    y_max = std::max(y_max, p.y);
+    z_min = std::min(z_min, p.z);
+    z_max = std::max(z_max, p.z);
+  };
+  for (const auto& p : fields) extend(p);
+  for (const auto& q : sources) {
+    extend(q.start);
+    extend(q.end);
+  }
+  return {y_max - y_min, z_max - z_min};
+}
+
+// e^{s z}, and e^{-s z} where a term needs it (beta or gamma non-zero: no overflow otherwise).
+struct Exponentials {
+  double grow = 0.0, decay = 0.0;
+};
+Exponentials exponentials(const FiniteDepthGreenFunction::Term& term, double z) {
+  const bool needs_decay = term.beta != 0.0 || term.gamma != 0.0;
+  return {std::exp(term.s * z), needs_decay ? std::exp(-term.s * z) : 0.0};
+}
+
+// Source features per panel and term: Gauss sums of (e^{s zeta} cos s eta, e^{s zeta} sin s eta,
+// e^{-s zeta} cos s eta, e^{-s zeta} sin s eta) times the panel length.
+Eigen::MatrixXd source_features(const std::vector<FiniteDepthGreenFunction::Term>& terms,
+                                std::span<const SourcePanel> sources) {
+  Eigen::MatrixXd features = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(sources.size()), 4 * static_cast<Eigen::Index>(terms.size()));
+  for (std::size_t j = 0; j < sources.size(); ++j) {
+    const SourcePanel& panel = sources[j];
+    const double length = norm(panel.end - panel.start);
+    for (std::size_t g = 0; g < panel_fractions.size(); ++g) {
+      const double f = panel_fractions[g];
+      const Point2 q{panel.start.y + f * (panel.end.y - panel.start.y), panel.start.z + f * (panel.end.z - panel.start.z)};
+      const double weight = panel_weights[g] * length;
+      for (std::size_t t = 0; t < terms.size(); ++t) {
+        const auto e = exponentials(terms[t], q.z);
+        const double c = std::cos(terms[t].s * q.y), sn = std::sin(terms[t].s * q.y);
+        const auto row = static_cast<Eigen::Index>(j);
+        const auto col = 4 * static_cast<Eigen::Index>(t);
+        features(row, col) += weight * e.grow * c;
+        features(row, col + 1) += weight * e.grow * sn;
+        features(row, col + 2) += weight * e.decay * c;
+        features(row, col + 3) += weight * e.decay * sn;
+      }
+    }
+  }
+  return features;
+}
+
+// Field features of the potential and of the normal derivative for the source features above
+// (finite_depth_green_function.hpp: rho_c cos s(y-eta), -rho_c sin s(y-eta), rho_z/s cos s(y-eta)
+// written as sums of products). Real and imaginary parts apart: only the poles' weights (the
+// last terms) are complex, so `imaginary` holds their columns only.
+struct FieldFeatures {
+  Eigen::MatrixXd real, imaginary;
+};
+void field_features(const std::vector<FiniteDepthGreenFunction::Term>& terms, std::size_t pole_count,
+                    std::span<const Point2> fields, std::span<const Point2> normals, FieldFeatures& potential,
+                    FieldFeatures& derivative) {
+  const auto rows = static_cast<Eigen::Index>(fields.size());
+  const auto columns = 4 * static_cast<Eigen::Index>(terms.size());
+  const auto pole_columns = 4 * static_cast<Eigen::Index>(pole_count);
+  for (auto* f : {&potential, &derivative}) {
+    f->real.resize(rows, columns);
+    f->imaginary.resize(rows, pole_columns);
+  }
+  const std::size_t first_pole = terms.size() - pole_count;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const Point2 p = fields[i], n = normals[i];
+    for (std::size_t t = 0; t < terms.size(); ++t) {
+      const auto& term = terms[t];
+      const auto e = exponentials(term, p.z);
+      const double c = std::cos(term.s * p.y), sn = std::sin(term.s * p.y);
+      const double to_grow = term.alpha * e.grow + term.beta * e.decay;    // multiplies e^{s zeta}
+      const double to_decay = term.beta * e.grow + term.gamma * e.decay;   // multiplies e^{-s zeta}
+      const double to_grow_z = term.alpha * e.grow - term.beta * e.decay;
+      const double to_decay_z = term.beta * e.grow - term.gamma * e.decay;
+      const std::array<double, 4> value{-to_grow * c, -to_grow * sn, -to_decay * c, -to_decay * sn};
+      const std::array<double, 4> slope{n.y * to_grow * sn - n.z * to_grow_z * c, -n.y * to_grow * c - n.z * to_grow_z * sn,
+                                        n.y * to_decay * sn - n.z * to_decay_z * c, -n.y * to_decay * c - n.z * to_decay_z * sn};
+      const auto row = static_cast<Eigen::Index>(i);
+      for (Eigen::Index k = 0; k < 4; ++k) {
+        const auto col = 4 * static_cast<Eigen::Index>(t) + k;
+        potential.real(row, col) = term.weight.real() / term.s * value[k];
+        derivative.real(row, col) = term.weight.real() * slope[k];
+        if (t >= first_pole) {
+          const auto pole_col = 4 * static_cast<Eigen::Index>(t - first_pole) + k;
+          potential.imaginary(row, pole_col) = term.weight.imag() / term.s * value[k];
+          derivative.imaginary(row, pole_col) = term.weight.imag() * slope[k];
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
-std::span<const double> finite_depth_panel_gauss_fractions() { return panel_fractions; }
-std::span<const double> finite_depth_panel_gauss_weights() { return panel_weights; }
-
-FiniteDepthPanelTerms finite_depth_panel_terms(const FiniteDepthGreenFunction& green,
-                                               const FiniteDepthGreenFunction::Table& table, std::size_t field,
-                                               Point2 normal, Point2 q1, Point2 q2, std::span<const std::size_t> gauss,
-                                               std::span<const double> gauss_weights) {
-  const double h = green.depth();
-  const Point2 p = table.point(field);
-  // Bottom image of the panel: (eta, -2h - zeta). ln(r3 / 2h) = ln r3 - ln 2h.
-  const Point2 image1{q1.y, -2.0 * h - q1.z};
-  const Point2 image2{q2.y, -2.0 * h - q2.z};
-  const double length = norm(q2 - q1);
-  FiniteDepthPanelTerms terms;
-  terms.potential = log_distance_panel_integral(p, image1, image2) - length * std::log(2.0 * h);
-  terms.normal_derivative = log_distance_panel_normal_derivative(p, normal, image1, image2);
-  for (std::size_t g = 0; g < gauss.size(); ++g) {
-    const GreenValue r = green.smooth_part(table, field, gauss[g]);
-    const double weight = gauss_weights[g] * length;
-    terms.potential += weight * r.value;
-    terms.normal_derivative += weight * (normal.y * r.d_dy + normal.z * r.d_dz);
+FiniteDepthInfluence finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields,
+                                            std::span<const Point2> normals, std::span<const SourcePanel> sources) {
+  const Span span = span_of(fields, sources);
+  const FiniteDepthGreenFunction green(wave_number, depth, span.horizontal, span.vertical);
+  const auto terms = green.terms();
+  const std::size_t pole_count = terms.size() - green.quadrature_nodes();
+  FieldFeatures field_potential, field_derivative;
+  field_features(terms, pole_count, fields, normals, field_potential, field_derivative);
+  const Eigen::MatrixXd source = source_features(terms, sources);
+  const auto pole_columns = 4 * static_cast<Eigen::Index>(pole_count);
+  const auto product = [&](const FieldFeatures& field) -> Eigen::MatrixXcd {
+    Eigen::MatrixXcd result(field.real.rows(), source.rows());
+    result.real().noalias() = field.real * source.transpose();
+    result.imag().noalias() = field.imaginary * source.rightCols(pole_columns).transpose();
+    return result;
+  };
+  FiniteDepthInfluence influence;
+  influence.potential = product(field_potential);
+  influence.normal_derivative = product(field_derivative);
+  // The source-independent constant of R, and the bottom image ln(r3 / 2h) analytically.
+  const double constant = green.constant_term();
+  for (std::size_t j = 0; j < sources.size(); ++j) {
+    const Point2 image1{sources[j].start.y, -2.0 * depth - sources[j].start.z};
+    const Point2 image2{sources[j].end.y, -2.0 * depth - sources[j].end.z};
+    const double length = norm(sources[j].end - sources[j].start);
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const auto row = static_cast<Eigen::Index>(i), col = static_cast<Eigen::Index>(j);
+      influence.potential(row, col) +=
+          length * (constant - std::log(2.0 * depth)) + log_distance_panel_integral(fields[i], image1, image2);
+      influence.normal_derivative(row, col) += log_distance_panel_normal_derivative(fields[i], normals[i], image1, image2);
+    }
   }
-  return terms;
+  return influence;
 }
 
 }  // namespace seastrip::bem2d

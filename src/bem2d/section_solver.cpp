@@ -915,86 +915,42 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   return results;
 }
 
-namespace {
-// Gauss points of `panels` along each panel (finite_depth_panel_gauss_fractions), mirrored in
-// y = 0 if asked, appended to `points`.
-void append_gauss_points(const std::vector<Panel>& panels, bool mirrored, std::vector<Point2>& points) {
-  for (const auto& p : panels) {
-    for (double f : finite_depth_panel_gauss_fractions()) {
-      const Point2 q{p.start.y + f * (p.end.y - p.start.y), p.start.z + f * (p.end.z - p.start.z)};
-      points.push_back(mirrored ? mirror(q) : q);
-    }
-  }
-}
-
-FiniteDepthGreenFunction green_function_over(double wave_number, double depth, const std::vector<Point2>& points) {
-  double y_min = points.front().y, y_max = y_min, z_min = points.front().z, z_max = z_min;
-  for (const auto& p : points) {
-    y_min = std::min(y_min, p.y);
-    y_max = std::max(y_max, p.y);
-    z_min = std::min(z_min, p.z);
-    z_max = std::max(z_max, p.z);
-  }
-  return FiniteDepthGreenFunction(wave_number, depth, y_max - y_min, z_max - z_min);
-}
-}  // namespace
-
 void SectionSolver::add_finite_depth_influence(double wave_number, Eigen::MatrixXcd& potential, Eigen::MatrixXcd& derivative,
                                                Eigen::MatrixXcd& mirror_potential, Eigen::MatrixXcd& mirror_derivative) const {
   std::vector<Panel> panels = hull_;
   panels.insert(panels.end(), lid_.begin(), lid_.end());
-  const std::size_t n = panels.size();
-  const std::size_t n_hull = hull_.size();
-  const std::size_t per_panel = finite_depth_panel_gauss_fractions().size();
-  // Table: collocation points, then every panel's Gauss points, then (symmetric) their mirrors.
-  std::vector<Point2> points;
-  for (const auto& p : panels) points.push_back(p.midpoint);
-  append_gauss_points(panels, false, points);
-  if (symmetric_) append_gauss_points(panels, true, points);
-  const auto green = green_function_over(wave_number, options_.water_depth, points);
-  const auto table = green.tabulate(points);
-  std::vector<std::size_t> gauss(per_panel);
-  const auto weights = finite_depth_panel_gauss_weights();
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto row = static_cast<Eigen::Index>(i);
-    for (std::size_t j = 0; j < n; ++j) {
-      const auto column = static_cast<Eigen::Index>(j);
-      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = n + j * per_panel + q;
-      const auto direct = finite_depth_panel_terms(green, table, i, panels[i].normal, panels[j].start, panels[j].end, gauss, weights);
-      potential(row, column) += direct.potential;
-      if (i < n_hull) derivative(row, column) += direct.normal_derivative;
-      if (!symmetric_) continue;
-      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = n + (n + j) * per_panel + q;
-      const auto image = finite_depth_panel_terms(green, table, i, panels[i].normal, mirror(panels[j].start),
-                                                  mirror(panels[j].end), gauss, weights);
-      mirror_potential(row, column) += image.potential;
-      if (i < n_hull) mirror_derivative(row, column) += image.normal_derivative;
-    }
+  const auto n = static_cast<Eigen::Index>(panels.size());
+  const auto n_hull = static_cast<Eigen::Index>(hull_.size());
+  std::vector<Point2> fields, normals;
+  std::vector<SourcePanel> sources;
+  for (const auto& p : panels) {
+    fields.push_back(p.midpoint);
+    normals.push_back(p.normal);
+    sources.push_back({p.start, p.end});
+  }
+  if (symmetric_) {
+    for (const auto& p : panels) sources.push_back({mirror(p.start), mirror(p.end)});
+  }
+  const auto influence = finite_depth_influence(wave_number, options_.water_depth, fields, normals, sources);
+  potential += influence.potential.leftCols(n);
+  derivative += influence.normal_derivative.topLeftCorner(n_hull, n);
+  if (symmetric_) {
+    mirror_potential += influence.potential.rightCols(n);
+    mirror_derivative += influence.normal_derivative.topRightCorner(n_hull, n);
   }
 }
 
 Eigen::MatrixXcd SectionSolver::finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const {
-  std::vector<Panel> sources = full_hull_;
-  sources.insert(sources.end(), full_lid_.begin(), full_lid_.end());
-  const std::size_t per_panel = finite_depth_panel_gauss_fractions().size();
-  std::vector<Point2> points;
-  for (double y : points_y) points.push_back({y, 0.0});
-  append_gauss_points(sources, false, points);
-  const auto green = green_function_over(wave_number, options_.water_depth, points);
-  const auto table = green.tabulate(points);
-  const std::size_t m = points_y.size();
-  Eigen::MatrixXcd influence(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(sources.size()));
-  std::vector<std::size_t> gauss(per_panel);
-  for (std::size_t i = 0; i < m; ++i) {
-    for (std::size_t j = 0; j < sources.size(); ++j) {
-      for (std::size_t q = 0; q < per_panel; ++q) gauss[q] = m + j * per_panel + q;
-      influence(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          finite_depth_panel_terms(green, table, i, {0.0, 1.0}, sources[j].start, sources[j].end, gauss,
-                                   finite_depth_panel_gauss_weights())
-              .potential;
-    }
+  std::vector<Point2> fields, normals;
+  for (double y : points_y) {
+    fields.push_back({y, 0.0});
+    normals.push_back({0.0, 1.0});
   }
-  return influence;
+  std::vector<SourcePanel> sources;
+  for (const auto* list : {&full_hull_, &full_lid_}) {
+    for (const auto& p : *list) sources.push_back({p.start, p.end});
+  }
+  return finite_depth_influence(wave_number, options_.water_depth, fields, normals, sources).potential;
 }
 
 double SectionSolver::highest_resolved_frequency() const {

@@ -31,6 +31,7 @@
 /// (the infinite-frequency limit, G = 0 on z = 0) has no poles: alpha = E / (1 + E),
 /// beta = -E / (1 + E), gamma = -E^2 / (1 + E).
 
+#include <Eigen/Core>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -75,6 +76,18 @@ class FiniteDepthGreenFunction {
   /// G_h and its gradient at one pair: deep-water G + ln(r3 / 2h) + R. Requires field != source.
   [[nodiscard]] GreenValue value(Point2 field, Point2 source) const;
 
+  /// One term of R's quadrature, for the separated (matrix) evaluation: R = sum over terms of
+  /// weight * [value part], with weight w/s for the potential and w for the gradient; a pole
+  /// enters as a term at s = p with the complex weight (i pi - the subtracted sum) and the
+  /// residue's coefficients. `constant` is the source-independent -sum w E / s.
+  struct Term {
+    double s = 0.0;
+    std::complex<double> weight;
+    double alpha = 0.0, beta = 0.0, gamma = 0.0;
+  };
+  [[nodiscard]] std::vector<Term> terms() const;
+  [[nodiscard]] double constant_term() const;
+
  private:
   struct Node {
     double s = 0.0, weight = 0.0;
@@ -101,22 +114,24 @@ class FiniteDepthGreenFunction {
   std::vector<Pole> poles_;
 };
 
-/// Integral over the straight panel q1 -> q2 of the finite-depth additions ln(r3 / 2h) + R, and
-/// its derivative along `normal` at the field point: the bottom image analytically, R by the
-/// Gauss-Legendre points `gauss` (table indices, with weights summing to 1 along the panel).
-struct FiniteDepthPanelTerms {
-  std::complex<double> potential;
-  std::complex<double> normal_derivative;
+/// A straight source panel q1 -> q2.
+struct SourcePanel {
+  Point2 start, end;
 };
-[[nodiscard]] FiniteDepthPanelTerms finite_depth_panel_terms(const FiniteDepthGreenFunction& green,
-                                                             const FiniteDepthGreenFunction::Table& table,
-                                                             std::size_t field, Point2 normal, Point2 q1, Point2 q2,
-                                                             std::span<const std::size_t> gauss,
-                                                             std::span<const double> gauss_weights);
 
-/// Points and weights (summing to 1) of the Gauss-Legendre rule used on panels for R.
-inline constexpr int finite_depth_panel_gauss_points = 3;
-[[nodiscard]] std::span<const double> finite_depth_panel_gauss_fractions();
-[[nodiscard]] std::span<const double> finite_depth_panel_gauss_weights();
+/// The finite-depth additions ln(r3 / 2h) + R integrated over source panels, seen from field
+/// points: potential(i, j) = int_j [ln(r3 / 2h) + R](p_i, q) ds and normal_derivative(i, j) its
+/// derivative along normals[i] at p_i. The bottom image is integrated analytically, R by
+/// 3-point Gauss-Legendre along each panel (R varies on the scale of the depth). R separates in
+/// the field and source points node by node (e^{s z} e^{s zeta}, cos s(y - eta) = ...), so both
+/// matrices are products of a field-point and a source-panel feature matrix, 4 features per
+/// quadrature node: one matrix product instead of a quadrature per pair.
+struct FiniteDepthInfluence {
+  Eigen::MatrixXcd potential;
+  Eigen::MatrixXcd normal_derivative;
+};
+[[nodiscard]] FiniteDepthInfluence finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields,
+                                                          std::span<const Point2> normals,
+                                                          std::span<const SourcePanel> sources);
 
 }  // namespace seastrip::bem2d

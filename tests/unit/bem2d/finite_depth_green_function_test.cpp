@@ -104,5 +104,43 @@ TEST(FiniteDepthGreenFunction, TendsToTheDeepWaterFunction) {
   EXPECT_LT(previous, 1e-3);
 }
 
+// The panel-integrated terms (separated into feature matrices and one matrix product) against a
+// direct quadrature of the point values: 400 midpoints along each panel, R from smooth_part and the
+// bottom image from its closed form. Panels 0.2 m long in a depth of 1.2 m, the shortest
+// distance to the keel of the solver's use at h/T = 1.2 with T = 1 m.
+TEST(FiniteDepthGreenFunction, PanelInfluenceIsTheIntegralOfThePointValues) {
+  const double h = 1.2, big_k = 1.3;
+  const std::vector<Point2> fields{{0.1, -0.95}, {-0.8, 0.0}, {0.9, -0.4}};
+  const std::vector<Point2> normals{{0.0, -1.0}, {0.0, 1.0}, {0.6, -0.8}};
+  const std::vector<SourcePanel> sources{{{0.3, -1.0}, {0.5, -1.0}}, {{1.0, -0.2}, {1.0, -0.4}}, {{-0.7, -0.5}, {-0.9, -0.45}}};
+  const auto influence = finite_depth_influence(big_k, h, fields, normals, sources);
+  const FiniteDepthGreenFunction green(big_k, h, 2.0, 1.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    for (std::size_t j = 0; j < sources.size(); ++j) {
+      complex potential = 0.0, derivative = 0.0;
+      const int steps = 400;
+      const double length = norm(sources[j].end - sources[j].start);
+      for (int k = 0; k < steps; ++k) {
+        const double f = (k + 0.5) / steps;
+        const Point2 q{sources[j].start.y + f * (sources[j].end.y - sources[j].start.y),
+                       sources[j].start.z + f * (sources[j].end.z - sources[j].start.z)};
+        const auto r = green.smooth_part(fields[i], q);
+        const double dy = fields[i].y - q.y, dz = fields[i].z + 2.0 * h + q.z;
+        const double r3_squared = dy * dy + dz * dz;
+        potential += (length / steps) * (r.value + 0.5 * std::log(r3_squared / (4.0 * h * h)));
+        derivative += (length / steps) * (normals[i].y * (r.d_dy + dy / r3_squared) + normals[i].z * (r.d_dz + dz / r3_squared));
+      }
+      const auto row = static_cast<Eigen::Index>(i), col = static_cast<Eigen::Index>(j);
+      worst = std::max({worst, std::abs(influence.potential(row, col) - potential) / length,
+                        std::abs(influence.normal_derivative(row, col) - derivative) / length});
+    }
+  }
+  // The midpoint rule's own error at 400 points, (L/400)^2 / 24 times the second derivative, is
+  // about 2e-8 here; the 3-point Gauss rule's on R is smaller still.
+  EXPECT_LT(worst, 1e-7);
+  std::printf("panel influence against 400-point quadrature of the point values: %.2e per unit length\n", worst);
+}
+
 }  // namespace
 }  // namespace seastrip::bem2d
