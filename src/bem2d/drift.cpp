@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::bem2d {
 namespace {
@@ -34,6 +35,7 @@ BeamSeaWaves fixed_section_waves(const FrequencyResult& result, std::size_t head
   const bool to_port = waves.direction > 0.0;
   waves.reflected = to_port ? e.scattered_far_field_starboard : e.scattered_far_field_port;
   waves.transmitted = 1.0 + (to_port ? e.scattered_far_field_port : e.scattered_far_field_starboard);
+  waves.group_to_phase_velocity = waves::group_to_phase_velocity(result.propagating_wave_number, result.water_depth);
   return waves;
 }
 
@@ -47,7 +49,7 @@ BeamSeaWaves floating_section_waves(const FrequencyResult& result, std::size_t h
 }
 
 double far_field_drift_force(const BeamSeaWaves& waves, double rho, double g) {
-  return 0.25 * rho * g * (1.0 + std::norm(waves.reflected) - std::norm(waves.transmitted));
+  return 0.5 * rho * g * waves.group_to_phase_velocity * (1.0 + std::norm(waves.reflected) - std::norm(waves.transmitted));
 }
 
 }  // namespace seastrip::bem2d

@@ -529,6 +529,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   result.omega = omega;
   result.wave_number = wave_number;
   result.propagating_wave_number = propagating;
+  result.water_depth = depth;
 
   // Wave part of the influence coefficients (direct panels and, for symmetric sections, mirror).
   Eigen::MatrixXcd wave_potential(n, n), wave_derivative(n_hull, n);

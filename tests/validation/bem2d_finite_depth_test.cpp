@@ -4,13 +4,16 @@
 //  - the identities in finite depth: energy with the finite-depth group velocity
 //    (b_jj = rho g c_g (|A+|^2 + |A-|^2) / omega^2), Haskind = direct diffraction, reciprocity,
 //    b_jj >= 0, for a semicircle, a box and an asymmetric section at h/T = 1.2, 1.5 and 3;
-//  - the deep-water limit: h = 20 B gives the deep-water section within 0.1 %.
+//  - the deep-water limit: h = 20 B gives the deep-water section within 0.1 %;
+//  - the mean drift force of the fixed box: the near field (pressure integration) against
+//    Maruo's far field with the finite-depth momentum flux factor 2 c_g / c = 1 + 2kh / sinh 2kh.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "../support/bem2d_options.hpp"
 #include "../support/rectangle_finite_depth.hpp"
+#include "seastrip/bem2d/drift.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/waves/finite_depth.hpp"
@@ -164,6 +167,30 @@ TEST(Bem2dFiniteDepth, LongWavesApproachDeepWaterAsTheInverseSquareOfTheDepth) {
   EXPECT_GT(difference[0], 0.005);  // the bottom is felt
   EXPECT_GT(difference[1] / difference[2], 3.0);
   EXPECT_LT(difference[2], 0.001);
+}
+
+// The box with twice the default panels (its corners slow the near field, bem2d_drift_test.cpp),
+// K T = 0.5 ... 1.5: energy |R|^2 + |T|^2 = 1 within 0.5 % and the near-field drift within 2 % of
+// the far field, where without the factor 2 c_g / c (1.78 at h/T = 1.5, K T = 0.23) it would be
+// up to 44 % off.
+TEST(Bem2dFiniteDepth, FixedBoxDriftNearFieldEqualsTheFiniteDepthFarField) {
+  for (double depth : {1.5, 3.0}) {
+    auto options = in_depth(depth);
+    options.panelling.panel_count = 60;
+    const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), options);
+    for (double omega : {1.5, 2.5, 3.5}) {
+      bem2d::FrequencyRequest request{omega, {90.0, 270.0}};
+      request.near_field_drift = true;
+      const auto r = solver.solve(request);
+      for (std::size_t h = 0; h < 2; ++h) {
+        const auto waves = bem2d::fixed_section_waves(r, h);
+        EXPECT_NEAR(std::norm(waves.reflected) + std::norm(waves.transmitted), 1.0, 5e-3);
+        const double far = waves.direction * bem2d::far_field_drift_force(waves, rho, g);
+        EXPECT_NEAR(r.excitation[h].mean_drift_fixed(0), far, 0.02 * std::abs(far)) << "h/T " << depth << " omega " << omega;
+        EXPECT_GT(waves.group_to_phase_velocity, 0.5);
+      }
+    }
+  }
 }
 
 TEST(Bem2dFiniteDepth, ADepthNotBelowTheKeelIsAnInputError) {

@@ -111,6 +111,7 @@ struct FrequencyResult {
   /// Wave number k0 of the radiated and scattered waves [rad/m]: k0 tanh(k0 h) = K in depth h,
   /// K in deep water. The far-field amplitudes below are of waves e^{i(omega t - k0 |y|)}.
   double propagating_wave_number = 0.0;
+  double water_depth = waves::deep_water;  ///< h [m] of the solve (SolverOptions::water_depth)
   Matrix3 added_mass = Matrix3::Zero();  ///< a_kj [kg/m, kg m/m, kg m^2/m]
   Matrix3 damping = Matrix3::Zero();     ///< b_kj [kg/(m s), ...]
   /// Radiated far-field wave amplitude per unit motion amplitude (A-bar) on the port side
