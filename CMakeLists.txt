@@ -38,6 +38,10 @@ else()
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# seastrip parallelises over frequencies, stations and sea states itself; Eigen's own OpenMP
+# matrix products would make a result's last bits depend on the thread count (the finite-depth
+# influence products are large enough for Eigen to split them), so they stay serial.
+add_compile_definitions(EIGEN_DONT_PARALLELIZE)
 
 include(GNUInstallDirs)
 if(SEASTRIP_BUILD_TESTS)

@@ -19,7 +19,7 @@ namespace {
 struct Hydro2dArguments {
   std::string case_file, section_file, omega;
   bool symmetric = false, no_lid = false, no_richardson = false, progress = false, quiet = false;
-  double heading_deg = 90.0, rho = default_water_density, g = default_gravity;
+  double heading_deg = 90.0, rho = default_water_density, g = default_gravity, water_depth = waves::deep_water;
   int panels = 0, lid_panels = 0;
   std::vector<double> reference_point{0.0, 0.0}, elevation_points;
   std::vector<std::string> outputs;
@@ -47,6 +47,7 @@ io::SectionCase scenario_from(const Hydro2dArguments& a, IssueList& issues) {
   if (flag("--no-richardson")) s.numerics.richardson = !a.no_richardson;
   if (flag("--rho")) s.environment.water_density = a.rho;
   if (flag("--g")) s.environment.gravity = a.g;
+  if (flag("--water-depth")) s.environment.water_depth = a.water_depth;
   if (flag("--reference-point")) s.reference_point = {a.reference_point[0], a.reference_point[1]};
   if (flag("--elevation")) s.elevation_points_y = a.elevation_points;
   if (flag("--out")) c.output_files = a.outputs;
@@ -87,7 +88,7 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<Hydro2dArguments>();
   auto* cmd = app.add_subcommand("hydro2d",
                                  "2D added mass, damping and wave exciting forces of a cross-section (Frank close-fit, deep "
-                                 "water). Without --section, runs the bundled example midship section.");
+                                 "or finite water depth). Without --section, runs the bundled example midship section.");
   cmd->add_option("--case", args->case_file,
                   "TOML case file with the section, frequencies, numerics and outputs (see docs/user-guide.md); options "
                   "given on the command line override it");
@@ -107,6 +108,8 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--lid-panels", args->lid_panels, "panels on the interior-waterline lid (default: panels twice the mean hull panel)");
   cmd->add_option("--rho", args->rho, "water density in kg/m^3")->capture_default_str();
   cmd->add_option("--g", args->g, "gravitational acceleration in m/s^2")->capture_default_str();
+  cmd->add_option("--water-depth", args->water_depth,
+                  "water depth in metres over a flat bottom, deeper than the section's keel (default: deep water)");
   cmd->add_flag("--no-lid", args->no_lid, "do not remove irregular frequencies (for comparison)");
   cmd->add_flag("--no-richardson", args->no_richardson,
                 "report the single-mesh result instead of the Richardson extrapolation 2 R(N) - R(N/2)");
@@ -121,7 +124,7 @@ void add_hydro2d_command(CLI::App& app, int& exit_code) {
       ->delimiter(',');
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no table");
-  for (const char* name : {"--omega", "--heading", "--panels", "--lid-panels", "--rho", "--g", "--no-lid", "--no-richardson",
+  for (const char* name : {"--omega", "--heading", "--panels", "--lid-panels", "--rho", "--g", "--water-depth", "--no-lid", "--no-richardson",
                            "--reference-point", "--out", "--elevation"}) {
     args->given[name] = cmd->get_option(name);
   }

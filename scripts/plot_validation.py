@@ -20,9 +20,12 @@
    (tests/data/journee1992-wigley), from tests/validation/strip_wigley_journee1992_test.cpp.
 8. docs/validation/s175_rao.png: `seastrip rao examples/s175/s175.toml` (Fn 0.2, five headings),
    and the beam-sea roll RAO with wave damping only and with the Ikeda ship components.
+9. docs/validation/finite_depth_rectangle.png: `seastrip hydro2d --water-depth` on the box B/T = 2
+   at h/T = 1.25, 1.5, 3, 5 and in deep water, against the matched eigenfunction expansion the
+   validation test evaluates (tests/validation/bem2d_finite_depth_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
 
 Usage: scripts/plot_validation.py [--build build/release] [--only NAME ...]
-(NAME: vugts ikeda motions memory timedomain transfer wigley s175)
+(NAME: vugts ikeda motions memory timedomain transfer wigley s175 depth)
 """
 import argparse
 import csv
@@ -67,7 +70,8 @@ def main():
              ("motions", plot_motions, "motions2d_rao.png"), ("memory", plot_memory, "memory_kernels.png"),
              ("timedomain", plot_time_vs_frequency, "timedomain_vs_fd.png"),
              ("transfer", plot_transfer_functions, "triangle_transfer_functions.png"),
-             ("wigley", plot_wigley, "wigley_journee1992.png"), ("s175", plot_s175, "s175_rao.png")]
+             ("wigley", plot_wigley, "wigley_journee1992.png"), ("s175", plot_s175, "s175_rao.png"),
+             ("depth", plot_finite_depth, "finite_depth_rectangle.png")]
     for name, function, png in plots:
         if args.only is None or name in args.only:
             function(args, os.path.join(ROOT, "docs/validation", png))
@@ -120,6 +124,54 @@ def plot_vugts(args, out):
     axes.flat[2].set_ylim(0, 3.0)
     axes.flat[0].legend(fontsize=8)
     figure.suptitle("Semicircle R = 1 m, deep water: seastrip (Frank close-fit, default panels, lid) vs Vugts (1968)")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def plot_finite_depth(args, out):
+    rho, g, beam, draught = 1025.0, 9.81, 2.0, 1.0
+    depths = [1.25, 1.5, 3.0, 5.0]
+    curves = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        section = os.path.join(tmp, "box.csv")
+        with open(section, "w") as handle:
+            handle.write("y,z\n1.0,0.0\n1.0,-1.0\n0.0,-1.0\n")
+        for depth in depths + [None]:
+            result = os.path.join(tmp, f"box_{depth}.csv")
+            command = [args.seastrip, "hydro2d", "--section", section, "--symmetric", "--omega", "0.3:3.2:59",
+                       "--rho", str(rho), "--g", str(g), "--quiet", "--out", result]
+            if depth is not None:
+                command += ["--water-depth", str(depth * draught)]
+            subprocess.run(command, check=True)
+            curves[depth] = read_rows(result)
+        env = dict(os.environ, SEASTRIP_VALIDATION_OUTPUT=tmp)
+        subprocess.run([os.path.join(args.build, "tests/validation_bem2d"), "--gtest_filter=Bem2dFiniteDepth.HeavingRectangle*"],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+        reference = read_rows(os.path.join(tmp, "finite_depth_rectangle.csv"))
+    scale_a = rho * beam * draught
+    scale_b = scale_a * math.sqrt(g / draught)
+    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+    colours = dict(zip(depths, ["tab:red", "tab:orange", "tab:green", "tab:blue"]))
+    for depth, rows in curves.items():
+        kt = [float(r["omega"]) ** 2 * draught / g for r in rows]
+        style = dict(color=colours[depth], lw=1.5, label=f"h/T = {depth:g}") if depth else dict(color="k", ls="--", lw=1.2, label="deep water")
+        left.plot(kt, [float(r["a33"]) / scale_a for r in rows], **style)
+        right.plot(kt, [float(r["b33"]) / scale_b for r in rows], **style)
+    for i, depth in enumerate(depths):
+        rows = [r for r in reference if abs(float(r["depth_over_draught"]) - depth) < 1e-9]
+        kt = [float(r["omega"]) ** 2 * draught / g for r in rows]
+        label = "eigenfunction expansion" if i == 0 else None
+        left.plot(kt, [float(r["a33_eigenfunction"]) / scale_a for r in rows], "o", mfc="none", color=colours[depth], label=label)
+        right.plot(kt, [float(r["b33_eigenfunction"]) / scale_b for r in rows], "o", mfc="none", color=colours[depth], label=label)
+    left.set_title(r"heave added mass $a_{33}/(\rho B T)$")
+    right.set_title(r"heave damping $b_{33}/(\rho B T \sqrt{g/T})$")
+    for ax in (left, right):
+        ax.set_xlabel("$K T$")
+        ax.grid(alpha=0.3)
+    left.legend(fontsize=8, loc="center right")
+    figure.suptitle("Box B/T = 2 heaving in finite depth: seastrip hydro2d --water-depth (lines) against the matched "
+                    "eigenfunction expansion (circles)")
     figure.tight_layout()
     figure.savefig(out, dpi=110)
     print(f"wrote {out}")

@@ -54,7 +54,8 @@ seastrip_test(validation_timedomain validation
   validation/timedomain_test.cpp)
 
 seastrip_test(validation_strip validation
-  validation/strip_wigley_journee1992_test.cpp)
+  validation/strip_wigley_journee1992_test.cpp
+  validation/strip_finite_depth_test.cpp)
 
 seastrip_test(validation_timedomain_ship validation
   validation/timedomain_ship_test.cpp)

@@ -85,10 +85,10 @@ void append_row_major(std::vector<double>& out, const strip::Matrix6& m) {
   }
 }
 
-void add_environment(Dataset& d, double rho, double g) {
+void add_environment(Dataset& d, double rho, double g, double depth) {
   d.variables.push_back(scalar("rho", rho, "kg/m^3", "water density"));
   d.variables.push_back(scalar("g", g, "m/s^2", "gravitational acceleration"));
-  d.variables.push_back(scalar("water_depth", std::numeric_limits<double>::infinity(), "m", "water depth (infinite: deep water)"));
+  d.variables.push_back(scalar("water_depth", depth, "m", "water depth over a flat bottom (infinite: deep water)"));
 }
 
 }  // namespace
@@ -180,7 +180,7 @@ Dataset hydrodynamics_dataset(const scenario::SectionHydrodynamicsResult& run) {
     d.variables.push_back(complex("diffracted_elevation", {"omega", "elevation_point"}, diffracted, "1",
                                   "diffracted wave elevation per unit incident amplitude"));
   }
-  add_environment(d, run.water_density, run.gravity);
+  add_environment(d, run.water_density, run.gravity, run.water_depth);
   return d;
 }
 
@@ -243,7 +243,7 @@ Dataset section_motions_dataset(const scenario::SectionMotionsResult& run) {
     d.variables.push_back(real("reflection_coefficient", grid, reflection, "1", "|R| of the floating section (scattered + radiated)"));
     d.variables.push_back(real("transmission_coefficient", grid, transmission, "1", "|T| of the floating section (incident included)"));
   }
-  add_environment(d, run.water_density, run.gravity);
+  add_environment(d, run.water_density, run.gravity, run.water_depth);
   return d;
 }
 
@@ -468,7 +468,7 @@ Dataset rao_dataset(const scenario::ShipRaoResult& run) {
   }
   add_mean_wave_loads(d, run);
   add_pressure_points(d, run);
-  add_environment(d, run.water_density, run.gravity);
+  add_environment(d, run.water_density, run.gravity, run.water_depth);
   return d;
 }
 
@@ -507,7 +507,7 @@ Dataset hull_pressure_dataset(const scenario::ShipRaoResult& run) {
     }
   }
   add_pressure_parts(d, {"forward_speed", "wave_direction", "omega", "panel"}, values);
-  add_environment(d, run.water_density, run.gravity);
+  add_environment(d, run.water_density, run.gravity, run.water_depth);
   return d;
 }
 

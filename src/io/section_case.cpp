@@ -95,8 +95,9 @@ void read_numerics(CaseReader& reader, const toml::table& numerics, Flavour flav
 }
 
 void read_environment(CaseReader& reader, const toml::table& environment, SectionScenario& s) {
-  reader.check_keys(environment, "environment.", {"rho", "g", "reference_point"});
+  reader.check_keys(environment, "environment.", {"rho", "g", "water_depth", "reference_point"});
   if (const auto rho = reader.number(environment, "environment.", "rho")) s.environment.water_density = *rho;
+  if (const auto h = reader.water_depth(environment, "environment.")) s.environment.water_depth = *h;
   if (const auto g = reader.number(environment, "environment.", "g")) s.environment.gravity = *g;
   const auto reference = reader.numbers(environment, "environment.", "reference_point");
   if (reference.size() == 2) {

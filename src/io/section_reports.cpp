@@ -7,11 +7,12 @@
 namespace seastrip::io {
 
 using detail::put;
+using detail::water_depth_text;
 
 std::string hydro2d_report(const scenario::SectionHydrodynamicsResult& run) {
   std::string out;
   const auto& p = run.properties;
-  put(out, "seastrip hydro2d — Frank close-fit, deep water (per unit length, e^(+i omega t))\n");
+  put(out, "seastrip hydro2d — Frank close-fit, {} (per unit length, e^(+i omega t))\n", water_depth_text(run.water_depth));
   put(out, "section     {}{}\n", run.section_source, run.symmetric ? " (symmetric half-section)" : " (full contour)");
   put(out, "            beam {:.4g} m, draft {:.4g} m, area {:.4g} m^2, area coefficient {:.4f}, centroid z {:.4g} m\n",
       p.waterline_beam, p.draft, p.area, p.area_coefficient, p.centroid_z);
@@ -52,8 +53,8 @@ std::string motions2d_report(const scenario::SectionMotionsResult& run) {
       b.mass, b.centre_of_gravity.z, b.roll_inertia_about_g, run.metacentric_height, run.body_length);
   put(out, "natural     heave {:.4g} rad/s ({:.4g} s), roll {:.4g} rad/s ({:.4g} s), undamped, with A(omega_n)\n",
       run.natural.heave, 2.0 * pi / run.natural.heave, run.natural.roll, 2.0 * pi / run.natural.roll);
-  put(out, "waves       heading {:g} deg, rho {:g} kg/m^3, g {:g} m/s^2; roll damping: {}\n", run.heading_deg,
-      run.water_density, run.gravity, to_string(run.roll_damping_model));
+  put(out, "waves       heading {:g} deg, rho {:g} kg/m^3, g {:g} m/s^2, {}; roll damping: {}\n", run.heading_deg,
+      run.water_density, run.gravity, water_depth_text(run.water_depth), to_string(run.roll_damping_model));
   for (std::size_t a = 0; a < run.wave_amplitudes.size(); ++a) {
     put(out, "\nwave amplitude {:g} m (motions of G per unit wave amplitude; roll per wave slope k zeta)\n", run.wave_amplitudes[a]);
     put(out, "{:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>5}\n", "omega", "|sway|", "|heave|",

@@ -534,7 +534,8 @@ ShipCase parse_ship_case(const std::string& text, const std::string& source, con
   reader.check_keys(root, "", {"hull", "loading", "conditions", "roll_damping", "numerics", "environment", "points", "pressure_points",
                                "external", "sea_states", "output", "simulation", "loads", "hydrodynamics", "body", "sweep"});
   if (const auto* environment = reader.subtable(root, "environment")) {
-    reader.check_keys(*environment, "environment.", {"rho", "g"});
+    reader.check_keys(*environment, "environment.", {"rho", "g", "water_depth"});
+    if (auto v = reader.water_depth(*environment, "environment.")) s.environment.water_depth = *v;
     if (auto v = reader.number(*environment, "environment.", "rho")) s.environment.water_density = *v;
     if (auto v = reader.number(*environment, "environment.", "g")) s.environment.gravity = *v;
   }

@@ -64,9 +64,9 @@ std::string ship_report(const scenario::ShipScenario& scenario, const scenario::
         m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(), m.centre_of_gravity.z(), m.roll_gyradius, m.pitch_gyradius,
         m.yaw_gyradius);
     const auto& n = scenario.numerics;
-    put(out, "strip       {} immersed stations, {} panels per half-section, exciting forces by {}, transom terms {}, surge {}\n",
+    put(out, "strip       {} immersed stations, {} panels per half-section, exciting forces by {}, transom terms {}, surge {}; {}\n",
         ship.model->stations().size(), n.panels, to_string(n.excitation), n.transom_terms ? "on" : "off",
-        n.surge ? "included" : "excluded");
+        n.surge ? "included" : "excluded", detail::water_depth_text(scenario.environment.water_depth));
   }
   return out;
 }

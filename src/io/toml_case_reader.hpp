@@ -65,6 +65,16 @@ class CaseReader {
     return std::nullopt;
   }
 
+  /// A water depth [m]: a number, or `inf` for deep water (the one key where inf has a meaning).
+  std::optional<double> water_depth(const toml::table& table, const std::string& prefix) {
+    const toml::node* node = table.get("water_depth");
+    if (node == nullptr) return std::nullopt;
+    remember(prefix + "water_depth", node);
+    if (const auto value = node->value<double>(); value && (std::isfinite(*value) || *value > 0.0)) return *value;
+    issue(node, prefix + "water_depth", "", "must be a depth in metres, or inf for deep water");
+    return std::nullopt;
+  }
+
   std::optional<long> integer(const toml::table& table, const std::string& prefix, const char* key) {
     const toml::node* node = table.get(key);
     if (node == nullptr) return std::nullopt;

@@ -82,6 +82,7 @@ SectionHydrodynamicsResult hydrodynamics(const SectionScenario& scenario, const 
   run.coarse_hull_panels = coarse != nullptr ? static_cast<int>(coarse->hull_panels().size()) : 0;
   run.water_density = options.water_density;
   run.gravity = options.gravity;
+  run.water_depth = options.water_depth;
   run.reference_point = options.reference_point;
   run.heading_deg = scenario.waves.heading_deg;
   run.properties = solver.section_properties();
@@ -133,6 +134,7 @@ SectionMotionsResult motions(const SectionScenario& scenario, const Progress& pr
   run.natural = motions2d::natural_frequencies(solver, model, motion.external_restoring);
   run.water_density = rho;
   run.gravity = g;
+  run.water_depth = scenario.environment.water_depth;
   run.reference_point = options.reference_point;
   run.heading_deg = scenario.waves.heading_deg;
   run.roll_damping_model = motion.roll_damping.kind;

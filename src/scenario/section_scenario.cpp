@@ -32,7 +32,9 @@ class SectionRules {
                       {"lid_panels", "numerics.lid_panels"},
                       {"rho", "environment.rho"},
                       {"g", "environment.g"},
+                      {"water_depth", "environment.water_depth"},
                       {"reference_point", "environment.reference_point"}});
+    depth_below_keel();
     if (s_.omegas.size() > limits::frequencies) {
       add("frequencies.omega", std::to_string(s_.omegas.size()), fmt::format("at most {} frequencies", limits::frequencies));
     }
@@ -47,6 +49,20 @@ class SectionRules {
       if (!std::isfinite(y) || std::abs(y) > limits::coordinate) {
         add("output.elevation_points", fmt::format("{}", y), fmt::format("must be finite and within +/-{:g} m", limits::coordinate));
       }
+    }
+  }
+
+  // A depth not below the section's keel (the solver would refuse it later, without the key).
+  void depth_below_keel() {
+    if (!s_.environment.finite_depth() || !(s_.environment.water_depth > 0.0)) return;
+    try {
+      const double draft = geometry::Section(s_.section).properties().draft;
+      if (!(s_.environment.water_depth > draft)) {
+        add("environment.water_depth", fmt::format("{:g}", s_.environment.water_depth),
+            fmt::format("the water depth must exceed the section's draught T = {:g} m (its keel)", draft));
+      }
+    } catch (const InputError&) {
+      // the section's own issues are reported above
     }
   }
 
@@ -111,6 +127,11 @@ class SectionRules {
     if (!s_.simulation) {
       add("simulation", "", "a [simulation] table is required (duration, time step, force models)");
       return;
+    }
+    if (s_.environment.finite_depth()) {
+      add("environment.water_depth", fmt::format("{:g}", s_.environment.water_depth),
+          "the time-domain simulation is deep water only (its memory functions, incident pressure and wave "
+          "components); remove environment.water_depth, or use hydro2d / motions2d in finite depth");
     }
     waves();
     const SectionSimulation& m = *s_.simulation;
@@ -198,6 +219,7 @@ bem2d::SolverOptions SectionScenario::solver_options() const {
   options.richardson_extrapolation = numerics.richardson;
   options.water_density = environment.water_density;
   options.gravity = environment.gravity;
+  options.water_depth = environment.water_depth;
   options.reference_point = reference_point;
   return options;
 }

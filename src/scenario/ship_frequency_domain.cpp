@@ -48,6 +48,16 @@ void collect_condition_warnings(ShipRaoResult& run) {
   if (rejected > 0) run.warnings.push_back(fmt::format("{} of {} conditions rejected (see above)", rejected, run.results.size()));
 }
 
+// The mean wave loads' formulas are deep-water results; in finite depth they are evaluated with
+// the finite-depth wave number and said to be so.
+std::string finite_depth_mean_load_warning(const ShipScenario& scenario) {
+  return fmt::format(
+      "water depth {:g} m: the added resistance and the short-wave drift loads use deep-water formulas (Gerritsma & "
+      "Beukelman 1972; Faltinsen et al. 1980) with the finite-depth wave number; the beam-sea drift has the finite-depth "
+      "momentum flux",
+      scenario.environment.water_depth);
+}
+
 }  // namespace
 
 PreparedShip prepare_ship(const ShipScenario& scenario, bool build_model) {
@@ -129,7 +139,9 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
   const double resolved = detail::highest_resolved_frequency(ship);
   for (const auto& c : conditions) {
     detail::refuse_unresolved(scenario, "conditions.omega", c.omega,
-                              strip::encounter_frequency(c.omega, c.speed, c.heading_deg, scenario.environment.gravity), resolved);
+                              strip::encounter_frequency(c.omega, c.speed, c.heading_deg, scenario.environment.gravity,
+                                                         scenario.environment.water_depth),
+                              resolved);
   }
   const bool pressures = !scenario.pressure_points.empty() || options.hull_panel_pressures;
   // Placed before the solve, so that a point off the hull is refused before the work.
@@ -141,7 +153,9 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
   run.hull_title = scenario.hull.offsets.title;
   run.length = scenario.hull.offsets.length_between_perpendiculars;
   run.gravity = scenario.environment.gravity;
+  run.water_depth = scenario.environment.water_depth;
   run.water_density = scenario.environment.water_density;
+  if (scenario.environment.finite_depth()) run.warnings.push_back(finite_depth_mean_load_warning(scenario));
   run.mass = ship.mass();
   run.mass_matrix = ship.mass_matrix();
   run.restoring = ship.restoring();
@@ -198,10 +212,12 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
   for (std::size_t i = 0; i < seas.size(); ++i) {
     const double peak = 2.0 * pi / seas[i].spectrum.peak_period;
     detail::refuse_unresolved(scenario, fmt::format("sea_states[{}].tp", i + 1), seas[i].spectrum.peak_period,
-                              peak + peak * peak / scenario.environment.gravity * seas[i].speed, resolved);
+                              peak + waves::wave_number(peak, scenario.environment.water_depth, scenario.environment.gravity) * seas[i].speed,
+                              resolved);
   }
   result.results = strip::evaluate_sea_states(*result.ship.model, seas, result.omegas, scenario.roll_damping_model(),
                                               scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
+  if (scenario.environment.finite_depth()) result.warnings.push_back(finite_depth_mean_load_warning(scenario));
   for (const auto& r : result.results) {
     if (std::abs(r.wave_significant_height / r.sea.spectrum.significant_height - 1.0) > 0.01) {
       result.warnings.push_back(fmt::format(

@@ -185,7 +185,7 @@ class ShipRules {
     check("roll_damping.wave_amplitude", r.wave_amplitude, r.wave_amplitude >= 0.0, "must be >= 0");
     collect_prefixed(issues_, "roll_damping.", [&] { s_.roll_damping_model().validate(s_.source); });
     collect_prefixed(issues_, "numerics.", [&] { s_.strip_options().validate(s_.source); },
-                     {{"rho", "environment.rho"}, {"g", "environment.g"}});
+                     {{"rho", "environment.rho"}, {"g", "environment.g"}, {"water_depth", "environment.water_depth"}});
     std::vector<std::string> names;
     for (std::size_t i = 0; i < s_.points.size(); ++i) {
       const auto& p = s_.points[i];
@@ -264,6 +264,11 @@ class ShipRules {
     if (!s_.simulation) {
       add("simulation", "", "the case has no [simulation] table (see docs/user-guide.md)");
       return;
+    }
+    if (s_.environment.finite_depth()) {
+      add("environment.water_depth", fmt::format("{:g}", s_.environment.water_depth),
+          "the time-domain simulation is deep water only (its memory functions, incident pressure and wave "
+          "components); remove environment.water_depth, or use rao / sea in finite depth");
     }
     const auto& m = *s_.simulation;
     const std::string at = "simulation.";
@@ -348,6 +353,7 @@ strip::StripOptions ShipScenario::strip_options() const {
   o.frequency_grid_count = numerics.frequency_grid;
   o.water_density = environment.water_density;
   o.gravity = environment.gravity;
+  o.water_depth = environment.water_depth;
   return o;
 }
 
@@ -426,7 +432,8 @@ std::vector<double> ShipScenario::wave_frequencies() const {
   if (omegas.empty() && ratios.empty()) {
     for (int i = 0; i < 40; ++i) ratios.push_back(0.3 * std::pow(10.0, i / 39.0));  // 0.3 L to 3 L
   }
-  for (double r : ratios) omegas.push_back(std::sqrt(g * 2.0 * pi / (r * length)));
+  // lambda = r L: k = 2 pi / lambda, omega = sqrt(g k tanh(k h)) (deep water: sqrt(g k)).
+  for (double r : ratios) omegas.push_back(waves::wave_frequency(2.0 * pi / (r * length), environment.water_depth, g));
   std::sort(omegas.begin(), omegas.end());
   return omegas;
 }

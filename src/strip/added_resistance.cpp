@@ -17,7 +17,7 @@ double added_resistance_gerritsma_beukelman(const ShipModel& ship, const Conditi
   const double omega_e = std::abs(r.encounter_frequency);
   const double k = r.wave_number, u = r.condition.speed;
   const double cos_beta = std::cos(r.condition.heading_deg * pi / 180.0);
-  const double omega = std::sqrt(k * ship.options().gravity);
+  const double omega = r.condition.omega;
   // Stations by x (aft to fore) for d a33 / dx.
   std::vector<std::size_t> order(stations.size());
   std::iota(order.begin(), order.end(), 0);
@@ -68,7 +68,7 @@ std::vector<WaterlinePoint> waterline(const ShipModel& ship) {
 ReflectionDrift short_wave_drift(const ShipModel& ship, const ConditionResult& r) {
   if (!r.valid || ship.stations().empty()) return {};
   const double g = ship.options().gravity, rho = ship.options().water_density;
-  const double k = r.wave_number, omega = std::sqrt(g * k), u = r.condition.speed;
+  const double k = r.wave_number, omega = r.condition.omega, u = r.condition.speed;
   const double beta = r.condition.heading_deg * pi / 180.0;
   const double kt = k * ship.hydrostatics().draft;
   // K1 / I1 ~ pi e^{-2 k T}: beyond k T = 30 alpha_d is 1 to 1e-25 (and I1 overflows at ~700).

@@ -128,8 +128,9 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   for (std::size_t c = 0; c < n_conditions; ++c) {
     auto& r = results[c];
     r.condition = conditions[c];
-    r.wave_number = conditions[c].omega * conditions[c].omega / g;
-    r.encounter_frequency = encounter_frequency(conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, g);
+    r.wave_number = waves::wave_number(conditions[c].omega, options.water_depth, g);
+    r.encounter_frequency =
+        encounter_frequency(conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, g, options.water_depth);
     encounter_abs[c] = std::abs(r.encounter_frequency);
     heading_eff[c] = section_heading_deg(r);
     if (encounter_abs[c] < min_encounter) {

@@ -16,6 +16,18 @@ Eigen::Matrix3d skew(const Vector3& r) {
   return s;
 }
 
+// The largest local draught of the hull: the local waterline above its station's lowest point.
+double deepest_keel(const geometry::Hull& hull, const geometry::LoadingCondition& loading) {
+  double deepest = 0.0;
+  for (const auto& station : hull.stations()) {
+    if (station.offsets.empty()) continue;
+    double keel = station.offsets.front().z;
+    for (const auto& p : station.offsets) keel = std::min(keel, p.z);
+    deepest = std::max(deepest, loading.waterline_height(station.x, hull.length()) - keel);
+  }
+  return deepest;
+}
+
 }  // namespace
 
 Matrix6 MassProperties::mass_matrix() const {
@@ -61,6 +73,9 @@ void StripOptions::validate(const std::string& source) const {
   }
   if (!(water_density > 0.0)) issues.add({source, 0, "rho", fmt::format("{}", water_density), "must be > 0"});
   if (!(gravity > 0.0)) issues.add({source, 0, "g", fmt::format("{}", gravity), "must be > 0"});
+  if (!(water_depth > 0.0)) {
+    issues.add({source, 0, "water_depth", fmt::format("{}", water_depth), "water depth must be > 0 (infinite for deep water)"});
+  }
   issues.throw_if_any();
 }
 
@@ -81,8 +96,8 @@ Matrix36 section_motion_slope() {
   return p;
 }
 
-double encounter_frequency(double omega, double speed, double heading_deg, double gravity) {
-  return omega - omega * omega / gravity * speed * std::cos(heading_deg * pi / 180.0);
+double encounter_frequency(double omega, double speed, double heading_deg, double gravity, double depth) {
+  return omega - waves::wave_number(omega, depth, gravity) * speed * std::cos(heading_deg * pi / 180.0);
 }
 
 MassProperties ShipModel::default_mass_properties(const geometry::Hull& hull, const geometry::LoadingCondition& loading,
@@ -105,6 +120,13 @@ ShipModel::ShipModel(geometry::Hull hull, geometry::LoadingCondition loading, Ma
   issues.collect([&] { hull_.check_loading(loading_, hull_.source()); });
   issues.throw_if_any();
   const double draft = loading_.draft;
+  if (options_.water_depth < waves::deep_water) {
+    const double deepest = deepest_keel(hull_, loading_);
+    if (!(options_.water_depth > deepest)) {
+      throw InputError({{hull_.source(), 0, "water_depth", fmt::format("{:g}", options_.water_depth),
+                         fmt::format("the water depth must exceed the hull's deepest draught {:g} m (its keel)", deepest)}});
+    }
+  }
   const double kg = mass_.centre_of_gravity.z() + draft;
   hydrostatics_ = geometry::compute_hydrostatics(hull_, loading_, kg, options_.water_density);
   const double rho_g = options_.water_density * options_.gravity;
@@ -117,6 +139,7 @@ ShipModel::ShipModel(geometry::Hull hull, geometry::LoadingCondition loading, Ma
   solver_options.remove_irregular_frequencies = options_.remove_irregular_frequencies;
   solver_options.water_density = options_.water_density;
   solver_options.gravity = options_.gravity;
+  solver_options.water_depth = options_.water_depth;
   for (std::size_t i = 0; i < hull_.stations().size(); ++i) {
     const double height = loading_.waterline_height(x_all[i], hull_.length());
     auto section = hull_.immersed_section(i, height, 2e-3 * draft);

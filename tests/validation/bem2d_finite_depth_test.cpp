@@ -10,6 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "../support/bem2d_options.hpp"
 #include "../support/rectangle_finite_depth.hpp"
@@ -48,16 +51,28 @@ std::vector<Shape> shapes() {
           {"asymmetric chine", geometry::Section(chine)}};
 }
 
-// The box B/T = 2 (T = 1 m) heaving at h/T = 1.25 ... 5, K T = 0.025 ... 0.92: the BEM with its
+// The box B/T = 2 (T = 1 m) heaving at h/T = 1.25 ... 5, K T = 0.025 ... 0.92 (omega 0.5 ... 3): the BEM with its
 // default 24 panels and Richardson extrapolation against the eigenfunction expansion with 100
 // gap modes (converged to 1e-4: 400 modes change the fourth digit at most).
+// With SEASTRIP_VALIDATION_OUTPUT set, the pairs go to finite_depth_rectangle.csv for
+// scripts/plot_validation.py (docs/validation/bem2d.md).
 TEST(Bem2dFiniteDepth, HeavingRectangleAgreesWithTheEigenfunctionExpansion) {
+  std::ofstream table;
+  if (const char* dir = std::getenv("SEASTRIP_VALIDATION_OUTPUT")) {
+    std::filesystem::create_directories(dir);
+    table.open(std::filesystem::path(dir) / "finite_depth_rectangle.csv");
+    table << "depth_over_draught,omega,a33,b33,a33_eigenfunction,b33_eigenfunction\n";
+  }
   double worst = 0.0;
   for (double depth : {1.25, 1.5, 3.0, 5.0}) {
     const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), in_depth(depth));
-    for (double omega : {0.5, 1.0, 2.0, 3.0}) {
+    for (double omega : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
       const auto r = solver.solve({omega, {90.0}});
       const auto reference = seastrip::testing::rectangle_heave_finite_depth(1.0, 1.0, depth, omega, rho, g, 100);
+      if (table) {
+        table << depth << ',' << omega << ',' << r.added_mass(heave, heave) << ',' << r.damping(heave, heave) << ','
+              << reference.added_mass << ',' << reference.damping << '\n';
+      }
       const double a_error = relative(r.added_mass(heave, heave), reference.added_mass);
       const double b_error = relative(r.damping(heave, heave), reference.damping);
       worst = std::max({worst, a_error, b_error});

@@ -23,13 +23,18 @@
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/enum_names.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::scenario {
 
-/// [environment]: the water and gravity (deep water).
+/// [environment]: the water, its depth and gravity.
 struct Environment {
   double water_density = default_water_density;  ///< rho [kg/m^3]
   double gravity = default_gravity;              ///< g [m/s^2]
+  /// h [m] over a flat bottom (`water_depth`); infinite (the default, or `inf` in a case file) is
+  /// deep water. Frequency-domain analyses only: the time domain is deep water.
+  double water_depth = waves::deep_water;
+  [[nodiscard]] bool finite_depth() const noexcept { return water_depth < waves::deep_water; }
 };
 
 /// Regular waves (one component) or an irregular sea (components from a spectrum).

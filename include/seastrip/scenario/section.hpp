@@ -141,6 +141,7 @@ struct SectionHydrodynamicsResult {
   int coarse_hull_panels = 0;  ///< Richardson's coarse mesh (0: no extrapolation)
   double water_density = 0.0;
   double gravity = 0.0;
+  double water_depth = waves::deep_water;  ///< h [m] (infinite: deep water)
   Point2 reference_point;
   double heading_deg = 90.0;
   geometry::SectionProperties properties;
@@ -162,6 +163,7 @@ struct SectionMotionsResult {
   motions2d::NaturalFrequencies natural; ///< undamped, with the mooring
   double water_density = 0.0;
   double gravity = 0.0;
+  double water_depth = waves::deep_water;  ///< h [m] (infinite: deep water)
   Point2 reference_point;                ///< hydrodynamic reference point
   double heading_deg = 90.0;
   roll::RollDampingModel::Kind roll_damping_model = roll::RollDampingModel::Kind::ikeda;

@@ -239,6 +239,7 @@ struct ShipRaoResult {
   double length = 0.0;
   double gravity = default_gravity;
   double water_density = default_water_density;
+  double water_depth = waves::deep_water;  ///< h [m] (infinite: deep water)
   PreparedShip ship;
   strip::MassProperties mass;
   std::vector<double> speeds, headings_deg, omegas;

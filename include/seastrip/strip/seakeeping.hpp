@@ -67,7 +67,7 @@ struct RollLinearisation {
 /// Everything computed for one condition; motions are per unit wave amplitude.
 struct ConditionResult {
   WaveCondition condition;
-  double wave_number = 0.0;          ///< k [rad/m]
+  double wave_number = 0.0;          ///< k [rad/m] of omega in the water depth (omega^2 / g in deep water)
   double encounter_frequency = 0.0;  ///< omega_e [rad/s], signed
   bool valid = true;                 ///< false: rejected (|omega_e| too small), see `message`
   /// Why the condition was rejected, or (valid) the first physics warning of the 2D sections

@@ -68,6 +68,10 @@ struct StripOptions {
   double min_encounter_fraction = 0.01;
   double water_density = default_water_density;
   double gravity = default_gravity;
+  /// Water depth h [m] over a flat bottom; infinite (the default) is deep water. The sections are
+  /// solved in depth h (bem2d::SolverOptions::water_depth), the waves have omega^2 = g k tanh(kh)
+  /// and meet the ship at omega_e = omega - k U cos(beta). Must exceed the hull's draught.
+  double water_depth = waves::deep_water;
 
   void validate(const std::string& source = "strip options") const;
 };
@@ -130,10 +134,11 @@ class ShipModel {
 /// dP/dx: the slopes a section sees from pitch and yaw (the U d/dx terms of STF).
 [[nodiscard]] Matrix36 section_motion_slope();
 
-/// Encounter frequency omega_e = omega - k U cos(beta) [rad/s] (deep water, k = omega^2 / g);
-/// negative when following waves overtake the ship faster than it moves.
+/// Encounter frequency omega_e = omega - k U cos(beta) [rad/s], k the wave number of omega in
+/// `depth` (omega^2 / g in deep water, waves/finite_depth.hpp); negative when following waves
+/// overtake the ship faster than it moves.
 [[nodiscard]] double encounter_frequency(double omega, double speed, double heading_deg,
-                                         double gravity = default_gravity);
+                                         double gravity = default_gravity, double depth = waves::deep_water);
 
 }  // namespace seastrip::strip
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -68,6 +69,26 @@ rho = -3.0
     EXPECT_NE(text.find(":6: field 'numerics.lid'"), std::string::npos) << text;
     EXPECT_NE(text.find("water density must be > 0"), std::string::npos) << text;
     EXPECT_EQ(error.issues().size(), 4u) << text;
+  }
+}
+
+// environment.water_depth: metres, or inf for deep water; the keel rule names the line.
+TEST(Hydro2dCase, WaterDepthIsReadWithInfAsDeepWater) {
+  const std::string section = "[section]\npoints = [[1.0, 0.0], [1.0, -0.5], [0.0, -0.5]]\nsymmetric = true\n";
+  EXPECT_EQ(seastrip::io::read_hydro2d_case(write_case("h.toml", section + "[environment]\nwater_depth = 0.8\n")).scenario.environment.water_depth, 0.8);
+  EXPECT_TRUE(std::isinf(seastrip::io::read_hydro2d_case(write_case("inf.toml", section + "[environment]\nwater_depth = inf\n"))
+                             .scenario.environment.water_depth));
+  for (const auto& [value, rule] : {std::pair{"0.4", "must exceed the section's draught T = 0.5 m"},
+                                    std::pair{"\"deep\"", "must be a depth in metres, or inf for deep water"},
+                                    std::pair{"nan", "must be a depth in metres, or inf for deep water"}}) {
+    try {
+      (void)seastrip::io::read_hydro2d_case(write_case("bad_depth.toml", section + "[environment]\nwater_depth = " + value + "\n"));
+      FAIL() << value;
+    } catch (const seastrip::InputError& error) {
+      const std::string text = error.what();
+      EXPECT_NE(text.find(":5: field 'environment.water_depth'"), std::string::npos) << text;
+      EXPECT_NE(text.find(rule), std::string::npos) << text;
+    }
   }
 }
 

@@ -87,6 +87,34 @@ TEST(SectionScenario, HydrodynamicsAreTheSolversOwnResults) {
   EXPECT_EQ(result.infinite_frequency_added_mass, solver.infinite_frequency_added_mass());
 }
 
+// environment.water_depth: positive, below the keel, the frequency domain only; the scenario's
+// solve is the solver's own in that depth.
+TEST(SectionScenario, WaterDepthIsCheckedAgainstTheKeelAndTheAnalysis) {
+  auto s = box_section();  // draught 0.5 m
+  s.environment.water_depth = 0.4;
+  EXPECT_NE(issues_of(s, scenario::SectionAnalysis::hydrodynamics).find("environment.water_depth: the water depth must exceed the section's draught T = 0.5 m"),
+            std::string::npos);
+  s.environment.water_depth = -1.0;
+  EXPECT_NE(issues_of(s, scenario::SectionAnalysis::hydrodynamics).find("environment.water_depth: water depth must be > 0"), std::string::npos);
+  s.environment.water_depth = 0.8;
+  EXPECT_EQ(issues_of(s, scenario::SectionAnalysis::hydrodynamics), "");
+  s.body = scenario::SectionBody{};
+  s.body->z_g = -0.1;
+  s.body->roll_radius_of_gyration = 0.3;
+  s.simulation.emplace();
+  EXPECT_NE(issues_of(s, scenario::SectionAnalysis::simulation).find("environment.water_depth: the time-domain simulation is deep water only"),
+            std::string::npos);
+  s.simulation.reset();
+  s.omegas = {1.5};
+  const auto result = scenario::hydrodynamics(s);
+  EXPECT_EQ(result.water_depth, 0.8);
+  bem2d::SolverOptions options;
+  options.water_depth = 0.8;
+  const auto direct = bem2d::SectionSolver(geometry::Section(s.section), options).solve({1.5, {90.0}});
+  EXPECT_EQ(result.results.front().added_mass, direct.added_mass);
+  EXPECT_EQ(result.results.front().water_depth, 0.8);
+}
+
 scenario::ShipScenario wigley() {
   scenario::ShipScenario s;
   s.hull.offsets = geometry::Hull::wigley_model("III", 21).input();
