@@ -44,7 +44,7 @@ std::vector<double> row_values(const bem2d::FrequencyResult& r, double rho, doub
   for (int m = 0; m < 3; ++m) v.push_back(std::abs(f.total_haskind(m)));
   for (int m = 0; m < 3; ++m) v.push_back(std::abs(r.far_field_port(m)));
   for (int m = 0; m < 3; ++m) v.push_back(std::abs(r.far_field_starboard(m)));
-  v.push_back(r.wave_number);
+  v.push_back(r.propagating_wave_number);  // k of the waves: omega^2 / g in deep water, k tanh kh = omega^2 / g in depth h
   // Beam seas: the fixed section's far-field waves and mean drift force (empty cells otherwise).
   if (bem2d::is_beam_sea_heading(f.heading_deg)) {
     const auto waves = bem2d::fixed_section_waves(r, 0);

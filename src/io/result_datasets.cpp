@@ -139,7 +139,7 @@ Dataset hydrodynamics_dataset(const scenario::SectionHydrodynamicsResult& run) {
   for (const auto& r : run.results) {
     append_transposed(a, r.added_mass, 3);
     append_transposed(b, r.damping, 3);
-    k.push_back(r.wave_number);
+    k.push_back(r.propagating_wave_number);
     const auto& e = r.excitation.front();
     for (int m = 0; m < 3; ++m) {
       total.push_back(e.total(m));
@@ -164,7 +164,7 @@ Dataset hydrodynamics_dataset(const scenario::SectionHydrodynamicsResult& run) {
                  complex("excitation_force_haskind", force, haskind, "", "exciting force with the diffraction by the Haskind relation"),
                  complex("far_field_amplitude_port", {"omega", "radiating_dof"}, port, "", "radiated wave amplitude at y -> +inf per unit motion amplitude"),
                  complex("far_field_amplitude_starboard", {"omega", "radiating_dof"}, starboard, "", "radiated wave amplitude at y -> -inf per unit motion amplitude"),
-                 real("wavenumber", {"omega"}, k, "rad/m", "deep-water wave number omega^2 / g")};
+                 real("wavenumber", {"omega"}, k, "rad/m", "wave number k of the waves: omega^2 = g k tanh(k h), omega^2 / g in deep water")};
   if (bem2d::is_beam_sea_heading(run.heading_deg)) add_fixed_section_drift(d, run);
   if (!run.elevation_points_y.empty()) {
     d.coordinates.push_back(numbers("elevation_point", run.elevation_points_y, "m", "y of the free-surface point"));
@@ -227,7 +227,7 @@ Dataset section_motions_dataset(const scenario::SectionMotionsResult& run) {
   const std::vector<std::string> grid{"wave_amplitude", "omega"};
   const std::string damping = "N m s/rad/m";
   d.variables = {complex("RAO", {"wave_amplitude", "omega", "radiating_dof"}, rao, "", "motions of G per unit wave amplitude (m/m, rad/m)"),
-                 real("wavenumber", {"omega"}, k, "rad/m", "deep-water wave number"),
+                 real("wavenumber", {"omega"}, k, "rad/m", "wave number k of the waves: omega^2 = g k tanh(k h), omega^2 / g in deep water"),
                  real("roll_amplitude", grid, amplitude, "rad", "roll amplitude at the wave amplitude"),
                  real("roll_damping_wave", grid, wave, damping, "wave (BEM) roll damping about G"),
                  real("roll_damping_friction", grid, friction, damping, "Kato skin-friction roll damping"),

@@ -76,7 +76,7 @@ MotionResult solve_motions(const bem2d::FrequencyResult& hydrodynamics, std::siz
 
   MotionResult result;
   result.omega = omega;
-  result.wave_number = hydrodynamics.wave_number;
+  result.wave_number = hydrodynamics.propagating_wave_number;  // of the waves, in deep water or depth h
   int evaluations = 0;
   auto respond = [&](double viscous_damping) -> Eigen::Vector3cd {
     ++evaluations;

@@ -8,8 +8,9 @@
 
 namespace seastrip::testing {
 
-/// `panels` = 0 keeps the default panel count per half-section.
-inline strip::ShipModel wigley_ship(const std::string& model, int stations, int panels = 0, int points = 41) {
+/// `panels` = 0 keeps the default panel count per half-section; `water_depth` [m], deep by default.
+inline strip::ShipModel wigley_ship(const std::string& model, int stations, int panels = 0, int points = 41,
+                                    double water_depth = waves::deep_water) {
   const auto hull = geometry::Hull::wigley_model(model, stations, points);
   const geometry::LoadingCondition loading{0.1875, 0.0};
   auto mass = strip::ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
@@ -18,6 +19,7 @@ inline strip::ShipModel wigley_ship(const std::string& model, int stations, int 
   options.water_density = 1000.0;
   options.gravity = 9.81;
   if (panels > 0) options.panels = panels;
+  options.water_depth = water_depth;
   return strip::ShipModel(hull, loading, mass, options);
 }
 

@@ -17,18 +17,7 @@ using namespace seastrip::strip;
 
 constexpr double g = 9.81;
 
-ShipModel wigley_in(double depth) {
-  const auto hull = geometry::Hull::wigley_model("III", 21, 25);
-  const geometry::LoadingCondition loading{0.1875, 0.0};
-  auto mass = ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0);
-  mass.pitch_gyradius = 0.75;
-  StripOptions options;
-  options.water_density = 1000.0;
-  options.gravity = g;
-  options.panels = 16;
-  options.water_depth = depth;
-  return ShipModel(hull, loading, mass, options);
-}
+ShipModel wigley_in(double depth) { return seastrip::testing::wigley_ship("III", 21, 16, 25, depth); }
 
 // A wave of length lambda in depth h: omega = sqrt(g k tanh kh), k = 2 pi / lambda.
 WaveCondition wave_of_length(double wave_length, double speed, double heading, double depth) {
