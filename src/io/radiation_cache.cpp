@@ -59,6 +59,7 @@ void write_data(const std::filesystem::path& temporary, const std::filesystem::p
   std::vector<std::pair<int, std::vector<double>>> pending;
   write_array(file, pending, "heading_deg", {1}, {data.heading_deg});
   write_array(file, pending, "length_scale", {1}, {data.length_scale});
+  write_array(file, pending, "water_depth", {1}, {data.water_depth});
   write_array(file, pending, "omega", {n}, data.omegas);
   write_array(file, pending, "added_mass", {n, 3, 3}, flatten(data.added_mass));
   write_array(file, pending, "damping", {n, 3, 3}, flatten(data.damping));
@@ -104,7 +105,8 @@ std::vector<double> read_array(const detail::NetcdfReader& file, const std::stri
 std::shared_ptr<const memory::RadiationData> read_data(const detail::NetcdfReader& file) {
   auto data = std::make_shared<memory::RadiationData>();
   data->omegas = read_array(file, "omega", 1);
-  for (auto [name, value] : {std::pair{"heading_deg", &data->heading_deg}, std::pair{"length_scale", &data->length_scale}}) {
+  for (auto [name, value] : {std::pair{"heading_deg", &data->heading_deg}, std::pair{"length_scale", &data->length_scale},
+                             std::pair{"water_depth", &data->water_depth}}) {
     const auto values = read_array(file, name, 1);
     if (values.size() != 1) throw InputError({{file.source(), 0, name, "", "missing"}});
     *value = values.front();

@@ -252,6 +252,7 @@ Dataset section_simulation_dataset(const scenario::SectionSimulationResult& run)
   Dataset d;
   d.attributes = global("seastrip simulate2d: time-domain motions of a 2D section", "simulate2d of " + run.case_source);
   d.attributes.emplace_back("case", run.case_source);
+  d.attributes.emplace_back("water_depth", run.water_depth);  // inf: deep water
   for (const auto& row : run.summary) {
     d.attributes.emplace_back(row.quantity + "_positive_amplitude", row.positive);
     d.attributes.emplace_back(row.quantity + "_negative_amplitude", row.negative);

@@ -78,8 +78,8 @@ std::string simulate2d_report(const scenario::SectionSimulationResult& run) {
       o.restoring == timedomain::RestoringModel::linear ? "linear" : "non-linear",
       o.nonlinear_froude_krylov ? ", non-linear Froude-Krylov" : "");
   put(out, "case        {}\n", run.case_source);
-  put(out, "memory      K(t) cut-off {:.3g} s, {} BEM frequencies to {:.4g} rad/s\n", run.memory_cutoff,
-      run.memory_frequencies, run.memory_highest_frequency);
+  put(out, "memory      K(t) cut-off {:.3g} s, {} BEM frequencies to {:.4g} rad/s, {}\n", run.memory_cutoff,
+      run.memory_frequencies, run.memory_highest_frequency, water_depth_text(run.water_depth));
   put(out, "time        {} steps of {:.4g} s to {:.4g} s\n", run.series.steps, run.time_step, run.duration);
   for (const auto& e : run.memory_quality) {
     std::string fit;

@@ -23,10 +23,11 @@ std::pair<double, double> fourier_of_samples(const std::vector<double>& f, doubl
 void trig_tables(const std::vector<double>& omegas, double t, std::vector<double>& c, std::vector<double>& s);
 
 /// Tabulates K_kj(n dt) = (2/pi) int_0^inf b_kj cos(omega n dt) d omega for n < total, for every
-/// active entry (b linear to 0 at omega = 0, analytic tails), into `kernels` (resized to total).
+/// active entry (b linear from `at_zero[kj]` at omega = 0 to the first frequency, 0 when
+/// `at_zero` is empty; analytic tails), into `kernels` (resized to total).
 template <class Kernels, class Values, class Tails, class Active>
 void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const Tails& tails, const Active& active,
-                      double dt, std::size_t total, Kernels& kernels) {
+                      double dt, std::size_t total, Kernels& kernels, const std::vector<double>& at_zero = {}) {
   for (auto& kernel : kernels) kernel.assign(total, 0.0);
   std::vector<double> cos_table, sin_table;
   for (std::size_t n = 0; n < total; ++n) {
@@ -34,7 +35,8 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     trig_tables(omegas, t, cos_table, sin_table);
     for (std::size_t kj = 0; kj < kernels.size(); ++kj) {
       if (!active[kj]) continue;
-      kernels[kj][n] = 2.0 / pi * cosine_transform(omegas, b[kj], 0.0, tails[kj], t, cos_table, sin_table);
+      const double zero = at_zero.empty() ? 0.0 : at_zero[kj];
+      kernels[kj][n] = 2.0 / pi * cosine_transform(omegas, b[kj], zero, tails[kj], t, cos_table, sin_table);
     }
   }
 }

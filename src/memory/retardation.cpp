@@ -124,6 +124,7 @@ RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const s
   const std::vector<double> points{data.side_y[0], data.side_y[1]};
   const auto results = solver.solve_all(omegas, {heading_deg}, points, progress);
   data.added_mass_infinite = solver.infinite_frequency_added_mass();
+  data.water_depth = solver.options().water_depth;
   for (const auto& r : results) {
     data.added_mass.push_back(r.added_mass);
     data.damping.push_back(r.damping);
@@ -256,7 +257,13 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   }
   const double window = options.maximum_time > 0.0 ? options.maximum_time : 60.0 * 2.0 * pi / peak_omega;
   const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
-  detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_);
+  // Deep water: b -> 0 as omega -> 0 (linearly from the first frequency). Finite depth: b tends to
+  // a finite value there (the sway and heave damping of the long shallow-water waves), taken flat.
+  std::vector<double> at_zero(9, 0.0);
+  if (data.water_depth < waves::deep_water) {
+    for (int kj = 0; kj < 9; ++kj) at_zero[kj] = b[kj].front();
+  }
+  detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_, at_zero);
   // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.
   samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
   for (auto& kernel : kernels_) kernel.resize(samples_);

@@ -18,7 +18,7 @@ std::string section_key(const bem2d::SectionSolver& solver, const std::vector<do
   std::string key;
   const auto add = [&](double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
   const auto& o = solver.options();
-  for (double v : {o.water_density, o.gravity, o.reference_point.y, o.reference_point.z, o.remove_irregular_frequencies ? 1.0 : 0.0,
+  for (double v : {o.water_density, o.gravity, o.water_depth, o.reference_point.y, o.reference_point.z, o.remove_irregular_frequencies ? 1.0 : 0.0,
                    static_cast<double>(o.lid_panel_count), o.richardson_extrapolation ? 1.0 : 0.0,
                    static_cast<double>(solver.hull_panels().size()), static_cast<double>(omegas.size())}) {
     add(v);

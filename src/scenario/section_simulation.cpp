@@ -233,6 +233,7 @@ SectionSimulationResult simulate(const SectionScenario& scenario, const Progress
   result.duration = simulator.duration();
   result.options = options;
   result.memory_cutoff = hydro.kernels.cutoff_time();
+  result.water_depth = hydro.data.water_depth;
   result.memory_frequencies = hydro.data.omegas.size();
   result.memory_highest_frequency = hydro.data.omegas.back();
   result.memory_quality = memory_quality(hydro);

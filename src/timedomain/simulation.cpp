@@ -166,6 +166,18 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
                        "the amplitude-dependent roll damping needs a regular wave; use the quadratic model in "
                        "irregular seas"}});
   }
+  if (options_.engine == RadiationEngine::state_space && hydro_.data.water_depth < waves::deep_water) {
+    throw InputError({{"simulation options", 0, "engine", "state-space",
+                       fmt::format("the state-space fit is not validated for the finite-depth kernels (water {:g} m deep): "
+                                   "use the convolution engine",
+                                   hydro_.data.water_depth)}});
+  }
+  if (options_.nonlinear_froude_krylov && hydro_.data.water_depth < waves::deep_water) {
+    throw InputError({{"simulation options", 0, "froude_krylov", "nonlinear",
+                       fmt::format("the Froude-Krylov pressure over the exact wetted section is deep water only (e^(k z)); "
+                                   "in water {:g} m deep use the linear Froude-Krylov force (non-linear hydrostatics work)",
+                                   hydro_.data.water_depth)}});
+  }
   prepare();
 }
 
@@ -219,7 +231,7 @@ void Simulator::prepare() {
     }
     component_diffracted_.push_back({interpolate(hydro_.data.omegas, starboard, w.omega),
                                      interpolate(hydro_.data.omegas, port, w.omega)});
-    component_wave_number_.push_back(w.omega * w.omega / g_);
+    component_wave_number_.push_back(waves::wave_number(w.omega, hydro_.data.water_depth, g_));
     if (w.omega > 1.05 * hydro_.data.omegas.back() || w.omega < 0.95 * hydro_.data.omegas.front()) {
       warnings_.push_back(fmt::format("wave component at {:.4g} rad/s is outside the BEM grid [{:.4g}, {:.4g}] rad/s; "
                                       "its force is taken from the nearest end",
@@ -241,6 +253,8 @@ void Simulator::prepare() {
     bem2d::FrequencyResult hydro_at;
     hydro_at.omega = w.omega;
     hydro_at.wave_number = w.omega * w.omega / g_;
+    hydro_at.propagating_wave_number = waves::wave_number(w.omega, hydro_.data.water_depth, g_);
+    hydro_at.water_depth = hydro_.data.water_depth;
     hydro_at.added_mass = interpolate(hydro_.data.omegas, hydro_.data.added_mass, w.omega);
     hydro_at.damping = interpolate(hydro_.data.omegas, hydro_.data.damping, w.omega);
     bem2d::WaveExcitation excitation;

@@ -67,7 +67,7 @@ TEST(Bem2dFiniteDepth, HeavingRectangleAgreesWithTheEigenfunctionExpansion) {
   for (double depth : {1.25, 1.5, 3.0, 5.0}) {
     const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), in_depth(depth));
     for (double omega : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0}) {
-      const auto r = solver.solve({omega, {90.0}});
+      const auto r = solver.solve({omega, {90.0}, {}, {}});
       const auto reference = seastrip::testing::rectangle_heave_finite_depth(1.0, 1.0, depth, omega, rho, g, 100);
       if (table) {
         table << depth << ',' << omega << ',' << r.added_mass(heave, heave) << ',' << r.damping(heave, heave) << ','
@@ -92,7 +92,7 @@ TEST(Bem2dFiniteDepth, EnergyHaskindReciprocityAndPositiveDamping) {
       const bem2d::SectionSolver solver(shape.section, in_depth(depth));
       for (double kt : {0.1, 0.4, 1.0}) {
         const double omega = std::sqrt(g * kt / draft);
-        const auto r = solver.solve({omega, {90.0, 60.0}});
+        const auto r = solver.solve({omega, {90.0, 60.0}, {}, {}});
         const double group_velocity = waves::group_velocity(r.propagating_wave_number, depth, g);
         const std::string where = shape.name + " h/T " + std::to_string(depth_ratio) + " KT " + std::to_string(kt);
         for (int mode = 0; mode < 3; ++mode) {
@@ -152,8 +152,8 @@ TEST(Bem2dFiniteDepth, TwentyBeamsDeepIsDeepWater) {
     for (double kb : {1.0, 2.0, 4.0}) {
       const double kh = kb * depth / beam;
       const double omega = std::sqrt(g * kb / beam);
-      const auto r_deep = deep.solve({omega, {90.0}});
-      const auto r_finite = finite.solve({omega, {90.0}});
+      const auto r_deep = deep.solve({omega, {90.0}, {}, {}});
+      const auto r_finite = finite.solve({omega, {90.0}, {}, {}});
       for (int mode = 0; mode < 3; ++mode) {
         if (mode == roll && shape.name == "semicircle") continue;
         const std::string at = " mode " + std::to_string(mode) + " K h " + std::to_string(kh);
@@ -172,10 +172,10 @@ TEST(Bem2dFiniteDepth, TwentyBeamsDeepIsDeepWater) {
 TEST(Bem2dFiniteDepth, LongWavesApproachDeepWaterAsTheInverseSquareOfTheDepth) {
   const auto box = geometry::Section::rectangle(2.0, 1.0);
   const double omega = std::sqrt(g * 0.2 / 2.0);  // K B = 0.2
-  const auto deep = bem2d::SectionSolver(box, in_depth(waves::deep_water)).solve({omega, {90.0}});
+  const auto deep = bem2d::SectionSolver(box, in_depth(waves::deep_water)).solve({omega, {90.0}, {}, {}});
   std::vector<double> difference;
   for (double depth_beams : {20.0, 40.0, 80.0}) {
-    const auto r = bem2d::SectionSolver(box, in_depth(2.0 * depth_beams)).solve({omega, {90.0}});
+    const auto r = bem2d::SectionSolver(box, in_depth(2.0 * depth_beams)).solve({omega, {90.0}, {}, {}});
     difference.push_back(relative(r.added_mass(heave, heave), deep.added_mass(heave, heave)));
     std::printf("K B = 0.2, h = %2.0f B: a33 differs from deep water by %.3f %%\n", depth_beams, 100.0 * difference.back());
   }
@@ -194,7 +194,7 @@ TEST(Bem2dFiniteDepth, FixedBoxDriftNearFieldEqualsTheFiniteDepthFarField) {
     options.panelling.panel_count = 60;
     const bem2d::SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), options);
     for (double omega : {1.5, 2.5, 3.5}) {
-      bem2d::FrequencyRequest request{omega, {90.0, 270.0}};
+      bem2d::FrequencyRequest request{omega, {90.0, 270.0}, {}, {}};
       request.near_field_drift = true;
       const auto r = solver.solve(request);
       for (std::size_t h = 0; h < 2; ++h) {

@@ -29,15 +29,18 @@ geometry::Section triangle() { return seastrip::testing::thesis_triangle(); }
 struct Body {
   geometry::Section section;
   motions2d::SectionBody body;
+  double water_depth;
   timedomain::SectionHydrodynamics hydro;
-  Body(geometry::Section s, double z_g, double gyradius)
+  Body(geometry::Section s, double z_g, double gyradius, double depth = waves::deep_water, bool state_space = true)
       : section(std::move(s)),
         body(motions2d::SectionBody::freely_floating(section.properties(), rho, z_g, gyradius)),
-        hydro([this] {
+        water_depth(depth),
+        hydro([this, state_space] {
           bem2d::SolverOptions options;
           options.water_density = rho;
           options.gravity = g;
-          return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, true);
+          options.water_depth = water_depth;
+          return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, state_space);
         }()) {}
 };
 
@@ -57,6 +60,7 @@ const Body& box_body() {
 Eigen::Vector3cd frequency_domain(const Body& m, double omega, const motions2d::MotionOptions& motion) {
   bem2d::SolverOptions options;
   options.water_density = rho;
+  options.water_depth = m.water_depth;
   options.reference_point = m.body.centre_of_gravity;
   const bem2d::SectionSolver solver(m.section, options);
   const auto hydro = solver.solve({omega, {90.0}, {}, {}});
@@ -95,6 +99,21 @@ TEST(TimeDomain, EqualsFrequencyDomainInTheLinearLimit) {
                      fmt::format("{} omega {:.2f}", engine == RadiationEngine::convolution ? "convolution" : "state-space",
                                  omega));
     }
+  }
+}
+
+// The thesis triangle in water 1.5 draughts deep, convolution engine (the state-space fit is
+// not offered in finite depth): the memory functions from the finite-depth damping, which tends to
+// a finite value as omega -> 0, and the same tolerances as in deep water.
+TEST(TimeDomain, EqualsFrequencyDomainInFiniteDepth) {
+  static const auto shallow = std::make_unique<Body>(triangle(), -0.040, std::sqrt(0.79 / 1.5 / (rho * triangle().properties().area)),
+                                                     1.5 * triangle().properties().draft, false);
+  for (double omega : {3.8, 5.4, 7.4}) {
+    const auto steady = simulate(*shallow, 0.005, omega, {});
+    motions2d::MotionOptions motion;
+    motion.wave_amplitude = 0.005;
+    motion.roll_damping.kind = roll::RollDampingModel::Kind::none;
+    expect_matches(steady.first_harmonic, frequency_domain(*shallow, omega, motion), fmt::format("h/T 1.5 omega {:.1f}", omega));
   }
 }
 

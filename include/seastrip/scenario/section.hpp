@@ -210,6 +210,7 @@ struct SectionSimulationResult {
   double memory_cutoff = 0.0;     ///< [s] of K(t)
   std::size_t memory_frequencies = 0;
   double memory_highest_frequency = 0.0;  ///< [rad/s]
+  double water_depth = waves::deep_water;  ///< h [m] of the memory and the waves (infinite: deep water)
   timedomain::SimulationOptions options;  ///< as run (defaults resolved)
   std::vector<MemoryQuality> memory_quality;
   std::vector<std::string> notes;     ///< e.g. the fitted roll damping

@@ -98,7 +98,9 @@ TEST(FiniteDepthGreenFunction, TendsToTheDeepWaterFunction) {
     const FiniteDepthGreenFunction green(big_k, h, 1.0, 1.0);
     const double difference = largest_difference(green.value(field, source), free_surface_green_function(field, source, big_k));
     std::printf("h = %4.0f: |G_h - G| = %.3e\n", h, difference);
-    if (previous > 0.0) EXPECT_LT(difference, 0.3 * previous) << h;
+    if (previous > 0.0) {
+      EXPECT_LT(difference, 0.3 * previous) << h;
+    }
     previous = difference;
   }
   EXPECT_LT(previous, 1e-3);

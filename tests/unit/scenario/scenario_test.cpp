@@ -101,16 +101,25 @@ TEST(SectionScenario, WaterDepthIsCheckedAgainstTheKeelAndTheAnalysis) {
   s.body = scenario::SectionBody{};
   s.body->z_g = -0.1;
   s.body->roll_radius_of_gyration = 0.3;
-  s.simulation.emplace();
-  EXPECT_NE(issues_of(s, scenario::SectionAnalysis::simulation).find("environment.water_depth: the time-domain simulation is deep water only"),
-            std::string::npos);
+  s.simulation.emplace().nonlinear_froude_krylov = true;
+  s.simulation->engine = timedomain::RadiationEngine::state_space;
+  const std::string simulation_issues = issues_of(s, scenario::SectionAnalysis::simulation);
+  EXPECT_NE(simulation_issues.find("simulation.froude_krylov: the Froude-Krylov pressure over the exact wetted section is deep water only"),
+            std::string::npos) << simulation_issues;
+  EXPECT_NE(simulation_issues.find("simulation.engine: the state-space fit is not validated for the finite-depth kernels"),
+            std::string::npos) << simulation_issues;
+  s.simulation->nonlinear_froude_krylov = false;
+  s.simulation->engine = timedomain::RadiationEngine::convolution;
+  s.waves.amplitudes = {0.01};
+  s.waves.omega = 3.0;
+  EXPECT_EQ(issues_of(s, scenario::SectionAnalysis::simulation), "");
   s.simulation.reset();
   s.omegas = {1.5};
   const auto result = scenario::hydrodynamics(s);
   EXPECT_EQ(result.water_depth, 0.8);
   bem2d::SolverOptions options;
   options.water_depth = 0.8;
-  const auto direct = bem2d::SectionSolver(geometry::Section(s.section), options).solve({1.5, {90.0}});
+  const auto direct = bem2d::SectionSolver(geometry::Section(s.section), options).solve({1.5, {90.0}, {}, {}});
   EXPECT_EQ(result.results.front().added_mass, direct.added_mass);
   EXPECT_EQ(result.results.front().water_depth, 0.8);
 }
