@@ -138,6 +138,17 @@ std::vector<Point2> Hull::closed_contour(std::size_t i) const {
   return polygon;
 }
 
+double Hull::deepest_draught(const LoadingCondition& loading) const {
+  double deepest = 0.0;
+  for (const auto& station : stations_) {
+    if (station.offsets.empty()) continue;
+    double keel = station.offsets.front().z;
+    for (const auto& p : station.offsets) keel = std::min(keel, p.z);
+    deepest = std::max(deepest, loading.waterline_height(station.x, length_) - keel);
+  }
+  return deepest;
+}
+
 void Hull::check_loading(const LoadingCondition& loading, const std::string& source) const {
   IssueList issues;
   if (!(loading.draft > 0.0) || !std::isfinite(loading.draft)) {

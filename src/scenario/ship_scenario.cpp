@@ -72,6 +72,11 @@ class ShipRules {
     collect_prefixed(issues_, "", [&] {
       const geometry::Hull hull = s_.built_hull();
       hull.check_loading({l.draft, l.trim}, s_.source);
+      const double deepest = hull.deepest_draught({l.draft, l.trim});
+      if (s_.environment.finite_depth() && !(s_.environment.water_depth > deepest)) {
+        add("environment.water_depth", fmt::format("{:g}", s_.environment.water_depth),
+            fmt::format("the water depth must exceed the hull's deepest draught {:g} m (its keel)", deepest));
+      }
     }, {{"draft", "loading.draft"}, {"trim", "loading.trim"}});
   }
 
@@ -260,18 +265,38 @@ class ShipRules {
     }
   }
 
+  // In finite depth the exact-surface Froude-Krylov pressure, the state-space fit and the
+  // database-based simulation are deep water only.
+  void finite_depth_simulation(const ShipSimulation& m) {
+    const std::string depth = fmt::format("{:g}", s_.environment.water_depth);
+    if (m.force_model == timedomain::ShipForceModel::nonlinear_hydrostatics_fk) {
+      add("simulation.force_model", "nonlinear-hydrostatics+fk",
+          "the Froude-Krylov pressure over the exact wetted hull is deep water only (e^(k z)); in water " + depth +
+              " m deep use \"nonlinear-hydrostatics\" or \"linear\"");
+    }
+    if (m.engine == timedomain::RadiationEngine::state_space) {
+      add("simulation.engine", "state-space",
+          "the state-space fit is not validated for the finite-depth kernels (water " + depth + " m deep): use \"convolution\"");
+    }
+    if (s_.hydrodynamics) {
+      add("environment.water_depth", depth, "a simulation from a hydrodynamic database is deep water only (the database has its own depth)");
+    }
+    const double speed = m.froude_number ? *m.froude_number : m.speed.value_or(s_.speeds().empty() ? 0.0 : s_.speeds().front());
+    if (speed > 0.0) {
+      add(m.froude_number ? "simulation.froude_number" : "simulation.speed", fmt::format("{:g}", speed),
+          "in water " + depth + " m deep the time domain is validated at zero speed only (with speed the Wigley III's "
+          "pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed");
+    }
+  }
+
   void simulation() {
     if (!s_.simulation) {
       add("simulation", "", "the case has no [simulation] table (see docs/user-guide.md)");
       return;
     }
-    if (s_.environment.finite_depth()) {
-      add("environment.water_depth", fmt::format("{:g}", s_.environment.water_depth),
-          "the time-domain simulation is deep water only (its memory functions, incident pressure and wave "
-          "components); remove environment.water_depth, or use rao / sea in finite depth");
-    }
     const auto& m = *s_.simulation;
     const std::string at = "simulation.";
+    if (s_.environment.finite_depth()) finite_depth_simulation(m);
     if (m.froude_number && m.speed) add(at + "speed", "", "give froude_number or speed, not both");
     non_negative(at + "froude_number", m.froude_number);
     non_negative(at + "speed", m.speed);

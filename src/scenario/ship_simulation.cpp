@@ -23,14 +23,16 @@ double simulation_speed(const ShipScenario& s) {
 
 double set_waves(const ShipScenario& s, PreparedShipSimulation& out) {
   const auto& sim = *s.simulation;
-  const double g = s.environment.gravity;
+  const double g = s.environment.gravity, depth = s.environment.water_depth;
   const double length = s.reference_length();
   if (sim.wave == WaveKind::regular) {
-    const double omega = sim.wave_omega ? *sim.wave_omega : std::sqrt(g * 2.0 * pi / (*sim.wave_length_ratio * length));
+    const double omega =
+        sim.wave_omega ? *sim.wave_omega : waves::wave_frequency(2.0 * pi / (*sim.wave_length_ratio * length), depth, g);
     out.waves.push_back({sim.wave_amplitude, omega, sim.heading_deg, 0.0});
     out.wave_description = fmt::format("regular wave amplitude {:g} m, omega {:.4g} rad/s (lambda/L {:.3g}), heading {:g} deg",
-                                       sim.wave_amplitude, omega, 2.0 * pi * g / (omega * omega) / length, sim.heading_deg);
-    return std::abs(strip::encounter_frequency(omega, out.speed, sim.heading_deg, g));
+                                       sim.wave_amplitude, omega, 2.0 * pi / waves::wave_number(omega, depth, g) / length,
+                                       sim.heading_deg);
+    return std::abs(strip::encounter_frequency(omega, out.speed, sim.heading_deg, g, depth));
   }
   const auto seas = s.strip_sea_states();
   const auto sea = std::find_if(seas.begin(), seas.end(), [&](const auto& x) { return x.name == sim.sea_state; });
@@ -44,7 +46,7 @@ double set_waves(const ShipScenario& s, PreparedShipSimulation& out) {
       "irregular sea '{}': Hs {:g} m, Tp {:g} s, heading {:g} deg, spreading s = {:g}, {} components, seed {}", sea->name,
       sea->spectrum.significant_height, sea->spectrum.peak_period, sea->spectrum.mean_direction_deg,
       sea->spectrum.spreading_exponent, out.waves.size(), sim.seed);
-  return std::abs(strip::encounter_frequency(wp, out.speed, sea->spectrum.mean_direction_deg, g));
+  return std::abs(strip::encounter_frequency(wp, out.speed, sea->spectrum.mean_direction_deg, g, depth));
 }
 
 void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimulationOptions& options) {

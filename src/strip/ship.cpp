@@ -16,18 +16,6 @@ Eigen::Matrix3d skew(const Vector3& r) {
   return s;
 }
 
-// The largest local draught of the hull: the local waterline above its station's lowest point.
-double deepest_keel(const geometry::Hull& hull, const geometry::LoadingCondition& loading) {
-  double deepest = 0.0;
-  for (const auto& station : hull.stations()) {
-    if (station.offsets.empty()) continue;
-    double keel = station.offsets.front().z;
-    for (const auto& p : station.offsets) keel = std::min(keel, p.z);
-    deepest = std::max(deepest, loading.waterline_height(station.x, hull.length()) - keel);
-  }
-  return deepest;
-}
-
 }  // namespace
 
 Matrix6 MassProperties::mass_matrix() const {
@@ -121,7 +109,7 @@ ShipModel::ShipModel(geometry::Hull hull, geometry::LoadingCondition loading, Ma
   issues.throw_if_any();
   const double draft = loading_.draft;
   if (options_.water_depth < waves::deep_water) {
-    const double deepest = deepest_keel(hull_, loading_);
+    const double deepest = hull_.deepest_draught(loading_);
     if (!(options_.water_depth > deepest)) {
       throw InputError({{hull_.source(), 0, "water_depth", fmt::format("{:g}", options_.water_depth),
                          fmt::format("the water depth must exceed the hull's deepest draught {:g} m (its keel)", deepest)}});

@@ -21,9 +21,29 @@ namespace {
 
 using Models = std::vector<std::shared_ptr<const ForceModel>>;
 
-void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options) {
+void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth) {
   options.validate();
   IssueList issues;
+  if (water_depth < waves::deep_water) {  // the parts that are deep water only
+    if (options.force_model == ShipForceModel::nonlinear_hydrostatics_fk) {
+      issues.add({"ship simulation", 0, "force_model", "nonlinear-hydrostatics+fk",
+                  fmt::format("the Froude-Krylov pressure over the exact wetted hull is deep water only (e^(k z)); in water "
+                              "{:g} m deep use \"nonlinear-hydrostatics\" or \"linear\"",
+                              water_depth)});
+    }
+    if (memory.speed() > 0.0) {
+      issues.add({"ship simulation", 0, "speed", fmt::format("{:g} m/s", memory.speed()),
+                  fmt::format("in water {:g} m deep the time domain is validated at zero speed only (with speed the "
+                              "Wigley III's pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed",
+                              water_depth)});
+    }
+    if (options.engine == RadiationEngine::state_space) {
+      issues.add({"ship simulation", 0, "engine", "state-space",
+                  fmt::format("the state-space fit is not validated for the finite-depth kernels (water {:g} m deep): use "
+                              "the convolution engine",
+                              water_depth)});
+    }
+  }
   if (std::abs(memory.time_step() - 0.5 * options.time_step) > 1e-9 * options.time_step) {
     issues.add({"ship simulation", 0, "time_step", fmt::format("{:g}", options.time_step),
                 fmt::format("the memory kernels must be sampled at half the time step ({:g} s), not {:g} s", 0.5 * options.time_step,
@@ -61,7 +81,7 @@ std::vector<std::vector<std::array<std::complex<double>, 2>>> side_diffraction(c
 ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
                              const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads)
     : ship_(ship), memory_(memory), waves_(std::move(waves)), options_(options), loads_(loads) {
-  check_options(memory, options_);
+  check_options(memory, options_, ship.options().water_depth);
   std::vector<strip::WaveCondition> conditions;
   for (const auto& w : waves_) conditions.push_back({memory.speed(), w.heading_deg, w.omega});
   const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, {.side_elevations = options_.diffraction_elevation});

@@ -468,3 +468,41 @@ TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnsta
 }
 
 }  // namespace
+
+namespace {
+
+// Water 1.5 draughts deep (h = 0.28 m), zero speed: the memory from the finite-depth sections and
+// the finite-depth excitation, the linear model with the convolution engine, heave and pitch within
+// the deep-water test's 2 % and 3 deg. At Fn 0.2 the same run gave pitch 4.5-5.3 % and 4.7 deg off
+// and an unstable roll at lambda/L = 2, so the time domain refuses speed in finite depth (as it
+// refuses the exact-surface Froude-Krylov pressure and the state-space fit there).
+TEST(ShipTimeDomain, EqualsStripTheoryInFiniteDepthAtZeroSpeed) {
+  const double g = 9.81, length = 3.0, depth = 1.5 * 0.1875, dt = 0.01;
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25, depth);
+  strip::ShipRollDampingModel none;
+  none.kind = strip::ShipRollDampingModel::Kind::none;
+  double worst_amplitude = 0.0;
+  const auto memory = wigley_memory(ship, 0.0, dt);
+  for (double ratio : {1.0, 1.5, 2.0}) {
+    const double omega = waves::wave_frequency(2.0 * pi / (ratio * length), depth, g);
+    const auto fd = strip::solve_conditions(ship, {{0.0, 180.0, omega}}, none, {})[0];
+    const double period = 2.0 * pi / fd.encounter_frequency;
+    auto options = regular_wave_options(dt, period, 40.0);
+    options.force_model = timedomain::ShipForceModel::linear;
+    const timedomain::ShipSimulator simulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options);
+    const auto series = simulator.run();
+    for (int mode : {2, 4}) {
+      const auto td = timedomain::first_harmonic(series, mode, fd.encounter_frequency, 10) / 0.01;
+      SCOPED_TRACE(::testing::Message() << "h/T 1.5 lambda/L " << ratio << " mode " << mode + 1);
+      worst_amplitude = std::max(worst_amplitude, expect_matches(td, fd.motions(mode), 0.02, 3.0));
+    }
+  }
+  std::printf("Wigley III at h/T = 1.5, Fn 0: TD against strip theory within %.2f %%\n", 100.0 * worst_amplitude);
+  auto options = regular_wave_options(dt, 1.0, 10.0);
+  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  EXPECT_THROW(timedomain::ShipSimulator(ship, memory, {{0.01, 4.0, 180.0, 0.0}}, options), InputError);
+  options.force_model = timedomain::ShipForceModel::linear;
+  EXPECT_THROW(timedomain::ShipSimulator(ship, wigley_memory(ship, 0.5, dt), {{0.01, 4.0, 180.0, 0.0}}, options), InputError);
+}
+
+}  // namespace

@@ -100,6 +100,9 @@ class Hull {
   /// Throws InputError if the loading puts the waterline at or above the deck of any station,
   /// below the keel everywhere, or is not finite (`source` names where it came from).
   void check_loading(const LoadingCondition& loading, const std::string& source) const;
+  /// The largest local draught [m]: the loading's waterline above each station's lowest point (a
+  /// water depth must exceed it).
+  [[nodiscard]] double deepest_draught(const LoadingCondition& loading) const;
 
  private:
   std::vector<HullStation> stations_;

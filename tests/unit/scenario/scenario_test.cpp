@@ -133,6 +133,29 @@ scenario::ShipScenario wigley() {
   return s;
 }
 
+// In finite depth the ship's time domain runs at zero speed with the linear or the hydrostatic
+// model and the convolution engine; the rest is refused under its key.
+TEST(ShipScenario, FiniteDepthSimulationRefusesWhatIsDeepWaterOnly) {
+  auto s = wigley();
+  s.environment.water_depth = 0.15;  // above the keel (0.1875 m)
+  EXPECT_NE(issues_of(s, scenario::ShipAnalysis::raos).find("environment.water_depth:"), std::string::npos);
+  s.environment.water_depth = 0.3;
+  EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::raos), "");
+  auto& sim = s.simulation.emplace();
+  sim.wave_length_ratio = 1.0;
+  sim.duration = 10.0;
+  sim.froude_number = 0.2;
+  sim.engine = timedomain::RadiationEngine::state_space;  // the force model is the default, with exact-surface FK
+  const std::string all = issues_of(s, scenario::ShipAnalysis::simulation);
+  for (const char* key : {"simulation.force_model", "simulation.engine", "simulation.froude_number"}) {
+    EXPECT_NE(all.find(std::string(key) + ":"), std::string::npos) << key << "\n" << all;
+  }
+  sim.froude_number = 0.0;
+  sim.engine = timedomain::RadiationEngine::convolution;
+  sim.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics;
+  EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::simulation), "");
+}
+
 TEST(ShipScenario, EveryProblemIsReportedAtOnceUnderItsKey) {
   auto s = wigley();
   s.loading.draft = 0.4;                       // above the deck (depth 1.5 T)
