@@ -20,12 +20,16 @@
    (tests/data/journee1992-wigley), from tests/validation/strip_wigley_journee1992_test.cpp.
 8. docs/validation/s175_rao.png: `seastrip rao examples/s175/s175.toml` (Fn 0.2, five headings),
    and the beam-sea roll RAO with wave damping only and with the Ikeda ship components.
+10. docs/validation/s175_mean_loads_pressures.png: `seastrip rao examples/s175/s175.toml` in head
+   seas (Fn 0 and 0.2: sigma_aw and its reflection part; the three hull points' pressure
+   amplitudes) and in beam seas at Fn 0 (the sway drift force with the motions and by the
+   short-wave reflection formula).
 9. docs/validation/finite_depth_rectangle.png: `seastrip hydro2d --water-depth` on the box B/T = 2
    at h/T = 1.25, 1.5, 3, 5 and in deep water, against the matched eigenfunction expansion the
    validation test evaluates (tests/validation/bem2d_finite_depth_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
 
 Usage: scripts/plot_validation.py [--build build/release] [--only NAME ...]
-(NAME: vugts ikeda motions memory timedomain transfer wigley s175 depth)
+(NAME: vugts ikeda motions memory timedomain transfer wigley s175 depth loads)
 """
 import argparse
 import csv
@@ -71,7 +75,8 @@ def main():
              ("timedomain", plot_time_vs_frequency, "timedomain_vs_fd.png"),
              ("transfer", plot_transfer_functions, "triangle_transfer_functions.png"),
              ("wigley", plot_wigley, "wigley_journee1992.png"), ("s175", plot_s175, "s175_rao.png"),
-             ("depth", plot_finite_depth, "finite_depth_rectangle.png")]
+             ("depth", plot_finite_depth, "finite_depth_rectangle.png"),
+             ("loads", plot_s175_mean_loads, "s175_mean_loads_pressures.png")]
     for name, function, png in plots:
         if args.only is None or name in args.only:
             function(args, os.path.join(ROOT, "docs/validation", png))
@@ -530,6 +535,63 @@ def plot_s175(args, out):
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
+
+
+def plot_s175_mean_loads(args, out):
+    case = os.path.join(ROOT, "examples/s175/s175.toml")
+    headings = "headings_deg = [180.0, 135.0, 90.0, 45.0, 0.0]"
+    omegas = 'omega = "0.20:1.30:45"'
+    with tempfile.TemporaryDirectory() as tmp:
+        head = {}
+        for froude in ("0.0", "0.2"):
+            head[froude] = run_rao(args.seastrip, case, tmp, f"head_{froude}",
+                                   {headings: "headings_deg = [180.0]", omegas: 'omega = "0.25:1.40:70"',
+                                    "froude_numbers = [0.2]": f"froude_numbers = [{froude}]"})
+        beam = run_rao(args.seastrip, case, tmp, "beam_zero",
+                       {headings: "headings_deg = [90.0]", omegas: 'omega = "0.25:1.40:70"', "froude_numbers = [0.2]": "froude_numbers = [0.0]"})
+    rho, g, length = 1025.0, 9.81, 175.0
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.4))
+    ax = axes[0]
+    for froude, colour in (("0.0", "tab:blue"), ("0.2", "tab:red")):
+        rows = head[froude]
+        lam = [float(r["wave_length_ratio"]) for r in rows]
+        # sigma_aw = R_aw / (rho g B^2 / L); the reflection part in the same units
+        scale = [float(r["sigma_aw"]) / float(r["added_resistance"]) if float(r["added_resistance"]) != 0.0 else 0.0 for r in rows]
+        ax.plot(lam, [float(r["sigma_aw"]) for r in rows], color=colour, label=f"Fn {froude}: R_aw")
+        ax.plot(lam, [float(r["added_resistance_reflection"]) * sc for r, sc in zip(rows, scale)], "--", color=colour,
+                label=f"Fn {froude}: its short-wave reflection part")
+    ax.set_xlabel("lambda / Lpp")
+    ax.set_ylabel(r"$\sigma_{aw} = R_{aw} / (\rho g B^2 / L)$")
+    ax.set_xlim(0.2, 2.0)
+    ax.set_title("S-175 head seas: added resistance")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax = axes[1]
+    lam = [float(r["wave_length_ratio"]) for r in beam]
+    wall = 0.5 * rho * g * length  # full reflection along the length
+    ax.plot(lam, [float(r["drift_force_y_beam_sea"]) / wall for r in beam], label="with the motions (sections' far field)")
+    ax.plot(lam, [float(r["drift_force_y_reflection"]) / wall for r in beam], "--", label="short-wave reflection formula")
+    ax.set_xlabel("lambda / Lpp")
+    ax.set_ylabel(r"$F_y / (\rho g L / 2)$ per unit squared amplitude")
+    ax.set_xlim(0.2, 2.0)
+    ax.set_title("S-175 beam seas, Fn 0: mean sway drift")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax = axes[2]
+    rows = head["0.2"]
+    lam = [float(r["wave_length_ratio"]) for r in rows]
+    for name in ("keel_midship", "bilge_port", "bow_starboard"):
+        ax.plot(lam, [float(r[name + "_pressure_amp"]) / (rho * g) for r in rows], label=name)
+    ax.set_xlabel("lambda / Lpp")
+    ax.set_ylabel(r"$|p| / (\rho g \zeta_a)$")
+    ax.set_xlim(0.2, 2.0)
+    ax.set_title("S-175 head seas, Fn 0.2: hull pressures")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
