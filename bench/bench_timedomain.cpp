@@ -37,7 +37,7 @@ const Triangle& triangle() {
 void BM_WettedSectionForces(benchmark::State& state) {
   const auto& t = triangle();
   const timedomain::WettedSection wetted(t.section, t.body.centre_of_gravity, 0.15);
-  const std::vector<timedomain::PressureComponent> wave{{0.02, 4.0, 0.3, 1.0}};
+  const std::vector<timedomain::PressureComponent> wave{{0.02, 4.0, 0.3, 1.0, 4.0}};
   double roll = 0.1;
   for (auto _ : state) {
     benchmark::DoNotOptimize(wetted.forces({0.001, 0.002, roll}, {-0.16, 0.01, 0.16, -0.01}, 1000.0, 9.81, wave));

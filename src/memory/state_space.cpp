@@ -10,6 +10,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::memory {
 namespace {
@@ -66,6 +67,12 @@ void StateSpaceOptions::validate(const std::string& source) const {
     issues.add({source, 0, "max_order", fmt::format("{}", max_order), "must be in [1, 60]"});
   }
   issues.throw_if_any();
+}
+
+StateSpaceOptions section_state_space_options(double water_depth) {
+  StateSpaceOptions options;
+  if (water_depth < waves::deep_water) options.target_error = 0.003;
+  return options;
 }
 
 double KernelRealisation::impulse_response(double t) const {

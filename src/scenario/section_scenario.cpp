@@ -130,18 +130,6 @@ class SectionRules {
     }
     waves();
     const SectionSimulation& m = *s_.simulation;
-    if (s_.environment.finite_depth() && m.engine == timedomain::RadiationEngine::state_space) {
-      add("simulation.engine", "state-space",
-          fmt::format("the state-space fit is not validated for the finite-depth kernels (water {:g} m deep): use "
-                      "\"convolution\" (and the rk4 integrator)",
-                      s_.environment.water_depth));
-    }
-    if (s_.environment.finite_depth() && m.nonlinear_froude_krylov) {
-      add("simulation.froude_krylov", "nonlinear",
-          fmt::format("the Froude-Krylov pressure over the exact wetted section is deep water only (e^(k z)); in water "
-                      "{:g} m deep use \"linear\" (non-linear hydrostatics work)",
-                      s_.environment.water_depth));
-    }
     if (m.summary_periods < 1) add("simulation.summary_periods", fmt::format("{}", m.summary_periods), "must be >= 1");
     positive("simulation.duration", m.duration);
     positive("simulation.time_step", m.time_step);

@@ -203,7 +203,8 @@ SectionSimulationResult simulate(const SectionScenario& scenario, const Progress
 
   const auto hydro = timedomain::prepare_hydrodynamics(
       section, body.centre_of_gravity, scenario.solver_options(), scenario.waves.heading_deg,
-      options.engine == timedomain::RadiationEngine::state_space, {}, [&](std::size_t done, std::size_t total) {
+      options.engine == timedomain::RadiationEngine::state_space,
+      memory::section_state_space_options(scenario.environment.water_depth), [&](std::size_t done, std::size_t total) {
         if (progress) progress({"section hydrodynamics", static_cast<double>(done), static_cast<double>(total), "frequencies"});
       });
   if (scenario.roll_damping.model == SectionRollDampingModel::ikeda_quadratic) {

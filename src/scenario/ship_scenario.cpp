@@ -265,19 +265,10 @@ class ShipRules {
     }
   }
 
-  // In finite depth the exact-surface Froude-Krylov pressure, the state-space fit and the
-  // database-based simulation are deep water only.
+  // In finite depth a database-based simulation is refused (the database has its own depth), and
+  // so is speed (not validated).
   void finite_depth_simulation(const ShipSimulation& m) {
     const std::string depth = fmt::format("{:g}", s_.environment.water_depth);
-    if (m.force_model == timedomain::ShipForceModel::nonlinear_hydrostatics_fk) {
-      add("simulation.force_model", "nonlinear-hydrostatics+fk",
-          "the Froude-Krylov pressure over the exact wetted hull is deep water only (e^(k z)); in water " + depth +
-              " m deep use \"nonlinear-hydrostatics\" or \"linear\"");
-    }
-    if (m.engine == timedomain::RadiationEngine::state_space) {
-      add("simulation.engine", "state-space",
-          "the state-space fit is not validated for the finite-depth kernels (water " + depth + " m deep): use \"convolution\"");
-    }
     if (s_.hydrodynamics) {
       add("environment.water_depth", depth, "a simulation from a hydrodynamic database is deep water only (the database has its own depth)");
     }

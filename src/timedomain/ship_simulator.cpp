@@ -24,25 +24,11 @@ using Models = std::vector<std::shared_ptr<const ForceModel>>;
 void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth) {
   options.validate();
   IssueList issues;
-  if (water_depth < waves::deep_water) {  // the parts that are deep water only
-    if (options.force_model == ShipForceModel::nonlinear_hydrostatics_fk) {
-      issues.add({"ship simulation", 0, "force_model", "nonlinear-hydrostatics+fk",
-                  fmt::format("the Froude-Krylov pressure over the exact wetted hull is deep water only (e^(k z)); in water "
-                              "{:g} m deep use \"nonlinear-hydrostatics\" or \"linear\"",
-                              water_depth)});
-    }
-    if (memory.speed() > 0.0) {
-      issues.add({"ship simulation", 0, "speed", fmt::format("{:g} m/s", memory.speed()),
-                  fmt::format("in water {:g} m deep the time domain is validated at zero speed only (with speed the "
-                              "Wigley III's pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed",
-                              water_depth)});
-    }
-    if (options.engine == RadiationEngine::state_space) {
-      issues.add({"ship simulation", 0, "engine", "state-space",
-                  fmt::format("the state-space fit is not validated for the finite-depth kernels (water {:g} m deep): use "
-                              "the convolution engine",
-                              water_depth)});
-    }
+  if (water_depth < waves::deep_water && memory.speed() > 0.0) {  // not validated with speed
+    issues.add({"ship simulation", 0, "speed", fmt::format("{:g} m/s", memory.speed()),
+                fmt::format("in water {:g} m deep the time domain is validated at zero speed only (with speed the "
+                            "Wigley III's pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed",
+                            water_depth)});
   }
   if (std::abs(memory.time_step() - 0.5 * options.time_step) > 1e-9 * options.time_step) {
     issues.add({"ship simulation", 0, "time_step", fmt::format("{:g}", options.time_step),

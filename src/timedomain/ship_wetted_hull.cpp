@@ -9,6 +9,7 @@
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/quadrature.hpp"
 #include "seastrip/core/vector_clones.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -62,7 +63,8 @@ ShipWettedHull::ShipWettedHull(const strip::ShipModel& ship, int panels_per_stat
     : weight_force_(ship.mass().mass * ship.options().gravity),
       centre_of_gravity_(ship.mass().centre_of_gravity),
       water_density_(ship.options().water_density),
-      gravity_(ship.options().gravity) {
+      gravity_(ship.options().gravity),
+      water_depth_(ship.options().water_depth) {
   const auto& hull = ship.hull();
   std::vector<double> x;
   for (const auto& s : hull.stations()) x.push_back(s.x);
@@ -150,18 +152,24 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
       level.z_high.push_back(high + above[l] * height);
     }
     // Nodes: the smallest M with the Chebyshev interpolation bound of e^{k z} on the widest
-    // range, 2 (k h / 2)^M / M! e^{k z_high}, below 1e-8 (relative to rho g a of the shortest
-    // component).
-    double half_height = 0.0, top = 0.0;
+    // range, 2 (k H / 2)^M / M! e^{k z_high} (H the range's height), below 1e-8 (relative to
+    // rho g a of the shortest component). In finite depth the profile cosh k(z + h) / cosh k h is
+    // w_+ e^{k z} + w_- e^{-k z} with w_+ <= 1, w_- <= e^{-2 k h}: the bound is the sum of the
+    // two terms' bounds, e^{k z_high} + e^{-k (z_low + 2 h)}.
+    double half_height = 0.0, top = 0.0, bottom = 0.0;
     for (std::size_t s = 0; s < stations_.size(); ++s) {
       half_height = std::max(half_height, 0.5 * (level.z_high[s] - level.z_low[s]));
       top = std::max(top, level.z_high[s]);
+      bottom = std::min(bottom, level.z_low[s]);
     }
+    const double log_size = water_depth_ < waves::deep_water
+                                ? std::log(std::exp(k_max * top) + std::exp(-k_max * (bottom + 2.0 * water_depth_)))
+                                : k_max * top;
     std::size_t nodes = 16;
     const double x = 0.5 * k_max * half_height;
     for (; nodes < 64; ++nodes) {
       double log_bound = std::log(2.0) + static_cast<double>(nodes) * std::log(std::max(x, 1e-300)) -
-                         std::lgamma(static_cast<double>(nodes) + 1.0) + k_max * top;
+                         std::lgamma(static_cast<double>(nodes) + 1.0) + log_size;
       if (log_bound < std::log(1e-8)) break;
     }
     level.nodes = nodes;
@@ -180,9 +188,10 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
       for (std::size_t j = 0; j < count; ++j) {
         for (std::size_t m = 0; m < nodes; ++m) {
           const double z = middle + half * std::cos(pi * (static_cast<double>(m) + 0.5) / static_cast<double>(nodes));
-          decay[m] = std::exp(components[j].wave_number * z);
+          decay[m] = waves::depth_profile(components[j].wave_number, z, water_depth_);
         }
-        // Chebyshev coefficients of e^{k_j z} on the station's range, so that the profile's
+        // Chebyshev coefficients of the depth profile Z_j(z) (e^{k_j z} in deep water) on the
+        // station's range, so that the profile's
         // coefficients are one weighted sum over the components.
         for (std::size_t n = 0; n < nodes; ++n) {
           double c = 0.0;
@@ -200,7 +209,6 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
   if (station_vertical_force) station_vertical_force->assign(hull_station_count_, 0.0);
   // Per-thread buffer: the hot loop allocates nothing once it has grown to the component count.
   thread_local std::vector<PressureComponent> pressure;
-  pressure.resize(components.size());
   static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
   const double sin_pitch = std::sin(pitch), sin_yaw = std::sin(yaw);
@@ -347,6 +355,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         done = !f.outside_profile;
       }
     }
+    pressure.clear();
     for (std::size_t c = 0; c < components.size() && !done; ++c) {
       const auto& w = components[c];
       const double phase = w.phase_at_origin - w.wave_number * x * w.cos_heading;
@@ -358,7 +367,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
         z0 += w.amplitude * std::cos(phase - w.wave_number * y0 * w.sin_heading);
         z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
       }
-      pressure[c] = {w.amplitude, w.wave_number, phase, w.sin_heading};
+      append_incident_pressure(pressure, w.amplitude, w.wave_number, phase, w.sin_heading, water_depth_);
     }
     if (!done && side_components_ == components.size()) {
       for (std::size_t c = 0; c < components.size(); ++c) {

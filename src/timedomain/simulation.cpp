@@ -166,18 +166,6 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
                        "the amplitude-dependent roll damping needs a regular wave; use the quadratic model in "
                        "irregular seas"}});
   }
-  if (options_.engine == RadiationEngine::state_space && hydro_.data.water_depth < waves::deep_water) {
-    throw InputError({{"simulation options", 0, "engine", "state-space",
-                       fmt::format("the state-space fit is not validated for the finite-depth kernels (water {:g} m deep): "
-                                   "use the convolution engine",
-                                   hydro_.data.water_depth)}});
-  }
-  if (options_.nonlinear_froude_krylov && hydro_.data.water_depth < waves::deep_water) {
-    throw InputError({{"simulation options", 0, "froude_krylov", "nonlinear",
-                       fmt::format("the Froude-Krylov pressure over the exact wetted section is deep water only (e^(k z)); "
-                                   "in water {:g} m deep use the linear Froude-Krylov force (non-linear hydrostatics work)",
-                                   hydro_.data.water_depth)}});
-  }
   prepare();
 }
 
@@ -446,7 +434,7 @@ void Simulator::derivatives(double t, double stage, const Eigen::Vector3d& x, co
         const complex phasor = a * std::exp(complex(0.0, phase));
         for (int side = 0; side < 2; ++side) z_side[side] += (component_diffracted_[c][side] * phasor).real();
       }
-      if (options_.nonlinear_froude_krylov) components.push_back({a, k, phase, sin_heading_});
+      if (options_.nonlinear_froude_krylov) append_incident_pressure(components, a, k, phase, sin_heading_, hydro_.data.water_depth);
     }
     if (options_.restoring == RestoringModel::nonlinear && options_.free_surface == FreeSurfaceModel::full) {
       for (int side = 0; side < 2; ++side) {

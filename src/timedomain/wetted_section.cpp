@@ -11,6 +11,7 @@
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/core/vector_clones.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -167,6 +168,18 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
 
 }  // namespace
 
+void append_incident_pressure(std::vector<PressureComponent>& out, double amplitude, double wave_number, double phase_now,
+                              double sin_heading, double water_depth) {
+  if (!(water_depth < waves::deep_water)) {
+    out.push_back({amplitude, wave_number, phase_now, sin_heading, wave_number});
+    return;
+  }
+  const double reflected = std::exp(-2.0 * wave_number * water_depth);  // the bottom's image of e^{k z}
+  const double upward = 1.0 / (1.0 + reflected);
+  out.push_back({amplitude * upward, wave_number, phase_now, sin_heading, wave_number});
+  out.push_back({amplitude * reflected * upward, wave_number, phase_now, sin_heading, -wave_number});
+}
+
 void chebyshev_antiderivative(const double* c, std::size_t count, double* out) {
   // 1 / (2 n), tabulated: a division per term would cost more than the rest of the loop.
   static const std::array<double, 128> half_reciprocal = [] {
@@ -292,7 +305,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   };
   const double rho_g = water_density * gravity;
   // Froude-Krylov pressure, integrated exactly along each straight wet piece: every component's
-  // complex pressure rho g a e^{k z} e^{i(phase - k y sin(beta))} is the exponential of a function
+  // complex pressure rho g a e^{kappa z} e^{i(phase - k y sin(beta))} is the exponential of a function
   // linear along the piece, so int_0^1 E ds and int_0^1 s E ds have closed forms in the values E at
   // the two ends. Each point's values are computed once (the end of one piece is the start of the
   // next), so the cost is one complex exponential per component per wet vertex and the contour
@@ -310,7 +323,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   auto evaluate_pressure = [&](Point2 r, std::vector<std::complex<double>>& out) {
     for (std::size_t j = 0; j < component_count; ++j) {
       const auto& w = components[j];
-      const double decay = std::exp(w.wave_number * r.z);
+      const double decay = std::exp(w.vertical_wave_number * r.z);
       out[j] = w.sin_heading == 0.0 ? unit_phase[j] * decay
                                     : unit_phase[j] * std::polar(decay, -w.wave_number * r.y * w.sin_heading);
     }
@@ -390,7 +403,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
           double mean = 0.0, first_moment = 0.0;
           for (std::size_t j = 0; j < component_count; ++j) {
             const auto& w = components[j];
-            const std::complex<double> exponent{w.wave_number * (q.z - p.z), -w.wave_number * w.sin_heading * (q.y - p.y)};
+            const std::complex<double> exponent{w.vertical_wave_number * (q.z - p.z), -w.wave_number * w.sin_heading * (q.y - p.y)};
             const auto [i0, i1] = exponential_piece_integrals(exponent, values_start[j], values_end[j]);
             mean += i0;
             first_moment += i1;

@@ -482,27 +482,68 @@ TEST(ShipTimeDomain, EqualsStripTheoryInFiniteDepthAtZeroSpeed) {
   strip::ShipRollDampingModel none;
   none.kind = strip::ShipRollDampingModel::Kind::none;
   double worst_amplitude = 0.0;
+  double worst_state_space = 0.0;
   const auto memory = wigley_memory(ship, 0.0, dt);
   for (double ratio : {1.0, 1.5, 2.0}) {
     const double omega = waves::wave_frequency(2.0 * pi / (ratio * length), depth, g);
     const auto fd = strip::solve_conditions(ship, {{0.0, 180.0, omega}}, none, {})[0];
     const double period = 2.0 * pi / fd.encounter_frequency;
-    auto options = regular_wave_options(dt, period, 40.0);
-    options.force_model = timedomain::ShipForceModel::linear;
-    const timedomain::ShipSimulator simulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options);
-    const auto series = simulator.run();
-    for (int mode : {2, 4}) {
-      const auto td = timedomain::first_harmonic(series, mode, fd.encounter_frequency, 10) / 0.01;
-      SCOPED_TRACE(::testing::Message() << "h/T 1.5 lambda/L " << ratio << " mode " << mode + 1);
-      worst_amplitude = std::max(worst_amplitude, expect_matches(td, fd.motions(mode), 0.02, 3.0));
+    for (auto engine : {timedomain::RadiationEngine::convolution, timedomain::RadiationEngine::state_space}) {
+      auto options = regular_wave_options(dt, period, 40.0);
+      options.force_model = timedomain::ShipForceModel::linear;
+      options.engine = engine;
+      const timedomain::ShipSimulator simulator(ship, memory, {{0.01, omega, 180.0, 0.0}}, options);
+      const auto series = simulator.run();
+      for (int mode : {2, 4}) {
+        const auto td = timedomain::first_harmonic(series, mode, fd.encounter_frequency, 10) / 0.01;
+        SCOPED_TRACE(::testing::Message() << "h/T 1.5 lambda/L " << ratio << " mode " << mode + 1 << " engine "
+                                          << seastrip::to_string(engine));
+        const double error = expect_matches(td, fd.motions(mode), 0.02, 3.0);
+        double& worst = engine == timedomain::RadiationEngine::convolution ? worst_amplitude : worst_state_space;
+        worst = std::max(worst, error);
+      }
     }
   }
-  std::printf("Wigley III at h/T = 1.5, Fn 0: TD against strip theory within %.2f %%\n", 100.0 * worst_amplitude);
+  std::printf("Wigley III at h/T = 1.5, Fn 0: TD against strip theory within %.2f %% (convolution), %.2f %% (state space)\n",
+              100.0 * worst_amplitude, 100.0 * worst_state_space);
   auto options = regular_wave_options(dt, 1.0, 10.0);
-  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
-  EXPECT_THROW(timedomain::ShipSimulator(ship, memory, {{0.01, 4.0, 180.0, 0.0}}, options), InputError);
   options.force_model = timedomain::ShipForceModel::linear;
   EXPECT_THROW(timedomain::ShipSimulator(ship, wigley_memory(ship, 0.5, dt), {{0.01, 4.0, 180.0, 0.0}}, options), InputError);
+}
+
+// The exact-surface Froude-Krylov pressure in finite depth, cosh k(z + h) / cosh k h over the
+// wetted hull: as the wave amplitude vanishes the non-linear hydrostatics + Froude-Krylov model
+// tends to the linear model's heave and pitch (h/T 1.5, where kh is 0.5-0.8 and e^{k z} would be
+// 20 % low at the keel). The difference is of first order in the amplitude (0.27-0.43 % at 1 mm,
+// four times that at 4 mm: the shallow water's non-linearity, about twice deep water's).
+TEST(ShipTimeDomain, NonlinearForcesTendToTheLinearModelInFiniteDepth) {
+  const double g = 9.81, length = 3.0, depth = 1.5 * 0.1875, dt = 0.01;
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25, depth);
+  const auto memory = wigley_memory(ship, 0.0, dt);
+  double worst = 0.0;
+  for (double ratio : {1.25, 2.0}) {
+    const double omega = waves::wave_frequency(2.0 * pi / (ratio * length), depth, g);
+    const double period = 2.0 * pi / omega;
+    const auto transfer = [&](timedomain::ShipForceModel model, double amplitude) {
+      auto options = regular_wave_options(dt, period, 35.0);
+      options.force_model = model;
+      const auto series = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+      return std::array<std::complex<double>, 2>{timedomain::first_harmonic(series, 2, omega, 10) / amplitude,
+                                                 timedomain::first_harmonic(series, 4, omega, 10) / amplitude};
+    };
+    const auto linear = transfer(timedomain::ShipForceModel::linear, 0.01);
+    const auto large = transfer(timedomain::ShipForceModel::nonlinear_hydrostatics_fk, 0.004);
+    const auto small = transfer(timedomain::ShipForceModel::nonlinear_hydrostatics_fk, 0.001);
+    for (int m = 0; m < 2; ++m) {
+      const double at_large = std::abs(large[m] - linear[m]) / std::abs(linear[m]);
+      const double at_small = std::abs(small[m] - linear[m]) / std::abs(linear[m]);
+      SCOPED_TRACE(::testing::Message() << "lambda/L " << ratio << " mode " << 2 * m + 3);
+      EXPECT_LT(at_small, 0.005);
+      EXPECT_LT(at_small, 0.35 * at_large);  // first order in the amplitude: 1/4
+      worst = std::max(worst, at_small);
+    }
+  }
+  std::printf("Wigley III at h/T = 1.5: non-linear (zeta 1 mm) against linear within %.2f %%\n", 100.0 * worst);
 }
 
 }  // namespace

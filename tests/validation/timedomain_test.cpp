@@ -40,7 +40,8 @@ struct Body {
           options.water_density = rho;
           options.gravity = g;
           options.water_depth = water_depth;
-          return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, state_space);
+          return timedomain::prepare_hydrodynamics(section, body.centre_of_gravity, options, 90.0, state_space,
+                                                   memory::section_state_space_options(water_depth));
         }()) {}
 };
 
@@ -102,19 +103,39 @@ TEST(TimeDomain, EqualsFrequencyDomainInTheLinearLimit) {
   }
 }
 
-// The thesis triangle in water 1.5 draughts deep, convolution engine (the state-space fit is
-// not offered in finite depth): the memory functions from the finite-depth damping, which tends to
-// a finite value as omega -> 0, and the same tolerances as in deep water.
-TEST(TimeDomain, EqualsFrequencyDomainInFiniteDepth) {
-  static const auto shallow = std::make_unique<Body>(triangle(), -0.040, std::sqrt(0.79 / 1.5 / (rho * triangle().properties().area)),
-                                                     1.5 * triangle().properties().draft, false);
+// The thesis triangle in water 1.5 draughts deep: the memory functions from the finite-depth
+// damping, which tends to a finite value as omega -> 0, and the same tolerances as in deep water.
+const Body& shallow_triangle_body() {
+  static const auto instance = std::make_unique<Body>(
+      triangle(), -0.040, std::sqrt(0.79 / 1.5 / (rho * triangle().properties().area)), 1.5 * triangle().properties().draft);
+  return *instance;
+}
+
+void expect_equals_frequency_domain_in_finite_depth(RadiationEngine engine, const std::string& what) {
   for (double omega : {3.8, 5.4, 7.4}) {
-    const auto steady = simulate(*shallow, 0.005, omega, {});
+    SimulationOptions options;
+    options.engine = engine;
+    const auto steady = simulate(shallow_triangle_body(), 0.005, omega, options);
     motions2d::MotionOptions motion;
     motion.wave_amplitude = 0.005;
     motion.roll_damping.kind = roll::RollDampingModel::Kind::none;
-    expect_matches(steady.first_harmonic, frequency_domain(*shallow, omega, motion), fmt::format("h/T 1.5 omega {:.1f}", omega));
+    expect_matches(steady.first_harmonic, frequency_domain(shallow_triangle_body(), omega, motion),
+                   fmt::format("h/T 1.5 {} omega {:.1f}", what, omega));
   }
+}
+
+TEST(TimeDomain, EqualsFrequencyDomainInFiniteDepth) {
+  expect_equals_frequency_domain_in_finite_depth(RadiationEngine::convolution, "convolution");
+}
+
+// The state-space fit of the finite-depth kernels, to its finite-depth target of 0.3 %
+// (memory::section_state_space_options): the slow tail of K33 keeps a 0.1 % fit out of reach.
+TEST(TimeDomain, StateSpaceEqualsFrequencyDomainInFiniteDepth) {
+  const auto& kernel = shallow_triangle_body().hydro.state_space.entry(1, 1);
+  EXPECT_TRUE(kernel.stable);
+  EXPECT_LT(kernel.fit_error, 0.003);
+  std::printf("  h/T 1.5 K33 state-space fit: order %d, error %.4f\n", kernel.order(), kernel.fit_error);
+  expect_equals_frequency_domain_in_finite_depth(RadiationEngine::state_space, "state-space");
 }
 
 TEST(TimeDomain, EqualsFrequencyDomainWithViscousRollDamping) {
@@ -288,8 +309,7 @@ TEST(TimeDomain, IrregularSeaMatchesTheResponseSpectrum) {
   }
 }
 
-TEST(TimeDomain, NonlinearEqualsLinearForAWallSidedSectionAtSmallAmplitude) {
-  const auto& m = box_body();
+void expect_nonlinear_equals_linear(const Body& m, const std::string& what) {
   for (double omega : {3.5, 5.0, 8.0}) {
     SimulationOptions linear;
     linear.sway_stiffness = 20.0;  // soft mooring: the non-linear forces have a mean (drift) part
@@ -298,8 +318,18 @@ TEST(TimeDomain, NonlinearEqualsLinearForAWallSidedSectionAtSmallAmplitude) {
     nonlinear.restoring = timedomain::RestoringModel::nonlinear;
     nonlinear.nonlinear_froude_krylov = true;
     const auto b = simulate(m, 0.0005, omega, nonlinear, 40);
-    expect_matches(b.first_harmonic, a.first_harmonic, fmt::format("wall-sided non-linear/linear omega {:.1f}", omega));
+    expect_matches(b.first_harmonic, a.first_harmonic, fmt::format("{} non-linear/linear omega {:.1f}", what, omega));
   }
+}
+
+TEST(TimeDomain, NonlinearEqualsLinearForAWallSidedSectionAtSmallAmplitude) { expect_nonlinear_equals_linear(box_body(), "wall-sided"); }
+
+// The same box in water 1.5 draughts deep: the exact-surface Froude-Krylov pressure with the
+// profile cosh k(z + h) / cosh k h gives the linear (finite-depth BEM) Froude-Krylov force.
+TEST(TimeDomain, NonlinearEqualsLinearForAWallSidedSectionInFiniteDepth) {
+  static const auto shallow_box =
+      std::make_unique<Body>(geometry::Section::rectangle(0.3, 0.12), -0.01, 0.1, 1.5 * 0.12, false);
+  expect_nonlinear_equals_linear(*shallow_box, "wall-sided h/T 1.5");
 }
 
 TEST(TimeDomain, TriangleAsymmetryGrowsWithWaveAmplitude) {

@@ -4,7 +4,8 @@
 /// strip by strip (seed thesis 8.4): every hull station (its real outline up to the deck) is
 /// displaced by the ship's motions, clipped by the incident-wave surface across it (a straight
 /// line through the elevations at its two sides) and the pressures rho g (-z) and the incident
-/// dynamic pressure rho g a e^{kz} cos(...) are integrated over its wetted part; the section
+/// dynamic pressure rho g a Z(z) cos(...) (Z = e^{kz}, in water of depth h (the ship's
+/// StripOptions::water_depth) cosh k(z + h) / cosh k h) are integrated over its wetted part; the section
 /// forces are summed along x with the hull's integration weights. Minus the weight, this is the
 /// non-linear replacement of the linear restoring C eta (and, with Froude-Krylov, of the linear
 /// Froude-Krylov excitation).
@@ -58,7 +59,7 @@ class ShipWettedHull {
   /// Tabulates, for this set of components (wave numbers and headings; amplitudes and phases may
   /// change from call to call), what the Froude-Krylov pressure needs when every component
   /// travels along x (long-crested head or following seas): per station the phase factors
-  /// e^{-i k x cos(beta)} and the Chebyshev coefficients of e^{k z} over two depth ranges: the
+  /// e^{-i k x cos(beta)} and the Chebyshev coefficients of Z(z) over two depth ranges: the
   /// station's keel to deck widened by half its height below and 1/4 above, and a wide one (2
   /// heights below, 1 above). forces() then sums the components once per station into a depth
   /// profile (a Chebyshev series of 16-64 terms, truncation < 1e-8 rho g a) instead of one
@@ -100,7 +101,7 @@ class ShipWettedHull {
     std::vector<std::complex<double>> station_factor;   ///< [station][component]
     struct Level {
       std::size_t nodes = 0;                             ///< Chebyshev nodes per station
-      std::vector<double> node_decay;                    ///< [station][n][component]: Chebyshev c_n of e^{k z}
+      std::vector<double> node_decay;                    ///< [station][n][component]: Chebyshev c_n of Z(z)
       std::vector<double> z_low, z_high;                 ///< [station], section coordinates
     };
     std::array<Level, 2> levels;                         ///< narrow range first, then a wide one
@@ -111,6 +112,7 @@ class ShipWettedHull {
   double weight_force_ = 0.0;   ///< m g [N]
   strip::Vector3 centre_of_gravity_;
   double water_density_ = 0.0, gravity_ = 0.0;
+  double water_depth_ = 0.0;  ///< [m] (waves::deep_water: deep)
 };
 
 }  // namespace seastrip::timedomain

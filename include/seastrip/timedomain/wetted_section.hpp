@@ -3,8 +3,8 @@
 /// Pressure forces on a section over its exact instantaneous wetted part (seed thesis 5.4):
 /// the section is moved by sway, heave and an exact roll rotation about G, clipped by a straight
 /// free-surface line through the elevations at its two sides, and the hydrostatic pressure
-/// -rho g z (and optionally the incident-wave Froude-Krylov pressure) is integrated over the
-/// wetted hull. Forces on the body per metre: F = -int p n ds with n out of the body; the moment
+/// -rho g z (and optionally the incident-wave Froude-Krylov pressure, deep water or finite depth)
+/// is integrated over the wetted hull. Forces on the body per metre: F = -int p n ds with n out of the body; the moment
 /// is about the displaced G, positive starboard-down, like the roll.
 ///
 /// The hot loop allocates nothing (per-thread buffers grow to the component count once): the
@@ -26,14 +26,24 @@ struct FreeSurfaceLine {
   double y1 = 1.0, z1 = 0.0;
 };
 
-/// One regular incident-wave component for the Froude-Krylov pressure
-/// p = rho g a e^{k z} cos(omega t - k y sin(beta) + phase).
+/// One exponential term of the incident-wave Froude-Krylov pressure
+/// p = rho g a e^{kappa z} cos(omega t - k y sin(beta) + phase): in deep water a wave is one term
+/// with kappa = k; in finite depth its profile cosh k(z + h) / cosh k h is two terms,
+/// kappa = +k and -k (append_incident_pressure).
 struct PressureComponent {
-  double amplitude = 0.0;   ///< [m], including any ramp
-  double wave_number = 0.0; ///< [rad/m]
-  double phase_now = 0.0;   ///< omega t + phase [rad]
-  double sin_heading = 1.0; ///< sin(beta)
+  double amplitude = 0.0;            ///< [m] times the term's weight, including any ramp
+  double wave_number = 0.0;          ///< horizontal wave number k [rad/m]
+  double phase_now = 0.0;            ///< omega t + phase [rad]
+  double sin_heading = 1.0;          ///< sin(beta)
+  double vertical_wave_number = 0.0; ///< kappa [rad/m]: the pressure grows as e^{kappa z}
 };
+
+/// Appends the term(s) of one incident wave a cos(omega t - k y sin(beta) + phase) in water of
+/// depth `water_depth` [m] (waves::deep_water: one term e^{k z}): in finite depth
+/// cosh k(z + h) / cosh k h = w_+ e^{k z} + w_- e^{-k z}, w_+ = 1 / (1 + e^{-2 k h}),
+/// w_- = e^{-2 k h} / (1 + e^{-2 k h}), so each term keeps the exact piece integrals.
+void append_incident_pressure(std::vector<PressureComponent>& out, double amplitude, double wave_number, double phase_now,
+                              double sin_heading, double water_depth);
 
 /// Incident dynamic pressure that depends on depth only (waves travelling along the ship's x axis,
 /// seen by one station): p(z) = sum_n c_n T_n(u), u = (2 z - z_low - z_high) / (z_high - z_low),

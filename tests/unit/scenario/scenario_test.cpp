@@ -87,8 +87,8 @@ TEST(SectionScenario, HydrodynamicsAreTheSolversOwnResults) {
   EXPECT_EQ(result.infinite_frequency_added_mass, solver.infinite_frequency_added_mass());
 }
 
-// environment.water_depth: positive, below the keel, the frequency domain only; the scenario's
-// solve is the solver's own in that depth.
+// environment.water_depth: positive, below the keel; every section analysis runs in it, and the
+// scenario's solve is the solver's own in that depth.
 TEST(SectionScenario, WaterDepthIsCheckedAgainstTheKeelAndTheAnalysis) {
   auto s = box_section();  // draught 0.5 m
   s.environment.water_depth = 0.4;
@@ -101,15 +101,8 @@ TEST(SectionScenario, WaterDepthIsCheckedAgainstTheKeelAndTheAnalysis) {
   s.body = scenario::SectionBody{};
   s.body->z_g = -0.1;
   s.body->roll_radius_of_gyration = 0.3;
-  s.simulation.emplace().nonlinear_froude_krylov = true;
-  s.simulation->engine = timedomain::RadiationEngine::state_space;
-  const std::string simulation_issues = issues_of(s, scenario::SectionAnalysis::simulation);
-  EXPECT_NE(simulation_issues.find("simulation.froude_krylov: the Froude-Krylov pressure over the exact wetted section is deep water only"),
-            std::string::npos) << simulation_issues;
-  EXPECT_NE(simulation_issues.find("simulation.engine: the state-space fit is not validated for the finite-depth kernels"),
-            std::string::npos) << simulation_issues;
-  s.simulation->nonlinear_froude_krylov = false;
-  s.simulation->engine = timedomain::RadiationEngine::convolution;
+  s.simulation.emplace().nonlinear_froude_krylov = true;  // the cosh profile over the exact section
+  s.simulation->engine = timedomain::RadiationEngine::state_space;  // fitted to 0.3 % in finite depth
   s.waves.amplitudes = {0.01};
   s.waves.omega = 3.0;
   EXPECT_EQ(issues_of(s, scenario::SectionAnalysis::simulation), "");
@@ -133,8 +126,9 @@ scenario::ShipScenario wigley() {
   return s;
 }
 
-// In finite depth the ship's time domain runs at zero speed with the linear or the hydrostatic
-// model and the convolution engine; the rest is refused under its key.
+// In finite depth the ship's time domain runs at zero speed with any force model (the exact-
+// surface Froude-Krylov pressure with its cosh profile) and either engine; speed is refused under
+// its key.
 TEST(ShipScenario, FiniteDepthSimulationRefusesWhatIsDeepWaterOnly) {
   auto s = wigley();
   s.environment.water_depth = 0.15;  // above the keel (0.1875 m)
@@ -147,10 +141,11 @@ TEST(ShipScenario, FiniteDepthSimulationRefusesWhatIsDeepWaterOnly) {
   sim.froude_number = 0.2;
   sim.engine = timedomain::RadiationEngine::state_space;  // the force model is the default, with exact-surface FK
   const std::string all = issues_of(s, scenario::ShipAnalysis::simulation);
-  for (const char* key : {"simulation.force_model", "simulation.engine", "simulation.froude_number"}) {
-    EXPECT_NE(all.find(std::string(key) + ":"), std::string::npos) << key << "\n" << all;
-  }
+  EXPECT_NE(all.find("simulation.froude_number:"), std::string::npos) << all;
+  EXPECT_EQ(all.find("simulation.force_model"), std::string::npos) << all;  // the FK pressure has its cosh profile
+  EXPECT_EQ(all.find("simulation.engine"), std::string::npos) << all;       // the fit, validated at Fn 0
   sim.froude_number = 0.0;
+  EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::simulation), "");
   sim.engine = timedomain::RadiationEngine::convolution;
   sim.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics;
   EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::simulation), "");

@@ -128,15 +128,16 @@ TEST(PeakStatistics, NarrowBandGaussianRecordHasRayleighPeaks) {
 
 }  // namespace
 
+#include "seastrip/waves/finite_depth.hpp"
 #include "seastrip/waves/spectrum.hpp"
 
 namespace {
 
-TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
-  // 100 equal-area components of a JONSWAP head sea (Tp at lambda = L, steep: Hs = L/30) on the
-  // Wigley III heaving, pitching, rolling and surging: the Chebyshev depth profiles of
-  // prepare_waves give the exact per-vertex Froude-Krylov forces and the wetted-surface loads.
-  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+// 100 equal-area components of a JONSWAP head sea (Tp at lambda = L, steep: Hs = L/30) on the
+// Wigley III heaving, pitching, rolling and surging: the Chebyshev depth profiles of
+// prepare_waves give the exact per-vertex Froude-Krylov forces and the wetted-surface loads.
+void expect_tabulated_equals_exact(double water_depth) {
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25, water_depth);
   waves::SeaSpectrum sea;
   sea.significant_height = 0.1;
   sea.peak_period = 2.0 * pi / std::sqrt(9.81 * 2.0 * pi / 3.0);
@@ -144,7 +145,7 @@ TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
   const double wp = 2.0 * pi / sea.peak_period;
   std::vector<timedomain::IncidentComponent> components;
   for (const auto& c : waves::equal_area_components(sea, 0.3 * wp, 4.0 * wp, 100, 11)) {
-    components.push_back({c.amplitude, c.omega * c.omega / 9.81, -1.0, 0.0, c.phase});
+    components.push_back({c.amplitude, waves::wave_number(c.omega, water_depth, 9.81), -1.0, 0.0, c.phase});
   }
   const timedomain::ShipWettedHull exact(ship);
   timedomain::ShipWettedHull tabulated(ship);
@@ -153,7 +154,7 @@ TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
   eta << 0.01, 0.0, 0.012, 0.05, -0.02, 0.0;
   for (double t : {0.0, 0.7, 1.9}) {
     auto now = components;
-    for (auto& c : now) c.phase_at_origin += std::sqrt(9.81 * c.wave_number) * t;
+    for (auto& c : now) c.phase_at_origin += waves::wave_frequency(c.wave_number, water_depth, 9.81) * t;
     std::vector<double> exact_stations, tabulated_stations;
     const auto a = exact.forces(eta, now, true, &exact_stations);
     const auto b = tabulated.forces(eta, now, true, &tabulated_stations);
@@ -168,6 +169,12 @@ TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) {
     }
   }
 }
+
+TEST(ShipWettedHull, TabulatedLongCrestedPressureEqualsTheExactEvaluation) { expect_tabulated_equals_exact(waves::deep_water); }
+
+// In water 1.5 draughts deep the tabulated profile is cosh k(z + h) / cosh k h, the exact
+// evaluation its two exponentials (timedomain::append_incident_pressure).
+TEST(ShipWettedHull, TabulatedPressureEqualsTheExactEvaluationInFiniteDepth) { expect_tabulated_equals_exact(1.5 * 0.1875); }
 
 }  // namespace
 

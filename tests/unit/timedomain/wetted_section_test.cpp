@@ -11,6 +11,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/motions2d/section_body.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace {
 
@@ -71,7 +72,7 @@ TEST(WettedSection, LongWaveFroudeKrylovIsTheLinearValue) {
   const timedomain::WettedSection wetted(section, {0.0, -0.04}, 0.2);
   const double k = 2.0 * pi / 600.0;
   const double zeta = 1e-4;
-  const std::vector<timedomain::PressureComponent> wave{{zeta, k, 0.0, 1.0}};
+  const std::vector<timedomain::PressureComponent> wave{{zeta, k, 0.0, 1.0, k}};
   const auto f = wetted.forces(Eigen::Vector3d::Zero(), {}, rho, g, wave);
   EXPECT_NEAR(f.froude_krylov(1), rho * g * p.waterline_beam * zeta, 2e-3 * rho * g * p.waterline_beam * zeta);
 }
@@ -83,7 +84,7 @@ TEST(WettedSection, ShortWaveFroudeKrylovOfABoxIsTheClosedForm) {
   // The pressure is integrated exactly along straight pieces, so 4 or 1200 pieces give the same answer.
   const double b = 1.0, draft = 0.8, k = 1.0, a = 0.3, phi = 0.7;
   const auto section = geometry::Section::rectangle(2.0 * b, draft);
-  const std::vector<timedomain::PressureComponent> wave{{a, k, phi, 1.0}};
+  const std::vector<timedomain::PressureComponent> wave{{a, k, phi, 1.0, k}};
   const double fy = -2.0 * rho * g * a * (1.0 - std::exp(-k * draft)) * std::sin(phi) * std::sin(k * b) / k;
   const double fz = 2.0 * rho * g * a * std::exp(-k * draft) * std::cos(phi) * std::sin(k * b) / k;
   const timedomain::WettedSection coarse(section, {0.0, -0.1}, 0.5, 4);
@@ -97,6 +98,31 @@ TEST(WettedSection, ShortWaveFroudeKrylovOfABoxIsTheClosedForm) {
   EXPECT_NEAR(f_fine.froude_krylov(1), fz, 1e-12 * scale);
   EXPECT_NEAR(f_coarse.froude_krylov(2), f_fine.froude_krylov(2), 1e-12 * scale);
   EXPECT_GT(std::abs(f_coarse.froude_krylov(2)), 0.01 * scale);  // the roll moment is not trivially zero
+}
+
+TEST(WettedSection, FiniteDepthFroudeKrylovOfABoxIsTheClosedForm) {
+  // The same box in water h = 1.5 T deep, p = rho g a cosh k(z + h) / cosh(k h) cos(phi - k y):
+  // F_y = -2 rho g a sin(phi) sin(kb) (sinh(kh) - sinh k(h - T)) / (k cosh kh),
+  // F_z = 2 rho g a cos(phi) sin(kb) cosh k(h - T) / (k cosh kh), with k the finite-depth wave number.
+  const double b = 1.0, draft = 0.8, depth = 1.2, a = 0.3, phi = 0.7;
+  for (double k : {0.3, 1.0, 4.0}) {
+    const auto section = geometry::Section::rectangle(2.0 * b, draft);
+    std::vector<timedomain::PressureComponent> wave;
+    timedomain::append_incident_pressure(wave, a, k, phi, 1.0, depth);
+    ASSERT_EQ(wave.size(), 2u);  // e^{k z} and its image in the bottom, e^{-k z}
+    const double profile_integral = (std::sinh(k * depth) - std::sinh(k * (depth - draft))) / (k * std::cosh(k * depth));
+    const double fy = -2.0 * rho * g * a * std::sin(phi) * std::sin(k * b) * profile_integral;
+    const double fz = 2.0 * rho * g * a * std::cos(phi) * std::sin(k * b) * std::cosh(k * (depth - draft)) / (k * std::cosh(k * depth));
+    const timedomain::WettedSection box(section, {0.0, -0.1}, 0.5, 4);
+    const auto f = box.forces(Eigen::Vector3d::Zero(), {}, rho, g, wave);
+    const double scale = rho * g * a;
+    EXPECT_NEAR(f.froude_krylov(0), fy, 1e-12 * scale) << k;
+    EXPECT_NEAR(f.froude_krylov(1), fz, 1e-12 * scale) << k;
+  }
+  std::vector<timedomain::PressureComponent> deep;
+  timedomain::append_incident_pressure(deep, a, 1.0, phi, 1.0, waves::deep_water);
+  ASSERT_EQ(deep.size(), 1u);
+  EXPECT_EQ(deep[0].vertical_wave_number, 1.0);
 }
 
 TEST(WettedSection, DeckImmersionIsFlagged) {
