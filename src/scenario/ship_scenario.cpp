@@ -266,7 +266,7 @@ class ShipRules {
   }
 
   // In finite depth a database-based simulation is refused (the database has its own depth), and
-  // so is speed (not validated).
+  // so is speed (STF's low-frequency speed terms are unstable in the time domain there).
   void finite_depth_simulation(const ShipSimulation& m) {
     const std::string depth = fmt::format("{:g}", s_.environment.water_depth);
     if (s_.hydrodynamics) {
@@ -275,8 +275,9 @@ class ShipRules {
     const double speed = m.froude_number ? *m.froude_number : m.speed.value_or(s_.speeds().empty() ? 0.0 : s_.speeds().front());
     if (speed > 0.0) {
       add(m.froude_number ? "simulation.froude_number" : "simulation.speed", fmt::format("{:g}", speed),
-          "in water " + depth + " m deep the time domain is validated at zero speed only (with speed the Wigley III's "
-          "pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed");
+          "in water " + depth + " m deep the time domain runs at zero speed only (with speed STF's U^2/omega_e^2 B33 "
+          "pitch damping is a moment U^2 b33(0) int eta5 dt that grows without bound: docs/theory/timedomain.md, "
+          "\"Finite depth\"); use rao / sea at speed");
     }
   }
 

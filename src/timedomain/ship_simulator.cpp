@@ -24,10 +24,12 @@ using Models = std::vector<std::shared_ptr<const ForceModel>>;
 void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth) {
   options.validate();
   IssueList issues;
-  if (water_depth < waves::deep_water && memory.speed() > 0.0) {  // not validated with speed
+  if (water_depth < waves::deep_water && memory.speed() > 0.0) {  // ill-posed with speed (see the message)
     issues.add({"ship simulation", 0, "speed", fmt::format("{:g} m/s", memory.speed()),
-                fmt::format("in water {:g} m deep the time domain is validated at zero speed only (with speed the "
-                            "Wigley III's pitch departs from strip theory by 5 % at Fn 0.2); use rao / sea at speed",
+                fmt::format("in water {:g} m deep the time domain runs at zero speed only: there the damping does not "
+                            "vanish as omega -> 0, and STF's U^2/omega_e^2 B33 pitch damping becomes a moment "
+                            "U^2 b33(0) int eta5 dt that grows without bound (docs/theory/timedomain.md, \"Finite "
+                            "depth\"); use rao / sea at speed",
                             water_depth)});
   }
   if (std::abs(memory.time_step() - 0.5 * options.time_step) > 1e-9 * options.time_step) {

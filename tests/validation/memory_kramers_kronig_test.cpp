@@ -11,6 +11,7 @@
 #include "seastrip/core/constants.hpp"
 #include "seastrip/memory/retardation.hpp"
 #include "seastrip/memory/state_space.hpp"
+#include "seastrip/waves/finite_depth.hpp"
 
 namespace {
 
@@ -108,6 +109,44 @@ TEST(StateSpace, SemicircleAndRectangle) {
 TEST(KramersKronig, SemicircleAndRectangle) {
   check_kramers_kronig(geometry::Section::semicircle(1.0), "semicircle");
   check_kramers_kronig(geometry::Section::rectangle(2.0, 1.0), "rectangle");
+}
+
+}  // namespace
+
+namespace {
+
+// In finite depth the damping does not vanish as omega -> 0, and the kernel's integral
+// int_0^inf K(t) dt, the limit of Lambda(t) = int_0^t K (the final value of Lambda's transform
+// m(omega) - a_inf = a - a_inf - i b / omega), is b(0): Lambda does not decay, which is why the
+// ship's time domain at speed is refused in finite depth (docs/theory/timedomain.md, "Finite
+// depth"). In deep water the integrals vanish with b(0). A 2 m x 1 m box at h/T 1.5: measured
+// 0.05 % (sway) and 0.004 % (heave) of the largest b; deep water 4e-7 % and 1.2 % (heave's b
+// falls slowly to 0 below the grid's lowest frequency).
+TEST(KramersKronig, TheKernelsIntegralIsTheZeroFrequencyDamping) {
+  const auto section = geometry::Section::rectangle(2.0, 1.0);
+  for (double depth : {waves::deep_water, 1.5}) {
+    bem2d::SolverOptions options;
+    options.water_density = 1000.0;
+    options.water_depth = depth;
+    options.reference_point = {0.0, section.properties().centroid_z};
+    const bem2d::SectionSolver solver(section, options);
+    const auto data = memory::compute_radiation_data(solver, memory::automatic_frequency_grid(solver, 300));
+    const memory::RetardationFunctions k(data);
+    for (int mode : {0, 1}) {
+      double integral = 0.0, largest = 0.0;
+      for (std::size_t n = 0; n + 1 < k.samples(); ++n) {
+        integral += 0.5 * (k.sample(mode, mode, n) + k.sample(mode, mode, n + 1)) * k.time_step();
+      }
+      for (const auto& b : data.damping) largest = std::max(largest, b(mode, mode));
+      SCOPED_TRACE(::testing::Message() << "depth " << depth << " mode " << mode + 2);
+      if (depth < waves::deep_water) {
+        EXPECT_GT(data.damping[0](mode, mode), 0.02 * largest);  // b(0) > 0: the case in point
+        EXPECT_NEAR(integral, data.damping[0](mode, mode), 2e-3 * largest);
+      } else {
+        EXPECT_NEAR(integral, 0.0, 0.02 * largest);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -16,7 +16,8 @@
 ///
 /// Unlike a global kernel of B(omega; U) - B_inf(U) (ship_memory.hpp) this reproduces STF's speed
 /// terms, including the U/omega^2 and U^2/omega^2 ones, up to the sections' own Kramers-Kronig
-/// accuracy and the truncation of Lambda (which decays like 1/t). `model_added_mass` /
+/// accuracy and the truncation of Lambda (which decays like 1/t in deep water; in finite depth it
+/// tends to b(0) > 0, which is why the ship simulation refuses speed there). `model_added_mass` /
 /// `model_damping` give the frequency response of exactly what the time domain integrates.
 
 #include <functional>
