@@ -11,3 +11,5 @@ target_compile_definitions(bench_strip PRIVATE SEASTRIP_SOURCE_DIR="${PROJECT_SO
 add_executable(bench_ship_timedomain bench_ship_timedomain.cpp)
 target_link_libraries(bench_ship_timedomain PRIVATE seastrip::seastrip benchmark::benchmark)
 target_compile_definitions(bench_ship_timedomain PRIVATE SEASTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(bench_memory bench_memory.cpp)
+target_link_libraries(bench_memory PRIVATE seastrip::memory benchmark::benchmark)

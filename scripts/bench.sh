@@ -6,15 +6,17 @@
 # BM_WettedSectionForces (one clipping + pressure integration of the section), bench_strip
 # against BM_MidshipSectionFrequency (one 2D frequency of the S-175 midship section); the
 # bench_strip end-to-end runs use all OpenMP threads (the issue-4 target is < 2 s on 2 cores);
-# bench_ship_timedomain against BM_WettedHullForces/21 (non-linear forces of a 21-station Wigley).
+# bench_ship_timedomain against BM_WettedHullForces/21 (non-linear forces of a 21-station Wigley),
+# bench_memory against BM_KernelsSegmentBySegment (one section's K(t) by the per-segment formula;
+# BM_KramersKronigPerFrequency is the baseline of BM_KramersKronigBatched).
 # Usage: scripts/bench.sh [extra google-benchmark flags, e.g. --benchmark_filter=Section]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
-cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain bench_strip bench_ship_timedomain >/dev/null
+cmake --build --preset release --target bench_bem2d bench_motions2d bench_timedomain bench_strip bench_ship_timedomain bench_memory >/dev/null
 for program in bench_bem2d:BM_ScaledE1 bench_motions2d:BM_SectionFrequencyBaseline \
                bench_timedomain:BM_WettedSectionForces bench_strip:BM_MidshipSectionFrequency \
-               bench_ship_timedomain:BM_WettedHullForces/21; do
+               bench_ship_timedomain:BM_WettedHullForces/21 bench_memory:BM_KernelsSegmentBySegment; do
   name=${program%%:*}
   baseline=${program##*:}
   out=$(mktemp)

@@ -1,5 +1,6 @@
 #pragma once
 // Private to the memory module: the exact transforms behind every retardation function.
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -22,6 +23,56 @@ std::pair<double, double> fourier_of_samples(const std::vector<double>& f, doubl
 /// cos(omega_i t), sin(omega_i t) for all omegas.
 void trig_tables(const std::vector<double>& omegas, double t, std::vector<double>& c, std::vector<double>& s);
 
+/// One function's cosine_transform at many t, written for speed. Once t h >= 0.05 on every
+/// segment (h the segment's width) cosine_transform takes the exact branch on all of them, and
+/// its sum telescopes: int = f_N sin(omega_N t) / t + (sum_i d_i cos(omega_i t) - slope_0) / t^2
+/// with slope_i the slope of the segment ending at omega_i (the first from (0, f_zero)) and
+/// d_i = slope_i - slope_{i+1} (d_N = slope_N): one dot product with the cosines per t instead of
+/// a division per segment. Below that t, and for grids with repeated frequencies, it calls
+/// cosine_transform itself.
+class CosineTransformAtTimes {
+ public:
+  CosineTransformAtTimes(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero, const Tail& tail);
+  /// The transform at t, from this t's cos and sin tables (trig_tables).
+  [[nodiscard]] double operator()(double t, const std::vector<double>& cos_table, const std::vector<double>& sin_table) const;
+
+ private:
+  const std::vector<double>& omegas_;
+  const std::vector<double>& values_;
+  double f_zero_ = 0.0;
+  Tail tail_;
+  std::vector<double> d_;
+  double first_slope_ = 0.0;
+  double exact_from_ = 0.0;  ///< smallest t with t h >= 0.05 on every segment (inf: never)
+};
+
+/// cos(omega_i n dt), sin(omega_i n dt) for n = 0, 1, ...: one complex product per frequency and
+/// step (e^{i omega (n + 1) dt} = e^{i omega n dt} e^{i omega dt}), recomputed exactly every 128
+/// steps so that rounding cannot accumulate (below 1e-12).
+class TrigRecurrence {
+ public:
+  TrigRecurrence(const std::vector<double>& omegas, double dt);
+  /// Advances to the next n (the first call gives n = 0).
+  void next();
+  [[nodiscard]] const std::vector<double>& cosines() const noexcept { return cos_; }
+  [[nodiscard]] const std::vector<double>& sines() const noexcept { return sin_; }
+
+ private:
+  const std::vector<double>& omegas_;
+  double dt_;
+  long n_ = -1;
+  std::vector<double> cos_, sin_, step_cos_, step_sin_;
+};
+
+/// int_0^T f_e(t) cos(omega_i t) dt and the same with sin, for several piecewise-linear series f_e
+/// (same length, sampled every dt) at every omega_i, into cosine(e, i) and sine(e, i): fourier_of_samples
+/// for all of them at once. For piecewise-linear f the sum over the samples is
+/// (2 - 2 cos(omega dt)) / (omega^2 dt) sum_n f_n e^{i omega t_n} plus end terms, so the work is
+/// one matrix product of the series with blocks of cos / sin(omega_i t_n); omega dt < 1e-3 takes
+/// fourier_of_samples itself.
+void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& series, double dt, const std::vector<double>& omegas,
+                              Eigen::MatrixXd& cosine, Eigen::MatrixXd& sine);
+
 /// Tabulates K_kj(n dt) = (2/pi) int_0^inf b_kj cos(omega n dt) d omega for n < total, for every
 /// active entry (b linear from `at_zero[kj]` at omega = 0 to the first frequency, 0 when
 /// `at_zero` is empty; analytic tails), into `kernels` (resized to total).
@@ -29,14 +80,19 @@ template <class Kernels, class Values, class Tails, class Active>
 void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const Tails& tails, const Active& active,
                       double dt, std::size_t total, Kernels& kernels, const std::vector<double>& at_zero = {}) {
   for (auto& kernel : kernels) kernel.assign(total, 0.0);
-  std::vector<double> cos_table, sin_table;
+  std::vector<CosineTransformAtTimes> transforms;
+  std::vector<std::size_t> entries;
+  for (std::size_t kj = 0; kj < kernels.size(); ++kj) {
+    if (!active[kj]) continue;
+    transforms.emplace_back(omegas, b[kj], at_zero.empty() ? 0.0 : at_zero[kj], tails[kj]);
+    entries.push_back(kj);
+  }
+  TrigRecurrence trig(omegas, dt);
   for (std::size_t n = 0; n < total; ++n) {
+    trig.next();
     const double t = static_cast<double>(n) * dt;
-    trig_tables(omegas, t, cos_table, sin_table);
-    for (std::size_t kj = 0; kj < kernels.size(); ++kj) {
-      if (!active[kj]) continue;
-      const double zero = at_zero.empty() ? 0.0 : at_zero[kj];
-      kernels[kj][n] = 2.0 / pi * cosine_transform(omegas, b[kj], zero, tails[kj], t, cos_table, sin_table);
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      kernels[entries[e]][n] = 2.0 / pi * transforms[e](t, trig.cosines(), trig.sines());
     }
   }
 }

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <tuple>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/core/constants.hpp"
@@ -88,6 +90,120 @@ void trig_tables(const std::vector<double>& omegas, double t, std::vector<double
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     c[i] = std::cos(omegas[i] * t);
     s[i] = std::sin(omegas[i] * t);
+  }
+}
+
+CosineTransformAtTimes::CosineTransformAtTimes(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero,
+                                               const Tail& tail)
+    : omegas_(omegas), values_(values), f_zero_(f_zero), tail_(tail) {
+  const std::size_t count = omegas.size();
+  std::vector<double> slope(count);
+  double previous_omega = 0.0, previous_value = f_zero, narrowest = std::numeric_limits<double>::infinity();
+  bool ascending = count > 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double h = omegas[i] - previous_omega;
+    if (!(h > 0.0)) ascending = false;
+    narrowest = std::min(narrowest, h);
+    slope[i] = h > 0.0 ? (values[i] - previous_value) / h : 0.0;
+    previous_omega = omegas[i];
+    previous_value = values[i];
+  }
+  exact_from_ = ascending ? 0.05 / narrowest : std::numeric_limits<double>::infinity();
+  if (!ascending) return;
+  // Just above the threshold: cosine_transform's exact branch needs t h >= 0.05 on every segment.
+  exact_from_ = std::nextafter(exact_from_, std::numeric_limits<double>::infinity());
+  first_slope_ = slope[0];
+  d_.resize(count);
+  for (std::size_t i = 0; i + 1 < count; ++i) d_[i] = slope[i] - slope[i + 1];
+  d_[count - 1] = slope[count - 1];
+}
+
+double CosineTransformAtTimes::operator()(double t, const std::vector<double>& cos_table, const std::vector<double>& sin_table) const {
+  if (!(t >= exact_from_)) return cosine_transform(omegas_, values_, f_zero_, tail_, t, cos_table, sin_table);
+  const std::size_t count = d_.size();
+  double dot = 0.0;
+  for (std::size_t i = 0; i < count; ++i) dot += d_[i] * cos_table[i];
+  const double inverse_t = 1.0 / t;
+  return (values_[count - 1] * sin_table[count - 1] + (dot - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, t);
+}
+
+TrigRecurrence::TrigRecurrence(const std::vector<double>& omegas, double dt)
+    : omegas_(omegas), dt_(dt), cos_(omegas.size()), sin_(omegas.size()), step_cos_(omegas.size()), step_sin_(omegas.size()) {
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    step_cos_[i] = std::cos(omegas[i] * dt);
+    step_sin_[i] = std::sin(omegas[i] * dt);
+  }
+}
+
+void TrigRecurrence::next() {
+  ++n_;
+  if (n_ % 128 == 0) {
+    trig_tables(omegas_, static_cast<double>(n_) * dt_, cos_, sin_);
+    return;
+  }
+  for (std::size_t i = 0; i < cos_.size(); ++i) {
+    const double c = cos_[i] * step_cos_[i] - sin_[i] * step_sin_[i];
+    sin_[i] = sin_[i] * step_cos_[i] + cos_[i] * step_sin_[i];
+    cos_[i] = c;
+  }
+}
+
+void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& series, double dt, const std::vector<double>& omegas,
+                              Eigen::MatrixXd& cosine, Eigen::MatrixXd& sine) {
+  const auto entries = static_cast<Eigen::Index>(series.size());
+  const auto count = static_cast<Eigen::Index>(omegas.size());
+  cosine.setZero(entries, count);
+  sine.setZero(entries, count);
+  if (entries == 0 || count == 0) return;
+  const std::size_t samples = series.front()->size();
+  if (samples < 2) return;
+  // sum_n f_n {cos, sin}(omega_i t_n) by blocks of samples: [entries x block] * [block x omegas].
+  constexpr std::size_t block = 128;
+  Eigen::MatrixXd values(entries, static_cast<Eigen::Index>(block));
+  Eigen::MatrixXd cos_block(static_cast<Eigen::Index>(block), count), sin_block(static_cast<Eigen::Index>(block), count);
+  Eigen::MatrixXd cos_sum = Eigen::MatrixXd::Zero(entries, count), sin_sum = Eigen::MatrixXd::Zero(entries, count);
+  TrigRecurrence trig(omegas, dt);
+  for (std::size_t start = 0; start < samples; start += block) {
+    const std::size_t size = std::min(block, samples - start);
+    for (std::size_t m = 0; m < size; ++m) {
+      trig.next();
+      for (Eigen::Index i = 0; i < count; ++i) {
+        cos_block(static_cast<Eigen::Index>(m), i) = trig.cosines()[i];
+        sin_block(static_cast<Eigen::Index>(m), i) = trig.sines()[i];
+      }
+      for (Eigen::Index e = 0; e < entries; ++e) values(e, static_cast<Eigen::Index>(m)) = (*series[e])[start + m];
+    }
+    const auto rows = static_cast<Eigen::Index>(size);
+    cos_sum.noalias() += values.leftCols(rows) * cos_block.topRows(rows);
+    sin_sum.noalias() += values.leftCols(rows) * sin_block.topRows(rows);
+  }
+  // Filon's weights with the end corrections (derivation in the header), term by term as
+  // fourier_of_samples integrates each segment: interior samples weigh (2 - 2 cos(w dt)) / (w^2 dt);
+  // the first and last take (1 - e^{+-i w dt}) / (w^2 dt) instead, plus the telescoped
+  // [f e^{i w t} / (i w)] between the ends.
+  const double end_time = static_cast<double>(samples - 1) * dt;
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const double omega = omegas[static_cast<std::size_t>(i)];
+    if (omega * dt < 1e-3) {
+      for (Eigen::Index e = 0; e < entries; ++e) std::tie(cosine(e, i), sine(e, i)) = fourier_of_samples(*series[e], dt, omega);
+      continue;
+    }
+    // 1 - cos(w dt) as 2 sin^2(w dt / 2): the difference would lose (w dt)^-2 of the digits.
+    const double half_sine = std::sin(0.5 * omega * dt), s = std::sin(omega * dt);
+    const double one_minus_cos = 2.0 * half_sine * half_sine;
+    const double inverse = 1.0 / (omega * omega * dt);
+    const double interior = 2.0 * one_minus_cos * inverse;
+    const complex first_weight = complex(-one_minus_cos, -s) * inverse;  // (1 - e^{i w dt}) / (w^2 dt) - interior
+    const complex last_weight = complex(-one_minus_cos, s) * inverse;    // (1 - e^{-i w dt}) / (w^2 dt) - interior
+    const complex end_phase = std::polar(1.0, omega * end_time);
+    const complex minus_i_over_omega(0.0, -1.0 / omega);
+    for (Eigen::Index e = 0; e < entries; ++e) {
+      const double f_first = series[e]->front(), f_last = series[e]->back();
+      const complex total = interior * complex(cos_sum(e, i), sin_sum(e, i)) + f_first * first_weight +
+                            f_last * end_phase * last_weight + (f_last * end_phase - f_first) * minus_i_over_omega;
+      cosine(e, i) = total.real();
+      sine(e, i) = total.imag();
+    }
   }
 }
 
@@ -301,10 +417,23 @@ Eigen::Matrix3d RetardationFunctions::rebuilt_damping(double omega) const {
 std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const RadiationData& data,
                                                                      double minimum_omega) const {
   std::vector<KramersKronigError> errors;
-  std::vector<Eigen::Matrix3d> a, b;
-  for (double omega : data.omegas) {
-    a.push_back(rebuilt_added_mass(omega));
-    b.push_back(rebuilt_damping(omega));
+  // rebuilt_added_mass and rebuilt_damping at every frequency, from one batch of transforms.
+  std::vector<const std::vector<double>*> series;
+  std::vector<int> entry;
+  for (int kj = 0; kj < 9; ++kj) {
+    if (!active_[kj]) continue;
+    series.push_back(&kernels_[kj]);
+    entry.push_back(kj);
+  }
+  Eigen::MatrixXd cosine, sine;
+  detail::fourier_of_samples_batch(series, dt_, data.omegas, cosine, sine);
+  std::vector<Eigen::Matrix3d> a(data.omegas.size(), added_mass_infinite_), b(data.omegas.size(), Eigen::Matrix3d::Zero());
+  for (std::size_t i = 0; i < data.omegas.size(); ++i) {
+    for (std::size_t e = 0; e < entry.size(); ++e) {
+      const auto index = static_cast<Eigen::Index>(i);
+      a[i](entry[e] / 3, entry[e] % 3) -= sine(static_cast<Eigen::Index>(e), index) / data.omegas[i];
+      b[i](entry[e] / 3, entry[e] % 3) = cosine(static_cast<Eigen::Index>(e), index);
+    }
   }
   for (int kj = 0; kj < 9; ++kj) {
     if (!active_[kj]) continue;
@@ -333,15 +462,13 @@ ElevationResponses::ElevationResponses(const RadiationData& data, double time_st
     tails[sm] = fit_tail(data.omegas, real_part[sm]);
     kernels_[sm].assign(samples_, 0.0);
   }
-  std::vector<double> cos_table, sin_table;
+  std::vector<detail::CosineTransformAtTimes> transforms;
+  for (int sm = 0; sm < 6; ++sm) transforms.emplace_back(data.omegas, real_part[sm], real_part[sm].front(), tails[sm]);
+  detail::TrigRecurrence trig(data.omegas, dt_);
   for (std::size_t n = 0; n < samples_; ++n) {
+    trig.next();
     const double t = static_cast<double>(n) * dt_;
-    trig_tables(data.omegas, t, cos_table, sin_table);
-    for (int sm = 0; sm < 6; ++sm) {
-      kernels_[sm][n] = 2.0 / pi *
-                        cosine_transform(data.omegas, real_part[sm], real_part[sm].front(), tails[sm], t, cos_table,
-                                         sin_table);
-    }
+    for (int sm = 0; sm < 6; ++sm) kernels_[sm][n] = 2.0 / pi * transforms[sm](t, trig.cosines(), trig.sines());
   }
 }
 

@@ -1,5 +1,8 @@
-// The analytic tail of the retardation functions against quadrature.
+// The analytic tail of the retardation functions against quadrature, and the fast transforms
+// behind K(t) and the Kramers-Kronig report against the segment-by-segment formulas they replace.
 #include "seastrip/memory/retardation.hpp"
+
+#include "../../../src/memory/kernel_transforms.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +26,66 @@ TEST(Tail, CosineIntegralMatchesQuadrature) {
       const double remainder_bound = 2.5 * std::pow(4003.0, 1.0 - n) / (n - 1.0);
       EXPECT_NEAR(memory::tail_cosine_integral(tail, t), sum, 2e-7 + 1.2 * remainder_bound) << "n " << n << " t " << t;
     }
+  }
+}
+
+// A damping-like curve on a uniform grid (b rising from 0, a peak, an omega^-3 tail), as the BEM gives.
+std::vector<double> damping_like(const std::vector<double>& omegas) {
+  std::vector<double> b;
+  for (double w : omegas) b.push_back(w * w / (1.0 + std::pow(w / 1.3, 5.0)));
+  return b;
+}
+
+TEST(KernelTransforms, TelescopedCosineTransformEqualsTheSegmentSum) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 200; ++i) omegas.push_back(0.2 + 0.05 * i);
+  const auto b = damping_like(omegas);
+  const memory::Tail tail = memory::fit_tail(omegas, b);
+  const memory::detail::CosineTransformAtTimes fast(omegas, b, 0.0, tail);
+  std::vector<double> c, s;
+  double scale = 0.0, worst = 0.0;
+  for (double t = 0.0; t < 300.0; t += 0.0371) {  // through the switch at t = 0.05 / 0.05 = 1 s
+    memory::detail::trig_tables(omegas, t, c, s);
+    const double reference = memory::detail::cosine_transform(omegas, b, 0.0, tail, t, c, s);
+    scale = std::max(scale, std::abs(reference));
+    worst = std::max(worst, std::abs(fast(t, c, s) - reference));
+  }
+  EXPECT_LT(worst, 1e-12 * scale);
+}
+
+TEST(KernelTransforms, TrigRecurrenceStaysOnTheExactValues) {
+  const std::vector<double> omegas{0.01, 0.7, 3.3, 41.0};
+  memory::detail::TrigRecurrence trig(omegas, 0.013);
+  std::vector<double> c, s;
+  double worst = 0.0;
+  for (int n = 0; n < 5000; ++n) {
+    trig.next();
+    memory::detail::trig_tables(omegas, n * 0.013, c, s);
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      worst = std::max({worst, std::abs(trig.cosines()[i] - c[i]), std::abs(trig.sines()[i] - s[i])});
+    }
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+TEST(KernelTransforms, BatchedFourierOfSamplesEqualsTheSegmentSum) {
+  const double dt = 0.02;
+  std::vector<double> first, second;
+  for (int n = 0; n < 3000; ++n) {
+    const double t = n * dt;
+    first.push_back(std::exp(-0.3 * t) * std::cos(2.1 * t));
+    second.push_back(0.5 * std::exp(-0.1 * t) * std::sin(0.9 * t) + (n == 0 ? 0.4 : 0.0));  // a jump at 0 too
+  }
+  const std::vector<double> omegas{0.01, 0.049, 0.06, 0.5, 2.1, 7.0, 40.0, 150.0};  // omega dt from 2e-4 to 3
+  Eigen::MatrixXd cosine, sine;
+  memory::detail::fourier_of_samples_batch({&first, &second}, dt, omegas, cosine, sine);
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const auto [c1, s1] = memory::detail::fourier_of_samples(first, dt, omegas[i]);
+    const auto [c2, s2] = memory::detail::fourier_of_samples(second, dt, omegas[i]);
+    EXPECT_NEAR(cosine(0, i), c1, 1e-12) << omegas[i];
+    EXPECT_NEAR(sine(0, i), s1, 1e-12) << omegas[i];
+    EXPECT_NEAR(cosine(1, i), c2, 1e-12) << omegas[i];
+    EXPECT_NEAR(sine(1, i), s2, 1e-12) << omegas[i];
   }
 }
 
