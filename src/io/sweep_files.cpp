@@ -248,6 +248,29 @@ std::vector<std::filesystem::path> write_sweep_results(const std::filesystem::pa
     written.push_back(directory / "cases.nc");
     write_cases_netcdf(written.back(), result);
   }
+  if (!result.expected_mean_loads.empty()) {
+    written.push_back(directory / "mean_loads.csv");
+    write_csv_file_atomically(written.back(), [&](std::ostream& out) {
+      out << "speed_index,heading_index,hs_index,period_index,hs,period,peak_period,heading_deg,speed,probability,"
+             "mean_added_resistance,mean_drift_force_y_reflection,mean_drift_moment_z_reflection\n";
+      for (const auto& c : result.cases) {
+        if (!c.mean_loads) continue;
+        const auto& m = *c.mean_loads;
+        out << fmt::format("{},{},{},{},{},{},{:.8g},{},{:.8g},{:.8g},{:.8g},{:.8g},{:.8g}\n", c.key.speed, c.key.heading, c.key.hs,
+                           c.key.period, c.hs, c.period, c.peak_period, c.heading_deg, c.speed, c.probability, m.added_resistance,
+                           m.drift_force_y_reflection, m.drift_moment_z_reflection);
+      }
+    });
+    written.push_back(directory / "expected_mean_loads.csv");
+    write_csv_file_atomically(written.back(), [&](std::ostream& out) {
+      out << "heading_deg,speed,cells_probability,expected_added_resistance,expected_drift_force_y_reflection,"
+             "expected_drift_moment_z_reflection\n";
+      for (const auto& e : result.expected_mean_loads) {
+        out << fmt::format("{},{:.6g},{:.6g},{:.8g},{:.8g},{:.8g}\n", e.heading_deg, e.speed, e.probability, e.expected.added_resistance,
+                           e.expected.drift_force_y_reflection, e.expected.drift_moment_z_reflection);
+      }
+    });
+  }
   if (!spec.criteria.empty()) {
     written.push_back(directory / "operability.csv");
     write_csv_file_atomically(written.back(), [&](std::ostream& out) {

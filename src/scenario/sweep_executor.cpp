@@ -80,6 +80,10 @@ std::string serialize_sweep_results(const std::vector<SweepCaseResult>& results)
     const auto& k = c.key;
     out += fmt::format("case,{},{},{},{},{},{},{},{},{},{},{},{}\n", k.speed, k.heading, k.hs, k.period, k.seed, c.hs, c.period, c.peak_period,
                        c.heading_deg, c.speed, c.probability, c.seed);
+    if (c.mean_loads) {
+      const auto& m = *c.mean_loads;
+      out += fmt::format("mean_loads,{},{},{}\n", m.added_resistance, m.drift_force_y_reflection, m.drift_moment_z_reflection);
+    }
     for (const auto& r : c.responses) {
       out += fmt::format("response,{},{},{},{},{},{},{},{},{},{},{}\n", r.quantity, r.unit, r.sigma, r.upcrossing_rate, r.mean, r.positive_scale,
                          r.positive_shape, r.negative_scale, r.negative_shape, r.maximum, r.minimum);
@@ -115,11 +119,13 @@ std::vector<SweepCaseResult> parse_sweep_results(const std::string& text, const 
       r.negative_scale = in.number(f[8]), r.negative_shape = in.number(f[9]);
       r.maximum = in.number(f[10]), r.minimum = in.number(f[11]);
       results.back().responses.push_back(std::move(r));
+    } else if (f[0] == "mean_loads" && f.size() == 4 && !results.empty()) {
+      results.back().mean_loads = SweepMeanLoads{in.number(f[1]), in.number(f[2]), in.number(f[3])};
     } else if (f[0] == "peaks" && f.size() == 3 && !results.empty() && !results.back().responses.empty()) {
       results.back().responses.back().positive_peaks = in.numbers(f[1]);
       results.back().responses.back().negative_peaks = in.numbers(f[2]);
     } else {
-      in.fail("expected a case, response or peaks line of a seastrip sweep unit");
+      in.fail("expected a case, mean_loads, response or peaks line of a seastrip sweep unit");
     }
   }
   if (results.empty()) in.fail("no case in the unit");

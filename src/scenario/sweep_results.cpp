@@ -165,6 +165,30 @@ void operability(const SweepSpec& spec, SweepResult& result) {
   }
 }
 
+// Expected mean loads per (speed, heading): sum_i p_i L_i / sum_i p_i over the cells.
+void expected_mean_loads(SweepResult& result) {
+  std::map<std::pair<std::size_t, std::size_t>, ExpectedMeanLoads> table;
+  for (const auto& c : result.cases) {
+    if (!c.mean_loads) continue;
+    auto& e = table[{c.key.speed, c.key.heading}];
+    e.speed = c.speed;
+    e.heading_deg = c.heading_deg;
+    e.probability += c.probability;
+    e.expected.added_resistance += c.probability * c.mean_loads->added_resistance;
+    e.expected.drift_force_y_reflection += c.probability * c.mean_loads->drift_force_y_reflection;
+    e.expected.drift_moment_z_reflection += c.probability * c.mean_loads->drift_moment_z_reflection;
+  }
+  for (auto& [key, e] : table) {
+    if (!(e.probability > 0.0)) continue;
+    e.expected.added_resistance /= e.probability;
+    e.expected.drift_force_y_reflection /= e.probability;
+    e.expected.drift_moment_z_reflection /= e.probability;
+    // The cells' share of the scatter diagram: the cases carry the heading's and speed's shares too.
+    e.probability *= static_cast<double>(result.plan.speeds.size()) / result.plan.heading_probabilities[key.second];
+    result.expected_mean_loads.push_back(e);
+  }
+}
+
 void check_response_names(const SweepSpec& spec, const SweepResult& result) {
   std::set<std::string> available;
   for (const auto& r : result.cases.front().responses) available.insert(r.quantity);
@@ -208,10 +232,12 @@ void assemble_sweep(const SweepSpec& spec, SweepResult& result) {
   result.long_term.clear();
   result.exceedance_curves.clear();
   result.operability.clear();
+  result.expected_mean_loads.clear();
   if (result.cases.empty()) return;
   check_response_names(spec, result);
   long_term_levels(spec, result);
   operability(spec, result);
+  expected_mean_loads(result);
   if (result.plan.left_out_probability > 0.0) {
     result.warnings.push_back(fmt::format("cells below minimum_probability ({:g}) were left out: {:.3g} % of the scatter diagram",
                                           spec.minimum_probability, 100.0 * result.plan.left_out_probability));

@@ -84,6 +84,8 @@ std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario,
       out.upcrossing_rate = r.m0 > 0.0 ? std::sqrt(r.m2 / r.m0) / (2.0 * pi) : 0.0;
       cases[i].responses.push_back(std::move(out));
     }
+    cases[i].mean_loads = SweepMeanLoads{statistics[i].mean_added_resistance, statistics[i].mean_drift_sway_reflection,
+                                         statistics[i].mean_drift_yaw_reflection};
   }
   return cases;
 }

@@ -40,8 +40,8 @@ threshold = 0.06
 limit = 0.03
 TOML
 } > fd.toml
-same() {  # same DIR_A DIR_B: the three tables identical
-  for f in cases.csv long_term.csv operability.csv; do
+same() {  # same DIR_A DIR_B: the tables identical
+  for f in cases.csv long_term.csv operability.csv mean_loads.csv expected_mean_loads.csv; do
     cmp "$1/$f" "$2/$f" || { echo "FAIL: $1/$f and $2/$f differ"; diff "$1/$f" "$2/$f" | head; exit 1; }
   done
 }

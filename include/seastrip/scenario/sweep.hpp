@@ -124,12 +124,23 @@ struct SweepResponse {
   std::vector<double> positive_peaks, negative_peaks;  ///< time domain, for the empirical distribution (sorted once assembled)
 };
 
+/// The mean second-order wave loads of a sea state, as `seastrip sea` gives them
+/// (strip::SeaStateResult): the added resistance (Gerritsma & Beukelman's radiated energy plus
+/// the short-wave reflection, strip/added_resistance.hpp) [N], and the reflection's mean
+/// transverse drift force [N] and yaw drift moment about O [N m].
+struct SweepMeanLoads {
+  double added_resistance = 0.0;
+  double drift_force_y_reflection = 0.0;
+  double drift_moment_z_reflection = 0.0;
+};
+
 struct SweepCaseResult {
   SweepCaseKey key;
   double hs = 0.0, period = 0.0, peak_period = 0.0, heading_deg = 0.0, speed = 0.0;
   double probability = 0.0;  ///< of the case (cell x heading x speed / seeds)
   std::uint64_t seed = 0;    ///< time domain: the simulation's seed
   std::vector<SweepResponse> responses;
+  std::optional<SweepMeanLoads> mean_loads;  ///< frequency domain only
 };
 
 /// A work unit and the cases it computes.
@@ -233,6 +244,16 @@ struct Operability {
   std::vector<double> criterion_failed;  ///< per criterion: the probability it fails
 };
 
+/// The mean loads of one heading and speed over the scatter diagram (frequency domain): each
+/// load's expected value sum_i p_i L_i / sum_i p_i over the cells taken (p_i the cell's
+/// probability): the mean added resistance a ship meets in its long-term service at that heading
+/// and speed, for its sea margin.
+struct ExpectedMeanLoads {
+  double heading_deg = 0.0, speed = 0.0;
+  SweepMeanLoads expected;
+  double probability = 0.0;  ///< of the cells taken (1 less the left-out share)
+};
+
 struct SweepResult {
   std::string case_source;
   SweepMode mode = SweepMode::frequency_domain;
@@ -241,6 +262,7 @@ struct SweepResult {
   std::vector<LongTermLevel> long_term;
   std::vector<LongTermCurve> exceedance_curves;
   std::vector<Operability> operability;
+  std::vector<ExpectedMeanLoads> expected_mean_loads;  ///< per speed and heading (frequency domain)
   std::size_t units_computed = 0, units_reused = 0;
   std::vector<std::string> warnings;
 };

@@ -3,6 +3,9 @@
 // - held fast by stiff springs, the relative motion at the bow is the incident wave, Gaussian
 //   with sigma^2 = m0 of the spectrum: its long-term levels against the closed form of the
 //   Rayleigh mixture (the band-limited Pierson-Moskowitz moments by incomplete gamma functions).
+// - free, at Fn 0 and 0.2 in head and bow-quartering seas, the mean added resistance of each cell
+//   is quadratic in Hs (cells of one period), positive, and its expectation per heading and speed
+//   is the cells' probability-weighted mean.
 // (tests/validation/sweep_frequency_grid_test.cpp checks the free ship's statistics on the
 // sweep's grid against a fine one.)
 #include <gtest/gtest.h>
@@ -74,6 +77,41 @@ TEST(SweepPipeline, LongTermLevelsOfTheWaveAtAHeldShipAreTheClosedFormRayleighMi
     ++checked;
   }
   EXPECT_EQ(checked, 2);
+}
+
+TEST(SweepPipeline, MeanAddedResistanceIsQuadraticInHsAndItsExpectationIsTheCellWeightedMean) {
+  const auto s = seastrip::testing::wigley3_with_bow_point("sweep pipeline test");
+  auto spec = scatter_spec();
+  spec.headings_deg = {180.0, 150.0};
+  spec.speeds = {0.0, 0.2 * std::sqrt(9.81 * 3.0)};
+  seastrip::testing::MemorySweepStore store;
+  const auto result = run_sweep(s, spec, store, {1, false});
+  ASSERT_EQ(result.cases.size(), 24u);
+  for (const auto& c : result.cases) {
+    ASSERT_TRUE(c.mean_loads.has_value());
+    EXPECT_GT(c.mean_loads->added_resistance, 0.0) << c.hs << " " << c.peak_period;
+    // The same period and heading and speed at the smallest Hs (cases are ordered by key).
+    const auto& reference = *std::find_if(result.cases.begin(), result.cases.end(), [&](const auto& r) {
+      return r.key.speed == c.key.speed && r.key.heading == c.key.heading && r.key.period == c.key.period && r.key.hs == 0;
+    });
+    const double ratio = std::pow(c.hs / reference.hs, 2);
+    EXPECT_NEAR(c.mean_loads->added_resistance / reference.mean_loads->added_resistance, ratio, 1e-9 * ratio);
+  }
+  ASSERT_EQ(result.expected_mean_loads.size(), 4u);
+  for (const auto& e : result.expected_mean_loads) {
+    double weighted = 0.0, total = 0.0;
+    for (std::size_t h = 0; h < spec.scatter.hs.size(); ++h) {
+      for (std::size_t t = 0; t < spec.scatter.periods.size(); ++t) {
+        const auto& c = *std::find_if(result.cases.begin(), result.cases.end(), [&](const auto& r) {
+          return r.speed == e.speed && r.heading_deg == e.heading_deg && r.key.hs == h && r.key.period == t;
+        });
+        weighted += spec.scatter.at(h, t) * c.mean_loads->added_resistance;
+        total += spec.scatter.at(h, t);
+      }
+    }
+    EXPECT_NEAR(e.expected.added_resistance, weighted / total, 1e-12 * weighted / total);
+    EXPECT_NEAR(e.probability, 1.0, 1e-12);  // no cell left out
+  }
 }
 
 }  // namespace

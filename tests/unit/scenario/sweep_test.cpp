@@ -119,6 +119,7 @@ TEST(Sweep, ResultsReadBackBitForBit) {
   cases[1].responses[0].sigma = 0.1 + 0.2;  // not exactly representable in few digits
   cases[2].responses[0].positive_peaks = {1.0 / 3.0, 2.0 / 7.0};
   cases[2].seed = 0x7fffffffffffffffull;
+  cases[0].mean_loads = SweepMeanLoads{0.1 + 0.2, -1.0 / 3.0, 2.0 / 7.0};
   const auto back = parse_sweep_results(serialize_sweep_results(cases), "test");
   ASSERT_EQ(back.size(), cases.size());
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -127,7 +128,11 @@ TEST(Sweep, ResultsReadBackBitForBit) {
     EXPECT_EQ(back[i].seed, cases[i].seed);
     EXPECT_EQ(back[i].responses[0].sigma, cases[i].responses[0].sigma);
     EXPECT_EQ(back[i].responses[0].positive_peaks, cases[i].responses[0].positive_peaks);
+    EXPECT_EQ(back[i].mean_loads.has_value(), cases[i].mean_loads.has_value());
   }
+  EXPECT_EQ(back[0].mean_loads->added_resistance, cases[0].mean_loads->added_resistance);
+  EXPECT_EQ(back[0].mean_loads->drift_force_y_reflection, cases[0].mean_loads->drift_force_y_reflection);
+  EXPECT_EQ(back[0].mean_loads->drift_moment_z_reflection, cases[0].mean_loads->drift_moment_z_reflection);
   EXPECT_THROW((void)parse_sweep_results("case,1,2\n", "bad.csv"), InputError);
 }
 
