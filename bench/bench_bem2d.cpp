@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <complex>
+#include <vector>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
@@ -21,6 +22,42 @@ void BM_ScaledE1(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ScaledE1);
+
+// The panel kernel (e^w E1(w) and its antiderivative) over the arguments a section's influence
+// matrix meets, -30 < Re w < 0, |Im w| < 30: tabulated entire part (the solver's path) against
+// the direct series / continued fraction it replaced.
+std::vector<std::complex<double>> kernel_arguments() {
+  std::vector<std::complex<double>> w;
+  for (int i = 0; i < 32; ++i) {
+    for (int j = 0; j < 32; ++j) w.emplace_back(-30.0 * (i + 0.5) / 32.0, -30.0 + 60.0 * (j + 0.5) / 32.0);
+  }
+  return w;
+}
+
+void BM_PanelKernelTabulated(benchmark::State& state) {
+  const auto arguments = kernel_arguments();
+  std::vector<std::complex<double>> exp_w;
+  for (const auto& w : arguments) exp_w.push_back(std::exp(w));
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < arguments.size(); ++i) {
+      benchmark::DoNotOptimize(bem2d::scaled_exponential_integral_and_antiderivative(arguments[i], exp_w[i], true));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(arguments.size()));
+}
+BENCHMARK(BM_PanelKernelTabulated);
+
+void BM_PanelKernelDirect(benchmark::State& state) {
+  const auto arguments = kernel_arguments();
+  for (auto _ : state) {
+    for (const auto& w : arguments) {
+      const auto scaled = bem2d::scaled_exponential_integral_direct(w);
+      benchmark::DoNotOptimize(scaled + std::log(w));
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(arguments.size()));
+}
+BENCHMARK(BM_PanelKernelDirect);
 
 void BM_SectionFrequency(benchmark::State& state) {
   bem2d::SolverOptions options;

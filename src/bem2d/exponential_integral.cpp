@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "seastrip/core/constants.hpp"
 
@@ -143,6 +144,74 @@ complex scaled_with_exp(complex z, complex exp_z) {
   if (use_power_series(z)) return exp_z * (-euler_gamma - principal_log(z) - power_series_tail(z));
   return continued_fraction_scaled(z);
 }
+// g(w) = e^w (-gamma - sum_{k>=1} (-w)^k / (k k!)) (DLMF 6.6.2) is entire, and
+// e^w E1(w) = g(w) - e^w ln w, F(w) = g(w) - (e^w - 1) ln w. The power series needs about
+// e |w| terms (120 at |w| = 40 near the negative real axis, where it is the stable choice), so g
+// is tabulated as Taylor polynomials of 16 terms about the centres c of unit cells covering
+// -40 < Re w <= 0, |Im w| < 40, the region the free-surface Green function evaluates
+// (w = K(z + zeta) - i K(y - eta) with the field point and the node in the fluid): |w - c| <=
+// 0.71 leaves a truncation below 1e-15 (|g^(n)| <= |g| + sum_{m<n} 1/(m+1)). The coefficients
+// are Cauchy integrals of g on a circle of radius 1.5 about c, 32 points of the trapezoidal rule
+// (exact to rounding for an entire function), from the series / continued fraction / asymptotic
+// values (g = e^w E1(w) + e^w ln w is continuous across the cut, where both terms jump).
+class EntirePartTable {
+ public:
+  static constexpr int re_cells = 40, im_cells = 80, terms = 16;
+  EntirePartTable() : coefficients_(static_cast<std::size_t>(re_cells) * im_cells * terms) {
+    constexpr int points = 32;
+    constexpr double radius = 1.5;
+    std::vector<complex> unit(points);
+    for (int p = 0; p < points; ++p) unit[p] = std::polar(1.0, 2.0 * pi * p / points);
+    std::vector<complex> values(points);
+    for (int i = 0; i < re_cells; ++i) {
+      for (int j = 0; j < im_cells; ++j) {
+        const complex c = centre(i, j);
+        for (int p = 0; p < points; ++p) {
+          const complex w = c + radius * unit[p];
+          const complex exp_w = std::exp(w);
+          values[p] = scaled_with_exp(w, exp_w) + exp_w * principal_log(w);
+        }
+        complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
+        double inverse_power = 1.0;  // radius^-n
+        for (int n = 0; n < terms; ++n) {
+          complex sum = 0.0;
+          for (int p = 0; p < points; ++p) sum += values[p] * std::conj(unit[(n * p) % points]);
+          a[n] = sum * (inverse_power / points);
+          inverse_power /= radius;
+        }
+      }
+    }
+  }
+  [[nodiscard]] static bool covers(complex w) {
+    return w.real() <= 0.0 && w.real() > -static_cast<double>(re_cells) && std::abs(w.imag()) < 0.5 * im_cells;
+  }
+  /// g(w) for covers(w).
+  [[nodiscard]] complex operator()(complex w) const {
+    const int i = std::min(static_cast<int>(-w.real()), re_cells - 1);
+    const int j = std::min(static_cast<int>(w.imag() + 0.5 * im_cells), im_cells - 1);
+    const complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
+    const complex c = centre(i, j);
+    const double tr = w.real() - c.real(), ti = w.imag() - c.imag();
+    // Horner in real arithmetic (a std::complex product checks for NaN on every step).
+    double sr = a[terms - 1].real(), si = a[terms - 1].imag();
+    for (int n = terms - 2; n >= 0; --n) {
+      const double r = sr * tr - si * ti + a[n].real();
+      si = sr * ti + si * tr + a[n].imag();
+      sr = r;
+    }
+    return {sr, si};
+  }
+
+ private:
+  static complex centre(int i, int j) { return {-static_cast<double>(i) - 0.5, static_cast<double>(j) - 0.5 * im_cells + 0.5}; }
+  std::vector<complex> coefficients_;
+};
+
+const EntirePartTable& entire_part_table() {
+  static const EntirePartTable table;
+  return table;
+}
+
 }  // namespace
 
 ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w,
@@ -158,6 +227,11 @@ ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex
     if (need_scaled) result.scaled_e1 = exp_w * (-euler_gamma - log_w - tail);
     return result;
   }
+  if (modulus_squared < 1600.0 && EntirePartTable::covers(w)) {
+    const complex entire = entire_part_table()(w);
+    const complex log_w = principal_log(w);
+    return {need_scaled ? entire - exp_w * log_w : complex(0.0), entire - (exp_w - 1.0) * log_w};
+  }
   const complex scaled = scaled_with_exp(w, exp_w);
   return {need_scaled ? scaled : complex(0.0), scaled + principal_log(w)};
 }
@@ -165,6 +239,11 @@ ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex
 complex complex_exprel(complex z) {
   if (magnitude_squared(z) < 1e-16) return 1.0 + 0.5 * z;
   return complex_expm1(z) * reciprocal(z);
+}
+
+complex scaled_exponential_integral_direct(complex z) {
+  if (z == 0.0) return {std::numeric_limits<double>::infinity(), 0.0};
+  return scaled_with_exp(z, std::exp(z));
 }
 
 complex scaled_exponential_integral(complex z) {
@@ -176,6 +255,9 @@ complex scaled_exponential_integral(complex z) {
       value -= complex(0.0, std::copysign(pi, z.imag())) * std::exp(z.real());
     }
     return value;
+  }
+  if (magnitude_squared(z) >= 0.25 && EntirePartTable::covers(z)) {  // g(z) - e^z ln z (see the table)
+    return entire_part_table()(z) - std::exp(z) * principal_log(z);
   }
   if (use_power_series(z)) {
     // The logarithm honours the sign of a zero imaginary part, which selects the side of the cut.

@@ -13,6 +13,10 @@
 ///    about e^{|z| + Re z}, which is small near the negative real axis even for large |z|);
 ///  - asymptotic series (1/z) sum (-1)^k k!/z^k for |z| >= 40;
 ///  - the even (contracted) continued fraction 1/(z+1- 1/(z+3- 4/(z+5- ...))) elsewhere.
+/// The power series needs about e |z| terms far out near the negative real axis, so where the
+/// free-surface Green function evaluates it (-40 < Re z <= 0, |Im z| < 40, |z| >= 0.5) e^z E1(z)
+/// is g(z) - e^z ln z with the entire g tabulated as Taylor polynomials (to 4e-15 of the direct
+/// evaluation, scaled_exponential_integral_direct).
 
 #include <complex>
 
@@ -20,6 +24,13 @@ namespace seastrip::bem2d {
 
 /// The scaled exponential integral e^z E1(z). Returns +inf at z = 0.
 [[nodiscard]] std::complex<double> scaled_exponential_integral(std::complex<double> z);
+
+/// e^z E1(z) by the region's series or continued fraction alone (the list above), without the
+/// table of the entire part g(z) = e^z E1(z) + e^z ln z that scaled_exponential_integral and the
+/// panel kernel use over -40 < Re z <= 0, |Im z| < 40, |z| >= 0.5 (Taylor polynomials of 16
+/// terms about unit-cell centres, built once per process from this function: 3,200 cells); for
+/// tests of the table.
+[[nodiscard]] std::complex<double> scaled_exponential_integral_direct(std::complex<double> z);
 
 /// The exponential integral E1(z) = e^{-z} * scaled_exponential_integral(z).
 [[nodiscard]] std::complex<double> exponential_integral(std::complex<double> z);

@@ -133,4 +133,38 @@ TEST(ExponentialIntegral, AntiderivativeIsRegularAndDifferentiates) {
   EXPECT_LT(std::abs(inside - outside), 1e-9);
 }
 
+// The tabulated path of the panel kernel and of scaled_exponential_integral (the entire part g of
+// e^w E1(w) as Taylor polynomials over -40 < Re w <= 0, |Im w| < 40) against the direct series /
+// continued fraction (scaled_exponential_integral_direct), on a dense
+// grid of the table (cell corners, the cut's two sides, the edges of the table included): e^w E1(w)
+// and F(w) within 2e-14 of max(1, |value|); and near the cut far out, where the power series
+// needs 120 terms.
+TEST(ExponentialIntegral, TabulatedKernelEqualsTheSeriesAndContinuedFraction) {
+  double worst_scaled = 0.0, worst_antiderivative = 0.0;
+  for (double re = -39.99; re <= 0.0; re += 0.37) {
+    for (double im = -39.99; im < 40.0; im += 0.41) {
+      for (double edge : {0.0, 1.0}) {  // also exactly on a cell corner
+        const complex w(edge > 0.0 ? std::round(re) : re, edge > 0.0 ? std::round(im) : im);
+        if (std::abs(w) < 0.5 || std::abs(w) >= 40.0 || w.real() > 0.0) continue;
+        const auto kernel = seastrip::bem2d::scaled_exponential_integral_and_antiderivative(w, std::exp(w), true);
+        const complex scaled = seastrip::bem2d::scaled_exponential_integral_direct(w);
+        const complex antiderivative = scaled + std::log(w);
+        const double direct_scale = std::max(1.0, std::abs(scaled));
+        worst_scaled = std::max(worst_scaled, std::abs(scaled_exponential_integral(w) - scaled) / direct_scale);
+        worst_scaled = std::max(worst_scaled, std::abs(kernel.scaled_e1 - scaled) / std::max(1.0, std::abs(scaled)));
+        worst_antiderivative =
+            std::max(worst_antiderivative, std::abs(kernel.antiderivative - antiderivative) / std::max(1.0, std::abs(antiderivative)));
+      }
+    }
+  }
+  std::printf("  tabulated kernel: e^w E1 within %.2g, F within %.2g of max(1, |value|)\n", worst_scaled, worst_antiderivative);
+  EXPECT_LT(worst_scaled, 2e-14);  // measured 3.7e-15
+  EXPECT_LT(worst_antiderivative, 2e-14);  // 1.3e-15
+  for (const complex w : {complex(-35.0, -0.0), complex(-35.0, 0.0), complex(-20.0, 1e-9), complex(-12.5, -0.5)}) {
+    const auto kernel = seastrip::bem2d::scaled_exponential_integral_and_antiderivative(w, std::exp(w), true);
+    EXPECT_LT(relative_error(kernel.scaled_e1, seastrip::bem2d::scaled_exponential_integral_direct(w)), 1e-13) << w;
+    EXPECT_LT(relative_error(scaled_exponential_integral(w), seastrip::bem2d::scaled_exponential_integral_direct(w)), 1e-13) << w;
+  }
+}
+
 }  // namespace
