@@ -138,6 +138,32 @@ TEST(TimeDomain, StateSpaceEqualsFrequencyDomainInFiniteDepth) {
   expect_equals_frequency_domain_in_finite_depth(RadiationEngine::state_space, "state-space");
 }
 
+// Issue 19's deep limit for time series: the triangle in water 20 beams deep gives the
+// deep-water record's first harmonics within 0.1 % and 0.1 deg, at wave frequencies with
+// K B >= 1 (longer waves feel a bottom 20 beams down: docs/validation/bem2d.md, finite depth).
+TEST(TimeDomain, TwentyBeamsDeepIsDeepWater) {
+  const double beam = triangle().properties().waterline_beam;
+  static const auto deep_bottom = std::make_unique<Body>(
+      triangle(), -0.040, std::sqrt(0.79 / 1.5 / (rho * triangle().properties().area)), 20.0 * beam, false);
+  double worst_amplitude = 0.0, worst_phase = 0.0;
+  for (double kb : {1.0, 1.7}) {
+    const double omega = std::sqrt(g * kb / beam);
+    SimulationOptions options;
+    options.engine = RadiationEngine::convolution;
+    const auto deep = simulate(triangle_body(), 0.005, omega, options);
+    const auto bottom = simulate(*deep_bottom, 0.005, omega, options);
+    for (int k = 0; k < 3; ++k) {
+      const double ratio = std::abs(bottom.first_harmonic(k)) / std::abs(deep.first_harmonic(k));
+      const double phase = std::arg(bottom.first_harmonic(k) / deep.first_harmonic(k)) * 180.0 / pi;
+      worst_amplitude = std::max(worst_amplitude, std::abs(ratio - 1.0));
+      worst_phase = std::max(worst_phase, std::abs(phase));
+      EXPECT_NEAR(ratio, 1.0, 0.001) << "K B " << kb << " mode " << k + 2;
+      EXPECT_NEAR(phase, 0.0, 0.1) << "K B " << kb << " mode " << k + 2;
+    }
+  }
+  std::printf("  h = 20 B against deep water: first harmonics within %.3f %% and %.3f deg\n", 100.0 * worst_amplitude, worst_phase);
+}
+
 TEST(TimeDomain, EqualsFrequencyDomainWithViscousRollDamping) {
   // Quadratic roll damping B2 |phi'| phi' at roll resonance against the FD equivalent
   // linearisation 8/(3 pi) omega phi_a B2 (equal energy per cycle), both engines.
