@@ -537,6 +537,16 @@ def plot_s175(args, out):
     plt.close(fig)
 
 
+def finish_wave_length_axes(ax, ylabel, title):
+    """Labels, range, grid and legend of a panel over lambda / Lpp from 0.2 to 2."""
+    ax.set_xlabel("lambda / Lpp")
+    ax.set_ylabel(ylabel)
+    ax.set_xlim(0.2, 2.0)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+
+
 def plot_s175_mean_loads(args, out):
     case = os.path.join(ROOT, "examples/s175/s175.toml")
     headings = "headings_deg = [180.0, 135.0, 90.0, 45.0, 0.0]"
@@ -560,34 +570,19 @@ def plot_s175_mean_loads(args, out):
         ax.plot(lam, [float(r["sigma_aw"]) for r in rows], color=colour, label=f"Fn {froude}: R_aw")
         ax.plot(lam, [float(r["added_resistance_reflection"]) * sc for r, sc in zip(rows, scale)], "--", color=colour,
                 label=f"Fn {froude}: its short-wave reflection part")
-    ax.set_xlabel("lambda / Lpp")
-    ax.set_ylabel(r"$\sigma_{aw} = R_{aw} / (\rho g B^2 / L)$")
-    ax.set_xlim(0.2, 2.0)
-    ax.set_title("S-175 head seas: added resistance")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    finish_wave_length_axes(ax, r"$\sigma_{aw} = R_{aw} / (\rho g B^2 / L)$", "S-175 head seas: added resistance")
     ax = axes[1]
     lam = [float(r["wave_length_ratio"]) for r in beam]
     wall = 0.5 * rho * g * length  # full reflection along the length
     ax.plot(lam, [float(r["drift_force_y_beam_sea"]) / wall for r in beam], label="with the motions (sections' far field)")
     ax.plot(lam, [float(r["drift_force_y_reflection"]) / wall for r in beam], "--", label="short-wave reflection formula")
-    ax.set_xlabel("lambda / Lpp")
-    ax.set_ylabel(r"$F_y / (\rho g L / 2)$ per unit squared amplitude")
-    ax.set_xlim(0.2, 2.0)
-    ax.set_title("S-175 beam seas, Fn 0: mean sway drift")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    finish_wave_length_axes(ax, r"$F_y / (\rho g L / 2)$ per unit squared amplitude", "S-175 beam seas, Fn 0: mean sway drift")
     ax = axes[2]
     rows = head["0.2"]
     lam = [float(r["wave_length_ratio"]) for r in rows]
     for name in ("keel_midship", "bilge_port", "bow_starboard"):
         ax.plot(lam, [float(r[name + "_pressure_amp"]) / (rho * g) for r in rows], label=name)
-    ax.set_xlabel("lambda / Lpp")
-    ax.set_ylabel(r"$|p| / (\rho g \zeta_a)$")
-    ax.set_xlim(0.2, 2.0)
-    ax.set_title("S-175 head seas, Fn 0.2: hull pressures")
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    finish_wave_length_axes(ax, r"$|p| / (\rho g \zeta_a)$", "S-175 head seas, Fn 0.2: hull pressures")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
