@@ -6,13 +6,15 @@
 //    b_jj >= 0, for a semicircle, a box and an asymmetric section at h/T = 1.2, 1.5 and 3;
 //  - the deep-water limit: h = 20 B gives the deep-water section within 0.1 %;
 //  - the mean drift force of the fixed box: the near field (pressure integration) against
-//    Maruo's far field with the finite-depth momentum flux factor 2 c_g / c = 1 + 2kh / sinh 2kh.
+//    Maruo's far field with the finite-depth momentum flux factor 2 c_g / c = 1 + 2kh / sinh 2kh;
+//  - the zero-frequency limit: a finite A(0), tending to the squeeze film's near the bottom.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "../support/bem2d_options.hpp"
 #include "../support/rectangle_finite_depth.hpp"
@@ -221,6 +223,40 @@ TEST(Bem2dFiniteDepth, ADepthNotBelowTheKeelIsAnInputError) {
   }
   EXPECT_THROW(bem2d::SectionSolver(section, in_depth(-3.0)), InputError);
   EXPECT_THROW(bem2d::SectionSolver(section, in_depth(std::nan(""))), InputError);
+}
+
+}  // namespace
+
+namespace {
+
+// The zero-frequency limit (issue 19's A(0)). In finite depth the long waves carry the heave
+// flux away with a finite damping, and a33(omega) tends to a finite A(0): a 2 m x 1 m box at
+// h/T 1.5 changes a33 by 0.010 % and b33 by 0.048 % from K T = 1e-3 to 3e-4, where in deep water
+// a33 still grows like ln(1/omega) (18 %). Close to the bottom A(0) tends to the squeeze film's
+// added mass: the flow under the flat bottom (gap delta) has u delta = -V y, so
+// rho du/dt = -dp/dy gives p = rho V' (B^2/4 - y^2) / (2 delta) and a33 = rho B^3 / (12 delta);
+// the ratio falls towards 1 as delta shrinks (1.80, 1.57, 1.39, 1.26 at delta = 0.4, 0.2, 0.1,
+// 0.05 T: the outer flow's share decays slowly, about as delta ln(B / delta)).
+TEST(Bem2dFiniteDepth, ZeroFrequencyLimitIsFiniteAndTendsToTheSqueezeFilm) {
+  const auto box = geometry::Section::rectangle(2.0, 1.0);
+  const auto low_frequency = [&](double depth, double kt) {
+    return bem2d::SectionSolver(box, in_depth(depth)).solve({std::sqrt(g * kt), {90.0}, {}, {}});
+  };
+  const auto shallow_1 = low_frequency(1.5, 1e-3), shallow_2 = low_frequency(1.5, 3e-4);
+  EXPECT_LT(std::abs(shallow_2.added_mass(heave, heave) / shallow_1.added_mass(heave, heave) - 1.0), 1e-3);
+  EXPECT_LT(std::abs(shallow_2.damping(heave, heave) / shallow_1.damping(heave, heave) - 1.0), 1e-3);
+  EXPECT_GT(shallow_2.damping(heave, heave), low_frequency(1.5, 0.1).damping(heave, heave));  // b33(0) > 0: no decay
+  const auto deep_1 = low_frequency(waves::deep_water, 1e-3), deep_2 = low_frequency(waves::deep_water, 3e-4);
+  EXPECT_GT(deep_2.added_mass(heave, heave) / deep_1.added_mass(heave, heave), 1.1);  // ln(1 / omega)
+  double previous = std::numeric_limits<double>::infinity();
+  for (double gap : {0.4, 0.2, 0.1, 0.05}) {
+    const double ratio = low_frequency(1.0 + gap, 3e-4).added_mass(heave, heave) / (rho * 8.0 / (12.0 * gap));
+    std::printf("  squeeze film: delta %.2f T, a33(0) / (rho B^3 / 12 delta) = %.4f\n", gap, ratio);
+    EXPECT_GT(ratio, 1.0);
+    EXPECT_LT(ratio, previous);
+    previous = ratio;
+  }
+  EXPECT_LT(previous, 1.3);
 }
 
 }  // namespace
