@@ -37,13 +37,18 @@ GreenValue free_surface_green_function(Point2 field, Point2 source, double wave_
 
 NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, bool need_derivative) {
   const double dy = field.y - node.y;
+  return node_wave_terms(field, node, wave_number, std::polar(std::exp(wave_number * (field.z + node.z)), dy == 0.0 ? -0.0 : -wave_number * dy),
+                         need_derivative);
+}
+
+NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, complex exp_w_hat, bool need_derivative) {
+  const double dy = field.y - node.y;
   NodeWaveTerms terms;
   terms.side = dy >= 0.0 ? 1.0 : -1.0;
   const double real_part = wave_number * (field.z + node.z);
   // Im(w_hat) = -K dy, with dy == 0 giving -0.0 (the side eta < y).
   const double imag_part = dy == 0.0 ? -0.0 : -wave_number * dy;
   const complex w_hat(real_part, imag_part);
-  const complex exp_w_hat = std::polar(std::exp(real_part), imag_part);
   const auto e1 = scaled_exponential_integral_and_antiderivative(w_hat, exp_w_hat, need_derivative);
   terms.antiderivative = e1.antiderivative;
   if (need_derivative && w_hat != 0.0) terms.scaled_e1 = e1.scaled_e1;

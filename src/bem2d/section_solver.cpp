@@ -540,13 +540,20 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   std::vector<NodeWaveTerms> terms(nodes_.size());
   std::vector<NodeWaveTerms> mirror_terms(symmetric_ ? nodes_.size() : 0);
+  // e^{w_hat} = (e^{K z} e^{-i K y}) (e^{K zeta} e^{i K eta}): the nodes' factors once per frequency.
+  std::vector<std::complex<double>> node_factor(nodes_.size()), mirror_factor(nodes_.size());
+  for (std::size_t m = 0; m < nodes_.size(); ++m) {
+    node_factor[m] = std::polar(std::exp(wave_number * nodes_[m].z), wave_number * nodes_[m].y);
+    mirror_factor[m] = std::conj(node_factor[m]);  // the mirrored node (-eta, zeta)
+  }
   for (int i = 0; i < n; ++i) {
     const Panel& target = panel(i);
     const bool hull_row = i < n_hull;
+    const std::complex<double> field_factor = std::polar(std::exp(wave_number * target.midpoint.z), -wave_number * target.midpoint.y);
     for (std::size_t m = 0; m < nodes_.size(); ++m) {
-      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, hull_row);
+      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], hull_row);
       if (symmetric_) {
-        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, hull_row);
+        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * mirror_factor[m], hull_row);
       }
     }
     for (int j = 0; j < n; ++j) {

@@ -48,6 +48,10 @@ struct NodeWaveTerms {
 /// `need_derivative` = false skips e^{w_hat} E1(w_hat) (potential-only rows, e.g. on the lid).
 [[nodiscard]] NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number,
                                             bool need_derivative = true);
+/// The same with e^{w_hat} given: it separates, e^{w_hat} = (e^{K z} e^{-i K y}) (e^{K zeta} e^{i K eta}),
+/// so an influence matrix needs one complex exponential per point and node instead of one per pair.
+[[nodiscard]] NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, std::complex<double> exp_w_hat,
+                                            bool need_derivative);
 
 /// Wave-part integrals over the straight panel q1 -> q2 seen from the field point.
 struct PanelWaveIntegrals {
