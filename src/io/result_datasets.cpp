@@ -527,7 +527,8 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
   for (std::size_t i = 0; i < responses.size(); ++i) unit_list += (i ? ", " : "") + responses[i] + " " + units[i];
   d.attributes.emplace_back("response_units", unit_list);
   d.coordinates = {labels("sea_state", seas, "[[sea_states]] entry"), labels("response", responses, "response (of G, or at a point)")};
-  std::vector<double> hs, tp, direction, spreading, speed, duration, sig, tz, mpm, m0, m2, m4, resistance, drift_sway, drift_yaw;
+  std::vector<double> hs, tp, direction, spreading, speed, duration, sig, tz, mpm, m0, m2, m4, resistance, drift_sway, drift_yaw, beam_sway,
+      beam_yaw;
   for (const auto& r : result.results) {
     const auto& s = r.sea.spectrum;
     hs.push_back(s.significant_height);
@@ -539,6 +540,8 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
     resistance.push_back(r.mean_added_resistance);
     drift_sway.push_back(r.mean_drift_sway_reflection);
     drift_yaw.push_back(r.mean_drift_yaw_reflection);
+    beam_sway.push_back(r.mean_drift_sway_beam_sea.value_or(std::numeric_limits<double>::quiet_NaN()));
+    beam_yaw.push_back(r.mean_drift_yaw_beam_sea.value_or(std::numeric_limits<double>::quiet_NaN()));
     for (const auto& q : r.responses) {
       sig.push_back(q.significant_amplitude());
       tz.push_back(q.zero_crossing_period());
@@ -564,7 +567,11 @@ Dataset sea_statistics_dataset(const scenario::SeaStatisticsResult& result) {
                  real("m4", both, m4, "", "spectral moment of order 4"),
                  real("mean_added_resistance", sea, resistance, "N", "mean added resistance in the sea state"),
                  real("mean_drift_force_y_reflection", sea, drift_sway, "N", "mean transverse drift force of the short-wave reflection"),
-                 real("mean_drift_moment_z_reflection", sea, drift_yaw, "N m", "mean yaw drift moment about O of the short-wave reflection")};
+                 real("mean_drift_moment_z_reflection", sea, drift_yaw, "N m", "mean yaw drift moment about O of the short-wave reflection"),
+                 real("mean_drift_force_y_beam_sea", sea, beam_sway, "N",
+                      "long-crested beam seas at zero speed (else NaN): mean sway drift with the motions, sections' far field"),
+                 real("mean_drift_moment_z_beam_sea", sea, beam_yaw, "N m",
+                      "long-crested beam seas at zero speed (else NaN): mean yaw drift moment about O, sections' far field")};
   return d;
 }
 

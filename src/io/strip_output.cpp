@@ -105,16 +105,17 @@ void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::S
   write_csv_file_atomically(path, [&](std::ostream& out) {
     out << "sea,spectrum,hs,tp,heading_deg,spreading,speed,quantity,unit,significant_amplitude,zero_crossing_period,"
            "most_probable_maximum,duration_h,m0,m2,m4,roll_velocity_std,mean_added_resistance,mean_drift_force_y_reflection,"
-           "mean_drift_moment_z_reflection\n";
+           "mean_drift_moment_z_reflection,mean_drift_force_y_beam_sea,mean_drift_moment_z_beam_sea\n";
+    const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const auto& r : results) {
       const auto& s = r.sea.spectrum;
       for (const auto& q : r.responses) {
-        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
+        out << fmt::format("{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n",
                            r.sea.name, spectrum_name(s.kind), s.significant_height, s.peak_period, s.mean_direction_deg,
                            s.spreading_exponent, r.sea.speed, q.quantity, q.unit, q.significant_amplitude(),
                            q.zero_crossing_period(), q.most_probable_maximum(r.sea.duration), r.sea.duration / 3600.0, q.m0,
                            q.m2, q.m4, r.roll_velocity_std, r.mean_added_resistance, r.mean_drift_sway_reflection,
-                           r.mean_drift_yaw_reflection);
+                           r.mean_drift_yaw_reflection, r.mean_drift_sway_beam_sea.value_or(nan), r.mean_drift_yaw_beam_sea.value_or(nan));
       }
     }
   });

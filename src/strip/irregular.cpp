@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "seastrip/bem2d/drift.hpp"
 #include "seastrip/core/error.hpp"
 #include "seastrip/strip/added_resistance.hpp"
+#include "seastrip/strip/beam_sea_drift.hpp"
 
 namespace seastrip::strip {
 
@@ -145,6 +147,18 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
       result.mean_drift_sway_reflection += squared_amplitude * loads.reflection.sway;
       result.mean_drift_yaw_reflection += squared_amplitude * loads.reflection.yaw;
     }
+  }
+  if (directions.size() == 1 && sea.speed == 0.0 && bem2d::is_beam_sea_heading(directions.front().heading_deg)) {
+    const auto drift = beam_sea_drift(ship, subset);
+    double sway = 0.0, yaw = 0.0;
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      if (!drift[i]) continue;
+      const double squared_amplitude = 2.0 * sea.spectrum(omegas[i]) * dw[i];
+      sway += squared_amplitude * drift[i]->sway;
+      yaw += squared_amplitude * drift[i]->yaw;
+    }
+    result.mean_drift_sway_beam_sea = sway;
+    result.mean_drift_yaw_beam_sea = yaw;
   }
   double wave_m0 = 0.0;
   for (std::size_t i = 0; i < omegas.size(); ++i) wave_m0 += dw[i] * sea.spectrum(omegas[i]);

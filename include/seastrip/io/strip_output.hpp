@@ -51,7 +51,8 @@ void write_rao_csv(const std::filesystem::path& path, const scenario::ShipRaoRes
 /// Sea-state statistics CSV: one row per (sea state, response): sea, spectrum, hs, tp, heading_deg,
 /// spreading, speed, quantity, unit, significant_amplitude, zero_crossing_period,
 /// most_probable_maximum, duration_h, m0, m2, m4, roll_velocity_std, mean_added_resistance [N],
-/// mean_drift_force_y_reflection [N], mean_drift_moment_z_reflection [N m].
+/// mean_drift_force_y_reflection [N], mean_drift_moment_z_reflection [N m], mean_drift_force_y_beam_sea [N],
+/// mean_drift_moment_z_beam_sea [N m] (long-crested beam seas at zero speed, with the motions; else nan).
 void write_sea_csv(const std::filesystem::path& path, const std::vector<strip::SeaStateResult>& results);
 /// Response spectra per unit wave frequency: sea, omega, omega_e, wave_spectrum, then one column
 /// per response.

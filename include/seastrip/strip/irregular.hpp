@@ -11,6 +11,7 @@
 /// largest of N = duration / Tz amplitudes sqrt(2 m0 ln N) (Ochi 1998).
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -45,8 +46,13 @@ struct SeaStateResult {
   double wave_significant_height = 0.0;  ///< 4 sqrt(m0) of the discretised spectrum (check) [m]
   double roll_velocity_std = 0.0;        ///< sigma of the roll rate used for the damping [rad/s]
   /// Mean added resistance in the sea state, 2 sum_dirs D int S(omega) R_aw(omega) d omega with
-  /// R_aw per unit squared amplitude of Gerritsma & Beukelman (strip/added_resistance.hpp) [N].
+  /// R_aw per unit squared amplitude of Gerritsma & Beukelman plus the short-wave reflection
+  /// (mean_wave_loads, strip/added_resistance.hpp) [N].
   double mean_added_resistance = 0.0;
+  /// Long-crested beam seas at zero speed: the mean sway drift force [N] and yaw drift moment about
+  /// O [N m] with the motions, 2 int S(omega) F(omega) d omega of the sections' far-field drift
+  /// (strip/beam_sea_drift.hpp); nullopt for every other sea state.
+  std::optional<double> mean_drift_sway_beam_sea, mean_drift_yaw_beam_sea;
   /// Mean transverse drift force [N] and yaw drift moment about O [N m] of the short waves the
   /// waterline reflects (short_wave_drift, strip/added_resistance.hpp), integrated alike.
   double mean_drift_sway_reflection = 0.0, mean_drift_yaw_reflection = 0.0;

@@ -11,6 +11,7 @@
 #include "seastrip/bem2d/drift.hpp"
 #include "seastrip/strip/added_resistance.hpp"
 #include "seastrip/strip/beam_sea_drift.hpp"
+#include "seastrip/strip/irregular.hpp"
 #include "../../support/box_barge.hpp"
 #include "../../support/wigley.hpp"
 
@@ -98,6 +99,46 @@ TEST(BeamSeaDrift, AShipWithoutViscousDampingTakesNoEnergyFromTheWaves) {
     EXPECT_LT(std::abs(drift[c]->absorbed_length), 1e-3 * 3.0) << ratios[c];
     EXPECT_GT(drift[c]->sway, 0.0) << ratios[c];
   }
+}
+
+}  // namespace
+
+namespace {
+
+// In a long-crested beam sea at zero speed `sea` gives the mean of the beam-sea drift,
+// 2 int S(omega) F_y(omega) d omega: for the held barge against an independent quadrature of
+// L times the fixed 2D section's drift over the spectrum (Simpson, 21 points), within 0.5 % (the
+// sections at 48 against 120 panels and the sea's trapezoidal grid); quadratic in Hs; and none
+// in oblique seas (nor in spread seas or at speed, by the same rule).
+TEST(BeamSeaDrift, SeaStatesGiveTheSpectralMeanOfTheDrift) {
+  const ShipModel ship = box_barge();
+  ExternalTerms springs;
+  springs.stiffness = 1e12 * Matrix6::Identity();
+  SeaState sea;
+  sea.name = "beam";
+  sea.spectrum.kind = waves::SeaSpectrum::Kind::pierson_moskowitz;
+  sea.spectrum.significant_height = 1.0;
+  sea.spectrum.peak_period = 3.0;  // K_p T = 0.45
+  sea.spectrum.mean_direction_deg = 90.0;
+  SeaState higher = sea, oblique = sea;
+  higher.spectrum.significant_height = 2.0;
+  oblique.spectrum.mean_direction_deg = 60.0;
+  const double wp = 2.0 * pi / sea.spectrum.peak_period;
+  std::vector<double> omegas;
+  for (int i = 0; i < 21; ++i) omegas.push_back(0.6 * wp + (3.0 * wp - 0.6 * wp) * i / 20.0);
+  const auto results = evaluate_sea_states(ship, {sea, higher, oblique}, omegas, no_viscous_damping(), springs);
+  ASSERT_TRUE(results[0].mean_drift_sway_beam_sea.has_value());
+  double expected = 0.0;  // Simpson on the same 21 points
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const double weight = (i == 0 || i + 1 == omegas.size()) ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+    expected += weight * 2.0 * sea.spectrum(omegas[i]) * 20.0 * fixed_box_drift(omegas[i]);
+  }
+  expected *= (omegas[1] - omegas[0]) / 3.0;
+  std::printf("held barge, PM Hs 1 m Tp 3 s beam sea: mean drift %.2f N, quadrature %.2f N\n", *results[0].mean_drift_sway_beam_sea, expected);
+  EXPECT_NEAR(*results[0].mean_drift_sway_beam_sea / expected, 1.0, 5e-3);
+  EXPECT_NEAR(*results[1].mean_drift_sway_beam_sea / *results[0].mean_drift_sway_beam_sea, 4.0, 1e-9);
+  EXPECT_NEAR(*results[0].mean_drift_yaw_beam_sea, 0.0, 1e-9 * 10.0 * expected);  // fore-aft symmetric
+  EXPECT_FALSE(results[2].mean_drift_sway_beam_sea.has_value());
 }
 
 }  // namespace
