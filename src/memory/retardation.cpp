@@ -373,11 +373,18 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   }
   const double window = options.maximum_time > 0.0 ? options.maximum_time : 60.0 * 2.0 * pi / peak_omega;
   const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
-  // Deep water: b -> 0 as omega -> 0 (linearly from the first frequency). Finite depth: b tends to
-  // a finite value there (the sway and heave damping of the long shallow-water waves), taken flat.
+  // Deep water: b -> 0 as omega -> 0 (linearly from the first frequency). Finite depth: heave's b
+  // tends to a finite value (the long waves carry the flux away) while sway's vanishes like K
+  // (docs/theory/bem2d.md, "The limits"), so b(0) is the straight line through the two lowest
+  // frequencies at omega = 0, cut to zero where it would change sign.
   std::vector<double> at_zero(9, 0.0);
-  if (data.water_depth < waves::deep_water) {
-    for (int kj = 0; kj < 9; ++kj) at_zero[kj] = b[kj].front();
+  if (data.water_depth < waves::deep_water && data.omegas.size() >= 2) {
+    const double w1 = data.omegas[0], w2 = data.omegas[1];
+    for (int kj = 0; kj < 9; ++kj) {
+      const double b1 = b[kj][0], b2 = b[kj][1];
+      const double extrapolated = b1 - w1 * (b2 - b1) / (w2 - w1);
+      at_zero[kj] = extrapolated * b1 > 0.0 ? extrapolated : 0.0;
+    }
   }
   detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_, at_zero);
   // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.

@@ -115,13 +115,14 @@ TEST(KramersKronig, SemicircleAndRectangle) {
 
 namespace {
 
-// In finite depth the damping does not vanish as omega -> 0, and the kernel's integral
+// In finite depth heave's damping does not vanish as omega -> 0, and the kernel's integral
 // int_0^inf K(t) dt, the limit of Lambda(t) = int_0^t K (the final value of Lambda's transform
 // m(omega) - a_inf = a - a_inf - i b / omega), is b(0): Lambda does not decay, which is why the
 // ship's time domain at speed is refused in finite depth (docs/theory/timedomain.md, "Finite
-// depth"). In deep water the integrals vanish with b(0). A 2 m x 1 m box at h/T 1.5: measured
-// 0.05 % (sway) and 0.004 % (heave) of the largest b; deep water 4e-7 % and 1.2 % (heave's b
-// falls slowly to 0 below the grid's lowest frequency).
+// depth"). Sway's b vanishes like K there, and in deep water both vanish with b(0): their
+// integrals are zero. A 2 m x 1 m box at h/T 1.5 against the largest b: heave within 0.07 % of
+// the b(0) the solver gives far below the grid; deep water sway 4e-7 %, heave 1.2 % (its b falls
+// slowly to 0 below the grid's lowest frequency).
 TEST(KramersKronig, TheKernelsIntegralIsTheZeroFrequencyDamping) {
   const auto section = geometry::Section::rectangle(2.0, 1.0);
   for (double depth : {waves::deep_water, 1.5}) {
@@ -139,10 +140,13 @@ TEST(KramersKronig, TheKernelsIntegralIsTheZeroFrequencyDamping) {
       }
       for (const auto& b : data.damping) largest = std::max(largest, b(mode, mode));
       SCOPED_TRACE(::testing::Message() << "depth " << depth << " mode " << mode + 2);
-      if (depth < waves::deep_water) {
-        EXPECT_GT(data.damping[0](mode, mode), 0.02 * largest);  // b(0) > 0: the case in point
-        EXPECT_NEAR(integral, data.damping[0](mode, mode), 2e-3 * largest);
-      } else {
+      if (depth < waves::deep_water && mode == 1) {
+        // b(0) from the solver itself far below the grid (K T = 3e-4; the grid starts at 2.5e-3).
+        const double b_zero = solver.solve({std::sqrt(9.81 * 3e-4), {90.0}, {}, {}}).damping(mode, mode);
+        std::printf("  h/T 1.5 heave: int K dt = %.2f, b(0) = %.2f (largest b %.2f)\n", integral, b_zero, largest);
+        EXPECT_GT(b_zero, 0.5 * largest);  // heave's b(0) > 0: the case in point
+        EXPECT_NEAR(integral, b_zero, 2e-3 * largest);
+      } else {  // deep water, and sway in finite depth (b22 vanishes like K)
         EXPECT_NEAR(integral, 0.0, 0.02 * largest);
       }
     }

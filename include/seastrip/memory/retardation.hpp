@@ -41,8 +41,9 @@ struct RadiationData {
   /// Half beam [m]: the length that makes roll entries comparable with sway and heave when
   /// deciding which entries are zero (a circle rolling about its centre radiates nothing).
   double length_scale = 1.0;
-  /// Water depth h [m] of the solve (infinite: deep water). In finite depth the damping does not
-  /// vanish as omega -> 0 (long waves still carry energy away), so K(t) takes b(0) = b(omega_1).
+  /// Water depth h [m] of the solve (infinite: deep water). In finite depth heave's damping does
+  /// not vanish as omega -> 0 (long waves still carry energy away) while sway's does, so K(t)
+  /// takes b(0) from the line through the two lowest frequencies (zero where it changes sign).
   double water_depth = waves::deep_water;
 };
 

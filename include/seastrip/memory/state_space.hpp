@@ -26,7 +26,7 @@ struct StateSpaceOptions {
 /// The section simulation's fit target in water of depth `water_depth` [m]: 0.1 % in deep water,
 /// 0.3 % in finite depth, where the damping does not vanish as omega -> 0 and the kernels' slow
 /// tail keeps every stable realisation of the thesis triangle's K33 above 0.17 % (orders up to
-/// 40); at 0.3 % the 2D time domain still equals the frequency domain within 0.4 %
+/// 40); at 0.3 % the 2D time domain still equals the frequency domain within 0.45 %
 /// (TimeDomain.StateSpaceEqualsFrequencyDomainInFiniteDepth).
 [[nodiscard]] StateSpaceOptions section_state_space_options(double water_depth);
 
