@@ -114,6 +114,11 @@ void refuse_unresolved(const ShipScenario& scenario, const std::string& key, dou
                                  std::abs(encounter_frequency), limit, limits::panels_per_wavelength)}});
 }
 
+double peak_encounter_frequency(const ShipScenario& scenario, double peak_period, double speed) {
+  const double peak = 2.0 * pi / peak_period;
+  return peak + waves::wave_number(peak, scenario.environment.water_depth, scenario.environment.gravity) * speed;
+}
+
 }  // namespace detail
 
 ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const RaoOptions& options) {
@@ -210,10 +215,8 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
   // evaluated: |omega_e| is bounded by head seas, omega + k U.
   const double resolved = detail::highest_resolved_frequency(*result.ship.model);
   for (std::size_t i = 0; i < seas.size(); ++i) {
-    const double peak = 2.0 * pi / seas[i].spectrum.peak_period;
     detail::refuse_unresolved(scenario, fmt::format("sea_states[{}].tp", i + 1), seas[i].spectrum.peak_period,
-                              peak + waves::wave_number(peak, scenario.environment.water_depth, scenario.environment.gravity) * seas[i].speed,
-                              resolved);
+                              detail::peak_encounter_frequency(scenario, seas[i].spectrum.peak_period, seas[i].speed), resolved);
   }
   result.results = strip::evaluate_sea_states(*result.ship.model, seas, result.omegas, scenario.roll_damping_model(),
                                               scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));

@@ -23,6 +23,9 @@ void set_time_options(const ShipScenario& s, double period, timedomain::ShipSimu
 double highest_resolved_frequency(const strip::ShipModel& ship);
 /// Throws an InputError naming `key` = `value` when |encounter_frequency| > `limit` [rad/s].
 void refuse_unresolved(const ShipScenario& scenario, const std::string& key, double value, double encounter_frequency, double limit);
+/// The highest encounter frequency of a sea's spectral peak at `speed` [m/s] (head seas):
+/// omega_p + k(omega_p) U, with the case's water depth in k.
+double peak_encounter_frequency(const ShipScenario& scenario, double peak_period, double speed);
 /// Runs a prepared database simulation into the ship's time series (the ramped wave at O).
 timedomain::ShipTimeSeries database_time_series(const PreparedShipSimulation& prepared,
                                                 const std::function<void(double, double)>& progress,

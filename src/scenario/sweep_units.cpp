@@ -66,8 +66,8 @@ std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario,
     s.validate(ShipAnalysis::sea_statistics);
     const auto& ship = shared.ship(scenario);
     // A sea whose spectral peak the stations cannot resolve is refused, as by `seastrip sea`.
-    const double peak = 2.0 * pi / cases.front().peak_period, g = scenario.environment.gravity;
-    detail::refuse_unresolved(scenario, "sweep.scatter", cases.front().period, peak + peak * peak / g * cases.front().speed,
+    detail::refuse_unresolved(scenario, "sweep.scatter", cases.front().period,
+                              detail::peak_encounter_frequency(scenario, cases.front().peak_period, cases.front().speed),
                               detail::highest_resolved_frequency(ship));
     statistics = strip::evaluate_sea_states(ship, s.strip_sea_states(), shared.hydrodynamics(scenario, spec, plan, unit.cases.front().speed),
                                             s.roll_damping_model(), s.external, s.points);
