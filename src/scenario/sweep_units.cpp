@@ -70,7 +70,8 @@ std::vector<SweepCaseResult> frequency_domain_unit(const ShipScenario& scenario,
                               detail::peak_encounter_frequency(scenario, cases.front().peak_period, cases.front().speed),
                               detail::highest_resolved_frequency(ship));
     statistics = strip::evaluate_sea_states(ship, s.strip_sea_states(), shared.hydrodynamics(scenario, spec, plan, unit.cases.front().speed),
-                                            s.roll_damping_model(), s.external, s.points);
+                                            s.roll_damping_model(), s.external, s.points,
+                                            /*beam_sea_drift=*/false);  // not reported; it would solve the sections per sea state
   } catch (const InputError& e) {
     throw InputError({{scenario.source, 0, "sweep.scatter", fmt::format("T = {:g} s", cases.front().period),
                        fmt::format("the period class cannot be evaluated ({})", e.issues().front().to_string())}});

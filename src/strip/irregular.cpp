@@ -85,7 +85,7 @@ std::vector<double> trapezoid_weights(const std::vector<double>& omegas) {
 SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, const std::vector<waves::DirectionShare>& directions,
                                 std::vector<ConditionResult> subset, const std::vector<double>& omegas,
                                 const ShipRollDampingModel& roll_model, const ExternalTerms& external,
-                                const std::vector<MotionPoint>& points) {
+                                const std::vector<MotionPoint>& points, bool beam_sea_drift_wanted) {
   const auto definitions = response_definitions(points);
   const auto dw = trapezoid_weights(omegas);
   // m_n of a response over directions and wave frequencies.
@@ -148,7 +148,7 @@ SeaStateResult sea_state_result(const ShipModel& ship, const SeaState& sea, cons
       result.mean_drift_yaw_reflection += squared_amplitude * loads.reflection.yaw;
     }
   }
-  if (directions.size() == 1 && sea.speed == 0.0 && bem2d::is_beam_sea_heading(directions.front().heading_deg)) {
+  if (beam_sea_drift_wanted && directions.size() == 1 && sea.speed == 0.0 && bem2d::is_beam_sea_heading(directions.front().heading_deg)) {
     const auto drift = beam_sea_drift(ship, subset);
     double sway = 0.0, yaw = 0.0;
     for (std::size_t i = 0; i < omegas.size(); ++i) {
@@ -232,7 +232,7 @@ SeaHydrodynamics compute_sea_hydrodynamics(const ShipModel& ship, const std::vec
 
 std::vector<SeaStateResult> evaluate_sea_states(const ShipModel& ship, const std::vector<SeaState>& seas, const SeaHydrodynamics& hydrodynamics,
                                                 const ShipRollDampingModel& roll_model, const ExternalTerms& external,
-                                                const std::vector<MotionPoint>& points) {
+                                                const std::vector<MotionPoint>& points, bool beam_sea_drift) {
   IssueList issues;
   validate_seas(seas, issues);
   const std::size_t n = hydrodynamics.omegas.size();
@@ -252,7 +252,7 @@ std::vector<SeaStateResult> evaluate_sea_states(const ShipModel& ship, const std
   std::vector<SeaStateResult> out;
   for (std::size_t s = 0; s < seas.size(); ++s) {
     out.push_back(sea_state_result(ship, seas[s], waves::spreading_directions(seas[s].spectrum), std::move(subsets[s]), hydrodynamics.omegas,
-                                   roll_model, external, points));
+                                   roll_model, external, points, beam_sea_drift));
   }
   return out;
 }

@@ -85,10 +85,12 @@ struct SeaHydrodynamics {
 /// be among `hydrodynamics.directions`, else InputError), on its wave-frequency grid. The Ikeda
 /// roll damping is linearised at phi_a(omega_e) = (3 pi / 8) sqrt(8 / pi) sigma_phidot / |omega_e|,
 /// which makes its quadratic parts the stochastic linearisation sqrt(8/pi) sigma B2.
+/// `beam_sea_drift` = false leaves out SeaStateResult::mean_drift_sway_beam_sea (it solves every
+/// section again at each wave frequency, per beam sea state: a sweep that does not report it).
 [[nodiscard]] std::vector<SeaStateResult> evaluate_sea_states(
     const ShipModel& ship, const std::vector<SeaState>& seas, const SeaHydrodynamics& hydrodynamics,
     const ShipRollDampingModel& roll_model, const ExternalTerms& external = {},
-    const std::vector<MotionPoint>& points = {});
+    const std::vector<MotionPoint>& points = {}, bool beam_sea_drift = true);
 
 /// Evaluates sea states on the wave-frequency grid `omegas` (rad/s, increasing): the two steps
 /// above, the RAOs of each speed and direction the sea states need in one hydrodynamic pass.
