@@ -128,7 +128,7 @@ const scenario::PreparedShipSimulation& main_example() {
 void BM_MainExample(benchmark::State& state) {
   const auto& d = main_example();
   auto options = d.options;
-  options.integrator = state.range(0) == 0 ? timedomain::ShipIntegrator::abm4 : timedomain::ShipIntegrator::rk4;
+  options.integrator = state.range(0) == 0 ? timedomain::Integrator::abm4 : timedomain::Integrator::rk4;
   options.engine = state.range(1) == 0 ? timedomain::RadiationEngine::convolution : timedomain::RadiationEngine::state_space;
   const timedomain::ShipSimulator simulator(*d.ship.model, *d.memory, d.waves, options, d.loads ? &*d.loads : nullptr);
   for (auto _ : state) benchmark::DoNotOptimize(simulator.run());

@@ -68,6 +68,8 @@ seastrip_module(timedomain
     timedomain/rigid_body_simulator.cpp timedomain/forces/linear_excitation.cpp timedomain/forces/linear_spring_damper.cpp
     timedomain/forces/viscous_roll_damping.cpp timedomain/forces/radiation_convolution.cpp
     timedomain/forces/radiation_state_space.cpp timedomain/forces/wetted_hull.cpp
+    timedomain/forces/section_radiation_convolution.cpp timedomain/forces/section_radiation_state_space.cpp
+    timedomain/forces/wetted_section_force.cpp timedomain/forces/amplitude_dependent_roll_damping.cpp
   DEPENDS seastrip::memory seastrip::motions2d)
 
 # Typed scenarios and the run policies of every analysis (scenario/*.hpp).

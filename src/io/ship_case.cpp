@@ -310,7 +310,7 @@ void read_simulation(CaseReader& reader, const toml::table& sim, scenario::ShipS
   m.speed = reader.number(sim, p, "speed");
   if (auto v = reader.choice<timedomain::ShipForceModel>(sim, p, "force_model")) m.force_model = *v;
   if (auto v = reader.choice<timedomain::RadiationEngine>(sim, p, "engine")) m.engine = *v;
-  if (auto v = reader.choice<timedomain::ShipIntegrator>(sim, p, "integrator")) m.integrator = *v;
+  if (auto v = reader.choice<timedomain::Integrator>(sim, p, "integrator")) m.integrator = *v;
   m.diffraction_elevation = reader.boolean(sim, p, "diffraction_elevation").value_or(false);
   if (auto v = reader.number(sim, p, "duration")) m.duration = *v;
   m.time_step = reader.number(sim, p, "time_step");  // left out: T_e / 100
@@ -504,7 +504,7 @@ void read_sweep(CaseReader& reader, IssueList& issues, const toml::table& t, con
   w.seed = reader.integer(t, p, "seed").value_or(1);
   if (auto v = reader.choice<timedomain::ShipForceModel>(t, p, "force_model")) w.force_model = *v;
   if (auto v = reader.choice<timedomain::RadiationEngine>(t, p, "engine")) w.engine = *v;
-  if (auto v = reader.choice<timedomain::ShipIntegrator>(t, p, "integrator")) w.integrator = *v;
+  if (auto v = reader.choice<timedomain::Integrator>(t, p, "integrator")) w.integrator = *v;
   w.components = reader.count(t, p, "components").value_or(100);
   if (const auto* names = t.get("long_term")) {
     if (const auto* a = names->as_array()) {

@@ -21,9 +21,14 @@ namespace {
 
 using Models = std::vector<std::shared_ptr<const ForceModel>>;
 
-void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth) {
+void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth, bool loads) {
   options.validate();
   IssueList issues;
+  if (loads && options.integrator == Integrator::adaptive) {
+    issues.add({"ship simulation", 0, "integrator", "adaptive",
+                "the vertical loads' radiation memory is a convolution over the history on the time-step grid: use rk4 or abm4 "
+                "with loads"});
+  }
   if (water_depth < waves::deep_water && memory.speed() > 0.0) {  // ill-posed with speed (see the message)
     issues.add({"ship simulation", 0, "speed", fmt::format("{:g} m/s", memory.speed()),
                 fmt::format("in water {:g} m deep the time domain runs at zero speed only: there the damping does not "
@@ -69,7 +74,7 @@ std::vector<std::vector<std::array<std::complex<double>, 2>>> side_diffraction(c
 ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
                              const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads)
     : ship_(ship), memory_(memory), waves_(std::move(waves)), options_(options), loads_(loads) {
-  check_options(memory, options_, ship.options().water_depth);
+  check_options(memory, options_, ship.options().water_depth, loads != nullptr);
   std::vector<strip::WaveCondition> conditions;
   for (const auto& w : waves_) conditions.push_back({memory.speed(), w.heading_deg, w.omega});
   const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, {.side_elevations = options_.diffraction_elevation});
@@ -131,6 +136,7 @@ void ShipSimulator::compose_models(const std::vector<strip::ConditionResult>& hy
   rigid.time_step = options_.time_step;
   rigid.duration = options_.duration;
   rigid.integrator = options_.integrator;
+  rigid.relative_tolerance = options_.relative_tolerance;
   rigid.record_every = options_.record_every;
   rigid.initial_motions = options_.initial_motions;
   if (ship_.options().include_surge) {

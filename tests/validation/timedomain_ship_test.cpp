@@ -425,7 +425,7 @@ TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
 namespace {
 
 TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnstableStep) {
-  // ShipIntegrator: the ABM4 predictor-corrector (default, two force evaluations per step) and
+  // Integrator: the ABM4 predictor-corrector (default, two force evaluations per step) and
   // RK4 (four) are both fourth order, so at dt = T_e/100 their steady non-linear responses agree
   // far below the model's own errors (Wigley III, Fn 0.2, lambda/L 1.25, H/lambda 1/40, exact
   // wetted hull). A step beyond ABM4's stability region (|lambda| dt > 0.8 for the heave and
@@ -440,7 +440,7 @@ TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnsta
   auto options = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
   options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
   const auto abm4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
-  options.integrator = timedomain::ShipIntegrator::rk4;
+  options.integrator = timedomain::Integrator::rk4;
   const auto rk4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
   double worst = 0.0;
   for (int mode : {2, 4}) {
@@ -463,8 +463,41 @@ TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnsta
     EXPECT_NE(message.find("ABM4"), std::string::npos) << message;
     EXPECT_NE(message.find("rk4"), std::string::npos) << message;
   }
-  coarse.integrator = timedomain::ShipIntegrator::rk4;  // RK4 makes no such check
+  coarse.integrator = timedomain::Integrator::rk4;  // RK4 makes no such check
   EXPECT_NO_THROW((void)timedomain::ShipSimulator(ship, coarse_memory, {{amplitude, omega, 180.0, 0.0}}, coarse));
+}
+
+TEST(ShipTimeDomain, TheAdaptiveIntegratorAgreesWithAbm4WithTheStateSpaceMemory) {
+  // The ship runs on the same core as the section, so it has the adaptive Dormand-Prince
+  // integrator too (with the state-space memory: the convolution's history lives on the step
+  // grid, and is refused). Same non-linear Wigley III case as above: the first harmonics agree
+  // with ABM4's far below the model's own errors.
+  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  const double g = 9.81, length = 3.0, dt = 0.01;
+  const double speed = 0.2 * std::sqrt(g * length);
+  const auto memory = wigley_memory(ship, speed, dt);
+  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
+  const double omega_e = strip::encounter_frequency(omega, speed, 180.0);
+  const double amplitude = 1.25 * length / 80.0;
+  auto options = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
+  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  options.engine = timedomain::RadiationEngine::state_space;
+  const auto abm4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  options.integrator = timedomain::Integrator::adaptive;
+  const auto adaptive = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  ASSERT_EQ(adaptive.time.size(), abm4.time.size());
+  double worst = 0.0;
+  for (int mode : {2, 4}) {
+    const auto a = timedomain::first_harmonic(abm4, mode, omega_e, 10);
+    const auto d = timedomain::first_harmonic(adaptive, mode, omega_e, 10);
+    SCOPED_TRACE(::testing::Message() << "mode " << mode + 1 << " ABM4 " << std::abs(a) << " adaptive " << std::abs(d));
+    EXPECT_LT(std::abs(a - d) / std::abs(a), 1e-3);
+    worst = std::max(worst, std::abs(a - d) / std::abs(a));
+  }
+  std::printf("  adaptive vs ABM4 (state space), worst first harmonic: %.2e\n", worst);
+  RecordProperty("adaptive_minus_abm4_relative", std::to_string(worst));
+  options.engine = timedomain::RadiationEngine::convolution;
+  EXPECT_THROW((void)timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options), InputError);
 }
 
 }  // namespace

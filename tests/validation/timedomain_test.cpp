@@ -244,6 +244,31 @@ TEST(TimeDomain, AdaptiveIntegratorAgreesWithRk4) {
   }
 }
 
+// The section runs on the same core as the ship, so it has the ship's ABM4 too: two force
+// evaluations a step instead of RK4's four, the same fourth order. With the convolution engine,
+// the non-linear restoring under the full free surface and the amplitude-dependent roll damping
+// (every model that looks back in time), the first harmonics agree with RK4's within 1e-3, the
+// ship's integrator tolerance (ShipTimeDomain.Abm4AndRk4GiveTheSame...), ten times below the
+// TD = FD one. Measured at the default step T/60: 8.8e-5, 4.6e-5, 1.3e-4 (ABM4's error
+// constant is larger than RK4's).
+TEST(TimeDomain, Abm4AgreesWithRk4OnEveryHistoryBasedModel) {
+  const auto& m = triangle_body();
+  SimulationOptions rk4;
+  rk4.restoring = timedomain::RestoringModel::nonlinear;
+  rk4.nonlinear_froude_krylov = true;
+  rk4.viscous_roll = timedomain::ViscousRollModel::amplitude_dependent;
+  rk4.sway_stiffness = 40.0;  // the model's soft moorings (as in TriangleAsymmetryGrowsWithWaveAmplitude)
+  SimulationOptions abm4 = rk4;
+  abm4.integrator = timedomain::Integrator::abm4;
+  const auto a = simulate(m, 0.01, 6.2, rk4, 40);
+  const auto b = simulate(m, 0.01, 6.2, abm4, 40);
+  for (int k = 0; k < 3; ++k) {
+    const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
+    std::printf("  ABM4 vs RK4, mode %d: %.2e\n", k + 2, change);
+    EXPECT_LT(change, 1e-3);
+  }
+}
+
 TEST(TimeDomain, FreeDecayPeriodsAndDecrements) {
   // Decay from an initial offset, no waves. FD: the self-consistent undamped natural frequency
   // and the damping ratio of that mode, zeta = v^T B v / (2 omega_n v^T (M + A) v) with v the mode

@@ -116,7 +116,7 @@ struct ShipSimulation {
   std::optional<double> froude_number, speed;  ///< default the first speed of [conditions]
   timedomain::ShipForceModel force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
   timedomain::RadiationEngine engine = timedomain::RadiationEngine::convolution;
-  timedomain::ShipIntegrator integrator = timedomain::ShipIntegrator::abm4;
+  timedomain::Integrator integrator = timedomain::Integrator::abm4;
   bool diffraction_elevation = false;
   double duration = 0.0;                 ///< [s], required
   std::optional<double> time_step;       ///< [s]; default T_e / 100 of the wave or spectral peak

@@ -95,7 +95,7 @@ struct SweepSpec {
   /// The simulations' models (as in [simulation]); time step T_p,e / 100, ramp 5 periods.
   timedomain::ShipForceModel force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
   timedomain::RadiationEngine engine = timedomain::RadiationEngine::convolution;
-  timedomain::ShipIntegrator integrator = timedomain::ShipIntegrator::abm4;
+  timedomain::Integrator integrator = timedomain::Integrator::abm4;
   int components = 100;                       ///< wave components per direction
   // Results.
   std::vector<std::string> long_term;         ///< responses for the long-term levels; empty: all

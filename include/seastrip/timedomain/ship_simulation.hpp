@@ -8,7 +8,7 @@
 ///
 /// about the ship origin O, with the linear exciting forces (Froude-Krylov + diffraction, STF) of
 /// each regular wave component, in the frame moving with the ship (encounter frequency exact).
-/// Integrated by ABM4 (default) or RK4 (ShipIntegrator); the memory integrals by product
+/// Integrated by ABM4 (default), RK4 or the adaptive Dormand-Prince method (Integrator); the memory integrals by product
 /// integration over the stored history plus the current stage (motions linear over a step,
 /// kernels linear between their samples at half the time step, for RK4's half-step stages;
 /// timedomain/forces/radiation_convolution.hpp), or by the state-space realisation of the kernels
@@ -46,20 +46,10 @@ struct ShipWave {
 
 enum class ShipForceModel { linear, nonlinear_hydrostatics, nonlinear_hydrostatics_fk };
 
-/// Time integration of the ship's equations of motion (and of the state-space states):
-/// `rk4`, the classical fourth-order Runge-Kutta method (four force evaluations per step, at
-/// t_n, t_n + h/2 twice and t_n + h); `abm4`, the fourth-order Adams-Bashforth-Moulton
-/// predictor-corrector in PECE form (two evaluations per step, both at t_n + h; started by three
-/// RK4 steps; one of the methods OpenFAST's ElastoDyn offers). Both are fourth order; at
-/// h = T/100 their phase and amplitude errors are below 1e-6 per period. ABM4 is stable for
-/// eigenvalues lambda of the linearised system with |lambda| h < 0.9 off the imaginary axis and
-/// grows by 1e-8 per step at lambda h = 0.063 i (undamped oscillation, 100 steps per period),
-/// which any hydrodynamic damping outweighs; the simulator checks |lambda| h <= 0.8 for the
-/// mechanical system and the state-space realisations and refuses larger steps. The corrector's
-/// evaluation takes the predictor's surge for the incident-wave phases on the wetted hull (it
-/// differs from the corrected surge by the corrector's change, O(h^5)), so it reuses the
-/// predictor's depth profiles.
-enum class ShipIntegrator { rk4, abm4 };
+// The integrators (rk4, abm4, adaptive) are timedomain::Integrator (timedomain/integrator.hpp).
+// ABM4's corrector evaluation takes the predictor's surge for the incident-wave phases on the
+// wetted hull (it differs from the corrected surge by the corrector's change, O(h^5)), so it
+// reuses the predictor's depth profiles.
 
 }  // namespace seastrip::timedomain
 
@@ -69,11 +59,6 @@ struct seastrip::EnumNames<seastrip::timedomain::ShipForceModel> {
   static constexpr std::array<EnumName<E>, 3> table{{{E::linear, "linear"},
                                                      {E::nonlinear_hydrostatics, "nonlinear-hydrostatics"},
                                                      {E::nonlinear_hydrostatics_fk, "nonlinear-hydrostatics+fk"}}};
-};
-template <>
-struct seastrip::EnumNames<seastrip::timedomain::ShipIntegrator> {
-  using E = timedomain::ShipIntegrator;
-  static constexpr std::array<EnumName<E>, 2> table{{{E::rk4, "rk4"}, {E::abm4, "abm4"}}};
 };
 
 namespace seastrip::timedomain {
@@ -85,7 +70,8 @@ struct ShipSimulationOptions {
   /// independent of the window; the vertical loads' memory stays a convolution).
   RadiationEngine engine = RadiationEngine::convolution;
   memory::StateSpaceOptions state_space{0.01, 40};
-  ShipIntegrator integrator = ShipIntegrator::abm4;  ///< time integration (see ShipIntegrator)
+  Integrator integrator = Integrator::abm4;  ///< time integration (timedomain/integrator.hpp)
+  double relative_tolerance = 1e-7;          ///< of the adaptive integrator, in (0, 0.01)
   /// Non-linear models: clip the stations by the incident plus the linear diffracted wave
   /// elevation beside them (ShipWettedHull::set_side_diffraction) instead of the incident wave
   /// alone. Needs omega_e > 0 for every component (head to beam seas, or waves not overtaking).
@@ -162,8 +148,10 @@ struct PeakStatistics {
 [[nodiscard]] PeakStatistics peak_statistics(const std::vector<double>& time, const std::vector<double>& values, double start,
                                              double exposure = 3.0 * 3600.0);
 
-class RigidBodySimulator;
-class LinearExcitation;
+template <int Dofs>
+class BodySimulator;
+template <int Dofs>
+class LinearWaveExcitation;
 
 /// The ship's time domain as a composition of force models on the rigid-body core
 /// (timedomain/rigid_body.hpp): the linear excitation (without its Froude-Krylov part when the
@@ -198,8 +186,8 @@ class ShipSimulator {
   std::vector<ShipWave> waves_;
   ShipSimulationOptions options_;
   std::shared_ptr<ShipWettedHull> wetted_hull_;  ///< the non-linear models' hull (shared with its force model)
-  std::shared_ptr<const LinearExcitation> excitation_;
-  std::shared_ptr<const RigidBodySimulator> core_;
+  std::shared_ptr<const LinearWaveExcitation<6>> excitation_;
+  std::shared_ptr<const BodySimulator<6>> core_;
   std::size_t wetted_hull_model_ = 0;  ///< index of the wetted hull among the models (with wetted_hull_)
   const strip::VerticalLoadModel* loads_ = nullptr;
   memory::LoadRadiation load_radiation_;

@@ -12,10 +12,10 @@
 /// damping, soft sway mooring. The radiation memory is a direct convolution over the stored
 /// velocity history or a state-space system (memory/state_space.hpp).
 ///
-/// Time stepping: fixed-step RK4 (the thesis' choice; the convolution is evaluated inside each
-/// sub-step with the velocity history interpolated linearly, so results do not depend on the
-/// step beyond the RK4 error), or Boost.Odeint's adaptive Dormand-Prince 5(4) with the
-/// state-space engine. Start from rest with a raised-cosine ramp of the wave amplitude
+/// Time stepping (timedomain/integrator.hpp): fixed-step RK4 (the default, the thesis' choice;
+/// the convolution is evaluated inside each sub-step with the velocity history interpolated
+/// linearly, so results do not depend on the step beyond the RK4 error), ABM4 (two evaluations a
+/// step), or Boost.Odeint's adaptive Dormand-Prince 5(4) with the state-space engine. Start from rest with a raised-cosine ramp of the wave amplitude
 /// r(t) = (1 - cos(pi t / T_ramp)) / 2, or from the frequency-domain solution (regular waves).
 
 #include <Eigen/Core>
@@ -30,6 +30,7 @@
 #include "seastrip/memory/state_space.hpp"
 #include "seastrip/motions2d/section_body.hpp"
 #include "seastrip/roll/ikeda.hpp"
+#include "seastrip/timedomain/integrator.hpp"
 #include "seastrip/timedomain/wetted_section.hpp"
 #include "seastrip/waves/spectrum.hpp"
 
@@ -39,7 +40,6 @@ enum class RadiationEngine { convolution, state_space };
 enum class RestoringModel { linear, nonlinear };
 /// The free surface the non-linear restoring is clipped by.
 enum class FreeSurfaceModel { still_water, incident, full };  ///< full: incident + diffracted + radiated
-enum class Integrator { rk4, adaptive };
 enum class Start { rest, frequency_domain };
 /// none; quadratic: -(B1 + B2 |phi'|) phi'; amplitude_dependent: -B(phi_a, omega) phi' with phi_a
 /// from the last wave period's roll extremes (thesis 6.1, regular waves only).
@@ -62,11 +62,6 @@ template <>
 struct seastrip::EnumNames<seastrip::timedomain::FreeSurfaceModel> {
   using E = timedomain::FreeSurfaceModel;
   static constexpr std::array<EnumName<E>, 3> table{{{E::still_water, "still"}, {E::incident, "incident"}, {E::full, "full"}}};
-};
-template <>
-struct seastrip::EnumNames<seastrip::timedomain::Integrator> {
-  using E = timedomain::Integrator;
-  static constexpr std::array<EnumName<E>, 2> table{{{E::rk4, "rk4"}, {E::adaptive, "adaptive"}}};
 };
 template <>
 struct seastrip::EnumNames<seastrip::timedomain::Start> {
@@ -131,28 +126,49 @@ struct TimeSeries {
   long steps = 0;                            ///< RK4 steps or accepted adaptive steps
 };
 
-/// Integrates the equations of motion. `progress(t, duration)` is called now and then.
-/// Throws NumericalError (with the time and a hint) on divergence or capsize. Running is const:
-/// every run starts from the state the constructor prepared, so two runs give the same record.
+template <int Dofs>
+class BodySimulator;
+template <int Dofs>
+class BodyForceModel;
+template <int Dofs>
+class LinearWaveExcitation;
+template <int Dofs>
+struct WaveForceComponent;
+
+/// The section's time domain as a composition of force models on the rigid-body core
+/// (timedomain/rigid_body.hpp, 3 degrees of freedom): the linear excitation (without its
+/// Froude-Krylov part when the wetted section integrates it), the linear restoring or the exact
+/// wetted section, the radiation memory (convolution or state space), the viscous roll damping
+/// (quadratic or amplitude-dependent) and the sway mooring. `section` and `hydro` are kept by
+/// reference.
 class Simulator {
  public:
+  /// Resolves the automatic step, duration and ramp and composes the models. Throws InputError
+  /// listing every invalid or incompatible option (and an ABM4 step beyond its stability limit).
   Simulator(const geometry::Section& section, const motions2d::SectionBody& body, const SectionHydrodynamics& hydro,
             std::vector<waves::WaveComponent> waves, const SimulationOptions& options, double water_density,
             double gravity);
+  /// Integrates the equations of motion; `progress(t, duration)` every 1 % of the run. Throws
+  /// NumericalError (with the time and a hint) on divergence or capsize. Const: two runs give the
+  /// same record.
   [[nodiscard]] TimeSeries run(const std::function<void(double, double)>& progress = {}) const;
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] double duration() const noexcept { return duration_; }
 
  private:
-  void prepare();
-  /// The run on this copy's histories and roll-damping estimate (run() integrates a copy).
-  [[nodiscard]] TimeSeries integrate(const std::function<void(double, double)>& progress);
-  [[nodiscard]] Eigen::Vector3d exciting_force(double t, double ramp) const;
-  // Right-hand side: acceleration and the state-space state derivative.
-  void derivatives(double t, double stage, const Eigen::Vector3d& x, const Eigen::Vector3d& v, const Eigen::VectorXd& z,
-                   Eigen::Vector3d& acceleration, Eigen::VectorXd& z_rate);
-  void begin_step(std::size_t n);
-  void update_roll_damping();
+  /// The regular wave's frequency-domain motions X zeta [m, rad] at omega, and the roll amplitude.
+  struct FrequencyDomainState {
+    Eigen::Vector3cd motion = Eigen::Vector3cd::Zero();
+    double omega = 0.0;
+    double roll_amplitude = 0.0;
+  };
+  void resolve_scales();
+  void compose_models();
+  [[nodiscard]] FrequencyDomainState frequency_domain_state() const;
+  [[nodiscard]] std::vector<WaveForceComponent<3>> excitation_components();
+  [[nodiscard]] std::shared_ptr<const BodyForceModel<3>> wetted_section_model(
+      const Eigen::Matrix3d& linear_restoring, const std::function<Eigen::Vector3d(double)>& past_velocity,
+      std::size_t memory_length) const;
 
   const geometry::Section& section_;
   motions2d::SectionBody body_;
@@ -160,44 +176,10 @@ class Simulator {
   std::vector<waves::WaveComponent> waves_;
   SimulationOptions options_;
   double rho_ = 0.0, g_ = 0.0;
-  double dt_ = 0.0, duration_ = 0.0, ramp_time_ = 0.0, reference_period_ = 0.0;
-  double sin_heading_ = 1.0;
-  Eigen::Matrix3d inertia_inverse_ = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d linear_restoring_ = Eigen::Matrix3d::Zero();
-  std::vector<Eigen::Vector3cd> component_force_;               ///< per wave component, per unit amplitude
-  std::vector<std::array<std::complex<double>, 2>> component_diffracted_;  ///< side elevations
-  std::vector<double> component_wave_number_;
-  std::shared_ptr<const WettedSection> wetted_;  ///< immutable: shared by the copies runs integrate
-  roll::SectionParticulars roll_section_;
-  // Convolution: velocity history per mode (prefilled with the past) and the exact weights of
-  // the piecewise-linear velocity against each kernel (hat_weights in simulation.cpp).
-  struct Weights {
-    std::vector<double> grid;  ///< G_m, m = M .. 1 (reversed)
-    std::vector<double> half;  ///< H_m for the half-step node set, m = M .. 1 (reversed)
-    double zero = 0.0;             ///< G_0 (the velocity at the current time)
-    double half_provisional = 0.0; ///< H weight of the provisional velocity at t_n + dt/2
-    double half_current = 0.0;     ///< H weight of v_n (lag dt/2)
-  };
-  std::array<std::vector<double>, 3> history_;
-  std::size_t history_offset_ = 0;  ///< index of t = 0 in history_
-  std::size_t memory_length_ = 0;   ///< M: history nodes covering the cut-off
-  std::array<Weights, 9> radiation_weights_;
-  std::array<bool, 9> radiation_active_{};
-  std::array<Weights, 6> elevation_weights_;
-  std::array<std::array<double, 3>, 9> memory_sums_{};
-  std::array<std::array<double, 3>, 6> elevation_sums_{};
-  Eigen::Vector3d current_velocity_ = Eigen::Vector3d::Zero();  ///< v_n during a step
-  // State space: offsets of each entry's states in z.
-  std::array<int, 9> state_offset_{};
-  int state_size_ = 0;
-  // Amplitude-dependent roll damping.
-  std::vector<double> roll_history_;
-  double roll_amplitude_estimate_ = 0.0;
-  double amplitude_dependent_damping_ = 0.0;  ///< B_Ikeda(phi_a estimate) [N m s/rad per m]
-  bool deck_warning_ = false;
-  Eigen::Vector3cd fd_motion_ = Eigen::Vector3cd::Zero();  ///< FD RAO (regular waves), for the start
-  std::complex<double> fd_wave_ = 0.0;                     ///< complex wave amplitude at the origin
-  std::vector<std::string> warnings_;
+  double dt_ = 0.0, duration_ = 0.0, ramp_time_ = 0.0;
+  std::shared_ptr<const LinearWaveExcitation<3>> excitation_;
+  std::shared_ptr<const BodySimulator<3>> core_;
+  std::vector<std::string> warnings_;  ///< of the set-up (components outside the BEM grid)
 };
 
 /// Steady amplitudes over the last `periods` periods of `period`: per mode the mean of the

@@ -3,27 +3,34 @@
 namespace seastrip::timedomain {
 namespace {
 
-class SpringDamperRun final : public ForceModel::Run {
+template <int Dofs>
+class SpringDamperRun final : public BodyForceModel<Dofs>::Run {
  public:
-  SpringDamperRun(const Matrix6& k, const Matrix6& b) : k_(k), b_(b) {}
-  void add_force(const Evaluation& e, Vector6& force) override { force.noalias() -= k_ * e.x + b_ * e.v; }
+  SpringDamperRun(const BodyMatrix<Dofs>& k, const BodyMatrix<Dofs>& b) : k_(k), b_(b) {}
+  void add_force(const BodyEvaluation<Dofs>& e, BodyVector<Dofs>& force) override { force.noalias() -= k_ * e.x + b_ * e.v; }
 
  private:
-  const Matrix6& k_;
-  const Matrix6& b_;
+  const BodyMatrix<Dofs>& k_;
+  const BodyMatrix<Dofs>& b_;
 };
 
 }  // namespace
 
-LinearSpringDamper::LinearSpringDamper(std::string name, Matrix6 stiffness, Matrix6 damping)
+template <int Dofs>
+BodySpringDamper<Dofs>::BodySpringDamper(std::string name, Matrix stiffness, Matrix damping)
     : name_(std::move(name)), stiffness_(std::move(stiffness)), damping_(std::move(damping)) {}
 
-std::unique_ptr<ForceModel::Run> LinearSpringDamper::start(const Vector6&, double, std::size_t) const {
-  return std::make_unique<SpringDamperRun>(stiffness_, damping_);
+template <int Dofs>
+std::unique_ptr<typename BodyForceModel<Dofs>::Run> BodySpringDamper<Dofs>::start(const Vector&, double, std::size_t) const {
+  return std::make_unique<SpringDamperRun<Dofs>>(stiffness_, damping_);
 }
 
-void LinearSpringDamper::check(const RigidBodyOptions&, IssueList& issues) const {
+template <int Dofs>
+void BodySpringDamper<Dofs>::check(const Options&, IssueList& issues) const {
   if (!stiffness_.allFinite() || !damping_.allFinite()) issues.add({"time domain", 0, name_, "", "the matrices must be finite"});
 }
+
+template class BodySpringDamper<3>;
+template class BodySpringDamper<6>;
 
 }  // namespace seastrip::timedomain

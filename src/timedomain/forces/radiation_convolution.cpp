@@ -133,6 +133,11 @@ void RadiationConvolution::check(const RigidBodyOptions& options, IssueList& iss
                 fmt::format("the memory kernels must be sampled at half the time step ({:g} s), not {:g} s", 0.5 * options.time_step,
                             kernels_->time_step)});
   }
+  if (options.integrator == Integrator::adaptive) {
+    issues.add({"time domain", 0, "integrator", "adaptive",
+                "the radiation convolution integrates a history stored on the time-step grid, which the adaptive integrator "
+                "leaves: use the state-space radiation engine, or rk4 / abm4"});
+  }
   if (kernels_->samples() < 2) issues.add({"time domain", 0, "radiation memory", "", "the kernels need at least 2 samples"});
 }
 

@@ -7,12 +7,13 @@
 namespace seastrip::timedomain {
 namespace {
 
-class RollDampingRun final : public ForceModel::Run {
+template <int Dofs>
+class RollDampingRun final : public BodyForceModel<Dofs>::Run {
  public:
   RollDampingRun(double b1, double b2) : b1_(b1), b2_(b2) {}
-  void add_force(const Evaluation& e, Vector6& force) override {
-    const double rate = e.v(3);
-    force(3) -= (b1_ + b2_ * std::abs(rate)) * rate;
+  void add_force(const BodyEvaluation<Dofs>& e, BodyVector<Dofs>& force) override {
+    const double rate = e.v(roll_mode<Dofs>);
+    force(roll_mode<Dofs>) -= (b1_ + b2_ * std::abs(rate)) * rate;
   }
 
  private:
@@ -21,22 +22,29 @@ class RollDampingRun final : public ForceModel::Run {
 
 }  // namespace
 
-ViscousRollDamping::ViscousRollDamping(double linear, double quadratic) : linear_(linear), quadratic_(quadratic) {}
+template <int Dofs>
+QuadraticRollDampingModel<Dofs>::QuadraticRollDampingModel(double linear, double quadratic) : linear_(linear), quadratic_(quadratic) {}
 
-std::unique_ptr<ForceModel::Run> ViscousRollDamping::start(const Vector6&, double, std::size_t) const {
-  return std::make_unique<RollDampingRun>(linear_, quadratic_);
+template <int Dofs>
+std::unique_ptr<typename BodyForceModel<Dofs>::Run> QuadraticRollDampingModel<Dofs>::start(const Vector&, double, std::size_t) const {
+  return std::make_unique<RollDampingRun<Dofs>>(linear_, quadratic_);
 }
 
-Matrix6 ViscousRollDamping::linear_damping() const {
-  Matrix6 b = Matrix6::Zero();
-  b(3, 3) = linear_;
+template <int Dofs>
+typename BodyForceModel<Dofs>::Matrix QuadraticRollDampingModel<Dofs>::linear_damping() const {
+  Matrix b = Matrix::Zero();
+  b(roll_mode<Dofs>, roll_mode<Dofs>) = linear_;
   return b;
 }
 
-void ViscousRollDamping::check(const RigidBodyOptions&, IssueList& issues) const {
+template <int Dofs>
+void QuadraticRollDampingModel<Dofs>::check(const Options&, IssueList& issues) const {
   if (!(linear_ >= 0.0) || !(quadratic_ >= 0.0)) {
     issues.add({"time domain", 0, "roll damping", fmt::format("B1 {}, B2 {}", linear_, quadratic_), "must be >= 0"});
   }
 }
+
+template class QuadraticRollDampingModel<3>;
+template class QuadraticRollDampingModel<6>;
 
 }  // namespace seastrip::timedomain

@@ -35,11 +35,10 @@ TEST(EnumNames, EveryUserVisibleEnumHasACompleteTable) {
   expect_complete_table<timedomain::RadiationEngine>(2);
   expect_complete_table<timedomain::RestoringModel>(2);
   expect_complete_table<timedomain::FreeSurfaceModel>(3);
-  expect_complete_table<timedomain::Integrator>(2);
+  expect_complete_table<timedomain::Integrator>(3);
   expect_complete_table<timedomain::Start>(2);
   expect_complete_table<timedomain::ViscousRollModel>(3);
   expect_complete_table<timedomain::ShipForceModel>(3);
-  expect_complete_table<timedomain::ShipIntegrator>(2);
   expect_complete_table<strip::StripOptions::Excitation>(2);
   expect_complete_table<strip::ShipRollDampingModel::Kind>(2);
   expect_complete_table<roll::RollDampingModel::Kind>(3);
@@ -52,7 +51,7 @@ TEST(EnumNames, EveryUserVisibleEnumHasACompleteTable) {
 
 TEST(EnumNames, TheRuleForAnUnknownNameListsTheChoices) {
   EXPECT_EQ(enum_choices<timedomain::FreeSurfaceModel>(), R"(must be one of "still", "incident" or "full")");
-  EXPECT_EQ(enum_choices<timedomain::ShipIntegrator>(), R"(must be one of "rk4" or "abm4")");
+  EXPECT_EQ(enum_choices<timedomain::Integrator>(), R"(must be one of "rk4", "abm4" or "adaptive")");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The rigid-body time-domain core: each stepper against the closed form of a spring-mass-damper,
-// forced steady states, composition of force models, repeatable runs, observers, held modes, the
-// ABM4 stability check, and the two radiation engines against each other.
+// The rigid-body time-domain core: each stepper (RK4, ABM4, adaptive Dormand-Prince) against the
+// closed form of a spring-mass-damper with 6 and with 3 degrees of freedom, forced steady states,
+// composition of force models, repeatable runs, observers, held modes, the ABM4 stability check,
+// and the two radiation engines against each other.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -13,6 +14,7 @@
 #include "seastrip/timedomain/forces/radiation_convolution.hpp"
 #include "seastrip/timedomain/forces/radiation_state_space.hpp"
 #include "seastrip/timedomain/rigid_body.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
 
 namespace {
 
@@ -32,7 +34,7 @@ std::shared_ptr<const ForceModel> spring(double k, double b) {
   return std::make_shared<LinearSpringDamper>("heave spring", heave_only(k), heave_only(b));
 }
 
-RigidBodyOptions decay_options(ShipIntegrator integrator) {
+RigidBodyOptions decay_options(Integrator integrator) {
   RigidBodyOptions o;
   o.time_step = 2.0 * pi / omega_n / 100.0;
   o.duration = 30.0;
@@ -47,7 +49,7 @@ double decay(double x0, double t) {
   return x0 * std::exp(-zeta * omega_n * t) * (std::cos(omega_d * t) + zeta * omega_n / omega_d * std::sin(omega_d * t));
 }
 
-class Steppers : public ::testing::TestWithParam<ShipIntegrator> {};
+class Steppers : public ::testing::TestWithParam<Integrator> {};
 
 TEST_P(Steppers, FreeDecayConvergesToTheClosedFormAtFourthOrder) {
   // Ten periods of free decay at h = T/50 and T/100: both steppers are fourth order (the error
@@ -122,11 +124,11 @@ TEST_P(Steppers, ConvolutionReproducesItsKernelsFrequencyResponseWhateverTheirHi
   EXPECT_LT(std::abs(first_harmonic(series, 2, omega, 10) - expected), 5e-4 * std::abs(expected)) << to_string(GetParam());
 }
 
-INSTANTIATE_TEST_SUITE_P(RigidBody, Steppers, ::testing::Values(ShipIntegrator::rk4, ShipIntegrator::abm4),
-                         [](const ::testing::TestParamInfo<ShipIntegrator>& stepper) { return std::string(to_string(stepper.param)); });
+INSTANTIATE_TEST_SUITE_P(RigidBody, Steppers, ::testing::Values(Integrator::rk4, Integrator::abm4),
+                         [](const ::testing::TestParamInfo<Integrator>& stepper) { return std::string(to_string(stepper.param)); });
 
 TEST(RigidBody, ModelsComposeAndRunsRepeat) {
-  const auto options = decay_options(ShipIntegrator::abm4);
+  const auto options = decay_options(Integrator::abm4);
   const RigidBodySimulator one(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
   const RigidBodySimulator two(Matrix6::Identity() * mass, {spring(0.5 * stiffness, 0.25 * damping), spring(0.5 * stiffness, 0.75 * damping)},
                                options);
@@ -139,7 +141,7 @@ TEST(RigidBody, ModelsComposeAndRunsRepeat) {
 }
 
 TEST(RigidBody, TheObserverSeesEveryStepWithItsAccelerationAndKnowsTheRecordedOnes) {
-  auto options = decay_options(ShipIntegrator::rk4);
+  auto options = decay_options(Integrator::rk4);
   options.record_every = 5;
   const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
   std::size_t calls = 0;
@@ -158,7 +160,7 @@ TEST(RigidBody, TheObserverSeesEveryStepWithItsAccelerationAndKnowsTheRecordedOn
 
 TEST(RigidBody, HeldModesStayAtRest) {
   ExcitationComponent push{1.0, 1.0, 0.0, strip::Vector6c::Constant({100.0, 0.0})};
-  auto options = decay_options(ShipIntegrator::abm4);
+  auto options = decay_options(Integrator::abm4);
   options.held[0] = true;
   Matrix6 k = Matrix6::Identity() * stiffness;
   const RigidBodySimulator sim(Matrix6::Identity() * mass,
@@ -175,7 +177,7 @@ TEST(RigidBody, HeldModesStayAtRest) {
 }
 
 TEST(RigidBody, Abm4RefusesAStepBeyondItsStabilityLimit) {
-  auto options = decay_options(ShipIntegrator::abm4);
+  auto options = decay_options(Integrator::abm4);
   options.time_step = 0.5;  // |lambda| h = 2 x 0.5 = 1 > 0.8
   try {
     (void)RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
@@ -183,14 +185,14 @@ TEST(RigidBody, Abm4RefusesAStepBeyondItsStabilityLimit) {
   } catch (const InputError& e) {
     EXPECT_NE(e.issues().front().rule.find("reduce the time step to 0.4"), std::string::npos) << e.issues().front().rule;
   }
-  options.integrator = ShipIntegrator::rk4;
+  options.integrator = Integrator::rk4;
   EXPECT_NO_THROW((void)RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options));
 }
 
 TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
   // K33(t) = c e^{-alpha t}: the convolution over the history and its order-1 realisation must
   // give the same decay (and both a damped one: the kernel is a damper at low frequency).
-  auto options = decay_options(ShipIntegrator::abm4);
+  auto options = decay_options(Integrator::abm4);
   auto kernels = std::make_shared<memory::RadiationKernels>();
   kernels->time_step = 0.5 * options.time_step;
   kernels->infinite.added_mass = heave_only(500.0);
@@ -218,6 +220,134 @@ TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
   wrong.time_step *= 2.0;
   RadiationConvolution(kernels).check(wrong, issues);
   EXPECT_FALSE(issues.empty());  // sampled at another step
+}
+
+// A force model of the section's three degrees of freedom: a heave spring and damper.
+class SectionHeaveSpring final : public SectionForceModel {
+ public:
+  class Run final : public SectionForceModel::Run {
+   public:
+    void add_force(const SectionEvaluation& e, Vector3& force) override { force(1) -= stiffness * e.x(1) + damping * e.v(1); }
+  };
+  [[nodiscard]] std::string name() const override { return "heave spring"; }
+  [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, double, std::size_t) const override {
+    return std::make_unique<Run>();
+  }
+  [[nodiscard]] Matrix3 linear_stiffness() const override { return Matrix3::Identity() * stiffness; }
+  [[nodiscard]] Matrix3 linear_damping() const override { return Matrix3::Identity() * damping; }
+};
+
+class AllSteppers : public ::testing::TestWithParam<Integrator> {};
+
+TEST_P(AllSteppers, AThreeDegreeOfFreedomSectionMeetsTheClosedForm) {
+  // The section's core (Dofs = 3, heave at index 1) against the same free decay: every stepper
+  // within 1e-5 of the amplitude at h = T/100 (the adaptive one at its tolerance 1e-9).
+  SectionBodyOptions options;
+  options.time_step = 2.0 * pi / omega_n / 100.0;
+  options.duration = 30.0;
+  options.integrator = GetParam();
+  options.relative_tolerance = 1e-9;
+  options.initial_motions(1) = 0.5;
+  const SectionBodySimulator sim(Matrix3::Identity() * mass, {std::make_shared<SectionHeaveSpring>()}, options);
+  const auto record = sim.run();
+  ASSERT_EQ(record.time.size(), 1 + static_cast<std::size_t>(std::ceil(30.0 / options.time_step - 1e-9)));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < record.time.size(); ++i) {
+    worst = std::max(worst, std::abs(record.motions[i](1) - decay(0.5, record.time[i])));
+    EXPECT_EQ(record.motions[i](0), 0.0);
+    EXPECT_EQ(record.motions[i](2), 0.0);
+  }
+  EXPECT_LT(worst, 1e-5 * 0.5) << to_string(GetParam());
+  EXPECT_GT(record.steps, 0);
+}
+
+TEST_P(AllSteppers, AnInitialVelocityStartsTheClosedFormsOtherHalf) {
+  // From x = 0 with x' = v0: x(t) = v0 / omega_d e^{-zeta omega_n t} sin(omega_d t).
+  auto options = decay_options(GetParam());
+  options.relative_tolerance = 1e-9;
+  options.initial_motions.setZero();
+  options.initial_velocities(2) = 1.0;
+  const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+  const auto record = sim.run();
+  const double omega_d = omega_n * std::sqrt(1.0 - zeta * zeta);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < record.time.size(); ++i) {
+    const double t = record.time[i];
+    worst = std::max(worst, std::abs(record.motions[i](2) - std::exp(-zeta * omega_n * t) * std::sin(omega_d * t) / omega_d));
+  }
+  EXPECT_LT(worst, 1e-5 / omega_d) << to_string(GetParam());
+}
+
+INSTANTIATE_TEST_SUITE_P(RigidBody, AllSteppers, ::testing::Values(Integrator::rk4, Integrator::abm4, Integrator::adaptive),
+                         [](const ::testing::TestParamInfo<Integrator>& stepper) { return std::string(to_string(stepper.param)); });
+
+TEST(RigidBody, TheAdaptiveStepperFollowsItsTolerance) {
+  // Free decay with a loose and a tight tolerance: the tight one is at least 100 times closer to
+  // the closed form and takes more steps; the records are on the time-step grid either way.
+  std::array<double, 2> worst{};
+  std::array<long, 2> steps{};
+  for (int tight = 0; tight < 2; ++tight) {
+    auto options = decay_options(Integrator::adaptive);
+    options.relative_tolerance = tight ? 1e-10 : 1e-5;
+    options.record_every = 4;
+    const RigidBodySimulator sim(Matrix6::Identity() * mass, {spring(stiffness, damping)}, options);
+    const auto record = sim.run();
+    for (std::size_t i = 0; i < record.time.size(); ++i) {
+      EXPECT_NEAR(record.time[i], static_cast<double>(4 * i) * options.time_step, 1e-12);
+      worst[tight] = std::max(worst[tight], std::abs(record.motions[i](2) - decay(0.5, record.time[i])));
+    }
+    steps[tight] = record.steps;
+  }
+  EXPECT_GT(worst[0] / worst[1], 100.0);
+  EXPECT_GT(steps[1], steps[0]);
+}
+
+TEST(RigidBody, TheAdaptiveStepperRefusesTheConvolutionAndABadTolerance) {
+  auto options = decay_options(Integrator::adaptive);
+  auto kernels = std::make_shared<memory::RadiationKernels>();
+  kernels->time_step = 0.5 * options.time_step;
+  for (int n = 0; n < 10; ++n) kernels->velocity.push_back(heave_only(1.0));
+  options.relative_tolerance = 0.5;
+  try {
+    (void)RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, damping), std::make_shared<RadiationConvolution>(kernels)},
+                             options);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 2u);  // both at once
+    EXPECT_EQ(e.issues()[0].field, "relative_tolerance");
+    EXPECT_EQ(e.issues()[1].field, "integrator");
+  }
+}
+
+TEST(RigidBody, TheSectionsCapsizeIsItsRollAtIndexTwo) {
+  // A section rolling past 90 deg (a negative roll spring) is stopped with the time; a large
+  // heave (index 1) is not a capsize.
+  class RollSpring final : public SectionForceModel {
+   public:
+    class Run final : public SectionForceModel::Run {
+     public:
+      void add_force(const SectionEvaluation& e, Vector3& force) override { force(2) += stiffness * e.x(2); }
+    };
+    [[nodiscard]] std::string name() const override { return "negative roll spring"; }
+    [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, double, std::size_t) const override {
+      return std::make_unique<Run>();
+    }
+  };
+  SectionBodyOptions options;
+  options.time_step = 0.01;
+  options.duration = 20.0;
+  options.integrator = Integrator::rk4;
+  options.initial_motions(2) = 0.01;
+  const SectionBodySimulator sim(Matrix3::Identity() * mass, {std::make_shared<RollSpring>()}, options);
+  try {
+    (void)sim.run();
+    FAIL() << "no error";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("the section capsized"), std::string::npos) << e.what();
+  }
+  options.initial_motions << 0.0, 3.0, 0.0;  // 3 m of heave, no roll
+  options.duration = 1.0;
+  EXPECT_NO_THROW((void)SectionBodySimulator(Matrix3::Identity() * mass, {std::make_shared<SectionHeaveSpring>()}, options).run());
 }
 
 }  // namespace

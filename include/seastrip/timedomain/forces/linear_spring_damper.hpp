@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// A linear force F = -K x - B x' about O: the linear hydrostatic restoring (K = C, B = 0), a
-/// mooring, course keeping (a yaw spring and damper), or any external 6x6 terms.
+/// A linear force F = -K x - B x': the linear hydrostatic restoring (K = C, B = 0), a mooring,
+/// course keeping (a yaw spring and damper), or any external terms; for the ship (6x6 about O)
+/// and the section (3x3 about G, per unit length).
 
 #include <string>
 
@@ -9,18 +10,30 @@
 
 namespace seastrip::timedomain {
 
-class LinearSpringDamper final : public ForceModel {
+template <int Dofs>
+class BodySpringDamper final : public BodyForceModel<Dofs> {
  public:
-  LinearSpringDamper(std::string name, Matrix6 stiffness, Matrix6 damping = Matrix6::Zero());
+  using typename BodyForceModel<Dofs>::Run;
+  using typename BodyForceModel<Dofs>::Vector;
+  using typename BodyForceModel<Dofs>::Matrix;
+  using typename BodyForceModel<Dofs>::Options;
+
+  BodySpringDamper(std::string name, Matrix stiffness, Matrix damping = Matrix::Zero());
   [[nodiscard]] std::string name() const override { return name_; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, double time_step, std::size_t steps) const override;
-  [[nodiscard]] Matrix6 linear_stiffness() const override { return stiffness_; }
-  [[nodiscard]] Matrix6 linear_damping() const override { return damping_; }
-  void check(const RigidBodyOptions& options, IssueList& issues) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] Matrix linear_stiffness() const override { return stiffness_; }
+  [[nodiscard]] Matrix linear_damping() const override { return damping_; }
+  void check(const Options& options, IssueList& issues) const override;
 
  private:
   std::string name_;
-  Matrix6 stiffness_, damping_;
+  Matrix stiffness_, damping_;
 };
+
+using LinearSpringDamper = BodySpringDamper<6>;
+using SectionSpringDamper = BodySpringDamper<3>;
+
+extern template class BodySpringDamper<3>;
+extern template class BodySpringDamper<6>;
 
 }  // namespace seastrip::timedomain
