@@ -65,7 +65,7 @@ seastrip_module(memory SOURCES memory/radiation_kernels.cpp memory/retardation.c
 
 seastrip_module(timedomain
   SOURCES timedomain/wetted_section.cpp timedomain/simulation.cpp timedomain/ship_simulation.cpp timedomain/ship_simulator.cpp timedomain/vertical_load_observer.cpp timedomain/ship_wetted_hull.cpp
-    timedomain/rigid_body_simulator.cpp timedomain/forces/linear_excitation.cpp timedomain/forces/linear_spring_damper.cpp
+    timedomain/rigid_body_simulator.cpp timedomain/physics_checks.cpp timedomain/forces/linear_excitation.cpp timedomain/forces/linear_spring_damper.cpp
     timedomain/forces/viscous_roll_damping.cpp timedomain/forces/radiation_convolution.cpp
     timedomain/forces/radiation_state_space.cpp timedomain/forces/wetted_hull.cpp
     timedomain/forces/section_radiation_convolution.cpp timedomain/forces/section_radiation_state_space.cpp

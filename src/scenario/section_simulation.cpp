@@ -250,7 +250,7 @@ SectionSimulationResult simulate(const SectionScenario& scenario, const Progress
                                              static_cast<int>((result.duration - skip) / period)));
     result.summary = regular_statistics(result.series, period, periods);
   }
-  result.warnings.insert(result.warnings.end(), result.series.warnings.begin(), result.series.warnings.end());
+  for (const auto& line : result.series.diagnostics.lines()) result.warnings.push_back(line);
   return result;
 }
 

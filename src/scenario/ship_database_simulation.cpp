@@ -184,7 +184,8 @@ timedomain::ShipTimeSeries detail::database_time_series(const PreparedShipSimula
   series.time = std::move(record.time);
   series.motions = std::move(record.motions);
   for (double t : series.time) series.wave.push_back(prepared.excitation->elevation(t));
-  warnings.insert(warnings.end(), record.warnings.begin(), record.warnings.end());
+  series.diagnostics = record.diagnostics;
+  for (const auto& line : record.diagnostics.lines()) warnings.push_back(line);
   return series;
 }
 

@@ -183,7 +183,7 @@ ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Prog
     const timedomain::ShipSimulator simulator(*prepared.ship.model, *prepared.memory, prepared.waves, options,
                                               prepared.loads ? &*prepared.loads : nullptr);
     run.series = simulator.run(report);
-    run.warnings = run.series.warnings;
+    run.warnings = run.series.diagnostics.lines();
   }
   run.warnings.insert(run.warnings.begin(), prepared.warnings.begin(), prepared.warnings.end());
   run.case_source = prepared.case_source;

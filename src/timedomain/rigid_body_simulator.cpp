@@ -96,8 +96,8 @@ class Integration {
   void step_taken(std::size_t n, const Vector& x, const Vector& v) {
     for (auto& r : runs_) r->step_taken(n, x, v);
   }
-  void report(std::vector<std::string>& warnings) const {
-    for (const auto& r : runs_) r->report(warnings);
+  void report(Diagnostics& diagnostics) const {
+    for (const auto& r : runs_) r->report(diagnostics);
   }
   [[nodiscard]] const std::vector<std::unique_ptr<Run>>& runs() const { return runs_; }
 
@@ -337,7 +337,7 @@ typename BodySimulator<Dofs>::Record BodySimulator<Dofs>::run_fixed_step(const s
     const BodyEvaluation<Dofs> e{steps, 0.0, static_cast<double>(steps) * h, s.x, s.v, s.z};
     observer(BodyObservation<Dofs>{e, a, steps % every == 0, in.runs()});
   }
-  in.report(out.warnings);
+  in.report(out.diagnostics);
   out.steps = static_cast<long>(steps);
   return out;
 }
@@ -395,7 +395,7 @@ typename BodySimulator<Dofs>::Record BodySimulator<Dofs>::run_adaptive(const std
   };
   auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<StateVector>>(1e-9, options_.relative_tolerance);
   out.steps = static_cast<long>(odeint::integrate_times(stepper, rhs, y, times.begin(), times.end(), h, record));
-  in.report(out.warnings);
+  in.report(out.diagnostics);
   return out;
 }
 

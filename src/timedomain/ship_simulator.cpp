@@ -12,6 +12,7 @@
 #include "seastrip/timedomain/forces/radiation_state_space.hpp"
 #include "seastrip/timedomain/forces/viscous_roll_damping.hpp"
 #include "seastrip/timedomain/forces/wetted_hull.hpp"
+#include "seastrip/timedomain/physics_checks.hpp"
 #include "seastrip/timedomain/rigid_body.hpp"
 #include "seastrip/timedomain/ship_simulation.hpp"
 #include "vertical_load_observer.hpp"
@@ -83,6 +84,7 @@ ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMe
     encounter_.push_back(r.encounter_frequency);
   }
   compose_models(hydrodynamics);
+  check_memory_kramers_kronig(memory.section_kramers_kronig_damping(), setup_);
   if (loads_) prepare_loads(hydrodynamics);
 }
 
@@ -195,7 +197,8 @@ ShipTimeSeries ShipSimulator::run(const std::function<void(double, double)>& pro
   auto record = core_->run(progress, observer);
   out.time = std::move(record.time);
   out.motions = std::move(record.motions);
-  out.warnings = std::move(record.warnings);
+  out.diagnostics = setup_;
+  out.diagnostics.append(record.diagnostics);
   out.wave.reserve(out.time.size());
   for (double t : out.time) out.wave.push_back(excitation_->elevation(t));  // ramped, as the forces see it
   return out;

@@ -380,6 +380,7 @@ WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::ve
     }
     if (!done) {
       if (froude_krylov && !components.empty()) ++out.exact_stations;
+      if (tabulated) ++out.profile_fallbacks;
       const FreeSurfaceLine surface{y0, z0, y1, z1};
       f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
     }

@@ -19,6 +19,7 @@
 #include "seastrip/timedomain/forces/section_radiation_state_space.hpp"
 #include "seastrip/timedomain/forces/viscous_roll_damping.hpp"
 #include "seastrip/timedomain/forces/wetted_section_force.hpp"
+#include "seastrip/timedomain/physics_checks.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -34,6 +35,21 @@ Value interpolate(const std::vector<double>& omegas, const std::vector<Value>& v
   const auto i = static_cast<std::size_t>(upper - omegas.begin());
   const double w = (omega - omegas[i - 1]) / (omegas[i] - omegas[i - 1]);
   return (1.0 - w) * values[i - 1] + w * values[i];
+}
+
+// The worst damping error of the kernels' Kramers-Kronig report, the check's low end at a tenth
+// of the frequency of the largest damping (as the scenario's memory quality).
+double worst_kramers_kronig_damping(const SectionHydrodynamics& hydro) {
+  double peak_omega = hydro.data.omegas.front(), peak = 0.0;
+  for (std::size_t i = 0; i < hydro.data.omegas.size(); ++i) {
+    if (hydro.data.damping[i].diagonal().maxCoeff() > peak) {
+      peak = hydro.data.damping[i].diagonal().maxCoeff();
+      peak_omega = hydro.data.omegas[i];
+    }
+  }
+  double worst = 0.0;
+  for (const auto& e : hydro.kernels.kramers_kronig(hydro.data, 0.1 * peak_omega)) worst = std::max(worst, e.damping);
+  return worst;
 }
 
 }  // namespace
@@ -140,6 +156,7 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
   issues.throw_if_any();
   resolve_scales();
   compose_models();
+  check_memory_kramers_kronig(worst_kramers_kronig_damping(hydro_), setup_);
 }
 
 void Simulator::resolve_scales() {
@@ -213,14 +230,12 @@ std::vector<SectionExcitationComponent> Simulator::excitation_components() {
     for (std::size_t i = 0; i < force.size(); ++i) force[i] -= hydro_.data.froude_krylov[i];
   }
   std::vector<SectionExcitationComponent> components;
+  std::vector<double> omegas;
   for (const auto& w : waves_) {
     components.push_back({w.amplitude, w.omega, w.phase, interpolate(hydro_.data.omegas, force, w.omega)});
-    if (w.omega > 1.05 * hydro_.data.omegas.back() || w.omega < 0.95 * hydro_.data.omegas.front()) {
-      warnings_.push_back(fmt::format("wave component at {:.4g} rad/s is outside the BEM grid [{:.4g}, {:.4g}] rad/s; "
-                                      "its force is taken from the nearest end",
-                                      w.omega, hydro_.data.omegas.front(), hydro_.data.omegas.back()));
-    }
+    omegas.push_back(w.omega);
   }
+  check_components_in_grid(omegas, hydro_.data.omegas.front(), hydro_.data.omegas.back(), setup_);
   return components;
 }
 
@@ -314,8 +329,8 @@ TimeSeries Simulator::run(const std::function<void(double, double)>& progress) c
   series.motion = std::move(record.motions);
   series.velocity = std::move(record.velocities);
   series.steps = record.steps;
-  series.warnings = warnings_;
-  series.warnings.insert(series.warnings.end(), record.warnings.begin(), record.warnings.end());
+  series.diagnostics = setup_;
+  series.diagnostics.append(record.diagnostics);
   series.wave_elevation.reserve(series.time.size());
   for (double t : series.time) series.wave_elevation.push_back(excitation_->elevation(t));  // ramped, as the forces see it
   return series;

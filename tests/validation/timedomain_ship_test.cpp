@@ -177,12 +177,15 @@ TEST(ShipTimeDomain, DeckImmersionWarnsAndTheRecordedWaveIsTheRampedOne) {
   options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
   const timedomain::ShipSimulator steep(ship, memory, {{0.12, omega, 180.0, 0.0}}, options);
   const auto series = steep.run();
-  ASSERT_EQ(series.warnings.size(), 1u);
-  EXPECT_NE(series.warnings.front().find("deck edge went under water"), std::string::npos) << series.warnings.front();
+  ASSERT_EQ(series.diagnostics.warnings.size(), 1u);
+  const auto& deck = series.diagnostics.warnings.front();
+  EXPECT_NE(deck.what.find("deck edge went under water"), std::string::npos) << deck.line();
+  EXPECT_GT(deck.time, 0.0);  // when it first happened
+  EXPECT_GE(deck.count, 1);
   options.force_model = timedomain::ShipForceModel::linear;
   const timedomain::ShipSimulator gentle(ship, memory, {{0.01, omega, 180.0, 0.3}}, options);
   const auto linear = gentle.run();
-  EXPECT_TRUE(linear.warnings.empty());
+  EXPECT_TRUE(linear.diagnostics.empty());
   for (std::size_t i = 0; i < linear.time.size(); ++i) {
     const double t = linear.time[i];
     const double ramp = t < options.ramp_time ? 0.5 * (1.0 - std::cos(pi * t / options.ramp_time)) : 1.0;

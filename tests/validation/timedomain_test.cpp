@@ -226,7 +226,7 @@ TEST(TimeDomain, RunningTwiceGivesTheSameRecord) {
   const auto second = simulator.run();
   ASSERT_EQ(first.motion.size(), second.motion.size());
   for (std::size_t i = 0; i < first.motion.size(); ++i) ASSERT_EQ(first.motion[i], second.motion[i]) << "record " << i;
-  EXPECT_EQ(first.warnings, second.warnings);
+  EXPECT_EQ(first.diagnostics, second.diagnostics);
 }
 
 TEST(TimeDomain, AdaptiveIntegratorAgreesWithRk4) {

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "seastrip/core/error.hpp"
+#include "seastrip/timedomain/diagnostics.hpp"
 #include "seastrip/timedomain/integrator.hpp"
 
 namespace seastrip::timedomain {
@@ -109,8 +110,9 @@ class BodyForceModel {
       (void)x;
       (void)v;
     }
-    /// At the end of the run: warnings with the time and a hint (a deck under water, ...).
-    virtual void report(std::vector<std::string>& warnings) const { (void)warnings; }
+    /// At the end of the run: warnings with the time and a hint (a deck under water, ...;
+    /// timedomain/physics_checks.hpp).
+    virtual void report(Diagnostics& diagnostics) const { (void)diagnostics; }
   };
 
   virtual ~BodyForceModel() = default;
@@ -153,7 +155,7 @@ struct BodyRecord {
   std::vector<double> time;                   ///< [s]
   std::vector<BodyVector<Dofs>> motions;      ///< x [m, rad]
   std::vector<BodyVector<Dofs>> velocities;   ///< x'
-  std::vector<std::string> warnings;          ///< the models' reports
+  Diagnostics diagnostics;                    ///< the models' reports
   long steps = 0;                             ///< steps taken (accepted steps of the adaptive integrator)
 };
 

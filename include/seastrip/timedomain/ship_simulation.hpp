@@ -103,7 +103,7 @@ struct ShipTimeSeries {
   std::vector<std::vector<double>> shear, moment;
   std::vector<double> still_water_shear, still_water_moment;
   /// What the run noticed, with the time and a hint (the deck edge under water, ...).
-  std::vector<std::string> warnings;
+  Diagnostics diagnostics;
 };
 
 /// Least-squares first harmonic at `omega` (with a constant and a linear drift) of one motion over
@@ -194,6 +194,7 @@ class ShipSimulator {
   /// [component][cut]: complex shear and moment of the linear wave forces per unit amplitude.
   std::vector<std::vector<std::complex<double>>> wave_shear_, wave_moment_;
   std::vector<double> encounter_;  ///< omega_e per component [rad/s]
+  Diagnostics setup_;              ///< of the set-up (the memory's Kramers-Kronig quality)
 };
 
 }  // namespace seastrip::timedomain

@@ -47,6 +47,8 @@ struct WettedHullForces {
   /// Stations whose Froude-Krylov pressure was evaluated vertex by vertex (all of them unless
   /// prepare_waves tabulated the components; otherwise those with a point outside the table).
   int exact_stations = 0;
+  /// Of those, the stations the tabulated profiles (prepare_waves) did not cover (a fallback).
+  int profile_fallbacks = 0;
 };
 
 class ShipWettedHull {

@@ -30,6 +30,7 @@
 #include "seastrip/memory/state_space.hpp"
 #include "seastrip/motions2d/section_body.hpp"
 #include "seastrip/roll/ikeda.hpp"
+#include "seastrip/timedomain/diagnostics.hpp"
 #include "seastrip/timedomain/integrator.hpp"
 #include "seastrip/timedomain/wetted_section.hpp"
 #include "seastrip/waves/spectrum.hpp"
@@ -122,7 +123,7 @@ struct TimeSeries {
   std::vector<double> wave_elevation;        ///< incident zeta at the origin (with the ramp) [m]
   std::vector<Eigen::Vector3d> motion;       ///< sway, heave of G [m], roll [rad]
   std::vector<Eigen::Vector3d> velocity;
-  std::vector<std::string> warnings;
+  Diagnostics diagnostics;                   ///< of the set-up and the run (timedomain/physics_checks.hpp)
   long steps = 0;                            ///< RK4 steps or accepted adaptive steps
 };
 
@@ -179,7 +180,7 @@ class Simulator {
   double dt_ = 0.0, duration_ = 0.0, ramp_time_ = 0.0;
   std::shared_ptr<const LinearWaveExcitation<3>> excitation_;
   std::shared_ptr<const BodySimulator<3>> core_;
-  std::vector<std::string> warnings_;  ///< of the set-up (components outside the BEM grid)
+  Diagnostics setup_;  ///< of the set-up (components outside the BEM grid)
 };
 
 /// Steady amplitudes over the last `periods` periods of `period`: per mode the mean of the

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../deck_wetness.hpp"
+#include "seastrip/timedomain/physics_checks.hpp"
 #include "../heading.hpp"
 #include "../phasor_clock.hpp"
 #include "seastrip/timedomain/forces/linear_excitation.hpp"
@@ -53,16 +53,16 @@ class HullRun final : public WettedHullRun {
     const bool keep = model_.keeps_station_forces() && e.fraction == 0.0;
     const auto f = model_.hull().forces(motion, incident_, model_.froude_krylov(), keep ? &station_forces_ : nullptr);
     force += f.hydrostatic + f.froude_krylov;
-    if (f.deck_wet) {
-      if (deck_wet_evaluations_++ == 0) first_deck_wet_ = e.time;
-    }
+    if (f.deck_wet && deck_wet_evaluations_++ == 0) first_deck_wet_ = e.time;
+    if (f.profile_fallbacks > 0 && fallback_stations_ == 0) first_fallback_ = e.time;
+    fallback_stations_ += f.profile_fallbacks;
   }
 
   [[nodiscard]] const std::vector<double>& station_forces() const override { return station_forces_; }
 
-  void report(std::vector<std::string>& warnings) const override {
-    if (deck_wet_evaluations_ == 0) return;
-    warnings.push_back(detail::deck_wet_warning(first_deck_wet_, deck_wet_evaluations_));
+  void report(Diagnostics& diagnostics) const override {
+    report_deck_immersion(first_deck_wet_, deck_wet_evaluations_, true, diagnostics);
+    report_exact_station_fallbacks(first_fallback_, fallback_stations_, diagnostics);
   }
 
  private:
@@ -74,6 +74,8 @@ class HullRun final : public WettedHullRun {
   double frozen_time_ = std::numeric_limits<double>::quiet_NaN(), frozen_surge_ = 0.0;
   long deck_wet_evaluations_ = 0;
   double first_deck_wet_ = 0.0;
+  long fallback_stations_ = 0;
+  double first_fallback_ = 0.0;
   std::vector<double> station_forces_;
 };
 

@@ -6,6 +6,7 @@
 
 #include "../section_history.hpp"
 #include "seastrip/timedomain/forces/linear_excitation.hpp"
+#include "seastrip/timedomain/physics_checks.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -42,7 +43,7 @@ class WettedSectionRun final : public SectionForceModel::Run {
     if (o.hydrostatics) {
       force += pressure.hydrostatic;
       force(1) -= o.weight;
-      if (pressure.deck_wet && deck_wet_time_ < 0.0) deck_wet_time_ = e.time;
+      if (pressure.deck_wet && deck_wet_evaluations_++ == 0) deck_wet_time_ = e.time;
     }
     if (o.froude_krylov) force += pressure.froude_krylov;
   }
@@ -53,11 +54,8 @@ class WettedSectionRun final : public SectionForceModel::Run {
     current_ = v;
   }
 
-  void report(std::vector<std::string>& warnings) const override {
-    if (deck_wet_time_ < 0.0) return;
-    warnings.push_back(fmt::format("the deck is immersed at t = {:.3f} s (freeboard too small for these motions: raise "
-                                   "simulation.freeboard, or green water is being ignored)",
-                                   deck_wet_time_));
+  void report(Diagnostics& diagnostics) const override {
+    report_deck_immersion(deck_wet_time_, deck_wet_evaluations_, false, diagnostics);
   }
 
  private:
@@ -88,7 +86,8 @@ class WettedSectionRun final : public SectionForceModel::Run {
   std::array<std::array<double, 3>, 6> sums_{};
   Vector3 current_;  // v_n during step n
   std::vector<PressureComponent> components_;
-  double deck_wet_time_ = -1.0;
+  double deck_wet_time_ = 0.0;
+  long deck_wet_evaluations_ = 0;
 };
 
 }  // namespace
