@@ -203,186 +203,213 @@ void ShipWettedHull::prepare_waves(const std::vector<IncidentComponent>& compone
   }
 }
 
+namespace {
+
+// The per-thread state of the tabulated path between calls: the phasors rho g a e^{i phase}
+// e^{-i k cos(beta) surge} of the last call, and the stations' levels and profile series that
+// stay valid while the waves (time, amplitudes, surge: all in time_factor) are the same, bit for bit.
+struct TabulatedPhasors {
+  std::uint64_t generation = 0;
+  std::vector<double> phases;
+  std::vector<std::complex<double>> phase_factors, surge_factors;
+  double surge = 0.0;
+  int chained = 0;  // Taylor updates since the last exact evaluation
+};
+
+}  // namespace
+
+struct ShipWettedHull::TabulatedState {
+  std::uint64_t generation = 0;
+  std::vector<std::complex<double>> time_factor;  ///< rho g a e^{i phase} at O moved by the surge, per component
+  std::vector<char> level_valid, series_valid;    ///< [station], [station][table]
+  std::vector<double> side;                       ///< [station][side]: free-surface heights [m]
+  std::vector<double> series;                     ///< [station][table]: c, Q, R (stride profile_stride)
+  std::vector<double> station_amplitude;          ///< per component, of station amplitude_station
+  std::size_t amplitude_station = 0;
+  std::size_t profile_stride = 0;
+};
+
+void ShipWettedHull::update_time_factors(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
+                                         std::vector<std::complex<double>>& time_factor) const {
+  // rho g a e^{i phase} e^{-i k cos(beta) surge} from per-thread phasors of the last call: the
+  // phase factors only where a phase changed (a predictor and its corrector share the time),
+  // the surge factors by the Taylor series of the change when that is small.
+  thread_local TabulatedPhasors cache;
+  const std::size_t count = components.size();
+  if (cache.generation != tables_.generation || cache.phases.size() != count) {
+    cache.generation = tables_.generation;
+    cache.phases.assign(count, std::numeric_limits<double>::quiet_NaN());
+    cache.phase_factors.assign(count, 0.0);
+    cache.surge_factors.assign(count, 1.0);
+    cache.surge = 0.0;
+    cache.chained = 0;
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    if (components[j].unit_phasor != std::complex<double>(0.0, 0.0)) {
+      cache.phases[j] = std::numeric_limits<double>::quiet_NaN();
+      cache.phase_factors[j] = components[j].unit_phasor;
+    } else if (!(components[j].phase_at_origin == cache.phases[j])) {
+      cache.phases[j] = components[j].phase_at_origin;
+      cache.phase_factors[j] = std::polar(1.0, components[j].phase_at_origin);
+    }
+  }
+  const double surge_change = eta(0) - cache.surge;
+  if (surge_change != 0.0) {
+    if (std::abs(surge_change) * tables_.k_max <= 0.05 && cache.chained < 32) {
+      // e^{-i theta}, |theta| <= 0.05, to theta^9: truncation < 3e-20 (a step's surge change,
+      // u h, keeps k |Delta x| within this; 32 updates at most between exact evaluations).
+      for (std::size_t j = 0; j < count; ++j) {
+        const double theta = components[j].wave_number * components[j].cos_heading * surge_change;
+        const double t2 = theta * theta;
+        const double cosine =
+            1.0 - t2 * (1.0 / 2.0) * (1.0 - t2 * (1.0 / 12.0) * (1.0 - t2 * (1.0 / 30.0) * (1.0 - t2 * (1.0 / 56.0))));
+        const double sine =
+            theta * (1.0 - t2 * (1.0 / 6.0) * (1.0 - t2 * (1.0 / 20.0) * (1.0 - t2 * (1.0 / 42.0) * (1.0 - t2 * (1.0 / 72.0)))));
+        cache.surge_factors[j] = complex_product(cache.surge_factors[j], {cosine, -sine});
+      }
+      ++cache.chained;
+    } else {
+      for (std::size_t j = 0; j < count; ++j) {
+        cache.surge_factors[j] = std::polar(1.0, -components[j].wave_number * components[j].cos_heading * eta(0));
+      }
+      cache.chained = 0;
+    }
+    cache.surge = eta(0);
+  }
+  const double rho_g = water_density_ * gravity_;
+  time_factor.resize(count);
+  for (std::size_t j = 0; j < count; ++j) {
+    time_factor[j] = rho_g * components[j].amplitude * complex_product(cache.phase_factors[j], cache.surge_factors[j]);
+  }
+}
+
+ShipWettedHull::TabulatedState& ShipWettedHull::tabulated_state(const strip::Vector6& eta,
+                                                                const std::vector<IncidentComponent>& components) const {
+  thread_local TabulatedState state;
+  thread_local std::vector<std::complex<double>> time_factor;
+  update_time_factors(eta, components, time_factor);
+  const std::size_t nodes = std::max(tables_.levels[0].nodes, tables_.levels[1].nodes);
+  state.profile_stride = 3 * nodes + 3;
+  state.station_amplitude.resize(components.size());
+  state.amplitude_station = stations_.size();  // none yet
+  if (state.generation != tables_.generation || state.time_factor != time_factor) {
+    state.generation = tables_.generation;
+    state.time_factor = time_factor;
+    state.level_valid.assign(stations_.size(), 0);
+    state.series_valid.assign(2 * stations_.size(), 0);
+    state.side.resize(2 * stations_.size());
+    state.series.resize(2 * stations_.size() * state.profile_stride);
+  }
+  return state;
+}
+
+void ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) const {
+  // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}.
+  const std::size_t count = state.time_factor.size();
+  const std::complex<double>* factor = &tables_.station_factor[si * count];
+  for (std::size_t j = 0; j < count; ++j) {
+    state.station_amplitude[j] = state.time_factor[j].real() * factor[j].real() - state.time_factor[j].imag() * factor[j].imag();
+  }
+  state.amplitude_station = si;
+}
+
+bool ShipWettedHull::tabulated_station(std::size_t si, const Eigen::Vector3d& motion, TabulatedState& state,
+                                       SectionForces& f) const {
+  // The station's free-surface level (the sum of the pressures at z = 0, plus the diffracted
+  // elevation at the sides) and the profile series of the narrow and, if a point lies outside
+  // that, the wide table; kept for a next call with the same waves and surge.
+  const std::size_t count = state.time_factor.size();
+  if (!state.level_valid[si]) {
+    station_amplitudes(si, state);
+    double level = 0.0;
+    for (std::size_t j = 0; j < count; ++j) level += state.station_amplitude[j];
+    double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
+    if (side_components_ == count) {
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::complex<double>* d = &side_diffraction_[(j * stations_.size() + si) * 2];
+        side0 += (d[0] * state.time_factor[j]).real();
+        side1 += (d[1] * state.time_factor[j]).real();
+      }
+    }
+    const double inverse_rho_g = 1.0 / (water_density_ * gravity_);
+    state.side[2 * si] = (level + side0) * inverse_rho_g;
+    state.side[2 * si + 1] = (level + side1) * inverse_rho_g;
+    state.level_valid[si] = 1;
+  }
+  const auto& st = stations_[si];
+  const FreeSurfaceLine surface{-1.2 * st.half_width, state.side[2 * si], 1.2 * st.half_width, state.side[2 * si + 1]};
+  for (std::size_t l = 0; l < tables_.levels.size(); ++l) {
+    const auto& table = tables_.levels[l];
+    double* series = &state.series[(si * 2 + l) * state.profile_stride];
+    double* first = series + table.nodes;
+    double* second = first + table.nodes + 1;
+    if (!state.series_valid[si * 2 + l]) {
+      if (state.amplitude_station != si) station_amplitudes(si, state);  // the level was kept, the amplitudes not
+      // c = D_s r: one matrix-vector product; then the two antiderivatives.
+      profile_coefficients(&table.node_decay[si * table.nodes * count], state.station_amplitude.data(), table.nodes, count, series);
+      chebyshev_antiderivative(series, table.nodes, first);
+      chebyshev_antiderivative(first, table.nodes + 1, second);
+      state.series_valid[si * 2 + l] = 1;
+    }
+    f = st.section.forces(motion, surface, water_density_, gravity_,
+                          PressureProfile{table.z_low[si], table.z_high[si], series, table.nodes, first, second});
+    if (!f.outside_profile) return true;
+  }
+  return false;
+}
+
+SectionForces ShipWettedHull::exact_station(std::size_t si, const Eigen::Vector3d& motion, const strip::Vector6& eta,
+                                            const std::vector<IncidentComponent>& components, bool froude_krylov) const {
+  // Free surface across the station through the incident (and diffracted) elevations just
+  // outside its sides; every component's pressure at every wet vertex.
+  thread_local std::vector<PressureComponent> pressure;  // per thread: no allocation once grown
+  static const std::vector<PressureComponent> still_water;
+  const auto& st = stations_[si];
+  const double x = st.x + eta(0);
+  const double y0 = -1.2 * st.half_width, y1 = 1.2 * st.half_width;
+  double z0 = 0.0, z1 = 0.0;
+  pressure.clear();
+  for (const auto& w : components) {
+    const double phase = w.phase_at_origin - w.wave_number * x * w.cos_heading;
+    if (w.sin_heading == 0.0) {  // long-crested head or following waves: level across the station
+      const double level = w.amplitude * std::cos(phase);
+      z0 += level;
+      z1 += level;
+    } else {
+      z0 += w.amplitude * std::cos(phase - w.wave_number * y0 * w.sin_heading);
+      z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
+    }
+    append_incident_pressure(pressure, w.amplitude, w.wave_number, phase, w.sin_heading, water_depth_);
+  }
+  if (side_components_ == components.size()) {
+    for (std::size_t c = 0; c < components.size(); ++c) {
+      const auto& w = components[c];
+      const std::complex<double> incident = std::polar(w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
+      const std::complex<double>* d = &side_diffraction_[(c * stations_.size() + si) * 2];
+      z0 += (d[0] * incident).real();
+      z1 += (d[1] * incident).real();
+    }
+  }
+  return st.section.forces(motion, FreeSurfaceLine{y0, z0, y1, z1}, water_density_, gravity_, froude_krylov ? pressure : still_water);
+}
+
 WettedHullForces ShipWettedHull::forces(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
                                         bool froude_krylov, std::vector<double>* station_vertical_force) const {
   WettedHullForces out;
   if (station_vertical_force) station_vertical_force->assign(hull_station_count_, 0.0);
-  // Per-thread buffer: the hot loop allocates nothing once it has grown to the component count.
-  thread_local std::vector<PressureComponent> pressure;
-  static const std::vector<PressureComponent> still_water;
   const double roll = eta(3), pitch = eta(4), yaw = eta(5);
   const double sin_pitch = std::sin(pitch), sin_yaw = std::sin(yaw);
-  const double rho_g = water_density_ * gravity_, inverse_rho_g = 1.0 / rho_g;
   // Tabulated path (prepare_waves): rho g a e^{i phase} at O, moved by the surge, once per call.
   const bool tabulated = froude_krylov && tables_.matches(components);
-  const std::size_t count = components.size();
-  const std::size_t nodes = std::max(tables_.levels[0].nodes, tables_.levels[1].nodes);
-  thread_local std::vector<std::complex<double>> time_factor;
-  thread_local std::vector<double> station_amplitude;
-  struct StationProfiles {
-    std::uint64_t generation = 0;
-    std::vector<std::complex<double>> time_factor;  ///< of the call the rest belongs to
-    std::vector<char> level_valid, series_valid;    ///< [station], [station][table]
-    std::vector<double> side;                       ///< [station][side]: free-surface heights [m]
-    std::vector<double> series;                     ///< [station][table]: c, Q, R (stride profile_stride)
-  };
-  thread_local StationProfiles profiles;
-  const std::size_t profile_stride = 3 * nodes + 3;
-  if (tabulated) {
-    time_factor.resize(count);
-    station_amplitude.resize(count);
-    // rho g a e^{i phase} e^{-i k cos(beta) surge} from per-thread phasors of the last call: the
-    // phase factors only where a phase changed (a predictor and its corrector share the time),
-    // the surge factors by the Taylor series of the change when that is small.
-    struct Phasors {
-      std::uint64_t generation = 0;
-      std::vector<double> phases;
-      std::vector<std::complex<double>> phase_factors, surge_factors;
-      double surge = 0.0;
-      int chained = 0;  // Taylor updates since the last exact evaluation
-    };
-    thread_local Phasors cache;
-    if (cache.generation != tables_.generation || cache.phases.size() != count) {
-      cache.generation = tables_.generation;
-      cache.phases.assign(count, std::numeric_limits<double>::quiet_NaN());
-      cache.phase_factors.assign(count, 0.0);
-      cache.surge_factors.assign(count, 1.0);
-      cache.surge = 0.0;
-      cache.chained = 0;
-    }
-    for (std::size_t j = 0; j < count; ++j) {
-      if (components[j].unit_phasor != std::complex<double>(0.0, 0.0)) {
-        cache.phases[j] = std::numeric_limits<double>::quiet_NaN();
-        cache.phase_factors[j] = components[j].unit_phasor;
-      } else if (!(components[j].phase_at_origin == cache.phases[j])) {
-        cache.phases[j] = components[j].phase_at_origin;
-        cache.phase_factors[j] = std::polar(1.0, components[j].phase_at_origin);
-      }
-    }
-    const double surge_change = eta(0) - cache.surge;
-    if (surge_change != 0.0) {
-      if (std::abs(surge_change) * tables_.k_max <= 0.05 && cache.chained < 32) {
-        // e^{-i theta}, |theta| <= 0.05, to theta^9: truncation < 3e-20 (a step's surge change,
-        // u h, keeps k |Delta x| within this; 32 updates at most between exact evaluations).
-        for (std::size_t j = 0; j < count; ++j) {
-          const double theta = components[j].wave_number * components[j].cos_heading * surge_change;
-          const double t2 = theta * theta;
-          const double cosine =
-              1.0 - t2 * (1.0 / 2.0) * (1.0 - t2 * (1.0 / 12.0) * (1.0 - t2 * (1.0 / 30.0) * (1.0 - t2 * (1.0 / 56.0))));
-          const double sine =
-              theta * (1.0 - t2 * (1.0 / 6.0) * (1.0 - t2 * (1.0 / 20.0) * (1.0 - t2 * (1.0 / 42.0) * (1.0 - t2 * (1.0 / 72.0)))));
-          cache.surge_factors[j] = complex_product(cache.surge_factors[j], {cosine, -sine});
-        }
-        ++cache.chained;
-      } else {
-        for (std::size_t j = 0; j < count; ++j) {
-          cache.surge_factors[j] = std::polar(1.0, -components[j].wave_number * components[j].cos_heading * eta(0));
-        }
-        cache.chained = 0;
-      }
-      cache.surge = eta(0);
-    }
-    for (std::size_t j = 0; j < count; ++j) {
-      time_factor[j] = rho_g * components[j].amplitude * complex_product(cache.phase_factors[j], cache.surge_factors[j]);
-    }
-    // The stations' levels and profile series of the last call stay valid if its waves (time,
-    // amplitudes, surge: all in time_factor) were the same, bit for bit.
-    if (profiles.generation != tables_.generation || profiles.time_factor != time_factor) {
-      profiles.generation = tables_.generation;
-      profiles.time_factor = time_factor;
-      profiles.level_valid.assign(stations_.size(), 0);
-      profiles.series_valid.assign(2 * stations_.size(), 0);
-      profiles.side.resize(2 * stations_.size());
-      profiles.series.resize(2 * stations_.size() * profile_stride);
-    }
-  }
-  std::size_t amplitude_station = stations_.size();  // whose amplitudes station_amplitude holds
+  TabulatedState* state = tabulated ? &tabulated_state(eta, components) : nullptr;
   for (std::size_t si = 0; si < stations_.size(); ++si) {
     const auto& st = stations_[si];
-    const double x = st.x + eta(0);
     const Eigen::Vector3d motion{eta(1) + st.x * sin_yaw, eta(2) - st.x * sin_pitch, roll};
-    // Free surface across the station through the incident elevations just outside its sides.
-    const double y0 = -1.2 * st.half_width, y1 = 1.2 * st.half_width;
-    double z0 = 0.0, z1 = 0.0;
     SectionForces f;
-    bool done = false;
-    if (tabulated) {
-      // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}
-      // (its sum is the elevation), and from it the profile series of the narrow and, if a point
-      // lies outside that, the wide table; kept for a next call with the same waves and surge.
-      if (!profiles.level_valid[si]) {
-        const std::complex<double>* factor = &tables_.station_factor[si * count];
-        double level = 0.0;
-        for (std::size_t j = 0; j < count; ++j) {
-          station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
-          level += station_amplitude[j];
-        }
-        double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
-        if (side_components_ == count) {
-          for (std::size_t j = 0; j < count; ++j) {
-            const std::complex<double>* d = &side_diffraction_[(j * stations_.size() + si) * 2];
-            side0 += (d[0] * time_factor[j]).real();
-            side1 += (d[1] * time_factor[j]).real();
-          }
-        }
-        profiles.side[2 * si] = (level + side0) * inverse_rho_g;
-        profiles.side[2 * si + 1] = (level + side1) * inverse_rho_g;
-        profiles.level_valid[si] = 1;
-        amplitude_station = si;
-      }
-      const FreeSurfaceLine surface{y0, profiles.side[2 * si], y1, profiles.side[2 * si + 1]};
-      for (std::size_t l = 0; l < tables_.levels.size() && !done; ++l) {
-        const auto& table = tables_.levels[l];
-        double* series = &profiles.series[(si * 2 + l) * profile_stride];
-        double* first = series + table.nodes;
-        double* second = first + table.nodes + 1;
-        if (!profiles.series_valid[si * 2 + l]) {
-          if (amplitude_station != si) {  // the level was kept, the amplitudes not: form them again
-            const std::complex<double>* factor = &tables_.station_factor[si * count];
-            for (std::size_t j = 0; j < count; ++j) {
-              station_amplitude[j] = time_factor[j].real() * factor[j].real() - time_factor[j].imag() * factor[j].imag();
-            }
-            amplitude_station = si;
-          }
-          // c = D_s r: one matrix-vector product; then the two antiderivatives.
-          profile_coefficients(&table.node_decay[si * table.nodes * count], station_amplitude.data(), table.nodes, count, series);
-          chebyshev_antiderivative(series, table.nodes, first);
-          chebyshev_antiderivative(first, table.nodes + 1, second);
-          profiles.series_valid[si * 2 + l] = 1;
-        }
-        f = st.section.forces(motion, surface, water_density_, gravity_,
-                              PressureProfile{table.z_low[si], table.z_high[si], series, table.nodes, first, second});
-        done = !f.outside_profile;
-      }
-    }
-    pressure.clear();
-    for (std::size_t c = 0; c < components.size() && !done; ++c) {
-      const auto& w = components[c];
-      const double phase = w.phase_at_origin - w.wave_number * x * w.cos_heading;
-      if (w.sin_heading == 0.0) {  // long-crested head or following waves: level across the station
-        const double level = w.amplitude * std::cos(phase);
-        z0 += level;
-        z1 += level;
-      } else {
-        z0 += w.amplitude * std::cos(phase - w.wave_number * y0 * w.sin_heading);
-        z1 += w.amplitude * std::cos(phase - w.wave_number * y1 * w.sin_heading);
-      }
-      append_incident_pressure(pressure, w.amplitude, w.wave_number, phase, w.sin_heading, water_depth_);
-    }
-    if (!done && side_components_ == components.size()) {
-      for (std::size_t c = 0; c < components.size(); ++c) {
-        const auto& w = components[c];
-        const std::complex<double> incident = std::polar(w.amplitude, w.phase_at_origin - w.wave_number * eta(0) * w.cos_heading);
-        const std::complex<double>* d = &side_diffraction_[(c * stations_.size() + si) * 2];
-        z0 += (d[0] * incident).real();
-        z1 += (d[1] * incident).real();
-      }
-    }
-    if (!done) {
+    if (!tabulated || !tabulated_station(si, motion, *state, f)) {
       if (froude_krylov && !components.empty()) ++out.exact_stations;
       if (tabulated) ++out.profile_fallbacks;
-      const FreeSurfaceLine surface{y0, z0, y1, z1};
-      f = st.section.forces(motion, surface, water_density_, gravity_, froude_krylov ? pressure : still_water);
+      f = exact_station(si, motion, eta, components, froude_krylov);
     }
     out.deck_wet |= f.deck_wet;
     if (station_vertical_force) {

@@ -282,6 +282,101 @@ SectionForces WettedSection::forces(const Eigen::Vector3d& motion, const FreeSur
   return integrate(motion, surface, water_density, gravity, none, &profile);
 }
 
+namespace {
+
+// Froude-Krylov pressure, integrated exactly along each straight wet piece: every component's
+// complex pressure rho g a e^{kappa z} e^{i(phase - k y sin(beta))} is the exponential of a function
+// linear along the piece, so int_0^1 E ds and int_0^1 s E ds have closed forms in the values E at
+// the two ends. Each point's values are computed once (the end of one piece is the start of the
+// next), so the cost is one complex exponential per component per wet vertex and the contour
+// needs no subdivision for accuracy. The buffers are per thread: nothing is allocated once they
+// have grown to the component count.
+class ExponentialPressure {
+ public:
+  ExponentialPressure(const std::vector<PressureComponent>& components, double rho_g) : components_(components) {
+    thread_local std::vector<std::complex<double>> start_buffer, end_buffer, phase_buffer;
+    start_ = &start_buffer;
+    end_ = &end_buffer;
+    unit_phase_ = &phase_buffer;
+    const std::size_t count = components.size();
+    if (count == 0) return;
+    start_->resize(count);
+    end_->resize(count);
+    unit_phase_->resize(count);
+    for (std::size_t j = 0; j < count; ++j) (*unit_phase_)[j] = std::polar(rho_g * components[j].amplitude, components[j].phase_now);
+  }
+
+  [[nodiscard]] bool empty() const { return components_.empty(); }
+
+  /// The mean pressure over the piece p -> q and the mean of s p (s from 0 at p to 1 at q).
+  std::pair<double, double> piece(Point2 p, Point2 q) {
+    if (have_point_ && point_.y == p.y && point_.z == p.z) {
+      std::swap(start_, end_);
+    } else {
+      evaluate(p, *start_);
+    }
+    evaluate(q, *end_);
+    have_point_ = true;
+    point_ = q;
+    double mean = 0.0, first_moment = 0.0;
+    for (std::size_t j = 0; j < components_.size(); ++j) {
+      const auto& w = components_[j];
+      const std::complex<double> exponent{w.vertical_wave_number * (q.z - p.z), -w.wave_number * w.sin_heading * (q.y - p.y)};
+      const auto [i0, i1] = exponential_piece_integrals(exponent, (*start_)[j], (*end_)[j]);
+      mean += i0;
+      first_moment += i1;
+    }
+    return {mean, first_moment};
+  }
+
+ private:
+  void evaluate(Point2 r, std::vector<std::complex<double>>& out) const {
+    for (std::size_t j = 0; j < components_.size(); ++j) {
+      const auto& w = components_[j];
+      const double decay = std::exp(w.vertical_wave_number * r.z);
+      out[j] = w.sin_heading == 0.0 ? (*unit_phase_)[j] * decay
+                                    : (*unit_phase_)[j] * std::polar(decay, -w.wave_number * r.y * w.sin_heading);
+    }
+  }
+  const std::vector<PressureComponent>& components_;
+  std::vector<std::complex<double>>*start_, *end_, *unit_phase_;
+  bool have_point_ = false;
+  Point2 point_{};  // the point whose values are in *end_
+};
+
+// Streaming Sutherland-Hodgman clip of the closed contour by z < surface: the wetted area and
+// its centroid from the clipped polygon's vertices in order.
+class ClippedArea {
+ public:
+  void emit(Point2 p) {
+    if (!have_first_) {
+      first_ = p;
+      have_first_ = true;
+    } else {
+      add(previous_, p);
+    }
+    previous_ = p;
+  }
+  void close_into(SectionForces& result) {
+    if (have_first_) add(previous_, first_);
+    result.wetted_area = 0.5 * std::abs(twice_area_);
+    if (twice_area_ != 0.0) result.wetted_centroid = {six_moment_y_ / (3.0 * twice_area_), six_moment_z_ / (3.0 * twice_area_)};
+  }
+
+ private:
+  void add(Point2 a, Point2 b) {
+    const double cross = a.y * b.z - b.y * a.z;
+    twice_area_ += cross;
+    six_moment_y_ += (a.y + b.y) * cross;
+    six_moment_z_ += (a.z + b.z) * cross;
+  }
+  bool have_first_ = false;
+  Point2 first_{}, previous_{};
+  double twice_area_ = 0.0, six_moment_y_ = 0.0, six_moment_z_ = 0.0;
+};
+
+}  // namespace
+
 SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const FreeSurfaceLine& surface, double water_density,
                                        double gravity, const std::vector<PressureComponent>& components,
                                        const PressureProfile* profile) const {
@@ -304,51 +399,10 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
     return Point2{g.y + c * dy - s * dz, g.z + s * dy + c * dz};
   };
   const double rho_g = water_density * gravity;
-  // Froude-Krylov pressure, integrated exactly along each straight wet piece: every component's
-  // complex pressure rho g a e^{kappa z} e^{i(phase - k y sin(beta))} is the exponential of a function
-  // linear along the piece, so int_0^1 E ds and int_0^1 s E ds have closed forms in the values E at
-  // the two ends. Each point's values are computed once (the end of one piece is the start of the
-  // next), so the cost is one complex exponential per component per wet vertex and the contour
-  // needs no subdivision for accuracy.
-  const std::size_t component_count = components.size();
-  thread_local std::vector<std::complex<double>> values_start, values_end, unit_phase;
-  if (component_count > 0) {
-    values_start.resize(component_count);
-    values_end.resize(component_count);
-    unit_phase.resize(component_count);
-    for (std::size_t j = 0; j < component_count; ++j) {
-      unit_phase[j] = std::polar(rho_g * components[j].amplitude, components[j].phase_now);
-    }
-  }
-  auto evaluate_pressure = [&](Point2 r, std::vector<std::complex<double>>& out) {
-    for (std::size_t j = 0; j < component_count; ++j) {
-      const auto& w = components[j];
-      const double decay = std::exp(w.vertical_wave_number * r.z);
-      out[j] = w.sin_heading == 0.0 ? unit_phase[j] * decay
-                                    : unit_phase[j] * std::polar(decay, -w.wave_number * r.y * w.sin_heading);
-    }
-  };
-  bool have_pressure_point = false;
-  Point2 pressure_point{};  // the point whose values are in values_end
+  ExponentialPressure pressure(components, rho_g);
   thread_local std::vector<ProfilePiece> profile_pieces;
   profile_pieces.clear();
-  // Streaming Sutherland-Hodgman clip of the closed contour by z < surface, for the area.
-  bool have_first = false;
-  Point2 first{};
-  Point2 previous{};
-  double twice_area = 0.0, six_moment_y = 0.0, six_moment_z = 0.0;
-  auto emit = [&](Point2 p) {
-    if (!have_first) {
-      first = p;
-      have_first = true;
-    } else {
-      const double cross = previous.y * p.z - p.y * previous.z;
-      twice_area += cross;
-      six_moment_y += (previous.y + p.y) * cross;
-      six_moment_z += (previous.z + p.z) * cross;
-    }
-    previous = p;
-  };
+  ClippedArea area;
   const std::size_t n = contour_.size();
   const double surface_slope = (surface.z1 - surface.z0) / (surface.y1 - surface.y0);
   const auto depth_below_surface = [&](Point2 r) { return surface.z0 + surface_slope * (r.y - surface.y0) - r.z; };
@@ -375,8 +429,8 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
           wet_fraction = 1.0 - t;
         }
       }
-      if (!wet_a) emit(p);
-      emit(q);
+      if (!wet_a) area.emit(p);
+      area.emit(q);
       const double length = wet_fraction * edges_[i].length;
       if (length > 0.0) {
         // Outward normal of the counter-clockwise contour, rotated with the section.
@@ -390,24 +444,8 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
         result.hydrostatic(0) += rho_g * mean_z * ny * length;
         result.hydrostatic(1) += rho_g * mean_z * nz * length;
         result.hydrostatic(2) += rho_g * length * (1.0 / 6.0) * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
-        if (component_count > 0) {
-          if (have_pressure_point && pressure_point.y == p.y && pressure_point.z == p.z) {
-            std::swap(values_start, values_end);
-          } else {
-            evaluate_pressure(p, values_start);
-          }
-          evaluate_pressure(q, values_end);
-          have_pressure_point = true;
-          pressure_point = q;
-          // Mean pressure and mean of s p over the piece (s from 0 at p to 1 at q).
-          double mean = 0.0, first_moment = 0.0;
-          for (std::size_t j = 0; j < component_count; ++j) {
-            const auto& w = components[j];
-            const std::complex<double> exponent{w.vertical_wave_number * (q.z - p.z), -w.wave_number * w.sin_heading * (q.y - p.y)};
-            const auto [i0, i1] = exponential_piece_integrals(exponent, values_start[j], values_end[j]);
-            mean += i0;
-            first_moment += i1;
-          }
+        if (!pressure.empty()) {
+          const auto [mean, first_moment] = pressure.piece(p, q);
           const double arm_p = arm(p), arm_q = arm(q);
           result.froude_krylov(0) -= mean * ny * length;
           result.froude_krylov(1) -= mean * nz * length;
@@ -426,14 +464,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
     depth_a = depth_b;
   }
   if (profile != nullptr && !profile_pieces.empty()) integrate_profile(*profile, profile_pieces, result.froude_krylov);
-  if (have_first) {
-    const double cross = previous.y * first.z - first.y * previous.z;
-    twice_area += cross;
-    six_moment_y += (previous.y + first.y) * cross;
-    six_moment_z += (previous.z + first.z) * cross;
-  }
-  result.wetted_area = 0.5 * std::abs(twice_area);
-  if (twice_area != 0.0) result.wetted_centroid = {six_moment_y / (3.0 * twice_area), six_moment_z / (3.0 * twice_area)};
+  area.close_into(result);
   return result;
 }
 

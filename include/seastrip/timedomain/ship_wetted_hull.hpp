@@ -111,6 +111,17 @@ class ShipWettedHull {
     std::uint64_t generation = 0;                        ///< distinguishes tables for the per-thread phasor cache
     [[nodiscard]] bool matches(const std::vector<IncidentComponent>& components) const;
   } tables_;
+  // forces(): the tabulated path's per-thread state, one station tabulated or exact.
+  struct TabulatedState;
+  void update_time_factors(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
+                           std::vector<std::complex<double>>& time_factor) const;
+  TabulatedState& tabulated_state(const strip::Vector6& eta, const std::vector<IncidentComponent>& components) const;
+  void station_amplitudes(std::size_t station, TabulatedState& state) const;
+  /// False when a wet point lies outside both tables (then the station is evaluated exactly).
+  bool tabulated_station(std::size_t station, const Eigen::Vector3d& motion, TabulatedState& state, SectionForces& f) const;
+  SectionForces exact_station(std::size_t station, const Eigen::Vector3d& motion, const strip::Vector6& eta,
+                              const std::vector<IncidentComponent>& components, bool froude_krylov) const;
+
   double weight_force_ = 0.0;   ///< m g [N]
   strip::Vector3 centre_of_gravity_;
   double water_density_ = 0.0, gravity_ = 0.0;
