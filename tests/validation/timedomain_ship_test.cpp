@@ -427,39 +427,54 @@ TEST(ShipTimeDomain, StateSpaceEngineEqualsStripTheoryAtSpeed) {
 
 namespace {
 
+// The integrators' common case: Wigley III, Fn 0.2, lambda/L 1.25, H/lambda 1/40, exact wetted
+// hull, dt = T_e/100.
+struct NonlinearWigleyCase {
+  strip::ShipModel ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
+  double g = 9.81, length = 3.0, dt = 0.01;
+  double speed = 0.2 * std::sqrt(g * length);
+  memory::StripMemory memory = wigley_memory(ship, speed, dt);
+  double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
+  double omega_e = strip::encounter_frequency(omega, speed, 180.0);
+  double amplitude = 1.25 * length / 80.0;
+  [[nodiscard]] timedomain::ShipSimulationOptions options() const {
+    auto o = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
+    o.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+    return o;
+  }
+  [[nodiscard]] timedomain::ShipTimeSeries run(const timedomain::ShipSimulationOptions& o) const {
+    return timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, o).run();
+  }
+  /// The worst relative difference of the heave and pitch first harmonics of two runs.
+  [[nodiscard]] double difference(const timedomain::ShipTimeSeries& a, const timedomain::ShipTimeSeries& b) const {
+    double worst = 0.0;
+    for (int mode : {2, 4}) {
+      const auto x = timedomain::first_harmonic(a, mode, omega_e, 10);
+      const auto y = timedomain::first_harmonic(b, mode, omega_e, 10);
+      worst = std::max(worst, std::abs(x - y) / std::abs(x));
+    }
+    return worst;
+  }
+};
+
 TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnstableStep) {
   // Integrator: the ABM4 predictor-corrector (default, two force evaluations per step) and
   // RK4 (four) are both fourth order, so at dt = T_e/100 their steady non-linear responses agree
-  // far below the model's own errors (Wigley III, Fn 0.2, lambda/L 1.25, H/lambda 1/40, exact
-  // wetted hull). A step beyond ABM4's stability region (|lambda| dt > 0.8 for the heave and
-  // pitch natural frequencies) is refused with the remedy instead of diverging.
-  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
-  const double g = 9.81, length = 3.0, dt = 0.01;
-  const double speed = 0.2 * std::sqrt(g * length);
-  const auto memory = wigley_memory(ship, speed, dt);
-  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
-  const double omega_e = strip::encounter_frequency(omega, speed, 180.0);
-  const double amplitude = 1.25 * length / 80.0;
-  auto options = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
-  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
-  const auto abm4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  // far below the model's own errors. A step beyond ABM4's stability region (|lambda| dt > 0.8
+  // for the heave and pitch natural frequencies) is refused with the remedy instead of diverging.
+  const NonlinearWigleyCase c;
+  auto options = c.options();
+  const auto abm4 = c.run(options);
   options.integrator = timedomain::Integrator::rk4;
-  const auto rk4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
-  double worst = 0.0;
-  for (int mode : {2, 4}) {
-    const auto a = timedomain::first_harmonic(abm4, mode, omega_e, 10);
-    const auto r = timedomain::first_harmonic(rk4, mode, omega_e, 10);
-    SCOPED_TRACE(::testing::Message() << "mode " << mode + 1 << " ABM4 " << std::abs(a) << " RK4 " << std::abs(r));
-    EXPECT_LT(std::abs(a - r) / std::abs(r), 1e-3);
-    worst = std::max(worst, std::abs(a - r) / std::abs(r));
-  }
+  const double worst = c.difference(c.run(options), abm4);
+  EXPECT_LT(worst, 1e-3);
   RecordProperty("abm4_minus_rk4_relative", std::to_string(worst));
 
   const double long_step = 0.5;  // heave period of the model ~1 s: |lambda| dt ~ 3
-  const auto coarse_memory = wigley_memory(ship, speed, long_step);
-  auto coarse = regular_wave_options(long_step, 2.0 * pi / omega_e, 30.0);
+  const auto coarse_memory = wigley_memory(c.ship, c.speed, long_step);
+  auto coarse = regular_wave_options(long_step, 2.0 * pi / c.omega_e, 30.0);
   try {
-    (void)timedomain::ShipSimulator(ship, coarse_memory, {{amplitude, omega, 180.0, 0.0}}, coarse);
+    (void)timedomain::ShipSimulator(c.ship, coarse_memory, {{c.amplitude, c.omega, 180.0, 0.0}}, coarse);
     ADD_FAILURE() << "a time step beyond ABM4's stability region was accepted";
   } catch (const InputError& e) {
     const std::string message = e.what();
@@ -467,7 +482,7 @@ TEST(ShipTimeDomain, Abm4AndRk4GiveTheSameNonlinearResponseAndAbm4RefusesAnUnsta
     EXPECT_NE(message.find("rk4"), std::string::npos) << message;
   }
   coarse.integrator = timedomain::Integrator::rk4;  // RK4 makes no such check
-  EXPECT_NO_THROW((void)timedomain::ShipSimulator(ship, coarse_memory, {{amplitude, omega, 180.0, 0.0}}, coarse));
+  EXPECT_NO_THROW((void)timedomain::ShipSimulator(c.ship, coarse_memory, {{c.amplitude, c.omega, 180.0, 0.0}}, coarse));
 }
 
 TEST(ShipTimeDomain, TheAdaptiveIntegratorAgreesWithAbm4WithTheStateSpaceMemory) {
@@ -475,32 +490,19 @@ TEST(ShipTimeDomain, TheAdaptiveIntegratorAgreesWithAbm4WithTheStateSpaceMemory)
   // integrator too (with the state-space memory: the convolution's history lives on the step
   // grid, and is refused). Same non-linear Wigley III case as above: the first harmonics agree
   // with ABM4's far below the model's own errors.
-  const auto ship = seastrip::testing::wigley_ship("III", 21, 16, 25);
-  const double g = 9.81, length = 3.0, dt = 0.01;
-  const double speed = 0.2 * std::sqrt(g * length);
-  const auto memory = wigley_memory(ship, speed, dt);
-  const double omega = std::sqrt(g * 2.0 * pi / (1.25 * length));
-  const double omega_e = strip::encounter_frequency(omega, speed, 180.0);
-  const double amplitude = 1.25 * length / 80.0;
-  auto options = regular_wave_options(dt, 2.0 * pi / omega_e, 30.0);
-  options.force_model = timedomain::ShipForceModel::nonlinear_hydrostatics_fk;
+  const NonlinearWigleyCase c;
+  auto options = c.options();
   options.engine = timedomain::RadiationEngine::state_space;
-  const auto abm4 = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  const auto abm4 = c.run(options);
   options.integrator = timedomain::Integrator::adaptive;
-  const auto adaptive = timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options).run();
+  const auto adaptive = c.run(options);
   ASSERT_EQ(adaptive.time.size(), abm4.time.size());
-  double worst = 0.0;
-  for (int mode : {2, 4}) {
-    const auto a = timedomain::first_harmonic(abm4, mode, omega_e, 10);
-    const auto d = timedomain::first_harmonic(adaptive, mode, omega_e, 10);
-    SCOPED_TRACE(::testing::Message() << "mode " << mode + 1 << " ABM4 " << std::abs(a) << " adaptive " << std::abs(d));
-    EXPECT_LT(std::abs(a - d) / std::abs(a), 1e-3);
-    worst = std::max(worst, std::abs(a - d) / std::abs(a));
-  }
+  const double worst = c.difference(abm4, adaptive);
+  EXPECT_LT(worst, 1e-3);
   std::printf("  adaptive vs ABM4 (state space), worst first harmonic: %.2e\n", worst);
   RecordProperty("adaptive_minus_abm4_relative", std::to_string(worst));
   options.engine = timedomain::RadiationEngine::convolution;
-  EXPECT_THROW((void)timedomain::ShipSimulator(ship, memory, {{amplitude, omega, 180.0, 0.0}}, options), InputError);
+  EXPECT_THROW((void)c.run(options), InputError);
 }
 
 }  // namespace

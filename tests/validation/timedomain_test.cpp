@@ -229,19 +229,26 @@ TEST(TimeDomain, RunningTwiceGivesTheSameRecord) {
   EXPECT_EQ(first.diagnostics, second.diagnostics);
 }
 
+// Two integrators on the same case (zeta 1 cm, omega 6.2 rad/s, 40 periods): the first harmonics
+// of the three modes within 1e-3 of each other.
+void expect_same_first_harmonics(const Body& m, const SimulationOptions& a_options, const SimulationOptions& b_options,
+                                 const char* what) {
+  const auto a = simulate(m, 0.01, 6.2, a_options, 40);
+  const auto b = simulate(m, 0.01, 6.2, b_options, 40);
+  for (int k = 0; k < 3; ++k) {
+    const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
+    std::printf("  %s, mode %d: %.2e\n", what, k + 2, change);
+    EXPECT_LT(change, 1e-3) << what << " mode " << k + 2;
+  }
+}
+
 TEST(TimeDomain, AdaptiveIntegratorAgreesWithRk4) {
   const auto& m = triangle_body();
   SimulationOptions rk4;
   rk4.engine = RadiationEngine::state_space;
   SimulationOptions adaptive = rk4;
   adaptive.integrator = timedomain::Integrator::adaptive;
-  const auto a = simulate(m, 0.01, 6.2, rk4, 40);
-  const auto b = simulate(m, 0.01, 6.2, adaptive, 40);
-  for (int k = 0; k < 3; ++k) {
-    const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
-    std::printf("  adaptive Dormand-Prince vs RK4, mode %d: %.2e\n", k + 2, change);
-    EXPECT_LT(change, 1e-3);
-  }
+  expect_same_first_harmonics(m, rk4, adaptive, "adaptive Dormand-Prince vs RK4");
 }
 
 // The section runs on the same core as the ship, so it has the ship's ABM4 too: two force
@@ -260,13 +267,7 @@ TEST(TimeDomain, Abm4AgreesWithRk4OnEveryHistoryBasedModel) {
   rk4.sway_stiffness = 40.0;  // the model's soft moorings (as in TriangleAsymmetryGrowsWithWaveAmplitude)
   SimulationOptions abm4 = rk4;
   abm4.integrator = timedomain::Integrator::abm4;
-  const auto a = simulate(m, 0.01, 6.2, rk4, 40);
-  const auto b = simulate(m, 0.01, 6.2, abm4, 40);
-  for (int k = 0; k < 3; ++k) {
-    const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
-    std::printf("  ABM4 vs RK4, mode %d: %.2e\n", k + 2, change);
-    EXPECT_LT(change, 1e-3);
-  }
+  expect_same_first_harmonics(m, rk4, abm4, "ABM4 vs RK4");
 }
 
 TEST(TimeDomain, FreeDecayPeriodsAndDecrements) {
