@@ -218,6 +218,8 @@ struct TabulatedPhasors {
 
 }  // namespace
 
+// The parts of forces() below are forced inline into it: as separate calls they made the main
+// example's step 3 % slower (bench_ship_timedomain BM_MainExample/0/0: 62.6 against 60.8 us).
 struct ShipWettedHull::TabulatedState {
   std::uint64_t generation = 0;
   std::vector<std::complex<double>> time_factor;  ///< rho g a e^{i phase} at O moved by the surge, per component
@@ -229,7 +231,7 @@ struct ShipWettedHull::TabulatedState {
   std::size_t profile_stride = 0;
 };
 
-void ShipWettedHull::update_time_factors(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
+[[gnu::always_inline]] inline void ShipWettedHull::update_time_factors(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
                                          std::vector<std::complex<double>>& time_factor) const {
   // rho g a e^{i phase} e^{-i k cos(beta) surge} from per-thread phasors of the last call: the
   // phase factors only where a phase changed (a predictor and its corrector share the time),
@@ -283,7 +285,7 @@ void ShipWettedHull::update_time_factors(const strip::Vector6& eta, const std::v
   }
 }
 
-ShipWettedHull::TabulatedState& ShipWettedHull::tabulated_state(const strip::Vector6& eta,
+[[gnu::always_inline]] inline ShipWettedHull::TabulatedState& ShipWettedHull::tabulated_state(const strip::Vector6& eta,
                                                                 const std::vector<IncidentComponent>& components) const {
   thread_local TabulatedState state;
   thread_local std::vector<std::complex<double>> time_factor;
@@ -303,7 +305,7 @@ ShipWettedHull::TabulatedState& ShipWettedHull::tabulated_state(const strip::Vec
   return state;
 }
 
-void ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) const {
+[[gnu::always_inline]] inline void ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) const {
   // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}.
   const std::size_t count = state.time_factor.size();
   const std::complex<double>* factor = &tables_.station_factor[si * count];
@@ -313,7 +315,7 @@ void ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) c
   state.amplitude_station = si;
 }
 
-bool ShipWettedHull::tabulated_station(std::size_t si, const Eigen::Vector3d& motion, TabulatedState& state,
+[[gnu::always_inline]] inline bool ShipWettedHull::tabulated_station(std::size_t si, const Eigen::Vector3d& motion, TabulatedState& state,
                                        SectionForces& f) const {
   // The station's free-surface level (the sum of the pressures at z = 0, plus the diffracted
   // elevation at the sides) and the profile series of the narrow and, if a point lies outside
@@ -358,7 +360,7 @@ bool ShipWettedHull::tabulated_station(std::size_t si, const Eigen::Vector3d& mo
   return false;
 }
 
-SectionForces ShipWettedHull::exact_station(std::size_t si, const Eigen::Vector3d& motion, const strip::Vector6& eta,
+[[gnu::always_inline]] inline SectionForces ShipWettedHull::exact_station(std::size_t si, const Eigen::Vector3d& motion, const strip::Vector6& eta,
                                             const std::vector<IncidentComponent>& components, bool froude_krylov) const {
   // Free surface across the station through the incident (and diffracted) elevations just
   // outside its sides; every component's pressure at every wet vertex.

@@ -3,10 +3,9 @@
 #include <fmt/format.h>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
-#include <optional>
 #include <cmath>
+#include <optional>
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
@@ -277,7 +276,11 @@ void Simulator::compose_models() {
   }
   const bool from_fd = options_.start == Start::frequency_domain;
   std::function<Vector3(double)> past;  // the velocity before t = 0: the periodic solution, or rest
-  if (from_fd) past = [s = *fd](double t) -> Vector3 { return (s.motion * complex(0.0, s.omega) * std::exp(complex(0.0, s.omega * t))).real(); };
+  if (from_fd) {
+    past = [s = *fd](double t) -> Vector3 {
+      return (s.motion * complex(0.0, s.omega) * std::exp(complex(0.0, s.omega * t))).real();
+    };
+  }
   excitation_ = std::make_shared<SectionExcitation>(excitation_components(), ramp_time_);
   std::vector<std::shared_ptr<const SectionForceModel>> models{excitation_};
   const Eigen::Matrix3d restoring =
@@ -285,7 +288,9 @@ void Simulator::compose_models() {
   const std::size_t memory_length = static_cast<std::size_t>(std::ceil(hydro_.kernels.cutoff_time() / dt_)) + 1;
   if (options_.restoring == RestoringModel::linear) models.push_back(std::make_shared<SectionSpringDamper>("linear restoring", restoring));
   if (options_.restoring == RestoringModel::nonlinear || options_.nonlinear_froude_krylov) {
-    models.push_back(wetted_section_model(restoring, past, memory_length));
+    // Its linearised stiffness (for ABM4's stability check) is C only when it carries the restoring.
+    const bool carries_restoring = options_.restoring == RestoringModel::nonlinear;
+    models.push_back(wetted_section_model(carries_restoring ? restoring : Eigen::Matrix3d::Zero(), past, memory_length));
   }
   if (options_.engine == RadiationEngine::convolution) {
     const std::shared_ptr<const memory::RetardationFunctions> kernels(std::shared_ptr<const void>(), &hydro_.kernels);

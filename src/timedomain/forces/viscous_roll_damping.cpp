@@ -26,12 +26,12 @@ template <int Dofs>
 QuadraticRollDampingModel<Dofs>::QuadraticRollDampingModel(double linear, double quadratic) : linear_(linear), quadratic_(quadratic) {}
 
 template <int Dofs>
-std::unique_ptr<typename BodyForceModel<Dofs>::Run> QuadraticRollDampingModel<Dofs>::start(const Vector&, double, std::size_t) const {
+std::unique_ptr<typename QuadraticRollDampingModel<Dofs>::Run> QuadraticRollDampingModel<Dofs>::start(const Vector&, double, std::size_t) const {
   return std::make_unique<RollDampingRun<Dofs>>(linear_, quadratic_);
 }
 
 template <int Dofs>
-typename BodyForceModel<Dofs>::Matrix QuadraticRollDampingModel<Dofs>::linear_damping() const {
+typename QuadraticRollDampingModel<Dofs>::Matrix QuadraticRollDampingModel<Dofs>::linear_damping() const {
   Matrix b = Matrix::Zero();
   b(roll_mode<Dofs>, roll_mode<Dofs>) = linear_;
   return b;
