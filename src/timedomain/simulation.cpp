@@ -109,6 +109,7 @@ SectionHydrodynamics prepare_hydrodynamics(const geometry::Section& section, Poi
     hydro.state_space = memory::StateSpaceRadiation(hydro.kernels, state_space, hydro.data.omegas);
     hydro.has_state_space = true;
   }
+  hydro.kramers_kronig_damping = worst_kramers_kronig_damping(hydro);
   return hydro;
 }
 
@@ -155,7 +156,7 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
   issues.throw_if_any();
   resolve_scales();
   compose_models();
-  check_memory_kramers_kronig(worst_kramers_kronig_damping(hydro_), setup_);
+  check_memory_kramers_kronig(hydro_.kramers_kronig_damping, setup_);
 }
 
 void Simulator::resolve_scales() {

@@ -109,6 +109,10 @@ struct SectionHydrodynamics {
   memory::ElevationResponses elevation;
   memory::StateSpaceRadiation state_space;
   bool has_state_space = false;
+  /// Worst relative damping error of the kernels' Kramers-Kronig report (the check's low end at a
+  /// tenth of the frequency of the largest damping): how well K(t) rebuilds b(omega). The
+  /// simulator warns above 2 % (physics_checks.hpp).
+  double kramers_kronig_damping = 0.0;
 };
 
 /// Solves the BEM over an automatic frequency grid with the reference point at G (heading
