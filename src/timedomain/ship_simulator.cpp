@@ -23,8 +23,8 @@ namespace {
 using Models = std::vector<std::shared_ptr<const ForceModel>>;
 
 void check_options(const memory::StripMemory& memory, const ShipSimulationOptions& options, double water_depth, bool loads) {
-  options.validate();
   IssueList issues;
+  issues.collect([&] { options.validate(); });  // every problem at once: the options' own and the cross-checks
   if (loads && options.integrator == Integrator::adaptive) {
     issues.add({"ship simulation", 0, "integrator", "adaptive",
                 "the vertical loads' radiation memory is a convolution over the history on the time-step grid: use rk4 or abm4 "

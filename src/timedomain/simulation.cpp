@@ -140,8 +140,8 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
       options_(options),
       rho_(water_density),
       g_(gravity) {
-  options_.validate();
   IssueList issues;
+  issues.collect([&] { options_.validate(); });  // every problem at once: the options' own and the cross-checks
   if (options_.engine == RadiationEngine::state_space && !hydro_.has_state_space) {
     issues.add({"simulation options", 0, "engine", "state-space", "the hydrodynamics were prepared without the state-space fit"});
   }

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "seastrip/core/constants.hpp"
+#include "seastrip/core/error.hpp"
 #include "seastrip/motions2d/beam_sea_motions.hpp"
 #include "seastrip/timedomain/simulation.hpp"
 
@@ -239,6 +240,23 @@ void expect_same_first_harmonics(const Body& m, const SimulationOptions& a_optio
     const double change = std::abs(b.first_harmonic(k) / a.first_harmonic(k) - 1.0);
     std::printf("  %s, mode %d: %.2e\n", what, k + 2, change);
     EXPECT_LT(change, 1e-3) << what << " mode " << k + 2;
+  }
+}
+
+TEST(TimeDomain, EveryInputErrorComesAtOnce) {
+  // An option's own error (a negative duration) and a cross-check of the options against the
+  // waves (a frequency-domain start in two components) in one InputError, not the first alone.
+  const auto& m = triangle_body();
+  SimulationOptions options;
+  options.duration = -1.0;
+  options.start = timedomain::Start::frequency_domain;
+  try {
+    (void)timedomain::Simulator(m.section, m.body, m.hydro, {{0.01, 6.0, 0.0}, {0.01, 7.0, 0.0}}, options, rho, g);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.issues().size(), 2u) << e.what();
+    EXPECT_EQ(e.issues()[0].field, "duration");
+    EXPECT_EQ(e.issues()[1].field, "start");
   }
 }
 
