@@ -32,7 +32,12 @@ std::complex<double> first_harmonic(const ShipTimeSeries& series, int mode, doub
 
 std::complex<double> first_harmonic(const std::vector<double>& time, const std::vector<double>& values, double omega,
                                     int periods) {
+  return harmonic_fit(time, values, omega, periods).amplitude;
+}
+
+HarmonicFit harmonic_fit(const std::vector<double>& time, const std::vector<double>& values, double omega, int periods) {
   const double start = time.back() - periods * 2.0 * pi / std::abs(omega);
+  const double middle = 0.5 * (start + time.back());
   Eigen::MatrixXd design;
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < time.size() && i < values.size(); ++i) {
@@ -46,11 +51,11 @@ std::complex<double> first_harmonic(const std::vector<double>& time, const std::
     design(i, 0) = std::cos(omega * t);
     design(i, 1) = std::sin(omega * t);
     design(i, 2) = 1.0;
-    design(i, 3) = t - start;
+    design(i, 3) = t - middle;
     samples(i) = values[rows[r]];
   }
   const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(samples);
-  return {fit(0), -fit(1)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
+  return {{fit(0), -fit(1)}, fit(2), fit(3)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
 }
 
 QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship, const strip::ShipRollDampingModel& model,

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -19,6 +18,7 @@
 #include "seastrip/timedomain/forces/viscous_roll_damping.hpp"
 #include "seastrip/timedomain/forces/wetted_section_force.hpp"
 #include "seastrip/timedomain/physics_checks.hpp"
+#include "seastrip/timedomain/ship_simulation.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -376,24 +376,17 @@ SteadyAmplitudes steady_amplitudes(const TimeSeries& series, double period, int 
   result.negative = -min_sum / periods;
   result.wave_positive = wave_max / periods;
   result.wave_negative = -wave_min / periods;
-  // Mean, drift velocity and first harmonic: least-squares fit of
-  // x(t) = c0 + c1 (t - t_mid) + a cos(omega t) + b sin(omega t) over the window, so that a slow
-  // drift (free sway has no restoring) does not leak into the harmonic.
-  const double t_mid = 0.5 * (start + end);
-  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
-  Eigen::Matrix<double, 4, 3> right = Eigen::Matrix<double, 4, 3>::Zero();
-  for (std::size_t i = 0; i < series.time.size(); ++i) {
-    if (series.time[i] < start) continue;
-    const double t = series.time[i];
-    const Eigen::Vector4d basis(1.0, t - t_mid, std::cos(omega * t), std::sin(omega * t));
-    normal += basis * basis.transpose();
-    right += basis * series.motion[i].transpose();
-  }
-  const Eigen::Matrix<double, 4, 3> fit = normal.ldlt().solve(right);
+  // Mean, drift velocity and first harmonic: the least-squares fit of
+  // x(t) = mean + drift (t - t_mid) + Re[X e^{i omega t}] over the window (harmonic_fit, as the
+  // ship's), so that a slow drift (free sway has no restoring) does not leak into the harmonic.
   for (int k = 0; k < 3; ++k) {
-    result.mean(k) = fit(0, k);
-    result.mean_velocity(k) = fit(1, k);
-    result.first_harmonic(k) = complex(fit(2, k), -fit(3, k));  // Re[X e^{i omega t}] = Xr cos - Xi sin
+    std::vector<double> values;
+    values.reserve(series.motion.size());
+    for (const auto& m : series.motion) values.push_back(m(k));
+    const auto fit = harmonic_fit(series.time, values, omega, periods);
+    result.mean(k) = fit.mean;
+    result.mean_velocity(k) = fit.drift;
+    result.first_harmonic(k) = fit.amplitude;
   }
   return result;
 }
