@@ -50,7 +50,7 @@ void run_steps(benchmark::State& state, timedomain::SimulationOptions options) {
   const auto& t = triangle();
   const double omega = 6.3;
   options.time_step = 2.0 * 3.141592653589793 / omega / 60.0;
-  options.duration = 600 * options.time_step;
+  options.duration = 600 * *options.time_step;
   long steps = 0;
   for (auto _ : state) {
     timedomain::Simulator simulator(t.section, t.body, t.hydro, {{0.02, omega, 0.0}}, options, 1000.0, 9.81);
@@ -92,7 +92,7 @@ void BM_IrregularRealTimeFactor(benchmark::State& state) {
   for (auto _ : state) {
     timedomain::Simulator simulator(t.section, t.body, t.hydro, waves, options, 1000.0, 9.81);
     benchmark::DoNotOptimize(simulator.run().motion.back());
-    simulated += options.duration;
+    simulated += *options.duration;
   }
   state.counters["simulated_s_per_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }

@@ -105,11 +105,12 @@ std::vector<waves::WaveComponent> wave_components(const SectionWaves& w, double&
 timedomain::SimulationOptions simulation_options(const SectionScenario& scenario) {
   const SectionSimulation& m = *scenario.simulation;
   timedomain::SimulationOptions o;
-  o.duration = m.duration.value_or(0.0);        // 0: the simulator's 40 periods
-  o.time_step = m.time_step.value_or(0.0);      // 0: the simulator's T_min / 60
-  o.output_interval = m.output_interval.value_or(0.0);
-  o.ramp_time = m.ramp_time.value_or(-1.0);     // < 0: the simulator's 4 periods
-  o.freeboard = m.freeboard.value_or(0.0);      // 0: the draught
+  // Left out: the simulator's automatic values (40 periods, T_min / 60, every step, 4 periods, the draught).
+  o.duration = m.duration;
+  o.time_step = m.time_step;
+  o.output_interval = m.output_interval;
+  o.ramp_time = m.ramp_time;
+  o.freeboard = m.freeboard;
   o.engine = m.engine;
   o.integrator = m.integrator;
   o.restoring = m.restoring;
@@ -241,7 +242,7 @@ SectionSimulationResult simulate(const SectionScenario& scenario, const Progress
 
   // Statistics after the ramp and two more periods (at most half the record).
   const double period = result.period;
-  const double skip = std::min(0.5 * result.duration, std::max(options.ramp_time, 4.0 * period) + 2.0 * period);
+  const double skip = std::min(0.5 * result.duration, std::max(options.ramp_time.value_or(0.0), 4.0 * period) + 2.0 * period);
   result.statistics_from = skip;
   if (result.irregular) {
     result.summary = irregular_statistics(result.series, skip);

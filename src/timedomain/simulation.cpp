@@ -60,18 +60,25 @@ void SimulationOptions::validate(const std::string& source) const {
       issues.add({source, 0, field, fmt::format("{}", value), "must be a finite number >= 0 (0 = automatic)"});
     }
   };
-  non_negative("time_step", time_step);
-  non_negative("duration", duration);
-  non_negative("output_interval", output_interval);
+  auto positive_if_given = [&](const char* field, const std::optional<double>& value) {
+    if (value && !(*value > 0.0 && std::isfinite(*value))) {
+      issues.add({source, 0, field, fmt::format("{}", *value), "must be a finite number > 0 (leave it out for the automatic value)"});
+    }
+  };
+  positive_if_given("time_step", time_step);
+  positive_if_given("duration", duration);
+  positive_if_given("output_interval", output_interval);
+  positive_if_given("freeboard", freeboard);
   non_negative("roll_linear_damping", roll_linear_damping);
   non_negative("roll_quadratic_damping", roll_quadratic_damping);
   non_negative("sway_stiffness", sway_stiffness);
-  non_negative("freeboard", freeboard);
   if (!initial_offset.allFinite()) issues.add({source, 0, "initial_offset", "", "must be finite"});
   if (start == Start::frequency_domain && initial_offset.squaredNorm() > 0.0) {
     issues.add({source, 0, "initial_offset", "", "an initial offset needs start = rest"});
   }
-  if (!std::isfinite(ramp_time)) issues.add({source, 0, "ramp_time", fmt::format("{}", ramp_time), "must be finite"});
+  if (ramp_time && !(*ramp_time >= 0.0 && std::isfinite(*ramp_time))) {
+    issues.add({source, 0, "ramp_time", fmt::format("{}", *ramp_time), "must be a finite number >= 0 (0: no ramp)"});
+  }
   if (!(relative_tolerance > 0.0 && relative_tolerance < 0.01)) {
     issues.add({source, 0, "relative_tolerance", fmt::format("{}", relative_tolerance), "must be in (0, 0.01)"});
   }
@@ -176,9 +183,9 @@ void Simulator::resolve_scales() {
     reference_period = std::max(t_heave, t_roll);
     omega_max = 2.0 * pi / std::min(t_heave, t_roll);
   }
-  dt_ = options_.time_step > 0.0 ? options_.time_step : 2.0 * pi / omega_max / 60.0;
-  duration_ = options_.duration > 0.0 ? options_.duration : 40.0 * reference_period;
-  ramp_time_ = options_.ramp_time >= 0.0 ? options_.ramp_time : 4.0 * reference_period;
+  dt_ = options_.time_step.value_or(2.0 * pi / omega_max / 60.0);
+  duration_ = options_.duration.value_or(40.0 * reference_period);
+  ramp_time_ = options_.ramp_time.value_or(4.0 * reference_period);
   if (options_.start == Start::frequency_domain) ramp_time_ = 0.0;
   // The record (time, wave, 3 motions, 3 velocities) and the velocity history: ~11 doubles a step.
   IssueList issues;
@@ -264,7 +271,7 @@ std::shared_ptr<const SectionForceModel> Simulator::wetted_section_model(const E
   o.gravity = g_;
   o.weight = body_.mass * g_;
   o.ramp_time = ramp_time_;
-  const double freeboard = options_.freeboard > 0.0 ? options_.freeboard : section_.properties().draft;
+  const double freeboard = options_.freeboard.value_or(section_.properties().draft);
   const std::shared_ptr<const memory::ElevationResponses> elevation(std::shared_ptr<const void>(), &hydro_.elevation);
   return std::make_shared<WettedSectionForce>(std::make_shared<const WettedSection>(section_, body_.centre_of_gravity, freeboard),
                                               std::move(waves), o, linear_restoring, elevation, dt_, memory_length, past);
@@ -319,7 +326,7 @@ void Simulator::compose_models() {
   core.duration = duration_;
   core.integrator = options_.integrator;
   core.relative_tolerance = options_.relative_tolerance;
-  core.record_every = options_.output_interval > 0.0 ? std::max(1, static_cast<int>(std::lround(options_.output_interval / dt_))) : 1;
+  core.record_every = options_.output_interval ? std::max(1, static_cast<int>(std::lround(*options_.output_interval / dt_))) : 1;
   core.initial_motions = options_.initial_offset;
   if (from_fd) {
     core.initial_motions = fd->motion.real();

@@ -72,7 +72,7 @@ Eigen::Vector3cd frequency_domain(const Body& m, double omega, const motions2d::
 
 timedomain::SteadyAmplitudes simulate(const Body& m, double amplitude, double omega, SimulationOptions options,
                                       int periods = 60, int averaged = 5) {
-  if (options.duration == 0.0) options.duration = periods * 2.0 * pi / omega;
+  if (!options.duration) options.duration = periods * 2.0 * pi / omega;
   timedomain::Simulator simulator(m.section, m.body, m.hydro, {{amplitude, omega, 0.0}}, options, rho, g);
   return timedomain::steady_amplitudes(simulator.run(), 2.0 * pi / omega, averaged);
 }
@@ -434,7 +434,7 @@ TEST(TimeDomain, TimeStepConvergence) {
     coarse.time_step = 2.0 * pi / 6.3 / 60.0;  // the default step, against half of it
     coarse.sway_stiffness = 40.0;
     SimulationOptions fine = coarse;
-    fine.time_step = 0.5 * coarse.time_step;
+    fine.time_step = 0.5 * *coarse.time_step;
     const auto a = simulate(m, 0.02, 6.3, coarse, 40);
     const auto b = simulate(m, 0.02, 6.3, fine, 40);
     for (int k = 0; k < 3; ++k) {

@@ -22,6 +22,7 @@
 #include <complex>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -79,9 +80,11 @@ struct seastrip::EnumNames<seastrip::timedomain::ViscousRollModel> {
 namespace seastrip::timedomain {
 
 struct SimulationOptions {
-  double time_step = 0.0;        ///< [s]; 0 = T_min / 60, T_min the shortest wave period
-  double duration = 0.0;         ///< [s]; 0 = 40 periods of the (peak) wave
-  double output_interval = 0.0;  ///< [s]; 0 = every step
+  // Left empty, a value is automatic; given, it must be > 0 (ramp_time >= 0, 0 = no ramp), as
+  // the ship's options.
+  std::optional<double> time_step;        ///< [s]; automatic: T_min / 60, T_min the shortest wave period
+  std::optional<double> duration;         ///< [s]; automatic: 40 periods of the (peak) wave
+  std::optional<double> output_interval;  ///< [s]; automatic: every step
   RadiationEngine engine = RadiationEngine::convolution;
   Integrator integrator = Integrator::rk4;
   RestoringModel restoring = RestoringModel::linear;
@@ -90,13 +93,13 @@ struct SimulationOptions {
   Start start = Start::rest;
   /// Initial displacement (sway, heave of G [m], roll [rad]) at rest, for decay tests.
   Eigen::Vector3d initial_offset = Eigen::Vector3d::Zero();
-  double ramp_time = -1.0;       ///< [s]; < 0 = 4 periods of the (peak) wave; 0 = no ramp
+  std::optional<double> ramp_time;  ///< [s]; automatic: 4 periods of the (peak) wave; 0 = no ramp
   ViscousRollModel viscous_roll = ViscousRollModel::none;
   double roll_linear_damping = 0.0;     ///< B1 [N m s/rad per m] (quadratic model)
   double roll_quadratic_damping = 0.0;  ///< B2 [N m s^2/rad^2 per m] (quadratic model)
   roll::RollDampingModel roll_damping{};  ///< Ikeda components (amplitude-dependent model)
   double sway_stiffness = 0.0;   ///< [N/m per m] soft mooring
-  double freeboard = 0.0;        ///< [m] hull above the waterline for the non-linear forces; 0 = draft
+  std::optional<double> freeboard;  ///< [m] hull above the waterline for the non-linear forces; automatic: the draught
   double relative_tolerance = 1e-7;  ///< adaptive integrator
   /// Throws InputError listing every invalid or incompatible option.
   void validate(const std::string& source = "simulation options") const;
@@ -159,6 +162,8 @@ class Simulator {
   [[nodiscard]] TimeSeries run(const std::function<void(double, double)>& progress = {}) const;
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] double duration() const noexcept { return duration_; }
+  /// The raised-cosine ramp of the wave amplitude [s] (0 from the frequency-domain start).
+  [[nodiscard]] double ramp_time() const noexcept { return ramp_time_; }
 
  private:
   /// The regular wave's frequency-domain motions X zeta [m, rad] at omega, and the roll amplitude.
