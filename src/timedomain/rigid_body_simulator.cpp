@@ -34,7 +34,7 @@ class Integration {
     }
     lu_.compute(solve);
     for (const auto& m : models) {
-      runs_.push_back(m->start(o.initial_motions, o.time_step, steps));
+      runs_.push_back(m->start(o.initial_motions, o.initial_velocities, o.time_step, steps));
       offsets_.push_back(state_size_);
       counts_.push_back(m->state_count());
       state_size_ += m->state_count();

@@ -117,8 +117,8 @@ class BodyForceModel {
 
   virtual ~BodyForceModel() = default;
   [[nodiscard]] virtual std::string name() const = 0;
-  /// A run of `steps` steps of h [s] from x0 (velocities `BodyOptions::initial_velocities`).
-  [[nodiscard]] virtual std::unique_ptr<Run> start(const Vector& x0, double time_step, std::size_t steps) const = 0;
+  /// A run of `steps` steps of h [s] from the motions x0 and velocities v0.
+  [[nodiscard]] virtual std::unique_ptr<Run> start(const Vector& x0, const Vector& v0, double time_step, std::size_t steps) const = 0;
   /// Inertia moved to the left-hand side (A_inf of the radiation) [kg, kg m, kg m^2].
   [[nodiscard]] virtual Matrix added_inertia() const { return Matrix::Zero(); }
   /// -dF/dx and -dF/dx' at rest, for the integrator's stability check.

@@ -46,7 +46,7 @@ double AmplitudeDependentRollDamping::damping(double roll_amplitude) const {
   return model_.evaluate(section_, roll_amplitude, omega_, water_density_).viscous();
 }
 
-std::unique_ptr<SectionForceModel::Run> AmplitudeDependentRollDamping::start(const Vector3& x0, double time_step,
+std::unique_ptr<SectionForceModel::Run> AmplitudeDependentRollDamping::start(const Vector3& x0, const Vector3&, double time_step,
                                                                             std::size_t steps) const {
   return std::make_unique<AmplitudeDampingRun>(*this, x0, time_step, steps);
 }

@@ -54,7 +54,7 @@ LinearWaveExcitation<Dofs>::LinearWaveExcitation(std::vector<Component> componen
     : components_(std::move(components)), ramp_time_(ramp_time) {}
 
 template <int Dofs>
-std::unique_ptr<typename LinearWaveExcitation<Dofs>::Run> LinearWaveExcitation<Dofs>::start(const Vector&, double time_step,
+std::unique_ptr<typename LinearWaveExcitation<Dofs>::Run> LinearWaveExcitation<Dofs>::start(const Vector&, const Vector&, double time_step,
                                                                                       std::size_t) const {
   return std::make_unique<ExcitationRun<Dofs>>(*this, time_step);
 }

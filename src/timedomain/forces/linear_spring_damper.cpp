@@ -21,7 +21,7 @@ BodySpringDamper<Dofs>::BodySpringDamper(std::string name, Matrix stiffness, Mat
     : name_(std::move(name)), stiffness_(std::move(stiffness)), damping_(std::move(damping)) {}
 
 template <int Dofs>
-std::unique_ptr<typename BodySpringDamper<Dofs>::Run> BodySpringDamper<Dofs>::start(const Vector&, double, std::size_t) const {
+std::unique_ptr<typename BodySpringDamper<Dofs>::Run> BodySpringDamper<Dofs>::start(const Vector&, const Vector&, double, std::size_t) const {
   return std::make_unique<SpringDamperRun<Dofs>>(stiffness_, damping_);
 }
 

@@ -21,8 +21,8 @@ using detail::KernelRun;
 // (the trapezoidal rule on K(tau) y(t - tau) errs by K's own (omega_K h)^2).
 class ConvolutionRun final : public ForceModel::Run {
  public:
-  ConvolutionRun(const memory::RadiationKernels& kernels, const Vector6& x0, double h, std::size_t steps)
-      : k_(kernels), h_(h), active_(detail::active_entries(kernels)), start_position_(x0) {
+  ConvolutionRun(const memory::RadiationKernels& kernels, const Vector6& x0, const Vector6& v0, double h, std::size_t steps)
+      : k_(kernels), h_(h), active_(detail::active_entries(kernels)), start_position_(x0), start_velocity_(v0) {
     const auto filtered = [&](int k, int j) {
       return [&, k, j](std::size_t lag, bool velocity) {
         return detail::hat_filtered([&](std::size_t l) { return K(k, j, l, velocity); }, lag);
@@ -36,7 +36,7 @@ class ConvolutionRun final : public ForceModel::Run {
       position_[j].reserve(steps + 2);
       velocity_[j].reserve(steps + 2);
       position_[j].push_back(x0(j));
-      velocity_[j].push_back(0.0);
+      velocity_[j].push_back(v0(j));  // the history starts at t = 0 (nothing before it)
     }
   }
 
@@ -123,8 +123,8 @@ class ConvolutionRun final : public ForceModel::Run {
 
 RadiationConvolution::RadiationConvolution(std::shared_ptr<const memory::RadiationKernels> kernels) : kernels_(std::move(kernels)) {}
 
-std::unique_ptr<ForceModel::Run> RadiationConvolution::start(const Vector6& x0, double time_step, std::size_t steps) const {
-  return std::make_unique<ConvolutionRun>(*kernels_, x0, time_step, steps);
+std::unique_ptr<ForceModel::Run> RadiationConvolution::start(const Vector6& x0, const Vector6& v0, double time_step, std::size_t steps) const {
+  return std::make_unique<ConvolutionRun>(*kernels_, x0, v0, time_step, steps);
 }
 
 void RadiationConvolution::check(const RigidBodyOptions& options, IssueList& issues) const {

@@ -45,7 +45,7 @@ RadiationStateSpace::RadiationStateSpace(std::shared_ptr<const memory::ShipState
   }
 }
 
-std::unique_ptr<ForceModel::Run> RadiationStateSpace::start(const Vector6&, double, std::size_t) const {
+std::unique_ptr<ForceModel::Run> RadiationStateSpace::start(const Vector6&, const Vector6&, double, std::size_t) const {
   return std::make_unique<StateSpaceRun>(*realisation_);
 }
 

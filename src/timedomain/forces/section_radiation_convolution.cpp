@@ -58,9 +58,8 @@ SectionRadiationConvolution::SectionRadiationConvolution(std::shared_ptr<const m
 
 SectionRadiationConvolution::~SectionRadiationConvolution() = default;
 
-std::unique_ptr<SectionForceModel::Run> SectionRadiationConvolution::start(const Vector3&, double time_step,
+std::unique_ptr<SectionForceModel::Run> SectionRadiationConvolution::start(const Vector3&, const Vector3& v0, double time_step,
                                                                           std::size_t steps) const {
-  const Vector3 v0 = past_velocity_ ? past_velocity_(0.0) : Vector3::Zero();
   return std::make_unique<SectionConvolutionRun>(weights_, memory_length_, steps, time_step, past_velocity_, v0);
 }
 

@@ -48,7 +48,7 @@ SectionRadiationStateSpace::SectionRadiationStateSpace(std::shared_ptr<const mem
   }
 }
 
-std::unique_ptr<SectionForceModel::Run> SectionRadiationStateSpace::start(const Vector3&, double, std::size_t) const {
+std::unique_ptr<SectionForceModel::Run> SectionRadiationStateSpace::start(const Vector3&, const Vector3&, double, std::size_t) const {
   return std::make_unique<SectionStateSpaceRun>(*realisation_);
 }
 

@@ -26,7 +26,7 @@ template <int Dofs>
 QuadraticRollDampingModel<Dofs>::QuadraticRollDampingModel(double linear, double quadratic) : linear_(linear), quadratic_(quadratic) {}
 
 template <int Dofs>
-std::unique_ptr<typename QuadraticRollDampingModel<Dofs>::Run> QuadraticRollDampingModel<Dofs>::start(const Vector&, double, std::size_t) const {
+std::unique_ptr<typename QuadraticRollDampingModel<Dofs>::Run> QuadraticRollDampingModel<Dofs>::start(const Vector&, const Vector&, double, std::size_t) const {
   return std::make_unique<RollDampingRun<Dofs>>(linear_, quadratic_);
 }
 

@@ -90,7 +90,7 @@ std::string WettedHull::name() const {
   return froude_krylov_ ? "exact wetted hull (hydrostatics and Froude-Krylov)" : "exact wetted hull (hydrostatics)";
 }
 
-std::unique_ptr<ForceModel::Run> WettedHull::start(const Vector6&, double time_step, std::size_t) const {
+std::unique_ptr<ForceModel::Run> WettedHull::start(const Vector6&, const Vector6&, double time_step, std::size_t) const {
   return std::make_unique<HullRun>(*this, time_step);
 }
 

@@ -14,9 +14,9 @@ namespace {
 class WettedSectionRun final : public SectionForceModel::Run {
  public:
   WettedSectionRun(const WettedSectionForce& model, const std::array<std::unique_ptr<detail::HatWeights>, 6>& weights,
-                   std::size_t memory_length, std::size_t steps, double h, const std::function<Vector3(double)>& past)
-      : model_(model), weights_(weights), history_(memory_length, steps, h, past),
-        current_(past ? past(0.0) : Vector3::Zero()) {
+                   std::size_t memory_length, std::size_t steps, double h, const std::function<Vector3(double)>& past,
+                   const Vector3& v0)
+      : model_(model), weights_(weights), history_(memory_length, steps, h, past), current_(v0) {
     history_.store(0, current_);
   }
 
@@ -126,9 +126,10 @@ std::string WettedSectionForce::name() const {
   return options_.froude_krylov ? "exact wetted section (hydrostatics and Froude-Krylov)" : "exact wetted section (hydrostatics)";
 }
 
-std::unique_ptr<SectionForceModel::Run> WettedSectionForce::start(const Vector3&, double time_step, std::size_t steps) const {
+std::unique_ptr<SectionForceModel::Run> WettedSectionForce::start(const Vector3&, const Vector3& v0, double time_step,
+                                                                 std::size_t steps) const {
   return std::make_unique<WettedSectionRun>(*this, elevation_weights_, radiated_elevation() ? memory_length_ : 0,
-                                            radiated_elevation() ? steps : 0, time_step, past_velocity_);
+                                            radiated_elevation() ? steps : 0, time_step, past_velocity_, v0);
 }
 
 void WettedSectionForce::check(const SectionBodyOptions& options, IssueList& issues) const {

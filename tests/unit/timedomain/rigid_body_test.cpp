@@ -215,6 +215,20 @@ TEST(RigidBody, ConvolutionAndStateSpaceGiveTheSameRadiationForce) {
   const double added = 500.0 - c / (alpha * alpha + 1.824 * 1.824), b33 = c * alpha / (alpha * alpha + 1.824 * 1.824);
   const double decay_rate = b33 / (2.0 * (mass + added));
   EXPECT_NEAR(last / 0.5, std::exp(-decay_rate * 30.0), 0.05 * std::exp(-decay_rate * 30.0));
+  // From an initial velocity instead: the convolution's history starts with it (no memory
+  // before t = 0, as the state space's zero states), so the two still agree.
+  auto moving = options;
+  moving.initial_motions.setZero();
+  moving.initial_velocities(2) = 0.5 * omega_n;
+  const auto c_moving = RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, 0.0), std::make_shared<RadiationConvolution>(kernels)},
+                                           moving).run();
+  const auto s_moving = RigidBodySimulator(Matrix6::Identity() * mass, {spring(stiffness, 0.0), std::make_shared<RadiationStateSpace>(realisation)},
+                                           moving).run();
+  double worst_moving = 0.0;
+  for (std::size_t i = 0; i < c_moving.motions.size(); ++i) {
+    worst_moving = std::max(worst_moving, std::abs(c_moving.motions[i](2) - s_moving.motions[i](2)));
+  }
+  EXPECT_LT(worst_moving, 1e-3 * 0.5);
   IssueList issues;
   auto wrong = options;
   wrong.time_step *= 2.0;
@@ -230,7 +244,7 @@ class SectionHeaveSpring final : public SectionForceModel {
     void add_force(const SectionEvaluation& e, Vector3& force) override { force(1) -= stiffness * e.x(1) + damping * e.v(1); }
   };
   [[nodiscard]] std::string name() const override { return "heave spring"; }
-  [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, double, std::size_t) const override {
+  [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, const Vector3&, double, std::size_t) const override {
     return std::make_unique<Run>();
   }
   [[nodiscard]] Matrix3 linear_stiffness() const override { return Matrix3::Identity() * stiffness; }
@@ -329,7 +343,7 @@ TEST(RigidBody, TheSectionsCapsizeIsItsRollAtIndexTwo) {
       void add_force(const SectionEvaluation& e, Vector3& force) override { force(2) += stiffness * e.x(2); }
     };
     [[nodiscard]] std::string name() const override { return "negative roll spring"; }
-    [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, double, std::size_t) const override {
+    [[nodiscard]] std::unique_ptr<SectionForceModel::Run> start(const Vector3&, const Vector3&, double, std::size_t) const override {
       return std::make_unique<Run>();
     }
   };

@@ -40,7 +40,7 @@ std::vector<Vector3> drive(const SectionForceModel& model, const Eigen::Vector3c
     const complex phasor = std::exp(complex(0.0, omega * t));
     return velocity ? Vector3((motion * complex(0.0, omega) * phasor).real()) : Vector3((motion * phasor).real());
   };
-  auto run = model.start(at(0.0, false), h, steps);
+  auto run = model.start(at(0.0, false), at(0.0, true), h, steps);
   std::vector<Vector3> forces;
   const Eigen::VectorXd none;
   for (std::size_t n = 0; n < steps; ++n) {
@@ -105,7 +105,7 @@ TEST(SectionRadiationStateSpace, StartsInThePeriodicStateOfItsVelocity) {
   for (int k = 0; k < 3; ++k) {
     for (int j = 0; j < 3; ++j) expected(k) -= (hydro.state_space.entry(k, j).transfer(omega) * velocity(j)).real();
   }
-  auto run = model.start(Vector3::Zero(), 0.01, 1);
+  auto run = model.start(Vector3::Zero(), Vector3::Zero(), 0.01, 1);
   const Vector3 x = Vector3::Zero(), v = velocity.real();
   Vector3 force = Vector3::Zero();
   run->add_force(SectionEvaluation{0, 0.0, 0.0, x, v, z}, force);
@@ -129,7 +129,7 @@ TEST(WettedSectionForce, FloatsAtRestRestoresLikeCAndWarnsOfTheDeck) {
   o.weight = rho * properties.area * g;
   o.side_y = {-0.6, 0.6};
   const WettedSectionForce model(std::make_shared<const WettedSection>(section, Point2{0.0, -0.1}, 0.2), {}, o, Matrix3::Zero());
-  auto run = model.start(Vector3::Zero(), 0.01, 10);
+  auto run = model.start(Vector3::Zero(), Vector3::Zero(), 0.01, 10);
   const Eigen::VectorXd none;
   const auto force_at = [&](double t, const Vector3& x) {
     Vector3 f = Vector3::Zero();

@@ -18,7 +18,7 @@ class AmplitudeDependentRollDamping final : public SectionForceModel {
   AmplitudeDependentRollDamping(roll::RollDampingModel model, roll::SectionParticulars section, double omega,
                                 double water_density, double initial_amplitude);
   [[nodiscard]] std::string name() const override { return "amplitude-dependent roll damping (Ikeda)"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, const Vector3& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix3 linear_damping() const override;
   void check(const SectionBodyOptions& options, IssueList& issues) const override;
   /// B(phi_a) [N m s/rad per m].

@@ -37,7 +37,7 @@ class LinearWaveExcitation final : public BodyForceModel<Dofs> {
 
   LinearWaveExcitation(std::vector<Component> components, double ramp_time);
   [[nodiscard]] std::string name() const override { return "linear excitation"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, const Vector& v0, double time_step, std::size_t steps) const override;
   /// The incident elevation at the reference point with the ramp (what the forces see) [m].
   [[nodiscard]] double elevation(double t) const;
   [[nodiscard]] const std::vector<Component>& components() const noexcept { return components_; }

@@ -20,7 +20,7 @@ class BodySpringDamper final : public BodyForceModel<Dofs> {
 
   BodySpringDamper(std::string name, Matrix stiffness, Matrix damping = Matrix::Zero());
   [[nodiscard]] std::string name() const override { return name_; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, const Vector& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix linear_stiffness() const override { return stiffness_; }
   [[nodiscard]] Matrix linear_damping() const override { return damping_; }
   void check(const Options& options, IssueList& issues) const override;

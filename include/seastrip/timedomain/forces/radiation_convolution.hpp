@@ -25,7 +25,7 @@ class RadiationConvolution final : public ForceModel {
  public:
   explicit RadiationConvolution(std::shared_ptr<const memory::RadiationKernels> kernels);
   [[nodiscard]] std::string name() const override { return "radiation memory (convolution)"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, const Vector6& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix6 added_inertia() const override { return kernels_->infinite.added_mass; }
   [[nodiscard]] Matrix6 linear_stiffness() const override { return kernels_->infinite.stiffness; }
   [[nodiscard]] Matrix6 linear_damping() const override { return kernels_->infinite.damping; }

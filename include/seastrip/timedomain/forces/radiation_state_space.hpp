@@ -16,7 +16,7 @@ class RadiationStateSpace final : public ForceModel {
  public:
   explicit RadiationStateSpace(std::shared_ptr<const memory::ShipStateSpace> realisation);
   [[nodiscard]] std::string name() const override { return "radiation memory (state space)"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, const Vector6& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix6 added_inertia() const override { return realisation_->infinite().added_mass; }
   [[nodiscard]] Matrix6 linear_stiffness() const override { return realisation_->infinite().stiffness; }
   [[nodiscard]] Matrix6 linear_damping() const override { return realisation_->infinite().damping; }

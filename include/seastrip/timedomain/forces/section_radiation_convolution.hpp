@@ -26,13 +26,13 @@ struct HatWeights;
 
 class SectionRadiationConvolution final : public SectionForceModel {
  public:
-  /// The weights for time step `time_step` [s]; `past_velocity(t)` for t <= 0 prefills the
-  /// history (empty: at rest up to t = 0), its value at 0 the initial velocity of the run.
+  /// The weights for time step `time_step` [s]; `past_velocity(t)` for t < 0 prefills the
+  /// history (empty: at rest before t = 0).
   SectionRadiationConvolution(std::shared_ptr<const memory::RetardationFunctions> kernels, double time_step,
                               std::function<Vector3(double)> past_velocity = {});
   ~SectionRadiationConvolution() override;
   [[nodiscard]] std::string name() const override { return "radiation memory (convolution)"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, const Vector3& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix3 added_inertia() const override { return kernels_->added_mass_infinite(); }
   /// The weights were made for one time step, and the history needs a fixed-step integrator.
   void check(const SectionBodyOptions& options, IssueList& issues) const override;

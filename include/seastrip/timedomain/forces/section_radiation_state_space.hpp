@@ -28,7 +28,7 @@ class SectionRadiationStateSpace final : public SectionForceModel {
   SectionRadiationStateSpace(std::shared_ptr<const memory::StateSpaceRadiation> realisation, Matrix3 added_mass_infinite,
                              std::optional<PeriodicVelocity> start_in = std::nullopt);
   [[nodiscard]] std::string name() const override { return "radiation memory (state space)"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, const Vector3& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix3 added_inertia() const override { return added_mass_infinite_; }
   [[nodiscard]] int state_count() const override { return realisation_->total_order(); }
   [[nodiscard]] double fastest_state_rate() const override { return fastest_; }

@@ -19,7 +19,7 @@ class QuadraticRollDampingModel final : public BodyForceModel<Dofs> {
   /// B1 [N m s/rad] >= 0, B2 [N m s^2/rad^2] >= 0.
   QuadraticRollDampingModel(double linear, double quadratic);
   [[nodiscard]] std::string name() const override { return "viscous roll damping"; }
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector& x0, const Vector& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix linear_damping() const override;
   void check(const Options& options, IssueList& issues) const override;
 

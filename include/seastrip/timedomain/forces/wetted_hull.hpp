@@ -38,7 +38,7 @@ class WettedHull final : public ForceModel {
   WettedHull(std::shared_ptr<const ShipWettedHull> hull, std::vector<HullWave> waves, double ramp_time, bool froude_krylov,
              Matrix6 linear_restoring, bool keep_station_forces = false);
   [[nodiscard]] std::string name() const override;
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector6& x0, const Vector6& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix6 linear_stiffness() const override { return linear_restoring_; }
 
   [[nodiscard]] const ShipWettedHull& hull() const noexcept { return *hull_; }

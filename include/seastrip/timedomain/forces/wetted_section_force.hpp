@@ -52,14 +52,14 @@ class WettedSectionForce final : public SectionForceModel {
  public:
   /// With FreeSurfaceModel::full and hydrostatics, `elevation` (the radiated-elevation responses,
   /// sampled for memory length `memory_length` at time step `time_step`) and `past_velocity`
-  /// (t <= 0, as SectionRadiationConvolution) are needed; `linear_restoring` stands for the model
+  /// (t < 0, as SectionRadiationConvolution) are needed; `linear_restoring` stands for the model
   /// in the integrator's stability check.
   WettedSectionForce(std::shared_ptr<const WettedSection> section, std::vector<SectionWave> waves, WettedSectionOptions options,
                      Matrix3 linear_restoring, std::shared_ptr<const memory::ElevationResponses> elevation = {},
                      double time_step = 0.0, std::size_t memory_length = 0, std::function<Vector3(double)> past_velocity = {});
   ~WettedSectionForce() override;
   [[nodiscard]] std::string name() const override;
-  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, double time_step, std::size_t steps) const override;
+  [[nodiscard]] std::unique_ptr<Run> start(const Vector3& x0, const Vector3& v0, double time_step, std::size_t steps) const override;
   [[nodiscard]] Matrix3 linear_stiffness() const override { return linear_restoring_; }
   /// The radiated elevation is a convolution over the history on the step grid.
   void check(const SectionBodyOptions& options, IssueList& issues) const override;
