@@ -305,14 +305,18 @@ struct ShipWettedHull::TabulatedState {
   return state;
 }
 
-[[gnu::always_inline]] inline void ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) const {
-  // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}.
+[[gnu::always_inline]] inline double ShipWettedHull::station_amplitudes(std::size_t si, TabulatedState& state) const {
+  // Pressure of every component at the station: rho g a cos(phase - k x cos(beta)) e^{k z}; their
+  // sum is rho g times the incident elevation there.
   const std::size_t count = state.time_factor.size();
   const std::complex<double>* factor = &tables_.station_factor[si * count];
+  double level = 0.0;
   for (std::size_t j = 0; j < count; ++j) {
     state.station_amplitude[j] = state.time_factor[j].real() * factor[j].real() - state.time_factor[j].imag() * factor[j].imag();
+    level += state.station_amplitude[j];
   }
   state.amplitude_station = si;
+  return level;
 }
 
 [[gnu::always_inline]] inline bool ShipWettedHull::tabulated_station(std::size_t si, const Eigen::Vector3d& motion, TabulatedState& state,
@@ -322,9 +326,7 @@ struct ShipWettedHull::TabulatedState {
   // that, the wide table; kept for a next call with the same waves and surge.
   const std::size_t count = state.time_factor.size();
   if (!state.level_valid[si]) {
-    station_amplitudes(si, state);
-    double level = 0.0;
-    for (std::size_t j = 0; j < count; ++j) level += state.station_amplitude[j];
+    const double level = station_amplitudes(si, state);
     double side0 = 0.0, side1 = 0.0;  // diffracted elevation at the two sides (rho g times)
     if (side_components_ == count) {
       for (std::size_t j = 0; j < count; ++j) {
@@ -346,7 +348,7 @@ struct ShipWettedHull::TabulatedState {
     double* first = series + table.nodes;
     double* second = first + table.nodes + 1;
     if (!state.series_valid[si * 2 + l]) {
-      if (state.amplitude_station != si) station_amplitudes(si, state);  // the level was kept, the amplitudes not
+      if (state.amplitude_station != si) (void)station_amplitudes(si, state);  // the level was kept, the amplitudes not
       // c = D_s r: one matrix-vector product; then the two antiderivatives.
       profile_coefficients(&table.node_decay[si * table.nodes * count], state.station_amplitude.data(), table.nodes, count, series);
       chebyshev_antiderivative(series, table.nodes, first);

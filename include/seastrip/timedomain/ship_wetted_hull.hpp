@@ -116,7 +116,8 @@ class ShipWettedHull {
   void update_time_factors(const strip::Vector6& eta, const std::vector<IncidentComponent>& components,
                            std::vector<std::complex<double>>& time_factor) const;
   TabulatedState& tabulated_state(const strip::Vector6& eta, const std::vector<IncidentComponent>& components) const;
-  void station_amplitudes(std::size_t station, TabulatedState& state) const;
+  /// Fills the station's component pressures and returns their sum (rho g times the level).
+  double station_amplitudes(std::size_t station, TabulatedState& state) const;
   /// False when a wet point lies outside both tables (then the station is evaluated exactly).
   bool tabulated_station(std::size_t station, const Eigen::Vector3d& motion, TabulatedState& state, SectionForces& f) const;
   SectionForces exact_station(std::size_t station, const Eigen::Vector3d& motion, const strip::Vector6& eta,
