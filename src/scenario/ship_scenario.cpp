@@ -296,6 +296,15 @@ class ShipRules {
     positive(at + "time_step", m.time_step);
     non_negative(at + "ramp_time", m.ramp_time);
     check(at + "initial_roll_deg", m.initial_roll_deg, std::abs(m.initial_roll_deg) < 90.0, "must be in (-90, 90)");
+    // Before the memory is built (the simulator checks the same): the adaptive integrator leaves
+    // the step grid that the convolutions' histories live on.
+    if (m.integrator == timedomain::Integrator::adaptive && m.engine == timedomain::RadiationEngine::convolution) {
+      add(at + "integrator", "adaptive", "needs engine = \"state-space\" (the convolution's history lives on the time-step grid)");
+    }
+    if (m.integrator == timedomain::Integrator::adaptive && s_.loads) {
+      add(at + "integrator", "adaptive", "the [loads]' radiation memory is a convolution over the history on the time-step grid: "
+                                         "use rk4 or abm4 with loads");
+    }
     if (m.memory_frequencies < 20 || m.memory_frequencies > limits::memory_frequencies) {
       add(at + "memory_frequencies", fmt::format("{}", m.memory_frequencies), fmt::format("must be in [20, {}]", limits::memory_frequencies));
     }

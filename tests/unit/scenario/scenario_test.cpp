@@ -151,6 +151,24 @@ TEST(ShipScenario, FiniteDepthSimulationRefusesWhatIsDeepWaterOnly) {
   EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::simulation), "");
 }
 
+// The adaptive integrator leaves the step grid the convolutions' histories live on: refused with
+// the convolution engine and with [loads] before the sections' memory is built, accepted with the
+// state-space engine alone.
+TEST(ShipScenario, TheAdaptiveIntegratorNeedsTheStateSpaceMemoryAndNoLoads) {
+  auto s = wigley();
+  auto& sim = s.simulation.emplace();
+  sim.wave_length_ratio = 1.0;
+  sim.duration = 10.0;
+  sim.integrator = timedomain::Integrator::adaptive;
+  EXPECT_NE(issues_of(s, scenario::ShipAnalysis::simulation).find("simulation.integrator:"), std::string::npos);
+  sim.engine = timedomain::RadiationEngine::state_space;
+  EXPECT_EQ(issues_of(s, scenario::ShipAnalysis::simulation), "");
+  s.loads.emplace().cuts = {{"midship", 0.0}};
+  const std::string with_loads = issues_of(s, scenario::ShipAnalysis::simulation);
+  EXPECT_NE(with_loads.find("simulation.integrator:"), std::string::npos) << with_loads;
+  EXPECT_NE(with_loads.find("[loads]"), std::string::npos) << with_loads;
+}
+
 TEST(ShipScenario, EveryProblemIsReportedAtOnceUnderItsKey) {
   auto s = wigley();
   s.loading.draft = 0.4;                       // above the deck (depth 1.5 T)
