@@ -159,18 +159,11 @@ std::string fit_ikeda_quadratic(const SectionScenario& scenario, const geometry:
                      q.linear, q.quadratic, natural.roll);
 }
 
-// Kramers-Kronig check of every memory entry (and of its state-space fit), with the low-frequency
-// end of the check at a tenth of the frequency of the largest damping.
+// The Kramers-Kronig report of every memory entry (made with the memory,
+// SectionHydrodynamics::kramers_kronig) and its state-space fit.
 std::vector<MemoryQuality> memory_quality(const timedomain::SectionHydrodynamics& hydro) {
-  double peak_omega = hydro.data.omegas.front(), peak = 0.0;
-  for (std::size_t i = 0; i < hydro.data.omegas.size(); ++i) {
-    if (hydro.data.damping[i].diagonal().maxCoeff() > peak) {
-      peak = hydro.data.damping[i].diagonal().maxCoeff();
-      peak_omega = hydro.data.omegas[i];
-    }
-  }
   std::vector<MemoryQuality> quality;
-  for (const auto& e : hydro.kernels.kramers_kronig(hydro.data, 0.1 * peak_omega)) {
+  for (const auto& e : hydro.kramers_kronig) {
     MemoryQuality q;
     q.k = static_cast<int>(e.k);
     q.j = static_cast<int>(e.j);

@@ -35,29 +35,6 @@ std::complex<double> first_harmonic(const std::vector<double>& time, const std::
   return harmonic_fit(time, values, omega, periods).amplitude;
 }
 
-HarmonicFit harmonic_fit(const std::vector<double>& time, const std::vector<double>& values, double omega, int periods) {
-  const double start = time.back() - periods * 2.0 * pi / std::abs(omega);
-  const double middle = 0.5 * (start + time.back());
-  Eigen::MatrixXd design;
-  std::vector<std::size_t> rows;
-  for (std::size_t i = 0; i < time.size() && i < values.size(); ++i) {
-    if (time[i] >= start) rows.push_back(i);
-  }
-  design.resize(static_cast<Eigen::Index>(rows.size()), 4);
-  Eigen::VectorXd samples(static_cast<Eigen::Index>(rows.size()));
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const double t = time[rows[r]];
-    const auto i = static_cast<Eigen::Index>(r);
-    design(i, 0) = std::cos(omega * t);
-    design(i, 1) = std::sin(omega * t);
-    design(i, 2) = 1.0;
-    design(i, 3) = t - middle;
-    samples(i) = values[rows[r]];
-  }
-  const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(samples);
-  return {{fit(0), -fit(1)}, fit(2), fit(3)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
-}
-
 QuadraticRollDamping ship_quadratic_roll_damping(const strip::ShipModel& ship, const strip::ShipRollDampingModel& model,
                                                  double omega_e, double speed, double wave_damping_about_g) {
   return fit_quadratic_roll_damping(

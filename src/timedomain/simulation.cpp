@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -18,7 +19,6 @@
 #include "seastrip/timedomain/forces/viscous_roll_damping.hpp"
 #include "seastrip/timedomain/forces/wetted_section_force.hpp"
 #include "seastrip/timedomain/physics_checks.hpp"
-#include "seastrip/timedomain/ship_simulation.hpp"
 
 namespace seastrip::timedomain {
 namespace {
@@ -36,9 +36,8 @@ Value interpolate(const std::vector<double>& omegas, const std::vector<Value>& v
   return (1.0 - w) * values[i - 1] + w * values[i];
 }
 
-// The worst damping error of the kernels' Kramers-Kronig report, the check's low end at a tenth
-// of the frequency of the largest damping (as the scenario's memory quality).
-double worst_kramers_kronig_damping(const SectionHydrodynamics& hydro) {
+// The kernels' Kramers-Kronig report from a tenth of the frequency of the largest damping up.
+std::vector<memory::KramersKronigError> kramers_kronig_report(const SectionHydrodynamics& hydro) {
   double peak_omega = hydro.data.omegas.front(), peak = 0.0;
   for (std::size_t i = 0; i < hydro.data.omegas.size(); ++i) {
     if (hydro.data.damping[i].diagonal().maxCoeff() > peak) {
@@ -46,9 +45,7 @@ double worst_kramers_kronig_damping(const SectionHydrodynamics& hydro) {
       peak_omega = hydro.data.omegas[i];
     }
   }
-  double worst = 0.0;
-  for (const auto& e : hydro.kernels.kramers_kronig(hydro.data, 0.1 * peak_omega)) worst = std::max(worst, e.damping);
-  return worst;
+  return hydro.kernels.kramers_kronig(hydro.data, 0.1 * peak_omega);
 }
 
 }  // namespace
@@ -102,6 +99,12 @@ void SimulationOptions::validate(const std::string& source) const {
   issues.throw_if_any();
 }
 
+double SectionHydrodynamics::worst_kramers_kronig_damping() const {
+  double worst = 0.0;
+  for (const auto& e : kramers_kronig) worst = std::max(worst, e.damping);
+  return worst;
+}
+
 SectionHydrodynamics prepare_hydrodynamics(const geometry::Section& section, Point2 centre_of_gravity,
                                            bem2d::SolverOptions options, double heading_deg, bool with_state_space,
                                            const memory::StateSpaceOptions& state_space,
@@ -116,7 +119,7 @@ SectionHydrodynamics prepare_hydrodynamics(const geometry::Section& section, Poi
     hydro.state_space = memory::StateSpaceRadiation(hydro.kernels, state_space, hydro.data.omegas);
     hydro.has_state_space = true;
   }
-  hydro.kramers_kronig_damping = worst_kramers_kronig_damping(hydro);
+  hydro.kramers_kronig = kramers_kronig_report(hydro);
   return hydro;
 }
 
@@ -163,7 +166,7 @@ Simulator::Simulator(const geometry::Section& section, const motions2d::SectionB
   issues.throw_if_any();
   resolve_scales();
   compose_models();
-  check_memory_kramers_kronig(hydro_.kramers_kronig_damping, setup_);
+  check_memory_kramers_kronig(hydro_.worst_kramers_kronig_damping(), setup_);
 }
 
 void Simulator::resolve_scales() {
@@ -250,13 +253,13 @@ std::shared_ptr<const SectionForceModel> Simulator::wetted_section_model(const E
                                                                          const std::function<Vector3(double)>& past,
                                                                          std::size_t memory_length) const {
   const auto& d = hydro_.data.side_diffracted_elevation;
+  std::vector<complex> starboard(d.size()), port(d.size());
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    starboard[i] = d[i][0];
+    port[i] = d[i][1];
+  }
   std::vector<SectionWave> waves;
   for (const auto& w : waves_) {
-    std::vector<complex> starboard(d.size()), port(d.size());
-    for (std::size_t i = 0; i < d.size(); ++i) {
-      starboard[i] = d[i][0];
-      port[i] = d[i][1];
-    }
     waves.push_back({w.amplitude, w.omega, w.phase, waves::wave_number(w.omega, hydro_.data.water_depth, g_),
                      {interpolate(hydro_.data.omegas, starboard, w.omega), interpolate(hydro_.data.omegas, port, w.omega)}});
   }
@@ -349,6 +352,29 @@ TimeSeries Simulator::run(const std::function<void(double, double)>& progress) c
   return series;
 }
 
+
+HarmonicFit harmonic_fit(const std::vector<double>& time, const std::vector<double>& values, double omega, int periods) {
+  const double start = time.back() - periods * 2.0 * pi / std::abs(omega);
+  const double middle = 0.5 * (start + time.back());
+  Eigen::MatrixXd design;
+  std::vector<std::size_t> rows;
+  for (std::size_t i = 0; i < time.size() && i < values.size(); ++i) {
+    if (time[i] >= start) rows.push_back(i);
+  }
+  design.resize(static_cast<Eigen::Index>(rows.size()), 4);
+  Eigen::VectorXd samples(static_cast<Eigen::Index>(rows.size()));
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double t = time[rows[r]];
+    const auto i = static_cast<Eigen::Index>(r);
+    design(i, 0) = std::cos(omega * t);
+    design(i, 1) = std::sin(omega * t);
+    design(i, 2) = 1.0;
+    design(i, 3) = t - middle;
+    samples(i) = values[rows[r]];
+  }
+  const Eigen::VectorXd fit = design.colPivHouseholderQr().solve(samples);
+  return {{fit(0), -fit(1)}, fit(2), fit(3)};  // a cos + b sin = Re[(a - i b) e^{i omega t}]
+}
 
 SteadyAmplitudes steady_amplitudes(const TimeSeries& series, double period, int periods) {
   SteadyAmplitudes result;

@@ -112,15 +112,6 @@ struct ShipTimeSeries {
 /// The same for any record `values` sampled at `time`.
 [[nodiscard]] std::complex<double> first_harmonic(const std::vector<double>& time, const std::vector<double>& values,
                                                   double omega, int periods);
-/// The whole least-squares fit x(t) = mean + drift (t - t_mid) + Re[X e^{i omega t}] over the
-/// last `periods` periods (t_mid the window's middle), for the section and the ship alike.
-struct HarmonicFit {
-  std::complex<double> amplitude = 0.0;  ///< X
-  double mean = 0.0;                     ///< at the window's middle
-  double drift = 0.0;                    ///< d/dt of the slow part [unit/s]
-};
-[[nodiscard]] HarmonicFit harmonic_fit(const std::vector<double>& time, const std::vector<double>& values, double omega,
-                                       int periods);
 
 /// Ikeda's ship roll damping (strip::ship_roll_damping, viscous components incl. the wave speed
 /// correction) as B1 + B2 |phi'| at encounter frequency omega_e and speed U, fitted through

@@ -112,10 +112,12 @@ struct SectionHydrodynamics {
   memory::ElevationResponses elevation;
   memory::StateSpaceRadiation state_space;
   bool has_state_space = false;
-  /// Worst relative damping error of the kernels' Kramers-Kronig report (the check's low end at a
-  /// tenth of the frequency of the largest damping): how well K(t) rebuilds b(omega). The
-  /// simulator warns above 2 % (physics_checks.hpp).
-  double kramers_kronig_damping = 0.0;
+  /// The kernels' Kramers-Kronig report per entry, the check's low end at a tenth of the
+  /// frequency of the largest damping: how well K(t) rebuilds a(omega), b(omega). Made once with
+  /// the kernels; the simulator warns when a damping error passes 2 % (physics_checks.hpp).
+  std::vector<memory::KramersKronigError> kramers_kronig;
+  /// The largest damping error of that report.
+  [[nodiscard]] double worst_kramers_kronig_damping() const;
 };
 
 /// Solves the BEM over an automatic frequency grid with the reference point at G (heading
@@ -191,6 +193,16 @@ class Simulator {
   std::shared_ptr<const BodySimulator<3>> core_;
   Diagnostics setup_;  ///< of the set-up (components outside the BEM grid)
 };
+
+/// The whole least-squares fit x(t) = mean + drift (t - t_mid) + Re[X e^{i omega t}] over the
+/// last `periods` periods (t_mid the window's middle), for the section and the ship alike.
+struct HarmonicFit {
+  std::complex<double> amplitude = 0.0;  ///< X
+  double mean = 0.0;                     ///< at the window's middle
+  double drift = 0.0;                    ///< d/dt of the slow part [unit/s]
+};
+[[nodiscard]] HarmonicFit harmonic_fit(const std::vector<double>& time, const std::vector<double>& values, double omega,
+                                       int periods);
 
 /// Steady amplitudes over the last `periods` periods of `period`: per mode the mean of the
 /// positive peaks (maxima per period) and of the negative peaks (|minima|); and from a
