@@ -126,10 +126,13 @@ bool use_power_series(complex z) {
 }  // namespace
 
 complex complex_expm1(complex z) {
-  // expm1(x + iy) = expm1(x) cos y - 2 sin^2(y/2) + i e^x sin y
+  // expm1(x + iy) = expm1(x) cos y - 2 sin^2(y/2) + i e^x sin y, from one expm1 and one sincos
+  // of y/2: cos y = 1 - 2 s^2, sin y = 2 s c, e^x = expm1(x) + 1.
   const double half_sin = std::sin(0.5 * z.imag());
-  return {std::expm1(z.real()) * std::cos(z.imag()) - 2.0 * half_sin * half_sin,
-          std::exp(z.real()) * std::sin(z.imag())};
+  const double half_cos = std::cos(0.5 * z.imag());
+  const double expm1_x = std::expm1(z.real());
+  const double two_sin_squared = 2.0 * half_sin * half_sin;
+  return {expm1_x * (1.0 - two_sin_squared) - two_sin_squared, (expm1_x + 1.0) * (2.0 * half_sin * half_cos)};
 }
 
 namespace {
@@ -157,6 +160,7 @@ complex scaled_with_exp(complex z, complex exp_z) {
 class EntirePartTable {
  public:
   static constexpr int re_cells = 40, im_cells = 80, terms = 16;
+  static_assert(terms % 2 == 0, "the even/odd split of the Horner scheme needs an even number of terms");
   EntirePartTable() : coefficients_(static_cast<std::size_t>(re_cells) * im_cells * terms) {
     constexpr int points = 32;
     constexpr double radius = 1.5;
@@ -192,14 +196,20 @@ class EntirePartTable {
     const complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
     const complex c = centre(i, j);
     const double tr = w.real() - c.real(), ti = w.imag() - c.imag();
-    // Horner in real arithmetic (a std::complex product checks for NaN on every step).
-    double sr = a[terms - 1].real(), si = a[terms - 1].imag();
-    for (int n = terms - 2; n >= 0; --n) {
-      const double r = sr * tr - si * ti + a[n].real();
-      si = sr * ti + si * tr + a[n].imag();
-      sr = r;
+    // p(t) = E(t^2) + t O(t^2): two Horner chains of 8 terms that the processor runs side by
+    // side instead of one of 16, in real arithmetic (a std::complex product checks for NaN).
+    const double ur = tr * tr - ti * ti, ui = 2.0 * tr * ti;  // u = t^2
+    double er = a[terms - 2].real(), ei = a[terms - 2].imag();
+    double or_ = a[terms - 1].real(), oi = a[terms - 1].imag();
+    for (int n = terms - 4; n >= 0; n -= 2) {
+      const double e_r = er * ur - ei * ui + a[n].real();
+      ei = er * ui + ei * ur + a[n].imag();
+      er = e_r;
+      const double o_r = or_ * ur - oi * ui + a[n + 1].real();
+      oi = or_ * ui + oi * ur + a[n + 1].imag();
+      or_ = o_r;
     }
-    return {sr, si};
+    return {er + tr * or_ - ti * oi, ei + tr * oi + ti * or_};
   }
 
  private:
@@ -216,24 +226,29 @@ const EntirePartTable& entire_part_table() {
 
 ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w,
                                                                          bool need_scaled) {
+  return scaled_exponential_integral_and_antiderivative(w, exp_w, w == 0.0 ? complex(0.0) : principal_log(w), need_scaled);
+}
+
+ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w, complex log_w,
+                                                                         bool need_scaled) {
   if (w == 0.0) return {{std::numeric_limits<double>::infinity(), 0.0}, {-euler_gamma, 0.0}};
   const double modulus_squared = magnitude_squared(w);
-  if (modulus_squared < 0.25) {  // |w| < 0.5: cancel the logarithms analytically
+  // F = g - (e^w - 1) ln w: near w = 0 the logarithms of e^w E1 and ln w cancel analytically,
+  // with e^w - 1 taken without cancellation for |w| < 0.05.
+  const auto exp_minus_one = [&] { return modulus_squared < 0.0025 ? complex_expm1(w) : exp_w - 1.0; };
+  if (modulus_squared < 1600.0 && EntirePartTable::covers(w)) {  // the table covers w = 0 too
+    const complex entire = entire_part_table()(w);
+    return {need_scaled ? entire - exp_w * log_w : complex(0.0), entire - exp_minus_one() * log_w};
+  }
+  if (modulus_squared < 0.25) {  // |w| < 0.5 outside the table (Re w > 0)
     const complex tail = power_series_tail(w);
-    const complex log_w = principal_log(w);
-    const complex exp_minus_one = modulus_squared < 0.0025 ? complex_expm1(w) : exp_w - 1.0;
     ScaledE1AndAntiderivative result;
-    result.antiderivative = exp_w * (-euler_gamma - tail) - exp_minus_one * log_w;
+    result.antiderivative = exp_w * (-euler_gamma - tail) - exp_minus_one() * log_w;
     if (need_scaled) result.scaled_e1 = exp_w * (-euler_gamma - log_w - tail);
     return result;
   }
-  if (modulus_squared < 1600.0 && EntirePartTable::covers(w)) {
-    const complex entire = entire_part_table()(w);
-    const complex log_w = principal_log(w);
-    return {need_scaled ? entire - exp_w * log_w : complex(0.0), entire - (exp_w - 1.0) * log_w};
-  }
   const complex scaled = scaled_with_exp(w, exp_w);
-  return {need_scaled ? scaled : complex(0.0), scaled + principal_log(w)};
+  return {need_scaled ? scaled : complex(0.0), scaled + log_w};
 }
 
 complex complex_exprel(complex z) {

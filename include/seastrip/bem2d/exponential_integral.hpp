@@ -18,6 +18,7 @@
 /// is g(z) - e^z ln z with the entire g tabulated as Taylor polynomials (to 4e-15 of the direct
 /// evaluation, scaled_exponential_integral_direct).
 
+#include <array>
 #include <complex>
 
 namespace seastrip::bem2d {
@@ -48,11 +49,48 @@ struct ScaledE1AndAntiderivative {
 };
 [[nodiscard]] ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(
     std::complex<double> w, std::complex<double> exp_w, bool need_scaled);
+/// The same with `log_w` = Log(w), the principal logarithm (ignored at w = 0), given too: the
+/// assembly takes it as ln K + Log(w / K), the second part fixed by the geometry.
+[[nodiscard]] ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(
+    std::complex<double> w, std::complex<double> exp_w, std::complex<double> log_w, bool need_scaled);
 
 /// e^z - 1 without cancellation for small |z|.
 [[nodiscard]] std::complex<double> complex_expm1(std::complex<double> z);
 
 /// (e^z - 1) / z, exact as z -> 0 (integral of e^{z s} over s in [0, 1]).
 [[nodiscard]] std::complex<double> complex_exprel(std::complex<double> z);
+
+/// Integral of e^{w(s)} ds over a straight panel of length L along which w is linear, from the
+/// exponentials at its ends, exp_start = e^{w1} and exp_end = e^{w2}, and delta = w2 - w1:
+/// L (e^{w2} - e^{w1}) / delta, which needs no exponential of its own. Its relative error is the
+/// end values' over |delta|: 64 times theirs at most, for |delta| >= 1/64 (ulp-accurate ends:
+/// about 1e-14). Below, where the difference cancels, L e^{w1} (e^delta - 1) / delta by its
+/// Taylor series: 7 terms, the first omitted, (1/64)^7 / 8!, below 1e-17.
+[[nodiscard]] inline std::complex<double> linear_exponent_integral(double length, std::complex<double> exp_start,
+                                                                   std::complex<double> exp_end,
+                                                                   std::complex<double> delta) {
+  const double dr = delta.real(), di = delta.imag();
+  const double modulus_squared = dr * dr + di * di;
+  if (modulus_squared >= 1.0 / 4096.0) {
+    const double scale = length / modulus_squared;  // L / delta = L conj(delta) / |delta|^2
+    const std::complex<double> difference = exp_end - exp_start;
+    return {scale * (difference.real() * dr + difference.imag() * di), scale * (difference.imag() * dr - difference.real() * di)};
+  }
+  // (e^d - 1)/d = sum_n d^n / (n + 1)! = 1 + (d/2)(1 + (d/3)(1 + ...)), in real arithmetic.
+  constexpr int terms = 7;
+  constexpr std::array<double, terms + 1> inverse = [] {
+    std::array<double, terms + 1> values{};
+    for (int n = 1; n <= terms; ++n) values[n] = 1.0 / static_cast<double>(n);
+    return values;
+  }();
+  double sr = 1.0, si = 0.0;
+  for (int n = terms - 1; n >= 1; --n) {
+    const double r = 1.0 + inverse[n + 1] * (sr * dr - si * di);
+    si = inverse[n + 1] * (sr * di + si * dr);
+    sr = r;
+  }
+  const std::complex<double> relative(sr, si);
+  return length * exp_start * relative;
+}
 
 }  // namespace seastrip::bem2d

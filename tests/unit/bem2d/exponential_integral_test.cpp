@@ -167,4 +167,67 @@ TEST(ExponentialIntegral, TabulatedKernelEqualsTheSeriesAndContinuedFraction) {
   }
 }
 
+// Near w = 0 the kernel now takes g(w) from the table too (before, the power series): F is
+// regular there (F(0) = -gamma) and must equal the series form of the antiderivative, and
+// e^w E1(w) its own series, on both sides of the cut and down to |w| = 1e-12.
+TEST(ExponentialIntegral, TabulatedKernelNearZeroEqualsThePowerSeries) {
+  double worst_scaled = 0.0, worst_antiderivative = 0.0;
+  for (double modulus : {1e-12, 1e-6, 1e-3, 0.01, 0.049, 0.051, 0.1, 0.3, 0.4999}) {
+    for (int a = 0; a <= 32; ++a) {
+      const double angle = pi / 2.0 + pi * a / 32.0;  // the left half-plane, Re w <= 0
+      complex w = std::polar(modulus, angle);
+      if (a == 32) w = complex(-modulus, -0.0);  // exactly on the cut, from below
+      const auto kernel = seastrip::bem2d::scaled_exponential_integral_and_antiderivative(w, std::exp(w), true);
+      const complex series_scaled = std::exp(w) * exponential_integral(w);  // power series for |w| < 0.5
+      const complex series_antiderivative = scaled_exponential_integral_antiderivative(w);
+      worst_scaled = std::max(worst_scaled, std::abs(kernel.scaled_e1 - series_scaled) / std::max(1.0, std::abs(series_scaled)));
+      worst_antiderivative = std::max(worst_antiderivative, std::abs(kernel.antiderivative - series_antiderivative));
+    }
+  }
+  std::printf("  kernel near 0: e^w E1 within %.2g of max(1, |value|), F within %.2g\n", worst_scaled, worst_antiderivative);
+  EXPECT_LT(worst_scaled, 2e-14);
+  EXPECT_LT(worst_antiderivative, 2e-14);  // |F| ~ gamma: relative and absolute alike
+}
+
+// The panel integral of e^w from the end values (seastrip::bem2d::linear_exponent_integral)
+// against L e^{w1} (e^delta - 1) / delta in long double, on both sides of its switch at
+// |delta| = 1/64 and far into each branch. The arguments are multiples of 2^-40, so that
+// w1 + delta is exact and the end values carry only the exponential's own rounding; the
+// difference form divides that by |delta| (a solver's end values carry more, about |w| ulp).
+TEST(ExponentialIntegral, LinearExponentIntegralEqualsTheLongDoubleFormOnBothBranches) {
+  using long_complex = std::complex<long double>;
+  const auto reference = [](double length, complex w1, complex delta) {
+    const long_complex d(delta.real(), delta.imag());
+    long_complex relative;
+    if (std::abs(d) < 0.5L) {  // (e^d - 1)/d = sum d^n / (n + 1)!, to long double precision
+      long_complex term = 1.0L, sum = 1.0L;
+      for (int n = 1; n < 30; ++n) {
+        term *= d / static_cast<long double>(n + 1);
+        sum += term;
+      }
+      relative = sum;
+    } else {
+      relative = (std::exp(d) - 1.0L) / d;
+    }
+    const long_complex value = static_cast<long double>(length) * std::exp(long_complex(w1.real(), w1.imag())) * relative;
+    return complex(static_cast<double>(value.real()), static_cast<double>(value.imag()));
+  };
+  double worst = 0.0;
+  for (double modulus : {0.0, 1e-9, 1e-4, 0.01, 0.0155, 0.0157, 0.02, 0.25, 1.0, 5.0, 20.0}) {
+    for (int a = 0; a < 16; ++a) {
+      const auto dyadic = [](double x) { return std::ldexp(std::round(std::ldexp(x, 40)), -40); };
+      const complex polar = std::polar(modulus, 2.0 * pi * a / 16.0);
+      const complex delta(dyadic(polar.real()), dyadic(polar.imag()));
+      for (const complex w1 : {complex(0.0, 0.0), complex(-0.375, 2.0), complex(-7.0, -11.0)}) {
+        const double length = 0.37;
+        const complex value = seastrip::bem2d::linear_exponent_integral(length, std::exp(w1), std::exp(w1 + delta), delta);
+        const complex expected = reference(length, w1, delta);
+        worst = std::max(worst, std::abs(value - expected) / std::abs(expected));
+      }
+    }
+  }
+  std::printf("  linear exponent integral within %.2g relative\n", worst);
+  EXPECT_LT(worst, 2e-14);  // the difference form: a few 1e-16 / |delta| at the switch
+}
+
 }  // namespace
