@@ -42,6 +42,21 @@ NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, boo
 }
 
 NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, complex exp_w_hat, bool need_derivative) {
+  const complex log_geometry = node_log_geometry(field, node);
+  // Log(w_hat) = ln K + Log(w_hat / K): K > 0 leaves the argument, and so the branch, alone.
+  return node_wave_terms(field, node, wave_number, exp_w_hat, {std::log(wave_number) + log_geometry.real(), log_geometry.imag()},
+                         need_derivative);
+}
+
+complex node_log_geometry(Point2 field, Point2 node) {
+  const double dy = field.y - node.y;
+  const double real_part = field.z + node.z;
+  const double imag_part = dy == 0.0 ? -0.0 : -dy;
+  return {0.5 * std::log(real_part * real_part + imag_part * imag_part), std::atan2(imag_part, real_part)};
+}
+
+NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, complex exp_w_hat, complex log_w_hat,
+                              bool need_derivative) {
   const double dy = field.y - node.y;
   NodeWaveTerms terms;
   terms.side = dy >= 0.0 ? 1.0 : -1.0;
@@ -49,7 +64,7 @@ NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, com
   // Im(w_hat) = -K dy, with dy == 0 giving -0.0 (the side eta < y).
   const double imag_part = dy == 0.0 ? -0.0 : -wave_number * dy;
   const complex w_hat(real_part, imag_part);
-  const auto e1 = scaled_exponential_integral_and_antiderivative(w_hat, exp_w_hat, need_derivative);
+  const auto e1 = scaled_exponential_integral_and_antiderivative(w_hat, exp_w_hat, log_w_hat, need_derivative);
   terms.antiderivative = e1.antiderivative;
   if (need_derivative && w_hat != 0.0) terms.scaled_e1 = e1.scaled_e1;
   // w = K(z+zeta) + i K|dy| is w_hat itself (side -1) or its conjugate (side +1).
@@ -86,7 +101,7 @@ PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, 
   };
 
   if (t1.side == t2.side) {
-    const complex integral = length * t1.exp_w * complex_exprel(length * slope(t1.side));
+    const complex integral = linear_exponent_integral(length, t1.exp_w, t2.exp_w, length * slope(t1.side));
     result.radiating = integral;
     result.radiating_normal_derivative = radiating_normal_factor(t1.side) * integral;
   } else {
@@ -100,8 +115,9 @@ PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, 
     jump_scaled_e1 = complex(0.0, s1 * 2.0 * pi * exp_crossing);
     const double first_length = fraction * length;
     const double second_length = length - first_length;
-    const complex first = first_length * t1.exp_w * complex_exprel(first_length * slope(t1.side));
-    const complex second = second_length * exp_crossing * complex_exprel(second_length * slope(t2.side));
+    // e^w is real, exp_crossing, where the panel passes the field point's vertical.
+    const complex first = linear_exponent_integral(first_length, t1.exp_w, exp_crossing, first_length * slope(t1.side));
+    const complex second = linear_exponent_integral(second_length, exp_crossing, t2.exp_w, second_length * slope(t2.side));
     result.radiating = first + second;
     result.radiating_normal_derivative =
         radiating_normal_factor(t1.side) * first + radiating_normal_factor(t2.side) * second;

@@ -52,6 +52,14 @@ struct NodeWaveTerms {
 /// so an influence matrix needs one complex exponential per point and node instead of one per pair.
 [[nodiscard]] NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, std::complex<double> exp_w_hat,
                                             bool need_derivative);
+/// Log(w_hat / K) = Log((z + zeta) - i (y - eta)), with the node rule above at y == eta: fixed by
+/// the geometry, so an assembly keeps it per field point and node and saves a logarithm and an
+/// arctangent per pair and frequency.
+[[nodiscard]] std::complex<double> node_log_geometry(Point2 field, Point2 node);
+/// Node terms with e^{w_hat} and Log(w_hat) = ln K + node_log_geometry(field, node) given (K > 0
+/// leaves the argument, and so the branch, alone).
+[[nodiscard]] NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, std::complex<double> exp_w_hat,
+                                            std::complex<double> log_w_hat, bool need_derivative);
 
 /// Wave-part integrals over the straight panel q1 -> q2 seen from the field point.
 struct PanelWaveIntegrals {
