@@ -9,6 +9,7 @@
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
+#include "seastrip/geometry/section.hpp"
 
 namespace {
 
@@ -72,6 +73,47 @@ void BM_SectionFrequency(benchmark::State& state) {
   state.counters["lid_panels"] = static_cast<double>(solver.lid_panels().size());
 }
 BENCHMARK(BM_SectionFrequency)->Arg(20)->Arg(40)->Arg(60)->Arg(80)->Unit(benchmark::kMillisecond);
+
+// The same Lewis section given as a full contour (no symmetry used: one system of twice the
+// size instead of two parity blocks), at the full contour's default of 120 panels (Richardson
+// pair 120 and 60).
+void BM_SectionFrequencyFullContour(benchmark::State& state) {
+  geometry::SectionInput input;
+  input.points = geometry::Section::lewis(20.0, 8.0, 0.95).full_contour();
+  input.source = "Lewis form, full contour";
+  const geometry::Section section(input);
+  bem2d::SolverOptions options;
+  options.panelling.panel_count = static_cast<int>(state.range(0));
+  const bem2d::SectionSolver solver(section, options);
+  double omega = 0.6;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve({omega, {90.0}, {}, {}}));
+    omega += 1e-6;
+  }
+  state.counters["hull_panels"] = static_cast<double>(solver.hull_panels().size());
+  state.counters["symmetric"] = solver.symmetric() ? 1.0 : 0.0;
+}
+BENCHMARK(BM_SectionFrequencyFullContour)->Arg(120)->Unit(benchmark::kMillisecond);
+
+// A strip-theory station's solve: one encounter frequency with the incident waves of 25
+// conditions (headings and wave numbers), 24 panels, as the ship's frequency nodes ask for.
+void BM_SectionFrequencyManyHeadings(benchmark::State& state) {
+  bem2d::SolverOptions options;
+  options.panelling.panel_count = 24;
+  const bem2d::SectionSolver solver(geometry::Section::lewis(20.0, 8.0, 0.95), options);
+  bem2d::FrequencyRequest request;
+  request.omega = 0.6;
+  request.headings_deg.clear();
+  for (int c = 0; c < 25; ++c) {
+    request.headings_deg.push_back(7.5 * c);
+    request.incident_wave_numbers.push_back(0.02 + 0.004 * c);
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(solver.solve(request));
+    request.omega += 1e-6;
+  }
+}
+BENCHMARK(BM_SectionFrequencyManyHeadings)->Unit(benchmark::kMillisecond);
 
 // The same section-frequency in finite depth, h/T = 1.5 (first argument: panels; second:
 // depth in tenths of the draught). Compare with BM_SectionFrequency at the same panel count.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <memory>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/finite_depth_green_function.hpp"
@@ -53,6 +54,10 @@ complex far_field_panel_integral(const Panel& panel, double wave_number, double 
 
 // Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
 // and roll in the antisymmetric one.
+// 3-point Gauss-Legendre on [0, 1]: nodes 1/2 -+ gauss_offset / 2 and 1/2.
+constexpr double gauss_offset = 0.7745966692414834;  // sqrt(3/5)
+constexpr double gauss_weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
+
 std::vector<int> modes_of_block(int parity) {
   if (parity == 1) return {heave};
   if (parity == -1) return {sway, roll};
@@ -342,6 +347,22 @@ void SectionSolver::build(const geometry::Section& section) {
     }
   }
   precompute_rankine();
+  precompute_node_logs();
+}
+
+void SectionSolver::precompute_node_logs() {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const auto nodes = static_cast<Eigen::Index>(nodes_.size());
+  node_logs_.resize(n, nodes);
+  mirror_node_logs_.resize(symmetric_ ? n : 0, nodes);
+  for (int i = 0; i < n; ++i) {
+    const Point2 field = i < n_hull ? hull_[i].midpoint : lid_[i - n_hull].midpoint;
+    for (Eigen::Index m = 0; m < nodes; ++m) {
+      node_logs_(i, m) = node_log_geometry(field, nodes_[m]);
+      if (symmetric_) mirror_node_logs_(i, m) = node_log_geometry(field, mirror(nodes_[m]));
+    }
+  }
 }
 
 void SectionSolver::precompute_rankine() {
@@ -487,73 +508,126 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
   return transform * added_mass * transform.transpose();
 }
 
-FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
+namespace {
+
+// Scratch of one solve. A sweep solves thousands of section-frequencies on each thread; with
+// matrices allocated per solve, glibc gave the heap top back to the system at each free (it trims
+// above 128 kB) and the next solve page-faulted it in again: about 30 % of a 60-panel solve.
+// These buffers only grow, so after a thread's first solves nothing large is allocated; they
+// hold about 6 (n_hull + n_lid)^2 complex numbers, 0.6 MB for the 60-panel half-section.
+class GrowingMatrix {
+ public:
+  Eigen::Map<Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) {
+    const auto size = static_cast<std::size_t>(rows * cols);
+    if (storage_.size() < size) storage_.resize(size);
+    return {storage_.data(), rows, cols};
+  }
+
+ private:
+  std::vector<std::complex<double>> storage_;
+};
+
+}  // namespace
+
+struct SectionSolver::Workspace {
+  GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
+  GrowingMatrix system, potential_map;
+  std::vector<NodeWaveTerms> terms, mirror_terms;
+  std::vector<std::complex<double>> node_factor;
+
+  // Lends the calling thread a workspace for the duration of one solve. The Richardson pair
+  // solves its meshes one after the other and shares one; a nested solve would take a second.
+  class Lease {
+   public:
+    Lease() {
+      auto& pool = free_workspaces();
+      if (pool.empty()) {
+        workspace_ = std::make_unique<Workspace>();
+      } else {
+        workspace_ = std::move(pool.back());
+        pool.pop_back();
+      }
+    }
+    ~Lease() {
+      try {
+        free_workspaces().push_back(std::move(workspace_));
+      } catch (...) {  // out of memory: the workspace is simply freed
+      }
+    }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    Workspace& operator*() const { return *workspace_; }
+
+   private:
+    static std::vector<std::unique_ptr<Workspace>>& free_workspaces() {
+      thread_local std::vector<std::unique_ptr<Workspace>> pool;
+      return pool;
+    }
+    std::unique_ptr<Workspace> workspace_;
+  };
+};
+
+void SectionSolver::check_request(const FrequencyRequest& request) const {
   const double omega = request.omega;
   if (!(omega > 0.0) || !std::isfinite(omega)) {
     throw InputError({{"frequency", 0, "omega", fmt::format("{}", omega), "omega must be > 0"}});
   }
-  {
-    IssueList issues;
-    if (!request.incident_wave_numbers.empty() &&
-        request.incident_wave_numbers.size() != request.headings_deg.size()) {
-      issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", request.incident_wave_numbers.size()),
-                  fmt::format("give one incident wave number per heading ({}) or none", request.headings_deg.size())});
-    }
-    for (double k : request.incident_wave_numbers) {
-      if (!(k > 0.0) || !std::isfinite(k)) {
-        issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", k), "must be > 0"});
-      }
-    }
-    for (double y : request.elevation_points_y) {
-      if (!std::isfinite(y) || (y > properties_.starboard_waterline_y && y < properties_.port_waterline_y)) {
-        issues.add({"elevation points", 0, "y", fmt::format("{}", y),
-                    fmt::format("free-surface points must lie outside the body (y <= {:g} or y >= "
-                                "{:g})",
-                                properties_.starboard_waterline_y, properties_.port_waterline_y)});
-      }
-    }
-    issues.throw_if_any();
+  IssueList issues;
+  if (!request.incident_wave_numbers.empty() &&
+      request.incident_wave_numbers.size() != request.headings_deg.size()) {
+    issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", request.incident_wave_numbers.size()),
+                fmt::format("give one incident wave number per heading ({}) or none", request.headings_deg.size())});
   }
-  const double rho = options_.water_density;
-  const double g = options_.gravity;
-  const double wave_number = waves::deep_water_wave_number(omega, g);
-  const double depth = options_.water_depth;
-  const double propagating = waves::propagating_wave_number(wave_number, depth);  // k0
+  for (double k : request.incident_wave_numbers) {
+    if (!(k > 0.0) || !std::isfinite(k)) {
+      issues.add({"frequency request", 0, "incident_wave_numbers", fmt::format("{}", k), "must be > 0"});
+    }
+  }
+  for (double y : request.elevation_points_y) {
+    if (!std::isfinite(y) || (y > properties_.starboard_waterline_y && y < properties_.port_waterline_y)) {
+      issues.add({"elevation points", 0, "y", fmt::format("{}", y),
+                  fmt::format("free-surface points must lie outside the body (y <= {:g} or y >= "
+                              "{:g})",
+                              properties_.starboard_waterline_y, properties_.port_waterline_y)});
+    }
+  }
+  issues.throw_if_any();
+}
+
+void SectionSolver::assemble_wave_influence(double wave_number, Workspace& workspace) const {
   const int n_hull = static_cast<int>(hull_.size());
-  const int n_lid = static_cast<int>(lid_.size());
-  const int n = n_hull + n_lid;
-  const std::size_t n_headings = request.headings_deg.size();
+  const int n = n_hull + static_cast<int>(lid_.size());
   const auto panel = [&](int j) -> const Panel& { return j < n_hull ? hull_[j] : lid_[j - n_hull]; };
-
-  FrequencyResult result;
-  result.omega = omega;
-  result.wave_number = wave_number;
-  result.propagating_wave_number = propagating;
-  result.water_depth = depth;
-
-  // Wave part of the influence coefficients (direct panels and, for symmetric sections, mirror).
-  Eigen::MatrixXcd wave_potential(n, n), wave_derivative(n_hull, n);
-  Eigen::MatrixXcd mirror_potential, mirror_derivative;
-  if (symmetric_) {
-    mirror_potential.resize(n, n);
-    mirror_derivative.resize(n_hull, n);
-  }
-  std::vector<NodeWaveTerms> terms(nodes_.size());
-  std::vector<NodeWaveTerms> mirror_terms(symmetric_ ? nodes_.size() : 0);
-  // e^{w_hat} = (e^{K z} e^{-i K y}) (e^{K zeta} e^{i K eta}): the nodes' factors once per frequency.
-  std::vector<std::complex<double>> node_factor(nodes_.size()), mirror_factor(nodes_.size());
+  auto wave_potential = workspace.wave_potential.view(n, n);
+  auto wave_derivative = workspace.wave_derivative.view(n_hull, n);
+  auto mirror_potential = workspace.mirror_potential.view(symmetric_ ? n : 0, n);
+  auto mirror_derivative = workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n);
+  auto& terms = workspace.terms;
+  auto& mirror_terms = workspace.mirror_terms;
+  terms.resize(nodes_.size());
+  mirror_terms.resize(symmetric_ ? nodes_.size() : 0);
+  // e^{w_hat} = (e^{K z} e^{-i K y}) (e^{K zeta} e^{i K eta}): the nodes' factors once per
+  // frequency; the mirrored node (-eta, zeta) has the conjugate factor.
+  const double log_wave_number = std::log(wave_number);
+  auto& node_factor = workspace.node_factor;
+  node_factor.resize(nodes_.size());
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
     node_factor[m] = std::polar(std::exp(wave_number * nodes_[m].z), wave_number * nodes_[m].y);
-    mirror_factor[m] = std::conj(node_factor[m]);  // the mirrored node (-eta, zeta)
   }
   for (int i = 0; i < n; ++i) {
     const Panel& target = panel(i);
     const bool hull_row = i < n_hull;
     const std::complex<double> field_factor = std::polar(std::exp(wave_number * target.midpoint.z), -wave_number * target.midpoint.y);
+    // Log(w_hat) = ln K + Log(w_hat / K), the second part kept from the construction.
+    const auto log_w_hat = [&](const Eigen::MatrixXcd& logs, std::size_t m) {
+      const complex geometric = logs(i, static_cast<Eigen::Index>(m));
+      return complex(log_wave_number + geometric.real(), geometric.imag());
+    };
     for (std::size_t m = 0; m < nodes_.size(); ++m) {
-      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], hull_row);
+      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
       if (symmetric_) {
-        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * mirror_factor[m], hull_row);
+        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor[m]),
+                                          log_w_hat(mirror_node_logs_, m), hull_row);
       }
     }
     for (int j = 0; j < n; ++j) {
@@ -572,6 +646,107 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     }
   }
   if (finite_depth()) add_finite_depth_influence(wave_number, wave_potential, wave_derivative, mirror_potential, mirror_derivative);
+}
+
+void SectionSolver::assemble_block_system(const ParityBlock& block, double wave_number, Workspace& workspace) const {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const auto wave_potential = workspace.wave_potential.view(n, n);
+  const auto wave_derivative = workspace.wave_derivative.view(n_hull, n);
+  const auto mirror_potential = workspace.mirror_potential.view(symmetric_ ? n : 0, n);
+  const auto mirror_derivative = workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n);
+  auto system = workspace.system.view(n, n);
+  auto potential_map = workspace.potential_map.view(n_hull, n);
+  const int parity = block.parity;
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      complex potential = block.rankine_potential(i, j) + wave_potential(i, j);
+      if (parity != 0) potential += static_cast<double>(parity) * mirror_potential(i, j);
+      if (i < n_hull) {
+        complex derivative = block.rankine_derivative(i, j) + wave_derivative(i, j);
+        if (parity != 0) derivative += static_cast<double>(parity) * mirror_derivative(i, j);
+        if (i == j) derivative += pi;
+        system(i, j) = derivative;
+        potential_map(i, j) = potential;
+      } else {
+        // Lid row: d(phi)/dz = 0 approached from inside the body. For field points on z = 0,
+        // G_z = K G for every source below z = 0, and a lid source adds the jump -2 pi sigma
+        // (its 2z/(z^2 + r^2) term): phi_z(0-) = K phi - 2 pi sigma. Imposing phi = 0 instead
+        // makes the interior Dirichlet data jump at the waterline and the source strengths
+        // singular there, which spoils convergence (see docs/theory/bem2d.md).
+        system(i, j) = wave_number * potential - (i == j ? 2.0 * pi : 0.0);
+      }
+    }
+  }
+}
+
+SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, double sin_heading) const {
+  const double depth = options_.water_depth;
+  const std::size_t count = full_hull_.size();
+  const std::size_t stored = hull_.size();  // full_hull_[i] = hull_[i] for i < stored
+  IncidentSamples samples;
+  samples.midpoint.resize(count);
+  samples.midpoint_sinh.resize(count);
+  samples.gauss.resize(count);
+  const auto phase = [&](Point2 p) { return std::polar(1.0, wave_k * p.y * sin_heading); };
+  for (std::size_t i = 0; i < stored; ++i) {
+    const Panel& p = full_hull_[i];
+    if (finite_depth()) {
+      samples.midpoint[i] = waves::depth_profile(wave_k, p.midpoint.z, depth) * phase(p.midpoint);
+      samples.midpoint_sinh[i] = waves::depth_profile_sinh(wave_k, p.midpoint.z, depth) * phase(p.midpoint);
+      for (std::size_t q = 0; q < 3; ++q) {
+        const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
+        const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
+        samples.gauss[i][q] = waves::depth_profile(wave_k, point.z, depth) * phase(point);
+      }
+      continue;
+    }
+    // Deep water: e^{k z + i k y sin(beta)} is the exponential of a linear function, so at the
+    // Gauss points (midpoint -+ (gauss_offset / 2) chord) it is the midpoint's value times
+    // e^{-+(gauss_offset / 2) k (chord_z + i chord_y sin(beta))}: two exponentials a panel, not four.
+    const complex middle = std::polar(std::exp(wave_k * p.midpoint.z), wave_k * p.midpoint.y * sin_heading);
+    const double half_offset = 0.5 * gauss_offset;
+    const double growth = std::exp(half_offset * wave_k * (p.end.z - p.start.z));
+    const double turn = half_offset * wave_k * sin_heading * (p.end.y - p.start.y);
+    const double cos_turn = std::cos(turn), sin_turn = std::sin(turn);
+    samples.midpoint[i] = middle;
+    samples.midpoint_sinh[i] = middle;
+    samples.gauss[i] = {middle * complex(cos_turn / growth, -sin_turn / growth), middle,
+                        middle * complex(growth * cos_turn, growth * sin_turn)};
+  }
+  // The mirrored panels (symmetric sections): y -> -y conjugates the phase, and the mirror runs
+  // the other way, so its Gauss points are the stored panel's in reverse order.
+  for (std::size_t k = stored; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(full_hull_index_[k].half_index);
+    samples.midpoint[k] = std::conj(samples.midpoint[i]);
+    samples.midpoint_sinh[k] = std::conj(samples.midpoint_sinh[i]);
+    samples.gauss[k] = {std::conj(samples.gauss[i][2]), std::conj(samples.gauss[i][1]), std::conj(samples.gauss[i][0])};
+  }
+  return samples;
+}
+
+FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
+  check_request(request);
+  const double omega = request.omega;
+  const double rho = options_.water_density;
+  const double g = options_.gravity;
+  const double wave_number = waves::deep_water_wave_number(omega, g);
+  const double depth = options_.water_depth;
+  const double propagating = waves::propagating_wave_number(wave_number, depth);  // k0
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n_lid = static_cast<int>(lid_.size());
+  const int n = n_hull + n_lid;
+  const std::size_t n_headings = request.headings_deg.size();
+
+  FrequencyResult result;
+  result.omega = omega;
+  result.wave_number = wave_number;
+  result.propagating_wave_number = propagating;
+  result.water_depth = depth;
+
+  const Workspace::Lease lease;
+  Workspace& workspace = *lease;
+  assemble_wave_influence(wave_number, workspace);
 
   // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
   // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
@@ -587,22 +762,24 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     return -imaginary_unit * (g / incident_omega[h]) * waves::depth_profile(incident_k[h], p.z, depth) *
            std::polar(1.0, incident_k[h] * p.y * sin_heading[h]);
   };
-  const auto incident_normal_velocity = [&](const Panel& p, std::size_t h) {
-    const double k = incident_k[h];
-    const Point2 m = p.midpoint;
-    const complex amplitude = -imaginary_unit * (g / incident_omega[h]) * std::polar(k, k * m.y * sin_heading[h]);
-    return amplitude * complex(p.normal.z * waves::depth_profile_sinh(k, m.z, depth),
-                               sin_heading[h] * p.normal.y * waves::depth_profile(k, m.z, depth));
+  std::vector<IncidentSamples> incident(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) incident[h] = incident_samples(incident_k[h], sin_heading[h]);
+  // d(phi_I)/dn at the midpoint of full-contour hull panel k.
+  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) {
+    const Panel& p = full_hull_[k];
+    return -imaginary_unit * (g / incident_omega[h]) * incident_k[h] *
+           (p.normal.z * incident[h].midpoint_sinh[k] + imaginary_unit * (sin_heading[h] * p.normal.y) * incident[h].midpoint[k]);
   };
 
   // Diffraction data -d(phi_I)/dn on the stored contour and, for symmetric sections, on its
-  // mirror image (split into symmetric and antisymmetric parts per block below).
+  // mirror image (split into symmetric and antisymmetric parts per block below); the mirror of
+  // stored panel i is full-contour panel 2 n_hull - 1 - i.
   std::vector<Eigen::VectorXcd> incident_here(n_headings, Eigen::VectorXcd(n_hull));
   std::vector<Eigen::VectorXcd> incident_there(symmetric_ ? n_headings : 0, Eigen::VectorXcd(n_hull));
   for (std::size_t h = 0; h < n_headings; ++h) {
     for (int i = 0; i < n_hull; ++i) {
-      incident_here[h](i) = incident_normal_velocity(hull_[i], h);
-      if (symmetric_) incident_there[h](i) = incident_normal_velocity(mirrored_hull_[i], h);
+      incident_here[h](i) = incident_normal_velocity(static_cast<std::size_t>(i), h);
+      if (symmetric_) incident_there[h](i) = incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h);
     }
   }
 
@@ -621,28 +798,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
 
   for (const auto& block : blocks_) {
     const int parity = block.parity;
-    Eigen::MatrixXcd system(n, n);
-    Eigen::MatrixXcd potential_map(n_hull, n);
-    for (int i = 0; i < n; ++i) {
-      for (int j = 0; j < n; ++j) {
-        complex potential = block.rankine_potential(i, j) + wave_potential(i, j);
-        if (parity != 0) potential += static_cast<double>(parity) * mirror_potential(i, j);
-        if (i < n_hull) {
-          complex derivative = block.rankine_derivative(i, j) + wave_derivative(i, j);
-          if (parity != 0) derivative += static_cast<double>(parity) * mirror_derivative(i, j);
-          if (i == j) derivative += pi;
-          system(i, j) = derivative;
-          potential_map(i, j) = potential;
-        } else {
-          // Lid row: d(phi)/dz = 0 approached from inside the body. For field points on z = 0,
-          // G_z = K G for every source below z = 0, and a lid source adds the jump -2 pi sigma
-          // (its 2z/(z^2 + r^2) term): phi_z(0-) = K phi - 2 pi sigma. Imposing phi = 0 instead
-          // makes the interior Dirichlet data jump at the waterline and the source strengths
-          // singular there, which spoils convergence (see docs/theory/bem2d.md).
-          system(i, j) = wave_number * potential - (i == j ? 2.0 * pi : 0.0);
-        }
-      }
-    }
+    assemble_block_system(block, wave_number, workspace);
+    auto system = workspace.system.view(n, n);
+    const auto potential_map = workspace.potential_map.view(n_hull, n);
     const std::vector<int> modes = modes_of_block(parity);
     const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
     Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, columns);
@@ -655,7 +813,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
             parity == 0 ? -here : -0.5 * (here + static_cast<double>(parity) * incident_there[h](i));
       }
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
+    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>> lu(system);  // in place: `system` becomes its LU
     const double reciprocal_condition = lu.rcond();
     if (!(reciprocal_condition > 1e-14)) {
       throw NumericalError(fmt::format(
@@ -740,18 +898,17 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       // Froude-Krylov: the incident pressure p = i omega rho phi_I is known everywhere, so it is
       // integrated with 3-point Gauss-Legendre on each straight panel (the midpoint rule's
       // O(h^2) error spoils small roll moments made of large cancelling parts).
-      constexpr double gauss_offset = 0.7745966692414834;  // sqrt(3/5)
-      constexpr double gauss_weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
       for (int q = 0; q < 3; ++q) {
         const double s_q = 0.5 * (1.0 + (q - 1) * gauss_offset);
         const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-        const complex pressure_q = imaginary_unit * incident_omega[h] * rho * incident_potential(point, h);
+        const complex potential_q = -imaginary_unit * (g / incident_omega[h]) * incident[h].gauss[k][static_cast<std::size_t>(q)];
+        const complex pressure_q = imaginary_unit * incident_omega[h] * rho * potential_q;
         const double weight = gauss_weights[q] * p.length;
         froude_krylov(0) -= pressure_q * p.normal.y * weight;
         froude_krylov(1) -= pressure_q * p.normal.z * weight;
         froude_krylov(2) -= pressure_q * (point.y * p.normal.z - point.z * p.normal.y) * weight;
       }
-      const complex normal_velocity = incident_normal_velocity(p, h);
+      const complex normal_velocity = incident_normal_velocity(k, h);
       for (int mode = 0; mode < 3; ++mode) {
         // direct: F_D = -i omega rho int phi_D n_k ds
         diffraction(mode) -= imaginary_unit * omega * rho *
@@ -779,7 +936,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
     if (request.near_field_drift) {
       Eigen::VectorXcd total_potential = diffraction_potential[h];
-      for (std::size_t k = 0; k < full_hull_count; ++k) total_potential(static_cast<Eigen::Index>(k)) += incident_potential(full_hull_[k].midpoint, h);
+      for (std::size_t k = 0; k < full_hull_count; ++k) {
+        total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega[h]) * incident[h].midpoint[k];
+      }
       excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
     }
     result.excitation.push_back(std::move(excitation));
@@ -923,8 +1082,8 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   return results;
 }
 
-void SectionSolver::add_finite_depth_influence(double wave_number, Eigen::MatrixXcd& potential, Eigen::MatrixXcd& derivative,
-                                               Eigen::MatrixXcd& mirror_potential, Eigen::MatrixXcd& mirror_derivative) const {
+void SectionSolver::add_finite_depth_influence(double wave_number, Eigen::Ref<Eigen::MatrixXcd> potential, Eigen::Ref<Eigen::MatrixXcd> derivative,
+                                               Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative) const {
   std::vector<Panel> panels = hull_;
   panels.insert(panels.end(), lid_.begin(), lid_.end());
   const auto n = static_cast<Eigen::Index>(panels.size());

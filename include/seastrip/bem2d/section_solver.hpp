@@ -201,15 +201,35 @@ class SectionSolver {
     bool mirrored = false;
   };
 
+  struct Workspace;  ///< per-thread scratch matrices of one solve (section_solver.cpp)
+  /// The incident wave's depth profile times its phase, Z(z) e^{i k y sin(beta)}, on every
+  /// full-contour hull panel: at its midpoint (Z, and the vertical velocity's profile Z_s) and at
+  /// its three Gauss points (q = 0, 1, 2 from the panel's start).
+  struct IncidentSamples {
+    std::vector<std::complex<double>> midpoint;
+    std::vector<std::complex<double>> midpoint_sinh;
+    std::vector<std::array<std::complex<double>, 3>> gauss;
+  };
+  [[nodiscard]] IncidentSamples incident_samples(double wave_k, double sin_heading) const;
+
   void build(const geometry::Section& section);
   void precompute_rankine();
+  void precompute_node_logs();
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
+  /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
+  void check_request(const FrequencyRequest& request) const;
+  /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
+  /// sections, their mirror images) into the workspace's matrices.
+  void assemble_wave_influence(double wave_number, Workspace& workspace) const;
+  /// The system matrix of one parity block (hull rows: d(phi)/dn, lid rows: the lid condition)
+  /// and the map from source strengths to hull potentials, from the Rankine and wave parts.
+  void assemble_block_system(const ParityBlock& block, double wave_number, Workspace& workspace) const;
   [[nodiscard]] bool finite_depth() const noexcept { return options_.water_depth < waves::deep_water; }
   /// Adds the finite-depth terms ln(r3 / 2h) + R of every panel pair (rows: hull then lid
   /// collocation points; derivative rows: hull only) to the wave-part influence matrices, and
   /// those of the mirrored panels for symmetric sections. K = +inf: the infinite-frequency limit.
-  void add_finite_depth_influence(double wave_number, Eigen::MatrixXcd& potential, Eigen::MatrixXcd& derivative,
-                                  Eigen::MatrixXcd& mirror_potential, Eigen::MatrixXcd& mirror_derivative) const;
+  void add_finite_depth_influence(double wave_number, Eigen::Ref<Eigen::MatrixXcd> potential, Eigen::Ref<Eigen::MatrixXcd> derivative,
+                                  Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative) const;
   /// The same terms from every full-contour source panel at free-surface points (y, 0).
   [[nodiscard]] Eigen::MatrixXcd finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const;
   [[nodiscard]] Matrix3 infinite_frequency_added_mass_single_mesh() const;
@@ -231,6 +251,9 @@ class SectionSolver {
   std::vector<FullContourIndex> full_lid_index_;
   std::vector<Point2> nodes_;                ///< hull nodes then lid nodes
   std::vector<std::array<int, 2>> panel_nodes_;  ///< node indices of each unknown's panel
+  /// node_log_geometry of every collocation point (rows: hull then lid) and node (columns), and of
+  /// the mirrored nodes for symmetric sections: the frequency-free part of Log(w_hat).
+  Eigen::MatrixXcd node_logs_, mirror_node_logs_;
   std::vector<ParityBlock> blocks_;
   double max_panel_length_ = 0.0;
   std::shared_ptr<const SectionSolver> coarse_;  ///< mesh of N/2 for Richardson extrapolation

@@ -160,6 +160,40 @@ TEST(SectionSolver, RejectsBadRequestsClearly) {
   }
 }
 
+// The solver keeps its scratch matrices per thread and reuses them for any section: a solve
+// after another section's (larger, asymmetric, in finite depth) and the solves of solve_all on
+// the OpenMP threads must give what a first solve gives, bit for bit. A stale entry left by
+// the previous section would show here.
+TEST(SectionSolver, ReusedWorkspacesChangeNoResult) {
+  const SectionSolver lewis(geometry::Section::lewis(2.0, 0.8, 0.9), coarse(24));
+  SolverOptions shallow_options = coarse(40);
+  shallow_options.water_depth = 1.5;
+  const SectionSolver chine(asymmetric_chine(), shallow_options);
+  const bem2d::FrequencyRequest request{2.1, {90.0, 40.0}, {-3.0, 3.0}, {}};
+  const auto first = lewis.solve(request);
+  const auto other = chine.solve(request);
+  ASSERT_GT(chine.hull_panels().size(), lewis.hull_panels().size());
+  const auto again = lewis.solve(request);
+  const auto same = [](const bem2d::FrequencyResult& a, const bem2d::FrequencyResult& b) {
+    bool equal = a.added_mass == b.added_mass && a.damping == b.damping && a.radiated_elevation == b.radiated_elevation &&
+                 a.excitation.size() == b.excitation.size();
+    for (std::size_t h = 0; equal && h < a.excitation.size(); ++h) {
+      equal = a.excitation[h].total == b.excitation[h].total && a.excitation[h].total_haskind == b.excitation[h].total_haskind &&
+              a.excitation[h].diffracted_elevation == b.excitation[h].diffracted_elevation;
+    }
+    return equal;
+  };
+  EXPECT_TRUE(same(first, again));
+  EXPECT_FALSE(same(first, other));  // the comparison can tell two sections apart
+  const std::vector<double> omegas{0.7, 1.3, 2.1, 2.9, 3.6, 4.4};
+  const auto parallel = lewis.solve_all(omegas, request.headings_deg, request.elevation_points_y);
+  for (std::size_t f = 0; f < omegas.size(); ++f) {
+    bem2d::FrequencyRequest serial = request;
+    serial.omega = omegas[f];
+    EXPECT_TRUE(same(parallel[f], lewis.solve(serial))) << "omega " << omegas[f];
+  }
+}
+
 TEST(SectionSolver, IrregularFrequencyEstimateOfARectangle) {
   // B/T = 2: omega_1 sqrt(B/2g) = 1.3087 (numerics brief 2.1)
   const SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), coarse(12));
