@@ -725,6 +725,28 @@ SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, do
   return samples;
 }
 
+void SectionSolver::point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const {
+  std::vector<NodeWaveTerms> terms(nodes_.size()), mirror_terms(symmetric_ ? nodes_.size() : 0);
+  for (std::size_t m = 0; m < nodes_.size(); ++m) {
+    terms[m] = node_wave_terms(point, nodes_[m], wave_number, false);
+    if (symmetric_) mirror_terms[m] = node_wave_terms(point, mirror(nodes_[m]), wave_number, false);
+  }
+  const std::size_t hull_count = full_hull_.size();
+  influence.resize(hull_count + full_lid_.size());
+  const Point2 vertical{0.0, 1.0};
+  for (std::size_t k = 0; k < influence.size(); ++k) {
+    const FullContourIndex& index = k < hull_count ? full_hull_index_[k] : full_lid_index_[k - hull_count];
+    const auto [a, b] = panel_nodes_[static_cast<std::size_t>(index.half_index)];
+    // A mirrored panel runs from the image of the stored panel's end to that of its start.
+    const Point2 q1 = index.mirrored ? mirror(nodes_[b]) : nodes_[a];
+    const Point2 q2 = index.mirrored ? mirror(nodes_[a]) : nodes_[b];
+    const NodeWaveTerms& t1 = index.mirrored ? mirror_terms[b] : terms[a];
+    const NodeWaveTerms& t2 = index.mirrored ? mirror_terms[a] : terms[b];
+    influence[k] = rankine_panel_integrals(point, vertical, q1, q2, false).potential +
+                   wave_panel_integrals(point, vertical, q1, q2, t1, t2, wave_number).potential();
+  }
+}
+
 FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
   check_request(request);
   const double omega = request.omega;
@@ -953,13 +975,11 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
   const Eigen::MatrixXcd depth_influence =
       finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, request.elevation_points_y) : Eigen::MatrixXcd();
+  std::vector<complex> influence;
   for (std::size_t q = 0; q < n_points; ++q) {
-    const Point2 point{request.elevation_points_y[q], 0.0};
-    std::vector<complex> influence(full_source_count);
-    for (std::size_t k = 0; k < full_source_count; ++k) {
-      const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
-      influence[k] = panel_integrals(point, {0.0, 1.0}, source.start, source.end, wave_number).potential;
-      if (finite_depth()) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
+    point_influence({request.elevation_points_y[q], 0.0}, wave_number, influence);
+    if (finite_depth()) {
+      for (std::size_t k = 0; k < full_source_count; ++k) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
     }
     ComplexVector3 radiated = ComplexVector3::Zero();
     for (int mode = 0; mode < 3; ++mode) {

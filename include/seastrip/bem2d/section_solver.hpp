@@ -211,6 +211,9 @@ class SectionSolver {
     std::vector<std::array<std::complex<double>, 3>> gauss;
   };
   [[nodiscard]] IncidentSamples incident_samples(double wave_k, double sin_heading) const;
+  /// The deep-water potential at `point` of unit source strength on each full-contour source
+  /// panel (hull, then lid), the wave part's node terms computed once per node.
+  void point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const;
 
   void build(const geometry::Section& section);
   void precompute_rankine();
