@@ -300,18 +300,26 @@ double tail_cosine_integral(const Tail& tail, double t) {
   } else {
     // Continued fraction (DLMF 8.19.17; modified Lentz), converging fast for |z| > 2n + 2:
     // E_n(z) = e^{-z} / (z + n - 1 n / (z + n + 2 - 2 (n + 1) / (z + n + 4 - ...))).
+    // 1/w by the conjugate, |delta - 1| by its square: std::complex's division and abs are
+    // library calls guarding against overflow (|b| >= x > 2n + 2 here, |c| >= about 1, and d
+    // stays near 1/b), and they took most of the time of a ship's memory tails.
+    const auto inverse = [](complex w) {
+      const double m = w.real() * w.real() + w.imag() * w.imag();
+      return complex(w.real() / m, -w.imag() / m);
+    };
     complex b = z + static_cast<double>(n);
     complex c = 1e300;
-    complex d = 1.0 / b;
+    complex d = inverse(b);
     complex h = d;
     for (int i = 1; i < 500; ++i) {
       const double a = -static_cast<double>(i) * (n - 1 + i);
       b += 2.0;
-      d = 1.0 / (a * d + b);
-      c = b + a / c;
+      d = inverse(a * d + b);
+      c = b + a * inverse(c);
       const complex delta = c * d;
       h *= delta;
-      if (std::abs(delta - 1.0) < 1e-15) break;
+      const complex change = delta - 1.0;
+      if (change.real() * change.real() + change.imag() * change.imag() < 1e-30) break;
     }
     e_n = h * e_minus_z;
   }
