@@ -141,6 +141,25 @@ void BM_MainExample(benchmark::State& state) {
 }
 BENCHMARK(BM_MainExample)->Args({0, 0})->Args({1, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
 
+// What the main example costs before its first step (issue 15: set-up should cost less than the
+// steps): the case's whole preparation (hull, hydrostatics, the 24 sections' radiation memory of
+// 200 frequencies each, waves, loads), and the simulator's own set-up (the 100 components'
+// exciting forces). Run on one core and on all (the memory's stations run in parallel).
+void BM_MainExamplePreparation(benchmark::State& state) {
+  const auto input = io::read_ship_case(SEASTRIP_SOURCE_DIR "/examples/s175/simulate_irregular.toml").scenario;
+  for (auto _ : state) benchmark::DoNotOptimize(scenario::prepare_simulation(input));
+}
+BENCHMARK(BM_MainExamplePreparation)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_MainExampleSimulatorSetUp(benchmark::State& state) {
+  const auto& d = main_example();
+  for (auto _ : state) {
+    const timedomain::ShipSimulator simulator(*d.ship.model, *d.memory, d.waves, d.options, d.loads ? &*d.loads : nullptr);
+    benchmark::DoNotOptimize(&simulator);
+  }
+}
+BENCHMARK(BM_MainExampleSimulatorSetUp)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "../core/parallel_for.hpp"
 #include "kernel_transforms.hpp"
 #include "seastrip/core/error.hpp"
 
@@ -105,20 +106,23 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     throw InputError({{"strip memory", 0, "speed", fmt::format("{}", speed), "must be >= 0"}});
   }
   const auto& stations = ship.stations();
-  std::vector<RetardationFunctions> kernels;
   RetardationOptions section_options;
   section_options.relative_cutoff = options.relative_cutoff;
-  double longest = 0.0;
-  std::vector<std::pair<double, double>> section_errors;  // absolute heave errors (b, a)
-  double largest_a = 0.0, largest_b = 0.0;
-  for (std::size_t s = 0; s < stations.size(); ++s) {
+  // Each station's frequency solves, K(t) and Kramers-Kronig report, the stations in parallel
+  // (their solves then run on one thread each: a station's K(t) and report would otherwise
+  // keep one core and leave the others waiting). Every station's result is its own, so the
+  // memory is the same on any number of threads.
+  std::vector<RetardationFunctions> kernels(stations.size());
+  std::vector<std::vector<std::pair<double, double>>> station_errors(stations.size());  // absolute heave errors (b, a)
+  std::vector<double> station_a_scale(stations.size(), 0.0), station_b_scale(stations.size(), 0.0);
+  std::size_t done = 0;
+  core::parallel_for(stations.size(), [&](std::size_t s) {
     const auto& solver = *stations[s].solver;
     const auto grid = automatic_frequency_grid(solver, options.frequencies);
     const auto shared = options.cache ? options.cache->get(solver, grid) : nullptr;
     const RadiationData computed = shared ? RadiationData{} : compute_radiation_data(solver, grid);
     const RadiationData& data = shared ? *shared : computed;
-    kernels.emplace_back(data, section_options);
-    longest = std::max(longest, kernels.back().cutoff_time());
+    kernels[s] = RetardationFunctions(data, section_options);
     double peak = data.omegas.front(), peak_b = 0.0;
     for (std::size_t i = 0; i < data.omegas.size(); ++i) {
       if (data.damping[i](1, 1) > peak_b) {
@@ -128,22 +132,31 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     }
     // Errors relative to this section's own scale, weighted by its size against the largest
     // section (a 1 m stern section's poor fit does not matter to a 25 m ship).
-    double a_scale = 0.0, b_scale = 0.0;
     for (std::size_t i = 0; i < data.omegas.size(); ++i) {
-      a_scale = std::max(a_scale, std::abs(data.added_mass[i](1, 1)));
-      b_scale = std::max(b_scale, std::abs(data.damping[i](1, 1)));
+      station_a_scale[s] = std::max(station_a_scale[s], std::abs(data.added_mass[i](1, 1)));
+      station_b_scale[s] = std::max(station_b_scale[s], std::abs(data.damping[i](1, 1)));
     }
-    for (const auto& e : kernels.back().kramers_kronig(data, 0.1 * peak)) {
+    for (const auto& e : kernels[s].kramers_kronig(data, 0.1 * peak)) {
       if (e.k != 1 || e.j != 1) continue;
-      section_errors.push_back({e.damping * b_scale, e.added_mass * a_scale});
+      station_errors[s].push_back({e.damping * station_b_scale[s], e.added_mass * station_a_scale[s]});
     }
-    largest_b = std::max(largest_b, b_scale);
-    largest_a = std::max(largest_a, a_scale);
-    if (progress) progress(s + 1, stations.size());
+#pragma omp critical(strip_memory_progress)
+    {
+      ++done;
+      if (progress) progress(done, stations.size());
+    }
+  });
+  double longest = 0.0, largest_a = 0.0, largest_b = 0.0;
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    longest = std::max(longest, kernels[s].cutoff_time());
+    largest_a = std::max(largest_a, station_a_scale[s]);
+    largest_b = std::max(largest_b, station_b_scale[s]);
   }
-  for (const auto& [b_error, a_error] : section_errors) {
-    section_kk_damping_ = std::max(section_kk_damping_, largest_b > 0.0 ? b_error / largest_b : 0.0);
-    section_kk_added_mass_ = std::max(section_kk_added_mass_, largest_a > 0.0 ? a_error / largest_a : 0.0);
+  for (const auto& errors : station_errors) {
+    for (const auto& [b_error, a_error] : errors) {
+      section_kk_damping_ = std::max(section_kk_damping_, largest_b > 0.0 ? b_error / largest_b : 0.0);
+      section_kk_added_mass_ = std::max(section_kk_added_mass_, largest_a > 0.0 ? a_error / largest_a : 0.0);
+    }
   }
   kernels_.infinite = strip::infinite_frequency_terms(ship, speed);
   const double dt_ = kernels_.time_step;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <map>
 
-#include "parallel_for.hpp"
 #include "seastrip/bem2d/drift.hpp"
+#include "../core/parallel_for.hpp"
 
 namespace seastrip::strip {
 
@@ -28,7 +28,7 @@ std::vector<std::optional<BeamSeaDrift>> beam_sea_drift(const ShipModel& ship, c
   const double rho = ship.options().water_density, g = ship.options().gravity;
   // [station][condition]: the section's f_y and its absorbed share 1 - |R|^2 - |T|^2.
   std::vector<std::vector<std::pair<double, double>>> sectional(stations.size(), std::vector<std::pair<double, double>>(results.size()));
-  detail::parallel_for(stations.size(), [&](std::size_t s) {
+  core::parallel_for(stations.size(), [&](std::size_t s) {
     const auto& station = stations[s];
     for (const auto& [omega, conditions] : by_omega) {
       bem2d::FrequencyRequest request;

@@ -11,13 +11,13 @@
 #include <map>
 
 #include "frequency_plan.hpp"
-#include "parallel_for.hpp"
 #include "seastrip/core/error.hpp"
+#include "../core/parallel_for.hpp"
 
 namespace seastrip::strip {
 namespace {
 
-using detail::parallel_for;
+using core::parallel_for;
 
 using complex = std::complex<double>;
 constexpr complex imaginary_unit{0.0, 1.0};

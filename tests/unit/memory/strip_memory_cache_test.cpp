@@ -2,6 +2,12 @@
 // distinct section once and give the same kernels as without it, at any speed and time step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "seastrip/memory/strip_memory.hpp"
 #include "../../support/wigley.hpp"
 
@@ -31,6 +37,33 @@ TEST(SectionRadiationCache, SolvesEachSectionOnceAndChangesNothing) {
     EXPECT_EQ(first.kernels().velocity[n], plain.kernels().velocity[n]) << n;  // bit for bit
   }
   EXPECT_EQ(second.time_step(), 0.0125);
+}
+
+// The stations' memories are built in parallel; each is its own, so the ship's kernels and the
+// Kramers-Kronig report are the same on one thread as on several, bit for bit.
+TEST(StripMemory, IsTheSameOnAnyNumberOfThreads) {
+  const auto ship = seastrip::testing::wigley_ship("III", 11, 16, 25);
+  memory::StripMemoryOptions options;
+  options.time_step = 0.01;
+  options.frequencies = 24;
+#ifdef _OPENMP
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+#endif
+  const memory::StripMemory serial(ship, 0.5, options);
+#ifdef _OPENMP
+  omp_set_num_threads(std::max(threads, 3));
+#endif
+  const memory::StripMemory parallel(ship, 0.5, options);
+#ifdef _OPENMP
+  omp_set_num_threads(threads);
+#endif
+  ASSERT_EQ(parallel.samples(), serial.samples());
+  for (std::size_t n = 0; n < serial.samples(); ++n) {
+    ASSERT_EQ(parallel.kernels().velocity[n], serial.kernels().velocity[n]) << n;
+    ASSERT_EQ(parallel.kernels().displacement[n], serial.kernels().displacement[n]) << n;
+  }
+  EXPECT_EQ(parallel.section_kramers_kronig_damping(), serial.section_kramers_kronig_damping());
 }
 
 }  // namespace

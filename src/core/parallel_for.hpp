@@ -1,13 +1,15 @@
 #pragma once
-// The strip module's parallel loop over stations or conditions.
+// The library's parallel loop (over stations, conditions or sections). Private to src/: a public
+// header with OpenMP pragmas would warn in users' builds without OpenMP.
 #include <cstddef>
 #include <exception>
 #include <vector>
 
-namespace seastrip::strip::detail {
+namespace seastrip::core {
 
 // Runs body(i) for i in [0, count) in parallel (OpenMP, dynamic schedule), collecting exceptions
-// and rethrowing the first after the loop (exceptions may not leave a parallel region).
+// and rethrowing the lowest index's after the loop (exceptions may not leave a parallel region).
+// Inside another parallel region it runs on the calling thread alone (OpenMP's nesting default).
 template <class Body>
 void parallel_for(std::size_t count, Body&& body) {
   std::vector<std::exception_ptr> errors(count);
@@ -25,4 +27,4 @@ void parallel_for(std::size_t count, Body&& body) {
   }
 }
 
-}  // namespace seastrip::strip::detail
+}  // namespace seastrip::core
