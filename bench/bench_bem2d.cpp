@@ -1,6 +1,7 @@
 // Cost of the 2D section solver: one section-frequency (radiation of all modes + diffraction),
 // symmetric section, panels 20..80 (default 60, Richardson pair N and N/2) + lid, in deep water
-// and in finite depth; and the kernels it is made of. Report ratios against
+// and in finite depth; the same section as a full contour (120 panels); a ship station's solve
+// with 25 headings; and the kernels it is made of. Report ratios against
 // BM_ScaledE1 run in the same process (scripts/bench.sh).
 #include <benchmark/benchmark.h>
 
