@@ -52,12 +52,12 @@ complex far_field_panel_integral(const Panel& panel, double wave_number, double 
   return (far_field_panel_integral(panel, wave_number, side) + e * far_field_panel_integral(panel, -wave_number, -side)) / norm;
 }
 
-// Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
-// and roll in the antisymmetric one.
 // 3-point Gauss-Legendre on [0, 1]: nodes 1/2 -+ gauss_offset / 2 and 1/2.
 constexpr double gauss_offset = 0.7745966692414834;  // sqrt(3/5)
 constexpr double gauss_weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
+// Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
+// and roll in the antisymmetric one.
 std::vector<int> modes_of_block(int parity) {
   if (parity == 1) return {heave};
   if (parity == -1) return {sway, roll};
@@ -747,6 +747,94 @@ void SectionSolver::point_influence(Point2 point, double wave_number, std::vecto
   }
 }
 
+void SectionSolver::add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
+                                                const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+                                                const std::vector<Eigen::VectorXcd>& diffraction_sigma, FrequencyResult& result) const {
+  const double omega = result.omega;
+  const double g = options_.gravity;
+  const auto transform = reference_transform();
+  const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
+  const std::size_t n_headings = diffraction_sigma.size();
+  const std::size_t n_points = points_y.size();
+  result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
+  const Eigen::MatrixXcd depth_influence =
+      finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, points_y) : Eigen::MatrixXcd();
+  std::vector<complex> influence;
+  for (std::size_t q = 0; q < n_points; ++q) {
+    point_influence({points_y[q], 0.0}, wave_number, influence);
+    if (finite_depth()) {
+      for (std::size_t k = 0; k < full_source_count; ++k) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
+    }
+    ComplexVector3 radiated = ComplexVector3::Zero();
+    for (int mode = 0; mode < 3; ++mode) {
+      complex phi = 0.0;
+      for (std::size_t k = 0; k < full_source_count; ++k) phi += mode_sigma[mode](static_cast<Eigen::Index>(k)) * influence[k];
+      radiated(mode) = (omega * omega / g) * phi;  // per unit motion amplitude
+    }
+    result.radiated_elevation.row(static_cast<Eigen::Index>(q)) =
+        (transform.cast<complex>() * radiated).conjugate().transpose();
+    for (std::size_t h = 0; h < n_headings; ++h) {
+      complex phi = 0.0;
+      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * influence[k];
+      result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
+    }
+  }
+}
+
+void SectionSolver::check_finite(const FrequencyResult& result) const {
+  const double omega = result.omega;
+  const double propagating = result.propagating_wave_number;
+  const char* bad = nullptr;
+  if (!result.added_mass.allFinite()) bad = "added mass";
+  else if (!result.damping.allFinite()) bad = "damping";
+  else if (!result.far_field_port.allFinite() || !result.far_field_starboard.allFinite()) bad = "far-field wave amplitude";
+  else if (!result.radiated_elevation.allFinite()) bad = "radiated elevation";
+  else if (!result.hull_pressures.radiation.allFinite()) bad = "hull pressure";
+  for (const auto& e : result.excitation) {
+    if (bad != nullptr) break;
+    if (!e.froude_krylov.allFinite() || !e.diffraction.allFinite() || !e.diffraction_haskind.allFinite()) bad = "exciting force";
+    if (!std::isfinite(std::abs(e.scattered_far_field_port)) || !std::isfinite(std::abs(e.scattered_far_field_starboard))) bad = "scattered far field";
+    if (!e.mean_drift_fixed.allFinite()) bad = "mean drift force";
+    for (const auto& z : e.diffracted_elevation) {
+      if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) bad = "diffracted elevation";
+    }
+  }
+  for (const auto* p : {&result.hull_pressures.incident, &result.hull_pressures.diffraction}) {
+    for (const auto& v : *p) {
+      if (bad == nullptr && !v.allFinite()) bad = "hull pressure";
+    }
+  }
+  if (bad != nullptr) {
+    throw NumericalError(fmt::format(
+        "bem2d: the {} is not finite at omega = {:g} rad/s (wavelength {:.3g} m, longest panel {:.3g} m); check the section for "
+        "degenerate panels, and the frequency against the panel size",
+        bad, omega, 2.0 * pi / propagating, max_panel_length_));
+  }
+
+}
+
+void SectionSolver::add_physics_warnings(FrequencyResult& result) const {
+  const double omega = result.omega;
+  const double propagating = result.propagating_wave_number;
+  const double wavelength = 2.0 * pi / propagating;
+  if (max_panel_length_ > wavelength / 8.0) {
+    result.warnings.push_back(fmt::format(
+        "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
+        "results are inaccurate, increase the panel count (--panels, numerics.panels)",
+        omega, max_panel_length_, wavelength));
+  }
+  if (!options_.remove_irregular_frequencies) {
+    for (double irregular : estimated_irregular_frequencies(3)) {
+      if (std::abs(omega - irregular) < 0.03 * irregular) {
+        result.warnings.push_back(fmt::format(
+            "omega = {:g} rad/s is within 3 % of an estimated irregular frequency ({:.4g} rad/s) "
+            "and the lid is off: expect a spurious spike",
+            omega, irregular));
+      }
+    }
+  }
+}
+
 FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
   check_request(request);
   const double omega = request.omega;
@@ -970,78 +1058,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, incident_pressure, omega);
   }
 
-  // Free-surface elevations at the requested points (z = 0).
-  const std::size_t n_points = request.elevation_points_y.size();
-  result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
-  const Eigen::MatrixXcd depth_influence =
-      finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, request.elevation_points_y) : Eigen::MatrixXcd();
-  std::vector<complex> influence;
-  for (std::size_t q = 0; q < n_points; ++q) {
-    point_influence({request.elevation_points_y[q], 0.0}, wave_number, influence);
-    if (finite_depth()) {
-      for (std::size_t k = 0; k < full_source_count; ++k) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
-    }
-    ComplexVector3 radiated = ComplexVector3::Zero();
-    for (int mode = 0; mode < 3; ++mode) {
-      complex phi = 0.0;
-      for (std::size_t k = 0; k < full_source_count; ++k) phi += mode_sigma[mode](static_cast<Eigen::Index>(k)) * influence[k];
-      radiated(mode) = (omega * omega / g) * phi;  // per unit motion amplitude
-    }
-    result.radiated_elevation.row(static_cast<Eigen::Index>(q)) =
-        (transform.cast<complex>() * radiated).conjugate().transpose();
-    for (std::size_t h = 0; h < n_headings; ++h) {
-      complex phi = 0.0;
-      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * influence[k];
-      result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
-    }
-  }
-
-  // No non-finite value leaves the solver: every output is checked, the first bad one named.
-  const char* bad = nullptr;
-  if (!result.added_mass.allFinite()) bad = "added mass";
-  else if (!result.damping.allFinite()) bad = "damping";
-  else if (!result.far_field_port.allFinite() || !result.far_field_starboard.allFinite()) bad = "far-field wave amplitude";
-  else if (!result.radiated_elevation.allFinite()) bad = "radiated elevation";
-  else if (!result.hull_pressures.radiation.allFinite()) bad = "hull pressure";
-  for (const auto& e : result.excitation) {
-    if (bad != nullptr) break;
-    if (!e.froude_krylov.allFinite() || !e.diffraction.allFinite() || !e.diffraction_haskind.allFinite()) bad = "exciting force";
-    if (!std::isfinite(std::abs(e.scattered_far_field_port)) || !std::isfinite(std::abs(e.scattered_far_field_starboard))) bad = "scattered far field";
-    if (!e.mean_drift_fixed.allFinite()) bad = "mean drift force";
-    for (const auto& z : e.diffracted_elevation) {
-      if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) bad = "diffracted elevation";
-    }
-  }
-  for (const auto* p : {&result.hull_pressures.incident, &result.hull_pressures.diffraction}) {
-    for (const auto& v : *p) {
-      if (bad == nullptr && !v.allFinite()) bad = "hull pressure";
-    }
-  }
-  if (bad != nullptr) {
-    throw NumericalError(fmt::format(
-        "bem2d: the {} is not finite at omega = {:g} rad/s (wavelength {:.3g} m, longest panel {:.3g} m); check the section for "
-        "degenerate panels, and the frequency against the panel size",
-        bad, omega, 2.0 * pi / propagating, max_panel_length_));
-  }
-
-  // Physics warnings.
-  const double wavelength = 2.0 * pi / propagating;
-  if (max_panel_length_ > wavelength / 8.0) {
-    result.warnings.push_back(fmt::format(
-        "omega = {:g} rad/s: the longest panel ({:.3g} m) exceeds 1/8 of the wavelength ({:.3g} m); "
-        "results are inaccurate, increase the panel count (--panels, numerics.panels)",
-        omega, max_panel_length_, wavelength));
-  }
-  if (!options_.remove_irregular_frequencies) {
-    for (double irregular : estimated_irregular_frequencies(3)) {
-      if (std::abs(omega - irregular) < 0.03 * irregular) {
-        result.warnings.push_back(fmt::format(
-            "omega = {:g} rad/s is within 3 % of an estimated irregular frequency ({:.4g} rad/s) "
-            "and the lid is off: expect a spurious spike",
-            omega, irregular));
-      }
-    }
-  }
+  add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, result);
+  check_finite(result);
+  add_physics_warnings(result);
   return result;
 }
 

@@ -214,6 +214,16 @@ class SectionSolver {
   /// The deep-water potential at `point` of unit source strength on each full-contour source
   /// panel (hull, then lid), the wave part's node terms computed once per node.
   void point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const;
+  /// Radiated (per unit motion) and diffracted wave elevations at the free-surface points
+  /// (y, 0), from the source strengths of the modes and of each heading's diffraction problem.
+  void add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
+                                   const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+                                   const std::vector<Eigen::VectorXcd>& diffraction_sigma, FrequencyResult& result) const;
+  /// No non-finite value leaves the solver: throws NumericalError naming the first bad output,
+  /// the frequency, the wavelength and the longest panel.
+  void check_finite(const FrequencyResult& result) const;
+  /// Panels too long for the wavelength; a frequency near an irregular one with the lid off.
+  void add_physics_warnings(FrequencyResult& result) const;
 
   void build(const geometry::Section& section);
   void precompute_rankine();
