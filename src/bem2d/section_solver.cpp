@@ -725,6 +725,54 @@ SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, do
   return samples;
 }
 
+ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident, double incident_omega) const {
+  const double rho = options_.water_density;
+  const double g = options_.gravity;
+  ComplexVector3 force = ComplexVector3::Zero();
+  for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+    const Panel& p = full_hull_[k];
+    for (std::size_t q = 0; q < 3; ++q) {
+      const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
+      const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
+      const complex potential_q = -imaginary_unit * (g / incident_omega) * incident.gauss[k][q];
+      const complex pressure_q = imaginary_unit * incident_omega * rho * potential_q;  // p = i omega rho phi_I
+      const double weight = gauss_weights[q] * p.length;
+      force(0) -= pressure_q * p.normal.y * weight;
+      force(1) -= pressure_q * p.normal.z * weight;
+      force(2) -= pressure_q * (point.y * p.normal.z - point.z * p.normal.y) * weight;
+    }
+  }
+  return force;
+}
+
+void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential,
+                                          const std::array<Eigen::VectorXcd, 3>& mode_sigma, const std::vector<std::complex<double>>& kochin_port,
+                                          const std::vector<std::complex<double>>& kochin_starboard, FrequencyResult& result) const {
+  const double rho = options_.water_density;
+  const double omega = result.omega;
+  // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
+  Eigen::Matrix3cd pressure_integral = contour_integrals(full_hull_, mode_potential);
+  if (symmetric_) zero_symmetry_couplings(pressure_integral);
+  const auto transform = reference_transform();
+  result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
+  result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
+
+  // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-) (finite depth: k0 and the depth
+  // eigenfunction in H, far_field_panel_integral); elevation per unit motion (omega^2/g) phi.
+  const complex far_field_factor = (omega * omega / options_.gravity) * complex(0.0, -2.0 * pi);
+  ComplexVector3 port = ComplexVector3::Zero();
+  ComplexVector3 starboard = ComplexVector3::Zero();
+  for (int mode = 0; mode < 3; ++mode) {
+    for (std::size_t k = 0; k < kochin_port.size(); ++k) {
+      port(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_port[k];
+      starboard(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
+    }
+  }
+  // Convert to e^{+i omega t} (complex conjugate) and to the reference point.
+  result.far_field_port = (transform.cast<complex>() * (far_field_factor * port)).conjugate();
+  result.far_field_starboard = (transform.cast<complex>() * (far_field_factor * starboard)).conjugate();
+}
+
 void SectionSolver::point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const {
   std::vector<NodeWaveTerms> terms(nodes_.size()), mirror_terms(symmetric_ ? nodes_.size() : 0);
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
@@ -967,57 +1015,27 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     }
   }
 
-  // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
-  Eigen::Matrix3cd pressure_integral = contour_integrals(full_hull_, mode_potential);
-  if (symmetric_) zero_symmetry_couplings(pressure_integral);
-  const auto transform = reference_transform();
-  result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
-  result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
-
-  // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-) (finite depth: k0 and the depth
-  // eigenfunction in H, far_field_panel_integral); elevation per unit motion (omega^2/g) phi.
-  const complex far_field_factor = (omega * omega / g) * complex(0.0, -2.0 * pi);
-  ComplexVector3 port = ComplexVector3::Zero();
-  ComplexVector3 starboard = ComplexVector3::Zero();
+  // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
+  // towards starboard, for the radiated and the scattered waves.
   std::vector<complex> kochin_port(full_source_count), kochin_starboard(full_source_count);
   for (std::size_t k = 0; k < full_source_count; ++k) {
     const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
     kochin_port[k] = far_field_panel_integral(source, propagating, +1.0, depth);
     kochin_starboard[k] = far_field_panel_integral(source, propagating, -1.0, depth);
   }
-  for (int mode = 0; mode < 3; ++mode) {
-    for (std::size_t k = 0; k < full_source_count; ++k) {
-      port(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_port[k];
-      starboard(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
-    }
-  }
-  // Convert to e^{+i omega t} (complex conjugate) and to the reference point.
-  result.far_field_port = (transform.cast<complex>() * (far_field_factor * port)).conjugate();
-  result.far_field_starboard = (transform.cast<complex>() * (far_field_factor * starboard)).conjugate();
+  add_radiation_results(mode_potential, mode_sigma, kochin_port, kochin_starboard, result);
+  const auto transform = reference_transform();
 
   // Exciting forces.
   for (std::size_t h = 0; h < n_headings; ++h) {
     WaveExcitation excitation;
     excitation.heading_deg = request.headings_deg[h];
-    ComplexVector3 froude_krylov = ComplexVector3::Zero();
+    const ComplexVector3 froude_krylov = froude_krylov_force(incident[h], incident_omega[h]);
     ComplexVector3 diffraction = ComplexVector3::Zero();
     ComplexVector3 haskind = ComplexVector3::Zero();
     for (std::size_t k = 0; k < full_hull_count; ++k) {
       const Panel& p = full_hull_[k];
       const auto normal = generalised_normal(p);
-      // Froude-Krylov: the incident pressure p = i omega rho phi_I is known everywhere, so it is
-      // integrated with 3-point Gauss-Legendre on each straight panel (the midpoint rule's
-      // O(h^2) error spoils small roll moments made of large cancelling parts).
-      for (int q = 0; q < 3; ++q) {
-        const double s_q = 0.5 * (1.0 + (q - 1) * gauss_offset);
-        const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-        const complex potential_q = -imaginary_unit * (g / incident_omega[h]) * incident[h].gauss[k][static_cast<std::size_t>(q)];
-        const complex pressure_q = imaginary_unit * incident_omega[h] * rho * potential_q;
-        const double weight = gauss_weights[q] * p.length;
-        froude_krylov(0) -= pressure_q * p.normal.y * weight;
-        froude_krylov(1) -= pressure_q * p.normal.z * weight;
-        froude_krylov(2) -= pressure_q * (point.y * p.normal.z - point.z * p.normal.y) * weight;
-      }
       const complex normal_velocity = incident_normal_velocity(k, h);
       for (int mode = 0; mode < 3; ++mode) {
         // direct: F_D = -i omega rho int phi_D n_k ds

@@ -211,9 +211,19 @@ class SectionSolver {
     std::vector<std::array<std::complex<double>, 3>> gauss;
   };
   [[nodiscard]] IncidentSamples incident_samples(double wave_k, double sin_heading) const;
+  /// Froude-Krylov force (sway, heave, roll about the origin; internal e^{-i omega t}) of one
+  /// incident wave of frequency incident_omega: -integral p_I n ds, by 3-point Gauss-Legendre on
+  /// each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large
+  /// cancelling parts).
+  [[nodiscard]] ComplexVector3 froude_krylov_force(const IncidentSamples& incident, double incident_omega) const;
   /// The deep-water potential at `point` of unit source strength on each full-contour source
   /// panel (hull, then lid), the wave part's node terms computed once per node.
   void point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const;
+  /// Added mass, damping and the radiated far-field wave amplitudes from the modes' hull
+  /// potentials and source strengths, with the source panels' far-field integrals.
+  void add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+                             const std::vector<std::complex<double>>& kochin_port, const std::vector<std::complex<double>>& kochin_starboard,
+                             FrequencyResult& result) const;
   /// Radiated (per unit motion) and diffracted wave elevations at the free-surface points
   /// (y, 0), from the source strengths of the modes and of each heading's diffraction problem.
   void add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
