@@ -725,17 +725,15 @@ SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, do
   return samples;
 }
 
-ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident, double incident_omega) const {
-  const double rho = options_.water_density;
-  const double g = options_.gravity;
+ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident) const {
+  const double rho_g = options_.water_density * options_.gravity;
   ComplexVector3 force = ComplexVector3::Zero();
   for (std::size_t k = 0; k < full_hull_.size(); ++k) {
     const Panel& p = full_hull_[k];
     for (std::size_t q = 0; q < 3; ++q) {
       const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
       const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-      const complex potential_q = -imaginary_unit * (g / incident_omega) * incident.gauss[k][q];
-      const complex pressure_q = imaginary_unit * incident_omega * rho * potential_q;  // p = i omega rho phi_I
+      const complex pressure_q = rho_g * incident.gauss[k][q];  // p_I = i omega rho phi_I = rho g Z e^{i k y sin(beta)}
       const double weight = gauss_weights[q] * p.length;
       force(0) -= pressure_q * p.normal.y * weight;
       force(1) -= pressure_q * p.normal.z * weight;
@@ -916,10 +914,6 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     incident_k[h] = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k[h], depth, g);
   }
-  const auto incident_potential = [&](Point2 p, std::size_t h) {
-    return -imaginary_unit * (g / incident_omega[h]) * waves::depth_profile(incident_k[h], p.z, depth) *
-           std::polar(1.0, incident_k[h] * p.y * sin_heading[h]);
-  };
   std::vector<IncidentSamples> incident(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) incident[h] = incident_samples(incident_k[h], sin_heading[h]);
   // d(phi_I)/dn at the midpoint of full-contour hull panel k.
@@ -928,18 +922,6 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     return -imaginary_unit * (g / incident_omega[h]) * incident_k[h] *
            (p.normal.z * incident[h].midpoint_sinh[k] + imaginary_unit * (sin_heading[h] * p.normal.y) * incident[h].midpoint[k]);
   };
-
-  // Diffraction data -d(phi_I)/dn on the stored contour and, for symmetric sections, on its
-  // mirror image (split into symmetric and antisymmetric parts per block below); the mirror of
-  // stored panel i is full-contour panel 2 n_hull - 1 - i.
-  std::vector<Eigen::VectorXcd> incident_here(n_headings, Eigen::VectorXcd(n_hull));
-  std::vector<Eigen::VectorXcd> incident_there(symmetric_ ? n_headings : 0, Eigen::VectorXcd(n_hull));
-  for (std::size_t h = 0; h < n_headings; ++h) {
-    for (int i = 0; i < n_hull; ++i) {
-      incident_here[h](i) = incident_normal_velocity(static_cast<std::size_t>(i), h);
-      if (symmetric_) incident_there[h](i) = incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h);
-    }
-  }
 
   // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.
   const std::size_t full_hull_count = full_hull_.size();
@@ -965,10 +947,13 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     for (int i = 0; i < n_hull; ++i) {
       const auto normal = generalised_normal(hull_[i]);
       for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
+      // Diffraction data -d(phi_I)/dn on the stored panel and, for symmetric sections, its
+      // symmetric or antisymmetric part with the mirror image, full-contour panel 2 n_hull - 1 - i.
       for (std::size_t h = 0; h < n_headings; ++h) {
-        const complex here = incident_here[h](i);
+        const complex here = incident_normal_velocity(static_cast<std::size_t>(i), h);
         rhs(i, static_cast<Eigen::Index>(modes.size() + h)) =
-            parity == 0 ? -here : -0.5 * (here + static_cast<double>(parity) * incident_there[h](i));
+            parity == 0 ? -here
+                        : -0.5 * (here + static_cast<double>(parity) * incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
       }
     }
     const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>> lu(system);  // in place: `system` becomes its LU
@@ -1030,7 +1015,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   for (std::size_t h = 0; h < n_headings; ++h) {
     WaveExcitation excitation;
     excitation.heading_deg = request.headings_deg[h];
-    const ComplexVector3 froude_krylov = froude_krylov_force(incident[h], incident_omega[h]);
+    const ComplexVector3 froude_krylov = froude_krylov_force(incident[h]);
     ComplexVector3 diffraction = ComplexVector3::Zero();
     ComplexVector3 haskind = ComplexVector3::Zero();
     for (std::size_t k = 0; k < full_hull_count; ++k) {
@@ -1072,8 +1057,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     result.excitation.push_back(std::move(excitation));
   }
   if (request.hull_pressures) {
-    const auto incident_pressure = [&](Point2 p, std::size_t h) { return imaginary_unit * incident_omega[h] * rho * incident_potential(p, h); };
-    result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, incident_pressure, omega);
+    result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, incident, omega);
   }
 
   add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, result);
@@ -1084,12 +1068,12 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
 
 HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                        const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                       const std::function<complex(Point2, std::size_t)>& incident_pressure,
-                                                       double omega) const {
+                                                       const std::vector<IncidentSamples>& incident_waves, double omega) const {
   // Internal e^{-i omega t}: p = i omega rho phi. A mode potential per unit velocity (-i omega per
   // unit displacement) gives rho omega^2 phi_j per unit displacement. Public values as the forces:
   // complex conjugate, modes about the reference point (p_pub,j = sum_m p_m T_jm).
   const double rho = options_.water_density;
+  const double rho_g = rho * options_.gravity;
   const auto count = static_cast<Eigen::Index>(full_hull_.size());
   const Eigen::Matrix3cd transform = reference_transform().cast<complex>();
   HullPressures out;
@@ -1099,10 +1083,10 @@ HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::
     for (int m = 0; m < 3; ++m) internal(m) = rho * omega * omega * mode_potential[static_cast<std::size_t>(m)](k);
     out.radiation.row(k) = (transform * internal).conjugate().transpose();
   }
-  for (std::size_t h = 0; h < diffraction_potential.size(); ++h) {
+  for (std::size_t h = 0; h < incident_waves.size(); ++h) {
     Eigen::VectorXcd incident(count), diffraction(count);
     for (Eigen::Index k = 0; k < count; ++k) {
-      incident(k) = std::conj(incident_pressure(full_hull_[static_cast<std::size_t>(k)].midpoint, h));
+      incident(k) = std::conj(rho_g * incident_waves[h].midpoint[static_cast<std::size_t>(k)]);
       diffraction(k) = std::conj(imaginary_unit * omega * rho * diffraction_potential[h](k));
     }
     out.incident.push_back(std::move(incident));

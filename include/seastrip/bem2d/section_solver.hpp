@@ -212,10 +212,10 @@ class SectionSolver {
   };
   [[nodiscard]] IncidentSamples incident_samples(double wave_k, double sin_heading) const;
   /// Froude-Krylov force (sway, heave, roll about the origin; internal e^{-i omega t}) of one
-  /// incident wave of frequency incident_omega: -integral p_I n ds, by 3-point Gauss-Legendre on
+  /// incident wave: -integral p_I n ds with p_I = rho g Z e^{i k y sin(beta)}, by 3-point Gauss-Legendre on
   /// each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large
   /// cancelling parts).
-  [[nodiscard]] ComplexVector3 froude_krylov_force(const IncidentSamples& incident, double incident_omega) const;
+  [[nodiscard]] ComplexVector3 froude_krylov_force(const IncidentSamples& incident) const;
   /// The deep-water potential at `point` of unit source strength on each full-contour source
   /// panel (hull, then lid), the wave part's node terms computed once per node.
   void point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const;
@@ -259,8 +259,7 @@ class SectionSolver {
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
   [[nodiscard]] HullPressures single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                          const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                         const std::function<std::complex<double>(Point2, std::size_t)>& incident_pressure,
-                                                         double omega) const;
+                                                         const std::vector<IncidentSamples>& incident_waves, double omega) const;
 
   SolverOptions options_;
   geometry::SectionProperties properties_;
