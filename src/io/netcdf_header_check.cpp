@@ -98,12 +98,12 @@ void skip_attributes(HeaderCursor& cursor) {
 
 }  // namespace
 
-void check_netcdf_classic_header(const std::filesystem::path& file, std::uint64_t size) {
+bool check_netcdf_classic_header(const std::filesystem::path& file, std::uint64_t size) {
   std::array<char, 4> magic{};
   std::ifstream(file, std::ios::binary).read(magic.data(), magic.size());
-  if (magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return;  // HDF5 (netCDF-4) or not netCDF: the library decides
+  if (magic[0] != 'C' || magic[1] != 'D' || magic[2] != 'F') return false;  // HDF5 (netCDF-4) or not netCDF: the library decides
   const int version = magic[3];
-  if (version != 1 && version != 2 && version != 5) return;
+  if (version != 1 && version != 2 && version != 5) return false;
   HeaderCursor cursor(file, size, version == 5);
   cursor.skip(4, "the magic number");
   (void)cursor.count();  // numrecs
@@ -127,6 +127,7 @@ void check_netcdf_classic_header(const std::filesystem::path& file, std::uint64_
     (void)cursor.count();                    // vsize
     cursor.skip(version == 1 ? 4 : 8, "a variable's offset");
   }
+  return true;
 }
 
 }  // namespace seastrip::io::detail

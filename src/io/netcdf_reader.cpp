@@ -1,7 +1,10 @@
 #include "netcdf_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <netcdf.h>
+
+#include <algorithm>
 
 #include "input_file.hpp"
 #include "netcdf_header_check.hpp"
@@ -11,7 +14,8 @@ namespace seastrip::io::detail {
 
 NetcdfReader::NetcdfReader(const std::filesystem::path& file) : source_(file.string()) {
   check_input_file(file, "netCDF file");
-  check_netcdf_classic_header(file, std::filesystem::file_size(file));
+  file_bytes_ = std::filesystem::file_size(file);
+  classic_ = check_netcdf_classic_header(file, file_bytes_);
   const int status = nc_open(file.c_str(), NC_NOWRITE, &id_);
   if (status != NC_NOERR) {
     id_ = -1;
@@ -60,11 +64,30 @@ NetcdfReader::VariableInfo NetcdfReader::info(const std::string& name) const {
   return v;
 }
 
+// Found by fuzzing: a 2 kB file whose header declares a 2^31-character variable made the reader
+// allocate 2 GB before the library could say the values are not there. A classic file stores its
+// values uncompressed, so they cannot outnumber its bytes; a netCDF-4 file's deflate filter packs
+// at most 1032 bytes into one (zlib technical details, "Maximum compression factor").
+std::size_t NetcdfReader::storable_count(const VariableInfo& v, std::size_t value_bytes) const {
+  const std::uintmax_t packing = classic_ ? 1 : 1032;
+  const std::uintmax_t limit = file_bytes_ * packing / value_bytes;
+  std::uintmax_t count = 1;
+  for (std::size_t length : v.shape) {
+    if (length != 0 && count > limit / length) {
+      throw InputError({{source_, 0, v.name, fmt::format("{} values", fmt::join(v.shape, " x ")),
+                         fmt::format("a file of {} bytes cannot hold so many values", file_bytes_)}});
+    }
+    count *= length;
+  }
+  return static_cast<std::size_t>(count);
+}
+
 std::vector<double> NetcdfReader::doubles(const std::string& name) const {
   const auto v = info(name);
   if (v.type == NC_CHAR || v.type == NC_STRING) throw InputError({{source_, 0, name, "", "must be numeric, not text"}});
-  std::size_t count = 1;
-  for (std::size_t s : v.shape) count *= s;
+  std::size_t value_bytes = 0;
+  check(nc_inq_type(id_, v.type, nullptr, &value_bytes), name);
+  const std::size_t count = storable_count(v, std::max<std::size_t>(value_bytes, 1));
   std::vector<double> values(count);
   if (count > 0) check(nc_get_var_double(id_, variable_id(name), values.data()), name);
   return values;
@@ -75,14 +98,14 @@ std::vector<std::string> NetcdfReader::strings(const std::string& name) const {
   const int var = variable_id(name);
   std::vector<std::string> out;
   if (v.type == NC_STRING && v.shape.size() == 1) {
-    std::vector<char*> values(v.shape[0], nullptr);
+    std::vector<char*> values(storable_count(v, 1), nullptr);
     check(nc_get_var_string(id_, var, values.data()), name);
     for (char* s : values) out.emplace_back(s != nullptr ? s : "");
     nc_free_string(values.size(), values.data());
     return out;
   }
   if (v.type == NC_CHAR && v.shape.size() == 2) {
-    std::vector<char> chars(v.shape[0] * v.shape[1]);
+    std::vector<char> chars(storable_count(v, 1));
     check(nc_get_var_text(id_, var, chars.data()), name);
     for (std::size_t i = 0; i < v.shape[0]; ++i) {
       std::string s(chars.data() + i * v.shape[1], v.shape[1]);

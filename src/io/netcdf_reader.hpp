@@ -2,6 +2,7 @@
 // Private to the io module: a netCDF file opened for reading, with every call checked and the
 // error (an InputError: the file is the user's input) naming the file and the variable.
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,7 +36,12 @@ class NetcdfReader {
  private:
   [[nodiscard]] int variable_id(const std::string& name) const;
   void check(int status, const std::string& what) const;
+  /// The number of values of `v`, each of `value_bytes`, refused (InputError) when the file cannot
+  /// hold them: the header's dimension lengths are the file's word, not the bytes it has.
+  [[nodiscard]] std::size_t storable_count(const VariableInfo& v, std::size_t value_bytes) const;
   std::string source_;
+  std::uintmax_t file_bytes_ = 0;
+  bool classic_ = false;  ///< netCDF-3 (CDF-1, -2, -5): values stored uncompressed
   int id_ = -1;
 };
 

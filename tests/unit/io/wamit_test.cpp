@@ -227,6 +227,21 @@ TEST(NetcdfDatabase, ACoordinateBeyondAVariablesDimensionIsRefused) {
   }
 }
 
+// Found by fuzzing (CI): a classic file's record count is the header's word, not the file's bytes.
+// A 374-byte file claiming 2^31 - 1 records of its dof names made the reader allocate 10 GB (an
+// out-of-memory); the values a file can hold are now checked before anything is allocated.
+TEST(NetcdfDatabase, AVariableLargerThanTheFileIsRefusedBeforeAllocation) {
+  try {
+    (void)io::read_netcdf_database(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/fuzz-regressions/netcdf_record_count_beyond_file.nc");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string message = e.issues().front().to_string();
+    EXPECT_NE(message.find("radiating_dof"), std::string::npos) << message;
+    EXPECT_NE(message.find("2147483647 x 5 values"), std::string::npos) << message;
+    EXPECT_NE(message.find("a file of 374 bytes cannot hold"), std::string::npos) << message;
+  }
+}
+
 TEST(WamitFiles, TheNonDimensionalFormsAreTheManuals) {
   // One row of each kind with ulen L = 2, rho = 1000, g = 10 (WAMIT manual, numeric output):
   // A = Abar rho L^k, B = Bbar rho omega L^k (k = 3, 4, 5), X = Xbar rho g L^m (m = 2, 3),
