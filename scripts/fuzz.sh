@@ -7,6 +7,11 @@
 #
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET...]      (default 30 s, every target)
 #        SEASTRIP_FUZZ_RUNS=1000000 scripts/fuzz.sh 0 fuzz_wamit  (a fixed number of executions)
+#        SEASTRIP_FUZZ_SEED=0 scripts/fuzz.sh 600                 (a random seed: a fresh campaign)
+# The seed is fixed (1) unless SEASTRIP_FUZZ_SEED says otherwise: libFuzzer then mutates the same
+# inputs in the same order for the same build and corpus, so that a longer run with the seed
+# replays a shorter one (CI's 30 s) before going further, and CI's outcome does not change from
+# one run of the same commit to the next.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -19,7 +24,7 @@ if [ ${#targets[@]} -eq 0 ]; then
            fuzz_netcdf_database)
 fi
 work=$(mktemp -d "${TMPDIR:-/tmp}/seastrip-fuzz.XXXXXX")
-limits=(-timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1)
+limits=(-timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 -seed="${SEASTRIP_FUZZ_SEED:-1}")
 if [ -n "${SEASTRIP_FUZZ_RUNS:-}" ]; then limits+=(-runs="$SEASTRIP_FUZZ_RUNS"); else limits+=(-max_total_time="$seconds"); fi
 export ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

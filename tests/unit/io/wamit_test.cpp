@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "../../support/s175_scenario.hpp"
 #include "seastrip/io/dataset.hpp"
@@ -227,18 +228,23 @@ TEST(NetcdfDatabase, ACoordinateBeyondAVariablesDimensionIsRefused) {
   }
 }
 
-// Found by fuzzing (CI): a classic file's record count is the header's word, not the file's bytes.
-// A 374-byte file claiming 2^31 - 1 records of its dof names made the reader allocate 10 GB (an
-// out-of-memory); the values a file can hold are now checked before anything is allocated.
+// Found by fuzzing (CI): a classic file's dimension lengths and record count are the header's
+// word, not the file's bytes. A 1,297-byte file declaring 620,756,998 dof names made the reader
+// allocate 3.1 GB for them (an out-of-memory); the values a file can hold are now checked before
+// anything is allocated. The second file claims 2^31 - 1 records of the names in 374 bytes.
 TEST(NetcdfDatabase, AVariableLargerThanTheFileIsRefusedBeforeAllocation) {
-  try {
-    (void)io::read_netcdf_database(std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/fuzz-regressions/netcdf_record_count_beyond_file.nc");
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    const std::string message = e.issues().front().to_string();
-    EXPECT_NE(message.find("radiating_dof"), std::string::npos) << message;
-    EXPECT_NE(message.find("2147483647 x 5 values"), std::string::npos) << message;
-    EXPECT_NE(message.find("a file of 374 bytes cannot hold"), std::string::npos) << message;
+  const std::string folder = std::string(SEASTRIP_SOURCE_DIR) + "/tests/data/fuzz-regressions/";
+  for (const auto& [file, shape, bytes] : {std::tuple{"netcdf_dimension_beyond_file.nc", "620756998 x 5 values", "1297"},
+                                           std::tuple{"netcdf_record_count_beyond_file.nc", "2147483647 x 5 values", "374"}}) {
+    try {
+      (void)io::read_netcdf_database(folder + file);
+      ADD_FAILURE() << file << ": no error";
+    } catch (const InputError& e) {
+      const std::string message = e.issues().front().to_string();
+      EXPECT_NE(message.find("radiating_dof"), std::string::npos) << message;
+      EXPECT_NE(message.find(shape), std::string::npos) << message;
+      EXPECT_NE(message.find(fmt::format("a file of {} bytes cannot hold", bytes)), std::string::npos) << message;
+    }
   }
 }
 
