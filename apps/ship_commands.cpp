@@ -10,6 +10,7 @@
 #include "seastrip/io/reports.hpp"
 #include "seastrip/io/ship_case.hpp"
 #include "seastrip/io/ship_simulation_output.hpp"
+#include "seastrip/io/strip_hydrodynamics_cache.hpp"
 #include "seastrip/io/strip_output.hpp"
 
 namespace seastrip::apps {
@@ -23,8 +24,26 @@ struct ShipArguments {
   bool quiet = false;
   std::optional<double> wamit_ulen;  ///< --wamit-ulen; default output.wamit_ulen
   std::string hull_pressures;        ///< --hull-pressures FILE.nc: the pressure on every hull panel
-  std::string cache;                 ///< --cache DIR: the sections' radiation data kept between runs
+  std::string cache;                 ///< --cache DIR: hydrodynamics kept between runs
 };
+
+// --cache DIR of `rao` and `sea`: the strip hydrodynamics kept there (null without the option).
+std::shared_ptr<io::DirectoryStripHydrodynamicsStore> strip_store(const ShipArguments& args) {
+  return args.cache.empty() ? nullptr : std::make_shared<io::DirectoryStripHydrodynamicsStore>(args.cache);
+}
+
+void report_strip_store(const io::DirectoryStripHydrodynamicsStore* store, const ShipArguments& args) {
+  if (store == nullptr) return;
+  print_warnings(store->warnings());
+  if (args.quiet) return;
+  if (store->loaded() > 0) {
+    fmt::print("section hydrodynamics: read from the cache {}\n", args.cache);
+  } else if (store->saved() > 0) {
+    fmt::print("section hydrodynamics: solved, and saved in the cache {} for later runs\n", args.cache);
+  } else {
+    fmt::print("the cache {} was not used: the case's hydrodynamics come from its database\n", args.cache);
+  }
+}
 
 void print_ship(const io::ShipCase& input, const scenario::PreparedShip& ship, bool quiet) {
   if (!quiet) fmt::print("{}", io::ship_report(input.scenario, ship));
@@ -62,8 +81,11 @@ int run_rao(const ShipArguments& args) {
     }
   }
   issues.throw_if_any();
+  const auto store = strip_store(args);
   ProgressLine progress("rao", args.progress, args.quiet);
-  const auto run = scenario::raos(input.scenario, progress.callback(), {.hull_panel_pressures = !panel_file.empty()});
+  const auto run = scenario::raos(input.scenario, progress.callback(),
+                                  {.hull_panel_pressures = !panel_file.empty(), .hydrodynamics_store = store});
+  report_strip_store(store.get(), args);
   print_ship(input, run.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::rao_report(input.scenario, run));
   print_warnings(run.warnings);
@@ -84,8 +106,10 @@ int run_sea(const ShipArguments& args) {
   IssueList issues;
   const auto outputs = checked_outputs(args.outputs, {}, input.scenario.source, "sea.csv", issues, {".csv"});
   issues.throw_if_any();
+  const auto store = strip_store(args);
   ProgressLine progress("sea", args.progress, args.quiet);
-  const auto result = scenario::sea_statistics(input.scenario, progress.callback());
+  const auto result = scenario::sea_statistics(input.scenario, progress.callback(), {.hydrodynamics_store = store});
+  report_strip_store(store.get(), args);
   print_ship(input, result.ship, args.quiet);
   print_warnings(result.warnings);
   if (!args.quiet) fmt::print("{}", io::sea_report(result));
@@ -175,6 +199,10 @@ void add_rao_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--wamit-ulen", args->wamit_ulen, "length ulen [m] of the WAMIT files (default output.wamit_ulen, else 1)");
   cmd->add_option("--hull-pressures", args->hull_pressures,
                   "FILE.nc: the first-order pressure transfer function on every hull panel of every station (strip theory)");
+  cmd->add_option("--cache", args->cache,
+                  "DIR: keep the strip hydrodynamics there and reuse them in later runs of the same hull, loading, strip "
+                  "numerics, mass and conditions (any radii of gyration, KG, roll damping or external terms); invalidated by any "
+                  "change of those and by a new build");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }
@@ -187,6 +215,10 @@ void add_sea_command(CLI::App& app, int& exit_code) {
                            run_sea, args);
   cmd->add_option("CASE", args->case_file, "TOML ship case with [[sea_states]]")->required();
   cmd->add_option("--out", args->outputs, "statistics CSV (default sea.csv; spectra go to <name>_spectra.csv)");
+  cmd->add_option("--cache", args->cache,
+                  "DIR: keep the strip hydrodynamics there and reuse them in later runs of the same hull, loading, strip "
+                  "numerics, speeds, directions and peak periods (the sea states' heights and spectrum shapes may change); "
+                  "invalidated by any change of those and by a new build");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }

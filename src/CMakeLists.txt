@@ -54,7 +54,7 @@ seastrip_module(motions2d
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 
 seastrip_module(strip
-  SOURCES strip/ship.cpp strip/frequency_plan.cpp strip/seakeeping.cpp strip/hull_pressure.cpp strip/beam_sea_drift.cpp strip/ship_roll_damping.cpp strip/irregular.cpp strip/loads.cpp strip/added_resistance.cpp
+  SOURCES strip/ship.cpp strip/frequency_plan.cpp strip/seakeeping.cpp strip/hull_pressure.cpp strip/beam_sea_drift.cpp strip/ship_roll_damping.cpp strip/irregular.cpp strip/loads.cpp strip/added_resistance.cpp strip/hydrodynamics_store.cpp
   DEPENDS seastrip::bem2d seastrip::roll Boost::headers)
 if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
@@ -91,7 +91,7 @@ endif()
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
-    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp io/radiation_cache.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp io/radiation_cache.cpp io/cache_files.cpp io/strip_hydrodynamics_cache.cpp
   DEPENDS seastrip::scenario netCDF::netcdf)
 target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
 

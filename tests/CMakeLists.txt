@@ -29,11 +29,12 @@ seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/timedomain/ship_wetted_hull_test.cpp
   unit/timedomain/rigid_body_test.cpp unit/timedomain/section_forces_test.cpp)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
-seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp unit/strip/hull_pressure_test.cpp unit/strip/beam_sea_drift_test.cpp)
+seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp unit/strip/hull_pressure_test.cpp unit/strip/beam_sea_drift_test.cpp
+  unit/strip/hydrodynamics_store_test.cpp)
 seastrip_test(unit_scenario unit unit/scenario/scenario_test.cpp unit/scenario/sweep_test.cpp unit/scenario/sweep_pipeline_test.cpp)
 seastrip_test(unit_io unit unit/io/section_csv_test.cpp unit/io/hydro2d_case_test.cpp unit/io/cli_test.cpp
   unit/io/motions2d_cli_test.cpp unit/io/hostile_input_test.cpp unit/io/hull_files_test.cpp unit/io/ship_cli_test.cpp unit/io/dataset_test.cpp
-  unit/io/wamit_test.cpp unit/io/sweep_files_test.cpp unit/io/radiation_cache_test.cpp)
+  unit/io/wamit_test.cpp unit/io/sweep_files_test.cpp unit/io/radiation_cache_test.cpp unit/io/strip_hydrodynamics_cache_test.cpp)
 add_dependencies(unit_io seastrip)
 
 seastrip_test(validation_bem2d validation

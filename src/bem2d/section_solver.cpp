@@ -1161,6 +1161,18 @@ Eigen::MatrixXcd SectionSolver::finite_depth_point_influence(double wave_number,
   return finite_depth_influence(wave_number, options_.water_depth, fields, normals, sources).potential;
 }
 
+void SectionSolver::append_identity(std::string& key) const {
+  const auto add = [&](double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
+  const auto& o = options_;
+  for (double v : {o.water_density, o.gravity, o.water_depth, o.reference_point.y, o.reference_point.z, o.remove_irregular_frequencies ? 1.0 : 0.0,
+                   static_cast<double>(o.lid_panel_count), o.richardson_extrapolation ? 1.0 : 0.0, static_cast<double>(hull_.size())}) {
+    add(v);
+  }
+  for (const auto& p : full_hull_) {
+    for (double v : {p.start.y, p.start.z, p.end.y, p.end.z}) add(v);
+  }
+}
+
 double SectionSolver::highest_resolved_frequency() const {
   const double longest = coarse_ ? coarse_->max_panel_length_ : max_panel_length_;
   // lambda = 2 pi g / omega^2 >= panels_per_wavelength * longest (deep water).

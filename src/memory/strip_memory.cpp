@@ -17,17 +17,8 @@ namespace {
 // The bytes of everything a section's radiation data depend on.
 std::string section_key(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
   std::string key;
-  const auto add = [&](double v) { key.append(reinterpret_cast<const char*>(&v), sizeof v); };
-  const auto& o = solver.options();
-  for (double v : {o.water_density, o.gravity, o.water_depth, o.reference_point.y, o.reference_point.z, o.remove_irregular_frequencies ? 1.0 : 0.0,
-                   static_cast<double>(o.lid_panel_count), o.richardson_extrapolation ? 1.0 : 0.0,
-                   static_cast<double>(solver.hull_panels().size()), static_cast<double>(omegas.size())}) {
-    add(v);
-  }
-  for (const auto& p : solver.full_hull_panels()) {
-    for (double v : {p.start.y, p.start.z, p.end.y, p.end.z}) add(v);
-  }
-  for (double w : omegas) add(w);
+  solver.append_identity(key);
+  for (double w : omegas) key.append(reinterpret_cast<const char*>(&w), sizeof w);
   return key;
 }
 

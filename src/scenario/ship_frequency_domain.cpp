@@ -153,7 +153,7 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
   if (pressures) run.pressure_locations = strip::locate_pressure_points(ship, scenario.pressure_points, scenario.source);
   run.results = strip::solve_conditions(ship, conditions, scenario.roll_damping_model(), scenario.roll_linearisation(),
                                         scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"),
-                                        {.hull_pressures = pressures});
+                                        {.hull_pressures = pressures}, options.hydrodynamics_store.get());
   run.case_source = scenario.source;
   run.hull_title = scenario.hull.offsets.title;
   run.length = scenario.hull.offsets.length_between_perpendiculars;
@@ -196,7 +196,7 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
   return run;
 }
 
-SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress& progress) {
+SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress& progress, const SeaStatisticsOptions& options) {
   scenario.validate(ShipAnalysis::sea_statistics);
   const auto seas = scenario.strip_sea_states();
   // The sea's own wave-frequency grid ([conditions] omega is for `raos`): 100 frequencies from 0.3
@@ -218,8 +218,11 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
     detail::refuse_unresolved(scenario, fmt::format("sea_states[{}].tp", i + 1), seas[i].spectrum.peak_period,
                               detail::peak_encounter_frequency(scenario, seas[i].spectrum.peak_period, seas[i].speed), resolved);
   }
-  result.results = strip::evaluate_sea_states(*result.ship.model, seas, result.omegas, scenario.roll_damping_model(),
-                                              scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"));
+  const auto hydrodynamics = strip::compute_sea_hydrodynamics(*result.ship.model, seas, result.omegas,
+                                                              station_progress(progress, "section hydrodynamics"),
+                                                              options.hydrodynamics_store.get());
+  result.results = strip::evaluate_sea_states(*result.ship.model, seas, hydrodynamics, scenario.roll_damping_model(), scenario.external,
+                                              scenario.points);
   if (scenario.environment.finite_depth()) result.warnings.push_back(finite_depth_mean_load_warning(scenario));
   for (const auto& r : result.results) {
     if (std::abs(r.wave_significant_height / r.sea.spectrum.significant_height - 1.0) > 0.01) {

@@ -206,7 +206,7 @@ const ConditionResult* SeaHydrodynamics::find(double speed, double heading_deg) 
 }
 
 SeaHydrodynamics compute_sea_hydrodynamics(const ShipModel& ship, const std::vector<SeaState>& seas, const std::vector<double>& omegas,
-                                           const std::function<void(std::size_t, std::size_t)>& progress) {
+                                           const std::function<void(std::size_t, std::size_t)>& progress, HydrodynamicsStore* store) {
   {
     IssueList issues;
     validate_grid(omegas, issues);
@@ -226,7 +226,7 @@ SeaHydrodynamics compute_sea_hydrodynamics(const ShipModel& ship, const std::vec
   for (const auto& [speed, heading] : out.directions) {
     for (double w : omegas) conditions.push_back({speed, heading, w});
   }
-  out.conditions = compute_hydrodynamics(ship, conditions, progress);
+  out.conditions = compute_hydrodynamics(ship, conditions, progress, {}, store);
   return out;
 }
 

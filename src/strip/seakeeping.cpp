@@ -11,6 +11,7 @@
 #include <map>
 
 #include "frequency_plan.hpp"
+#include "seastrip/strip/hydrodynamics_store.hpp"
 #include "seastrip/core/error.hpp"
 #include "../core/parallel_for.hpp"
 
@@ -97,9 +98,10 @@ double station_side_offset(const ShipModel& ship, std::size_t hull_index) {
   return 1.2 * half_width;
 }
 
-std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-                                                   const std::function<void(std::size_t, std::size_t)>& progress,
-                                                   const SectionOutputs& outputs) {
+// compute_hydrodynamics without a store: the sections solved, the forces summed.
+static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+                                                        const std::function<void(std::size_t, std::size_t)>& progress,
+                                                        const SectionOutputs& outputs) {
   const bool side_elevations = outputs.side_elevations;
   const auto& options = ship.options();
   const double g = options.gravity;
@@ -283,6 +285,24 @@ std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const 
   return results;
 }
 
+std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+                                                   const std::function<void(std::size_t, std::size_t)>& progress,
+                                                   const SectionOutputs& outputs, HydrodynamicsStore* store) {
+  if (store == nullptr) return solve_hydrodynamics(ship, conditions, progress, outputs);
+  const std::string key = hydrodynamics_key(ship, conditions, outputs);
+  // A store's results must at least be one per condition, of that condition (the key says the
+  // rest); anything else is not ours and is solved again.
+  if (auto stored = store->load(key); stored && stored->size() == conditions.size()) {
+    const bool same = std::equal(conditions.begin(), conditions.end(), stored->begin(), [](const WaveCondition& c, const ConditionResult& r) {
+      return c.speed == r.condition.speed && c.heading_deg == r.condition.heading_deg && c.omega == r.condition.omega;
+    });
+    if (same) return std::move(*stored);
+  }
+  auto results = solve_hydrodynamics(ship, conditions, progress, outputs);
+  store->save(key, results);
+  return results;
+}
+
 MotionEquations motion_equations(const ShipModel& ship, const ShipRollDampingModel& roll_model) {
   roll_model.validate();
   MotionEquations e;
@@ -424,9 +444,9 @@ std::vector<ConditionResult> solve_conditions(const ShipModel& ship, const std::
                                               const RollLinearisation& linearisation, const ExternalTerms& external,
                                               const std::vector<MotionPoint>& points,
                                               const std::function<void(std::size_t, std::size_t)>& progress,
-                                              const SectionOutputs& outputs) {
+                                              const SectionOutputs& outputs, HydrodynamicsStore* store) {
   roll_model.validate();
-  auto results = compute_hydrodynamics(ship, conditions, progress, outputs);
+  auto results = compute_hydrodynamics(ship, conditions, progress, outputs, store);
   solve_motions(ship, results, roll_model, linearisation, external, points);
   return results;
 }

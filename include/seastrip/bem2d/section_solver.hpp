@@ -187,6 +187,9 @@ class SectionSolver {
     return properties_;
   }
   [[nodiscard]] bool symmetric() const noexcept { return symmetric_; }
+  /// Appends to `key` the bytes of everything the solver's results depend on besides the request
+  /// (the options and the panels), for the caches of sections' and ships' data.
+  void append_identity(std::string& key) const;
   /// The N/2-panel solver used for Richardson extrapolation (null when it is off).
   [[nodiscard]] const SectionSolver* coarse_mesh_solver() const noexcept { return coarse_.get(); }
 

@@ -13,11 +13,14 @@
 
 #include <filesystem>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <vector>
 
 #include "seastrip/memory/strip_memory.hpp"
+
+namespace seastrip::io::detail {
+class CacheDirectory;
+}
 
 namespace seastrip::io {
 
@@ -26,6 +29,7 @@ class DirectoryRadiationStore final : public memory::SectionRadiationStore {
   /// Creates `directory` when it does not exist; InputError (naming it) when it cannot, or when it
   /// is a file.
   explicit DirectoryRadiationStore(std::filesystem::path directory);
+  ~DirectoryRadiationStore() override;
   [[nodiscard]] std::shared_ptr<const memory::RadiationData> load(const std::string& key) override;
   void save(const std::string& key, const memory::RadiationData& data) override;
   /// What went wrong reading or writing files (each with the file and the reason).
@@ -34,9 +38,7 @@ class DirectoryRadiationStore final : public memory::SectionRadiationStore {
   [[nodiscard]] std::filesystem::path file_of(const std::string& key) const;
 
  private:
-  std::filesystem::path directory_;
-  mutable std::mutex mutex_;  ///< netCDF-C is not thread-safe
-  std::vector<std::string> warnings_;
+  std::unique_ptr<detail::CacheDirectory> files_;
 };
 
 }  // namespace seastrip::io

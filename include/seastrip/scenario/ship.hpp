@@ -27,6 +27,7 @@
 #include "seastrip/memory/strip_memory.hpp"
 #include "seastrip/scenario/common.hpp"
 #include "seastrip/strip/hull_pressure.hpp"
+#include "seastrip/strip/hydrodynamics_store.hpp"
 #include "seastrip/strip/irregular.hpp"
 #include "seastrip/strip/loads.hpp"
 #include "seastrip/strip/seakeeping.hpp"
@@ -283,6 +284,10 @@ struct RaoOptions {
   /// The pressure transfer functions at every hull panel of every station (ShipRaoResult::pressures;
   /// strip theory only): costs one more solve of the sections.
   bool hull_panel_pressures = false;
+  /// Keeps the strip hydrodynamics between runs (strip/hydrodynamics_store.hpp; `--cache DIR`):
+  /// a case solved before with the same hull, loading, options and conditions reads them from it.
+  /// Null: solved every time.
+  std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store;
 };
 /// RAOs of every speed x heading x wave frequency of [conditions], loads at the [loads] cuts, the
 /// pressures at the [[pressure_points]] (and with `options` at every panel).
@@ -307,9 +312,16 @@ struct SeaStatisticsResult {
   std::vector<strip::SeaStateResult> results;
   std::vector<std::string> warnings;
 };
+/// What `sea_statistics` may reuse.
+struct SeaStatisticsOptions {
+  /// As RaoOptions::hydrodynamics_store. The frequency grid follows the sea states' peak periods,
+  /// so their heights and spectrum shapes may change and the hydrodynamics still be read.
+  std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store;
+};
 /// Spectral statistics of every [[sea_states]] entry, on 100 wave frequencies from 0.3 to 5 times
 /// the lowest and highest spectral peak frequency.
-[[nodiscard]] SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress& progress = {});
+[[nodiscard]] SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress& progress = {},
+                                                 const SeaStatisticsOptions& options = {});
 
 /// A simulation ready to run: the ship, the waves, the sections' radiation memory, the options
 /// with the defaults resolved (time step T_e/100, ramp, Ikeda roll damping as B1 + B2 |phi'|,

@@ -76,10 +76,12 @@ struct SeaHydrodynamics {
 };
 
 /// Solves the sections once for every speed and spreading direction of `seas` at the wave
-/// frequencies `omegas` (rad/s, increasing, at least 3).
+/// frequencies `omegas` (rad/s, increasing, at least 3). With a `store`, as compute_hydrodynamics:
+/// the same speeds, directions and frequencies solved before are read from it.
 [[nodiscard]] SeaHydrodynamics compute_sea_hydrodynamics(const ShipModel& ship, const std::vector<SeaState>& seas,
                                                          const std::vector<double>& omegas,
-                                                         const std::function<void(std::size_t, std::size_t)>& progress = {});
+                                                         const std::function<void(std::size_t, std::size_t)>& progress = {},
+                                                         HydrodynamicsStore* store = nullptr);
 
 /// Evaluates sea states on the hydrodynamics computed for them (their speeds and directions must
 /// be among `hydrodynamics.directions`, else InputError), on its wave-frequency grid. The Ikeda

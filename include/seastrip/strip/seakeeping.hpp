@@ -21,6 +21,8 @@
 
 namespace seastrip::strip {
 
+class HydrodynamicsStore;  // strip/hydrodynamics_store.hpp
+
 /// A section's first-order hull pressures at the midpoints of its full hull panels
 /// (bem2d::SectionSolver::full_hull_panels()), in the section's own terms: e^{+i |omega_e| t},
 /// the section heading (section_heading_deg), phase reference the section's origin; incident and
@@ -111,20 +113,26 @@ struct ExternalTerms {
 
 /// Solves the strip-theory problem for all `conditions`. Section hydrodynamics run in parallel
 /// (OpenMP) over stations; `progress(done, total)` is called as stations finish. Throws
-/// NumericalError (naming the condition) if a system cannot be solved.
+/// NumericalError (naming the condition) if a system cannot be solved. `store` as in
+/// compute_hydrodynamics.
 [[nodiscard]] std::vector<ConditionResult> solve_conditions(
     const ShipModel& ship, const std::vector<WaveCondition>& conditions, const ShipRollDampingModel& roll_model,
     const RollLinearisation& linearisation, const ExternalTerms& external = {},
     const std::vector<MotionPoint>& points = {},
-    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {},
+    HydrodynamicsStore* store = nullptr);
 
 /// The hydrodynamic part of solve_conditions: encounter frequencies, A, B and the exciting
 /// forces of every condition (motions left zero). The expensive part (2D sections).
 /// `outputs` adds per-station data: the diffracted elevation beside every station (valid
 /// conditions with omega_e > 0), the sections' hull pressures (every valid condition).
+/// With a `store` (strip/hydrodynamics_store.hpp), results kept under the same hydrodynamics_key
+/// are returned without solving anything (and without progress calls); otherwise the solved
+/// results are saved there.
 [[nodiscard]] std::vector<ConditionResult> compute_hydrodynamics(
     const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {});
+    const std::function<void(std::size_t, std::size_t)>& progress = {}, const SectionOutputs& outputs = {},
+    HydrodynamicsStore* store = nullptr);
 
 /// The wave heading [deg] the 2D sections of a condition are solved for: its heading, turned by
 /// 180 deg when following waves overtake the ship (omega_e < 0: the sections see the mirrored

@@ -230,6 +230,23 @@ TEST(SimulateCli, ASecondRunWithTheCacheSolvesNoSectionAndWritesTheSameRecord) {
   EXPECT_EQ(read_csv(scratch("cached1.csv")), read_csv(scratch("cached2.csv")));
 }
 
+// rao and sea --cache DIR: the second run reads the strip hydrodynamics and writes the same files
+// to the byte (the store's round trip is tested in strip_hydrodynamics_cache_test.cpp).
+TEST(RaoCli, ASecondRunWithTheCacheReadsTheHydrodynamicsAndWritesTheSameFiles) {
+  const auto cache = scratch("rao_sea_cache");
+  std::filesystem::remove_all(cache);
+  for (const std::string command : {"rao", "sea"}) {
+    const auto out = [&](int n) { return scratch(fmt::format("cached_{}{}.csv", command, n)); };
+    const auto first = run(fmt::format("{} {}s175/s175.toml --out {} --cache {}", command, examples, out(1).string(), cache.string()));
+    ASSERT_EQ(first.status, 0) << first.output;
+    EXPECT_NE(first.output.find("section hydrodynamics: solved, and saved in the cache"), std::string::npos) << first.output;
+    const auto second = run(fmt::format("{} {}s175/s175.toml --out {} --cache {}", command, examples, out(2).string(), cache.string()));
+    ASSERT_EQ(second.status, 0) << second.output;
+    EXPECT_NE(second.output.find("section hydrodynamics: read from the cache"), std::string::npos) << second.output;
+    EXPECT_EQ(read_csv(out(1)), read_csv(out(2))) << command;
+  }
+}
+
 TEST(SimulateCli, MissingSimulationTableAndBadKeysAreReported) {
   const auto r = run(fmt::format("simulate {}wigley-iii/wigley3.toml --quiet", examples));
   EXPECT_EQ(r.status, 2);
