@@ -4,7 +4,9 @@
 #include <cstdlib>
 
 #include "command_support.hpp"
+#include "seastrip/io/radiation_cache.hpp"
 #include "seastrip/io/ship_case.hpp"
+#include "seastrip/io/strip_hydrodynamics_cache.hpp"
 #include "seastrip/io/sweep_files.hpp"
 
 namespace seastrip::apps {
@@ -14,7 +16,8 @@ struct SweepArguments {
   std::string case_file;
   std::string out = "sweep";
   int threads = 0;
-  bool progress = false, quiet = false;
+  std::string cache;  ///< --cache DIR; empty: DIR/hydrodynamics of --out
+  bool progress = false, quiet = false, no_cache = false;
 };
 
 // Under mpirun (Open MPI or a PMI launcher) with an MPI build: one rank per process.
@@ -32,9 +35,22 @@ int run_sweep(const SweepArguments& args) {
   if (execution.mpi) scenario::sweep_initialise_mpi();
   const bool root = scenario::sweep_mpi_rank().first == 0;
   io::DirectorySweepStore store(args.out, input.fingerprint);
+  const std::filesystem::path cache = args.cache.empty() ? std::filesystem::path(args.out) / "hydrodynamics" : std::filesystem::path(args.cache);
+  std::shared_ptr<io::DirectoryStripHydrodynamicsStore> hydrodynamics_store;
+  std::shared_ptr<io::DirectoryRadiationStore> radiation_store;
+  if (!args.no_cache) {
+    hydrodynamics_store = std::make_shared<io::DirectoryStripHydrodynamicsStore>(cache);
+    radiation_store = std::make_shared<io::DirectoryRadiationStore>(cache);
+    execution.hydrodynamics_store = hydrodynamics_store;
+    execution.radiation_store = radiation_store;
+  }
   ProgressLine progress("sweep", args.progress && root, args.quiet || !root);
   const auto result = scenario::run_sweep(input.scenario, *input.sweep, store, execution, progress.callback());
   if (!root) return 0;
+  if (hydrodynamics_store) {
+    print_warnings(hydrodynamics_store->warnings());
+    print_warnings(radiation_store->warnings());
+  }
   if (!args.quiet) {
     const int ranks = scenario::sweep_mpi_rank().second;
     fmt::print("sweep: {} mode, {} units ({} computed, {} from {}), {} cases, {} rank(s)\n", to_string(input.sweep->mode),
@@ -65,6 +81,11 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
   cmd->add_option("CASE", args->case_file, "TOML ship case with a [sweep] table (docs/sweep.md)")->required();
   cmd->add_option("--out", args->out, "result directory: cases.csv, long_term.csv, operability.csv, cases/ (default sweep)");
   cmd->add_option("--threads", args->threads, "threads per process (default: every core; 1 per rank under MPI)");
+  cmd->add_option("--cache", args->cache,
+                  "DIR: where the hydrodynamics of each speed and the sections' radiation data are kept for later runs "
+                  "(default: the result directory's hydrodynamics/); invalidated by any change of the hull, loading or "
+                  "numerics and by a new build");
+  cmd->add_flag("--no-cache", args->no_cache, "keep no hydrodynamics between runs");
   cmd->add_flag("--progress", args->progress, "show progress with an ETA on stderr");
   cmd->add_flag("--quiet", args->quiet, "print nothing but warnings");
   cmd->callback([args, &exit_code]() { exit_code = run_reporting_errors([&] { return run_sweep(*args); }); });

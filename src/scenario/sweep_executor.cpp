@@ -406,7 +406,7 @@ SweepResult run_sweep(const ShipScenario& scenario, const SweepSpec& spec, Sweep
                                             : (execution.mpi ? 1 : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   // What the units share takes the pool's threads while the units waiting for it idle (under
   // MPI each rank computes its own with the rank's threads).
-  runner.shared = std::make_unique<SweepShared>(execution.mpi ? 0 : threads);
+  runner.shared = std::make_unique<SweepShared>(execution.mpi ? 0 : threads, execution.hydrodynamics_store, execution.radiation_store);
   if (!execution.mpi) {
     std::atomic<std::size_t> counter{0};
     const auto next = [&]() -> long { const auto i = counter++; return i < pending.size() ? pending[i] : -1; };

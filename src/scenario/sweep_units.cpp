@@ -251,7 +251,7 @@ const strip::SeaHydrodynamics& SweepShared::hydrodynamics(const ShipScenario& sc
       s.sea_states.push_back(sea_state_of(spec, c));
     }
     const OpenMpThreads widened(threads_);  // the units waiting for it leave their cores to it
-    return strip::compute_sea_hydrodynamics(model, s.strip_sea_states(), plan.wave_frequencies);
+    return strip::compute_sea_hydrodynamics(model, s.strip_sea_states(), plan.wave_frequencies, {}, hydrodynamics_store_.get());
   });
 }
 

@@ -31,7 +31,9 @@ TEST(SweepFrequencyGrid, GivesTheStatisticsOfAFineGridWithExactSectionsWithin05P
   spec.headings_deg = {180.0, 90.0};
   spec.speeds = {0.5};  // Fn 0.09
   seastrip::testing::MemorySweepStore store;
-  const auto result = run_sweep(s, spec, store, {1, false});
+  SweepExecution one_thread;
+  one_thread.threads = 1;
+  const auto result = run_sweep(s, spec, store, one_thread);
   const auto& grid = result.plan.wave_frequencies;
 
   ShipScenario fine = s;

@@ -177,7 +177,12 @@ class SweepShared {
  public:
   /// `threads`: the OpenMP threads a shared computation may take while the units needing it
   /// wait (0: the calling thread's setting).
-  explicit SweepShared(int threads = 0) : threads_(threads) {}
+  /// `hydrodynamics_store` and `radiation_store` as in SweepExecution (null: none).
+  explicit SweepShared(int threads = 0, std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store = nullptr,
+                       std::shared_ptr<memory::SectionRadiationStore> radiation_store = nullptr)
+      : threads_(threads),
+        hydrodynamics_store_(std::move(hydrodynamics_store)),
+        sections_(std::make_shared<memory::SectionRadiationCache>(std::move(radiation_store))) {}
   [[nodiscard]] const strip::ShipModel& ship(const ShipScenario& scenario);
   [[nodiscard]] const strip::SeaHydrodynamics& hydrodynamics(const ShipScenario& scenario, const SweepSpec& spec, const SweepPlan& plan,
                                                              std::size_t speed);
@@ -185,10 +190,11 @@ class SweepShared {
 
  private:
   int threads_;
+  std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store_;
   std::mutex mutex_;
   std::shared_future<std::shared_ptr<const PreparedShip>> ship_;
   std::map<std::size_t, std::shared_future<std::shared_ptr<const strip::SeaHydrodynamics>>> speeds_;
-  std::shared_ptr<memory::SectionRadiationCache> sections_ = std::make_shared<memory::SectionRadiationCache>();
+  std::shared_ptr<memory::SectionRadiationCache> sections_;
 };
 
 /// Computes one unit (thread-safe). `shared` holds what the units of a process share (run_sweep
@@ -277,6 +283,12 @@ struct SweepResult {
 struct SweepExecution {
   int threads = 0;  ///< 0: the hardware's (1 per rank under MPI)
   bool mpi = false; ///< distribute over the ranks of MPI_COMM_WORLD (built with MPI only)
+  /// Where the hydrodynamics of each speed (frequency domain) and the sections' radiation data
+  /// (time domain) are kept between runs (`seastrip sweep`: DIR/hydrodynamics unless --no-cache),
+  /// so that a sweep run again with another scatter diagram, spectrum or set of seeds solves no
+  /// section it solved before; null: computed once per process.
+  std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store;
+  std::shared_ptr<memory::SectionRadiationStore> radiation_store;
 };
 
 /// Plans, runs the units the store lacks, and assembles the results. Progress reports the units

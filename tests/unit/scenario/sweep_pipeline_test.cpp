@@ -6,12 +6,14 @@
 // - free, at Fn 0 and 0.2 in head and bow-quartering seas, the mean added resistance of each cell
 //   is quadratic in Hs (cells of one period), positive, and its expectation per heading and speed
 //   is the cells' probability-weighted mean.
+// - a sweep run again with a hydrodynamics store solves no section and gives the same cases.
 // (tests/validation/sweep_frequency_grid_test.cpp checks the free ship's statistics on the
 // sweep's grid against a fine one.)
 #include <gtest/gtest.h>
 
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
+#include <map>
 
 #include "../../support/sweep_support.hpp"
 
@@ -49,7 +51,9 @@ TEST(SweepPipeline, LongTermLevelsOfTheWaveAtAHeldShipAreTheClosedFormRayleighMi
   s.external.stiffness = strip::Matrix6::Identity() * 1e9;  // [N/m, N m/rad]: ~1e6 times the hydrostatic heave stiffness
   const auto spec = scatter_spec();
   seastrip::testing::MemorySweepStore store;
-  const auto result = run_sweep(s, spec, store, {1, false});
+  SweepExecution one_thread;
+  one_thread.threads = 1;
+  const auto result = run_sweep(s, spec, store, one_thread);
   const auto& grid = result.plan.wave_frequencies;
   ASSERT_GE(grid.size(), 100u);
   // Closed form per cell: sigma^2 = m0, nu = sqrt(m2 / m0) / 2 pi (zero speed: omega_e = omega).
@@ -85,7 +89,9 @@ TEST(SweepPipeline, MeanAddedResistanceIsQuadraticInHsAndItsExpectationIsTheCell
   spec.headings_deg = {180.0, 150.0};
   spec.speeds = {0.0, 0.2 * std::sqrt(9.81 * 3.0)};
   seastrip::testing::MemorySweepStore store;
-  const auto result = run_sweep(s, spec, store, {1, false});
+  SweepExecution one_thread;
+  one_thread.threads = 1;
+  const auto result = run_sweep(s, spec, store, one_thread);
   ASSERT_EQ(result.cases.size(), 24u);
   for (const auto& c : result.cases) {
     ASSERT_TRUE(c.mean_loads.has_value());
@@ -111,6 +117,50 @@ TEST(SweepPipeline, MeanAddedResistanceIsQuadraticInHsAndItsExpectationIsTheCell
     }
     EXPECT_NEAR(e.expected.added_resistance, weighted / total, 1e-12 * weighted / total);
     EXPECT_NEAR(e.probability, 1.0, 1e-12);  // no cell left out
+  }
+}
+
+// A store in memory that counts what it is asked.
+class CountingStore final : public strip::HydrodynamicsStore {
+ public:
+  std::optional<std::vector<strip::ConditionResult>> load(const std::string& key) override {
+    const std::lock_guard lock(mutex);
+    const auto it = kept.find(key);
+    if (it == kept.end()) return std::nullopt;
+    ++loads;
+    return it->second;
+  }
+  void save(const std::string& key, const std::vector<strip::ConditionResult>& results) override {
+    const std::lock_guard lock(mutex);
+    ++saves;
+    kept[key] = results;
+  }
+  std::mutex mutex;
+  std::map<std::string, std::vector<strip::ConditionResult>> kept;
+  int loads = 0, saves = 0;
+};
+
+TEST(SweepPipeline, ASweepRunAgainWithAHydrodynamicsStoreSolvesNoSectionAndGivesTheSameCases) {
+  const auto s = seastrip::testing::wigley3_with_bow_point("sweep pipeline test");
+  auto spec = scatter_spec();
+  spec.speeds = {0.0, 0.2 * std::sqrt(9.81 * 3.0)};
+  auto store = std::make_shared<CountingStore>();
+  SweepExecution execution;
+  execution.threads = 2;
+  execution.hydrodynamics_store = store;
+  seastrip::testing::MemorySweepStore first_units, second_units;  // a new sweep: no unit to reuse
+  const auto first = run_sweep(s, spec, first_units, execution);
+  EXPECT_EQ(store->saves, 2);  // one per speed
+  EXPECT_EQ(store->loads, 0);
+  const auto second = run_sweep(s, spec, second_units, execution);
+  EXPECT_EQ(store->saves, 2);
+  EXPECT_EQ(store->loads, 2);
+  ASSERT_EQ(first.cases.size(), second.cases.size());
+  for (std::size_t c = 0; c < first.cases.size(); ++c) {
+    ASSERT_EQ(first.cases[c].responses.size(), second.cases[c].responses.size());
+    for (std::size_t r = 0; r < first.cases[c].responses.size(); ++r) {
+      EXPECT_EQ(first.cases[c].responses[r].sigma, second.cases[c].responses[r].sigma) << c << " " << first.cases[c].responses[r].quantity;
+    }
   }
 }
 
