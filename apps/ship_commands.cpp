@@ -32,14 +32,16 @@ std::shared_ptr<io::DirectoryStripHydrodynamicsStore> strip_store(const ShipArgu
   return args.cache.empty() ? nullptr : std::make_shared<io::DirectoryStripHydrodynamicsStore>(args.cache);
 }
 
-void report_strip_store(const io::DirectoryStripHydrodynamicsStore* store, const ShipArguments& args) {
+// `what`: what the store holds in this command's words.
+void report_strip_store(const io::DirectoryStripHydrodynamicsStore* store, const ShipArguments& args,
+                        const char* what = "section hydrodynamics") {
   if (store == nullptr) return;
   print_warnings(store->warnings());
   if (args.quiet) return;
   if (store->loaded() > 0) {
-    fmt::print("section hydrodynamics: read from the cache {}\n", args.cache);
+    fmt::print("{}: read from the cache {}\n", what, args.cache);
   } else if (store->saved() > 0) {
-    fmt::print("section hydrodynamics: solved, and saved in the cache {} for later runs\n", args.cache);
+    fmt::print("{}: solved, and saved in the cache {} for later runs\n", what, args.cache);
   } else {
     fmt::print("the cache {} was not used: the case's hydrodynamics come from its database\n", args.cache);
   }
@@ -138,7 +140,9 @@ int run_simulate(const ShipArguments& args) {
     sections = std::make_shared<memory::SectionRadiationCache>(store);
   }
   ProgressLine progress("simulate", args.progress, args.quiet);
-  const auto prepared = scenario::prepare_simulation(input.scenario, progress.callback(), sections);
+  auto prepared = scenario::prepare_simulation(input.scenario, progress.callback(), sections);
+  const auto forces = strip_store(args);  // the components' exciting forces
+  prepared.hydrodynamics_store = forces;
   if (store) {
     print_warnings(store->warnings());
     if (!args.quiet) {
@@ -149,6 +153,7 @@ int run_simulate(const ShipArguments& args) {
   print_ship(input, prepared.ship, args.quiet);
   if (!args.quiet) fmt::print("{}", io::simulation_setup_report(prepared));
   const auto run = scenario::simulate(prepared, progress.callback());
+  if (!prepared.rigid_body) report_strip_store(forces.get(), args, "wave components' exciting forces");
   print_warnings(run.warnings);
   if (!args.quiet) fmt::print("{}", io::simulation_report(run));
   for (const auto& path : outputs) {
@@ -237,7 +242,8 @@ void add_simulate_command(CLI::App& app, int& exit_code) {
                   "simulate.csv)");
   cmd->add_option("--cache", args->cache,
                   "DIR: keep the sections' radiation data there and reuse them in later runs of the same hull, loading "
-                  "and numerics (any speed, waves or time step); invalidated by any change of those and by a new build");
+                  "and numerics (any speed, waves or time step), and the wave components' exciting forces for runs of the "
+                  "same speed and waves; invalidated by any change of those and by a new build");
   cmd->add_flag("--progress", args->progress, "show progress on stderr");
   cmd->add_flag("--quiet", args->quiet, "print no tables");
 }

@@ -181,7 +181,7 @@ ShipSimulationResult simulate(const PreparedShipSimulation& prepared, const Prog
     run.series = detail::database_time_series(prepared, report, run.warnings);
   } else {
     const timedomain::ShipSimulator simulator(*prepared.ship.model, *prepared.memory, prepared.waves, options,
-                                              prepared.loads ? &*prepared.loads : nullptr);
+                                              prepared.loads ? &*prepared.loads : nullptr, prepared.hydrodynamics_store.get());
     run.series = simulator.run(report);
     run.warnings = run.series.diagnostics.lines();
   }

@@ -73,12 +73,14 @@ std::vector<std::vector<std::array<std::complex<double>, 2>>> side_diffraction(c
 }  // namespace
 
 ShipSimulator::ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
-                             const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads)
+                             const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads,
+                             strip::HydrodynamicsStore* hydrodynamics_store)
     : ship_(ship), memory_(memory), waves_(std::move(waves)), options_(options), loads_(loads) {
   check_options(memory, options_, ship.options().water_depth, loads != nullptr);
   std::vector<strip::WaveCondition> conditions;
   for (const auto& w : waves_) conditions.push_back({memory.speed(), w.heading_deg, w.omega});
-  const auto hydrodynamics = strip::compute_hydrodynamics(ship, conditions, {}, {.side_elevations = options_.diffraction_elevation});
+  const auto hydrodynamics =
+      strip::compute_hydrodynamics(ship, conditions, {}, {.side_elevations = options_.diffraction_elevation}, hydrodynamics_store);
   for (const auto& r : hydrodynamics) {
     if (!r.valid) throw InputError({{"ship simulation", 0, "waves", "", r.message}});
     encounter_.push_back(r.encounter_frequency);

@@ -346,6 +346,9 @@ struct PreparedShipSimulation {
   /// its excitation (the waves the record shows).
   std::shared_ptr<const timedomain::RigidBodySimulator> rigid_body;
   std::shared_ptr<const timedomain::LinearExcitation> excitation;
+  /// Keeps the components' exciting forces between runs (`simulate --cache DIR`; strip theory
+  /// only); null: simulate solves them.
+  std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store;
 };
 /// The simulation of a case: strip theory, or with [hydrodynamics] the database's (zero speed):
 /// K(t) and A(inf) from the database (memory/database_memory.hpp), the excitation interpolated

@@ -169,8 +169,11 @@ class ShipSimulator {
   /// force model (exact wetted hull or linear restoring and Froude-Krylov, linear diffraction
   /// with STF's speed terms, radiation from the sections' memory with the momentum flux through
   /// the cut; strip/loads.hpp, memory::LoadRadiation). `memory` is kept by reference too.
+  /// `hydrodynamics_store` (not kept) may hold the exciting forces of the components from an
+  /// earlier run (strip/hydrodynamics_store.hpp); null: they are solved.
   ShipSimulator(const strip::ShipModel& ship, const memory::StripMemory& memory, std::vector<ShipWave> waves,
-                const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads = nullptr);
+                const ShipSimulationOptions& options, const strip::VerticalLoadModel* loads = nullptr,
+                strip::HydrodynamicsStore* hydrodynamics_store = nullptr);
 
   /// Runs from rest (or the initial motions); `progress(t, duration)` is called every 1 % of the
   /// run. Const: two runs give the same record. Throws NumericalError with the time if the

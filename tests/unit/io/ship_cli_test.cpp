@@ -215,8 +215,8 @@ TEST(SimulateCli, WritesTheTimeSeriesColumnsAndTheSummary) {
   EXPECT_EQ(read(nc).rfind("\x89HDF", 0), 0u);  // netCDF-4 (HDF5) signature
 }
 
-// --cache DIR: the second run of the case above reads every section's radiation data and writes
-// the same record to the byte (its exact transforms are tested in radiation_cache_test.cpp).
+// --cache DIR: the second run of the case above reads every section's radiation data and the
+// components' exciting forces, and writes the same record to the byte (its exact transforms are tested in radiation_cache_test.cpp).
 TEST(SimulateCli, ASecondRunWithTheCacheSolvesNoSectionAndWritesTheSameRecord) {
   const auto case_path = small_simulation_case("simulate_cached.toml");
   const auto cache = scratch("simulate_cache");
@@ -227,7 +227,17 @@ TEST(SimulateCli, ASecondRunWithTheCacheSolvesNoSectionAndWritesTheSameRecord) {
   const auto second = run(fmt::format("simulate {} --out {} --cache {}", case_path.string(), scratch("cached2.csv").string(), cache.string()));
   ASSERT_EQ(second.status, 0) << second.output;
   EXPECT_NE(second.output.find(", 0 solved"), std::string::npos) << second.output;
+  EXPECT_NE(second.output.find("wave components' exciting forces: read from the cache"), std::string::npos) << second.output;
   EXPECT_EQ(read_csv(scratch("cached1.csv")), read_csv(scratch("cached2.csv")));
+  // Beside the sections' files, one of the wave components' exciting forces, which the second run read.
+  std::size_t sections = 0, forces = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(cache)) {
+    const auto name = entry.path().filename().string();
+    sections += name.rfind("section_", 0) == 0;
+    forces += name.rfind("strip_", 0) == 0;
+  }
+  EXPECT_GT(sections, 0u);
+  EXPECT_EQ(forces, 1u);
 }
 
 // rao and sea --cache DIR: the second run reads the strip hydrodynamics and writes the same files
