@@ -64,8 +64,8 @@ NetcdfReader::VariableInfo NetcdfReader::info(const std::string& name) const {
   return v;
 }
 
-// Found by fuzzing: a 2 kB file whose header declares a 2^31-character variable made the reader
-// allocate 2 GB before the library could say the values are not there. A classic file stores its
+// Found by fuzzing: a 1,297-byte file whose header declares 620,756,998 names of 5 characters
+// made the reader allocate 3.1 GB before the library could say the values are not there. A classic file stores its
 // values uncompressed, so they cannot outnumber its bytes; a netCDF-4 file's deflate filter packs
 // at most 1032 bytes into one (zlib technical details, "Maximum compression factor").
 std::size_t NetcdfReader::storable_count(const VariableInfo& v, std::size_t value_bytes) const {
