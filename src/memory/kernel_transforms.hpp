@@ -35,6 +35,13 @@ class CosineTransformAtTimes {
   CosineTransformAtTimes(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero, const Tail& tail);
   /// The transform at t, from this t's cos and sin tables (trig_tables).
   [[nodiscard]] double operator()(double t, const std::vector<double>& cos_table, const std::vector<double>& sin_table) const;
+  /// Whether t takes the telescoped sum (operator() then equals telescoped(t, d . cos, sin_N)).
+  [[nodiscard]] bool telescopes_at(double t) const noexcept { return t >= exact_from_; }
+  /// The weights d_i of the telescoped sum (empty for a grid with repeated frequencies).
+  [[nodiscard]] const std::vector<double>& telescope_weights() const noexcept { return d_; }
+  /// The telescoped sum from its dot product sum_i d_i cos(omega_i t) and sin(omega_N t), for a
+  /// t that telescopes_at: what lets many t share one matrix product (tabulate_kernels).
+  [[nodiscard]] double telescoped(double t, double weighted_cosines, double last_sine) const;
 
  private:
   const std::vector<double>& omegas_;
@@ -87,12 +94,41 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     transforms.emplace_back(omegas, b[kj], at_zero.empty() ? 0.0 : at_zero[kj], tails[kj]);
     entries.push_back(kj);
   }
+  if (entries.empty() || omegas.empty()) return;
+  // Where the sums telescope, every entry's dot product with the cosines of a block of times is
+  // one matrix product, [entries x omegas] * [omegas x block]; the other times (t below the
+  // threshold, or a grid with repeated frequencies) take operator() at once.
+  const auto count = static_cast<Eigen::Index>(omegas.size());
+  const auto rows = static_cast<Eigen::Index>(entries.size());
+  const bool telescoping = !transforms.front().telescope_weights().empty();
+  Eigen::MatrixXd weights(rows, telescoping ? count : 0);
+  for (Eigen::Index e = 0; e < rows && telescoping; ++e) {
+    weights.row(e) = Eigen::Map<const Eigen::RowVectorXd>(transforms[static_cast<std::size_t>(e)].telescope_weights().data(), count);
+  }
+  constexpr std::size_t block = 128;
+  Eigen::MatrixXd cosines(count, static_cast<Eigen::Index>(block)), dots(rows, static_cast<Eigen::Index>(block));
+  std::vector<double> last_sine(block);
   TrigRecurrence trig(omegas, dt);
-  for (std::size_t n = 0; n < total; ++n) {
-    trig.next();
-    const double t = static_cast<double>(n) * dt;
-    for (std::size_t e = 0; e < entries.size(); ++e) {
-      kernels[entries[e]][n] = 2.0 / pi * transforms[e](t, trig.cosines(), trig.sines());
+  for (std::size_t start = 0; start < total; start += block) {
+    const std::size_t size = std::min(block, total - start);
+    for (std::size_t m = 0; m < size; ++m) {
+      trig.next();
+      const double t = static_cast<double>(start + m) * dt;
+      cosines.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.cosines().data(), count);
+      last_sine[m] = trig.sines().back();
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        if (!transforms[e].telescopes_at(t)) kernels[entries[e]][start + m] = 2.0 / pi * transforms[e](t, trig.cosines(), trig.sines());
+      }
+    }
+    if (!telescoping) continue;
+    dots.leftCols(static_cast<Eigen::Index>(size)).noalias() = weights * cosines.leftCols(static_cast<Eigen::Index>(size));
+    for (std::size_t m = 0; m < size; ++m) {
+      const double t = static_cast<double>(start + m) * dt;
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        if (!transforms[e].telescopes_at(t)) continue;
+        kernels[entries[e]][start + m] =
+            2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m]);
+      }
     }
   }
 }

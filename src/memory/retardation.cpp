@@ -123,8 +123,12 @@ double CosineTransformAtTimes::operator()(double t, const std::vector<double>& c
   const std::size_t count = d_.size();
   double dot = 0.0;
   for (std::size_t i = 0; i < count; ++i) dot += d_[i] * cos_table[i];
+  return telescoped(t, dot, sin_table[count - 1]);
+}
+
+double CosineTransformAtTimes::telescoped(double t, double weighted_cosines, double last_sine) const {
   const double inverse_t = 1.0 / t;
-  return (values_[count - 1] * sin_table[count - 1] + (dot - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, t);
+  return (values_.back() * last_sine + (weighted_cosines - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, t);
 }
 
 TrigRecurrence::TrigRecurrence(const std::vector<double>& omegas, double dt)
@@ -159,23 +163,22 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
   if (samples < 2) return;
   // sum_n f_n {cos, sin}(omega_i t_n) by blocks of samples: [entries x block] * [block x omegas].
   constexpr std::size_t block = 128;
+  // The blocks hold one sample's cosines per column, so that filling them is a contiguous copy.
   Eigen::MatrixXd values(entries, static_cast<Eigen::Index>(block));
-  Eigen::MatrixXd cos_block(static_cast<Eigen::Index>(block), count), sin_block(static_cast<Eigen::Index>(block), count);
+  Eigen::MatrixXd cos_block(count, static_cast<Eigen::Index>(block)), sin_block(count, static_cast<Eigen::Index>(block));
   Eigen::MatrixXd cos_sum = Eigen::MatrixXd::Zero(entries, count), sin_sum = Eigen::MatrixXd::Zero(entries, count);
   TrigRecurrence trig(omegas, dt);
   for (std::size_t start = 0; start < samples; start += block) {
     const std::size_t size = std::min(block, samples - start);
     for (std::size_t m = 0; m < size; ++m) {
       trig.next();
-      for (Eigen::Index i = 0; i < count; ++i) {
-        cos_block(static_cast<Eigen::Index>(m), i) = trig.cosines()[i];
-        sin_block(static_cast<Eigen::Index>(m), i) = trig.sines()[i];
-      }
+      cos_block.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.cosines().data(), count);
+      sin_block.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.sines().data(), count);
       for (Eigen::Index e = 0; e < entries; ++e) values(e, static_cast<Eigen::Index>(m)) = (*series[e])[start + m];
     }
-    const auto rows = static_cast<Eigen::Index>(size);
-    cos_sum.noalias() += values.leftCols(rows) * cos_block.topRows(rows);
-    sin_sum.noalias() += values.leftCols(rows) * sin_block.topRows(rows);
+    const auto columns = static_cast<Eigen::Index>(size);
+    cos_sum.noalias() += values.leftCols(columns) * cos_block.leftCols(columns).transpose();
+    sin_sum.noalias() += values.leftCols(columns) * sin_block.leftCols(columns).transpose();
   }
   // Filon's weights with the end corrections (derivation in the header), term by term as
   // fourier_of_samples integrates each segment: interior samples weigh (2 - 2 cos(w dt)) / (w^2 dt);
@@ -475,16 +478,13 @@ ElevationResponses::ElevationResponses(const RadiationData& data, double time_st
       real_part[sm][i] = data.side_elevation[i][sm / 3](sm % 3).imag() / data.omegas[i];
     }
     tails[sm] = fit_tail(data.omegas, real_part[sm]);
-    kernels_[sm].assign(samples_, 0.0);
   }
-  std::vector<detail::CosineTransformAtTimes> transforms;
-  for (int sm = 0; sm < 6; ++sm) transforms.emplace_back(data.omegas, real_part[sm], real_part[sm].front(), tails[sm]);
-  detail::TrigRecurrence trig(data.omegas, dt_);
-  for (std::size_t n = 0; n < samples_; ++n) {
-    trig.next();
-    const double t = static_cast<double>(n) * dt_;
-    for (int sm = 0; sm < 6; ++sm) kernels_[sm][n] = 2.0 / pi * transforms[sm](t, trig.cosines(), trig.sines());
-  }
+  // Each series starts from its first value at omega = 0 (the elevation per unit velocity stays
+  // finite as omega -> 0).
+  std::vector<double> at_zero(6);
+  for (int sm = 0; sm < 6; ++sm) at_zero[sm] = real_part[sm].empty() ? 0.0 : real_part[sm].front();
+  const std::array<bool, 6> every{true, true, true, true, true, true};
+  detail::tabulate_kernels(data.omegas, real_part, tails, every, dt_, samples_, kernels_, at_zero);
 }
 
 std::complex<double> ElevationResponses::rebuilt(int side, int mode, double omega) const {
