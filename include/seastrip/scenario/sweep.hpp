@@ -284,9 +284,10 @@ struct SweepExecution {
   int threads = 0;  ///< 0: the hardware's (1 per rank under MPI)
   bool mpi = false; ///< distribute over the ranks of MPI_COMM_WORLD (built with MPI only)
   /// Where the hydrodynamics of each speed (frequency domain) and the sections' radiation data
-  /// (time domain) are kept between runs (`seastrip sweep`: DIR/hydrodynamics unless --no-cache),
-  /// so that a sweep run again with another scatter diagram, spectrum or set of seeds solves no
-  /// section it solved before; null: computed once per process.
+  /// (time domain) are kept between runs (`seastrip sweep`: DIR/hydrodynamics unless --cache or
+  /// --no-cache), so that a restarted sweep, or another sweep of the same ship given the same
+  /// directory (another scatter diagram, spectrum or set of seeds), solves no section solved
+  /// before; null: computed once per process.
   std::shared_ptr<strip::HydrodynamicsStore> hydrodynamics_store;
   std::shared_ptr<memory::SectionRadiationStore> radiation_store;
 };
