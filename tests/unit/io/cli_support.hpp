@@ -51,4 +51,11 @@ inline std::filesystem::path scratch(const std::string& name) {
   return dir / name;
 }
 
+/// scratch(name) emptied: a directory that does not exist yet (a cache's first run).
+inline std::filesystem::path fresh_scratch(const std::string& name) {
+  const auto path = scratch(name);
+  std::filesystem::remove_all(path);
+  return path;
+}
+
 }  // namespace seastrip::testing

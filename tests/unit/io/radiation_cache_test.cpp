@@ -25,14 +25,8 @@ memory::StripMemoryOptions memory_options(std::shared_ptr<memory::SectionRadiati
   return options;
 }
 
-std::filesystem::path fresh_directory(const std::string& name) {
-  const auto directory = scratch(name);
-  std::filesystem::remove_all(directory);
-  return directory;
-}
-
 TEST(DirectoryRadiationStore, ALaterRunReadsEverySectionAndBuildsTheSameMemory) {
-  const auto directory = fresh_directory("radiation_cache");
+  const auto directory = seastrip::testing::fresh_scratch("radiation_cache");
   const auto ship = seastrip::testing::wigley_ship("III", 7, 16, 25);
   auto first_cache = std::make_shared<memory::SectionRadiationCache>(std::make_shared<io::DirectoryRadiationStore>(directory));
   const memory::StripMemory first(ship, 0.5, memory_options(first_cache));
@@ -61,7 +55,7 @@ TEST(DirectoryRadiationStore, ALaterRunReadsEverySectionAndBuildsTheSameMemory) 
 }
 
 TEST(DirectoryRadiationStore, ADamagedFileIsReportedAndTheSectionSolvedAgain) {
-  const auto directory = fresh_directory("radiation_cache_damaged");
+  const auto directory = seastrip::testing::fresh_scratch("radiation_cache_damaged");
   const auto ship = seastrip::testing::wigley_ship("III", 5, 12, 25);
   {
     auto cache = std::make_shared<memory::SectionRadiationCache>(std::make_shared<io::DirectoryRadiationStore>(directory));

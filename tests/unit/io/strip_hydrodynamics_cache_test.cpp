@@ -18,12 +18,6 @@ namespace {
 using namespace seastrip;
 using seastrip::testing::scratch;
 
-std::filesystem::path fresh_directory(const std::string& name) {
-  const auto directory = scratch(name);
-  std::filesystem::remove_all(directory);
-  return directory;
-}
-
 // Fn 0.3 on the 3 m model: head seas; following seas with omega_e > 0, omega_e = 0 (rejected:
 // omega = g / U) and omega_e < 0 (overtaking); beam seas at rest.
 const double speed = 9.81 / 6.0;
@@ -63,7 +57,7 @@ void expect_identical(const strip::ConditionResult& a, const strip::ConditionRes
 }
 
 TEST(DirectoryStripHydrodynamicsStore, ALaterRunReadsEveryFieldToTheBitAndSolvesNothing) {
-  const auto directory = fresh_directory("strip_hydrodynamics_cache");
+  const auto directory = seastrip::testing::fresh_scratch("strip_hydrodynamics_cache");
   const auto ship = seastrip::testing::wigley_ship("III", 7, 12);
   const auto plain = strip::compute_hydrodynamics(ship, conditions, {}, everything);
   // The cases the file must carry: a rejected condition, an overtaking one, pressures and sides.
@@ -95,7 +89,7 @@ TEST(DirectoryStripHydrodynamicsStore, ALaterRunReadsEveryFieldToTheBitAndSolves
 }
 
 TEST(DirectoryStripHydrodynamicsStore, ADamagedFileIsReportedAndTheHydrodynamicsSolvedAgain) {
-  const auto directory = fresh_directory("strip_hydrodynamics_cache_damaged");
+  const auto directory = seastrip::testing::fresh_scratch("strip_hydrodynamics_cache_damaged");
   const auto ship = seastrip::testing::wigley_ship("III", 5, 12);
   const auto plain = strip::compute_hydrodynamics(ship, conditions);
   {

@@ -13,8 +13,8 @@
 
 #include <boost/math/special_functions/gamma.hpp>
 #include <cmath>
-#include <map>
 
+#include "../../support/memory_hydrodynamics_store.hpp"
 #include "../../support/sweep_support.hpp"
 
 namespace {
@@ -120,31 +120,11 @@ TEST(SweepPipeline, MeanAddedResistanceIsQuadraticInHsAndItsExpectationIsTheCell
   }
 }
 
-// A store in memory that counts what it is asked.
-class CountingStore final : public strip::HydrodynamicsStore {
- public:
-  std::optional<std::vector<strip::ConditionResult>> load(const std::string& key) override {
-    const std::lock_guard lock(mutex);
-    const auto it = kept.find(key);
-    if (it == kept.end()) return std::nullopt;
-    ++loads;
-    return it->second;
-  }
-  void save(const std::string& key, const std::vector<strip::ConditionResult>& results) override {
-    const std::lock_guard lock(mutex);
-    ++saves;
-    kept[key] = results;
-  }
-  std::mutex mutex;
-  std::map<std::string, std::vector<strip::ConditionResult>> kept;
-  int loads = 0, saves = 0;
-};
-
 TEST(SweepPipeline, ASweepRunAgainWithAHydrodynamicsStoreSolvesNoSectionAndGivesTheSameCases) {
   const auto s = seastrip::testing::wigley3_with_bow_point("sweep pipeline test");
   auto spec = scatter_spec();
   spec.speeds = {0.0, 0.2 * std::sqrt(9.81 * 3.0)};
-  auto store = std::make_shared<CountingStore>();
+  auto store = std::make_shared<seastrip::testing::MemoryHydrodynamicsStore>();
   SweepExecution execution;
   execution.threads = 2;
   execution.hydrodynamics_store = store;

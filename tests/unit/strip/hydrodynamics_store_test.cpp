@@ -6,8 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
-
+#include "../../support/memory_hydrodynamics_store.hpp"
 #include "../../support/wigley.hpp"
 
 namespace {
@@ -57,26 +56,9 @@ TEST(StripHydrodynamicsKey, ChangesWithEveryInputItDependsOnAndNoOther) {
   EXPECT_EQ(key, strip::hydrodynamics_key(with_mass(ship, turned), conditions));
 }
 
-// A store in memory that counts its calls and may hand back doctored results.
-class MemoryStore final : public strip::HydrodynamicsStore {
- public:
-  std::optional<std::vector<strip::ConditionResult>> load(const std::string& key) override {
-    ++loads;
-    const auto it = kept.find(key);
-    if (it == kept.end()) return std::nullopt;
-    return it->second;
-  }
-  void save(const std::string& key, const std::vector<strip::ConditionResult>& results) override {
-    ++saves;
-    kept[key] = results;
-  }
-  std::map<std::string, std::vector<strip::ConditionResult>> kept;
-  int loads = 0, saves = 0;
-};
-
 TEST(StripHydrodynamicsStore, AStoresResultsAreReturnedAndForeignOnesSolvedAgain) {
   const auto ship = seastrip::testing::wigley_ship("III", 7, 12);
-  MemoryStore store;
+  seastrip::testing::MemoryHydrodynamicsStore store;
   std::size_t progress_calls = 0;
   const auto count = [&](std::size_t, std::size_t) { ++progress_calls; };
   const auto solved = strip::compute_hydrodynamics(ship, conditions, count, {}, &store);
