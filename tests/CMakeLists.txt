@@ -22,7 +22,10 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/green_function_test.cpp
   unit/bem2d/finite_depth_green_function_test.cpp
   unit/bem2d/section_solver_test.cpp
-  unit/bem2d/hull_pressure_test.cpp)
+  unit/bem2d/hull_pressure_test.cpp
+  unit/bem2d/influence_lu_test.cpp)
+# influence_lu_test checks a private part of src/bem2d.
+target_include_directories(unit_bem2d PRIVATE ${PROJECT_SOURCE_DIR}/src)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp
   unit/memory/strip_memory_cache_test.cpp)

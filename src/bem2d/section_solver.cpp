@@ -16,6 +16,7 @@
 #include "seastrip/core/limits.hpp"
 #include "seastrip/waves/deep_water.hpp"
 #include "hull_pressure.hpp"
+#include "influence_lu.hpp"
 
 namespace seastrip::bem2d {
 namespace {
@@ -531,7 +532,8 @@ class GrowingMatrix {
 
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
-  GrowingMatrix system, potential_map;
+  GrowingMatrix system, potential_map, solution;
+  detail::InPlaceComplexLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
 
@@ -943,7 +945,10 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     const auto potential_map = workspace.potential_map.view(n_hull, n);
     const std::vector<int> modes = modes_of_block(parity);
     const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
-    Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(n, columns);
+    // The right-hand sides, replaced by the source strengths when solved.
+    auto sigma = workspace.solution.view(n, columns);
+    sigma.setZero();
+    auto& rhs = sigma;
     for (int i = 0; i < n_hull; ++i) {
       const auto normal = generalised_normal(hull_[i]);
       for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
@@ -956,21 +961,21 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
                         : -0.5 * (here + static_cast<double>(parity) * incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
       }
     }
-    const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>> lu(system);  // in place: `system` becomes its LU
-    const double reciprocal_condition = lu.rcond();
+    workspace.lu.factorise(system);  // in place: `system` becomes its LU
+    workspace.lu.solve_in_place(sigma);
+    const double reciprocal_condition = workspace.lu.reciprocal_condition_bound();
     if (!(reciprocal_condition > 1e-14)) {
       throw NumericalError(fmt::format(
           "bem2d: singular influence matrix at omega = {:g} rad/s (reciprocal condition {:.2e}); "
           "check the section for overlapping or degenerate panels, or change --panels",
           omega, reciprocal_condition));
     }
-    const Eigen::MatrixXcd sigma = lu.solve(rhs);
     const Eigen::MatrixXcd potential = potential_map * sigma;
 
     const int mode_parity = parity == 0 ? 1 : parity;
     // Copies (or adds) column `column` of the half-contour solution `values` onto the full
     // contour, multiplying the mirrored entries by the block's parity.
-    const auto expand = [&](const Eigen::MatrixXcd& values, const std::vector<FullContourIndex>& first,
+    const auto expand = [&](const Eigen::Ref<const Eigen::MatrixXcd>& values, const std::vector<FullContourIndex>& first,
                             const std::vector<FullContourIndex>& second, Eigen::VectorXcd& target,
                             Eigen::Index column, bool accumulate) {
       Eigen::Index k = 0;
