@@ -4,7 +4,9 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <exception>
 #include <limits>
 #include <memory>
@@ -263,6 +265,8 @@ void SolverOptions::validate(const std::string& source) const {
 
 SectionSolver::SectionSolver(const geometry::Section& section, const SolverOptions& options)
     : options_(options), properties_(section.properties()), symmetric_(section.symmetric()) {
+  static std::atomic<std::uint64_t> constructed{0};
+  identity_ = ++constructed;
   options_.validate();
   if (finite_depth() && !(options_.water_depth > properties_.draft)) {
     throw InputError({{"solver options", 0, "water_depth", fmt::format("{:g}", options_.water_depth),
@@ -530,12 +534,24 @@ class GrowingMatrix {
 
 }  // namespace
 
+// The frequency-free part of the influence at free-surface points.
+struct SectionSolver::PointGeometry {
+  std::uint64_t solver = 0;  ///< SectionSolver::identity_
+  std::vector<double> points_y;
+  Eigen::MatrixXd rankine;             ///< Rankine potential [point, full-contour source panel]
+  Eigen::MatrixXcd logs, mirror_logs;  ///< node_log_geometry [point, node] (and mirrored node)
+};
+
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
   GrowingMatrix system, potential_map, solution;
   detail::InPlaceComplexLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
+  /// The free-surface points' geometry for the last few solvers and point lists this thread
+  /// saw: solve_all asks the same points at every frequency, and a Richardson pair alternates
+  /// between its two meshes.
+  std::vector<PointGeometry> point_geometries;
 
   // Lends the calling thread a workspace for the duration of one solve. The Richardson pair
   // solves its meshes one after the other and shares one; a nested solve would take a second.
@@ -773,11 +789,68 @@ void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>&
   result.far_field_starboard = (transform.cast<complex>() * (far_field_factor * starboard)).conjugate();
 }
 
-void SectionSolver::point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const {
-  std::vector<NodeWaveTerms> terms(nodes_.size()), mirror_terms(symmetric_ ? nodes_.size() : 0);
+const SectionSolver::PointGeometry& SectionSolver::point_geometry(const std::vector<double>& points_y,
+                                                                  Workspace& workspace) const {
+  auto& cached = workspace.point_geometries;
+  for (const auto& entry : cached) {
+    if (entry.solver == identity_ && entry.points_y == points_y) return entry;
+  }
+  constexpr std::size_t kept = 4;
+  if (cached.size() >= kept) cached.erase(cached.begin());
+  auto& entry = cached.emplace_back();
+  entry.solver = identity_;
+  entry.points_y = points_y;
+  const auto n_points = static_cast<Eigen::Index>(points_y.size());
+  const auto nodes = static_cast<Eigen::Index>(nodes_.size());
+  const std::size_t hull_count = full_hull_.size();
+  entry.rankine.resize(n_points, static_cast<Eigen::Index>(hull_count + full_lid_.size()));
+  entry.logs.resize(n_points, nodes);
+  entry.mirror_logs.resize(symmetric_ ? n_points : 0, nodes);
+  const Point2 vertical{0.0, 1.0};
+  for (Eigen::Index q = 0; q < n_points; ++q) {
+    const Point2 point{points_y[static_cast<std::size_t>(q)], 0.0};
+    for (Eigen::Index m = 0; m < nodes; ++m) {
+      entry.logs(q, m) = node_log_geometry(point, nodes_[m]);
+      if (symmetric_) entry.mirror_logs(q, m) = node_log_geometry(point, mirror(nodes_[m]));
+    }
+    for (Eigen::Index k = 0; k < entry.rankine.cols(); ++k) {
+      const auto [q1, q2] = full_contour_source_ends(static_cast<std::size_t>(k));
+      entry.rankine(q, k) = rankine_panel_integrals(point, vertical, q1, q2, false).potential;
+    }
+  }
+  return entry;
+}
+
+std::array<Point2, 2> SectionSolver::full_contour_source_ends(std::size_t k) const {
+  const std::size_t hull_count = full_hull_.size();
+  const FullContourIndex& index = k < hull_count ? full_hull_index_[k] : full_lid_index_[k - hull_count];
+  const auto [a, b] = panel_nodes_[static_cast<std::size_t>(index.half_index)];
+  // A mirrored panel runs from the image of the stored panel's end to that of its start.
+  return index.mirrored ? std::array<Point2, 2>{mirror(nodes_[b]), mirror(nodes_[a])} : std::array<Point2, 2>{nodes_[a], nodes_[b]};
+}
+
+// The wave part from the nodes' factors e^{K zeta} e^{i K eta} of this frequency
+// (assemble_wave_influence left them in the workspace) and the kept logarithms.
+void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index q, double wave_number,
+                                    Workspace& workspace, std::vector<std::complex<double>>& influence) const {
+  const Point2 point{geometry.points_y[static_cast<std::size_t>(q)], 0.0};
+  auto& terms = workspace.terms;
+  auto& mirror_terms = workspace.mirror_terms;
+  terms.resize(nodes_.size());
+  mirror_terms.resize(symmetric_ ? nodes_.size() : 0);
+  const double log_wave_number = std::log(wave_number);
+  const complex field_factor = std::polar(1.0, -wave_number * point.y);  // e^{K z} = 1 on z = 0
+  const auto log_w_hat = [&](const Eigen::MatrixXcd& logs, std::size_t m) {
+    const complex geometric = logs(q, static_cast<Eigen::Index>(m));
+    return complex(log_wave_number + geometric.real(), geometric.imag());
+  };
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
-    terms[m] = node_wave_terms(point, nodes_[m], wave_number, false);
-    if (symmetric_) mirror_terms[m] = node_wave_terms(point, mirror(nodes_[m]), wave_number, false);
+    const complex node_factor = workspace.node_factor[m];
+    terms[m] = node_wave_terms(point, nodes_[m], wave_number, field_factor * node_factor, log_w_hat(geometry.logs, m), false);
+    if (symmetric_) {
+      mirror_terms[m] = node_wave_terms(point, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor),
+                                        log_w_hat(geometry.mirror_logs, m), false);
+    }
   }
   const std::size_t hull_count = full_hull_.size();
   influence.resize(hull_count + full_lid_.size());
@@ -785,19 +858,18 @@ void SectionSolver::point_influence(Point2 point, double wave_number, std::vecto
   for (std::size_t k = 0; k < influence.size(); ++k) {
     const FullContourIndex& index = k < hull_count ? full_hull_index_[k] : full_lid_index_[k - hull_count];
     const auto [a, b] = panel_nodes_[static_cast<std::size_t>(index.half_index)];
-    // A mirrored panel runs from the image of the stored panel's end to that of its start.
-    const Point2 q1 = index.mirrored ? mirror(nodes_[b]) : nodes_[a];
-    const Point2 q2 = index.mirrored ? mirror(nodes_[a]) : nodes_[b];
+    const auto [q1, q2] = full_contour_source_ends(k);
     const NodeWaveTerms& t1 = index.mirrored ? mirror_terms[b] : terms[a];
     const NodeWaveTerms& t2 = index.mirrored ? mirror_terms[a] : terms[b];
-    influence[k] = rankine_panel_integrals(point, vertical, q1, q2, false).potential +
+    influence[k] = geometry.rankine(q, static_cast<Eigen::Index>(k)) +
                    wave_panel_integrals(point, vertical, q1, q2, t1, t2, wave_number).potential();
   }
 }
 
 void SectionSolver::add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
                                                 const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                                const std::vector<Eigen::VectorXcd>& diffraction_sigma, FrequencyResult& result) const {
+                                                const std::vector<Eigen::VectorXcd>& diffraction_sigma, Workspace& workspace,
+                                                FrequencyResult& result) const {
   const double omega = result.omega;
   const double g = options_.gravity;
   const auto transform = reference_transform();
@@ -807,9 +879,11 @@ void SectionSolver::add_free_surface_elevations(const std::vector<double>& point
   result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
   const Eigen::MatrixXcd depth_influence =
       finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, points_y) : Eigen::MatrixXcd();
+  if (n_points == 0) return;
+  const auto& geometry = point_geometry(points_y, workspace);
   std::vector<complex> influence;
   for (std::size_t q = 0; q < n_points; ++q) {
-    point_influence({points_y[q], 0.0}, wave_number, influence);
+    point_influence(geometry, static_cast<Eigen::Index>(q), wave_number, workspace, influence);
     if (finite_depth()) {
       for (std::size_t k = 0; k < full_source_count; ++k) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
     }
@@ -1065,7 +1139,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, incident, omega);
   }
 
-  add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, result);
+  add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, *lease, result);
   check_finite(result);
   add_physics_warnings(result);
   return result;

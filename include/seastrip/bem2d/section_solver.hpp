@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -205,6 +206,7 @@ class SectionSolver {
   };
 
   struct Workspace;  ///< per-thread scratch matrices of one solve (section_solver.cpp)
+  struct PointGeometry;  ///< the frequency-free part of free-surface points' influence (section_solver.cpp)
   /// The incident wave's depth profile times its phase, Z(z) e^{i k y sin(beta)}, on every
   /// full-contour hull panel: at its midpoint (Z, and the vertical velocity's profile Z_s) and at
   /// its three Gauss points (q = 0, 1, 2 from the panel's start).
@@ -219,9 +221,16 @@ class SectionSolver {
   /// each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large
   /// cancelling parts).
   [[nodiscard]] ComplexVector3 froude_krylov_force(const IncidentSamples& incident) const;
-  /// The deep-water potential at `point` of unit source strength on each full-contour source
-  /// panel (hull, then lid), the wave part's node terms computed once per node.
-  void point_influence(Point2 point, double wave_number, std::vector<std::complex<double>>& influence) const;
+  /// The frequency-free part of the influence at the free-surface points (y, 0), kept in the
+  /// thread's workspace for this solver and these points.
+  const PointGeometry& point_geometry(const std::vector<double>& points_y, Workspace& workspace) const;
+  /// Start and end of full-contour source panel k (hull, then lid).
+  [[nodiscard]] std::array<Point2, 2> full_contour_source_ends(std::size_t k) const;
+  /// The deep-water potential at point q of `geometry` of unit source strength on each
+  /// full-contour source panel (hull, then lid), the wave part's node terms computed once per
+  /// node. Needs the workspace's node factors of this frequency (assemble_wave_influence).
+  void point_influence(const PointGeometry& geometry, Eigen::Index q, double wave_number, Workspace& workspace,
+                       std::vector<std::complex<double>>& influence) const;
   /// Added mass, damping and the radiated far-field wave amplitudes from the modes' hull
   /// potentials and source strengths, with the source panels' far-field integrals.
   void add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
@@ -231,7 +240,8 @@ class SectionSolver {
   /// (y, 0), from the source strengths of the modes and of each heading's diffraction problem.
   void add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
                                    const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                   const std::vector<Eigen::VectorXcd>& diffraction_sigma, FrequencyResult& result) const;
+                                   const std::vector<Eigen::VectorXcd>& diffraction_sigma, Workspace& workspace,
+                                   FrequencyResult& result) const;
   /// No non-finite value leaves the solver: throws NumericalError naming the first bad output,
   /// the frequency, the wavelength and the longest panel.
   void check_finite(const FrequencyResult& result) const;
@@ -281,6 +291,7 @@ class SectionSolver {
   Eigen::MatrixXcd node_logs_, mirror_node_logs_;
   std::vector<ParityBlock> blocks_;
   double max_panel_length_ = 0.0;
+  std::uint64_t identity_ = 0;  ///< distinct per constructed solver (copies share it): the workspaces' key
   std::shared_ptr<const SectionSolver> coarse_;  ///< mesh of N/2 for Richardson extrapolation
 };
 

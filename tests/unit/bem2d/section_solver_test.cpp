@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <memory>
 
 #include "seastrip/core/error.hpp"
 
@@ -192,6 +193,36 @@ TEST(SectionSolver, ReusedWorkspacesChangeNoResult) {
     serial.omega = omegas[f];
     EXPECT_TRUE(same(parallel[f], lewis.solve(serial))) << "omega " << omegas[f];
   }
+}
+
+// Each thread keeps the frequency-free part of the free-surface points' influence for the
+// solvers and point lists it saw. An entry must serve only its own solver and points: the
+// same point asked in another list, or by another solver built where a destroyed one stood,
+// gets its own values.
+TEST(SectionSolver, KeptPointGeometryServesOnlyItsSolverAndPoints) {
+  const bem2d::FrequencyRequest ordered{1.7, {90.0}, {-3.0, 3.0}, {}};
+  bem2d::FrequencyRequest swapped = ordered;
+  swapped.elevation_points_y = {3.0, -3.0};
+  const SectionSolver lewis(geometry::Section::lewis(2.0, 0.8, 0.9), coarse(24));
+  const auto first = lewis.solve(ordered);
+  const auto reversed = lewis.solve(swapped);
+  for (int mode = 0; mode < 3; ++mode) {
+    EXPECT_EQ(reversed.radiated_elevation(0, mode), first.radiated_elevation(1, mode));
+    EXPECT_EQ(reversed.radiated_elevation(1, mode), first.radiated_elevation(0, mode));
+  }
+  EXPECT_EQ(reversed.excitation[0].diffracted_elevation[0], first.excitation[0].diffracted_elevation[1]);
+  EXPECT_NE(first.radiated_elevation(0, 2), first.radiated_elevation(1, 2));  // roll: antisymmetric
+
+  const auto solve_in_scope = [&](const geometry::Section& section) {
+    const SectionSolver solver(section, coarse(24));
+    return solver.solve(ordered);
+  };
+  const auto box = geometry::Section::lewis(2.6, 1.0, 1.0);
+  static_cast<void>(solve_in_scope(geometry::Section::lewis(2.0, 0.8, 0.9)));
+  const auto after_another = solve_in_scope(box);  // likely at the destroyed solver's address
+  const auto alone = std::make_unique<SectionSolver>(box, coarse(24))->solve(ordered);
+  EXPECT_TRUE(after_another.radiated_elevation == alone.radiated_elevation);
+  EXPECT_FALSE(after_another.radiated_elevation == first.radiated_elevation);
 }
 
 TEST(SectionSolver, IrregularFrequencyEstimateOfARectangle) {
