@@ -23,8 +23,8 @@ class InPlaceComplexLu {
 
   /// Solves A X = B for the factorised A; `columns` holds B on entry and X on return. Once per
   /// factorisation it also makes one step of Higham's (1988) estimate of ||A^-1||_1 (three
-  /// more solves of one column), for the condition bound. Allocates only when n or the column
-  /// count grows.
+  /// more solves of one column), for the condition bound. Allocates nothing while n and the
+  /// column count stay as in the previous solve.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
 
   /// 1 / (||A||_1 beta), with beta = max ||x||_1 / ||b||_1 over the columns solved since
