@@ -27,6 +27,10 @@
 9. docs/validation/finite_depth_rectangle.png: `seastrip hydro2d --water-depth` on the box B/T = 2
    at h/T = 1.25, 1.5, 3, 5 and in deep water, against the matched eigenfunction expansion the
    validation test evaluates (tests/validation/bem2d_finite_depth_test.cpp, SEASTRIP_VALIDATION_OUTPUT).
+11. docs/validation/bem2d_drift.png: the mean drift force in beam seas of a held semicircle and box
+   B/T = 2 by near-field pressure integration and by Maruo's far field (`seastrip hydro2d`), and of
+   the box floating freely without viscous damping (`seastrip motions2d`), with the energy balance
+   |R|^2 + |T|^2.
 
 Usage: scripts/plot_validation.py [--build build/release] [--only NAME ...]
 (NAME: vugts ikeda motions memory timedomain transfer wigley s175 depth loads)
@@ -76,7 +80,8 @@ def main():
              ("transfer", plot_transfer_functions, "triangle_transfer_functions.png"),
              ("wigley", plot_wigley, "wigley_journee1992.png"), ("s175", plot_s175, "s175_rao.png"),
              ("depth", plot_finite_depth, "finite_depth_rectangle.png"),
-             ("loads", plot_s175_mean_loads, "s175_mean_loads_pressures.png")]
+             ("loads", plot_s175_mean_loads, "s175_mean_loads_pressures.png"),
+             ("drift", plot_drift, "bem2d_drift.png")]
     for name, function, png in plots:
         if args.only is None or name in args.only:
             function(args, os.path.join(ROOT, "docs/validation", png))
@@ -177,6 +182,63 @@ def plot_finite_depth(args, out):
     left.legend(fontsize=8, loc="center right")
     figure.suptitle("Box B/T = 2 heaving in finite depth: seastrip hydro2d --water-depth (lines) against the matched "
                     "eigenfunction expansion (circles)")
+    figure.tight_layout()
+    figure.savefig(out, dpi=110)
+    print(f"wrote {out}")
+
+
+def plot_drift(args, out):
+    """2D mean drift force in beam seas: near field against far field, fixed and floating."""
+    rho, g = 1025.0, 9.81
+    half_wall = 0.5 * rho * g  # the standing wave at a wall, per unit length and zeta^2
+    with tempfile.TemporaryDirectory() as tmp:
+        sections = {
+            "semicircle R = 1 m (60 panels)": (os.path.join(ROOT, "examples/sections/semicircle.csv"), 60, 1.0),
+            "box B/T = 2 (120 panels)": (None, 120, 1.0),
+        }
+        box = os.path.join(tmp, "box.csv")
+        with open(box, "w") as handle:
+            handle.write("y,z\n1.0,0.0\n1.0,-1.0\n0.0,-1.0\n")
+        fixed = {}
+        for label, (path, panels, draught) in sections.items():
+            result = os.path.join(tmp, f"fixed_{panels}.csv")
+            subprocess.run([args.seastrip, "hydro2d", "--section", path or box, "--symmetric", "--panels", str(panels),
+                            "--omega", "0.4:5.0:47", "--rho", str(rho), "--g", str(g), "--quiet", "--out", result], check=True)
+            fixed[label] = (read_rows(result), draught)
+        case = os.path.join(tmp, "floating_box.toml")
+        with open(case, "w") as handle:
+            handle.write("[section]\npoints = [[1.0, 0.0], [1.0, -1.0], [0.0, -1.0]]\nsymmetric = true\n"
+                         "[body]\nlength = 1.0\nz_g = -0.2\nroll_radius_of_gyration = 0.7\n"
+                         "[waves]\namplitude = [0.01]\n[frequencies]\nomega = \"0.4:5.0:47\"\n"
+                         "[roll_damping]\nmodel = \"none\"\n[environment]\nrho = 1025.0\ng = 9.81\n")
+        floating_path = os.path.join(tmp, "floating.csv")
+        subprocess.run([args.seastrip, "motions2d", case, "--quiet", "--out", floating_path], check=True)
+        floating = read_rows(floating_path)
+    figure, (left, right) = plt.subplots(1, 2, figsize=(13, 5))
+    colours = ["tab:blue", "tab:red"]
+    for colour, (label, (rows, draught)) in zip(colours, fixed.items()):
+        kt = [float(r["omega"]) ** 2 * draught / g for r in rows]
+        left.plot(kt, [float(r["drift_near_field"]) / half_wall for r in rows], color=colour, lw=1.5,
+                  label=f"{label}, held: near field")
+        left.plot(kt, [float(r["drift_far_field"]) / half_wall for r in rows], "o", ms=3.5, mfc="none", color=colour,
+                  label="  far field (Maruo)")
+        right.plot(kt, [float(r["reflection"]) ** 2 + float(r["transmission"]) ** 2 for r in rows], color=colour, lw=1.5,
+                   label=f"{label}, held")
+    kt = [float(r["omega"]) ** 2 * 1.0 / g for r in floating]
+    left.plot(kt, [float(r["drift_force"]) / half_wall for r in floating], "k--", lw=1.3,
+              label="box B/T = 2 floating freely (far field, no viscous damping)")
+    right.plot(kt, [float(r["reflection"]) ** 2 + float(r["transmission"]) ** 2 for r in floating], "k--", lw=1.3,
+               label="box B/T = 2 floating freely")
+    left.axhline(1.0, color="0.5", lw=0.8, ls=":")
+    left.set_title(r"mean drift force $F_y / (\frac{1}{2}\rho g \zeta_a^2)$ per unit length (1: full reflection)")
+    right.set_title(r"energy: $|R|^2 + |T|^2$ (1 without viscous damping)")
+    right.set_ylim(0.98, 1.02)
+    for ax in (left, right):
+        ax.set_xlabel("$K T$")
+        ax.grid(alpha=0.3)
+    left.legend(fontsize=8, loc="lower right")
+    right.legend(fontsize=8, loc="lower right")
+    figure.suptitle("2D sections in beam seas: seastrip hydro2d (held) and motions2d (floating), deep water")
     figure.tight_layout()
     figure.savefig(out, dpi=110)
     print(f"wrote {out}")
