@@ -35,10 +35,11 @@ void InPlaceComplexLu::solve_columns(Eigen::Ref<Eigen::MatrixXcd> columns) const
 }
 
 void InPlaceComplexLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
-  column_norms_.resize(static_cast<std::size_t>(columns.cols()));
-  for (Eigen::Index c = 0; c < columns.cols(); ++c) column_norms_[static_cast<std::size_t>(c)] = l1_norm(columns.col(c));
+  // The first column's solution bounds ||A^-1||_1 too, for the price of two norms; the others
+  // would cost a square root per entry each (a strip station solves 25 headings at once).
+  const double first_norm = columns.cols() > 0 ? l1_norm(columns.col(0)) : 0.0;
   solve_columns(columns);
-  for (Eigen::Index c = 0; c < columns.cols(); ++c) raise_inverse_bound(column_norms_[static_cast<std::size_t>(c)], l1_norm(columns.col(c)));
+  if (columns.cols() > 0) raise_inverse_bound(first_norm, l1_norm(columns.col(0)));
   if (!probed_ && size_ >= 2) probe_inverse();
 }
 

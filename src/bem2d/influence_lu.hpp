@@ -15,7 +15,7 @@ namespace seastrip::bem2d::detail {
 /// Why not PartialPivLU itself: it takes the matrix's L1 norm by std::abs, a hypot per entry, and
 /// its rcond() runs up to ten further solves with allocations. On the 24-panel sections of the
 /// main example the two were a tenth of the whole run (perf). Here the norm uses
-/// sqrt(re^2 + im^2) and the inverse's norm is bounded below by the solves the solver makes anyway.
+/// sqrt(re^2 + im^2) and the inverse's norm is bounded below by a few one-column solves.
 class InPlaceComplexLu {
  public:
   /// Factorises `matrix` (n x n) in place: it becomes L (unit lower, below the diagonal) and U.
@@ -27,9 +27,10 @@ class InPlaceComplexLu {
   /// column count stay as in the previous solve.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
 
-  /// 1 / (||A||_1 beta), with beta = max ||x||_1 / ||b||_1 over the columns solved since
-  /// factorise(): a lower bound of ||A^-1||_1, so that the result bounds the reciprocal
-  /// condition number from above (as LAPACK's and Eigen's estimates do). NaN when a solution is.
+  /// 1 / (||A||_1 beta), with beta = max ||x||_1 / ||b||_1 over the first column of each solve
+  /// since factorise() and the estimate's vectors: a lower bound of ||A^-1||_1, so that the result
+  /// bounds the reciprocal condition number from above (as LAPACK's and Eigen's estimates do).
+  /// NaN when one of those solutions is.
   [[nodiscard]] double reciprocal_condition_bound() const;
 
  private:
@@ -45,7 +46,6 @@ class InPlaceComplexLu {
   double inverse_l1_norm_bound_ = 0.0;
   bool probed_ = false;
   std::vector<std::complex<double>> probe_;
-  std::vector<double> column_norms_;
 };
 
 }  // namespace seastrip::bem2d::detail

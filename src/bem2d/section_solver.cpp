@@ -353,6 +353,19 @@ void SectionSolver::build(const geometry::Section& section) {
   }
   precompute_rankine();
   precompute_node_logs();
+  precompute_force_weights();
+}
+
+void SectionSolver::precompute_force_weights() {
+  for (auto& block : blocks_) {
+    const double mode_parity = block.parity == 0 ? 1.0 : block.parity;
+    block.force_weights = Eigen::MatrixX3d::Zero(static_cast<Eigen::Index>(hull_.size()), 3);
+    for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+      const auto& index = full_hull_index_[k];
+      block.force_weights.row(index.half_index) +=
+          (index.mirrored ? mode_parity : 1.0) * full_hull_[k].length * generalised_normal(full_hull_[k]).transpose();
+    }
+  }
 }
 
 void SectionSolver::precompute_node_logs() {
@@ -398,12 +411,12 @@ void SectionSolver::precompute_rankine() {
     }
   }
   if (!symmetric_) {
-    blocks_.push_back({0, std::move(direct_potential), std::move(direct_derivative)});
+    blocks_.push_back({0, std::move(direct_potential), std::move(direct_derivative), {}});
     return;
   }
   for (int parity : {1, -1}) {
     blocks_.push_back({parity, direct_potential + parity * image_potential,
-                       direct_derivative + parity * image_derivative});
+                       direct_derivative + parity * image_derivative, {}});
   }
 }
 
@@ -1007,8 +1020,12 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     mode_potential[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count));
     mode_sigma[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count));
   }
-  std::vector<Eigen::VectorXcd> diffraction_potential(n_headings,
+  // The diffraction potentials on the hull only when an output needs them; the direct
+  // diffraction force comes from the blocks' force weights: int phi_D n ds = w^T M sigma_D.
+  const bool need_diffraction_potentials = request.near_field_drift || request.hull_pressures;
+  std::vector<Eigen::VectorXcd> diffraction_potential(need_diffraction_potentials ? n_headings : 0,
                                                       Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
+  std::vector<ComplexVector3> diffraction_integral(n_headings, ComplexVector3::Zero());  // int phi_D n ds
   std::vector<Eigen::VectorXcd> diffraction_sigma(n_headings,
                                                   Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count)));
 
@@ -1044,7 +1061,15 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
           "check the section for overlapping or degenerate panels, or change --panels",
           omega, reciprocal_condition));
     }
-    const Eigen::MatrixXcd potential = potential_map * sigma;
+    // The modes' and the headings' potentials as separate products, so that the modes' bits do
+    // not depend on whether the headings' potentials are wanted.
+    const auto mode_columns = static_cast<Eigen::Index>(modes.size());
+    const auto heading_sigma = sigma.rightCols(columns - mode_columns);
+    const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
+    const Eigen::MatrixXcd heading_potential = need_diffraction_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
+    const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
+    const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
+    for (std::size_t h = 0; h < n_headings; ++h) diffraction_integral[h] += block_integrals.col(static_cast<Eigen::Index>(h));
 
     const int mode_parity = parity == 0 ? 1 : parity;
     // Copies (or adds) column `column` of the half-contour solution `values` onto the full
@@ -1062,19 +1087,19 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
       }
     };
     const std::vector<FullContourIndex> none;
-    const auto expand_potential = [&](Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
-      expand(potential, full_hull_index_, none, target, column, accumulate);
+    const auto expand_potential = [&](const Eigen::MatrixXcd& values, Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
+      expand(values, full_hull_index_, none, target, column, accumulate);
     };
     const auto expand_sigma = [&](Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
       expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
     };
     for (std::size_t c = 0; c < modes.size(); ++c) {
-      expand_potential(mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
+      expand_potential(potential, mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
       expand_sigma(mode_sigma[modes[c]], static_cast<Eigen::Index>(c), false);
     }
     for (std::size_t h = 0; h < n_headings; ++h) {
       const auto column = static_cast<Eigen::Index>(modes.size() + h);
-      expand_potential(diffraction_potential[h], column, true);
+      if (need_diffraction_potentials) expand_potential(heading_potential, diffraction_potential[h], static_cast<Eigen::Index>(h), true);
       expand_sigma(diffraction_sigma[h], column, true);
     }
   }
@@ -1095,16 +1120,13 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     WaveExcitation excitation;
     excitation.heading_deg = request.headings_deg[h];
     const ComplexVector3 froude_krylov = froude_krylov_force(incident[h]);
-    ComplexVector3 diffraction = ComplexVector3::Zero();
+    // direct: F_D = -i omega rho int phi_D n_k ds
+    const ComplexVector3 diffraction = -imaginary_unit * omega * rho * diffraction_integral[h];
     ComplexVector3 haskind = ComplexVector3::Zero();
     for (std::size_t k = 0; k < full_hull_count; ++k) {
       const Panel& p = full_hull_[k];
-      const auto normal = generalised_normal(p);
       const complex normal_velocity = incident_normal_velocity(k, h);
       for (int mode = 0; mode < 3; ++mode) {
-        // direct: F_D = -i omega rho int phi_D n_k ds
-        diffraction(mode) -= imaginary_unit * omega * rho *
-                             diffraction_potential[h](static_cast<Eigen::Index>(k)) * normal(mode) * p.length;
         // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
         haskind(mode) += imaginary_unit * omega * rho * mode_potential[mode](static_cast<Eigen::Index>(k)) *
                          normal_velocity * p.length;

@@ -199,6 +199,10 @@ class SectionSolver {
     int parity = 0;                  ///< +1 symmetric, -1 antisymmetric, 0 no symmetry used
     Eigen::MatrixXd rankine_potential;   ///< (hull+lid) x (hull+lid)
     Eigen::MatrixXd rankine_derivative;  ///< hull x (hull+lid), principal value
+    /// hull x 3: for stored hull panel i, the sum over its full-contour panels k (itself and its
+    /// mirror image, the image times the parity) of n_mode(k) l_k. The block's hull potentials
+    /// phi give int phi n_mode ds = force_weights^T phi.
+    Eigen::MatrixX3d force_weights;
   };
   struct FullContourIndex {
     int half_index = 0;
@@ -251,6 +255,7 @@ class SectionSolver {
   void build(const geometry::Section& section);
   void precompute_rankine();
   void precompute_node_logs();
+  void precompute_force_weights();
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;

@@ -93,6 +93,39 @@ TEST(HullPressures, IntegrateToTheSectionsRadiationAndExcitingForces) {
   RecordProperty("worst_diffraction", std::to_string(worst_diffraction));
 }
 
+// On one mesh (no Richardson pair) the direct diffraction force, -i omega rho int phi_D n ds,
+// is the midpoint-rule integral of that mesh's diffraction pressures: the solver takes it from
+// the parity blocks' force weights (their mirrored panels and parities) without forming the
+// potentials, and forms them only for the pressures or the near-field drift. The two must agree
+// to rounding on symmetric and asymmetric sections, and the force must not change when the
+// pressures or the drift are asked for.
+TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressures) {
+  for (const auto& shape : seastrip::testing::four_test_sections()) {
+    auto options = seastrip::testing::sea_water_solver_options(shape.panels);
+    options.richardson_extrapolation = false;
+    const bem2d::SectionSolver solver(shape.section, options);
+    for (double kt : {0.2, 1.0, 2.5}) {
+      bem2d::FrequencyRequest request;
+      request.omega = std::sqrt(g * kt / shape.draft);
+      request.headings_deg = {90.0, 150.0, 270.0};
+      const auto plain = solver.solve(request);
+      request.hull_pressures = true;
+      const auto with_pressures = solver.solve(request);
+      request.hull_pressures = false;
+      request.near_field_drift = true;
+      const auto with_drift = solver.solve(request);
+      for (std::size_t h = 0; h < request.headings_deg.size(); ++h) {
+        const auto& e = with_pressures.excitation[h];
+        const Eigen::Vector3cd integral = pressure_force(solver.full_hull_panels(), with_pressures.hull_pressures.diffraction[h], {0.0, 0.0});
+        const double scale = e.diffraction.cwiseAbs().maxCoeff();
+        EXPECT_LT((integral - e.diffraction).cwiseAbs().maxCoeff(), 1e-12 * scale) << shape.name << " KT " << kt << " heading " << h;
+        EXPECT_EQ(plain.excitation[h].diffraction, e.diffraction) << shape.name;
+        EXPECT_EQ(with_drift.excitation[h].diffraction, e.diffraction) << shape.name;
+      }
+    }
+  }
+}
+
 TEST(HullPressures, LongWavesGiveTheIncidentWavesHydrostaticPressure) {
   // K T = 1e-3: the wave is 6,000 draughts long; the hull sees rho g e^{K z} of a wave whose
   // crest is at the section, and the section scatters O(K T) of it.
