@@ -565,6 +565,7 @@ struct SectionSolver::Workspace {
   /// saw: solve_all asks the same points at every frequency, and a Richardson pair alternates
   /// between its two meshes.
   std::vector<PointGeometry> point_geometries;
+  std::vector<IncidentSamples> incident;  ///< per heading (at least as many as the solve's)
 
   // Lends the calling thread a workspace for the duration of one solve. The Richardson pair
   // solves its meshes one after the other and shares one; a nested solve would take a second.
@@ -711,11 +712,10 @@ void SectionSolver::assemble_block_system(const ParityBlock& block, double wave_
   }
 }
 
-SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, double sin_heading) const {
+void SectionSolver::incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const {
   const double depth = options_.water_depth;
   const std::size_t count = full_hull_.size();
   const std::size_t stored = hull_.size();  // full_hull_[i] = hull_[i] for i < stored
-  IncidentSamples samples;
   samples.midpoint.resize(count);
   samples.midpoint_sinh.resize(count);
   samples.gauss.resize(count);
@@ -753,7 +753,6 @@ SectionSolver::IncidentSamples SectionSolver::incident_samples(double wave_k, do
     samples.midpoint_sinh[k] = std::conj(samples.midpoint_sinh[i]);
     samples.gauss[k] = {std::conj(samples.gauss[i][2]), std::conj(samples.gauss[i][1]), std::conj(samples.gauss[i][0])};
   }
-  return samples;
 }
 
 ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident) const {
@@ -1003,8 +1002,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     incident_k[h] = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k[h], depth, g);
   }
-  std::vector<IncidentSamples> incident(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) incident[h] = incident_samples(incident_k[h], sin_heading[h]);
+  auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
+  if (incident.size() < n_headings) incident.resize(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) incident_samples(incident_k[h], sin_heading[h], incident[h]);
   // d(phi_I)/dn at the midpoint of full-contour hull panel k.
   const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) {
     const Panel& p = full_hull_[k];
@@ -1184,7 +1184,7 @@ HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::
     for (int m = 0; m < 3; ++m) internal(m) = rho * omega * omega * mode_potential[static_cast<std::size_t>(m)](k);
     out.radiation.row(k) = (transform * internal).conjugate().transpose();
   }
-  for (std::size_t h = 0; h < incident_waves.size(); ++h) {
+  for (std::size_t h = 0; h < diffraction_potential.size(); ++h) {  // incident_waves may hold more (a reused workspace)
     Eigen::VectorXcd incident(count), diffraction(count);
     for (Eigen::Index k = 0; k < count; ++k) {
       incident(k) = std::conj(rho_g * incident_waves[h].midpoint[static_cast<std::size_t>(k)]);

@@ -219,7 +219,8 @@ class SectionSolver {
     std::vector<std::complex<double>> midpoint_sinh;
     std::vector<std::array<std::complex<double>, 3>> gauss;
   };
-  [[nodiscard]] IncidentSamples incident_samples(double wave_k, double sin_heading) const;
+  /// Fills `samples` (its vectors keep their capacity: the workspace reuses them).
+  void incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const;
   /// Froude-Krylov force (sway, heave, roll about the origin; internal e^{-i omega t}) of one
   /// incident wave: -integral p_I n ds with p_I = rho g Z e^{i k y sin(beta)}, by 3-point Gauss-Legendre on
   /// each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large

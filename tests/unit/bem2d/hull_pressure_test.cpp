@@ -122,6 +122,18 @@ TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressur
         EXPECT_EQ(plain.excitation[h].diffraction, e.diffraction) << shape.name;
         EXPECT_EQ(with_drift.excitation[h].diffraction, e.diffraction) << shape.name;
       }
+      // After three headings, one: the thread's workspace keeps three headings' samples, and the
+      // result must hold only the one asked for, with the same values (the diffraction to
+      // rounding: a solve of one right-hand side sums in another order than one of several).
+      request.headings_deg = {90.0};
+      request.near_field_drift = false;
+      request.hull_pressures = true;
+      const auto one = solver.solve(request);
+      ASSERT_EQ(one.hull_pressures.incident.size(), 1u);
+      ASSERT_EQ(one.hull_pressures.diffraction.size(), 1u);
+      EXPECT_TRUE(one.hull_pressures.incident[0] == with_pressures.hull_pressures.incident[0]) << shape.name;
+      const auto& three = with_pressures.hull_pressures.diffraction[0];
+      EXPECT_LT((one.hull_pressures.diffraction[0] - three).cwiseAbs().maxCoeff(), 1e-12 * three.cwiseAbs().maxCoeff()) << shape.name;
     }
   }
 }
