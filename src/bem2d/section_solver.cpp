@@ -826,19 +826,15 @@ const SectionSolver::PointGeometry& SectionSolver::point_geometry(const std::vec
       if (symmetric_) entry.mirror_logs(q, m) = node_log_geometry(point, mirror(nodes_[m]));
     }
     for (Eigen::Index k = 0; k < entry.rankine.cols(); ++k) {
-      const auto [q1, q2] = full_contour_source_ends(static_cast<std::size_t>(k));
-      entry.rankine(q, k) = rankine_panel_integrals(point, vertical, q1, q2, false).potential;
+      const Panel& source = full_source_panel(static_cast<std::size_t>(k));
+      entry.rankine(q, k) = rankine_panel_integrals(point, vertical, source.start, source.end, false).potential;
     }
   }
   return entry;
 }
 
-std::array<Point2, 2> SectionSolver::full_contour_source_ends(std::size_t k) const {
-  const std::size_t hull_count = full_hull_.size();
-  const FullContourIndex& index = k < hull_count ? full_hull_index_[k] : full_lid_index_[k - hull_count];
-  const auto [a, b] = panel_nodes_[static_cast<std::size_t>(index.half_index)];
-  // A mirrored panel runs from the image of the stored panel's end to that of its start.
-  return index.mirrored ? std::array<Point2, 2>{mirror(nodes_[b]), mirror(nodes_[a])} : std::array<Point2, 2>{nodes_[a], nodes_[b]};
+const geometry::Panel& SectionSolver::full_source_panel(std::size_t k) const {
+  return k < full_hull_.size() ? full_hull_[k] : full_lid_[k - full_hull_.size()];
 }
 
 // The wave part from the nodes' factors e^{K zeta} e^{i K eta} of this frequency
@@ -870,11 +866,12 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
   for (std::size_t k = 0; k < influence.size(); ++k) {
     const FullContourIndex& index = k < hull_count ? full_hull_index_[k] : full_lid_index_[k - hull_count];
     const auto [a, b] = panel_nodes_[static_cast<std::size_t>(index.half_index)];
-    const auto [q1, q2] = full_contour_source_ends(k);
+    // A mirrored panel runs from the image of the stored panel's end to that of its start.
     const NodeWaveTerms& t1 = index.mirrored ? mirror_terms[b] : terms[a];
     const NodeWaveTerms& t2 = index.mirrored ? mirror_terms[a] : terms[b];
+    const Panel& source = full_source_panel(k);
     influence[k] = geometry.rankine(q, static_cast<Eigen::Index>(k)) +
-                   wave_panel_integrals(point, vertical, q1, q2, t1, t2, wave_number).potential();
+                   wave_panel_integrals(point, vertical, source.start, source.end, t1, t2, wave_number).potential();
   }
 }
 
@@ -1108,7 +1105,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   // towards starboard, for the radiated and the scattered waves.
   std::vector<complex> kochin_port(full_source_count), kochin_starboard(full_source_count);
   for (std::size_t k = 0; k < full_source_count; ++k) {
-    const Panel& source = k < full_hull_count ? full_hull_[k] : full_lid_[k - full_hull_count];
+    const Panel& source = full_source_panel(k);
     kochin_port[k] = far_field_panel_integral(source, propagating, +1.0, depth);
     kochin_starboard[k] = far_field_panel_integral(source, propagating, -1.0, depth);
   }
@@ -1158,7 +1155,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     result.excitation.push_back(std::move(excitation));
   }
   if (request.hull_pressures) {
-    result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, incident, omega);
+    result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, {incident.data(), n_headings}, omega);
   }
 
   add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, *lease, result);
@@ -1169,7 +1166,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
 
 HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                        const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                       const std::vector<IncidentSamples>& incident_waves, double omega) const {
+                                                       std::span<const IncidentSamples> incident_waves, double omega) const {
   // Internal e^{-i omega t}: p = i omega rho phi. A mode potential per unit velocity (-i omega per
   // unit displacement) gives rho omega^2 phi_j per unit displacement. Public values as the forces:
   // complex conjugate, modes about the reference point (p_pub,j = sum_m p_m T_jm).
@@ -1184,7 +1181,7 @@ HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::
     for (int m = 0; m < 3; ++m) internal(m) = rho * omega * omega * mode_potential[static_cast<std::size_t>(m)](k);
     out.radiation.row(k) = (transform * internal).conjugate().transpose();
   }
-  for (std::size_t h = 0; h < diffraction_potential.size(); ++h) {  // incident_waves may hold more (a reused workspace)
+  for (std::size_t h = 0; h < incident_waves.size(); ++h) {
     Eigen::VectorXcd incident(count), diffraction(count);
     for (Eigen::Index k = 0; k < count; ++k) {
       incident(k) = std::conj(rho_g * incident_waves[h].midpoint[static_cast<std::size_t>(k)]);

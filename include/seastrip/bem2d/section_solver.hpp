@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -229,8 +230,8 @@ class SectionSolver {
   /// The frequency-free part of the influence at the free-surface points (y, 0), kept in the
   /// thread's workspace for this solver and these points.
   const PointGeometry& point_geometry(const std::vector<double>& points_y, Workspace& workspace) const;
-  /// Start and end of full-contour source panel k (hull, then lid).
-  [[nodiscard]] std::array<Point2, 2> full_contour_source_ends(std::size_t k) const;
+  /// Full-contour source panel k: the hull panels, then the lid's.
+  [[nodiscard]] const geometry::Panel& full_source_panel(std::size_t k) const;
   /// The deep-water potential at point q of `geometry` of unit source strength on each
   /// full-contour source panel (hull, then lid), the wave part's node terms computed once per
   /// node. Needs the workspace's node factors of this frequency (assemble_wave_influence).
@@ -278,7 +279,7 @@ class SectionSolver {
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
   [[nodiscard]] HullPressures single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                          const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                         const std::vector<IncidentSamples>& incident_waves, double omega) const;
+                                                         std::span<const IncidentSamples> incident_waves, double omega) const;
 
   SolverOptions options_;
   geometry::SectionProperties properties_;
