@@ -144,9 +144,7 @@ def plot_finite_depth(args, out):
     depths = [1.25, 1.5, 3.0, 5.0]
     curves = {}
     with tempfile.TemporaryDirectory() as tmp:
-        section = os.path.join(tmp, "box.csv")
-        with open(section, "w") as handle:
-            handle.write("y,z\n1.0,0.0\n1.0,-1.0\n0.0,-1.0\n")
+        section = write_box_half_section(tmp)
         for depth in depths + [None]:
             result = os.path.join(tmp, f"box_{depth}.csv")
             command = [args.seastrip, "hydro2d", "--section", section, "--symmetric", "--omega", "0.3:3.2:59",
@@ -194,15 +192,12 @@ def plot_drift(args, out):
     with tempfile.TemporaryDirectory() as tmp:
         sections = {
             "semicircle R = 1 m (60 panels)": (os.path.join(ROOT, "examples/sections/semicircle.csv"), 60, 1.0),
-            "box B/T = 2 (120 panels)": (None, 120, 1.0),
+            "box B/T = 2 (120 panels)": (write_box_half_section(tmp), 120, 1.0),
         }
-        box = os.path.join(tmp, "box.csv")
-        with open(box, "w") as handle:
-            handle.write("y,z\n1.0,0.0\n1.0,-1.0\n0.0,-1.0\n")
         fixed = {}
         for label, (path, panels, draught) in sections.items():
             result = os.path.join(tmp, f"fixed_{panels}.csv")
-            subprocess.run([args.seastrip, "hydro2d", "--section", path or box, "--symmetric", "--panels", str(panels),
+            subprocess.run([args.seastrip, "hydro2d", "--section", path, "--symmetric", "--panels", str(panels),
                             "--omega", "0.4:5.0:47", "--rho", str(rho), "--g", str(g), "--quiet", "--out", result], check=True)
             fixed[label] = (read_rows(result), draught)
         case = os.path.join(tmp, "floating_box.toml")
@@ -242,6 +237,14 @@ def plot_drift(args, out):
     figure.tight_layout()
     figure.savefig(out, dpi=110)
     print(f"wrote {out}")
+
+
+def write_box_half_section(directory):
+    """The box B = 2 m, T = 1 m as a half-section file (waterline -> bilge -> keel); its path."""
+    path = os.path.join(directory, "box.csv")
+    with open(path, "w") as handle:
+        handle.write("y,z\n1.0,0.0\n1.0,-1.0\n0.0,-1.0\n")
+    return path
 
 
 def read_rows(path):
