@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "seastrip/core/constants.hpp"
+#include "entire_part_table.hpp"
 
 namespace seastrip::bem2d {
 namespace {
@@ -147,90 +148,44 @@ complex scaled_with_exp(complex z, complex exp_z) {
   if (use_power_series(z)) return exp_z * (-euler_gamma - principal_log(z) - power_series_tail(z));
   return continued_fraction_scaled(z);
 }
-// g(w) = e^w (-gamma - sum_{k>=1} (-w)^k / (k k!)) (DLMF 6.6.2) is entire, and
-// e^w E1(w) = g(w) - e^w ln w, F(w) = g(w) - (e^w - 1) ln w. The power series needs about
-// e |w| terms (120 at |w| = 40 near the negative real axis, where it is the stable choice), so g
-// is tabulated as Taylor polynomials of 16 terms about the centres c of unit cells covering
-// -40 < Re w <= 0, |Im w| < 40, the region the free-surface Green function evaluates
-// (w = K(z + zeta) - i K(y - eta) with the field point and the node in the fluid): |w - c| <=
-// 0.71 leaves a truncation below 1e-15 (|g^(n)| <= |g| + sum_{m<n} 1/(m+1)). The coefficients
-// are Cauchy integrals of g on a circle of radius 1.5 about c, 32 points of the trapezoidal rule
-// (exact to rounding for an entire function), from the series / continued fraction / asymptotic
-// values (g = e^w E1(w) + e^w ln w is continuous across the cut, where both terms jump).
-class EntirePartTable {
- public:
-  static constexpr int re_cells = 40, im_cells = 80, terms = 16;
-  static_assert(terms % 2 == 0, "the even/odd split of the Horner scheme needs an even number of terms");
-  EntirePartTable() : coefficients_(static_cast<std::size_t>(re_cells) * im_cells * terms) {
-    constexpr int points = 32;
-    constexpr double radius = 1.5;
-    std::vector<complex> unit(points);
-    for (int p = 0; p < points; ++p) unit[p] = std::polar(1.0, 2.0 * pi * p / points);
-    std::vector<complex> values(points);
-    for (int i = 0; i < re_cells; ++i) {
-      for (int j = 0; j < im_cells; ++j) {
-        const complex c = centre(i, j);
-        for (int p = 0; p < points; ++p) {
-          const complex w = c + radius * unit[p];
-          const complex exp_w = std::exp(w);
-          values[p] = scaled_with_exp(w, exp_w) + exp_w * principal_log(w);
-        }
-        complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
-        double inverse_power = 1.0;  // radius^-n
-        for (int n = 0; n < terms; ++n) {
-          complex sum = 0.0;
-          for (int p = 0; p < points; ++p) sum += values[p] * std::conj(unit[(n * p) % points]);
-          a[n] = sum * (inverse_power / points);
-          inverse_power /= radius;
-        }
+}  // namespace
+
+namespace detail {
+
+// The table's layout and error bound: entire_part_table.hpp.
+EntirePartTable::EntirePartTable() : coefficients_(static_cast<std::size_t>(re_cells) * im_cells * terms) {
+  constexpr int points = 32;
+  constexpr double radius = 1.5;
+  std::vector<complex> unit(points);
+  for (int p = 0; p < points; ++p) unit[p] = std::polar(1.0, 2.0 * pi * p / points);
+  std::vector<complex> values(points);
+  for (int i = 0; i < re_cells; ++i) {
+    for (int j = 0; j < im_cells; ++j) {
+      const complex c = centre(i, j);
+      for (int p = 0; p < points; ++p) {
+        const complex w = c + radius * unit[p];
+        const complex exp_w = std::exp(w);
+        values[p] = scaled_with_exp(w, exp_w) + exp_w * principal_log(w);
+      }
+      complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
+      double inverse_power = 1.0;  // radius^-n
+      for (int n = 0; n < terms; ++n) {
+        complex sum = 0.0;
+        for (int p = 0; p < points; ++p) sum += values[p] * std::conj(unit[(n * p) % points]);
+        a[n] = sum * (inverse_power / points);
+        inverse_power /= radius;
       }
     }
   }
-  [[nodiscard]] static bool covers(complex w) {
-    return w.real() <= 0.0 && w.real() > -static_cast<double>(re_cells) && std::abs(w.imag()) < 0.5 * im_cells;
-  }
-  /// g(w) for covers(w).
-  [[nodiscard]] complex operator()(complex w) const {
-    const int i = std::min(static_cast<int>(-w.real()), re_cells - 1);
-    const int j = std::min(static_cast<int>(w.imag() + 0.5 * im_cells), im_cells - 1);
-    const complex* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
-    const complex c = centre(i, j);
-    const double tr = w.real() - c.real(), ti = w.imag() - c.imag();
-    // p(t) = E(t^2) + t O(t^2): two Horner chains of 8 terms that the processor runs side by
-    // side instead of one of 16, in real arithmetic (a std::complex product checks for NaN).
-    const double ur = tr * tr - ti * ti, ui = 2.0 * tr * ti;  // u = t^2
-    double er = a[terms - 2].real(), ei = a[terms - 2].imag();
-    double or_ = a[terms - 1].real(), oi = a[terms - 1].imag();
-    for (int n = terms - 4; n >= 0; n -= 2) {
-      const double e_r = er * ur - ei * ui + a[n].real();
-      ei = er * ui + ei * ur + a[n].imag();
-      er = e_r;
-      const double o_r = or_ * ur - oi * ui + a[n + 1].real();
-      oi = or_ * ui + oi * ur + a[n + 1].imag();
-      or_ = o_r;
-    }
-    return {er + tr * or_ - ti * oi, ei + tr * oi + ti * or_};
-  }
-
- private:
-  static complex centre(int i, int j) { return {-static_cast<double>(i) - 0.5, static_cast<double>(j) - 0.5 * im_cells + 0.5}; }
-  std::vector<complex> coefficients_;
-};
+}
 
 const EntirePartTable& entire_part_table() {
   static const EntirePartTable table;
   return table;
 }
 
-}  // namespace
-
-ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w,
-                                                                         bool need_scaled) {
-  return scaled_exponential_integral_and_antiderivative(w, exp_w, w == 0.0 ? complex(0.0) : principal_log(w), need_scaled);
-}
-
-ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w, complex log_w,
-                                                                         bool need_scaled) {
+// Every case; the inline scaled_e1_and_antiderivative comes here for all but the table's.
+ScaledE1AndAntiderivative scaled_e1_and_antiderivative_off_table(complex w, complex exp_w, complex log_w, bool need_scaled) {
   if (w == 0.0) return {{std::numeric_limits<double>::infinity(), 0.0}, {-euler_gamma, 0.0}};
   const double modulus_squared = magnitude_squared(w);
   // F = g - (e^w - 1) ln w: near w = 0 the logarithms of e^w E1 and ln w cancel analytically,
@@ -249,6 +204,18 @@ ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex
   }
   const complex scaled = scaled_with_exp(w, exp_w);
   return {need_scaled ? scaled : complex(0.0), scaled + log_w};
+}
+
+}  // namespace detail
+
+ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w,
+                                                                         bool need_scaled) {
+  return scaled_exponential_integral_and_antiderivative(w, exp_w, w == 0.0 ? complex(0.0) : principal_log(w), need_scaled);
+}
+
+ScaledE1AndAntiderivative scaled_exponential_integral_and_antiderivative(complex w, complex exp_w, complex log_w,
+                                                                         bool need_scaled) {
+  return detail::scaled_e1_and_antiderivative(w, exp_w, log_w, need_scaled);
 }
 
 complex complex_exprel(complex z) {
@@ -271,8 +238,8 @@ complex scaled_exponential_integral(complex z) {
     }
     return value;
   }
-  if (magnitude_squared(z) >= 0.25 && EntirePartTable::covers(z)) {  // g(z) - e^z ln z (see the table)
-    return entire_part_table()(z) - std::exp(z) * principal_log(z);
+  if (magnitude_squared(z) >= 0.25 && detail::EntirePartTable::covers(z)) {  // g(z) - e^z ln z (see the table)
+    return detail::entire_part_table()(z) - std::exp(z) * principal_log(z);
   }
   if (use_power_series(z)) {
     // The logarithm honours the sign of a zero imaginary part, which selects the side of the cut.

@@ -19,6 +19,7 @@
 #include "seastrip/waves/deep_water.hpp"
 #include "hull_pressure.hpp"
 #include "influence_lu.hpp"
+#include "wave_kernel.hpp"
 
 namespace seastrip::bem2d {
 namespace {
@@ -656,21 +657,21 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
       return complex(log_wave_number + geometric.real(), geometric.imag());
     };
     for (std::size_t m = 0; m < nodes_.size(); ++m) {
-      terms[m] = node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
+      terms[m] = detail::node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
       if (symmetric_) {
-        mirror_terms[m] = node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor[m]),
+        mirror_terms[m] = detail::node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor[m]),
                                           log_w_hat(mirror_node_logs_, m), hull_row);
       }
     }
     for (int j = 0; j < n; ++j) {
       const auto [a, b] = panel_nodes_[j];
-      const auto direct = wave_panel_integrals(target.midpoint, target.normal, nodes_[a], nodes_[b],
+      const auto direct = detail::wave_panel_integrals(target.midpoint, target.normal, nodes_[a], nodes_[b],
                                                terms[a], terms[b], wave_number);
       wave_potential(i, j) = direct.potential();
       if (hull_row) wave_derivative(i, j) = direct.normal_derivative();
       if (symmetric_) {
         const auto image =
-            wave_panel_integrals(target.midpoint, target.normal, mirror(nodes_[a]), mirror(nodes_[b]),
+            detail::wave_panel_integrals(target.midpoint, target.normal, mirror(nodes_[a]), mirror(nodes_[b]),
                                  mirror_terms[a], mirror_terms[b], wave_number);
         mirror_potential(i, j) = image.potential();
         if (hull_row) mirror_derivative(i, j) = image.normal_derivative();
@@ -854,9 +855,9 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
   };
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
     const complex node_factor = workspace.node_factor[m];
-    terms[m] = node_wave_terms(point, nodes_[m], wave_number, field_factor * node_factor, log_w_hat(geometry.logs, m), false);
+    terms[m] = detail::node_wave_terms(point, nodes_[m], wave_number, field_factor * node_factor, log_w_hat(geometry.logs, m), false);
     if (symmetric_) {
-      mirror_terms[m] = node_wave_terms(point, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor),
+      mirror_terms[m] = detail::node_wave_terms(point, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor),
                                         log_w_hat(geometry.mirror_logs, m), false);
     }
   }
@@ -871,7 +872,7 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
     const NodeWaveTerms& t2 = index.mirrored ? mirror_terms[a] : terms[b];
     const Panel& source = full_source_panel(k);
     influence[k] = geometry.rankine(q, static_cast<Eigen::Index>(k)) +
-                   wave_panel_integrals(point, vertical, source.start, source.end, t1, t2, wave_number).potential();
+                   detail::wave_panel_integrals(point, vertical, source.start, source.end, t1, t2, wave_number).potential();
   }
 }
 

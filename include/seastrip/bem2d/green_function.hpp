@@ -18,6 +18,7 @@
 
 #include <complex>
 
+#include "seastrip/core/constants.hpp"
 #include "seastrip/core/point2.hpp"
 
 namespace seastrip::bem2d {
@@ -69,9 +70,13 @@ struct PanelWaveIntegrals {
   std::complex<double> radiating_normal_derivative;  ///< d/dn_field of `radiating`
 
   /// Wave part of the integral of G: -2 real_e1 - 2 pi i radiating.
-  [[nodiscard]] std::complex<double> potential() const;
+  [[nodiscard]] std::complex<double> potential() const {
+    return -2.0 * real_e1 - std::complex<double>(0.0, 2.0 * pi) * radiating;
+  }
   /// Wave part of d/dn of the integral of G.
-  [[nodiscard]] std::complex<double> normal_derivative() const;
+  [[nodiscard]] std::complex<double> normal_derivative() const {
+    return -2.0 * real_e1_normal_derivative - std::complex<double>(0.0, 2.0 * pi) * radiating_normal_derivative;
+  }
 };
 
 /// Analytic wave-part integrals (numerics brief 1.2, with the branch cut crossing handled by the
