@@ -30,7 +30,9 @@ seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp
   unit/memory/strip_memory_cache_test.cpp)
 seastrip_test(unit_timedomain unit unit/timedomain/wetted_section_test.cpp unit/timedomain/ship_wetted_hull_test.cpp
-  unit/timedomain/rigid_body_test.cpp unit/timedomain/section_forces_test.cpp)
+  unit/timedomain/rigid_body_test.cpp unit/timedomain/section_forces_test.cpp unit/timedomain/convolution_history_test.cpp)
+# convolution_history_test checks a private part of src/timedomain.
+target_include_directories(unit_timedomain PRIVATE ${PROJECT_SOURCE_DIR}/src)
 seastrip_test(unit_motions2d unit unit/motions2d/section_body_test.cpp unit/motions2d/beam_sea_motions_test.cpp)
 seastrip_test(unit_strip unit unit/strip/strip_test.cpp unit/strip/loads_test.cpp unit/strip/hull_pressure_test.cpp unit/strip/beam_sea_drift_test.cpp
   unit/strip/hydrodynamics_store_test.cpp)

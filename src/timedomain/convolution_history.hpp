@@ -46,6 +46,53 @@ SEASTRIP_VECTOR_CLONES inline double dot(const double* a, const double* x, std::
   return sum;
 }
 
+// dot(a[k], x, count) for two, three or four kernels against one history, each sum in dot's own
+// order (one vector accumulator per kernel, the same lanes), so to the bit. One running sum is
+// latency-bound, a multiply-add waiting for the one before; independent sums run side by side
+// and share the loads of x.
+SEASTRIP_VECTOR_CLONES inline void dot2(const double* const* a, const double* x, std::size_t count, double* sums) {
+  const double *a0 = a[0], *a1 = a[1];
+  double s0 = 0.0, s1 = 0.0;
+#pragma omp simd reduction(+ : s0, s1)
+  for (std::size_t i = 0; i < count; ++i) {
+    s0 += a0[i] * x[i];
+    s1 += a1[i] * x[i];
+  }
+  sums[0] = s0, sums[1] = s1;
+}
+SEASTRIP_VECTOR_CLONES inline void dot3(const double* const* a, const double* x, std::size_t count, double* sums) {
+  const double *a0 = a[0], *a1 = a[1], *a2 = a[2];
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+#pragma omp simd reduction(+ : s0, s1, s2)
+  for (std::size_t i = 0; i < count; ++i) {
+    s0 += a0[i] * x[i];
+    s1 += a1[i] * x[i];
+    s2 += a2[i] * x[i];
+  }
+  sums[0] = s0, sums[1] = s1, sums[2] = s2;
+}
+SEASTRIP_VECTOR_CLONES inline void dot4(const double* const* a, const double* x, std::size_t count, double* sums) {
+  const double *a0 = a[0], *a1 = a[1], *a2 = a[2], *a3 = a[3];
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+  for (std::size_t i = 0; i < count; ++i) {
+    s0 += a0[i] * x[i];
+    s1 += a1[i] * x[i];
+    s2 += a2[i] * x[i];
+    s3 += a3[i] * x[i];
+  }
+  sums[0] = s0, sums[1] = s1, sums[2] = s2, sums[3] = s3;
+}
+
+/// sums[k] = dot(kernels[k], x, count) for any number of kernels, four at a time.
+inline void dots(const double* const* kernels, std::size_t kernel_count, const double* x, std::size_t count, double* sums) {
+  std::size_t k = 0;
+  for (; k + 4 <= kernel_count; k += 4) dot4(kernels + k, x, count, sums + k);
+  if (kernel_count - k == 3) dot3(kernels + k, x, count, sums + k);
+  if (kernel_count - k == 2) dot2(kernels + k, x, count, sums + k);
+  if (kernel_count - k == 1) sums[k] = dot(kernels[k], x, count);
+}
+
 /// Product integration of int_0^T K(T - tau) y(tau) d tau with y linear over each step h and K
 /// linear between its samples at h/2 (`K(lag)`, 0 beyond its end). A history point at lag l
 /// (in samples) weighs h F(l), the kernel filtered by the hat of y's interpolation,
@@ -66,22 +113,91 @@ double newer_half_hat(const Sample& K, std::size_t l, double h) {
   return 0.5 * h * (5.0 / 12.0 * K(l) + 0.5 * K(l - 1) + K(l - 2) / 12.0);
 }
 
-/// h sum_m F(2 (q0 + n - m) + parity) y_m over the history points m = 0 .. n - 1 whose lags lie
-/// inside the run (F the run's samples, velocity and displacement kernels together): the
-/// interior of a product-integration sum, the ends corrected by the caller.
-inline double history_dot(const KernelRun& run, std::size_t q0, const std::vector<double>& velocity,
-                          const std::vector<double>& position, std::size_t n, double h) {
-  const std::size_t size = std::max(run.velocity.size(), run.displacement.size());
-  if (size == 0 || n == 0) return 0.0;
+/// The overlap of a run of `size` samples with the history points m = 0 .. n - 1 for the lags
+/// 2 (q0 + n - m) + parity: the run's samples from `first` against the points from `oldest`,
+/// `count` of them (none when count == 0).
+struct HistoryOverlap {
+  std::size_t first = 0, oldest = 0, count = 0;
+};
+inline HistoryOverlap history_overlap(std::size_t size, std::size_t q0, std::size_t n) {
+  if (size == 0 || n == 0) return {};
   const std::size_t top = size - 1;                             // run[r] holds q = top - r
   const std::size_t oldest = q0 + n > top ? q0 + n - top : 0;  // q <= top
-  if (oldest >= n) return 0.0;
-  const std::size_t count = n - oldest;
-  const std::size_t first = top + oldest - q0 - n;
+  if (oldest >= n) return {};
+  return {top + oldest - q0 - n, oldest, n - oldest};
+}
+
+/// h sum_m F(2 (q0 + n - m) + parity) y_m over the history points m = 0 .. n - 1 whose lags lie
+/// inside the run (F the run's samples, velocity and displacement kernels together): the
+/// interior of a product-integration sum, the ends corrected by the caller. One run at a time;
+/// HistoryDots forms several on one history together, to the same bits.
+inline double history_dot(const KernelRun& run, std::size_t q0, const std::vector<double>& velocity,
+                          const std::vector<double>& position, std::size_t n, double h) {
+  const auto overlap = history_overlap(std::max(run.velocity.size(), run.displacement.size()), q0, n);
+  if (overlap.count == 0) return 0.0;
   double sum = 0.0;
-  if (!run.velocity.empty()) sum += dot(run.velocity.data() + first, velocity.data() + oldest, count);
-  if (!run.displacement.empty()) sum += dot(run.displacement.data() + first, position.data() + oldest, count);
+  if (!run.velocity.empty()) sum += dot(run.velocity.data() + overlap.first, velocity.data() + overlap.oldest, overlap.count);
+  if (!run.displacement.empty()) sum += dot(run.displacement.data() + overlap.first, position.data() + overlap.oldest, overlap.count);
   return h * sum;
+}
+
+/// history_dot of several runs on one mode's history, together: out[i] = history_dot(*runs[i],
+/// q0, velocity, position, n, h) to the bit, the velocity kernels' dots and the displacement
+/// kernels' dots each formed side by side (dots). The runs must have one length (their kernels
+/// one sample count), as the runs of one kernel set have.
+class HistoryDots {
+ public:
+  void compute(const std::vector<const KernelRun*>& runs, std::size_t q0, const std::vector<double>& velocity,
+               const std::vector<double>& position, std::size_t n, double h, double* out) {
+    velocity_kernels_.clear(), displacement_kernels_.clear();
+    for (std::size_t i = 0; i < runs.size(); ++i) out[i] = 0.0;
+    if (runs.empty()) return;
+    const auto overlap = history_overlap(std::max(runs[0]->velocity.size(), runs[0]->displacement.size()), q0, n);
+    if (overlap.count == 0) return;
+    for (const KernelRun* run : runs) {
+      if (!run->velocity.empty()) velocity_kernels_.push_back(run->velocity.data() + overlap.first);
+      if (!run->displacement.empty()) displacement_kernels_.push_back(run->displacement.data() + overlap.first);
+    }
+    velocity_sums_.resize(velocity_kernels_.size());
+    displacement_sums_.resize(displacement_kernels_.size());
+    dots(velocity_kernels_.data(), velocity_kernels_.size(), velocity.data() + overlap.oldest, overlap.count, velocity_sums_.data());
+    dots(displacement_kernels_.data(), displacement_kernels_.size(), position.data() + overlap.oldest, overlap.count,
+         displacement_sums_.data());
+    std::size_t v = 0, d = 0;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      double sum = 0.0;  // in history_dot's order: the velocity part, then the displacement part
+      if (!runs[i]->velocity.empty()) sum += velocity_sums_[v++];
+      if (!runs[i]->displacement.empty()) sum += displacement_sums_[d++];
+      out[i] = h * sum;
+    }
+  }
+
+ private:
+  std::vector<const double*> velocity_kernels_, displacement_kernels_;  // reused: no allocation once grown
+  std::vector<double> velocity_sums_, displacement_sums_;
+};
+
+/// Runs on the same history (one mode, `column`) of one length, for HistoryDots: `runs[i]` is
+/// entry `indices[i]` of the list they were grouped from.
+struct RunGroup {
+  int column = 0;
+  std::vector<std::size_t> indices;
+  std::vector<const KernelRun*> runs;
+};
+
+/// The runs grouped by mode and length, each group in the list's order.
+inline std::vector<RunGroup> group_by_history(const std::vector<const KernelRun*>& runs) {
+  std::vector<RunGroup> groups;
+  const auto length = [](const KernelRun& run) { return std::max(run.velocity.size(), run.displacement.size()); };
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const RunGroup& g) {
+      return g.column == runs[i]->column && length(*g.runs.front()) == length(*runs[i]);
+    });
+    if (group == groups.end()) group = groups.insert(groups.end(), RunGroup{runs[i]->column, {}, {}});
+    group->indices.push_back(i);
+    group->runs.push_back(runs[i]);
+  }
+  return groups;
 }
 
 /// The entries (k, j) of the kernels that are not identically zero.

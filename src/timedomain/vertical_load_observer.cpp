@@ -42,6 +42,12 @@ VerticalLoadObserver::VerticalLoadObserver(const strip::ShipModel& ship, const s
       }
     }
   }
+  std::vector<const KernelRun*> all_runs;
+  for (const auto& cut_runs : runs_) {
+    for (const auto& run : cut_runs) all_runs.push_back(&run);
+  }
+  groups_ = group_by_history(all_runs);
+  run_dots_.resize(all_runs.size());
   history_sums_.resize(cuts);
   shear_now_.resize(cuts);
   moment_now_.resize(cuts);
@@ -81,9 +87,19 @@ double VerticalLoadObserver::sample(std::size_t cut, int row, int column, std::s
 // 0 .. n - 1 by the filtered kernel, the oldest without its older half, the newest (y_n) with its
 // older half only.
 void VerticalLoadObserver::form_history_sums(std::size_t n) {
+  // history_dot of every run, the runs of one mode together (they share its history's loads).
+  for (const auto& group : groups_) {
+    group_dots_.resize(group.runs.size());
+    dots_.compute(group.runs, 0, velocity_by_mode_[group.column], position_by_mode_[group.column], n, h_, group_dots_.data());
+    for (std::size_t i = 0; i < group.runs.size(); ++i) run_dots_[group.indices[i]] = group_dots_[i];
+  }
+  std::size_t index = 0;  // into run_dots_
   for (std::size_t c = 0; c < runs_.size(); ++c) {
     history_sums_[c].setZero();
-    if (n == 0) continue;
+    if (n == 0) {
+      index += runs_[c].size();
+      continue;
+    }
     for (const auto& run : runs_[c]) {
       const auto& velocity = velocity_by_mode_[run.column];
       const auto& position = position_by_mode_[run.column];
@@ -91,7 +107,7 @@ void VerticalLoadObserver::form_history_sums(std::size_t n) {
         return older_half_hat([&](std::size_t l) { return sample(c, run.row, run.column, l, true); }, lag, h_) * velocity[m] +
                older_half_hat([&](std::size_t l) { return sample(c, run.row, run.column, l, false); }, lag, h_) * position[m];
       };
-      history_sums_[c](run.row) += history_dot(run, 0, velocity, position, n, h_) - older(2 * n, 0) + older(0, n);
+      history_sums_[c](run.row) += run_dots_[index++] - older(2 * n, 0) + older(0, n);
     }
   }
 }

@@ -54,6 +54,9 @@ class VerticalLoadObserver {
   PhasorClock clock_;
   std::vector<double> station_x_, station_force_;
   std::vector<std::vector<KernelRun>> runs_;  ///< per cut: the rows' (0 shear, 1 moment) even-lag hat-filtered runs
+  std::vector<RunGroup> groups_;               ///< every cut's runs by mode, into run_dots_ (cut after cut, in runs_' order)
+  std::vector<double> run_dots_, group_dots_;
+  HistoryDots dots_;
   std::vector<Eigen::Vector2d> history_sums_;
   std::array<std::vector<double>, 6> position_by_mode_, velocity_by_mode_;
   std::vector<double> shear_now_, moment_now_;

@@ -32,6 +32,12 @@ class ConvolutionRun final : public ForceModel::Run {
       even_.push_back(detail::kernel_run(k, j, 0, k_.samples() + 2, filtered(k, j)));
       odd_.push_back(detail::kernel_run(k, j, 1, k_.samples() + 2, filtered(k, j)));
     }
+    for (std::size_t parity = 0; parity < 2; ++parity) {
+      std::vector<const KernelRun*> runs;
+      for (const auto& run : parity == 0 ? even_ : odd_) runs.push_back(&run);
+      groups_[parity] = detail::group_by_history(runs);
+      history_dots_[parity].resize(active_.size());
+    }
     for (int j = 0; j < 6; ++j) {
       position_[j].reserve(steps + 2);
       velocity_[j].reserve(steps + 2);
@@ -51,14 +57,14 @@ class ConvolutionRun final : public ForceModel::Run {
       return;
     }
     sums_[0] = previous_offset2_;
+    form_history_dots(n, half_steps);
     for (std::size_t e = 0; e < active_.size(); ++e) {
       const auto [k, j] = active_[e];
       sums_[0](k) += newer(k, j, 2, n - 1) + older(k, j, 0, n);
       for (std::size_t o = 1; o <= 2; ++o) {
         if (o == 1 && !half_steps) continue;
-        const auto& run = o == 1 ? odd_[e] : even_[e];
         // The oldest point's older half lies before t = 0; the newest's newer half is the stage's.
-        sums_[o](k) += detail::history_dot(run, o / 2, velocity_[j], position_[j], n, h_) - older(k, j, 2 * n + o, 0) + older(k, j, o, n);
+        sums_[o](k) += history_dots_[o % 2][e] - older(k, j, 2 * n + o, 0) + older(k, j, o, n);
       }
     }
     previous_offset2_ = sums_[2];
@@ -95,6 +101,20 @@ class ConvolutionRun final : public ForceModel::Run {
   }
 
  private:
+  // history_dots_[parity][e] = detail::history_dot of entry e's odd (offset 1) or even
+  // (offset 2) run, formed group by group: the entries of one mode share its history's loads.
+  void form_history_dots(std::size_t n, bool half_steps) {
+    for (std::size_t o = 1; o <= 2; ++o) {
+      if (o == 1 && !half_steps) continue;
+      const std::size_t parity = o % 2;  // offset 1: the odd runs, offset 2: the even runs
+      for (const auto& group : groups_[parity]) {
+        group_dots_.resize(group.runs.size());
+        dots_.compute(group.runs, o / 2, velocity_[group.column], position_[group.column], n, h_, group_dots_.data());
+        for (std::size_t i = 0; i < group.runs.size(); ++i) history_dots_[parity][group.indices[i]] = group_dots_[i];
+      }
+    }
+  }
+
   // K_v or K_d of entry (k, j) at a lag, 0 beyond the kernel's end.
   double K(int k, int j, std::size_t lag, bool velocity) const {
     return lag < k_.samples() ? detail::kernel_sample(k_, k, j, lag, velocity) : 0.0;
@@ -113,6 +133,10 @@ class ConvolutionRun final : public ForceModel::Run {
   double h_;
   std::vector<std::pair<int, int>> active_;
   std::vector<KernelRun> even_, odd_;
+  std::array<std::vector<detail::RunGroup>, 2> groups_;  // [0] the even runs, [1] the odd runs
+  std::array<std::vector<double>, 2> history_dots_;      // per entry, by parity as groups_
+  detail::HistoryDots dots_;
+  std::vector<double> group_dots_;
   std::array<std::vector<double>, 6> position_, velocity_;  // the history, mode by mode
   std::array<Vector6, 3> sums_{};
   Vector6 previous_offset2_ = Vector6::Zero();
