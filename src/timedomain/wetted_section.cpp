@@ -7,7 +7,9 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <span>
 #include <utility>
+#include <vector>
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/core/vector_clones.hpp"
@@ -102,7 +104,7 @@ struct ProfilePiece {
 // < 1e-10) take the quadrature, where the pressure varies by (k dz)^10 / 10! over the piece at
 // most beyond what 5 points integrate exactly. The series are evaluated for all points together,
 // once per distinct height: consecutive wet pieces share their common vertex.
-void integrate_profile(const PressureProfile& profile, const std::vector<ProfilePiece>& pieces, Eigen::Vector3d& froude_krylov) {
+void integrate_profile(const PressureProfile& profile, std::span<const ProfilePiece> pieces, Eigen::Vector3d& froude_krylov) {
   constexpr double gauss_nodes[5] = {0.0469100770306680, 0.2307653449471585, 0.5, 0.7692346550528415, 0.9530899229693320};
   constexpr double gauss_weights[5] = {0.1184634425280945, 0.2393143352496832, 0.2844444444444444, 0.2393143352496832,
                                        0.1184634425280945};
@@ -115,31 +117,37 @@ void integrate_profile(const PressureProfile& profile, const std::vector<Profile
   const double inverse_range = 1.0 / range, z_sum = profile.z_low + profile.z_high;
   thread_local std::vector<double> u_ends, u_gauss, q_ends, r_ends, p_gauss, b1;
   thread_local std::vector<std::size_t> start_point;  // per exact piece: index of its start in u_ends (end: + 1)
-  u_ends.clear();
-  u_gauss.clear();
-  start_point.clear();
+  // Written by index into buffers sized for the most points the pieces can have (push_back's
+  // capacity checks were a tenth of the clipping loop's time).
+  const auto at_least = [](auto& buffer, std::size_t size) {
+    if (buffer.size() < size) buffer.resize(size);
+  };
+  at_least(u_ends, 2 * pieces.size());
+  at_least(u_gauss, 5 * pieces.size());
+  at_least(start_point, pieces.size());
+  std::size_t ends = 0, gauss_points = 0, exact_pieces = 0;
   double last_end = std::numeric_limits<double>::quiet_NaN();
   for (const auto& piece : pieces) {
     const double rise = piece.z_end - piece.z_start;
     if (exact && std::abs(rise) > level_limit) {
-      if (!(piece.z_start == last_end)) u_ends.push_back((2.0 * piece.z_start - z_sum) * inverse_range);
-      start_point.push_back(u_ends.size() - 1);
-      u_ends.push_back((2.0 * piece.z_end - z_sum) * inverse_range);
+      if (!(piece.z_start == last_end)) u_ends[ends++] = (2.0 * piece.z_start - z_sum) * inverse_range;
+      start_point[exact_pieces++] = ends - 1;
+      u_ends[ends++] = (2.0 * piece.z_end - z_sum) * inverse_range;
       last_end = piece.z_end;
     } else {
-      for (double s : gauss_nodes) u_gauss.push_back((2.0 * (piece.z_start + s * rise) - z_sum) * inverse_range);
+      for (double s : gauss_nodes) u_gauss[gauss_points++] = (2.0 * (piece.z_start + s * rise) - z_sum) * inverse_range;
     }
   }
-  if (!u_ends.empty()) {
-    q_ends.resize(u_ends.size());
-    r_ends.resize(u_ends.size());
-    chebyshev_series_at_points(profile.first_integral, profile.count + 1, profile.second_integral, profile.count + 2, u_ends.data(),
-                               u_ends.size(), q_ends.data(), r_ends.data());
+  if (ends > 0) {
+    at_least(q_ends, ends);
+    at_least(r_ends, ends);
+    chebyshev_series_at_points(profile.first_integral, profile.count + 1, profile.second_integral, profile.count + 2, u_ends.data(), ends,
+                               q_ends.data(), r_ends.data());
   }
-  if (!u_gauss.empty()) {
-    p_gauss.resize(u_gauss.size());
-    b1.resize(u_gauss.size());
-    chebyshev_series_at_points(profile.coefficients, profile.count, profile.coefficients, profile.count, u_gauss.data(), u_gauss.size(),
+  if (gauss_points > 0) {
+    at_least(p_gauss, gauss_points);
+    at_least(b1, gauss_points);
+    chebyshev_series_at_points(profile.coefficients, profile.count, profile.coefficients, profile.count, u_gauss.data(), gauss_points,
                                p_gauss.data(), b1.data());
   }
   std::size_t exact_index = 0, gauss_index = 0;
@@ -400,8 +408,10 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   };
   const double rho_g = water_density * gravity;
   ExponentialPressure pressure(components, rho_g);
+  // One piece per wet edge at most, written by index (see integrate_profile's buffers).
   thread_local std::vector<ProfilePiece> profile_pieces;
-  profile_pieces.clear();
+  if (profile != nullptr && profile_pieces.size() < contour_.size()) profile_pieces.resize(contour_.size());
+  std::size_t piece_count = 0;
   ClippedArea area;
   const std::size_t n = contour_.size();
   const double surface_slope = (surface.z1 - surface.z0) / (surface.y1 - surface.y0);
@@ -455,7 +465,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
           // Recorded here, integrated after the clip with the series evaluated for all points at
           // once (independent Clenshaw recurrences vectorise; one at a time they are latency-bound).
           if (std::min(p.z, q.z) < profile->z_low || std::max(p.z, q.z) > profile->z_high) result.outside_profile = true;
-          profile_pieces.push_back({p.z, q.z, ny * length, nz * length, length * arm(p), length * arm(q)});
+          profile_pieces[piece_count++] = {p.z, q.z, ny * length, nz * length, length * arm(p), length * arm(q)};
         }
         if (i >= deck_start_) result.deck_wet = true;
       }
@@ -463,7 +473,7 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
     a = b;
     depth_a = depth_b;
   }
-  if (profile != nullptr && !profile_pieces.empty()) integrate_profile(*profile, profile_pieces, result.froude_krylov);
+  if (profile != nullptr && piece_count > 0) integrate_profile(*profile, {profile_pieces.data(), piece_count}, result.froude_krylov);
   area.close_into(result);
   return result;
 }
