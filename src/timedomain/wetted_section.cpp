@@ -151,6 +151,9 @@ void integrate_profile(const PressureProfile& profile, std::span<const ProfilePi
                                p_gauss.data(), b1.data());
   }
   std::size_t exact_index = 0, gauss_index = 0;
+  // Sums in locals: through the reference every term went to memory and back (it may alias the
+  // buffers' doubles).
+  double force_y = froude_krylov(0), force_z = froude_krylov(1), moment = froude_krylov(2);
   for (const auto& piece : pieces) {
     const double rise = piece.z_end - piece.z_start;
     double mean = 0.0, first_moment = 0.0;
@@ -168,10 +171,11 @@ void integrate_profile(const PressureProfile& profile, std::span<const ProfilePi
         ++gauss_index;
       }
     }
-    froude_krylov(0) -= mean * piece.force_y;
-    froude_krylov(1) -= mean * piece.force_z;
-    froude_krylov(2) -= piece.moment_start * (mean - first_moment) + piece.moment_end * first_moment;
+    force_y -= mean * piece.force_y;
+    force_z -= mean * piece.force_z;
+    moment -= piece.moment_start * (mean - first_moment) + piece.moment_end * first_moment;
   }
+  froude_krylov = {force_y, force_z, moment};
 }
 
 }  // namespace
@@ -412,6 +416,10 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
   thread_local std::vector<ProfilePiece> profile_pieces;
   if (profile != nullptr && profile_pieces.size() < contour_.size()) profile_pieces.resize(contour_.size());
   std::size_t piece_count = 0;
+  // The sums in locals, not in `result`: the pieces' stores may alias it, which sent every term
+  // to memory and back.
+  double hydrostatic_y = 0.0, hydrostatic_z = 0.0, hydrostatic_moment = 0.0;
+  double froude_krylov_y = 0.0, froude_krylov_z = 0.0, froude_krylov_moment = 0.0;
   ClippedArea area;
   const std::size_t n = contour_.size();
   const double surface_slope = (surface.z1 - surface.z0) / (surface.y1 - surface.y0);
@@ -451,15 +459,15 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
         auto arm = [&](Point2 r) { return (r.y - g.y) * nz - (r.z - g.z) * ny; };
         // Hydrostatic: F = rho g int z n ds (z linear: exact); moment integrand quadratic: Simpson.
         const double mean_z = 0.5 * (p.z + q.z);
-        result.hydrostatic(0) += rho_g * mean_z * ny * length;
-        result.hydrostatic(1) += rho_g * mean_z * nz * length;
-        result.hydrostatic(2) += rho_g * length * (1.0 / 6.0) * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
+        hydrostatic_y += rho_g * mean_z * ny * length;
+        hydrostatic_z += rho_g * mean_z * nz * length;
+        hydrostatic_moment += rho_g * length * (1.0 / 6.0) * (p.z * arm(p) + 4.0 * m.z * arm(m) + q.z * arm(q));
         if (!pressure.empty()) {
           const auto [mean, first_moment] = pressure.piece(p, q);
           const double arm_p = arm(p), arm_q = arm(q);
-          result.froude_krylov(0) -= mean * ny * length;
-          result.froude_krylov(1) -= mean * nz * length;
-          result.froude_krylov(2) -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
+          froude_krylov_y -= mean * ny * length;
+          froude_krylov_z -= mean * nz * length;
+          froude_krylov_moment -= length * (arm_p * (mean - first_moment) + arm_q * first_moment);
         }
         if (profile != nullptr) {
           // Recorded here, integrated after the clip with the series evaluated for all points at
@@ -473,6 +481,8 @@ SectionForces WettedSection::integrate(const Eigen::Vector3d& motion, const Free
     a = b;
     depth_a = depth_b;
   }
+  result.hydrostatic = {hydrostatic_y, hydrostatic_z, hydrostatic_moment};
+  result.froude_krylov = {froude_krylov_y, froude_krylov_z, froude_krylov_moment};
   if (profile != nullptr && piece_count > 0) integrate_profile(*profile, {profile_pieces.data(), piece_count}, result.froude_krylov);
   area.close_into(result);
   return result;
