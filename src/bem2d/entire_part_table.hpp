@@ -33,10 +33,8 @@ class EntirePartTable {
   }
   /// g(w) for covers(w).
   [[nodiscard]] std::complex<double> operator()(std::complex<double> w) const {
-    const int i = std::min(static_cast<int>(-w.real()), re_cells - 1);
-    const int j = std::min(static_cast<int>(w.imag() + 0.5 * im_cells), im_cells - 1);
-    const std::complex<double>* a = &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
-    const std::complex<double> c = centre(i, j);
+    const std::complex<double>* a = cell(w);
+    const std::complex<double> c = centre_of(w);
     const double tr = w.real() - c.real(), ti = w.imag() - c.imag();
     // p(t) = E(t^2) + t O(t^2): two Horner chains of 8 terms that the processor runs side by
     // side instead of one of 16, in real arithmetic (a std::complex product checks for NaN).
@@ -53,8 +51,40 @@ class EntirePartTable {
     }
     return {er + tr * or_ - ti * oi, ei + tr * oi + ti * or_};
   }
+  /// g(w1) and g(w2) for covers(w1) and covers(w2): operator()'s arithmetic for both at once in
+  /// two-lane vectors (GCC vector extensions: SSE2 on x86-64), so each to the bit as alone.
+  void pair(std::complex<double> w1, std::complex<double> w2, std::complex<double>& g1, std::complex<double>& g2) const {
+    using lanes = double __attribute__((vector_size(16)));
+    const std::complex<double>* a = cell(w1);
+    const std::complex<double>* b = cell(w2);
+    const std::complex<double> c1 = centre_of(w1), c2 = centre_of(w2);
+    const lanes tr = {w1.real() - c1.real(), w2.real() - c2.real()};
+    const lanes ti = {w1.imag() - c1.imag(), w2.imag() - c2.imag()};
+    const lanes ur = tr * tr - ti * ti, ui = 2.0 * tr * ti;
+    lanes er = {a[terms - 2].real(), b[terms - 2].real()}, ei = {a[terms - 2].imag(), b[terms - 2].imag()};
+    lanes or_ = {a[terms - 1].real(), b[terms - 1].real()}, oi = {a[terms - 1].imag(), b[terms - 1].imag()};
+    for (int n = terms - 4; n >= 0; n -= 2) {
+      const lanes e_r = er * ur - ei * ui + lanes{a[n].real(), b[n].real()};
+      ei = er * ui + ei * ur + lanes{a[n].imag(), b[n].imag()};
+      er = e_r;
+      const lanes o_r = or_ * ur - oi * ui + lanes{a[n + 1].real(), b[n + 1].real()};
+      oi = or_ * ui + oi * ur + lanes{a[n + 1].imag(), b[n + 1].imag()};
+      or_ = o_r;
+    }
+    const lanes re = er + tr * or_ - ti * oi, im = ei + tr * oi + ti * or_;
+    g1 = {re[0], im[0]};
+    g2 = {re[1], im[1]};
+  }
 
  private:
+  [[nodiscard]] const std::complex<double>* cell(std::complex<double> w) const {
+    const int i = std::min(static_cast<int>(-w.real()), re_cells - 1);
+    const int j = std::min(static_cast<int>(w.imag() + 0.5 * im_cells), im_cells - 1);
+    return &coefficients_[(static_cast<std::size_t>(i) * im_cells + j) * terms];
+  }
+  [[nodiscard]] static std::complex<double> centre_of(std::complex<double> w) {
+    return centre(std::min(static_cast<int>(-w.real()), re_cells - 1), std::min(static_cast<int>(w.imag() + 0.5 * im_cells), im_cells - 1));
+  }
   static std::complex<double> centre(int i, int j) {
     return {-static_cast<double>(i) - 0.5, static_cast<double>(j) - 0.5 * im_cells + 0.5};
   }
@@ -68,16 +98,23 @@ class EntirePartTable {
 [[nodiscard]] ScaledE1AndAntiderivative scaled_e1_and_antiderivative_off_table(std::complex<double> w, std::complex<double> exp_w,
                                                                                std::complex<double> log_w, bool need_scaled);
 
+/// Whether scaled_e1_and_antiderivative takes w from the table.
+[[nodiscard]] inline bool in_table(std::complex<double> w) {
+  const double modulus_squared = w.real() * w.real() + w.imag() * w.imag();
+  return w != 0.0 && modulus_squared >= 0.0025 && modulus_squared < 1600.0 && EntirePartTable::covers(w);
+}
+
+/// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w.
+[[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part(std::complex<double> entire, std::complex<double> exp_w,
+                                                                std::complex<double> log_w, bool need_scaled) {
+  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - (exp_w - 1.0) * log_w};
+}
+
 /// scaled_exponential_integral_and_antiderivative(w, exp_w, log_w, need_scaled), inline.
 [[nodiscard]] inline ScaledE1AndAntiderivative scaled_e1_and_antiderivative(std::complex<double> w, std::complex<double> exp_w,
                                                                             std::complex<double> log_w, bool need_scaled) {
-  const double modulus_squared = w.real() * w.real() + w.imag() * w.imag();
-  if (w != 0.0 && modulus_squared < 0.0025) return scaled_e1_and_antiderivative_off_table(w, exp_w, log_w, need_scaled);
-  if (w != 0.0 && modulus_squared < 1600.0 && EntirePartTable::covers(w)) {  // the table covers w = 0 too
-    // F = g - (e^w - 1) ln w; near w = 0 (|w| < 0.05, above) e^w - 1 is taken without cancellation.
-    const std::complex<double> entire = entire_part_table()(w);
-    return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - (exp_w - 1.0) * log_w};
-  }
+  // Near w = 0 (|w| < 0.05) off the table's path: e^w - 1 is taken there without cancellation.
+  if (in_table(w)) return from_entire_part(entire_part_table()(w), exp_w, log_w, need_scaled);
   return scaled_e1_and_antiderivative_off_table(w, exp_w, log_w, need_scaled);
 }
 

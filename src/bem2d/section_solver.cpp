@@ -656,12 +656,22 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
       const complex geometric = logs(i, static_cast<Eigen::Index>(m));
       return complex(log_wave_number + geometric.real(), geometric.imag());
     };
-    for (std::size_t m = 0; m < nodes_.size(); ++m) {
-      terms[m] = detail::node_wave_terms(target.midpoint, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
-      if (symmetric_) {
-        mirror_terms[m] = detail::node_wave_terms(target.midpoint, mirror(nodes_[m]), wave_number, field_factor * std::conj(node_factor[m]),
-                                          log_w_hat(mirror_node_logs_, m), hull_row);
+    // Two nodes at a time (E1's table polynomials side by side): on a symmetric section a node
+    // and its mirror image, else consecutive nodes.
+    const auto exp_w_hat = [&](std::size_t m) { return field_factor * node_factor[m]; };
+    if (symmetric_) {
+      for (std::size_t m = 0; m < nodes_.size(); ++m) {
+        detail::node_wave_terms_pair(target.midpoint, nodes_[m], mirror(nodes_[m]), wave_number, exp_w_hat(m),
+                                     field_factor * std::conj(node_factor[m]), log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m),
+                                     hull_row, terms[m], mirror_terms[m]);
       }
+    } else {
+      std::size_t m = 0;
+      for (; m + 1 < nodes_.size(); m += 2) {
+        detail::node_wave_terms_pair(target.midpoint, nodes_[m], nodes_[m + 1], wave_number, exp_w_hat(m), exp_w_hat(m + 1),
+                                     log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), hull_row, terms[m], terms[m + 1]);
+      }
+      if (m < nodes_.size()) terms[m] = detail::node_wave_terms(target.midpoint, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
     }
     for (int j = 0; j < n; ++j) {
       const auto [a, b] = panel_nodes_[j];

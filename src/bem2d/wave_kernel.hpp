@@ -17,21 +17,46 @@ namespace seastrip::bem2d::detail {
 
 using complex = std::complex<double>;
 
-inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, complex exp_w_hat, complex log_w_hat,
-                                     bool need_derivative) {
+// w_hat = K(z + zeta) - i K(y - eta), with dy == 0 giving Im w_hat = -0.0 (the side eta < y).
+inline complex node_w_hat(Point2 field, Point2 node, double wave_number) {
   const double dy = field.y - node.y;
+  return {wave_number * (field.z + node.z), dy == 0.0 ? -0.0 : -wave_number * dy};
+}
+
+// The node's terms from its w_hat, e^{w_hat} and E1 values.
+inline NodeWaveTerms node_terms_from(Point2 field, Point2 node, complex w_hat, complex exp_w_hat, const ScaledE1AndAntiderivative& e1,
+                                     bool need_derivative) {
   NodeWaveTerms terms;
-  terms.side = dy >= 0.0 ? 1.0 : -1.0;
-  const double real_part = wave_number * (field.z + node.z);
-  // Im(w_hat) = -K dy, with dy == 0 giving -0.0 (the side eta < y).
-  const double imag_part = dy == 0.0 ? -0.0 : -wave_number * dy;
-  const complex w_hat(real_part, imag_part);
-  const auto e1 = scaled_e1_and_antiderivative(w_hat, exp_w_hat, log_w_hat, need_derivative);
+  terms.side = field.y - node.y >= 0.0 ? 1.0 : -1.0;
   terms.antiderivative = e1.antiderivative;
   if (need_derivative && w_hat != 0.0) terms.scaled_e1 = e1.scaled_e1;
   // w = K(z+zeta) + i K|dy| is w_hat itself (side -1) or its conjugate (side +1).
   terms.exp_w = terms.side > 0.0 ? std::conj(exp_w_hat) : exp_w_hat;
   return terms;
+}
+
+inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_number, complex exp_w_hat, complex log_w_hat,
+                                     bool need_derivative) {
+  const complex w_hat = node_w_hat(field, node, wave_number);
+  return node_terms_from(field, node, w_hat, exp_w_hat, scaled_e1_and_antiderivative(w_hat, exp_w_hat, log_w_hat, need_derivative),
+                         need_derivative);
+}
+
+// node_wave_terms for two nodes seen from one field point (a node and its mirror image on a
+// symmetric section), the table's polynomials evaluated side by side; each result to the bit
+// as node_wave_terms gives it.
+inline void node_wave_terms_pair(Point2 field, Point2 node1, Point2 node2, double wave_number, complex exp1, complex exp2, complex log1,
+                                 complex log2, bool need_derivative, NodeWaveTerms& terms1, NodeWaveTerms& terms2) {
+  const complex w1 = node_w_hat(field, node1, wave_number), w2 = node_w_hat(field, node2, wave_number);
+  if (!in_table(w1) || !in_table(w2)) {
+    terms1 = node_wave_terms(field, node1, wave_number, exp1, log1, need_derivative);
+    terms2 = node_wave_terms(field, node2, wave_number, exp2, log2, need_derivative);
+    return;
+  }
+  complex g1, g2;
+  entire_part_table().pair(w1, w2, g1, g2);
+  terms1 = node_terms_from(field, node1, w1, exp1, from_entire_part(g1, exp1, log1, need_derivative), need_derivative);
+  terms2 = node_terms_from(field, node2, w2, exp2, from_entire_part(g2, exp2, log2, need_derivative), need_derivative);
 }
 
 inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const NodeWaveTerms& t1,
