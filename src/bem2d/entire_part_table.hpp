@@ -51,29 +51,45 @@ class EntirePartTable {
     }
     return {er + tr * or_ - ti * oi, ei + tr * oi + ti * or_};
   }
-  /// g(w1) and g(w2) for covers(w1) and covers(w2): operator()'s arithmetic for both at once in
-  /// two-lane vectors (GCC vector extensions: SSE2 on x86-64), so each to the bit as alone.
-  void pair(std::complex<double> w1, std::complex<double> w2, std::complex<double>& g1, std::complex<double>& g2) const {
+  /// g(w[k]) for 2 * Vectors points that covers(): operator()'s arithmetic for all of them at
+  /// once, in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations
+  /// in operator()'s order, so each value to the bit as alone. Several vectors give the
+  /// processor independent Horner chains (one is latency-bound).
+  template <int Vectors>
+  void evaluate(const std::complex<double>* w, std::complex<double>* g) const {
     using lanes = double __attribute__((vector_size(16)));
-    const std::complex<double>* a = cell(w1);
-    const std::complex<double>* b = cell(w2);
-    const std::complex<double> c1 = centre_of(w1), c2 = centre_of(w2);
-    const lanes tr = {w1.real() - c1.real(), w2.real() - c2.real()};
-    const lanes ti = {w1.imag() - c1.imag(), w2.imag() - c2.imag()};
-    const lanes ur = tr * tr - ti * ti, ui = 2.0 * tr * ti;
-    lanes er = {a[terms - 2].real(), b[terms - 2].real()}, ei = {a[terms - 2].imag(), b[terms - 2].imag()};
-    lanes or_ = {a[terms - 1].real(), b[terms - 1].real()}, oi = {a[terms - 1].imag(), b[terms - 1].imag()};
-    for (int n = terms - 4; n >= 0; n -= 2) {
-      const lanes e_r = er * ur - ei * ui + lanes{a[n].real(), b[n].real()};
-      ei = er * ui + ei * ur + lanes{a[n].imag(), b[n].imag()};
-      er = e_r;
-      const lanes o_r = or_ * ur - oi * ui + lanes{a[n + 1].real(), b[n + 1].real()};
-      oi = or_ * ui + oi * ur + lanes{a[n + 1].imag(), b[n + 1].imag()};
-      or_ = o_r;
+    const std::complex<double>* a[2 * Vectors];
+    lanes tr[Vectors], ti[Vectors], ur[Vectors], ui[Vectors], er[Vectors], ei[Vectors], or_[Vectors], oi[Vectors];
+    const auto coefficient = [&](int v, int n, bool real) {
+      const auto& x = a[2 * v][n];
+      const auto& y = a[2 * v + 1][n];
+      return real ? lanes{x.real(), y.real()} : lanes{x.imag(), y.imag()};
+    };
+    for (int v = 0; v < Vectors; ++v) {
+      for (int l = 0; l < 2; ++l) a[2 * v + l] = cell(w[2 * v + l]);
+      const std::complex<double> c0 = centre_of(w[2 * v]), c1 = centre_of(w[2 * v + 1]);
+      tr[v] = lanes{w[2 * v].real() - c0.real(), w[2 * v + 1].real() - c1.real()};
+      ti[v] = lanes{w[2 * v].imag() - c0.imag(), w[2 * v + 1].imag() - c1.imag()};
+      ur[v] = tr[v] * tr[v] - ti[v] * ti[v];
+      ui[v] = 2.0 * tr[v] * ti[v];
+      er[v] = coefficient(v, terms - 2, true), ei[v] = coefficient(v, terms - 2, false);
+      or_[v] = coefficient(v, terms - 1, true), oi[v] = coefficient(v, terms - 1, false);
     }
-    const lanes re = er + tr * or_ - ti * oi, im = ei + tr * oi + ti * or_;
-    g1 = {re[0], im[0]};
-    g2 = {re[1], im[1]};
+    for (int n = terms - 4; n >= 0; n -= 2) {
+      for (int v = 0; v < Vectors; ++v) {
+        const lanes e_r = er[v] * ur[v] - ei[v] * ui[v] + coefficient(v, n, true);
+        ei[v] = er[v] * ui[v] + ei[v] * ur[v] + coefficient(v, n, false);
+        er[v] = e_r;
+        const lanes o_r = or_[v] * ur[v] - oi[v] * ui[v] + coefficient(v, n + 1, true);
+        oi[v] = or_[v] * ui[v] + oi[v] * ur[v] + coefficient(v, n + 1, false);
+        or_[v] = o_r;
+      }
+    }
+    for (int v = 0; v < Vectors; ++v) {
+      const lanes re = er[v] + tr[v] * or_[v] - ti[v] * oi[v], im = ei[v] + tr[v] * oi[v] + ti[v] * or_[v];
+      g[2 * v] = {re[0], im[0]};
+      g[2 * v + 1] = {re[1], im[1]};
+    }
   }
 
  private:

@@ -656,22 +656,35 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
       const complex geometric = logs(i, static_cast<Eigen::Index>(m));
       return complex(log_wave_number + geometric.real(), geometric.imag());
     };
-    // Two nodes at a time (E1's table polynomials side by side): on a symmetric section a node
-    // and its mirror image, else consecutive nodes.
+    // Four node terms at a time (E1's table polynomials side by side): on a symmetric section two
+    // nodes and their mirror images, else consecutive nodes.
     const auto exp_w_hat = [&](std::size_t m) { return field_factor * node_factor[m]; };
+    const auto mirror_exp_w_hat = [&](std::size_t m) { return field_factor * std::conj(node_factor[m]); };
+    const Point2 field = target.midpoint;
+    std::size_t m = 0;
     if (symmetric_) {
-      for (std::size_t m = 0; m < nodes_.size(); ++m) {
-        detail::node_wave_terms_pair(target.midpoint, nodes_[m], mirror(nodes_[m]), wave_number, exp_w_hat(m),
-                                     field_factor * std::conj(node_factor[m]), log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m),
-                                     hull_row, terms[m], mirror_terms[m]);
+      for (; m + 1 < nodes_.size(); m += 2) {
+        detail::node_wave_terms_group<4>(
+            field, {nodes_[m], mirror(nodes_[m]), nodes_[m + 1], mirror(nodes_[m + 1])}, wave_number,
+            {exp_w_hat(m), mirror_exp_w_hat(m), exp_w_hat(m + 1), mirror_exp_w_hat(m + 1)},
+            {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m + 1)},
+            hull_row, {&terms[m], &mirror_terms[m], &terms[m + 1], &mirror_terms[m + 1]});
+      }
+      if (m < nodes_.size()) {
+        detail::node_wave_terms_group<2>(field, {nodes_[m], mirror(nodes_[m])}, wave_number, {exp_w_hat(m), mirror_exp_w_hat(m)},
+                                         {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m)}, hull_row, {&terms[m], &mirror_terms[m]});
       }
     } else {
-      std::size_t m = 0;
-      for (; m + 1 < nodes_.size(); m += 2) {
-        detail::node_wave_terms_pair(target.midpoint, nodes_[m], nodes_[m + 1], wave_number, exp_w_hat(m), exp_w_hat(m + 1),
-                                     log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), hull_row, terms[m], terms[m + 1]);
+      for (; m + 3 < nodes_.size(); m += 4) {
+        detail::node_wave_terms_group<4>(
+            field, {nodes_[m], nodes_[m + 1], nodes_[m + 2], nodes_[m + 3]}, wave_number,
+            {exp_w_hat(m), exp_w_hat(m + 1), exp_w_hat(m + 2), exp_w_hat(m + 3)},
+            {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(node_logs_, m + 2), log_w_hat(node_logs_, m + 3)}, hull_row,
+            {&terms[m], &terms[m + 1], &terms[m + 2], &terms[m + 3]});
       }
-      if (m < nodes_.size()) terms[m] = detail::node_wave_terms(target.midpoint, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
+      for (; m < nodes_.size(); ++m) {
+        terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
+      }
     }
     for (int j = 0; j < n; ++j) {
       const auto [a, b] = panel_nodes_[j];

@@ -5,6 +5,7 @@
 // whole, stalled store-to-load forwards that were a fifth of the assembly (perf). The public
 // functions of green_function.hpp call these.
 
+#include <array>
 #include <cmath>
 #include <complex>
 
@@ -42,21 +43,29 @@ inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_numb
                          need_derivative);
 }
 
-// node_wave_terms for two nodes seen from one field point (a node and its mirror image on a
-// symmetric section), the table's polynomials evaluated side by side; each result to the bit
-// as node_wave_terms gives it.
-inline void node_wave_terms_pair(Point2 field, Point2 node1, Point2 node2, double wave_number, complex exp1, complex exp2, complex log1,
-                                 complex log2, bool need_derivative, NodeWaveTerms& terms1, NodeWaveTerms& terms2) {
-  const complex w1 = node_w_hat(field, node1, wave_number), w2 = node_w_hat(field, node2, wave_number);
-  if (!in_table(w1) || !in_table(w2)) {
-    terms1 = node_wave_terms(field, node1, wave_number, exp1, log1, need_derivative);
-    terms2 = node_wave_terms(field, node2, wave_number, exp2, log2, need_derivative);
+// node_wave_terms for Count (2 or 4) nodes seen from one field point, the table's polynomials
+// evaluated side by side; each result to the bit as node_wave_terms gives it (one node off the
+// table sends the group one by one).
+template <int Count>
+inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>& nodes, double wave_number,
+                                  const std::array<complex, Count>& exp_w_hat, const std::array<complex, Count>& log_w_hat,
+                                  bool need_derivative, const std::array<NodeWaveTerms*, Count>& out) {
+  static_assert(Count == 2 || Count == 4);
+  std::array<complex, Count> w, g;
+  bool all_in_table = true;
+  for (int k = 0; k < Count; ++k) {
+    w[k] = node_w_hat(field, nodes[k], wave_number);
+    all_in_table = all_in_table && in_table(w[k]);
+  }
+  if (!all_in_table) {
+    for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  complex g1, g2;
-  entire_part_table().pair(w1, w2, g1, g2);
-  terms1 = node_terms_from(field, node1, w1, exp1, from_entire_part(g1, exp1, log1, need_derivative), need_derivative);
-  terms2 = node_terms_from(field, node2, w2, exp2, from_entire_part(g2, exp2, log2, need_derivative), need_derivative);
+  entire_part_table().evaluate<Count / 2>(w.data(), g.data());
+  for (int k = 0; k < Count; ++k) {
+    *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], from_entire_part(g[k], exp_w_hat[k], log_w_hat[k], need_derivative),
+                              need_derivative);
+  }
 }
 
 inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const NodeWaveTerms& t1,

@@ -1,13 +1,14 @@
-// The panel kernel's paired node terms (src/bem2d/wave_kernel.hpp, entire_part_table.hpp,
-// private): the assembly evaluates E1's table polynomials for two nodes side by side. Each pair's
-// terms must be the one-at-a-time node_wave_terms to the bit, over the table's cells, at its
-// edges and where one of the two falls off the table (near w = 0, beyond |w| = 40, Re w > 0),
-// so that a section's results do not depend on which nodes happened to be paired.
+// The panel kernel's grouped node terms (src/bem2d/wave_kernel.hpp, entire_part_table.hpp,
+// private): the assembly evaluates E1's table polynomials for two or four nodes side by side.
+// Each group's terms must be the one-at-a-time node_wave_terms to the bit, over the table's
+// cells and where a node falls off the table (near w = 0, beyond |w| = 40), so that a section's
+// results do not depend on which nodes happened to be grouped.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <complex>
 #include <cstring>
+#include <array>
 #include <random>
 
 #include "bem2d/wave_kernel.hpp"
@@ -35,33 +36,53 @@ NodeInputs inputs(Point2 field, Point2 node, double k) {
   return {std::polar(std::exp(k * (field.z + node.z)), dy == 0.0 ? -0.0 : -k * dy), {std::log(k) + log_geometry.real(), log_geometry.imag()}};
 }
 
-TEST(NodeWaveTermsPair, GivesEachNodesTermsToTheBit) {
-  std::mt19937 generator(11);
+// Count nodes, each with even odds of a special place, against one field point.
+template <int Count>
+void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int& fallbacks) {
   std::uniform_real_distribution<double> horizontal(-30.0, 30.0), depth(-25.0, 0.0), unit(0.0, 1.0);
-  int paired_in_table = 0, fallbacks = 0;
-  for (int trial = 0; trial < 4000; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     const double k = std::pow(10.0, -3.0 + 4.0 * unit(generator));  // |w| from ~0 to beyond 40
     const Point2 field{horizontal(generator), depth(generator)};
-    Point2 first{horizontal(generator), depth(generator)}, second{horizontal(generator), depth(generator)};
-    if (trial % 7 == 0) second.y = field.y;    // the node straight below or above: Im w_hat = -0
-    if (trial % 11 == 0) first.z = 0.0, second.z = 0.0;  // on the free surface
-    if (trial % 13 == 0) first = field, first.z = 0.0, second.z = -field.z;  // w_hat = 0 possible
+    std::array<Point2, Count> nodes;
+    for (auto& node : nodes) {
+      node = {horizontal(generator), depth(generator)};
+      const double special = unit(generator);
+      if (special < 0.1) node.y = field.y;                          // straight below or above: Im w_hat = -0
+      else if (special < 0.2) node.z = 0.0;                         // on the free surface
+      else if (special < 0.25) node = {field.y, -field.z};          // w_hat = 0
+      else if (special < 0.3) node = {field.y + 1e-3 / k, field.z};  // |w_hat| < 0.05: off the table
+    }
     for (bool need_derivative : {true, false}) {
-      const auto a = inputs(field, first, k), b = inputs(field, second, k);
-      NodeWaveTerms pair_first, pair_second;
-      detail::node_wave_terms_pair(field, first, second, k, a.exp_w_hat, b.exp_w_hat, a.log_w_hat, b.log_w_hat, need_derivative, pair_first,
-                                   pair_second);
-      const auto alone_first = detail::node_wave_terms(field, first, k, a.exp_w_hat, a.log_w_hat, need_derivative);
-      const auto alone_second = detail::node_wave_terms(field, second, k, b.exp_w_hat, b.log_w_hat, need_derivative);
-      ASSERT_TRUE(same_terms(pair_first, alone_first)) << "trial " << trial << ", K " << k;
-      ASSERT_TRUE(same_terms(pair_second, alone_second)) << "trial " << trial << ", K " << k;
-      const bool both = detail::in_table(detail::node_w_hat(field, first, k)) && detail::in_table(detail::node_w_hat(field, second, k));
-      (both ? paired_in_table : fallbacks) += 1;
+      std::array<NodeInputs, Count> in;
+      std::array<complex, Count> exps, logs;
+      std::array<NodeWaveTerms, Count> together;
+      std::array<NodeWaveTerms*, Count> out;
+      bool all_in_table = true;
+      for (int i = 0; i < Count; ++i) {
+        in[i] = inputs(field, nodes[i], k);
+        exps[i] = in[i].exp_w_hat, logs[i] = in[i].log_w_hat, out[i] = &together[i];
+        all_in_table = all_in_table && detail::in_table(detail::node_w_hat(field, nodes[i], k));
+      }
+      detail::node_wave_terms_group<Count>(field, nodes, k, exps, logs, need_derivative, out);
+      for (int i = 0; i < Count; ++i) {
+        const auto alone = detail::node_wave_terms(field, nodes[i], k, exps[i], logs[i], need_derivative);
+        ASSERT_TRUE(same_terms(together[i], alone)) << Count << " nodes, trial " << trial << ", node " << i << ", K " << k;
+      }
+      (all_in_table ? grouped_in_table : fallbacks) += 1;
     }
   }
-  // Both paths were exercised, the paired polynomials most.
-  EXPECT_GT(paired_in_table, 2000);
-  EXPECT_GT(fallbacks, 200);
+}
+
+TEST(NodeWaveTermsGroup, GivesEachNodesTermsToTheBit) {
+  std::mt19937 generator(11);
+  for (int count : {2, 4}) {
+    int grouped_in_table = 0, fallbacks = 0;
+    if (count == 2) check_group<2>(3000, generator, grouped_in_table, fallbacks);
+    if (count == 4) check_group<4>(3000, generator, grouped_in_table, fallbacks);
+    // Both paths were exercised, the side-by-side polynomials most.
+    EXPECT_GT(grouped_in_table, 1000) << count << " nodes";
+    EXPECT_GT(fallbacks, 500) << count << " nodes";
+  }
 }
 
 }  // namespace
