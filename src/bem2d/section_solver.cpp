@@ -686,18 +686,39 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
         terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
       }
     }
-    for (int j = 0; j < n; ++j) {
-      const auto [a, b] = panel_nodes_[j];
-      const auto direct = detail::wave_panel_integrals(target.midpoint, target.normal, nodes_[a], nodes_[b],
-                                               terms[a], terms[b], wave_number);
-      wave_potential(i, j) = direct.potential();
-      if (hull_row) wave_derivative(i, j) = direct.normal_derivative();
-      if (symmetric_) {
-        const auto image =
-            detail::wave_panel_integrals(target.midpoint, target.normal, mirror(nodes_[a]), mirror(nodes_[b]),
-                                 mirror_terms[a], mirror_terms[b], wave_number);
+    // Two panels at a time: on a symmetric section a panel and its mirror image, else consecutive panels.
+    const auto store = [&](int j, const PanelWaveIntegrals& integrals, auto& potential, auto& derivative) {
+      potential(i, j) = integrals.potential();
+      if (hull_row) derivative(i, j) = integrals.normal_derivative();
+    };
+    if (symmetric_) {
+      for (int j = 0; j < n; ++j) {
+        const auto [a, b] = panel_nodes_[j];
+        PanelWaveIntegrals direct, image;
+        detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], mirror(nodes_[a]), mirror(nodes_[b]),
+                                          mirror_terms[a], mirror_terms[b], wave_number, direct, image);
+        wave_potential(i, j) = direct.potential();
         mirror_potential(i, j) = image.potential();
-        if (hull_row) mirror_derivative(i, j) = image.normal_derivative();
+        if (hull_row) {
+          wave_derivative(i, j) = direct.normal_derivative();
+          mirror_derivative(i, j) = image.normal_derivative();
+        }
+      }
+    } else {
+      int j = 0;
+      for (; j + 1 < n; j += 2) {
+        const auto [a, b] = panel_nodes_[j];
+        const auto [c, d] = panel_nodes_[j + 1];
+        PanelWaveIntegrals first, second;
+        detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], nodes_[c], nodes_[d], terms[c], terms[d],
+                                          wave_number, first, second);
+        store(j, first, wave_potential, wave_derivative);
+        store(j + 1, second, wave_potential, wave_derivative);
+      }
+      if (j < n) {
+        const auto [a, b] = panel_nodes_[j];
+        store(j, detail::wave_panel_integrals(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], wave_number), wave_potential,
+              wave_derivative);
       }
     }
   }

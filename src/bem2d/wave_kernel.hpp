@@ -121,4 +121,81 @@ inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Poin
   return result;
 }
 
+// Two-lane vectors (GCC vector extensions: SSE2 on x86-64) for two panels at once, each lane's
+// operations in the order of the scalar functions above, so each lane to the bit as alone.
+using lanes = double __attribute__((vector_size(16)));
+struct ComplexLanes {
+  lanes re, im;
+};
+// The product of complex numbers as the scalar code forms it (bem2d builds with Fortran rules for
+// complex arithmetic: a c - b d, a d + b c, no inf/NaN recovery).
+inline ComplexLanes times(const ComplexLanes& x, const ComplexLanes& y) {
+  return {x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
+}
+
+// linear_exponent_integral for two panels, both with |delta| >= 1/64 (`taylor` false) or both
+// below (`taylor` true).
+inline ComplexLanes linear_exponent_integral_lanes(lanes length, const ComplexLanes& exp_start, const ComplexLanes& exp_end,
+                                                   const ComplexLanes& delta, bool taylor) {
+  const lanes dr = delta.re, di = delta.im;
+  if (!taylor) {
+    const lanes scale = length / (dr * dr + di * di);
+    const lanes difference_re = exp_end.re - exp_start.re, difference_im = exp_end.im - exp_start.im;
+    return {scale * (difference_re * dr + difference_im * di), scale * (difference_im * dr - difference_re * di)};
+  }
+  constexpr int terms = 7;  // as linear_exponent_integral
+  lanes sr = {1.0, 1.0}, si = {0.0, 0.0};
+  for (int n = terms - 1; n >= 1; --n) {
+    const double inverse = 1.0 / static_cast<double>(n + 1);
+    const lanes r = 1.0 + inverse * (sr * dr - si * di);
+    si = inverse * (sr * di + si * dr);
+    sr = r;
+  }
+  return times({length * exp_start.re, length * exp_start.im}, {sr, si});
+}
+
+// wave_panel_integrals for two panels seen from one field point (on a symmetric section a panel
+// and its mirror image), side by side where both lie on one side of the field point's vertical
+// and both take the same form of linear_exponent_integral; else one by one. Each result to the
+// bit as wave_panel_integrals gives it.
+inline void wave_panel_integrals_pair(Point2 field, Point2 normal, Point2 q1a, Point2 q2a, const NodeWaveTerms& t1a,
+                                      const NodeWaveTerms& t2a, Point2 q1b, Point2 q2b, const NodeWaveTerms& t1b,
+                                      const NodeWaveTerms& t2b, double wave_number, PanelWaveIntegrals& a, PanelWaveIntegrals& b) {
+  const auto one_by_one = [&] {
+    a = detail::wave_panel_integrals(field, normal, q1a, q2a, t1a, t2a, wave_number);
+    b = detail::wave_panel_integrals(field, normal, q1b, q2b, t1b, t2b, wave_number);
+  };
+  if (t1a.side != t2a.side || t1b.side != t2b.side) return one_by_one();
+  const Point2 chord_a = q2a - q1a, chord_b = q2b - q1b;
+  const lanes length = {norm(chord_a), norm(chord_b)};
+  const ComplexLanes direction = {lanes{chord_a.y, chord_b.y} / length, lanes{chord_a.z, chord_b.z} / length};  // e^{i alpha}
+  const lanes side = {t1a.side, t1b.side};
+  // delta = L * K * (sin alpha - i side cos alpha)
+  const ComplexLanes delta = {length * (wave_number * direction.im), length * (wave_number * (-side * direction.re))};
+  const lanes modulus_squared = delta.re * delta.re + delta.im * delta.im;
+  const bool closed_a = modulus_squared[0] >= 1.0 / 4096.0, closed_b = modulus_squared[1] >= 1.0 / 4096.0;
+  if (closed_a != closed_b) return one_by_one();
+  const ComplexLanes integral = linear_exponent_integral_lanes(length, {lanes{t1a.exp_w.real(), t1b.exp_w.real()}, lanes{t1a.exp_w.imag(), t1b.exp_w.imag()}},
+                                                               {lanes{t2a.exp_w.real(), t2b.exp_w.real()}, lanes{t2a.exp_w.imag(), t2b.exp_w.imag()}},
+                                                               delta, !closed_a);
+  const ComplexLanes normal_factor = {wave_number * lanes{normal.z, normal.z}, wave_number * (side * normal.y)};
+  const ComplexLanes radiating_normal_derivative = times(normal_factor, integral);
+  // integral Re[e^w E1] ds = Re{ (-i e^{i alpha} / K) [F] },  d/dn = Re{ -N e^{i alpha} [e^w E1] }
+  const ComplexLanes minus_i = {lanes{0.0, 0.0}, lanes{-1.0, -1.0}};
+  const ComplexLanes rotated = times(minus_i, direction);
+  const ComplexLanes integration_factor = {rotated.re / wave_number, rotated.im / wave_number};
+  const ComplexLanes jump_f = {lanes{t2a.antiderivative.real() - t1a.antiderivative.real(), t2b.antiderivative.real() - t1b.antiderivative.real()} + 0.0,
+                               lanes{t2a.antiderivative.imag() - t1a.antiderivative.imag(), t2b.antiderivative.imag() - t1b.antiderivative.imag()} + 0.0};
+  const ComplexLanes jump_e = {lanes{t2a.scaled_e1.real() - t1a.scaled_e1.real(), t2b.scaled_e1.real() - t1b.scaled_e1.real()} + 0.0,
+                               lanes{t2a.scaled_e1.imag() - t1a.scaled_e1.imag(), t2b.scaled_e1.imag() - t1b.scaled_e1.imag()} + 0.0};
+  const lanes real_e1 = times(integration_factor, jump_f).re;
+  const ComplexLanes minus_normal = {lanes{-normal.y, -normal.y}, lanes{-normal.z, -normal.z}};
+  const lanes real_e1_normal_derivative = times(times(minus_normal, direction), jump_e).re;
+  a.real_e1 = real_e1[0], b.real_e1 = real_e1[1];
+  a.real_e1_normal_derivative = real_e1_normal_derivative[0], b.real_e1_normal_derivative = real_e1_normal_derivative[1];
+  a.radiating = {integral.re[0], integral.im[0]}, b.radiating = {integral.re[1], integral.im[1]};
+  a.radiating_normal_derivative = {radiating_normal_derivative.re[0], radiating_normal_derivative.im[0]};
+  b.radiating_normal_derivative = {radiating_normal_derivative.re[1], radiating_normal_derivative.im[1]};
+}
+
 }  // namespace seastrip::bem2d::detail

@@ -1,8 +1,9 @@
 // The panel kernel's grouped node terms (src/bem2d/wave_kernel.hpp, entire_part_table.hpp,
 // private): the assembly evaluates E1's table polynomials for two or four nodes side by side.
 // Each group's terms must be the one-at-a-time node_wave_terms to the bit, over the table's
-// cells and where a node falls off the table (near w = 0, beyond |w| = 40), so that a section's
-// results do not depend on which nodes happened to be grouped.
+// cells and where a node falls off the table (near w = 0, beyond |w| = 40); so must two panels'
+// wave integrals formed side by side. A section's results then do not depend on which nodes
+// or panels happened to be grouped.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,6 +84,50 @@ TEST(NodeWaveTermsGroup, GivesEachNodesTermsToTheBit) {
     EXPECT_GT(grouped_in_table, 1000) << count << " nodes";
     EXPECT_GT(fallbacks, 500) << count << " nodes";
   }
+}
+
+bool same_integrals(const PanelWaveIntegrals& a, const PanelWaveIntegrals& b) {
+  const auto same_real = [](double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; };
+  return same_real(a.real_e1, b.real_e1) && same_real(a.real_e1_normal_derivative, b.real_e1_normal_derivative) &&
+         same_bits(a.radiating, b.radiating) && same_bits(a.radiating_normal_derivative, b.radiating_normal_derivative);
+}
+
+// Two panels' wave integrals side by side against one by one: short and long panels at low and
+// high K (both closed forms, both Taylor series, one of each), panels passing below the field
+// point (the jump: one by one).
+TEST(WavePanelIntegralsPair, GivesEachPanelsIntegralsToTheBit) {
+  std::mt19937 generator(5);
+  std::uniform_real_distribution<double> horizontal(-20.0, 20.0), depth(-15.0, 0.0), unit(0.0, 1.0);
+  int side_by_side = 0, one_by_one = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double k = std::pow(10.0, -3.0 + 3.5 * unit(generator));
+    const Point2 field{horizontal(generator), depth(generator)};
+    const Point2 normal{std::cos(6.3 * unit(generator)), std::sin(6.3 * unit(generator))};
+    std::array<Point2, 4> ends;
+    for (int e = 0; e < 4; e += 2) {
+      ends[e] = {horizontal(generator), depth(generator)};
+      const double length = std::pow(10.0, -2.5 + 3.0 * unit(generator)), angle = 6.3 * unit(generator);
+      ends[e + 1] = {ends[e].y + length * std::cos(angle), std::min(0.0, ends[e].z + length * std::sin(angle))};
+    }
+    std::array<NodeWaveTerms, 4> terms;
+    for (int e = 0; e < 4; ++e) {
+      const auto in = inputs(field, ends[e], k);
+      terms[e] = detail::node_wave_terms(field, ends[e], k, in.exp_w_hat, in.log_w_hat, true);
+    }
+    PanelWaveIntegrals first, second;
+    detail::wave_panel_integrals_pair(field, normal, ends[0], ends[1], terms[0], terms[1], ends[2], ends[3], terms[2], terms[3], k, first,
+                                      second);
+    const auto alone_first = detail::wave_panel_integrals(field, normal, ends[0], ends[1], terms[0], terms[1], k);
+    const auto alone_second = detail::wave_panel_integrals(field, normal, ends[2], ends[3], terms[2], terms[3], k);
+    ASSERT_TRUE(same_integrals(first, alone_first)) << "trial " << trial;
+    ASSERT_TRUE(same_integrals(second, alone_second)) << "trial " << trial;
+    const auto delta = [&](int e) { return k * norm(ends[e + 1] - ends[e]); };
+    const bool same_side = terms[0].side == terms[1].side && terms[2].side == terms[3].side;
+    const bool same_form = (delta(0) >= 1.0 / 64.0) == (delta(2) >= 1.0 / 64.0);
+    (same_side && same_form ? side_by_side : one_by_one) += 1;
+  }
+  EXPECT_GT(side_by_side, 10000);
+  EXPECT_GT(one_by_one, 1000);
 }
 
 }  // namespace
