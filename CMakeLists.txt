@@ -22,6 +22,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(netCDF REQUIRED)
+# HDF5, netCDF-4's storage, by pkg-config (CMake's FindHDF5 needs the C language enabled): io
+# quiets its per-thread diagnostics (src/io/hdf5_diagnostics.hpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 find_package(tomlplusplus 3 REQUIRED)
 set(SEASTRIP_WITH_MPI OFF)
 if(SEASTRIP_MPI)

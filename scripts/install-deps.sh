@@ -8,6 +8,7 @@ packages=(
   libfmt-dev libcli11-dev            # formatting, command line
   libtomlplusplus-dev                # TOML case files
   libnetcdf-dev netcdf-bin           # netCDF output (ncdump: tests/examples/compare.sh)
+  libhdf5-dev                        # netCDF-4's storage (io quiets its per-thread diagnostics)
   libboost-dev                       # Boost.Math (root finding, reference values in tests), odeint later
   libgtest-dev libgmock-dev          # tests
   libbenchmark-dev                   # benchmarks

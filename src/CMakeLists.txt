@@ -91,9 +91,10 @@ endif()
 seastrip_module(io
   SOURCES io/atomic_file.cpp io/ranges.cpp io/section_csv.cpp io/hydro2d_output.cpp io/toml_case_reader.cpp io/netcdf_writer.cpp
     io/section_case.cpp io/motions2d_output.cpp io/simulate2d_output.cpp io/hull_files.cpp io/ship_case.cpp io/strip_output.cpp
-    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp io/radiation_cache.cpp io/cache_files.cpp io/strip_hydrodynamics_cache.cpp
+    io/ship_simulation_output.cpp io/section_reports.cpp io/ship_reports.cpp io/dataset.cpp io/result_datasets.cpp io/wamit_writer.cpp io/wamit_reader.cpp io/netcdf_reader.cpp io/netcdf_header_check.cpp io/netcdf_database.cpp io/input_file.cpp io/sweep_files.cpp io/radiation_cache.cpp io/cache_files.cpp io/strip_hydrodynamics_cache.cpp io/hdf5_diagnostics.cpp
   DEPENDS seastrip::scenario netCDF::netcdf)
-target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus)
+# HDF5 (netCDF-4's storage) directly only to quiet its per-thread error printing (io/hdf5_diagnostics.hpp).
+target_link_libraries(seastrip_io PRIVATE tomlplusplus::tomlplusplus PkgConfig::HDF5)
 
 # Complex multiply/divide without the C99 Annex G inf/NaN recovery (libgcc __muldc3/__divdc3):
 # the kernels never produce infinities on purpose, and the recovery code costs ~10 % here.

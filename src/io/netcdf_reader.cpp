@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "hdf5_diagnostics.hpp"
 #include "input_file.hpp"
 #include "netcdf_header_check.hpp"
 #include "seastrip/core/error.hpp"
@@ -16,6 +17,7 @@ NetcdfReader::NetcdfReader(const std::filesystem::path& file) : source_(file.str
   check_input_file(file, "netCDF file");
   file_bytes_ = std::filesystem::file_size(file);
   classic_ = check_netcdf_classic_header(file, file_bytes_);
+  quiet_hdf5_diagnostics_on_this_thread();
   const int status = nc_open(file.c_str(), NC_NOWRITE, &id_);
   if (status != NC_NOERR) {
     id_ = -1;

@@ -5,12 +5,14 @@
 
 #include <stdexcept>
 
+#include "hdf5_diagnostics.hpp"
 #include "seastrip/core/version.hpp"
 
 namespace seastrip::io::detail {
 
 NetcdfWriter::NetcdfWriter(const std::filesystem::path& file, std::filesystem::path target)
     : target_(std::move(target)) {
+  quiet_hdf5_diagnostics_on_this_thread();
   check(nc_create(file.c_str(), NC_CLOBBER | NC_NETCDF4, &id_), "creating the file");
 }
 

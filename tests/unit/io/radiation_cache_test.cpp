@@ -6,10 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <thread>
 
 #include "cli_support.hpp"
 #include "seastrip/core/error.hpp"
+#include "seastrip/memory/retardation.hpp"
 #include "../../support/wigley.hpp"
 
 namespace {
@@ -84,6 +90,38 @@ TEST(DirectoryRadiationStore, AFileWhereTheDirectoryShouldBeIsAnInputError) {
   const auto file = scratch("radiation_cache_file");
   std::ofstream(file) << "x";
   EXPECT_THROW((void)io::DirectoryRadiationStore(file), InputError);
+}
+
+// netCDF-C turns HDF5's automatic error printing off for the thread that initialises it only;
+// HDF5 keeps the setting per thread, so a load on a worker thread printed a page of HDF5-DIAG for
+// each optional attribute netCDF probed (480 of them on stderr for the main example's cached
+// run on 2 threads). A load on a new thread now prints nothing.
+TEST(DirectoryRadiationStore, ALoadOnAnotherThreadPrintsNoHdf5Diagnostics) {
+  const auto directory = seastrip::testing::fresh_scratch("radiation_cache_thread");
+  const auto ship = seastrip::testing::wigley_ship("III", 7, 16, 25);
+  const auto& solver = *ship.stations().front().solver;
+  const auto data = memory::compute_radiation_data(solver, memory::automatic_frequency_grid(solver, 12));
+  io::DirectoryRadiationStore store(directory);
+  store.save("thread-test", data);
+  // stderr into a file while the other thread loads.
+  const auto captured = directory / "stderr.txt";
+  std::fflush(stderr);
+  const int saved_stderr = dup(2);
+  std::FILE* sink = std::fopen(captured.c_str(), "w");
+  ASSERT_NE(sink, nullptr);
+  dup2(fileno(sink), 2);
+  std::shared_ptr<const memory::RadiationData> loaded;
+  std::thread([&] { loaded = store.load("thread-test"); }).join();
+  std::fflush(stderr);
+  dup2(saved_stderr, 2);
+  close(saved_stderr);
+  std::fclose(sink);
+  ASSERT_NE(loaded, nullptr);
+  EXPECT_EQ(loaded->omegas, data.omegas);
+  std::ifstream in(captured);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().find("HDF5-DIAG"), std::string::npos) << text.str().substr(0, 400);
 }
 
 }  // namespace
