@@ -630,99 +630,125 @@ void SectionSolver::check_request(const FrequencyRequest& request) const {
 void SectionSolver::assemble_wave_influence(double wave_number, Workspace& workspace) const {
   const int n_hull = static_cast<int>(hull_.size());
   const int n = n_hull + static_cast<int>(lid_.size());
-  const auto panel = [&](int j) -> const Panel& { return j < n_hull ? hull_[j] : lid_[j - n_hull]; };
-  auto wave_potential = workspace.wave_potential.view(n, n);
-  auto wave_derivative = workspace.wave_derivative.view(n_hull, n);
-  auto mirror_potential = workspace.mirror_potential.view(symmetric_ ? n : 0, n);
-  auto mirror_derivative = workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n);
-  auto& terms = workspace.terms;
-  auto& mirror_terms = workspace.mirror_terms;
-  terms.resize(nodes_.size());
-  mirror_terms.resize(symmetric_ ? nodes_.size() : 0);
+  // The views' storage grown once here; each row takes views of the same shape.
+  (void)workspace.wave_potential.view(n, n), (void)workspace.wave_derivative.view(n_hull, n);
+  (void)workspace.mirror_potential.view(symmetric_ ? n : 0, n), (void)workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n);
+  workspace.terms.resize(nodes_.size());
+  workspace.mirror_terms.resize(symmetric_ ? nodes_.size() : 0);
   // e^{w_hat} = (e^{K z} e^{-i K y}) (e^{K zeta} e^{i K eta}): the nodes' factors once per
   // frequency; the mirrored node (-eta, zeta) has the conjugate factor.
-  const double log_wave_number = std::log(wave_number);
   auto& node_factor = workspace.node_factor;
   node_factor.resize(nodes_.size());
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
     node_factor[m] = std::polar(std::exp(wave_number * nodes_[m].z), wave_number * nodes_[m].y);
   }
   for (int i = 0; i < n; ++i) {
-    const Panel& target = panel(i);
-    const bool hull_row = i < n_hull;
-    const std::complex<double> field_factor = std::polar(std::exp(wave_number * target.midpoint.z), -wave_number * target.midpoint.y);
-    // Log(w_hat) = ln K + Log(w_hat / K), the second part kept from the construction.
-    const auto log_w_hat = [&](const Eigen::MatrixXcd& logs, std::size_t m) {
-      const complex geometric = logs(i, static_cast<Eigen::Index>(m));
-      return complex(log_wave_number + geometric.real(), geometric.imag());
-    };
-    // Four node terms at a time (E1's table polynomials side by side): on a symmetric section two
-    // nodes and their mirror images, else consecutive nodes.
-    const auto exp_w_hat = [&](std::size_t m) { return field_factor * node_factor[m]; };
-    const auto mirror_exp_w_hat = [&](std::size_t m) { return field_factor * std::conj(node_factor[m]); };
-    const Point2 field = target.midpoint;
-    std::size_t m = 0;
-    if (symmetric_) {
-      for (; m + 1 < nodes_.size(); m += 2) {
-        detail::node_wave_terms_group<4>(
-            field, {nodes_[m], mirror(nodes_[m]), nodes_[m + 1], mirror(nodes_[m + 1])}, wave_number,
-            {exp_w_hat(m), mirror_exp_w_hat(m), exp_w_hat(m + 1), mirror_exp_w_hat(m + 1)},
-            {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m + 1)},
-            hull_row, {&terms[m], &mirror_terms[m], &terms[m + 1], &mirror_terms[m + 1]});
-      }
-      if (m < nodes_.size()) {
-        detail::node_wave_terms_group<2>(field, {nodes_[m], mirror(nodes_[m])}, wave_number, {exp_w_hat(m), mirror_exp_w_hat(m)},
-                                         {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m)}, hull_row, {&terms[m], &mirror_terms[m]});
-      }
-    } else {
-      for (; m + 3 < nodes_.size(); m += 4) {
-        detail::node_wave_terms_group<4>(
-            field, {nodes_[m], nodes_[m + 1], nodes_[m + 2], nodes_[m + 3]}, wave_number,
-            {exp_w_hat(m), exp_w_hat(m + 1), exp_w_hat(m + 2), exp_w_hat(m + 3)},
-            {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(node_logs_, m + 2), log_w_hat(node_logs_, m + 3)}, hull_row,
-            {&terms[m], &terms[m + 1], &terms[m + 2], &terms[m + 3]});
-      }
-      for (; m < nodes_.size(); ++m) {
-        terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
-      }
-    }
-    // Two panels at a time: on a symmetric section a panel and its mirror image, else consecutive panels.
-    const auto store = [&](int j, const PanelWaveIntegrals& integrals, auto& potential, auto& derivative) {
-      potential(i, j) = integrals.potential();
-      if (hull_row) derivative(i, j) = integrals.normal_derivative();
-    };
-    if (symmetric_) {
-      for (int j = 0; j < n; ++j) {
-        const auto [a, b] = panel_nodes_[j];
-        PanelWaveIntegrals direct, image;
-        detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], mirror(nodes_[a]), mirror(nodes_[b]),
-                                          mirror_terms[a], mirror_terms[b], wave_number, direct, image);
-        wave_potential(i, j) = direct.potential();
-        mirror_potential(i, j) = image.potential();
-        if (hull_row) {
-          wave_derivative(i, j) = direct.normal_derivative();
-          mirror_derivative(i, j) = image.normal_derivative();
-        }
-      }
-    } else {
-      int j = 0;
-      for (; j + 1 < n; j += 2) {
-        const auto [a, b] = panel_nodes_[j];
-        const auto [c, d] = panel_nodes_[j + 1];
-        PanelWaveIntegrals first, second;
-        detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], nodes_[c], nodes_[d], terms[c], terms[d],
-                                          wave_number, first, second);
-        store(j, first, wave_potential, wave_derivative);
-        store(j + 1, second, wave_potential, wave_derivative);
-      }
-      if (j < n) {
-        const auto [a, b] = panel_nodes_[j];
-        store(j, detail::wave_panel_integrals(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], wave_number), wave_potential,
-              wave_derivative);
-      }
-    }
+    row_node_terms(i, wave_number, workspace);
+    row_wave_influence(i, wave_number, workspace);
   }
-  if (finite_depth()) add_finite_depth_influence(wave_number, wave_potential, wave_derivative, mirror_potential, mirror_derivative);
+  if (finite_depth()) {
+    add_finite_depth_influence(wave_number, workspace.wave_potential.view(n, n), workspace.wave_derivative.view(n_hull, n),
+                               workspace.mirror_potential.view(symmetric_ ? n : 0, n),
+                               workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n));
+  }
+}
+
+const Panel& SectionSolver::unknown_panel(int j) const {
+  const int n_hull = static_cast<int>(hull_.size());
+  return j < n_hull ? hull_[j] : lid_[j - n_hull];
+}
+
+void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspace) const {
+  const Panel& target = unknown_panel(i);
+  const bool hull_row = i < static_cast<int>(hull_.size());
+  auto& terms = workspace.terms;
+  auto& mirror_terms = workspace.mirror_terms;
+  const auto& node_factor = workspace.node_factor;
+  const complex field_factor = std::polar(std::exp(wave_number * target.midpoint.z), -wave_number * target.midpoint.y);
+  // Log(w_hat) = ln K + Log(w_hat / K), the second part kept from the construction.
+  const double log_wave_number = std::log(wave_number);
+  const auto log_w_hat = [&](const Eigen::MatrixXcd& logs, std::size_t m) {
+    const complex geometric = logs(i, static_cast<Eigen::Index>(m));
+    return complex(log_wave_number + geometric.real(), geometric.imag());
+  };
+  // Four node terms at a time (E1's table polynomials side by side): on a symmetric section two
+  // nodes and their mirror images, else consecutive nodes.
+  const auto exp_w_hat = [&](std::size_t m) { return field_factor * node_factor[m]; };
+  const auto mirror_exp_w_hat = [&](std::size_t m) { return field_factor * std::conj(node_factor[m]); };
+  const Point2 field = target.midpoint;
+  std::size_t m = 0;
+  if (symmetric_) {
+    for (; m + 1 < nodes_.size(); m += 2) {
+      detail::node_wave_terms_group<4>(
+          field, {nodes_[m], mirror(nodes_[m]), nodes_[m + 1], mirror(nodes_[m + 1])}, wave_number,
+          {exp_w_hat(m), mirror_exp_w_hat(m), exp_w_hat(m + 1), mirror_exp_w_hat(m + 1)},
+          {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m + 1)},
+          hull_row, {&terms[m], &mirror_terms[m], &terms[m + 1], &mirror_terms[m + 1]});
+    }
+    if (m < nodes_.size()) {
+      detail::node_wave_terms_group<2>(field, {nodes_[m], mirror(nodes_[m])}, wave_number, {exp_w_hat(m), mirror_exp_w_hat(m)},
+                                       {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m)}, hull_row, {&terms[m], &mirror_terms[m]});
+    }
+    return;
+  }
+  for (; m + 3 < nodes_.size(); m += 4) {
+    detail::node_wave_terms_group<4>(
+        field, {nodes_[m], nodes_[m + 1], nodes_[m + 2], nodes_[m + 3]}, wave_number,
+        {exp_w_hat(m), exp_w_hat(m + 1), exp_w_hat(m + 2), exp_w_hat(m + 3)},
+        {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(node_logs_, m + 2), log_w_hat(node_logs_, m + 3)}, hull_row,
+        {&terms[m], &terms[m + 1], &terms[m + 2], &terms[m + 3]});
+  }
+  for (; m < nodes_.size(); ++m) {
+    terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
+  }
+}
+
+void SectionSolver::row_wave_influence(int i, double wave_number, Workspace& workspace) const {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const Panel& target = unknown_panel(i);
+  const Point2 field = target.midpoint;
+  const bool hull_row = i < n_hull;
+  const auto& terms = workspace.terms;
+  const auto& mirror_terms = workspace.mirror_terms;
+  auto wave_potential = workspace.wave_potential.view(n, n);
+  auto wave_derivative = workspace.wave_derivative.view(n_hull, n);
+  // Two panels at a time: on a symmetric section a panel and its mirror image, else consecutive panels.
+  if (symmetric_) {
+    auto mirror_potential = workspace.mirror_potential.view(n, n);
+    auto mirror_derivative = workspace.mirror_derivative.view(n_hull, n);
+    for (int j = 0; j < n; ++j) {
+      const auto [a, b] = panel_nodes_[j];
+      PanelWaveIntegrals direct, image;
+      detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], mirror(nodes_[a]), mirror(nodes_[b]),
+                                        mirror_terms[a], mirror_terms[b], wave_number, direct, image);
+      wave_potential(i, j) = direct.potential();
+      mirror_potential(i, j) = image.potential();
+      if (hull_row) {
+        wave_derivative(i, j) = direct.normal_derivative();
+        mirror_derivative(i, j) = image.normal_derivative();
+      }
+    }
+    return;
+  }
+  const auto store = [&](int j, const PanelWaveIntegrals& integrals) {
+    wave_potential(i, j) = integrals.potential();
+    if (hull_row) wave_derivative(i, j) = integrals.normal_derivative();
+  };
+  int j = 0;
+  for (; j + 1 < n; j += 2) {
+    const auto [a, b] = panel_nodes_[j];
+    const auto [c, d] = panel_nodes_[j + 1];
+    PanelWaveIntegrals first, second;
+    detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], nodes_[c], nodes_[d], terms[c], terms[d],
+                                      wave_number, first, second);
+    store(j, first);
+    store(j + 1, second);
+  }
+  if (j < n) {
+    const auto [a, b] = panel_nodes_[j];
+    store(j, detail::wave_panel_integrals(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], wave_number));
+  }
 }
 
 void SectionSolver::assemble_block_system(const ParityBlock& block, double wave_number, Workspace& workspace) const {

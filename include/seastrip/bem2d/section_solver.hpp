@@ -264,6 +264,12 @@ class SectionSolver {
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
   /// sections, their mirror images) into the workspace's matrices.
   void assemble_wave_influence(double wave_number, Workspace& workspace) const;
+  /// Its parts for one row i (collocation point of unknown i): the node terms into the
+  /// workspace, then the row of the wave-part matrices from them.
+  void row_node_terms(int i, double wave_number, Workspace& workspace) const;
+  void row_wave_influence(int i, double wave_number, Workspace& workspace) const;
+  /// The panel of unknown j: hull panels, then lid panels.
+  [[nodiscard]] const geometry::Panel& unknown_panel(int j) const;
   /// The system matrix of one parity block (hull rows: d(phi)/dn, lid rows: the lid condition)
   /// and the map from source strengths to hull potentials, from the Rankine and wave parts.
   void assemble_block_system(const ParityBlock& block, double wave_number, Workspace& workspace) const;
