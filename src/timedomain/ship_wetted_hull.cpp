@@ -8,7 +8,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/quadrature.hpp"
-#include "seastrip/core/vector_clones.hpp"
+#include "dot_products.hpp"
 #include "seastrip/waves/finite_depth.hpp"
 
 namespace seastrip::timedomain {
@@ -25,35 +25,15 @@ std::complex<double> complex_product(std::complex<double> a, std::complex<double
   return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
 }
 
-// c_n = sum_j D[n][j] r_j for a station's decay coefficients D (row-major), four rows at a time
-// (independent accumulators: a single running sum is latency-bound).
-SEASTRIP_VECTOR_CLONES void profile_coefficients(const double* decay, const double* amplitude, std::size_t nodes, std::size_t count,
-                                                 double* out) {
-  std::size_t n = 0;
-  for (; n + 4 <= nodes; n += 4) {
-    const double* d0 = decay + n * count;
-    const double* d1 = d0 + count;
-    const double* d2 = d1 + count;
-    const double* d3 = d2 + count;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-#pragma omp simd reduction(+ : s0, s1, s2, s3)
-    for (std::size_t j = 0; j < count; ++j) {
-      s0 += d0[j] * amplitude[j];
-      s1 += d1[j] * amplitude[j];
-      s2 += d2[j] * amplitude[j];
-      s3 += d3[j] * amplitude[j];
-    }
-    out[n] = s0;
-    out[n + 1] = s1;
-    out[n + 2] = s2;
-    out[n + 3] = s3;
-  }
-  for (; n < nodes; ++n) {
-    const double* d = decay + n * count;
-    double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-    for (std::size_t j = 0; j < count; ++j) sum += d[j] * amplitude[j];
-    out[n] = sum;
+// c_n = sum_j D[n][j] r_j for a station's decay coefficients D (row-major): four rows at a time
+// against r (independent accumulators: a single running sum is latency-bound).
+void profile_coefficients(const double* decay, const double* amplitude, std::size_t nodes, std::size_t count, double* out) {
+  constexpr std::size_t most_nodes = 64;  // the tables have 16 to 64 nodes (prepare_waves)
+  const double* rows[most_nodes];
+  for (std::size_t start = 0; start < nodes; start += most_nodes) {
+    const std::size_t block = std::min(most_nodes, nodes - start);
+    for (std::size_t n = 0; n < block; ++n) rows[n] = decay + (start + n) * count;
+    detail::dots(rows, block, amplitude, count, out + start);
   }
 }
 
