@@ -34,6 +34,10 @@ class VerticalLoadObserver {
                        const ShipWettedHull* hull, std::size_t hull_model, double gravity, double time_step, std::size_t steps,
                        ShipTimeSeries& out);
 
+  /// Not copyable: groups_ point into runs_.
+  VerticalLoadObserver(const VerticalLoadObserver&) = delete;
+  VerticalLoadObserver& operator=(const VerticalLoadObserver&) = delete;
+
   /// Every step: the history; recorded steps: their shear and moment into the series.
   void operator()(const Observation& o);
 

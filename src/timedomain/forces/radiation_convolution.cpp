@@ -46,6 +46,9 @@ class ConvolutionRun final : public ForceModel::Run {
     }
   }
 
+  ConvolutionRun(const ConvolutionRun&) = delete;  // groups_ point into even_ and odd_
+  ConvolutionRun& operator=(const ConvolutionRun&) = delete;
+
   // sums[o](n) = sum_{m=1}^{n-1} h F(2 (n - m) + o) y_m + newer(2 n + o) y_0 + older(o) y_n for
   // n >= 1 (0 at n = 0). The offset-0 sum needs no pass of its own: it has the lags of the
   // previous step's offset-2 sum but for its newest point, sums[0](n) = sums[2](n - 1) +
