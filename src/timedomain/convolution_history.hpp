@@ -74,22 +74,11 @@ inline HistoryOverlap history_overlap(std::size_t size, std::size_t q0, std::siz
 }
 
 /// h sum_m F(2 (q0 + n - m) + parity) y_m over the history points m = 0 .. n - 1 whose lags lie
-/// inside the run (F the run's samples, velocity and displacement kernels together): the
-/// interior of a product-integration sum, the ends corrected by the caller. One run at a time;
-/// HistoryDots forms several on one history together, to the same bits.
-inline double history_dot(const KernelRun& run, std::size_t q0, const std::vector<double>& velocity,
-                          const std::vector<double>& position, std::size_t n, double h) {
-  const auto overlap = history_overlap(std::max(run.velocity.size(), run.displacement.size()), q0, n);
-  if (overlap.count == 0) return 0.0;
-  double sum = 0.0;
-  if (!run.velocity.empty()) sum += dot(run.velocity.data() + overlap.first, velocity.data() + overlap.oldest, overlap.count);
-  if (!run.displacement.empty()) sum += dot(run.displacement.data() + overlap.first, position.data() + overlap.oldest, overlap.count);
-  return h * sum;
-}
-
-/// history_dot of several runs on one mode's history, together: out[i] = history_dot(*runs[i],
-/// q0, velocity, position, n, h) to the bit, the velocity kernels' dots and the displacement
-/// kernels' dots each formed side by side (dots). The runs must have one length (their kernels
+/// inside a run (F the run's samples, velocity and displacement kernels together, y the mode's
+/// velocity and position): the interior of a product-integration sum, the ends corrected by the
+/// caller. For several runs on one mode's history at once, out[i] for *runs[i]: each run's
+/// velocity dot, then its displacement dot, added in that order (a run lacking a part skips
+/// it), all the dots formed side by side (dots). The runs must have one length (their kernels
 /// one sample count), as the runs of one kernel set have.
 class HistoryDots {
  public:
@@ -111,7 +100,7 @@ class HistoryDots {
          displacement_sums_.data());
     std::size_t v = 0, d = 0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      double sum = 0.0;  // in history_dot's order: the velocity part, then the displacement part
+      double sum = 0.0;  // the velocity part, then the displacement part
       if (!runs[i]->velocity.empty()) sum += velocity_sums_[v++];
       if (!runs[i]->displacement.empty()) sum += displacement_sums_[d++];
       out[i] = h * sum;

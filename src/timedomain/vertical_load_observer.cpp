@@ -87,7 +87,7 @@ double VerticalLoadObserver::sample(std::size_t cut, int row, int column, std::s
 // 0 .. n - 1 by the filtered kernel, the oldest without its older half, the newest (y_n) with its
 // older half only.
 void VerticalLoadObserver::form_history_sums(std::size_t n) {
-  // history_dot of every run, the runs of one mode together (they share its history's loads).
+  // Every run's history sum (HistoryDots), the runs of one mode together (they share its history's loads).
   for (const auto& group : groups_) {
     group_dots_.resize(group.runs.size());
     dots_.compute(group.runs, 0, velocity_by_mode_[group.column], position_by_mode_[group.column], n, h_, group_dots_.data());

@@ -104,8 +104,8 @@ class ConvolutionRun final : public ForceModel::Run {
   }
 
  private:
-  // history_dots_[parity][e] = detail::history_dot of entry e's odd (offset 1) or even
-  // (offset 2) run, formed group by group: the entries of one mode share its history's loads.
+  // history_dots_[parity][e]: the history sum (detail::HistoryDots) of entry e's odd (offset 1)
+  // or even (offset 2) run, formed group by group: the entries of one mode share its history's loads.
   void form_history_dots(std::size_t n, bool half_steps) {
     for (std::size_t o = 1; o <= 2; ++o) {
       if (o == 1 && !half_steps) continue;

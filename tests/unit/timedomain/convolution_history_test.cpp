@@ -6,6 +6,7 @@
 // would change their last digits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <vector>
@@ -27,6 +28,18 @@ KernelRun random_run(int row, int column, std::size_t length, bool velocity, boo
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The sum of one run alone, as the convolution formed it before runs were grouped: a single
+// dot for its velocity part, one for its displacement part.
+double history_dot(const KernelRun& run, std::size_t q0, const std::vector<double>& velocity, const std::vector<double>& position,
+                   std::size_t n, double h) {
+  const auto overlap = history_overlap(std::max(run.velocity.size(), run.displacement.size()), q0, n);
+  if (overlap.count == 0) return 0.0;
+  double sum = 0.0;
+  if (!run.velocity.empty()) sum += dot(run.velocity.data() + overlap.first, velocity.data() + overlap.oldest, overlap.count);
+  if (!run.displacement.empty()) sum += dot(run.displacement.data() + overlap.first, position.data() + overlap.oldest, overlap.count);
+  return h * sum;
+}
 
 TEST(HistoryDots, EqualOneRunAtATimeToTheBit) {
   std::mt19937 generator(7);
