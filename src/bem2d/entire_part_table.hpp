@@ -54,7 +54,9 @@ class EntirePartTable {
   /// g(w[k]) for 2 * Vectors points that covers(): operator()'s arithmetic for all of them at
   /// once, in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations
   /// in operator()'s order, so each value to the bit as alone. Several vectors give the
-  /// processor independent Horner chains (one is latency-bound).
+  /// processor independent Horner chains (one is latency-bound). operator() keeps its own scalar
+  /// copy of the recurrence: taken as one lane of this, the scalar callers (points' influence,
+  /// groups with a node off the table) cost 2 % more of the main example's preparation.
   template <int Vectors>
   void evaluate(const std::complex<double>* w, std::complex<double>* g) const {
     using lanes = double __attribute__((vector_size(16)));

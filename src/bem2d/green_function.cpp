@@ -12,7 +12,6 @@ namespace {
 using complex = std::complex<double>;
 constexpr complex two_pi_i{0.0, 2.0 * pi};
 
-
 }  // namespace
 
 GreenValue free_surface_green_function(Point2 field, Point2 source, double wave_number) {
