@@ -16,7 +16,8 @@ double l1_norm(const Column& column) {
 
 }  // namespace
 
-void InPlaceComplexLu::factorise(Eigen::Map<Eigen::MatrixXcd> matrix) {
+template <typename Scalar>
+void InPlaceLu<Scalar>::factorise(Eigen::Map<Matrix> matrix) {
   lu_data_ = matrix.data();
   size_ = matrix.rows();
   matrix_l1_norm_ = 0.0;
@@ -28,13 +29,15 @@ void InPlaceComplexLu::factorise(Eigen::Map<Eigen::MatrixXcd> matrix) {
   probed_ = false;
 }
 
-void InPlaceComplexLu::solve_columns(Eigen::Ref<Eigen::MatrixXcd> columns) const {
+template <typename Scalar>
+void InPlaceLu<Scalar>::solve_columns(Eigen::Ref<Matrix> columns) const {
   columns = row_transpositions_ * columns;  // as PartialPivLU: P b, then L, then U
-  lu().triangularView<Eigen::UnitLower>().solveInPlace(columns);
-  lu().triangularView<Eigen::Upper>().solveInPlace(columns);
+  lu().template triangularView<Eigen::UnitLower>().solveInPlace(columns);
+  lu().template triangularView<Eigen::Upper>().solveInPlace(columns);
 }
 
-void InPlaceComplexLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+template <typename Scalar>
+void InPlaceLu<Scalar>::solve_in_place(Eigen::Ref<Matrix> columns) {
   // The first column's solution bounds ||A^-1||_1 too, for the price of two norms; the others
   // would cost a square root per entry each (a strip station solves 25 headings at once).
   const double first_norm = columns.cols() > 0 ? l1_norm(columns.col(0)) : 0.0;
@@ -47,10 +50,11 @@ void InPlaceComplexLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
 // alternating vector b_i = (-1)^i (1 + i / (n - 1)) that LAPACK's xLACON and Eigen's rcond also
 // try: x = A^-1 b, z = A^-H sign(x), then x = A^-1 e_j at the largest |z_j|. It catches a
 // near-singular matrix whose inverse the right-hand sides happen not to excite.
-void InPlaceComplexLu::probe_inverse() {
+template <typename Scalar>
+void InPlaceLu<Scalar>::probe_inverse() {
   const Eigen::Index n = size_;
   probe_.resize(static_cast<std::size_t>(n));
-  Eigen::Map<Eigen::VectorXcd> probe(probe_.data(), n);
+  Eigen::Map<Vector> probe(probe_.data(), n);
   for (Eigen::Index i = 0; i < n; ++i) {
     probe(i) = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(n - 1));
   }
@@ -59,11 +63,11 @@ void InPlaceComplexLu::probe_inverse() {
   raise_inverse_bound(probe_norm, l1_norm(probe));
   for (Eigen::Index i = 0; i < n; ++i) {
     const double magnitude = std::sqrt(std::norm(probe(i)));
-    probe(i) = magnitude > 0.0 ? probe(i) / magnitude : std::complex<double>(1.0);
+    probe(i) = magnitude > 0.0 ? Scalar(probe(i) / magnitude) : Scalar(1.0);
   }
   // A^H = U^H L^H P: solve U^H w = s, then L^H y = w, then z = P^T y.
-  lu().triangularView<Eigen::Upper>().adjoint().solveInPlace(probe);
-  lu().triangularView<Eigen::UnitLower>().adjoint().solveInPlace(probe);
+  lu().template triangularView<Eigen::Upper>().adjoint().solveInPlace(probe);
+  lu().template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(probe);
   probe = row_transpositions_.transpose() * probe;
   Eigen::Index largest = 0;
   probe.cwiseAbs2().maxCoeff(&largest);
@@ -74,17 +78,137 @@ void InPlaceComplexLu::probe_inverse() {
   probed_ = true;
 }
 
-void InPlaceComplexLu::raise_inverse_bound(double rhs_norm, double solution_norm) {
+template <typename Scalar>
+void InPlaceLu<Scalar>::raise_inverse_bound(double rhs_norm, double solution_norm) {
   // NaN propagates (std::max would drop it): a NaN solution must fail the check.
   const double ratio = solution_norm / rhs_norm;
   if (rhs_norm > 0.0 && !(ratio <= inverse_l1_norm_bound_)) inverse_l1_norm_bound_ = ratio;
 }
 
-double InPlaceComplexLu::reciprocal_condition_bound() const {
+template <typename Scalar>
+double InPlaceLu<Scalar>::reciprocal_condition_bound() const {
   if (!(inverse_l1_norm_bound_ > 0.0) || !(matrix_l1_norm_ > 0.0)) {
     return inverse_l1_norm_bound_ == inverse_l1_norm_bound_ ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   }
   return 1.0 / (matrix_l1_norm_ * inverse_l1_norm_bound_);
+}
+
+template class InPlaceLu<double>;
+template class InPlaceLu<std::complex<double>>;
+
+// R = Re A into real_, M = Im A into rest_, and M = U V^T by cross approximation with full
+// pivoting: take the largest remaining entry M_pq, add the rank-one term M_:q M_p: / M_pq, and
+// subtract it from the rest, until the rest is below the tolerance (or the rank above max_rank).
+bool RealPlusLowRankLu::split(Eigen::Map<const Eigen::MatrixXcd> matrix) {
+  const Eigen::Index n = matrix.rows();
+  size_ = n;
+  const auto entries = static_cast<std::size_t>(n * n);
+  real_.resize(entries);
+  rest_.resize(entries);
+  left_.resize(static_cast<std::size_t>(n * max_rank));
+  right_.resize(static_cast<std::size_t>(n * max_rank));
+  Eigen::Map<Eigen::MatrixXd> real(real_.data(), n, n), rest(rest_.data(), n, n);
+  matrix_l1_norm_ = 0.0;
+  double largest = 0.0;
+  Eigen::Index pivot_row = 0, pivot_column = 0;
+  for (Eigen::Index j = 0; j < n; ++j) {
+    double column_norm = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const std::complex<double> entry = matrix(i, j);
+      real(i, j) = entry.real();
+      rest(i, j) = entry.imag();
+      column_norm += std::sqrt(std::norm(entry));
+      if (std::abs(entry.imag()) > largest) largest = std::abs(entry.imag()), pivot_row = i, pivot_column = j;
+    }
+    if (!std::isfinite(column_norm)) return false;  // the complex LU and the solver's checks report it
+    matrix_l1_norm_ = std::max(matrix_l1_norm_, column_norm);
+  }
+  const double tolerance = rank_tolerance * largest;
+  rank_ = 0;
+  for (double remaining = largest; remaining > tolerance; ++rank_) {
+    if (rank_ == max_rank) return false;
+    Eigen::Map<Eigen::VectorXd> u(left_.data() + rank_ * n, n), v(right_.data() + rank_ * n, n);
+    u = rest.col(pivot_column);
+    v = rest.row(pivot_row).transpose() / rest(pivot_row, pivot_column);
+    remaining = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      const double v_j = v(j);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        const double entry = rest(i, j) - u(i) * v_j;
+        rest(i, j) = entry;
+        if (std::abs(entry) > remaining) remaining = std::abs(entry), pivot_row = i, pivot_column = j;
+      }
+    }
+  }
+  return true;
+}
+
+bool RealPlusLowRankLu::factorise_real_part() {
+  const Eigen::Index n = size_;
+  real_lu_.factorise(Eigen::Map<Eigen::MatrixXd>(real_.data(), n, n));
+  inverse_left_.assign(left_.begin(), left_.begin() + rank_ * n);
+  Eigen::Map<Eigen::MatrixXd> inverse_left(inverse_left_.data(), n, rank_);  // Z = R^-1 U
+  real_lu_.solve_in_place(inverse_left);  // and R's condition estimate
+  const Eigen::Map<const Eigen::MatrixXd> right(right_.data(), n, rank_);
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, 0, max_rank, max_rank> capacitance(rank_, rank_);
+  for (int a = 0; a < rank_; ++a) {
+    for (int b = 0; b < rank_; ++b) capacitance(a, b) = {a == b ? 1.0 : 0.0, right.col(a).dot(inverse_left.col(b))};
+  }
+  capacitance_inverse_.resize(rank_, rank_);
+  if (rank_ > 0) capacitance_inverse_ = capacitance.inverse();
+  const auto l1 = [](const auto& m) { return m.size() == 0 ? 0.0 : m.cwiseAbs().colwise().sum().maxCoeff(); };
+  const double amplification = 1.0 + l1(inverse_left) * l1(capacitance_inverse_) * l1(right.transpose());
+  reciprocal_condition_ = 1.0 / (matrix_l1_norm_ * real_lu_.inverse_l1_norm_estimate() * amplification);
+  return reciprocal_condition_ >= smallest_reciprocal_condition;  // NaN: false
+}
+
+bool RealPlusLowRankLu::factorise(Eigen::Map<const Eigen::MatrixXcd> matrix) {
+  reciprocal_condition_ = 0.0;
+  return split(matrix) && factorise_real_part();
+}
+
+void RealPlusLowRankLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+  const Eigen::Index n = size_;
+  const Eigen::Index count = columns.cols();
+  columns_.resize(static_cast<std::size_t>(2 * n * count));
+  Eigen::Map<Eigen::MatrixXd> real_solutions(columns_.data(), n, 2 * count);  // R^-1 Re B, then R^-1 Im B
+  real_solutions.leftCols(count) = columns.real();
+  real_solutions.rightCols(count) = columns.imag();
+  real_lu_.solve_in_place(real_solutions);
+  const Eigen::Map<const Eigen::MatrixXd> right(right_.data(), n, rank_), inverse_left(inverse_left_.data(), n, rank_);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const auto solution_real = real_solutions.col(k), solution_imag = real_solutions.col(count + k);
+    // T = S^-1 (i V^T R^-1 b), then x = R^-1 b - Z T.
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> projection(rank_);
+    for (int r = 0; r < rank_; ++r) projection(r) = {-right.col(r).dot(solution_imag), right.col(r).dot(solution_real)};
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> correction(rank_);
+    correction.noalias() = capacitance_inverse_ * projection;
+    auto x_real = columns.col(k).real();
+    auto x_imag = columns.col(k).imag();
+    x_real = solution_real;
+    x_imag = solution_imag;
+    for (int r = 0; r < rank_; ++r) {
+      x_real -= correction(r).real() * inverse_left.col(r);
+      x_imag -= correction(r).imag() * inverse_left.col(r);
+    }
+  }
+}
+
+void InfluenceLu::factorise(Eigen::Map<Eigen::MatrixXcd> matrix) {
+  split_ = split_lu_.factorise(Eigen::Map<const Eigen::MatrixXcd>(matrix.data(), matrix.rows(), matrix.cols()));
+  if (!split_) complex_lu_.factorise(matrix);
+}
+
+void InfluenceLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+  if (split_) {
+    split_lu_.solve_in_place(columns);
+  } else {
+    complex_lu_.solve_in_place(columns);
+  }
+}
+
+double InfluenceLu::reciprocal_condition() const {
+  return split_ ? split_lu_.reciprocal_condition_estimate() : complex_lu_.reciprocal_condition_bound();
 }
 
 }  // namespace seastrip::bem2d::detail

@@ -559,7 +559,7 @@ struct SectionSolver::PointGeometry {
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
   GrowingMatrix system, potential_map, solution;
-  detail::InPlaceComplexLu lu;
+  detail::InfluenceLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
   /// The free-surface points' geometry for the last few solvers and point lists this thread
@@ -1122,7 +1122,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     }
     workspace.lu.factorise(system);  // in place: `system` becomes its LU
     workspace.lu.solve_in_place(sigma);
-    const double reciprocal_condition = workspace.lu.reciprocal_condition_bound();
+    const double reciprocal_condition = workspace.lu.reciprocal_condition();
     if (!(reciprocal_condition > 1e-14)) {
       throw NumericalError(fmt::format(
           "bem2d: singular influence matrix at omega = {:g} rad/s (reciprocal condition {:.2e}); "

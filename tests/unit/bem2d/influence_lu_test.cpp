@@ -1,10 +1,13 @@
-// The section solver's in-place LU (src/bem2d/influence_lu.hpp): Eigen's solutions to the bit,
-// and a condition bound that still sees a singular matrix.
+// The section solver's LU (src/bem2d/influence_lu.hpp): the in-place LU gives Eigen's solutions
+// to the bit, with a condition bound that still sees a singular matrix; the real-plus-low-rank
+// split solves as the complex LU does, finds the rank of the Green function's imaginary part,
+// and declines where it would lose digits.
 #include "bem2d/influence_lu.hpp"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <Eigen/QR>
 #include <cmath>
 #include <complex>
 #include <random>
@@ -96,6 +99,144 @@ TEST(InPlaceComplexLu, AnExactlySingularMatrixFailsTheCheck) {
   MatrixXcd b = random_matrix(10, 2, 32U);
   factorised.lu.solve_in_place(b);
   EXPECT_FALSE(factorised.lu.reciprocal_condition_bound() > 1e-14);
+}
+
+using Eigen::MatrixXd;
+using seastrip::bem2d::detail::InfluenceLu;
+using seastrip::bem2d::detail::RealPlusLowRankLu;
+
+MatrixXd random_real(Eigen::Index rows, Eigen::Index cols, unsigned seed) {
+  return random_matrix(rows, cols, seed).real();
+}
+
+double relative_difference(const MatrixXcd& x, const MatrixXcd& reference) { return (x - reference).norm() / reference.norm(); }
+
+// R + i U V^T with R well conditioned (a random matrix plus n I).
+MatrixXcd real_plus_rank(Eigen::Index n, Eigen::Index rank, unsigned seed) {
+  const MatrixXd real = random_real(n, n, seed) + static_cast<double>(n) * MatrixXd::Identity(n, n);
+  const MatrixXd imaginary = random_real(n, rank, seed + 1U) * random_real(rank, n, seed + 2U);
+  return real.cast<complex>() + complex(0.0, 1.0) * imaginary.cast<complex>();
+}
+
+TEST(RealPlusLowRankLu, SolvesAsTheComplexLuDoes) {
+  // Woodbury's formula is exact; the two differ by rounding (condition about 3 here).
+  for (const Eigen::Index n : {7, 40, 78}) {
+    for (const Eigen::Index rank : {0, 1, 2, 4}) {
+      const MatrixXcd a = real_plus_rank(n, rank, 40U + static_cast<unsigned>(n + rank));
+      const MatrixXcd b = random_matrix(n, 5, 3U);
+      RealPlusLowRankLu lu;
+      ASSERT_TRUE(lu.factorise(Eigen::Map<const MatrixXcd>(a.data(), n, n))) << "n = " << n << ", rank " << rank;
+      EXPECT_EQ(lu.rank(), rank);
+      MatrixXcd x = b;
+      lu.solve_in_place(x);
+      EXPECT_LT(relative_difference(x, Eigen::PartialPivLU<MatrixXcd>(a).solve(b)), 1e-13) << "n = " << n << ", rank " << rank;
+      EXPECT_LT(relative_difference(a * x, b), 1e-13);
+    }
+  }
+}
+
+TEST(RealPlusLowRankLu, FindsTheRankOfTheDeepWaterGreenFunctionsImaginaryPart) {
+  // Im G = -2 pi e^{K(z + zeta)} cos K(y - eta) (green_function.hpp) is separable: rank 2 on a
+  // full contour; a symmetric section's blocks, cos K(y - eta) +- cos K(y + eta), have rank 1.
+  std::mt19937 engine(5U);
+  std::uniform_real_distribution<double> y_of(-10.0, 10.0), z_of(-8.0, 0.0);
+  const Eigen::Index n = 50;
+  std::vector<double> y(n), z(n);
+  for (Eigen::Index i = 0; i < n; ++i) y[i] = y_of(engine), z[i] = z_of(engine);
+  for (const double wave_number : {0.01, 0.3, 2.0}) {
+    for (const int parity : {0, 1, -1}) {
+      MatrixXd imaginary(n, n);
+      for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+          const double depth_factor = -2.0 * M_PI * std::exp(wave_number * (z[i] + z[j]));
+          imaginary(i, j) = depth_factor * (std::cos(wave_number * (y[i] - y[j])) + parity * std::cos(wave_number * (y[i] + y[j])));
+        }
+      }
+      const MatrixXd real = random_real(n, n, 9U) + 10.0 * MatrixXd::Identity(n, n);
+      const MatrixXcd a = real.cast<complex>() + complex(0.0, 1.0) * imaginary.cast<complex>();
+      RealPlusLowRankLu lu;
+      ASSERT_TRUE(lu.factorise(Eigen::Map<const MatrixXcd>(a.data(), n, n))) << "K = " << wave_number << ", parity " << parity;
+      EXPECT_EQ(lu.rank(), parity == 0 ? 2 : 1) << "K = " << wave_number << ", parity " << parity;
+      const MatrixXcd b = random_matrix(n, 3, 4U);
+      MatrixXcd x = b;
+      lu.solve_in_place(x);
+      EXPECT_LT(relative_difference(x, Eigen::PartialPivLU<MatrixXcd>(a).solve(b)), 1e-12) << "K = " << wave_number << ", parity " << parity;
+    }
+  }
+}
+
+TEST(RealPlusLowRankLu, DeclinesAnImaginaryPartOfFullRank) {
+  const MatrixXcd a = random_matrix(20, 20, 51U);
+  RealPlusLowRankLu lu;
+  EXPECT_FALSE(lu.factorise(Eigen::Map<const MatrixXcd>(a.data(), 20, 20)));
+}
+
+TEST(RealPlusLowRankLu, DeclinesANearlySingularRealPartThatTheComplexLuSolves) {
+  // R with singular value 1e-13 and M = u v^T not orthogonal to its null vectors: A itself is
+  // well conditioned, but the formula would divide by R's small pivot.
+  const Eigen::Index n = 30;
+  const MatrixXd q1 = Eigen::HouseholderQR<MatrixXd>(random_real(n, n, 61U)).householderQ();
+  const MatrixXd q2 = Eigen::HouseholderQR<MatrixXd>(random_real(n, n, 62U)).householderQ();
+  Eigen::VectorXd singular_values = Eigen::VectorXd::Ones(n);
+  singular_values(n - 1) = 1e-13;
+  const MatrixXd real = q1 * singular_values.asDiagonal() * q2.transpose();
+  const MatrixXd imaginary = q1.col(n - 1) * q2.col(n - 1).transpose();
+  const MatrixXcd a = real.cast<complex>() + complex(0.0, 1.0) * imaginary.cast<complex>();
+  ASSERT_GT(reciprocal_condition(a), 1e-3);
+  RealPlusLowRankLu split;
+  EXPECT_FALSE(split.factorise(Eigen::Map<const MatrixXcd>(a.data(), n, n)));
+  MatrixXcd storage = a;
+  InfluenceLu lu;
+  lu.factorise(Eigen::Map<MatrixXcd>(storage.data(), n, n));
+  EXPECT_FALSE(lu.split());
+  const MatrixXcd b = random_matrix(n, 2, 63U);
+  MatrixXcd x = b;
+  lu.solve_in_place(x);
+  EXPECT_LT(relative_difference(a * x, b), 1e-13);
+  EXPECT_GT(lu.reciprocal_condition(), 1e-4);
+}
+
+TEST(RealPlusLowRankLu, EstimatesTheReciprocalConditionWithinAFactorOfTen) {
+  // ||R^-1|| by the real LU's estimate, times the bound 1 + ||Z|| ||S^-1|| ||V^T|| of the
+  // correction: on these matrices the estimate lies between a tenth of the truth and twice it.
+  for (const unsigned seed : {71U, 72U, 73U}) {
+    for (const Eigen::Index rank : {1, 2}) {
+      const Eigen::Index n = 40;
+      const MatrixXcd a = real_plus_rank(n, rank, seed);
+      RealPlusLowRankLu lu;
+      ASSERT_TRUE(lu.factorise(Eigen::Map<const MatrixXcd>(a.data(), n, n)));
+      const double truth = reciprocal_condition(a);
+      EXPECT_LE(lu.reciprocal_condition_estimate(), 2.0 * truth) << "seed " << seed << ", rank " << rank;
+      EXPECT_GE(lu.reciprocal_condition_estimate(), 0.1 * truth) << "seed " << seed << ", rank " << rank;
+    }
+  }
+}
+
+TEST(InfluenceLu, AnExactlySingularMatrixFailsTheCheckOnEitherPath) {
+  // Complex with an imaginary part of full rank (the complex LU), and real (rank 0, declined by
+  // the split since R is singular, then the complex LU).
+  for (const bool real_only : {false, true}) {
+    MatrixXcd a = random_matrix(10, 10, 81U);
+    if (real_only) a = a.real().cast<complex>();
+    a.col(4).setZero();
+    InfluenceLu lu;
+    lu.factorise(Eigen::Map<MatrixXcd>(a.data(), 10, 10));
+    EXPECT_FALSE(lu.split());
+    MatrixXcd b = random_matrix(10, 2, 82U);
+    lu.solve_in_place(b);
+    EXPECT_FALSE(lu.reciprocal_condition() > 1e-14) << "real only: " << real_only;
+  }
+}
+
+TEST(InfluenceLu, ANanEntryIsNotHiddenBySplitting) {
+  MatrixXcd a = real_plus_rank(12, 1, 91U);
+  a(3, 5) = complex(std::nan(""), 0.0);
+  InfluenceLu lu;
+  lu.factorise(Eigen::Map<MatrixXcd>(a.data(), 12, 12));
+  EXPECT_FALSE(lu.split());
+  MatrixXcd b = random_matrix(12, 1, 92U);
+  lu.solve_in_place(b);
+  EXPECT_FALSE(lu.reciprocal_condition() > 1e-14);
 }
 
 }  // namespace
