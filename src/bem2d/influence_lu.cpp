@@ -99,6 +99,8 @@ template class InPlaceLu<std::complex<double>>;
 // R = Re A into real_, M = Im A into rest_, and M = U V^T by cross approximation with full
 // pivoting: take the largest remaining entry M_pq, add the rank-one term M_:q M_p: / M_pq, and
 // subtract it from the rest, until the rest is below the tolerance (or the rank above max_rank).
+// Column by column, so that the copies, the update and the largest |entry| vectorise; the row of
+// the largest entry is then looked up in its column alone.
 bool RealPlusLowRankLu::split(Eigen::Map<const Eigen::MatrixXcd> matrix) {
   const Eigen::Index n = matrix.rows();
   size_ = n;
@@ -110,34 +112,31 @@ bool RealPlusLowRankLu::split(Eigen::Map<const Eigen::MatrixXcd> matrix) {
   Eigen::Map<Eigen::MatrixXd> real(real_.data(), n, n), rest(rest_.data(), n, n);
   matrix_l1_norm_ = 0.0;
   double largest = 0.0;
-  Eigen::Index pivot_row = 0, pivot_column = 0;
+  Eigen::Index pivot_column = 0;
   for (Eigen::Index j = 0; j < n; ++j) {
-    double column_norm = 0.0;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const std::complex<double> entry = matrix(i, j);
-      real(i, j) = entry.real();
-      rest(i, j) = entry.imag();
-      column_norm += std::sqrt(std::norm(entry));
-      if (std::abs(entry.imag()) > largest) largest = std::abs(entry.imag()), pivot_row = i, pivot_column = j;
-    }
+    real.col(j) = matrix.col(j).real();
+    rest.col(j) = matrix.col(j).imag();
+    // sum |A_ij| from the split parts, which vectorises (the complex column's does not).
+    const double column_norm = (real.col(j).array().square() + rest.col(j).array().square()).sqrt().sum();
     if (!std::isfinite(column_norm)) return false;  // the complex LU and the solver's checks report it
     matrix_l1_norm_ = std::max(matrix_l1_norm_, column_norm);
+    const double column_largest = rest.col(j).cwiseAbs().maxCoeff();
+    if (column_largest > largest) largest = column_largest, pivot_column = j;
   }
   const double tolerance = rank_tolerance * largest;
   rank_ = 0;
   for (double remaining = largest; remaining > tolerance; ++rank_) {
     if (rank_ == max_rank) return false;
+    Eigen::Index pivot_row = 0;
+    rest.col(pivot_column).cwiseAbs().maxCoeff(&pivot_row);
     Eigen::Map<Eigen::VectorXd> u(left_.data() + rank_ * n, n), v(right_.data() + rank_ * n, n);
     u = rest.col(pivot_column);
     v = rest.row(pivot_row).transpose() / rest(pivot_row, pivot_column);
     remaining = 0.0;
     for (Eigen::Index j = 0; j < n; ++j) {
-      const double v_j = v(j);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        const double entry = rest(i, j) - u(i) * v_j;
-        rest(i, j) = entry;
-        if (std::abs(entry) > remaining) remaining = std::abs(entry), pivot_row = i, pivot_column = j;
-      }
+      rest.col(j) -= v(j) * u;
+      const double column_largest = rest.col(j).cwiseAbs().maxCoeff();
+      if (column_largest > remaining) remaining = column_largest, pivot_column = j;
     }
   }
   return true;
