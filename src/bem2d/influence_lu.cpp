@@ -8,10 +8,14 @@ namespace seastrip::bem2d::detail {
 namespace {
 
 // sum |z_i| with |z| = sqrt(re^2 + im^2): the arguments are moderate, so std::abs's
-// overflow-safe hypot buys nothing here.
+// overflow-safe hypot buys nothing here. Real columns without the square root.
 template <typename Column>
 double l1_norm(const Column& column) {
-  return column.cwiseAbs2().cwiseSqrt().sum();
+  if constexpr (Eigen::NumTraits<typename Column::Scalar>::IsComplex) {
+    return column.cwiseAbs2().cwiseSqrt().sum();
+  } else {
+    return column.cwiseAbs().sum();
+  }
 }
 
 }  // namespace
