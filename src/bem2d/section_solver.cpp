@@ -358,6 +358,18 @@ void SectionSolver::build(const geometry::Section& section) {
 }
 
 void SectionSolver::precompute_force_weights() {
+  // The Froude-Krylov force's weights at each full-contour hull panel's Gauss points: the
+  // point's Gauss weight times the panel's length times (n_y, n_z, y n_z - z n_y) there.
+  froude_krylov_weights_.resize(full_hull_.size());
+  for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+    const Panel& p = full_hull_[k];
+    for (std::size_t q = 0; q < 3; ++q) {
+      const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
+      const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
+      const double weight = gauss_weights[q] * p.length;
+      froude_krylov_weights_[k][q] = {p.normal.y * weight, p.normal.z * weight, (point.y * p.normal.z - point.z * p.normal.y) * weight};
+    }
+  }
   for (auto& block : blocks_) {
     const double mode_parity = block.parity == 0 ? 1.0 : block.parity;
     block.force_weights = Eigen::MatrixX3d::Zero(static_cast<Eigen::Index>(hull_.size()), 3);
@@ -827,20 +839,22 @@ void SectionSolver::incident_samples(double wave_k, double sin_heading, Incident
 }
 
 ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident) const {
-  const double rho_g = options_.water_density * options_.gravity;
-  ComplexVector3 force = ComplexVector3::Zero();
+  // -rho g sum over panels and Gauss points of Z e^{i k y sin(beta)} times the point's weights
+  // (precompute_force_weights); the real and imaginary parts summed apart.
+  std::array<double, 3> real_sum{}, imaginary_sum{};
   for (std::size_t k = 0; k < full_hull_.size(); ++k) {
-    const Panel& p = full_hull_[k];
     for (std::size_t q = 0; q < 3; ++q) {
-      const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
-      const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-      const complex pressure_q = rho_g * incident.gauss[k][q];  // p_I = i omega rho phi_I = rho g Z e^{i k y sin(beta)}
-      const double weight = gauss_weights[q] * p.length;
-      force(0) -= pressure_q * p.normal.y * weight;
-      force(1) -= pressure_q * p.normal.z * weight;
-      force(2) -= pressure_q * (point.y * p.normal.z - point.z * p.normal.y) * weight;
+      const complex sample = incident.gauss[k][q];
+      const auto& weights = froude_krylov_weights_[k][q];
+      for (int m = 0; m < 3; ++m) {
+        real_sum[m] += sample.real() * weights[m];
+        imaginary_sum[m] += sample.imag() * weights[m];
+      }
     }
   }
+  const double rho_g = options_.water_density * options_.gravity;  // p_I = i omega rho phi_I = rho g Z e^{i k y sin(beta)}
+  ComplexVector3 force;
+  for (int m = 0; m < 3; ++m) force(m) = -rho_g * complex(real_sum[m], imaginary_sum[m]);
   return force;
 }
 
@@ -1072,13 +1086,18 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) incident_samples(incident_k[h], sin_heading[h], incident[h]);
-  // d(phi_I)/dn at the midpoint of full-contour hull panel k.
-  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) {
-    const Panel& p = full_hull_[k];
-    return -imaginary_unit * (g / incident_omega[h]) * incident_k[h] *
-           (p.normal.z * incident[h].midpoint_sinh[k] + imaginary_unit * (sin_heading[h] * p.normal.y) * incident[h].midpoint[k]);
-  };
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    incident_samples(incident_k[h], sin_heading[h], incident[h]);
+    // d(phi_I)/dn at the midpoint of each full-contour hull panel, for the right-hand sides and Haskind.
+    auto& normal_velocity = incident[h].normal_velocity;
+    normal_velocity.resize(full_hull_.size());
+    const complex factor = -imaginary_unit * (g / incident_omega[h]) * incident_k[h];
+    for (std::size_t k = 0; k < full_hull_.size(); ++k) {
+      const Panel& p = full_hull_[k];
+      normal_velocity[k] = factor * (p.normal.z * incident[h].midpoint_sinh[k] + imaginary_unit * (sin_heading[h] * p.normal.y) * incident[h].midpoint[k]);
+    }
+  }
+  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
 
   // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.
   const std::size_t full_hull_count = full_hull_.size();
@@ -1182,6 +1201,11 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   add_radiation_results(mode_potential, mode_sigma, kochin_port, kochin_starboard, result);
   const auto transform = reference_transform();
+  std::array<Eigen::VectorXcd, 3> mode_potential_length;  // phi_k L on each full-contour hull panel
+  for (int mode = 0; mode < 3; ++mode) {
+    mode_potential_length[mode] = mode_potential[mode];
+    for (std::size_t k = 0; k < full_hull_count; ++k) mode_potential_length[mode](static_cast<Eigen::Index>(k)) *= full_hull_[k].length;
+  }
 
   // Exciting forces.
   for (std::size_t h = 0; h < n_headings; ++h) {
@@ -1190,16 +1214,13 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     const ComplexVector3 froude_krylov = froude_krylov_force(incident[h]);
     // direct: F_D = -i omega rho int phi_D n_k ds
     const ComplexVector3 diffraction = -imaginary_unit * omega * rho * diffraction_integral[h];
-    ComplexVector3 haskind = ComplexVector3::Zero();
+    // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
+    ComplexVector3 haskind_integral = ComplexVector3::Zero();
     for (std::size_t k = 0; k < full_hull_count; ++k) {
-      const Panel& p = full_hull_[k];
       const complex normal_velocity = incident_normal_velocity(k, h);
-      for (int mode = 0; mode < 3; ++mode) {
-        // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
-        haskind(mode) += imaginary_unit * omega * rho * mode_potential[mode](static_cast<Eigen::Index>(k)) *
-                         normal_velocity * p.length;
-      }
+      for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
     }
+    const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
     const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 {
       return (transform.cast<complex>() * v).conjugate();
     };

@@ -219,6 +219,7 @@ class SectionSolver {
     std::vector<std::complex<double>> midpoint;
     std::vector<std::complex<double>> midpoint_sinh;
     std::vector<std::array<std::complex<double>, 3>> gauss;
+    std::vector<std::complex<double>> normal_velocity;  ///< d(phi_I)/dn at each full-contour hull panel's midpoint
   };
   /// Fills `samples` (its vectors keep their capacity: the workspace reuses them).
   void incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const;
@@ -297,6 +298,8 @@ class SectionSolver {
   std::vector<geometry::Panel> full_lid_;    ///< full lid
   std::vector<FullContourIndex> full_hull_index_;
   std::vector<FullContourIndex> full_lid_index_;
+  /// Per full-contour hull panel and Gauss point: Gauss weight x length x (n_y, n_z, y n_z - z n_y).
+  std::vector<std::array<std::array<double, 3>, 3>> froude_krylov_weights_;
   std::vector<Point2> nodes_;                ///< hull nodes then lid nodes
   std::vector<std::array<int, 2>> panel_nodes_;  ///< node indices of each unknown's panel
   /// node_log_geometry of every collocation point (rows: hull then lid) and node (columns), and of
