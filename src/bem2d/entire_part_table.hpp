@@ -116,23 +116,38 @@ class EntirePartTable {
 [[nodiscard]] ScaledE1AndAntiderivative scaled_e1_and_antiderivative_off_table(std::complex<double> w, std::complex<double> exp_w,
                                                                                std::complex<double> log_w, bool need_scaled);
 
-/// Whether scaled_e1_and_antiderivative takes w from the table.
-[[nodiscard]] inline bool in_table(std::complex<double> w) {
-  const double modulus_squared = w.real() * w.real() + w.imag() * w.imag();
-  return w != 0.0 && modulus_squared >= 0.0025 && modulus_squared < 1600.0 && EntirePartTable::covers(w);
+/// |w|^2 below which F's e^w - 1 is not taken as the difference (it would cancel).
+inline constexpr double near_zero_modulus_squared = 0.0025;  // |w| < 0.05
+
+/// e^w - 1 for |w| < 0.05 by its Taylor polynomial to w^9 / 9! (Horner), without the
+/// cancellation of e^w - 1: the first term left out, w^10 / 10!, is below 6e-19 |w|. A sine,
+/// a cosine and an expm1 (complex_expm1) cost several times as much, and at low frequencies many
+/// of a section's nodes lie this close to w = 0.
+[[nodiscard]] inline std::complex<double> expm1_near_zero(std::complex<double> w) {
+  std::complex<double> sum = 1.0;
+  for (int k = 9; k >= 2; --k) sum = 1.0 + (w * (1.0 / k)) * sum;
+  return w * sum;
 }
 
-/// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w.
-[[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part(std::complex<double> entire, std::complex<double> exp_w,
+/// Whether the table covers w for the kernel: w != 0 and |w| < 40 in the table's cells.
+[[nodiscard]] inline bool table_covers(std::complex<double> w) {
+  const double modulus_squared = w.real() * w.real() + w.imag() * w.imag();
+  return w != 0.0 && modulus_squared < 1600.0 && EntirePartTable::covers(w);
+}
+
+/// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w, e^w - 1 near w = 0 by
+/// expm1_near_zero.
+[[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part(std::complex<double> w, std::complex<double> entire, std::complex<double> exp_w,
                                                                 std::complex<double> log_w, bool need_scaled) {
-  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - (exp_w - 1.0) * log_w};
+  const bool near_zero = w.real() * w.real() + w.imag() * w.imag() < near_zero_modulus_squared;
+  const std::complex<double> exp_minus_one = near_zero ? expm1_near_zero(w) : exp_w - 1.0;
+  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - exp_minus_one * log_w};
 }
 
 /// scaled_exponential_integral_and_antiderivative(w, exp_w, log_w, need_scaled), inline.
 [[nodiscard]] inline ScaledE1AndAntiderivative scaled_e1_and_antiderivative(std::complex<double> w, std::complex<double> exp_w,
                                                                             std::complex<double> log_w, bool need_scaled) {
-  // Near w = 0 (|w| < 0.05) off the table's path: e^w - 1 is taken there without cancellation.
-  if (in_table(w)) return from_entire_part(entire_part_table()(w), exp_w, log_w, need_scaled);
+  if (table_covers(w)) return from_entire_part(w, entire_part_table()(w), exp_w, log_w, need_scaled);
   return scaled_e1_and_antiderivative_off_table(w, exp_w, log_w, need_scaled);
 }
 

@@ -184,17 +184,14 @@ const EntirePartTable& entire_part_table() {
   return table;
 }
 
-// Every case; the inline scaled_e1_and_antiderivative comes here for all but the table's.
+// Where the table does not cover w: w = 0, |w| >= 40 and Re w > 0 (the inline
+// scaled_e1_and_antiderivative takes the table elsewhere).
 ScaledE1AndAntiderivative scaled_e1_and_antiderivative_off_table(complex w, complex exp_w, complex log_w, bool need_scaled) {
   if (w == 0.0) return {{std::numeric_limits<double>::infinity(), 0.0}, {-euler_gamma, 0.0}};
   const double modulus_squared = magnitude_squared(w);
   // F = g - (e^w - 1) ln w: near w = 0 the logarithms of e^w E1 and ln w cancel analytically,
   // with e^w - 1 taken without cancellation for |w| < 0.05.
-  const auto exp_minus_one = [&] { return modulus_squared < 0.0025 ? complex_expm1(w) : exp_w - 1.0; };
-  if (modulus_squared < 1600.0 && EntirePartTable::covers(w)) {  // the table covers w = 0 too
-    const complex entire = entire_part_table()(w);
-    return {need_scaled ? entire - exp_w * log_w : complex(0.0), entire - exp_minus_one() * log_w};
-  }
+  const auto exp_minus_one = [&] { return modulus_squared < near_zero_modulus_squared ? expm1_near_zero(w) : exp_w - 1.0; };
   if (modulus_squared < 0.25) {  // |w| < 0.5 outside the table (Re w > 0)
     const complex tail = power_series_tail(w);
     ScaledE1AndAntiderivative result;

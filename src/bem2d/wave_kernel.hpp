@@ -55,7 +55,7 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
   bool all_in_table = true;
   for (int k = 0; k < Count; ++k) {
     w[k] = node_w_hat(field, nodes[k], wave_number);
-    all_in_table = all_in_table && in_table(w[k]);
+    all_in_table = all_in_table && table_covers(w[k]);
   }
   if (!all_in_table) {
     for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
@@ -63,7 +63,7 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
   }
   entire_part_table().evaluate<Count / 2>(w.data(), g.data());
   for (int k = 0; k < Count; ++k) {
-    *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], from_entire_part(g[k], exp_w_hat[k], log_w_hat[k], need_derivative),
+    *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], from_entire_part(w[k], g[k], exp_w_hat[k], log_w_hat[k], need_derivative),
                               need_derivative);
   }
 }

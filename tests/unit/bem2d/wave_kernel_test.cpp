@@ -1,7 +1,8 @@
 // The panel kernel's grouped node terms (src/bem2d/wave_kernel.hpp, entire_part_table.hpp,
 // private): the assembly evaluates E1's table polynomials for two or four nodes side by side.
 // Each group's terms must be the one-at-a-time node_wave_terms to the bit, over the table's
-// cells and where a node falls off the table (near w = 0, beyond |w| = 40); so must two panels'
+// cells, near w = 0 (e^w - 1 by its series) and where a node falls off the table (w = 0, beyond
+// |w| = 40); so must two panels'
 // wave integrals formed side by side. A section's results then do not depend on which nodes
 // or panels happened to be grouped.
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include <complex>
 #include <cstring>
 #include <array>
+#include <cstdio>
 #include <random>
 
 #include "bem2d/wave_kernel.hpp"
@@ -39,7 +41,7 @@ NodeInputs inputs(Point2 field, Point2 node, double k) {
 
 // Count nodes, each with even odds of a special place, against one field point.
 template <int Count>
-void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int& fallbacks) {
+void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int& grouped_near_zero, int& fallbacks) {
   std::uniform_real_distribution<double> horizontal(-30.0, 30.0), depth(-25.0, 0.0), unit(0.0, 1.0);
   for (int trial = 0; trial < trials; ++trial) {
     const double k = std::pow(10.0, -3.0 + 4.0 * unit(generator));  // |w| from ~0 to beyond 40
@@ -51,18 +53,20 @@ void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int
       if (special < 0.1) node.y = field.y;                          // straight below or above: Im w_hat = -0
       else if (special < 0.2) node.z = 0.0;                         // on the free surface
       else if (special < 0.25) node = {field.y, -field.z};          // w_hat = 0
-      else if (special < 0.3) node = {field.y + 1e-3 / k, field.z};  // |w_hat| < 0.05: off the table
+      else if (special < 0.3) node = {field.y + 1e-3 / k, field.z};  // |w_hat| < 0.05 if the field point is shallow
     }
     for (bool need_derivative : {true, false}) {
       std::array<NodeInputs, Count> in;
       std::array<complex, Count> exps, logs;
       std::array<NodeWaveTerms, Count> together;
       std::array<NodeWaveTerms*, Count> out;
-      bool all_in_table = true;
+      bool all_in_table = true, any_near_zero = false;
       for (int i = 0; i < Count; ++i) {
         in[i] = inputs(field, nodes[i], k);
         exps[i] = in[i].exp_w_hat, logs[i] = in[i].log_w_hat, out[i] = &together[i];
-        all_in_table = all_in_table && detail::in_table(detail::node_w_hat(field, nodes[i], k));
+        const complex w = detail::node_w_hat(field, nodes[i], k);
+        all_in_table = all_in_table && detail::table_covers(w);
+        any_near_zero = any_near_zero || std::norm(w) < detail::near_zero_modulus_squared;
       }
       detail::node_wave_terms_group<Count>(field, nodes, k, exps, logs, need_derivative, out);
       for (int i = 0; i < Count; ++i) {
@@ -70,6 +74,7 @@ void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int
         ASSERT_TRUE(same_terms(together[i], alone)) << Count << " nodes, trial " << trial << ", node " << i << ", K " << k;
       }
       (all_in_table ? grouped_in_table : fallbacks) += 1;
+      if (all_in_table && any_near_zero) ++grouped_near_zero;
     }
   }
 }
@@ -77,13 +82,33 @@ void check_group(int trials, std::mt19937& generator, int& grouped_in_table, int
 TEST(NodeWaveTermsGroup, GivesEachNodesTermsToTheBit) {
   std::mt19937 generator(11);
   for (int count : {2, 4}) {
-    int grouped_in_table = 0, fallbacks = 0;
-    if (count == 2) check_group<2>(3000, generator, grouped_in_table, fallbacks);
-    if (count == 4) check_group<4>(3000, generator, grouped_in_table, fallbacks);
-    // Both paths were exercised, the side-by-side polynomials most.
+    int grouped_in_table = 0, grouped_near_zero = 0, fallbacks = 0;
+    if (count == 2) check_group<2>(3000, generator, grouped_in_table, grouped_near_zero, fallbacks);
+    if (count == 4) check_group<4>(3000, generator, grouped_in_table, grouped_near_zero, fallbacks);
+    // Both paths were exercised, the side-by-side polynomials most, with nodes near w = 0 among them.
     EXPECT_GT(grouped_in_table, 1000) << count << " nodes";
+    EXPECT_GT(grouped_near_zero, 50) << count << " nodes";
     EXPECT_GT(fallbacks, 500) << count << " nodes";
   }
+}
+
+// e^w - 1 near w = 0 by its Taylor polynomial against the series summed to convergence in long
+// double, over |w| < 0.05 in every direction: within a few units of the last place of |w|.
+TEST(Expm1NearZero, EqualsTheLongDoubleSeries) {
+  using long_complex = std::complex<long double>;
+  double worst = 0.0;
+  for (double modulus : {1e-300, 1e-12, 1e-6, 1e-3, 0.01, 0.03, 0.0499}) {
+    for (int a = 0; a < 64; ++a) {
+      const complex w = std::polar(modulus, 2.0 * 3.141592653589793 * a / 64.0);
+      const long_complex z(w.real(), w.imag());
+      long_complex term = z, sum = z;
+      for (int n = 2; n < 30; ++n) sum += (term *= z / static_cast<long double>(n));
+      const complex reference(static_cast<double>(sum.real()), static_cast<double>(sum.imag()));
+      worst = std::max(worst, std::abs(detail::expm1_near_zero(w) - reference) / std::abs(reference));
+    }
+  }
+  std::printf("  e^w - 1 near 0: within %.2g relative\n", worst);
+  EXPECT_LT(worst, 6e-16);
 }
 
 bool same_integrals(const PanelWaveIntegrals& a, const PanelWaveIntegrals& b) {
