@@ -1088,6 +1088,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   if (incident.size() < n_headings) incident.resize(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
     incident_samples(incident_k[h], sin_heading[h], incident[h]);
+    // From the samples just written, while they are in the L1 cache: formed after the solve, the
+    // force waited on a load from L2 at every Gauss point (a tenth of a strip station's time).
+    incident[h].froude_krylov = froude_krylov_force(incident[h]);
     // d(phi_I)/dn at the midpoint of each full-contour hull panel, for the right-hand sides and Haskind.
     auto& normal_velocity = incident[h].normal_velocity;
     normal_velocity.resize(full_hull_.size());
@@ -1211,7 +1214,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   for (std::size_t h = 0; h < n_headings; ++h) {
     WaveExcitation excitation;
     excitation.heading_deg = request.headings_deg[h];
-    const ComplexVector3 froude_krylov = froude_krylov_force(incident[h]);
+    const ComplexVector3& froude_krylov = incident[h].froude_krylov;
     // direct: F_D = -i omega rho int phi_D n_k ds
     const ComplexVector3 diffraction = -imaginary_unit * omega * rho * diffraction_integral[h];
     // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds

@@ -220,6 +220,7 @@ class SectionSolver {
     std::vector<std::complex<double>> midpoint_sinh;
     std::vector<std::array<std::complex<double>, 3>> gauss;
     std::vector<std::complex<double>> normal_velocity;  ///< d(phi_I)/dn at each full-contour hull panel's midpoint
+    ComplexVector3 froude_krylov = ComplexVector3::Zero();  ///< froude_krylov_force of these samples
   };
   /// Fills `samples` (its vectors keep their capacity: the workspace reuses them).
   void incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const;
