@@ -570,7 +570,7 @@ struct SectionSolver::PointGeometry {
 
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
-  GrowingMatrix system, potential_map, solution;
+  GrowingMatrix system, potential_map, solution, diffraction_sigma;
   detail::InfluenceLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
@@ -962,13 +962,13 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
 
 void SectionSolver::add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
                                                 const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                                const std::vector<Eigen::VectorXcd>& diffraction_sigma, Workspace& workspace,
+                                                Eigen::Ref<const Eigen::MatrixXcd> diffraction_sigma, Workspace& workspace,
                                                 FrequencyResult& result) const {
   const double omega = result.omega;
   const double g = options_.gravity;
   const auto transform = reference_transform();
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
-  const std::size_t n_headings = diffraction_sigma.size();
+  const auto n_headings = static_cast<std::size_t>(diffraction_sigma.cols());
   const std::size_t n_points = points_y.size();
   result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
   const Eigen::MatrixXcd depth_influence =
@@ -991,7 +991,7 @@ void SectionSolver::add_free_surface_elevations(const std::vector<double>& point
         (transform.cast<complex>() * radiated).conjugate().transpose();
     for (std::size_t h = 0; h < n_headings; ++h) {
       complex phi = 0.0;
-      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * influence[k];
+      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h)) * influence[k];
       result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
     }
   }
@@ -1116,8 +1116,10 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   std::vector<Eigen::VectorXcd> diffraction_potential(need_diffraction_potentials ? n_headings : 0,
                                                       Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
   std::vector<ComplexVector3> diffraction_integral(n_headings, ComplexVector3::Zero());  // int phi_D n ds
-  std::vector<Eigen::VectorXcd> diffraction_sigma(n_headings,
-                                                  Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count)));
+  // The headings' source strengths on the full contour, a column each, in the thread's workspace
+  // (a strip station's 25 headings had allocated a vector each, twice per Richardson pair).
+  auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
+  diffraction_sigma.setZero();
 
   for (const auto& block : blocks_) {
     const int parity = block.parity;
@@ -1165,7 +1167,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     // Copies (or adds) column `column` of the half-contour solution `values` onto the full
     // contour, multiplying the mirrored entries by the block's parity.
     const auto expand = [&](const Eigen::Ref<const Eigen::MatrixXcd>& values, const std::vector<FullContourIndex>& first,
-                            const std::vector<FullContourIndex>& second, Eigen::VectorXcd& target,
+                            const std::vector<FullContourIndex>& second, Eigen::Ref<Eigen::VectorXcd> target,
                             Eigen::Index column, bool accumulate) {
       Eigen::Index k = 0;
       for (const auto* list : {&first, &second}) {
@@ -1180,7 +1182,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     const auto expand_potential = [&](const Eigen::MatrixXcd& values, Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
       expand(values, full_hull_index_, none, target, column, accumulate);
     };
-    const auto expand_sigma = [&](Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
+    const auto expand_sigma = [&](Eigen::Ref<Eigen::VectorXcd> target, Eigen::Index column, bool accumulate) {
       expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
     };
     for (std::size_t c = 0; c < modes.size(); ++c) {
@@ -1190,7 +1192,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     for (std::size_t h = 0; h < n_headings; ++h) {
       const auto column = static_cast<Eigen::Index>(modes.size() + h);
       if (need_diffraction_potentials) expand_potential(heading_potential, diffraction_potential[h], static_cast<Eigen::Index>(h), true);
-      expand_sigma(diffraction_sigma[h], column, true);
+      expand_sigma(diffraction_sigma.col(static_cast<Eigen::Index>(h)), column, true);
     }
   }
 
@@ -1211,6 +1213,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
 
   // Exciting forces.
+  result.excitation.reserve(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
     WaveExcitation excitation;
     excitation.heading_deg = request.headings_deg[h];
@@ -1235,8 +1238,9 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
     complex scattered_port = 0.0, scattered_starboard = 0.0;
     for (std::size_t k = 0; k < full_source_count; ++k) {
-      scattered_port += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * kochin_port[k];
-      scattered_starboard += diffraction_sigma[h](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
+      const complex strength = diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h));
+      scattered_port += strength * kochin_port[k];
+      scattered_starboard += strength * kochin_starboard[k];
     }
     excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
     excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);

@@ -248,7 +248,7 @@ class SectionSolver {
   /// (y, 0), from the source strengths of the modes and of each heading's diffraction problem.
   void add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
                                    const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                   const std::vector<Eigen::VectorXcd>& diffraction_sigma, Workspace& workspace,
+                                   Eigen::Ref<const Eigen::MatrixXcd> diffraction_sigma, Workspace& workspace,
                                    FrequencyResult& result) const;
   /// No non-finite value leaves the solver: throws NumericalError naming the first bad output,
   /// the frequency, the wavelength and the longest panel.
