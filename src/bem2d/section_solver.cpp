@@ -802,60 +802,59 @@ void SectionSolver::incident_samples(double wave_k, double sin_heading, Incident
   samples.midpoint.resize(count);
   samples.midpoint_sinh.resize(count);
   samples.gauss.resize(count);
+  // The Froude-Krylov force -rho g sum Z e^{i k y sin(beta)} w over the Gauss points (w their
+  // weights, precompute_force_weights), summed from the values while they are in registers: read
+  // back from the samples just stored, each 16-byte load waited on two 8-byte stores.
+  std::array<double, 3> force_real{}, force_imaginary{};
+  const auto add_force = [&](std::size_t k, const std::array<complex, 3>& values) {
+    for (std::size_t q = 0; q < 3; ++q) {
+      for (std::size_t m = 0; m < 3; ++m) {
+        force_real[m] += values[q].real() * froude_krylov_weights_[k][q][m];
+        force_imaginary[m] += values[q].imag() * froude_krylov_weights_[k][q][m];
+      }
+    }
+  };
   const auto phase = [&](Point2 p) { return std::polar(1.0, wave_k * p.y * sin_heading); };
   for (std::size_t i = 0; i < stored; ++i) {
     const Panel& p = full_hull_[i];
+    std::array<complex, 3> gauss;
     if (finite_depth()) {
       samples.midpoint[i] = waves::depth_profile(wave_k, p.midpoint.z, depth) * phase(p.midpoint);
       samples.midpoint_sinh[i] = waves::depth_profile_sinh(wave_k, p.midpoint.z, depth) * phase(p.midpoint);
       for (std::size_t q = 0; q < 3; ++q) {
         const double s_q = 0.5 * (1.0 + (static_cast<double>(q) - 1.0) * gauss_offset);
         const Point2 point{p.start.y + s_q * (p.end.y - p.start.y), p.start.z + s_q * (p.end.z - p.start.z)};
-        samples.gauss[i][q] = waves::depth_profile(wave_k, point.z, depth) * phase(point);
+        gauss[q] = waves::depth_profile(wave_k, point.z, depth) * phase(point);
       }
-      continue;
+    } else {
+      // Deep water: e^{k z + i k y sin(beta)} is the exponential of a linear function, so at the
+      // Gauss points (midpoint -+ (gauss_offset / 2) chord) it is the midpoint's value times
+      // e^{-+(gauss_offset / 2) k (chord_z + i chord_y sin(beta))}: two exponentials a panel, not four.
+      const complex middle = std::polar(std::exp(wave_k * p.midpoint.z), wave_k * p.midpoint.y * sin_heading);
+      const double half_offset = 0.5 * gauss_offset;
+      const double growth = std::exp(half_offset * wave_k * (p.end.z - p.start.z));
+      const double turn = half_offset * wave_k * sin_heading * (p.end.y - p.start.y);
+      const double cos_turn = std::cos(turn), sin_turn = std::sin(turn);
+      samples.midpoint[i] = middle;
+      samples.midpoint_sinh[i] = middle;
+      gauss = {middle * complex(cos_turn / growth, -sin_turn / growth), middle, middle * complex(growth * cos_turn, growth * sin_turn)};
     }
-    // Deep water: e^{k z + i k y sin(beta)} is the exponential of a linear function, so at the
-    // Gauss points (midpoint -+ (gauss_offset / 2) chord) it is the midpoint's value times
-    // e^{-+(gauss_offset / 2) k (chord_z + i chord_y sin(beta))}: two exponentials a panel, not four.
-    const complex middle = std::polar(std::exp(wave_k * p.midpoint.z), wave_k * p.midpoint.y * sin_heading);
-    const double half_offset = 0.5 * gauss_offset;
-    const double growth = std::exp(half_offset * wave_k * (p.end.z - p.start.z));
-    const double turn = half_offset * wave_k * sin_heading * (p.end.y - p.start.y);
-    const double cos_turn = std::cos(turn), sin_turn = std::sin(turn);
-    samples.midpoint[i] = middle;
-    samples.midpoint_sinh[i] = middle;
-    samples.gauss[i] = {middle * complex(cos_turn / growth, -sin_turn / growth), middle,
-                        middle * complex(growth * cos_turn, growth * sin_turn)};
-  }
-  // The mirrored panels (symmetric sections): y -> -y conjugates the phase, and the mirror runs
-  // the other way, so its Gauss points are the stored panel's in reverse order.
-  for (std::size_t k = stored; k < count; ++k) {
-    const auto i = static_cast<std::size_t>(full_hull_index_[k].half_index);
-    samples.midpoint[k] = std::conj(samples.midpoint[i]);
-    samples.midpoint_sinh[k] = std::conj(samples.midpoint_sinh[i]);
-    samples.gauss[k] = {std::conj(samples.gauss[i][2]), std::conj(samples.gauss[i][1]), std::conj(samples.gauss[i][0])};
-  }
-}
-
-ComplexVector3 SectionSolver::froude_krylov_force(const IncidentSamples& incident) const {
-  // -rho g sum over panels and Gauss points of Z e^{i k y sin(beta)} times the point's weights
-  // (precompute_force_weights); the real and imaginary parts summed apart.
-  std::array<double, 3> real_sum{}, imaginary_sum{};
-  for (std::size_t k = 0; k < full_hull_.size(); ++k) {
-    for (std::size_t q = 0; q < 3; ++q) {
-      const complex sample = incident.gauss[k][q];
-      const auto& weights = froude_krylov_weights_[k][q];
-      for (int m = 0; m < 3; ++m) {
-        real_sum[m] += sample.real() * weights[m];
-        imaginary_sum[m] += sample.imag() * weights[m];
-      }
+    samples.gauss[i] = gauss;
+    add_force(i, gauss);
+    // The mirrored panel (symmetric sections), full-contour panel 2 stored - 1 - i: y -> -y
+    // conjugates the phase, and the mirror runs the other way, so its Gauss points are the stored
+    // panel's in reverse order.
+    if (symmetric_) {
+      const std::size_t k = 2 * stored - 1 - i;
+      samples.midpoint[k] = std::conj(samples.midpoint[i]);
+      samples.midpoint_sinh[k] = std::conj(samples.midpoint_sinh[i]);
+      const std::array<complex, 3> mirrored{std::conj(gauss[2]), std::conj(gauss[1]), std::conj(gauss[0])};
+      samples.gauss[k] = mirrored;
+      add_force(k, mirrored);
     }
   }
   const double rho_g = options_.water_density * options_.gravity;  // p_I = i omega rho phi_I = rho g Z e^{i k y sin(beta)}
-  ComplexVector3 force;
-  for (int m = 0; m < 3; ++m) force(m) = -rho_g * complex(real_sum[m], imaginary_sum[m]);
-  return force;
+  for (int m = 0; m < 3; ++m) samples.froude_krylov(m) = -rho_g * complex(force_real[m], force_imaginary[m]);
 }
 
 void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential,
@@ -1088,9 +1087,6 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   if (incident.size() < n_headings) incident.resize(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
     incident_samples(incident_k[h], sin_heading[h], incident[h]);
-    // From the samples just written, while they are in the L1 cache: formed after the solve, the
-    // force waited on a load from L2 at every Gauss point (a tenth of a strip station's time).
-    incident[h].froude_krylov = froude_krylov_force(incident[h]);
     // d(phi_I)/dn at the midpoint of each full-contour hull panel, for the right-hand sides and Haskind.
     auto& normal_velocity = incident[h].normal_velocity;
     normal_velocity.resize(full_hull_.size());

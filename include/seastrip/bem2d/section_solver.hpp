@@ -220,15 +220,15 @@ class SectionSolver {
     std::vector<std::complex<double>> midpoint_sinh;
     std::vector<std::array<std::complex<double>, 3>> gauss;
     std::vector<std::complex<double>> normal_velocity;  ///< d(phi_I)/dn at each full-contour hull panel's midpoint
-    ComplexVector3 froude_krylov = ComplexVector3::Zero();  ///< froude_krylov_force of these samples
+    /// Froude-Krylov force (sway, heave, roll about the origin; internal e^{-i omega t}) of the
+    /// wave: -integral p_I n ds with p_I = rho g Z e^{i k y sin(beta)}, by 3-point Gauss-Legendre
+    /// on each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large
+    /// cancelling parts).
+    ComplexVector3 froude_krylov = ComplexVector3::Zero();
   };
-  /// Fills `samples` (its vectors keep their capacity: the workspace reuses them).
+  /// Fills `samples` (its vectors keep their capacity: the workspace reuses them), all but the
+  /// normal velocities, with the wave's Froude-Krylov force.
   void incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const;
-  /// Froude-Krylov force (sway, heave, roll about the origin; internal e^{-i omega t}) of one
-  /// incident wave: -integral p_I n ds with p_I = rho g Z e^{i k y sin(beta)}, by 3-point Gauss-Legendre on
-  /// each panel (the midpoint rule's O(h^2) error spoils small roll moments made of large
-  /// cancelling parts).
-  [[nodiscard]] ComplexVector3 froude_krylov_force(const IncidentSamples& incident) const;
   /// The frequency-free part of the influence at the free-surface points (y, 0), kept in the
   /// thread's workspace for this solver and these points.
   const PointGeometry& point_geometry(const std::vector<double>& points_y, Workspace& workspace) const;
