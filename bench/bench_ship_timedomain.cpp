@@ -151,6 +151,18 @@ void BM_MainExamplePreparation(benchmark::State& state) {
 }
 BENCHMARK(BM_MainExamplePreparation)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The S-175's radiation memory alone (issue 15: <= 0.5 s), as the main example builds it: its 24
+// sections' 200 frequencies each, their K(t) and Kramers-Kronig reports, the ship's kernels.
+void BM_S175RadiationMemory(benchmark::State& state) {
+  const auto& d = main_example();
+  memory::StripMemoryOptions options;
+  options.time_step = d.memory->time_step();
+  options.window = d.memory->time_step() * static_cast<double>(d.memory->samples() - 1);
+  for (auto _ : state) benchmark::DoNotOptimize(memory::StripMemory(*d.ship.model, d.speed, options));
+  state.counters["sections"] = static_cast<double>(d.ship.model->stations().size());
+}
+BENCHMARK(BM_S175RadiationMemory)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_MainExampleSimulatorSetUp(benchmark::State& state) {
   const auto& d = main_example();
   for (auto _ : state) {
