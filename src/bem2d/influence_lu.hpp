@@ -62,10 +62,11 @@ using InPlaceRealLu = InPlaceLu<double>;
 /// A = R + i M, R and M real and M of small rank (at most `max_rank`), solved by a real LU of R
 /// and the Sherman-Morrison-Woodbury formula (Golub & Van Loan 2013, eq. 2.1.4):
 ///   M = U V^T,  S = I + i V^T R^-1 U,  A^-1 B = R^-1 B - (R^-1 U) S^-1 (i V^T R^-1 B).
-/// Why: in deep water the imaginary part of the 2D wave Green function, 2 pi e^{K(z+zeta)}
+/// Why: in deep water the imaginary part of the 2D wave Green function, -2 pi e^{K(z+zeta)}
 /// cos K(y - eta), is separable (cos K(y - eta) = cos Ky cos K eta + sin Ky sin K eta), so the
 /// influence matrix's imaginary part has rank 2 on a full contour and rank 1 in each parity block
-/// of a symmetric one. A real LU costs a quarter of a complex one's operations.
+/// of a symmetric one (in finite depth the propagating mode's term likewise). A real LU costs a
+/// quarter of a complex one's operations.
 ///
 /// U and V are found from M itself by cross approximation with full pivoting (Bebendorf 2000),
 /// and the split is only taken when the rest, M - U V^T, is below `rank_tolerance` max |M_ij|:
@@ -88,9 +89,10 @@ class RealPlusLowRankLu {
   /// factorise(). Allocates nothing while n and the column count stay as before.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
 
-  /// 1 / (||A||_1 ||R^-1||_1 (1 + ||R^-1 U||_1 ||S^-1||_1 ||V^T||_1)), ||R^-1||_1 by the real LU's
-  /// estimate: (A^-1 = (I - i R^-1 U S^-1 V^T) R^-1 bounds ||A^-1||). At least
-  /// smallest_reciprocal_condition after a successful factorise().
+  /// 1 / (||A||_1 ||R^-1||_1 (1 + ||R^-1 U||_1 ||S^-1||_1 ||V^T||_1)), with ||R^-1||_1 by the
+  /// real LU's estimate; the bracket bounds ||A^-1|| / ||R^-1|| since
+  /// A^-1 = (I - i R^-1 U S^-1 V^T) R^-1. At least smallest_reciprocal_condition after a
+  /// successful factorise().
   [[nodiscard]] double reciprocal_condition_estimate() const { return reciprocal_condition_; }
 
   /// The rank of M found by the last successful factorise().

@@ -795,7 +795,7 @@ void SectionSolver::assemble_block_system(const ParityBlock& block, double wave_
   }
 }
 
-void SectionSolver::incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const {
+void SectionSolver::incident_samples(double wave_k, double wave_omega, double sin_heading, IncidentSamples& samples) const {
   const double depth = options_.water_depth;
   const std::size_t count = full_hull_.size();
   const std::size_t stored = hull_.size();  // full_hull_[i] = hull_[i] for i < stored
@@ -855,6 +855,13 @@ void SectionSolver::incident_samples(double wave_k, double sin_heading, Incident
   }
   const double rho_g = options_.water_density * options_.gravity;  // p_I = i omega rho phi_I = rho g Z e^{i k y sin(beta)}
   for (int m = 0; m < 3; ++m) samples.froude_krylov(m) = -rho_g * complex(force_real[m], force_imaginary[m]);
+  // d(phi_I)/dn at each panel's midpoint, for the right-hand sides and Haskind's relation.
+  samples.normal_velocity.resize(count);
+  const complex factor = -imaginary_unit * (options_.gravity / wave_omega) * wave_k;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Panel& p = full_hull_[k];
+    samples.normal_velocity[k] = factor * (p.normal.z * samples.midpoint_sinh[k] + imaginary_unit * (sin_heading * p.normal.y) * samples.midpoint[k]);
+  }
 }
 
 void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential,
@@ -1085,17 +1092,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) {
-    incident_samples(incident_k[h], sin_heading[h], incident[h]);
-    // d(phi_I)/dn at the midpoint of each full-contour hull panel, for the right-hand sides and Haskind.
-    auto& normal_velocity = incident[h].normal_velocity;
-    normal_velocity.resize(full_hull_.size());
-    const complex factor = -imaginary_unit * (g / incident_omega[h]) * incident_k[h];
-    for (std::size_t k = 0; k < full_hull_.size(); ++k) {
-      const Panel& p = full_hull_[k];
-      normal_velocity[k] = factor * (p.normal.z * incident[h].midpoint_sinh[k] + imaginary_unit * (sin_heading[h] * p.normal.y) * incident[h].midpoint[k]);
-    }
-  }
+  for (std::size_t h = 0; h < n_headings; ++h) incident_samples(incident_k[h], incident_omega[h], sin_heading[h], incident[h]);
   const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
 
   // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.

@@ -226,9 +226,10 @@ class SectionSolver {
     /// cancelling parts).
     ComplexVector3 froude_krylov = ComplexVector3::Zero();
   };
-  /// Fills `samples` (its vectors keep their capacity: the workspace reuses them), all but the
-  /// normal velocities, with the wave's Froude-Krylov force.
-  void incident_samples(double wave_k, double sin_heading, IncidentSamples& samples) const;
+  /// Fills `samples` for the incident wave of wave number `wave_k`, frequency `wave_omega` and
+  /// heading sin(beta) = `sin_heading` (its vectors keep their capacity: the workspace reuses
+  /// them).
+  void incident_samples(double wave_k, double wave_omega, double sin_heading, IncidentSamples& samples) const;
   /// The frequency-free part of the influence at the free-surface points (y, 0), kept in the
   /// thread's workspace for this solver and these points.
   const PointGeometry& point_geometry(const std::vector<double>& points_y, Workspace& workspace) const;
