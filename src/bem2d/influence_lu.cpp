@@ -44,9 +44,11 @@ template <typename Scalar>
 void InPlaceLu<Scalar>::solve_in_place(Eigen::Ref<Matrix> columns) {
   // The first column's solution bounds ||A^-1||_1 too, for the price of two norms; the others
   // would cost a square root per entry each (a strip station solves 25 headings at once).
-  const double first_norm = columns.cols() > 0 ? l1_norm(columns.col(0)) : 0.0;
-  solve_columns(columns);
-  if (columns.cols() > 0) raise_inverse_bound(first_norm, l1_norm(columns.col(0)));
+  if (columns.cols() > 0) {  // none: only the probe (an empty map's row swaps would touch null)
+    const double first_norm = l1_norm(columns.col(0));
+    solve_columns(columns);
+    raise_inverse_bound(first_norm, l1_norm(columns.col(0)));
+  }
   if (!probed_ && size_ >= 2) probe_inverse();
 }
 
