@@ -135,13 +135,15 @@ inline constexpr double near_zero_modulus_squared = 0.0025;  // |w| < 0.05
   return w != 0.0 && modulus_squared < 1600.0 && EntirePartTable::covers(w);
 }
 
-/// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w, e^w - 1 near w = 0 by
-/// expm1_near_zero.
+/// e^w - 1 as F needs it: by expm1_near_zero for |w| < 0.05, else from e^w.
+[[nodiscard]] inline std::complex<double> exp_minus_one(std::complex<double> w, std::complex<double> exp_w) {
+  return w.real() * w.real() + w.imag() * w.imag() < near_zero_modulus_squared ? expm1_near_zero(w) : exp_w - 1.0;
+}
+
+/// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w.
 [[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part(std::complex<double> w, std::complex<double> entire, std::complex<double> exp_w,
                                                                 std::complex<double> log_w, bool need_scaled) {
-  const bool near_zero = w.real() * w.real() + w.imag() * w.imag() < near_zero_modulus_squared;
-  const std::complex<double> exp_minus_one = near_zero ? expm1_near_zero(w) : exp_w - 1.0;
-  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - exp_minus_one * log_w};
+  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - exp_minus_one(w, exp_w) * log_w};
 }
 
 /// scaled_exponential_integral_and_antiderivative(w, exp_w, log_w, need_scaled), inline.

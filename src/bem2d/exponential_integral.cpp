@@ -189,13 +189,12 @@ const EntirePartTable& entire_part_table() {
 ScaledE1AndAntiderivative scaled_e1_and_antiderivative_off_table(complex w, complex exp_w, complex log_w, bool need_scaled) {
   if (w == 0.0) return {{std::numeric_limits<double>::infinity(), 0.0}, {-euler_gamma, 0.0}};
   const double modulus_squared = magnitude_squared(w);
-  // F = g - (e^w - 1) ln w: near w = 0 the logarithms of e^w E1 and ln w cancel analytically,
-  // with e^w - 1 taken without cancellation for |w| < 0.05.
-  const auto exp_minus_one = [&] { return modulus_squared < near_zero_modulus_squared ? expm1_near_zero(w) : exp_w - 1.0; };
   if (modulus_squared < 0.25) {  // |w| < 0.5 outside the table (Re w > 0)
+    // F = e^w (-gamma - tail) - (e^w - 1) ln w: near w = 0 the logarithms of e^w E1 and ln w
+    // cancel analytically, with e^w - 1 taken without cancellation (exp_minus_one).
     const complex tail = power_series_tail(w);
     ScaledE1AndAntiderivative result;
-    result.antiderivative = exp_w * (-euler_gamma - tail) - exp_minus_one() * log_w;
+    result.antiderivative = exp_w * (-euler_gamma - tail) - exp_minus_one(w, exp_w) * log_w;
     if (need_scaled) result.scaled_e1 = exp_w * (-euler_gamma - log_w - tail);
     return result;
   }
