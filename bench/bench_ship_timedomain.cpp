@@ -157,7 +157,13 @@ void BM_S175RadiationMemory(benchmark::State& state) {
   const auto& d = main_example();
   memory::StripMemoryOptions options;
   options.time_step = d.memory->time_step();
-  options.window = d.memory->time_step() * static_cast<double>(d.memory->samples() - 1);
+  // The main example's kernel length: StripMemory takes ceil(window / dt) + 1 samples, so half a
+  // step less than (samples - 1) steps gives its count without rounding in the way.
+  options.window = d.memory->time_step() * (static_cast<double>(d.memory->samples()) - 1.5);
+  if (memory::StripMemory(*d.ship.model, d.speed, options).samples() != d.memory->samples()) {
+    state.SkipWithError("the rebuilt memory's sample count differs from the main example's");
+    return;
+  }
   for (auto _ : state) benchmark::DoNotOptimize(memory::StripMemory(*d.ship.model, d.speed, options));
   state.counters["sections"] = static_cast<double>(d.ship.model->stations().size());
 }
