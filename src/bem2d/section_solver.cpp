@@ -574,6 +574,9 @@ struct SectionSolver::Workspace {
   detail::InfluenceLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
+  /// The unknowns' source panels (and their mirror images) at this frequency; the full contour's
+  /// source panels for the free-surface points.
+  std::vector<detail::PanelChord> chords, mirror_chords, full_source_chords;
   /// The free-surface points' geometry for the last few solvers and point lists this thread
   /// saw: solve_all asks the same points at every frequency, and a Richardson pair alternates
   /// between its two meshes.
@@ -654,6 +657,13 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
   for (std::size_t m = 0; m < nodes_.size(); ++m) {
     node_factor[m] = std::polar(std::exp(wave_number * nodes_[m].z), wave_number * nodes_[m].y);
   }
+  workspace.chords.resize(static_cast<std::size_t>(n));
+  workspace.mirror_chords.resize(symmetric_ ? static_cast<std::size_t>(n) : 0);
+  for (int j = 0; j < n; ++j) {
+    const auto [a, b] = panel_nodes_[j];
+    workspace.chords[j] = detail::panel_chord(nodes_[a], nodes_[b], wave_number);
+    if (symmetric_) workspace.mirror_chords[j] = detail::panel_chord(mirror(nodes_[a]), mirror(nodes_[b]), wave_number);
+  }
   for (int i = 0; i < n; ++i) {
     row_node_terms(i, wave_number, workspace);
     row_wave_influence(i, wave_number, workspace);
@@ -723,6 +733,8 @@ void SectionSolver::row_wave_influence(int i, double wave_number, Workspace& wor
   const bool hull_row = i < n_hull;
   const auto& terms = workspace.terms;
   const auto& mirror_terms = workspace.mirror_terms;
+  const auto& chords = workspace.chords;
+  const auto& mirror_chords = workspace.mirror_chords;
   auto wave_potential = workspace.wave_potential.view(n, n);
   auto wave_derivative = workspace.wave_derivative.view(n_hull, n);
   // Two panels at a time: on a symmetric section a panel and its mirror image, else consecutive panels.
@@ -732,8 +744,8 @@ void SectionSolver::row_wave_influence(int i, double wave_number, Workspace& wor
     for (int j = 0; j < n; ++j) {
       const auto [a, b] = panel_nodes_[j];
       PanelWaveIntegrals direct, image;
-      detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], mirror(nodes_[a]), mirror(nodes_[b]),
-                                        mirror_terms[a], mirror_terms[b], wave_number, direct, image);
+      detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], chords[j], terms[a], terms[b], mirror(nodes_[a]),
+                                        mirror(nodes_[b]), mirror_chords[j], mirror_terms[a], mirror_terms[b], wave_number, direct, image);
       wave_potential(i, j) = direct.potential();
       mirror_potential(i, j) = image.potential();
       if (hull_row) {
@@ -752,14 +764,14 @@ void SectionSolver::row_wave_influence(int i, double wave_number, Workspace& wor
     const auto [a, b] = panel_nodes_[j];
     const auto [c, d] = panel_nodes_[j + 1];
     PanelWaveIntegrals first, second;
-    detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], nodes_[c], nodes_[d], terms[c], terms[d],
-                                      wave_number, first, second);
+    detail::wave_panel_integrals_pair(field, target.normal, nodes_[a], nodes_[b], chords[j], terms[a], terms[b], nodes_[c], nodes_[d],
+                                      chords[j + 1], terms[c], terms[d], wave_number, first, second);
     store(j, first);
     store(j + 1, second);
   }
   if (j < n) {
     const auto [a, b] = panel_nodes_[j];
-    store(j, detail::wave_panel_integrals(field, target.normal, nodes_[a], nodes_[b], terms[a], terms[b], wave_number));
+    store(j, detail::wave_panel_integrals(field, target.normal, nodes_[a], nodes_[b], chords[j], terms[a], terms[b], wave_number));
   }
 }
 
@@ -962,7 +974,8 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
     const NodeWaveTerms& t2 = index.mirrored ? mirror_terms[a] : terms[b];
     const Panel& source = full_source_panel(k);
     influence[k] = geometry.rankine(q, static_cast<Eigen::Index>(k)) +
-                   detail::wave_panel_integrals(point, vertical, source.start, source.end, t1, t2, wave_number).potential();
+                   detail::wave_panel_integrals(point, vertical, source.start, source.end, workspace.full_source_chords[k], t1, t2, wave_number)
+                       .potential();
   }
 }
 
@@ -981,6 +994,11 @@ void SectionSolver::add_free_surface_elevations(const std::vector<double>& point
       finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, points_y) : Eigen::MatrixXcd();
   if (n_points == 0) return;
   const auto& geometry = point_geometry(points_y, workspace);
+  workspace.full_source_chords.resize(full_source_count);
+  for (std::size_t k = 0; k < full_source_count; ++k) {
+    const Panel& source = full_source_panel(k);
+    workspace.full_source_chords[k] = detail::panel_chord(source.start, source.end, wave_number);
+  }
   std::vector<complex> influence;
   for (std::size_t q = 0; q < n_points; ++q) {
     point_influence(geometry, static_cast<Eigen::Index>(q), wave_number, workspace, influence);

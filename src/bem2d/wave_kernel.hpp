@@ -68,12 +68,38 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
   }
 }
 
-inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const NodeWaveTerms& t1,
-                                               const NodeWaveTerms& t2, double wave_number) {
+// What the wave integrals need of a source panel alone at wave number K, formed once per panel
+// and frequency: per field point it had cost a square root and five divisions.
+struct PanelChord {
+  double length = 0.0;
+  complex direction;           // e^{i alpha} = (q2 - q1) / L
+  complex delta;               // L K (sin alpha - i cos alpha): w2 - w1 on side s = +1; s = -1 has its conjugate
+  double scale = 0.0;          // L / |delta|^2, the same on either side
+  bool closed_form = false;    // |delta| >= 1/64 (linear_exponent_integral's choice)
+  complex integration_factor;  // -i e^{i alpha} / K
+};
+
+inline PanelChord panel_chord(Point2 q1, Point2 q2, double wave_number) {
   const Point2 chord = q2 - q1;
-  const double length = norm(chord);
-  const complex direction(chord.y / length, chord.z / length);  // e^{i alpha}
-  const complex field_normal(normal.y, normal.z);                // N = n_y + i n_z
+  PanelChord out;
+  out.length = norm(chord);
+  out.direction = complex(chord.y / out.length, chord.z / out.length);
+  out.delta = out.length * (wave_number * complex(out.direction.imag(), -out.direction.real()));
+  const double modulus_squared = out.delta.real() * out.delta.real() + out.delta.imag() * out.delta.imag();
+  out.scale = out.length / modulus_squared;
+  out.closed_form = modulus_squared >= closed_form_modulus_squared;
+  out.integration_factor = complex(0.0, -1.0) * out.direction / wave_number;
+  return out;
+}
+
+// The chord's delta on side s: d w / ds = K (sin alpha - i s cos alpha) times L.
+inline complex chord_delta(const PanelChord& chord, double side) { return side > 0.0 ? chord.delta : std::conj(chord.delta); }
+
+inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const PanelChord& chord,
+                                               const NodeWaveTerms& t1, const NodeWaveTerms& t2, double wave_number) {
+  const double length = chord.length;
+  const complex direction = chord.direction;
+  const complex field_normal(normal.y, normal.z);  // N = n_y + i n_z
   const double sin_alpha = direction.imag();
   const double cos_alpha = direction.real();
 
@@ -90,14 +116,16 @@ inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Poin
   };
 
   if (t1.side == t2.side) {
-    const complex integral = linear_exponent_integral(length, t1.exp_w, t2.exp_w, length * slope(t1.side));
+    const complex delta = chord_delta(chord, t1.side);
+    const complex integral = chord.closed_form ? linear_exponent_closed_form(chord.scale, t1.exp_w, t2.exp_w, delta)
+                                               : linear_exponent_series(length, t1.exp_w, delta);
     result.radiating = integral;
     result.radiating_normal_derivative = radiating_normal_factor(t1.side) * integral;
   } else {
     // The panel passes below/above the field point: w_hat crosses the negative real axis at
     // eta = y. F and e^w E1 jump there (numerics brief 1.2); so does the sign s in e^w.
     const double fraction = (field.y - q1.y) / (q2.y - q1.y);
-    const double crossing_depth = wave_number * (field.z + q1.z + fraction * chord.z);  // = -u
+    const double crossing_depth = wave_number * (field.z + q1.z + fraction * (q2.z - q1.z));  // = -u
     const double exp_crossing = std::exp(crossing_depth);
     const double s1 = t1.side;
     jump_antiderivative = complex(0.0, -s1 * 2.0 * pi) * (-std::expm1(crossing_depth));
@@ -113,12 +141,15 @@ inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Poin
   }
 
   // integral Re[e^w E1] ds = Re{ (-i e^{i alpha} / K) [F] },  d/dn = Re{ -N e^{i alpha} [e^w E1] }
-  const complex integration_factor = complex(0.0, -1.0) * direction / wave_number;
-  result.real_e1 =
-      (integration_factor * (t2.antiderivative - t1.antiderivative + jump_antiderivative)).real();
+  result.real_e1 = (chord.integration_factor * (t2.antiderivative - t1.antiderivative + jump_antiderivative)).real();
   result.real_e1_normal_derivative =
       (-field_normal * direction * (t2.scaled_e1 - t1.scaled_e1 + jump_scaled_e1)).real();
   return result;
+}
+
+inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const NodeWaveTerms& t1,
+                                               const NodeWaveTerms& t2, double wave_number) {
+  return wave_panel_integrals(field, normal, q1, q2, panel_chord(q1, q2, wave_number), t1, t2, wave_number);
 }
 
 // Two-lane vectors (GCC vector extensions: SSE2 on x86-64) for two panels at once, each lane's
@@ -133,17 +164,16 @@ inline ComplexLanes times(const ComplexLanes& x, const ComplexLanes& y) {
   return {x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
 }
 
-// linear_exponent_integral for two panels, both with |delta| >= 1/64 (`taylor` false) or both
-// below (`taylor` true).
-inline ComplexLanes linear_exponent_integral_lanes(lanes length, const ComplexLanes& exp_start, const ComplexLanes& exp_end,
-                                                   const ComplexLanes& delta, bool taylor) {
+// linear_exponent_integral for two panels, both in closed form (`series` false) or both by the
+// series.
+inline ComplexLanes linear_exponent_integral_lanes(lanes length, lanes scale, const ComplexLanes& exp_start, const ComplexLanes& exp_end,
+                                                   const ComplexLanes& delta, bool series) {
   const lanes dr = delta.re, di = delta.im;
-  if (!taylor) {
-    const lanes scale = length / (dr * dr + di * di);
+  if (!series) {
     const lanes difference_re = exp_end.re - exp_start.re, difference_im = exp_end.im - exp_start.im;
     return {scale * (difference_re * dr + difference_im * di), scale * (difference_im * dr - difference_re * di)};
   }
-  constexpr int terms = 7;  // as linear_exponent_integral
+  constexpr int terms = 7;  // as linear_exponent_series
   lanes sr = {1.0, 1.0}, si = {0.0, 0.0};
   for (int n = terms - 1; n >= 1; --n) {
     const double inverse = 1.0 / static_cast<double>(n + 1);
@@ -154,36 +184,30 @@ inline ComplexLanes linear_exponent_integral_lanes(lanes length, const ComplexLa
   return times({length * exp_start.re, length * exp_start.im}, {sr, si});
 }
 
+inline ComplexLanes complex_lanes(complex a, complex b) { return {lanes{a.real(), b.real()}, lanes{a.imag(), b.imag()}}; }
+
 // wave_panel_integrals for two panels seen from one field point (on a symmetric section a panel
 // and its mirror image), side by side where both lie on one side of the field point's vertical
 // and both take the same form of linear_exponent_integral; else one by one. Each result to the
 // bit as wave_panel_integrals gives it.
-inline void wave_panel_integrals_pair(Point2 field, Point2 normal, Point2 q1a, Point2 q2a, const NodeWaveTerms& t1a,
-                                      const NodeWaveTerms& t2a, Point2 q1b, Point2 q2b, const NodeWaveTerms& t1b,
+inline void wave_panel_integrals_pair(Point2 field, Point2 normal, Point2 q1a, Point2 q2a, const PanelChord& chord_a, const NodeWaveTerms& t1a,
+                                      const NodeWaveTerms& t2a, Point2 q1b, Point2 q2b, const PanelChord& chord_b, const NodeWaveTerms& t1b,
                                       const NodeWaveTerms& t2b, double wave_number, PanelWaveIntegrals& a, PanelWaveIntegrals& b) {
-  const auto one_by_one = [&] {
-    a = detail::wave_panel_integrals(field, normal, q1a, q2a, t1a, t2a, wave_number);
-    b = detail::wave_panel_integrals(field, normal, q1b, q2b, t1b, t2b, wave_number);
-  };
-  if (t1a.side != t2a.side || t1b.side != t2b.side) return one_by_one();
-  const Point2 chord_a = q2a - q1a, chord_b = q2b - q1b;
-  const lanes length = {norm(chord_a), norm(chord_b)};
-  const ComplexLanes direction = {lanes{chord_a.y, chord_b.y} / length, lanes{chord_a.z, chord_b.z} / length};  // e^{i alpha}
+  if (t1a.side != t2a.side || t1b.side != t2b.side || chord_a.closed_form != chord_b.closed_form) {
+    a = detail::wave_panel_integrals(field, normal, q1a, q2a, chord_a, t1a, t2a, wave_number);
+    b = detail::wave_panel_integrals(field, normal, q1b, q2b, chord_b, t1b, t2b, wave_number);
+    return;
+  }
+  const lanes length = {chord_a.length, chord_b.length};
+  const ComplexLanes direction = complex_lanes(chord_a.direction, chord_b.direction);
   const lanes side = {t1a.side, t1b.side};
-  // delta = L * K * (sin alpha - i side cos alpha)
-  const ComplexLanes delta = {length * (wave_number * direction.im), length * (wave_number * (-side * direction.re))};
-  const lanes modulus_squared = delta.re * delta.re + delta.im * delta.im;
-  const bool closed_a = modulus_squared[0] >= 1.0 / 4096.0, closed_b = modulus_squared[1] >= 1.0 / 4096.0;
-  if (closed_a != closed_b) return one_by_one();
-  const ComplexLanes integral = linear_exponent_integral_lanes(length, {lanes{t1a.exp_w.real(), t1b.exp_w.real()}, lanes{t1a.exp_w.imag(), t1b.exp_w.imag()}},
-                                                               {lanes{t2a.exp_w.real(), t2b.exp_w.real()}, lanes{t2a.exp_w.imag(), t2b.exp_w.imag()}},
-                                                               delta, !closed_a);
+  const ComplexLanes delta = complex_lanes(chord_delta(chord_a, t1a.side), chord_delta(chord_b, t1b.side));
+  const ComplexLanes integral = linear_exponent_integral_lanes(length, lanes{chord_a.scale, chord_b.scale}, complex_lanes(t1a.exp_w, t1b.exp_w),
+                                                               complex_lanes(t2a.exp_w, t2b.exp_w), delta, !chord_a.closed_form);
   const ComplexLanes normal_factor = {wave_number * lanes{normal.z, normal.z}, wave_number * (side * normal.y)};
   const ComplexLanes radiating_normal_derivative = times(normal_factor, integral);
   // integral Re[e^w E1] ds = Re{ (-i e^{i alpha} / K) [F] },  d/dn = Re{ -N e^{i alpha} [e^w E1] }
-  const ComplexLanes minus_i = {lanes{0.0, 0.0}, lanes{-1.0, -1.0}};
-  const ComplexLanes rotated = times(minus_i, direction);
-  const ComplexLanes integration_factor = {rotated.re / wave_number, rotated.im / wave_number};
+  const ComplexLanes integration_factor = complex_lanes(chord_a.integration_factor, chord_b.integration_factor);
   const ComplexLanes jump_f = {lanes{t2a.antiderivative.real() - t1a.antiderivative.real(), t2b.antiderivative.real() - t1b.antiderivative.real()} + 0.0,
                                lanes{t2a.antiderivative.imag() - t1a.antiderivative.imag(), t2b.antiderivative.imag() - t1b.antiderivative.imag()} + 0.0};
   const ComplexLanes jump_e = {lanes{t2a.scaled_e1.real() - t1a.scaled_e1.real(), t2b.scaled_e1.real() - t1b.scaled_e1.real()} + 0.0,

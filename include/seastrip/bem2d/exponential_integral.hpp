@@ -60,6 +60,38 @@ struct ScaledE1AndAntiderivative {
 /// (e^z - 1) / z, exact as z -> 0 (integral of e^{z s} over s in [0, 1]).
 [[nodiscard]] std::complex<double> complex_exprel(std::complex<double> z);
 
+/// linear_exponent_integral's closed form, L (e^{w2} - e^{w1}) / delta, with scale = L / |delta|^2
+/// given (a panel's chord gives it once for all field points).
+[[nodiscard]] inline std::complex<double> linear_exponent_closed_form(double scale, std::complex<double> exp_start,
+                                                                      std::complex<double> exp_end, std::complex<double> delta) {
+  const double dr = delta.real(), di = delta.imag();
+  const std::complex<double> difference = exp_end - exp_start;  // L / delta = L conj(delta) / |delta|^2
+  return {scale * (difference.real() * dr + difference.imag() * di), scale * (difference.imag() * dr - difference.real() * di)};
+}
+
+/// linear_exponent_integral's series form for |delta| < 1/64: L e^{w1} (e^delta - 1) / delta.
+[[nodiscard]] inline std::complex<double> linear_exponent_series(double length, std::complex<double> exp_start, std::complex<double> delta) {
+  // (e^d - 1)/d = sum_n d^n / (n + 1)! = 1 + (d/2)(1 + (d/3)(1 + ...)), in real arithmetic.
+  constexpr int terms = 7;
+  constexpr std::array<double, terms + 1> inverse = [] {
+    std::array<double, terms + 1> values{};
+    for (int n = 1; n <= terms; ++n) values[n] = 1.0 / static_cast<double>(n);
+    return values;
+  }();
+  const double dr = delta.real(), di = delta.imag();
+  double sr = 1.0, si = 0.0;
+  for (int n = terms - 1; n >= 1; --n) {
+    const double r = 1.0 + inverse[n + 1] * (sr * dr - si * di);
+    si = inverse[n + 1] * (sr * di + si * dr);
+    sr = r;
+  }
+  const std::complex<double> relative(sr, si);
+  return length * exp_start * relative;
+}
+
+/// |delta|^2 from which linear_exponent_integral takes the closed form (|delta| >= 1/64).
+inline constexpr double closed_form_modulus_squared = 1.0 / 4096.0;
+
 /// Integral of e^{w(s)} ds over a straight panel of length L along which w is linear, from the
 /// exponentials at its ends, exp_start = e^{w1} and exp_end = e^{w2}, and delta = w2 - w1:
 /// L (e^{w2} - e^{w1}) / delta, which needs no exponential of its own. Its relative error is the
@@ -69,28 +101,9 @@ struct ScaledE1AndAntiderivative {
 [[nodiscard]] inline std::complex<double> linear_exponent_integral(double length, std::complex<double> exp_start,
                                                                    std::complex<double> exp_end,
                                                                    std::complex<double> delta) {
-  const double dr = delta.real(), di = delta.imag();
-  const double modulus_squared = dr * dr + di * di;
-  if (modulus_squared >= 1.0 / 4096.0) {
-    const double scale = length / modulus_squared;  // L / delta = L conj(delta) / |delta|^2
-    const std::complex<double> difference = exp_end - exp_start;
-    return {scale * (difference.real() * dr + difference.imag() * di), scale * (difference.imag() * dr - difference.real() * di)};
-  }
-  // (e^d - 1)/d = sum_n d^n / (n + 1)! = 1 + (d/2)(1 + (d/3)(1 + ...)), in real arithmetic.
-  constexpr int terms = 7;
-  constexpr std::array<double, terms + 1> inverse = [] {
-    std::array<double, terms + 1> values{};
-    for (int n = 1; n <= terms; ++n) values[n] = 1.0 / static_cast<double>(n);
-    return values;
-  }();
-  double sr = 1.0, si = 0.0;
-  for (int n = terms - 1; n >= 1; --n) {
-    const double r = 1.0 + inverse[n + 1] * (sr * dr - si * di);
-    si = inverse[n + 1] * (sr * di + si * dr);
-    sr = r;
-  }
-  const std::complex<double> relative(sr, si);
-  return length * exp_start * relative;
+  const double modulus_squared = delta.real() * delta.real() + delta.imag() * delta.imag();
+  if (modulus_squared >= closed_form_modulus_squared) return linear_exponent_closed_form(length / modulus_squared, exp_start, exp_end, delta);
+  return linear_exponent_series(length, exp_start, delta);
 }
 
 }  // namespace seastrip::bem2d

@@ -237,7 +237,8 @@ class SectionSolver {
   [[nodiscard]] const geometry::Panel& full_source_panel(std::size_t k) const;
   /// The deep-water potential at point q of `geometry` of unit source strength on each
   /// full-contour source panel (hull, then lid), the wave part's node terms computed once per
-  /// node. Needs the workspace's node factors of this frequency (assemble_wave_influence).
+  /// node. Needs the workspace's node factors and full-contour chords of this frequency
+  /// (assemble_wave_influence, add_free_surface_elevations).
   void point_influence(const PointGeometry& geometry, Eigen::Index q, double wave_number, Workspace& workspace,
                        std::vector<std::complex<double>>& influence) const;
   /// Added mass, damping and the radiated far-field wave amplitudes from the modes' hull

@@ -140,8 +140,9 @@ TEST(WavePanelIntegralsPair, GivesEachPanelsIntegralsToTheBit) {
       terms[e] = detail::node_wave_terms(field, ends[e], k, in.exp_w_hat, in.log_w_hat, true);
     }
     PanelWaveIntegrals first, second;
-    detail::wave_panel_integrals_pair(field, normal, ends[0], ends[1], terms[0], terms[1], ends[2], ends[3], terms[2], terms[3], k, first,
-                                      second);
+    const auto chord_first = detail::panel_chord(ends[0], ends[1], k), chord_second = detail::panel_chord(ends[2], ends[3], k);
+    detail::wave_panel_integrals_pair(field, normal, ends[0], ends[1], chord_first, terms[0], terms[1], ends[2], ends[3], chord_second, terms[2],
+                                      terms[3], k, first, second);
     const auto alone_first = detail::wave_panel_integrals(field, normal, ends[0], ends[1], terms[0], terms[1], k);
     const auto alone_second = detail::wave_panel_integrals(field, normal, ends[2], ends[3], terms[2], terms[3], k);
     ASSERT_TRUE(same_integrals(first, alone_first)) << "trial " << trial;
