@@ -231,19 +231,29 @@ std::vector<double> automatic_frequency_grid(const bem2d::SectionSolver& solver,
   return omegas;
 }
 
-RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
-                                     double heading_deg, const std::function<void(std::size_t, std::size_t)>& progress) {
+namespace {
+
+// The data's frequencies and the section's own figures, before any solve.
+RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
   RadiationData data;
   data.omegas = omegas;
-  data.heading_deg = heading_deg;
   const auto& p = solver.section_properties();
   const double offset = 0.02 * p.waterline_beam;
   data.side_y = {p.starboard_waterline_y - offset, p.port_waterline_y + offset};
   data.length_scale = 0.5 * p.waterline_beam;
-  const std::vector<double> points{data.side_y[0], data.side_y[1]};
-  const auto results = solver.solve_all(omegas, {heading_deg}, points, progress);
   data.added_mass_infinite = solver.infinite_frequency_added_mass();
   data.water_depth = solver.options().water_depth;
+  return data;
+}
+
+}  // namespace
+
+RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
+                                     double heading_deg, const std::function<void(std::size_t, std::size_t)>& progress) {
+  RadiationData data = radiation_data_frame(solver, omegas);
+  data.heading_deg = heading_deg;
+  const std::vector<double> points{data.side_y[0], data.side_y[1]};
+  const auto results = solver.solve_all(omegas, {heading_deg}, points, progress);
   for (const auto& r : results) {
     data.added_mass.push_back(r.added_mass);
     data.damping.push_back(r.damping);
@@ -252,6 +262,16 @@ RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const s
     data.excitation.push_back(e.total);
     data.froude_krylov.push_back(e.froude_krylov);
     data.side_diffracted_elevation.push_back({e.diffracted_elevation[0], e.diffracted_elevation[1]});
+  }
+  return data;
+}
+
+RadiationData compute_radiation_coefficients(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
+                                             const std::function<void(std::size_t, std::size_t)>& progress) {
+  RadiationData data = radiation_data_frame(solver, omegas);
+  for (const auto& r : solver.solve_all(omegas, {}, {}, progress)) {  // no heading, no points
+    data.added_mass.push_back(r.added_mass);
+    data.damping.push_back(r.damping);
   }
   return data;
 }

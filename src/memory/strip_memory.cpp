@@ -14,9 +14,9 @@ namespace seastrip::memory {
 
 namespace {
 
-// The bytes of everything a section's radiation data depend on.
+// The bytes of everything a section's radiation data depend on, and what they hold.
 std::string section_key(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
-  std::string key;
+  std::string key = "radiation coefficients;";
   solver.append_identity(key);
   for (double w : omegas) key.append(reinterpret_cast<const char*>(&w), sizeof w);
   return key;
@@ -44,7 +44,7 @@ std::shared_ptr<const RadiationData> SectionRadiationCache::get(const bem2d::Sec
     try {
       std::shared_ptr<const RadiationData> data = store_ ? store_->load(key) : nullptr;
       const bool from_store = data != nullptr;
-      if (!from_store) data = std::make_shared<const RadiationData>(compute_radiation_data(solver, omegas));
+      if (!from_store) data = std::make_shared<const RadiationData>(compute_radiation_coefficients(solver, omegas));
       {
         std::lock_guard lock(mutex_);
         ++(from_store ? loaded_ : computed_);
@@ -111,7 +111,7 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     const auto& solver = *stations[s].solver;
     const auto grid = automatic_frequency_grid(solver, options.frequencies);
     const auto shared = options.cache ? options.cache->get(solver, grid) : nullptr;
-    const RadiationData computed = shared ? RadiationData{} : compute_radiation_data(solver, grid);
+    const RadiationData computed = shared ? RadiationData{} : compute_radiation_coefficients(solver, grid);
     const RadiationData& data = shared ? *shared : computed;
     kernels[s] = RetardationFunctions(data, section_options);
     double peak = data.omegas.front(), peak_b = 0.0;

@@ -57,6 +57,14 @@ struct RadiationData {
                                                    double heading_deg = 90.0,
                                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The radiation coefficients alone: a_kj, b_kj and a_inf at every frequency of `omegas`, with
+/// compute_radiation_data's side_y, length scale and depth; the excitation and the elevations
+/// are left empty. What a ship's memory needs (its waves come from strip theory): the solves
+/// skip the diffraction problem, the incident wave and the free-surface points, and the
+/// coefficients are those of compute_radiation_data.
+[[nodiscard]] RadiationData compute_radiation_coefficients(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
+                                                           const std::function<void(std::size_t, std::size_t)>& progress = {});
+
 /// High-frequency tail b(omega) ~ coefficient / omega^exponent beyond `start`.
 struct Tail {
   double start = 0.0;        ///< last BEM frequency [rad/s]

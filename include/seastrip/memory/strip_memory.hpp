@@ -48,12 +48,12 @@ class SectionRadiationStore {
   virtual void save(const std::string& key, const RadiationData& data) = 0;
 };
 
-/// The sections' radiation data (compute_radiation_data on the automatic frequency grid) kept
-/// across memory builds, so that the cases of a sweep solve each section once whatever their
-/// speed, waves or time step (the 2D data do not depend on them; the kernels are sampled from
-/// the data for each build), and, with a store, across runs. Keyed by the section's panels, the
-/// solver's options and the frequencies; thread-safe: a key is computed once, concurrent requests
-/// for it wait.
+/// The sections' radiation coefficients (compute_radiation_coefficients on the automatic
+/// frequency grid) kept across memory builds, so that the cases of a sweep solve each section
+/// once whatever their speed, waves or time step (the 2D data do not depend on them; the kernels
+/// are sampled from the data for each build), and, with a store, across runs. Keyed by what the
+/// data hold, the section's panels, the solver's options and the frequencies; thread-safe: a key
+/// is computed once, concurrent requests for it wait.
 class SectionRadiationCache {
  public:
   explicit SectionRadiationCache(std::shared_ptr<SectionRadiationStore> store = nullptr) : store_(std::move(store)) {}

@@ -1,5 +1,6 @@
-// The analytic tail of the retardation functions against quadrature, and the fast transforms
-// behind K(t) and the Kramers-Kronig report against the segment-by-segment formulas they replace.
+// The analytic tail of the retardation functions against quadrature, the fast transforms behind
+// K(t) and the Kramers-Kronig report against the segment-by-segment formulas they replace, and
+// the radiation coefficients alone against the full radiation data.
 #include "seastrip/memory/retardation.hpp"
 
 #include "../../../src/memory/kernel_transforms.hpp"
@@ -9,6 +10,7 @@
 #include <cmath>
 
 #include "seastrip/core/constants.hpp"
+#include "seastrip/geometry/section.hpp"
 
 namespace {
 
@@ -86,6 +88,35 @@ TEST(KernelTransforms, BatchedFourierOfSamplesEqualsTheSegmentSum) {
     EXPECT_NEAR(sine(0, i), s1, 1e-12) << omegas[i];
     EXPECT_NEAR(cosine(1, i), c2, 1e-12) << omegas[i];
     EXPECT_NEAR(sine(1, i), s2, 1e-12) << omegas[i];
+  }
+}
+
+// A ship's memory solves the radiation problems alone (compute_radiation_coefficients); the
+// section's time domain solves them with a heading's diffraction problem and the side points
+// (compute_radiation_data). The radiation solutions must not depend on the other right-hand
+// sides solved with them: the same a, b and a_inf to the bit, on both parity blocks and on the
+// full contour's single system.
+TEST(RadiationCoefficients, EqualTheFullRadiationDataToTheBit) {
+  geometry::SectionInput full;
+  full.points = geometry::Section::lewis(20.0, 8.0, 0.9).full_contour();
+  full.source = "Lewis form, full contour";
+  for (const auto& section : {geometry::Section::lewis(20.0, 8.0, 0.9), geometry::Section(full)}) {
+    bem2d::SolverOptions options;
+    options.panelling.panel_count = 24;
+    const bem2d::SectionSolver solver(section, options);
+    const auto omegas = memory::automatic_frequency_grid(solver, 16);
+    const auto reference = memory::compute_radiation_data(solver, omegas);
+    const auto alone = memory::compute_radiation_coefficients(solver, omegas);
+    ASSERT_EQ(alone.omegas, omegas);
+    ASSERT_EQ(alone.added_mass.size(), omegas.size());
+    for (std::size_t i = 0; i < omegas.size(); ++i) {
+      EXPECT_EQ(alone.added_mass[i], reference.added_mass[i]) << "omega " << omegas[i];
+      EXPECT_EQ(alone.damping[i], reference.damping[i]) << "omega " << omegas[i];
+    }
+    EXPECT_EQ(alone.added_mass_infinite, reference.added_mass_infinite);
+    EXPECT_EQ(alone.side_y, reference.side_y);
+    EXPECT_EQ(alone.length_scale, reference.length_scale);
+    EXPECT_TRUE(alone.excitation.empty() && alone.side_elevation.empty() && alone.side_diffracted_elevation.empty());
   }
 }
 
