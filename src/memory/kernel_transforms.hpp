@@ -42,6 +42,12 @@ class CosineTransformAtTimes {
   /// The telescoped sum from its dot product sum_i d_i cos(omega_i t) and sin(omega_N t), for a
   /// t that telescopes_at: what lets many t share one matrix product (tabulate_kernels).
   [[nodiscard]] double telescoped(double t, double weighted_cosines, double last_sine) const;
+  /// A bound on |operator()(t')| for every t' >= t, for a t that telescopes_at: B1 / t + B2 / t^2.
+  /// The telescoped sum's terms by their moduli give B2 >= sum |d_i| + |slope_0|; with a tail,
+  /// f_N sin(omega_N t) / t cancels the tail's leading term (f_N = c omega_N^-n), and the tail
+  /// integrated by parts twice leaves at most 2 n c omega_N^{-n-1} / t^2. Without a tail,
+  /// B1 = |f_N|. Both are doubled against rounding.
+  [[nodiscard]] double bound_beyond(double t) const noexcept { return (decay_over_t_ + decay_over_t2_ / t) / t; }
 
  private:
   const std::vector<double>& omegas_;
@@ -51,6 +57,7 @@ class CosineTransformAtTimes {
   std::vector<double> d_;
   double first_slope_ = 0.0;
   double exact_from_ = 0.0;  ///< smallest t with t h >= 0.05 on every segment (inf: never)
+  double decay_over_t_ = 0.0, decay_over_t2_ = 0.0;  ///< bound_beyond's B1 and B2
 };
 
 /// cos(omega_i n dt), sin(omega_i n dt) for n = 0, 1, ...: one complex product per frequency and
@@ -83,9 +90,17 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
 /// Tabulates K_kj(n dt) = (2/pi) int_0^inf b_kj cos(omega n dt) d omega for n < total, for every
 /// active entry (b linear from `at_zero[kj]` at omega = 0 to the first frequency, 0 when
 /// `at_zero` is empty; analytic tails), into `kernels` (resized to total).
+///
+/// With `relative_cutoff` > 0 the caller keeps only cutoff_samples(kernels, active,
+/// relative_cutoff), and the tabulation may stop early, after the block past which no active
+/// |K_kj| can exceed relative_cutoff of its largest value so far (CosineTransformAtTimes::
+/// bound_beyond): those samples would not be kept, and the largest value cannot change. The
+/// kernels are then shorter than `total`, and cutoff_samples gives the same count. A 60-period
+/// window is mostly far beyond the cutoff.
 template <class Kernels, class Values, class Tails, class Active>
 void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const Tails& tails, const Active& active,
-                      double dt, std::size_t total, Kernels& kernels, const std::vector<double>& at_zero = {}) {
+                      double dt, std::size_t total, Kernels& kernels, const std::vector<double>& at_zero = {},
+                      double relative_cutoff = 0.0) {
   for (auto& kernel : kernels) kernel.assign(total, 0.0);
   std::vector<CosineTransformAtTimes> transforms;
   std::vector<std::size_t> entries;
@@ -108,7 +123,20 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
   constexpr std::size_t block = 128;
   Eigen::MatrixXd cosines(count, static_cast<Eigen::Index>(block)), dots(rows, static_cast<Eigen::Index>(block));
   std::vector<double> last_sine(block);
+  std::vector<double> largest(entries.size(), 0.0);
   TrigRecurrence trig(omegas, dt);
+  // Whether no entry can exceed the cutoff at or after sample `end - 1`: then the last kept
+  // sample (one past the last exceedance) lies before `end`.
+  const auto nothing_kept_after = [&](std::size_t end) {
+    const double t = static_cast<double>(end - 1) * dt;
+    bool none = true;
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      const auto& kernel = kernels[entries[e]];
+      for (std::size_t n = end > block ? end - block : 0; n < end; ++n) largest[e] = std::max(largest[e], std::abs(kernel[n]));
+      none = none && transforms[e].telescopes_at(t) && 2.0 / pi * transforms[e].bound_beyond(t) < relative_cutoff * largest[e];
+    }
+    return none;
+  };
   for (std::size_t start = 0; start < total; start += block) {
     const std::size_t size = std::min(block, total - start);
     for (std::size_t m = 0; m < size; ++m) {
@@ -129,6 +157,10 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
         kernels[entries[e]][start + m] =
             2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m]);
       }
+    }
+    if (relative_cutoff > 0.0 && start + size < total && nothing_kept_after(start + size)) {
+      for (auto& kernel : kernels) kernel.resize(std::min(kernel.size(), start + size));
+      return;
     }
   }
 }

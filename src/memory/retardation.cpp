@@ -116,6 +116,17 @@ CosineTransformAtTimes::CosineTransformAtTimes(const std::vector<double>& omegas
   d_.resize(count);
   for (std::size_t i = 0; i + 1 < count; ++i) d_[i] = slope[i] - slope[i + 1];
   d_[count - 1] = slope[count - 1];
+  double weights = std::abs(first_slope_);
+  for (double d : d_) weights += std::abs(d);
+  const double last = std::abs(values.back());
+  if (tail.coefficient != 0.0) {
+    // f_N and c omega_N^-n agree to rounding: what is left of f_N sin / t is far below 1e-12 f_N / t.
+    decay_over_t_ = 2.0 * 1e-12 * last;
+    decay_over_t2_ = 2.0 * (weights + 2.0 * tail.exponent * std::abs(tail.coefficient) * std::pow(tail.start, -tail.exponent - 1.0));
+  } else {
+    decay_over_t_ = 2.0 * last;
+    decay_over_t2_ = 2.0 * weights;
+  }
 }
 
 double CosineTransformAtTimes::operator()(double t, const std::vector<double>& cos_table, const std::vector<double>& sin_table) const {
@@ -417,7 +428,7 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
       at_zero[kj] = extrapolated * b1 > 0.0 ? extrapolated : 0.0;
     }
   }
-  detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_, at_zero);
+  detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_, at_zero, options.relative_cutoff);
   // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.
   samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
   for (auto& kernel : kernels_) kernel.resize(samples_);

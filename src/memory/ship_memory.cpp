@@ -96,7 +96,7 @@ ShipRetardation::ShipRetardation(const ShipRadiationData& data, const Retardatio
   }
   const double window = options.maximum_time > 0.0 ? options.maximum_time : 60.0 * 2.0 * pi / peak_omega;
   const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
-  detail::tabulate_kernels(data.omegas, b, tails, active_, dt_, total, kernels_);
+  detail::tabulate_kernels(data.omegas, b, tails, active_, dt_, total, kernels_, {}, options.relative_cutoff);
   samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
   for (auto& kernel : kernels_) kernel.resize(samples_);
 }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "seastrip/core/constants.hpp"
@@ -53,6 +54,56 @@ TEST(KernelTransforms, TelescopedCosineTransformEqualsTheSegmentSum) {
     worst = std::max(worst, std::abs(fast(t, c, s) - reference));
   }
   EXPECT_LT(worst, 1e-12 * scale);
+}
+
+// The bound that lets the tabulation stop early: |K(t')| <= bound_beyond(t) for every t' >= t,
+// with a tail (b ~ omega^-3 fitted) and without one (b cut at the last frequency), and with a
+// noisy b (what a BEM gives: the slope jumps d_i that the bound sums grow).
+TEST(KernelTransforms, TheDecayBoundHoldsAtEveryLaterTime) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 200; ++i) omegas.push_back(0.2 + 0.02 * i);
+  auto noisy = damping_like(omegas);
+  for (std::size_t i = 0; i < noisy.size(); ++i) noisy[i] *= 1.0 + 1e-3 * std::sin(7.0 * static_cast<double>(i));
+  const std::vector<std::pair<std::vector<double>, memory::Tail>> cases{
+      {damping_like(omegas), memory::fit_tail(omegas, damping_like(omegas))}, {damping_like(omegas), memory::Tail{}}, {noisy, memory::fit_tail(omegas, noisy)}};
+  for (std::size_t which = 0; which < cases.size(); ++which) {
+    const auto& [b, tail] = cases[which];
+    const memory::detail::CosineTransformAtTimes transform(omegas, b, 0.0, tail);
+    std::vector<double> c, s;
+    double later_largest = 0.0;  // max |K(t')| over t' >= t, from the end backwards
+    std::vector<std::pair<double, double>> samples;
+    for (double t = 2.6; t < 400.0; t += 0.0433) {
+      memory::detail::trig_tables(omegas, t, c, s);
+      samples.emplace_back(t, std::abs(transform(t, c, s)));
+    }
+    int checked = 0;
+    for (auto it = samples.rbegin(); it != samples.rend(); ++it) {
+      later_largest = std::max(later_largest, it->second);
+      ASSERT_TRUE(transform.telescopes_at(it->first));
+      ASSERT_LE(later_largest, transform.bound_beyond(it->first)) << "t = " << it->first << " case " << which << " tail " << tail.coefficient << " n " << tail.exponent;
+      ++checked;
+    }
+    EXPECT_GT(checked, 9000);
+  }
+}
+
+// Stopping early keeps the same cut-off and the same kept values, to the bit.
+TEST(KernelTransforms, TabulationStoppedAtTheBoundKeepsTheSameKernels) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 200; ++i) omegas.push_back(0.2 + 0.02 * i);
+  const std::array<std::vector<double>, 1> b{damping_like(omegas)};
+  const std::array<memory::Tail, 1> tails{memory::fit_tail(omegas, b[0])};
+  const std::array<bool, 1> active{true};
+  const double dt = 0.02, cutoff = 1e-3;
+  const std::size_t total = 40000;  // 800 s
+  std::array<std::vector<double>, 1> full, stopped;
+  memory::detail::tabulate_kernels(omegas, b, tails, active, dt, total, full);
+  memory::detail::tabulate_kernels(omegas, b, tails, active, dt, total, stopped, {}, cutoff);
+  ASSERT_EQ(full[0].size(), total);
+  EXPECT_LT(stopped[0].size(), total / 2) << "the bound did not end the tabulation early";
+  const std::size_t kept = memory::detail::cutoff_samples(full, active, cutoff);
+  ASSERT_EQ(memory::detail::cutoff_samples(stopped, active, cutoff), kept);
+  for (std::size_t n = 0; n < kept; ++n) ASSERT_EQ(stopped[0][n], full[0][n]) << n;
 }
 
 TEST(KernelTransforms, TrigRecurrenceStaysOnTheExactValues) {
