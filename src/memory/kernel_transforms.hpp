@@ -11,6 +11,12 @@
 
 namespace seastrip::memory::detail {
 
+/// c omega_N^{1-n}, the tail's factor in tail_cosine_integral.
+[[nodiscard]] double tail_scale(const Tail& tail);
+/// tail_cosine_integral with its factor `scale` = tail_scale(tail) given (a pow per call was a
+/// tenth of the tail's cost in a ship's memory).
+[[nodiscard]] double tail_cosine_integral(const Tail& tail, double scale, double t);
+
 /// int_0^inf f(omega) cos(omega t) d omega for f linear between ascending frequencies, linear from
 /// (0, f_zero) to the first one, plus the analytic tail; cos_table/sin_table hold cos, sin(omega_i t).
 double cosine_transform(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero,
@@ -54,6 +60,7 @@ class CosineTransformAtTimes {
   const std::vector<double>& values_;
   double f_zero_ = 0.0;
   Tail tail_;
+  double tail_scale_ = 0.0;  ///< tail_scale(tail_), once
   std::vector<double> d_;
   double first_slope_ = 0.0;
   double exact_from_ = 0.0;  ///< smallest t with t h >= 0.05 on every segment (inf: never)

@@ -95,7 +95,7 @@ void trig_tables(const std::vector<double>& omegas, double t, std::vector<double
 
 CosineTransformAtTimes::CosineTransformAtTimes(const std::vector<double>& omegas, const std::vector<double>& values, double f_zero,
                                                const Tail& tail)
-    : omegas_(omegas), values_(values), f_zero_(f_zero), tail_(tail) {
+    : omegas_(omegas), values_(values), f_zero_(f_zero), tail_(tail), tail_scale_(tail_scale(tail)) {
   const std::size_t count = omegas.size();
   std::vector<double> slope(count);
   double previous_omega = 0.0, previous_value = f_zero, narrowest = std::numeric_limits<double>::infinity();
@@ -139,7 +139,7 @@ double CosineTransformAtTimes::operator()(double t, const std::vector<double>& c
 
 double CosineTransformAtTimes::telescoped(double t, double weighted_cosines, double last_sine) const {
   const double inverse_t = 1.0 / t;
-  return (values_.back() * last_sine + (weighted_cosines - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, t);
+  return (values_.back() * last_sine + (weighted_cosines - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, tail_scale_, t);
 }
 
 TrigRecurrence::TrigRecurrence(const std::vector<double>& omegas, double dt)
@@ -317,11 +317,14 @@ Tail fit_tail(const std::vector<double>& omegas, const std::vector<double>& valu
   return tail;
 }
 
-double tail_cosine_integral(const Tail& tail, double t) {
+double tail_cosine_integral(const Tail& tail, double t) { return detail::tail_cosine_integral(tail, detail::tail_scale(tail), t); }
+
+double detail::tail_scale(const Tail& tail) { return tail.coefficient * std::pow(tail.start, 1.0 - tail.exponent); }
+
+double detail::tail_cosine_integral(const Tail& tail, double scale, double t) {
   if (tail.coefficient == 0.0) return 0.0;
   const int n = tail.exponent;
   const double omega = tail.start;
-  const double scale = tail.coefficient * std::pow(omega, 1.0 - n);
   if (t <= 0.0) return scale / (n - 1.0);
   const double x = omega * t;
   const complex z(0.0, -x);  // E_n(-i x): int_1^inf e^{i x s} s^-n ds
