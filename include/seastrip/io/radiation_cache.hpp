@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// A directory that keeps the sections' radiation data of the time domain between runs
-/// (`seastrip simulate --cache DIR`): the 2D sections' added mass, damping, exciting forces and
-/// side elevations on the memory's frequency grid (memory::RadiationData), which a ship's
+/// (`seastrip simulate --cache DIR`): the 2D sections' radiation coefficients on the memory's
+/// frequency grid (memory::RadiationData from compute_radiation_coefficients: added mass,
+/// damping and a_inf; any other data a RadiationData holds are kept too), which a ship's
 /// radiation memory is built from and which do not depend on the speed, the waves or the time
 /// step. One netCDF file per section, named by a hash of everything the data depend on (the
 /// section's panels, the solver's options, the frequencies) and of the build (version and git
