@@ -18,7 +18,6 @@
 #include "seastrip/core/limits.hpp"
 #include "seastrip/waves/deep_water.hpp"
 #include "hull_pressure.hpp"
-#include "exponential_pair.hpp"
 #include "influence_lu.hpp"
 #include "wave_kernel.hpp"
 
@@ -842,14 +841,15 @@ void SectionSolver::incident_samples(double wave_k, double wave_omega, double si
     } else {
       // Deep water: e^{k z + i k y sin(beta)} is the exponential of a linear function, so at the
       // Gauss points (midpoint -+ (gauss_offset / 2) chord) it is the midpoint's value times
-      // e^{-+x}, x = (gauss_offset / 2) k (chord_z + i chord_y sin(beta)).
+      // e^{-+(gauss_offset / 2) k (chord_z + i chord_y sin(beta))}: two exponentials a panel, not four.
       const complex middle = std::polar(std::exp(wave_k * p.midpoint.z), wave_k * p.midpoint.y * sin_heading);
       const double half_offset = 0.5 * gauss_offset;
-      const auto [backward, forward] = detail::exponential_pair(
-          complex(half_offset * wave_k * (p.end.z - p.start.z), half_offset * wave_k * sin_heading * (p.end.y - p.start.y)));
+      const double growth = std::exp(half_offset * wave_k * (p.end.z - p.start.z));
+      const double turn = half_offset * wave_k * sin_heading * (p.end.y - p.start.y);
+      const double cos_turn = std::cos(turn), sin_turn = std::sin(turn);
       samples.midpoint[i] = middle;
       samples.midpoint_sinh[i] = middle;
-      gauss = {middle * backward, middle, middle * forward};
+      gauss = {middle * complex(cos_turn / growth, -sin_turn / growth), middle, middle * complex(growth * cos_turn, growth * sin_turn)};
     }
     samples.gauss[i] = gauss;
     add_force(i, gauss);

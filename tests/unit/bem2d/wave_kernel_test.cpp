@@ -10,12 +10,10 @@
 #include <cmath>
 #include <complex>
 #include <cstring>
-#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <random>
 
-#include "bem2d/exponential_pair.hpp"
 #include "bem2d/wave_kernel.hpp"
 
 namespace {
@@ -111,30 +109,6 @@ TEST(Expm1NearZero, EqualsTheLongDoubleSeries) {
   }
   std::printf("  e^w - 1 near 0: within %.2g relative\n", worst);
   EXPECT_LT(worst, 6e-16);
-}
-
-// e^{-x} and e^{+x} of the incident wave's Gauss points: the series within |x| <= 1/4 and the
-// exponential beyond, against long double, in every direction: within a few units of the last
-// place.
-TEST(ExponentialPair, EqualsTheLongDoubleExponential) {
-  double worst_series = 0.0, worst_beyond = 0.0;
-  for (double modulus : {0.0, 1e-9, 1e-3, 0.05, 0.2, 0.2499, 0.2501, 0.6, 3.0}) {
-    for (int a = 0; a < 64; ++a) {
-      const complex x = std::polar(modulus, 2.0 * 3.141592653589793 * a / 64.0);
-      const auto [backward, forward] = detail::exponential_pair(x);
-      const std::complex<long double> z(x.real(), x.imag());
-      const std::complex<long double> reference_forward = std::exp(z), reference_backward = std::exp(-z);
-      const auto error = [](complex value, std::complex<long double> reference) {
-        const std::complex<long double> v(value.real(), value.imag());
-        return static_cast<double>(std::abs(v - reference) / std::abs(reference));
-      };
-      double& worst = std::norm(x) <= detail::exponential_pair_series_limit ? worst_series : worst_beyond;
-      worst = std::max({worst, error(forward, reference_forward), error(backward, reference_backward)});
-    }
-  }
-  std::printf("  e^{-+x}: within %.2g (series), %.2g (beyond) relative\n", worst_series, worst_beyond);
-  EXPECT_LT(worst_series, 6e-16);
-  EXPECT_LT(worst_beyond, 1e-15);
 }
 
 bool same_integrals(const PanelWaveIntegrals& a, const PanelWaveIntegrals& b) {
