@@ -468,12 +468,26 @@ Eigen::Matrix3d RetardationFunctions::rebuilt_damping(double omega) const {
 
 std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const RadiationData& data,
                                                                      double minimum_omega) const {
+  return kramers_kronig_of(data, minimum_omega, active_);
+}
+
+std::optional<KramersKronigError> RetardationFunctions::kramers_kronig(const RadiationData& data, double minimum_omega, int k,
+                                                                       int j) const {
+  std::array<bool, 9> entries{};
+  entries[k * 3 + j] = active_[k * 3 + j];
+  const auto errors = kramers_kronig_of(data, minimum_omega, entries);
+  if (errors.empty()) return std::nullopt;
+  return errors.front();
+}
+
+std::vector<KramersKronigError> RetardationFunctions::kramers_kronig_of(const RadiationData& data, double minimum_omega,
+                                                                        const std::array<bool, 9>& entries) const {
   std::vector<KramersKronigError> errors;
   // rebuilt_added_mass and rebuilt_damping at every frequency, from one batch of transforms.
   std::vector<const std::vector<double>*> series;
   std::vector<int> entry;
   for (int kj = 0; kj < 9; ++kj) {
-    if (!active_[kj]) continue;
+    if (!entries[kj]) continue;
     series.push_back(&kernels_[kj]);
     entry.push_back(kj);
   }
@@ -488,7 +502,7 @@ std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const Radia
     }
   }
   for (int kj = 0; kj < 9; ++kj) {
-    if (!active_[kj]) continue;
+    if (!entries[kj]) continue;
     const int k = kj / 3;
     const int j = kj % 3;
     errors.push_back({k, j,

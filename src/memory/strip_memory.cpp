@@ -127,9 +127,8 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
       station_a_scale[s] = std::max(station_a_scale[s], std::abs(data.added_mass[i](1, 1)));
       station_b_scale[s] = std::max(station_b_scale[s], std::abs(data.damping[i](1, 1)));
     }
-    for (const auto& e : kernels[s].kramers_kronig(data, 0.1 * peak)) {
-      if (e.k != 1 || e.j != 1) continue;
-      station_errors[s].push_back({e.damping * station_b_scale[s], e.added_mass * station_a_scale[s]});
+    if (const auto e = kernels[s].kramers_kronig(data, 0.1 * peak, 1, 1)) {  // heave's
+      station_errors[s].push_back({e->damping * station_b_scale[s], e->added_mass * station_a_scale[s]});
     }
 #pragma omp critical(strip_memory_progress)
     {

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -116,10 +117,15 @@ class RetardationFunctions {
   /// a(omega) = a_inf - (1/omega) int_0^Tc K sin(omega t) dt and b(omega) = int_0^Tc K cos dt.
   [[nodiscard]] Eigen::Matrix3d rebuilt_added_mass(double omega) const;
   [[nodiscard]] Eigen::Matrix3d rebuilt_damping(double omega) const;
-  /// Kramers-Kronig check against the BEM data at frequencies >= minimum_omega.
+  /// Kramers-Kronig check against the BEM data at frequencies >= minimum_omega, every active entry.
   [[nodiscard]] std::vector<KramersKronigError> kramers_kronig(const RadiationData& data, double minimum_omega) const;
+  /// The same for entry (k, j) alone (none when it is not active): one kernel's transforms
+  /// instead of every active entry's (a ship's memory reports heave's).
+  [[nodiscard]] std::optional<KramersKronigError> kramers_kronig(const RadiationData& data, double minimum_omega, int k, int j) const;
 
  private:
+  [[nodiscard]] std::vector<KramersKronigError> kramers_kronig_of(const RadiationData& data, double minimum_omega,
+                                                                  const std::array<bool, 9>& entries) const;
   double dt_ = 0.0;
   std::size_t samples_ = 0;
   std::array<std::vector<double>, 9> kernels_;

@@ -171,4 +171,24 @@ TEST(RadiationCoefficients, EqualTheFullRadiationDataToTheBit) {
   }
 }
 
+// The report of one entry (what a ship's memory prints for heave) is that entry's line of the
+// full report; an entry that is zero by symmetry (sway-heave of a symmetric section) has none.
+TEST(RadiationCoefficients, OneEntrysKramersKronigErrorIsItsLineOfTheFullReport) {
+  bem2d::SolverOptions options;
+  options.panelling.panel_count = 24;
+  const bem2d::SectionSolver solver(geometry::Section::lewis(20.0, 8.0, 0.9), options);
+  const auto data = memory::compute_radiation_coefficients(solver, memory::automatic_frequency_grid(solver, 100));
+  const memory::RetardationFunctions kernels(data);
+  const auto all = kernels.kramers_kronig(data, 0.3);
+  ASSERT_GE(all.size(), 3u);
+  for (const auto& e : all) {
+    const auto alone = kernels.kramers_kronig(data, 0.3, e.k, e.j);
+    ASSERT_TRUE(alone.has_value()) << e.k << e.j;
+    EXPECT_NEAR(alone->damping, e.damping, 1e-12) << e.k << e.j;
+    EXPECT_NEAR(alone->added_mass, e.added_mass, 1e-12) << e.k << e.j;
+  }
+  EXPECT_FALSE(kernels.active(0, 1));
+  EXPECT_FALSE(kernels.kramers_kronig(data, 0.3, 0, 1).has_value());
+}
+
 }  // namespace
