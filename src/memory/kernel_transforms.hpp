@@ -16,6 +16,8 @@ namespace seastrip::memory::detail {
 /// tail_cosine_integral with its factor `scale` = tail_scale(tail) given (a pow per call was a
 /// tenth of the tail's cost in a ship's memory).
 [[nodiscard]] double tail_cosine_integral(const Tail& tail, double scale, double t);
+/// Re E_n(-i x) for x > 0, the tail's shape: tail_cosine_integral = scale * tail_shape(n, omega_N t).
+[[nodiscard]] double tail_shape(int n, double x);
 
 /// int_0^inf f(omega) cos(omega t) d omega for f linear between ascending frequencies, linear from
 /// (0, f_zero) to the first one, plus the analytic tail; cos_table/sin_table hold cos, sin(omega_i t).
@@ -48,6 +50,10 @@ class CosineTransformAtTimes {
   /// The telescoped sum from its dot product sum_i d_i cos(omega_i t) and sin(omega_N t), for a
   /// t that telescopes_at: what lets many t share one matrix product (tabulate_kernels).
   [[nodiscard]] double telescoped(double t, double weighted_cosines, double last_sine) const;
+  /// The same with the tail's tail_shape(n, omega_N t) given (ignored without a tail): entries
+  /// whose tails have one exponent and start share it.
+  [[nodiscard]] double telescoped(double t, double weighted_cosines, double last_sine, double tail_shape_at_t) const;
+  [[nodiscard]] const Tail& tail() const noexcept { return tail_; }
   /// A bound on |operator()(t')| for every t' >= t, for a t that telescopes_at: B1 / t + B2 / t^2.
   /// The telescoped sum's terms by their moduli give B2 >= sum |d_i| + |slope_0|; with a tail,
   /// f_N sin(omega_N t) / t cancels the tail's leading term (f_N = c omega_N^-n), and the tail
@@ -131,6 +137,19 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
   Eigen::MatrixXd cosines(count, static_cast<Eigen::Index>(block)), dots(rows, static_cast<Eigen::Index>(block));
   std::vector<double> last_sine(block);
   std::vector<double> largest(entries.size(), 0.0);
+  // Entries whose tails have one exponent and start share tail_shape at each t (a ship's
+  // sections often have n = 2 in every entry): one continued fraction per group and sample.
+  std::vector<std::pair<int, double>> tail_groups;    // (n, omega_N)
+  std::vector<int> tail_group(entries.size(), -1);  // -1: no tail
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const Tail& tail = transforms[e].tail();
+    if (tail.coefficient == 0.0) continue;
+    const std::pair<int, double> key{tail.exponent, tail.start};
+    const auto found = std::find(tail_groups.begin(), tail_groups.end(), key);
+    tail_group[e] = static_cast<int>(found - tail_groups.begin());
+    if (found == tail_groups.end()) tail_groups.push_back(key);
+  }
+  std::vector<double> group_shape(tail_groups.size());
   TrigRecurrence trig(omegas, dt);
   // Whether no entry can exceed the cutoff at or after sample `end - 1`: then the last kept
   // sample (one past the last exceedance) lies before `end`.
@@ -159,10 +178,12 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     dots.leftCols(static_cast<Eigen::Index>(size)).noalias() = weights * cosines.leftCols(static_cast<Eigen::Index>(size));
     for (std::size_t m = 0; m < size; ++m) {
       const double t = static_cast<double>(start + m) * dt;
+      for (std::size_t g = 0; g < tail_groups.size(); ++g) group_shape[g] = t > 0.0 ? tail_shape(tail_groups[g].first, tail_groups[g].second * t) : 0.0;
       for (std::size_t e = 0; e < entries.size(); ++e) {
         if (!transforms[e].telescopes_at(t)) continue;
+        const double shape = tail_group[e] < 0 ? 0.0 : group_shape[static_cast<std::size_t>(tail_group[e])];
         kernels[entries[e]][start + m] =
-            2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m]);
+            2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m], shape);
       }
     }
     if (relative_cutoff > 0.0 && start + size < total && nothing_kept_after(start + size)) {

@@ -138,8 +138,13 @@ double CosineTransformAtTimes::operator()(double t, const std::vector<double>& c
 }
 
 double CosineTransformAtTimes::telescoped(double t, double weighted_cosines, double last_sine) const {
+  return telescoped(t, weighted_cosines, last_sine, tail_.coefficient == 0.0 ? 0.0 : tail_shape(tail_.exponent, tail_.start * t));
+}
+
+double CosineTransformAtTimes::telescoped(double t, double weighted_cosines, double last_sine, double tail_shape_at_t) const {
   const double inverse_t = 1.0 / t;
-  return (values_.back() * last_sine + (weighted_cosines - first_slope_) * inverse_t) * inverse_t + tail_cosine_integral(tail_, tail_scale_, t);
+  const double tail = tail_.coefficient == 0.0 ? 0.0 : tail_scale_ * tail_shape_at_t;
+  return (values_.back() * last_sine + (weighted_cosines - first_slope_) * inverse_t) * inverse_t + tail;
 }
 
 TrigRecurrence::TrigRecurrence(const std::vector<double>& omegas, double dt)
@@ -323,10 +328,11 @@ double detail::tail_scale(const Tail& tail) { return tail.coefficient * std::pow
 
 double detail::tail_cosine_integral(const Tail& tail, double scale, double t) {
   if (tail.coefficient == 0.0) return 0.0;
-  const int n = tail.exponent;
-  const double omega = tail.start;
-  if (t <= 0.0) return scale / (n - 1.0);
-  const double x = omega * t;
+  if (t <= 0.0) return scale / (tail.exponent - 1.0);
+  return scale * tail_shape(tail.exponent, tail.start * t);
+}
+
+double detail::tail_shape(int n, double x) {
   const complex z(0.0, -x);  // E_n(-i x): int_1^inf e^{i x s} s^-n ds
   const complex e_minus_z = std::exp(-z);
   complex e_n;
@@ -360,7 +366,7 @@ double detail::tail_cosine_integral(const Tail& tail, double scale, double t) {
     }
     e_n = h * e_minus_z;
   }
-  return scale * e_n.real();
+  return e_n.real();
 }
 
 void RetardationOptions::validate(const std::string& source) const {

@@ -106,6 +106,34 @@ TEST(KernelTransforms, TabulationStoppedAtTheBoundKeepsTheSameKernels) {
   for (std::size_t n = 0; n < kept; ++n) ASSERT_EQ(stopped[0][n], full[0][n]) << n;
 }
 
+// Entries whose tails share exponent and start share one tail shape per sample: tabulated
+// together, each kernel is the one tabulated alone, also beside an entry with another exponent
+// (to rounding: the cosine sums are one matrix product, whose order depends on its row count;
+// a shape taken from the wrong exponent would be off by the tail's share, 1e-4 and more).
+TEST(KernelTransforms, EntriesSharingATailShapeGiveTheirOwnKernels) {
+  std::vector<double> omegas;
+  for (int i = 0; i < 200; ++i) omegas.push_back(0.2 + 0.02 * i);
+  std::array<std::vector<double>, 3> b{damping_like(omegas), damping_like(omegas), {}};
+  for (double& v : b[1]) v *= -0.37;
+  for (double w : omegas) b[2].push_back(w * w / (1.0 + std::pow(w / 1.1, 7.0)));
+  std::array<memory::Tail, 3> tails;
+  for (int e = 0; e < 3; ++e) tails[e] = memory::fit_tail(omegas, b[e]);
+  ASSERT_EQ(tails[0].exponent, tails[1].exponent);
+  ASSERT_NE(tails[0].exponent, tails[2].exponent);
+  std::array<std::vector<double>, 3> together;
+  memory::detail::tabulate_kernels(omegas, b, tails, std::array<bool, 3>{true, true, true}, 0.02, 3000, together);
+  for (int e = 0; e < 3; ++e) {
+    std::array<bool, 3> only{};
+    only[e] = true;
+    std::array<std::vector<double>, 3> alone;
+    memory::detail::tabulate_kernels(omegas, b, tails, only, 0.02, 3000, alone);
+    ASSERT_EQ(alone[e].size(), together[e].size());
+    double largest = 0.0;
+    for (double v : alone[e]) largest = std::max(largest, std::abs(v));
+    for (std::size_t n = 0; n < alone[e].size(); ++n) ASSERT_NEAR(alone[e][n], together[e][n], 1e-13 * largest) << "entry " << e << " sample " << n;
+  }
+}
+
 TEST(KernelTransforms, TrigRecurrenceStaysOnTheExactValues) {
   const std::vector<double> omegas{0.01, 0.7, 3.3, 41.0};
   memory::detail::TrigRecurrence trig(omegas, 0.013);
