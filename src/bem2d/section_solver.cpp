@@ -1075,17 +1075,179 @@ void SectionSolver::add_physics_warnings(FrequencyResult& result) const {
   }
 }
 
-FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
-  check_request(request);
+// One mesh's solutions, expanded to the full contour: the modes' potentials on the hull panels
+// and source strengths on all sources; per heading the direct diffraction integral int phi_D n ds
+// and, when an output needs them, the hull potentials (the strengths are the workspace's
+// diffraction_sigma).
+struct SectionSolver::MeshSolution {
+  std::array<Eigen::VectorXcd, 3> mode_potential, mode_sigma;
+  std::vector<Eigen::VectorXcd> diffraction_potential;
+  std::vector<ComplexVector3> diffraction_integral;
+  bool need_diffraction_potentials = false;
+};
+
+std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const {
+  // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
+  // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
+  // With forward speed (strip theory) the incident wave has its own wave number k and frequency
+  // omega0 = sqrt(g k tanh kh), while the potentials oscillate at the encounter frequency `omega`.
+  const std::size_t n_headings = request.headings_deg.size();
+  std::vector<double> incident_omega(n_headings);
+  auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
+  if (incident.size() < n_headings) incident.resize(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
+    const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
+    incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
+    incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+  }
+  return incident_omega;
+}
+
+void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, double wave_number, std::size_t n_headings,
+                                       Workspace& workspace, MeshSolution& solution) const {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const int parity = block.parity;
+  const auto& incident = workspace.incident;
+  // Through this lambda, not indexed inline: inline, the solve compiled 8 % slower on the S-175
+  // RAO set (0.645 -> 0.705 s, alternating runs).
+  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
+  assemble_block_system(block, wave_number, workspace);
+  auto system = workspace.system.view(n, n);
+  const auto potential_map = workspace.potential_map.view(n_hull, n);
+  const std::vector<int> modes = modes_of_block(parity);
+  const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
+  // The right-hand sides, replaced by the source strengths when solved.
+  auto sigma = workspace.solution.view(n, columns);
+  sigma.setZero();
+  auto& rhs = sigma;
+  for (int i = 0; i < n_hull; ++i) {
+    const auto normal = generalised_normal(hull_[i]);
+    for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
+    // Diffraction data -d(phi_I)/dn on the stored panel and, for symmetric sections, its
+    // symmetric or antisymmetric part with the mirror image, full-contour panel 2 n_hull - 1 - i.
+    for (std::size_t h = 0; h < n_headings; ++h) {
+      const complex here = incident_normal_velocity(static_cast<std::size_t>(i), h);
+      rhs(i, static_cast<Eigen::Index>(modes.size() + h)) =
+          parity == 0 ? -here
+                      : -0.5 * (here + static_cast<double>(parity) * incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
+    }
+  }
+  workspace.lu.factorise(system);  // in place: `system` becomes its LU
+  workspace.lu.solve_in_place(sigma);
+  const double reciprocal_condition = workspace.lu.reciprocal_condition();
+  if (!(reciprocal_condition > 1e-14)) {
+    throw NumericalError(fmt::format(
+        "bem2d: singular influence matrix at omega = {:g} rad/s (reciprocal condition {:.2e}); "
+        "check the section for overlapping or degenerate panels, or change --panels",
+        omega, reciprocal_condition));
+  }
+  // The modes' and the headings' potentials as separate products, so that the modes' bits do
+  // not depend on whether the headings' potentials are wanted.
+  const auto mode_columns = static_cast<Eigen::Index>(modes.size());
+  const auto heading_sigma = sigma.rightCols(columns - mode_columns);
+  const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
+  const bool need_diffraction_potentials = solution.need_diffraction_potentials;
+  const Eigen::MatrixXcd heading_potential = need_diffraction_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
+  const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
+  const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
+  for (std::size_t h = 0; h < n_headings; ++h) solution.diffraction_integral[h] += block_integrals.col(static_cast<Eigen::Index>(h));
+
+  const int mode_parity = parity == 0 ? 1 : parity;
+  // Copies (or adds) column `column` of the half-contour solution `values` onto the full
+  // contour, multiplying the mirrored entries by the block's parity.
+  const auto expand = [&](const Eigen::Ref<const Eigen::MatrixXcd>& values, const std::vector<FullContourIndex>& first,
+                          const std::vector<FullContourIndex>& second, Eigen::Ref<Eigen::VectorXcd> target,
+                          Eigen::Index column, bool accumulate) {
+    Eigen::Index k = 0;
+    for (const auto* list : {&first, &second}) {
+      for (const auto& index : *list) {
+        const complex value = values(index.half_index, column) * (index.mirrored ? mode_parity : 1.0);
+        target(k) = accumulate ? target(k) + value : value;
+        ++k;
+      }
+    }
+  };
+  const std::vector<FullContourIndex> none;
+  const auto expand_potential = [&](const Eigen::MatrixXcd& values, Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
+    expand(values, full_hull_index_, none, target, column, accumulate);
+  };
+  const auto expand_sigma = [&](Eigen::Ref<Eigen::VectorXcd> target, Eigen::Index column, bool accumulate) {
+    expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
+  };
+  auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size()),
+                                                            static_cast<Eigen::Index>(n_headings));
+  for (std::size_t c = 0; c < modes.size(); ++c) {
+    expand_potential(potential, solution.mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
+    expand_sigma(solution.mode_sigma[modes[c]], static_cast<Eigen::Index>(c), false);
+  }
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    const auto column = static_cast<Eigen::Index>(modes.size() + h);
+    if (need_diffraction_potentials) expand_potential(heading_potential, solution.diffraction_potential[h], static_cast<Eigen::Index>(h), true);
+    expand_sigma(diffraction_sigma.col(static_cast<Eigen::Index>(h)), column, true);
+  }
+}
+
+WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
+                                                 const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
+                                                 const std::vector<complex>& kochin_port, const std::vector<complex>& kochin_starboard,
+                                                 Workspace& workspace) const {
   const double omega = request.omega;
   const double rho = options_.water_density;
   const double g = options_.gravity;
-  const double wave_number = waves::deep_water_wave_number(omega, g);
+  const auto& incident = workspace.incident;
+  const auto incident_normal_velocity = [&](std::size_t k, std::size_t heading) { return incident[heading].normal_velocity[k]; };
+  const std::size_t full_hull_count = full_hull_.size();
+  const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
+  const auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count),
+                                                                  static_cast<Eigen::Index>(request.headings_deg.size()));
+  const auto transform = reference_transform();
+  WaveExcitation excitation;
+  excitation.heading_deg = request.headings_deg[h];
+  const ComplexVector3& froude_krylov = incident[h].froude_krylov;
+  // direct: F_D = -i omega rho int phi_D n_k ds
+  const ComplexVector3 diffraction = -imaginary_unit * omega * rho * solution.diffraction_integral[h];
+  // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
+  ComplexVector3 haskind_integral = ComplexVector3::Zero();
+  for (std::size_t k = 0; k < full_hull_count; ++k) {
+    const complex normal_velocity = incident_normal_velocity(k, h);
+    for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
+  }
+  const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
+  const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 {
+    return (transform.cast<complex>() * v).conjugate();
+  };
+  excitation.froude_krylov = to_public(froude_krylov);
+  excitation.diffraction = to_public(diffraction);
+  excitation.diffraction_haskind = to_public(haskind);
+  excitation.total = excitation.froude_krylov + excitation.diffraction;
+  excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
+  // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
+  complex scattered_port = 0.0, scattered_starboard = 0.0;
+  for (std::size_t k = 0; k < full_source_count; ++k) {
+    const complex strength = diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h));
+    scattered_port += strength * kochin_port[k];
+    scattered_starboard += strength * kochin_starboard[k];
+  }
+  excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
+  excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
+  if (request.near_field_drift) {
+    Eigen::VectorXcd total_potential = solution.diffraction_potential[h];
+    for (std::size_t k = 0; k < full_hull_count; ++k) {
+      total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega) * incident[h].midpoint[k];
+    }
+    excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
+  }
+  return excitation;
+}
+
+FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
+  check_request(request);
+  const double omega = request.omega;
+  const double wave_number = waves::deep_water_wave_number(omega, options_.gravity);
   const double depth = options_.water_depth;
   const double propagating = waves::propagating_wave_number(wave_number, depth);  // k0
-  const int n_hull = static_cast<int>(hull_.size());
-  const int n_lid = static_cast<int>(lid_.size());
-  const int n = n_hull + n_lid;
   const std::size_t n_headings = request.headings_deg.size();
 
   FrequencyResult result;
@@ -1097,117 +1259,25 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   const Workspace::Lease lease;
   Workspace& workspace = *lease;
   assemble_wave_influence(wave_number, workspace);
+  const std::vector<double> incident_omega = prepare_incident_waves(request, propagating, workspace);
 
-  // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
-  // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
-  // With forward speed (strip theory) the incident wave has its own wave number k and frequency
-  // omega0 = sqrt(g k tanh kh), while the potentials oscillate at the encounter frequency `omega`.
-  std::vector<double> sin_heading(n_headings), incident_k(n_headings), incident_omega(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) {
-    sin_heading[h] = std::sin(request.headings_deg[h] * pi / 180.0);
-    incident_k[h] = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
-    incident_omega[h] = waves::wave_frequency(incident_k[h], depth, g);
-  }
-  auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
-  if (incident.size() < n_headings) incident.resize(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) incident_samples(incident_k[h], incident_omega[h], sin_heading[h], incident[h]);
-  // Through this lambda, not indexed inline: inline, this function compiled 8 % slower on the
-  // S-175 RAO set (0.645 -> 0.705 s, alternating runs).
-  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
-
-  // Solutions expanded to the full contour: potentials on hull panels, strengths on all sources.
   const std::size_t full_hull_count = full_hull_.size();
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
-  std::array<Eigen::VectorXcd, 3> mode_potential, mode_sigma;
+  MeshSolution solution;
   for (int k = 0; k < 3; ++k) {
-    mode_potential[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count));
-    mode_sigma[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count));
+    solution.mode_potential[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count));
+    solution.mode_sigma[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count));
   }
   // The diffraction potentials on the hull only when an output needs them; the direct
   // diffraction force comes from the blocks' force weights: int phi_D n ds = w^T M sigma_D.
-  const bool need_diffraction_potentials = request.near_field_drift || request.hull_pressures;
-  std::vector<Eigen::VectorXcd> diffraction_potential(need_diffraction_potentials ? n_headings : 0,
-                                                      Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
-  std::vector<ComplexVector3> diffraction_integral(n_headings, ComplexVector3::Zero());  // int phi_D n ds
+  solution.need_diffraction_potentials = request.near_field_drift || request.hull_pressures;
+  solution.diffraction_potential.assign(solution.need_diffraction_potentials ? n_headings : 0,
+                                        Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
+  solution.diffraction_integral.assign(n_headings, ComplexVector3::Zero());
   // The headings' source strengths on the full contour, a column each, in the thread's workspace
   // (a strip station's 25 headings had allocated a vector each, twice per Richardson pair).
-  auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
-  diffraction_sigma.setZero();
-
-  for (const auto& block : blocks_) {
-    const int parity = block.parity;
-    assemble_block_system(block, wave_number, workspace);
-    auto system = workspace.system.view(n, n);
-    const auto potential_map = workspace.potential_map.view(n_hull, n);
-    const std::vector<int> modes = modes_of_block(parity);
-    const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
-    // The right-hand sides, replaced by the source strengths when solved.
-    auto sigma = workspace.solution.view(n, columns);
-    sigma.setZero();
-    auto& rhs = sigma;
-    for (int i = 0; i < n_hull; ++i) {
-      const auto normal = generalised_normal(hull_[i]);
-      for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
-      // Diffraction data -d(phi_I)/dn on the stored panel and, for symmetric sections, its
-      // symmetric or antisymmetric part with the mirror image, full-contour panel 2 n_hull - 1 - i.
-      for (std::size_t h = 0; h < n_headings; ++h) {
-        const complex here = incident_normal_velocity(static_cast<std::size_t>(i), h);
-        rhs(i, static_cast<Eigen::Index>(modes.size() + h)) =
-            parity == 0 ? -here
-                        : -0.5 * (here + static_cast<double>(parity) * incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
-      }
-    }
-    workspace.lu.factorise(system);  // in place: `system` becomes its LU
-    workspace.lu.solve_in_place(sigma);
-    const double reciprocal_condition = workspace.lu.reciprocal_condition();
-    if (!(reciprocal_condition > 1e-14)) {
-      throw NumericalError(fmt::format(
-          "bem2d: singular influence matrix at omega = {:g} rad/s (reciprocal condition {:.2e}); "
-          "check the section for overlapping or degenerate panels, or change --panels",
-          omega, reciprocal_condition));
-    }
-    // The modes' and the headings' potentials as separate products, so that the modes' bits do
-    // not depend on whether the headings' potentials are wanted.
-    const auto mode_columns = static_cast<Eigen::Index>(modes.size());
-    const auto heading_sigma = sigma.rightCols(columns - mode_columns);
-    const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
-    const Eigen::MatrixXcd heading_potential = need_diffraction_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
-    const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
-    const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
-    for (std::size_t h = 0; h < n_headings; ++h) diffraction_integral[h] += block_integrals.col(static_cast<Eigen::Index>(h));
-
-    const int mode_parity = parity == 0 ? 1 : parity;
-    // Copies (or adds) column `column` of the half-contour solution `values` onto the full
-    // contour, multiplying the mirrored entries by the block's parity.
-    const auto expand = [&](const Eigen::Ref<const Eigen::MatrixXcd>& values, const std::vector<FullContourIndex>& first,
-                            const std::vector<FullContourIndex>& second, Eigen::Ref<Eigen::VectorXcd> target,
-                            Eigen::Index column, bool accumulate) {
-      Eigen::Index k = 0;
-      for (const auto* list : {&first, &second}) {
-        for (const auto& index : *list) {
-          const complex value = values(index.half_index, column) * (index.mirrored ? mode_parity : 1.0);
-          target(k) = accumulate ? target(k) + value : value;
-          ++k;
-        }
-      }
-    };
-    const std::vector<FullContourIndex> none;
-    const auto expand_potential = [&](const Eigen::MatrixXcd& values, Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
-      expand(values, full_hull_index_, none, target, column, accumulate);
-    };
-    const auto expand_sigma = [&](Eigen::Ref<Eigen::VectorXcd> target, Eigen::Index column, bool accumulate) {
-      expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
-    };
-    for (std::size_t c = 0; c < modes.size(); ++c) {
-      expand_potential(potential, mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
-      expand_sigma(mode_sigma[modes[c]], static_cast<Eigen::Index>(c), false);
-    }
-    for (std::size_t h = 0; h < n_headings; ++h) {
-      const auto column = static_cast<Eigen::Index>(modes.size() + h);
-      if (need_diffraction_potentials) expand_potential(heading_potential, diffraction_potential[h], static_cast<Eigen::Index>(h), true);
-      expand_sigma(diffraction_sigma.col(static_cast<Eigen::Index>(h)), column, true);
-    }
-  }
+  workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings)).setZero();
+  for (const auto& block : blocks_) solve_parity_block(block, omega, wave_number, n_headings, workspace, solution);
 
   // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
   // towards starboard, for the radiated and the scattered waves.
@@ -1217,60 +1287,23 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
     kochin_port[k] = far_field_panel_integral(source, propagating, +1.0, depth);
     kochin_starboard[k] = far_field_panel_integral(source, propagating, -1.0, depth);
   }
-  add_radiation_results(mode_potential, mode_sigma, kochin_port, kochin_starboard, result);
-  const auto transform = reference_transform();
+  add_radiation_results(solution.mode_potential, solution.mode_sigma, kochin_port, kochin_starboard, result);
   std::array<Eigen::VectorXcd, 3> mode_potential_length;  // phi_k L on each full-contour hull panel
   for (int mode = 0; mode < 3; ++mode) {
-    mode_potential_length[mode] = mode_potential[mode];
+    mode_potential_length[mode] = solution.mode_potential[mode];
     for (std::size_t k = 0; k < full_hull_count; ++k) mode_potential_length[mode](static_cast<Eigen::Index>(k)) *= full_hull_[k].length;
   }
-
-  // Exciting forces.
   result.excitation.reserve(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
-    WaveExcitation excitation;
-    excitation.heading_deg = request.headings_deg[h];
-    const ComplexVector3& froude_krylov = incident[h].froude_krylov;
-    // direct: F_D = -i omega rho int phi_D n_k ds
-    const ComplexVector3 diffraction = -imaginary_unit * omega * rho * diffraction_integral[h];
-    // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
-    ComplexVector3 haskind_integral = ComplexVector3::Zero();
-    for (std::size_t k = 0; k < full_hull_count; ++k) {
-      const complex normal_velocity = incident_normal_velocity(k, h);
-      for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
-    }
-    const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
-    const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 {
-      return (transform.cast<complex>() * v).conjugate();
-    };
-    excitation.froude_krylov = to_public(froude_krylov);
-    excitation.diffraction = to_public(diffraction);
-    excitation.diffraction_haskind = to_public(haskind);
-    excitation.total = excitation.froude_krylov + excitation.diffraction;
-    excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
-    // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
-    complex scattered_port = 0.0, scattered_starboard = 0.0;
-    for (std::size_t k = 0; k < full_source_count; ++k) {
-      const complex strength = diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h));
-      scattered_port += strength * kochin_port[k];
-      scattered_starboard += strength * kochin_starboard[k];
-    }
-    excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
-    excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
-    if (request.near_field_drift) {
-      Eigen::VectorXcd total_potential = diffraction_potential[h];
-      for (std::size_t k = 0; k < full_hull_count; ++k) {
-        total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega[h]) * incident[h].midpoint[k];
-      }
-      excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
-    }
-    result.excitation.push_back(std::move(excitation));
+    result.excitation.push_back(
+        heading_excitation(request, h, incident_omega[h], solution, mode_potential_length, kochin_port, kochin_starboard, workspace));
   }
   if (request.hull_pressures) {
-    result.hull_pressures = single_mesh_hull_pressures(mode_potential, diffraction_potential, {incident.data(), n_headings}, omega);
+    result.hull_pressures = single_mesh_hull_pressures(solution.mode_potential, solution.diffraction_potential,
+                                                       {workspace.incident.data(), n_headings}, omega);
   }
-
-  add_free_surface_elevations(request.elevation_points_y, wave_number, mode_sigma, diffraction_sigma, *lease, result);
+  const auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
+  add_free_surface_elevations(request.elevation_points_y, wave_number, solution.mode_sigma, diffraction_sigma, workspace, result);
   check_finite(result);
   add_physics_warnings(result);
   return result;

@@ -263,6 +263,20 @@ class SectionSolver {
   void precompute_node_logs();
   void precompute_force_weights();
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
+  struct MeshSolution;  ///< one mesh's solutions on the full contour (section_solver.cpp)
+  /// The incident waves of the request's headings: their samples into the workspace; returns each
+  /// heading's wave frequency omega_0 (its own at speed: `propagating` is the encounter's k0).
+  std::vector<double> prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const;
+  /// One parity block's radiation and diffraction problems at wave number K: its system,
+  /// right-hand sides, LU and solutions, added to `solution` on the full contour.
+  void solve_parity_block(const ParityBlock& block, double omega, double wave_number, std::size_t n_headings, Workspace& workspace,
+                          MeshSolution& solution) const;
+  /// Heading h's exciting forces (direct and Haskind), scattered far fields and, when asked, the
+  /// fixed body's mean drift, from the mesh's solutions.
+  [[nodiscard]] WaveExcitation heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
+                                                  const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
+                                                  const std::vector<std::complex<double>>& kochin_port,
+                                                  const std::vector<std::complex<double>>& kochin_starboard, Workspace& workspace) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
