@@ -479,6 +479,9 @@ std::vector<KramersKronigError> RetardationFunctions::kramers_kronig(const Radia
 
 std::optional<KramersKronigError> RetardationFunctions::kramers_kronig(const RadiationData& data, double minimum_omega, int k,
                                                                        int j) const {
+  if (k < 0 || k > 2 || j < 0 || j > 2) {
+    throw InputError({{"Kramers-Kronig report", 0, "k, j", fmt::format("{}, {}", k, j), "must be modes 0 (sway), 1 (heave) or 2 (roll)"}});
+  }
   std::array<bool, 9> entries{};
   entries[k * 3 + j] = active_[k * 3 + j];
   const auto errors = kramers_kronig_of(data, minimum_omega, entries);

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "seastrip/core/constants.hpp"
+#include "seastrip/core/error.hpp"
 #include "seastrip/geometry/section.hpp"
 
 namespace {
@@ -217,6 +218,7 @@ TEST(RadiationCoefficients, OneEntrysKramersKronigErrorIsItsLineOfTheFullReport)
   }
   EXPECT_FALSE(kernels.active(0, 1));
   EXPECT_FALSE(kernels.kramers_kronig(data, 0.3, 0, 1).has_value());
+  EXPECT_THROW((void)kernels.kramers_kronig(data, 0.3, 3, 1), InputError);
 }
 
 }  // namespace
