@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <cassert>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -551,6 +552,11 @@ class GrowingMatrix {
   Eigen::Map<Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) {
     const auto size = static_cast<std::size_t>(rows * cols);
     if (storage_.size() < size) storage_.resize(size);
+    return {storage_.data(), rows, cols};
+  }
+  /// What a view of this shape wrote earlier (the storage is at least that large).
+  [[nodiscard]] Eigen::Map<const Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) const {
+    assert(storage_.size() >= static_cast<std::size_t>(rows * cols));
     return {storage_.data(), rows, cols};
   }
 
@@ -1192,7 +1198,7 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
 WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
                                                  const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
                                                  const std::vector<complex>& kochin_port, const std::vector<complex>& kochin_starboard,
-                                                 Workspace& workspace) const {
+                                                 const Workspace& workspace) const {
   const double omega = request.omega;
   const double rho = options_.water_density;
   const double g = options_.gravity;

@@ -178,9 +178,13 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     dots.leftCols(static_cast<Eigen::Index>(size)).noalias() = weights * cosines.leftCols(static_cast<Eigen::Index>(size));
     for (std::size_t m = 0; m < size; ++m) {
       const double t = static_cast<double>(start + m) * dt;
-      for (std::size_t g = 0; g < tail_groups.size(); ++g) group_shape[g] = t > 0.0 ? tail_shape(tail_groups[g].first, tail_groups[g].second * t) : 0.0;
+      bool shapes_formed = false;  // only at times that telescope (the others took operator() above)
       for (std::size_t e = 0; e < entries.size(); ++e) {
         if (!transforms[e].telescopes_at(t)) continue;
+        if (!shapes_formed) {
+          for (std::size_t g = 0; g < tail_groups.size(); ++g) group_shape[g] = tail_shape(tail_groups[g].first, tail_groups[g].second * t);
+          shapes_formed = true;
+        }
         const double shape = tail_group[e] < 0 ? 0.0 : group_shape[static_cast<std::size_t>(tail_group[e])];
         kernels[entries[e]][start + m] =
             2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m], shape);

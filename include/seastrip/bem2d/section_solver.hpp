@@ -276,7 +276,7 @@ class SectionSolver {
   [[nodiscard]] WaveExcitation heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
                                                   const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
                                                   const std::vector<std::complex<double>>& kochin_port,
-                                                  const std::vector<std::complex<double>>& kochin_starboard, Workspace& workspace) const;
+                                                  const std::vector<std::complex<double>>& kochin_starboard, const Workspace& workspace) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
