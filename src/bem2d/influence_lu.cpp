@@ -52,6 +52,15 @@ void InPlaceLu<Scalar>::solve_in_place(Eigen::Ref<Matrix> columns) {
   if (!probed_ && size_ >= 2) probe_inverse();
 }
 
+template <typename Scalar>
+void InPlaceLu<Scalar>::solve_transposed_in_place(Eigen::Ref<Matrix> columns) const {
+  if (columns.cols() == 0) return;
+  // A^T = U^T L^T P: solve U^T w = b, then L^T y = w, then x = P^T y.
+  lu().transpose().template triangularView<Eigen::Lower>().solveInPlace(columns);
+  lu().transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(columns);
+  columns = row_transpositions_.transpose() * columns;
+}
+
 // One step of Hager's method in Higham's (1988, Algorithm 4.1) complex form, started from the
 // alternating vector b_i = (-1)^i (1 + i / (n - 1)) that LAPACK's xLACON and Eigen's rcond also
 // try: x = A^-1 b, z = A^-H sign(x), then x = A^-1 e_j at the largest |z_j|. It catches a
@@ -169,6 +178,7 @@ bool RealPlusLowRankLu::factorise_real_part() {
 
 bool RealPlusLowRankLu::factorise(Eigen::Map<const Eigen::MatrixXcd> matrix) {
   reciprocal_condition_ = 0.0;
+  transposed_ready_ = false;
   return split(matrix) && factorise_real_part();
 }
 
@@ -199,6 +209,39 @@ void RealPlusLowRankLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
   }
 }
 
+void RealPlusLowRankLu::solve_transposed_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+  const Eigen::Index n = size_;
+  const Eigen::Index count = columns.cols();
+  if (!transposed_ready_) {
+    inverse_transposed_right_.assign(right_.begin(), right_.begin() + rank_ * n);
+    real_lu_.solve_transposed_in_place(Eigen::Map<Eigen::MatrixXd>(inverse_transposed_right_.data(), n, rank_));  // Z' = R^-T V
+    transposed_ready_ = true;
+  }
+  columns_.resize(static_cast<std::size_t>(2 * n * count));
+  Eigen::Map<Eigen::MatrixXd> real_solutions(columns_.data(), n, 2 * count);  // R^-T Re B, then R^-T Im B
+  real_solutions.leftCols(count) = columns.real();
+  real_solutions.rightCols(count) = columns.imag();
+  real_lu_.solve_transposed_in_place(real_solutions);
+  const Eigen::Map<const Eigen::MatrixXd> left(left_.data(), n, rank_);
+  const Eigen::Map<const Eigen::MatrixXd> inverse_right(inverse_transposed_right_.data(), n, rank_);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const auto solution_real = real_solutions.col(k), solution_imag = real_solutions.col(count + k);
+    // T = S^-T (i U^T R^-T b), then x = R^-T b - Z' T.
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> projection(rank_);
+    for (int r = 0; r < rank_; ++r) projection(r) = {-left.col(r).dot(solution_imag), left.col(r).dot(solution_real)};
+    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> correction(rank_);
+    correction.noalias() = capacitance_inverse_.transpose() * projection;
+    auto x_real = columns.col(k).real();
+    auto x_imag = columns.col(k).imag();
+    x_real = solution_real;
+    x_imag = solution_imag;
+    for (int r = 0; r < rank_; ++r) {
+      x_real -= correction(r).real() * inverse_right.col(r);
+      x_imag -= correction(r).imag() * inverse_right.col(r);
+    }
+  }
+}
+
 void InfluenceLu::factorise(Eigen::Map<Eigen::MatrixXcd> matrix) {
   split_ = split_lu_.factorise(Eigen::Map<const Eigen::MatrixXcd>(matrix.data(), matrix.rows(), matrix.cols()));
   if (!split_) complex_lu_.factorise(matrix);
@@ -209,6 +252,14 @@ void InfluenceLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
     split_lu_.solve_in_place(columns);
   } else {
     complex_lu_.solve_in_place(columns);
+  }
+}
+
+void InfluenceLu::solve_transposed_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+  if (split_) {
+    split_lu_.solve_transposed_in_place(columns);
+  } else {
+    complex_lu_.solve_transposed_in_place(columns);
   }
 }
 

@@ -32,6 +32,10 @@ class InPlaceLu {
   /// column count stay as in the previous solve.
   void solve_in_place(Eigen::Ref<Matrix> columns);
 
+  /// Solves A^T X = B (the transpose, not the adjoint) for the factorised A, in place. It leaves
+  /// the condition bound as the forward solves made it. Allocates nothing.
+  void solve_transposed_in_place(Eigen::Ref<Matrix> columns) const;
+
   /// 1 / (||A||_1 beta), with beta = max ||x||_1 / ||b||_1 over the first column of each solve
   /// since factorise() and the estimate's vectors: a lower bound of ||A^-1||_1, so that the result
   /// bounds the reciprocal condition number from above (as LAPACK's and Eigen's estimates do).
@@ -89,6 +93,12 @@ class RealPlusLowRankLu {
   /// factorise(). Allocates nothing while n and the column count stay as before.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
 
+  /// Solves A^T X = B in place after a successful factorise(): A^T = R^T + i V U^T, whose
+  /// capacitance I + i U^T R^-T V is S^T, so A^-T B = R^-T B - (R^-T V) S^-T (i U^T R^-T B).
+  /// R^-T V is formed at the first transposed solve after factorise(). Allocates nothing while n
+  /// and the column count stay as before.
+  void solve_transposed_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
+
   /// 1 / (||A||_1 ||R^-1||_1 (1 + ||R^-1 U||_1 ||S^-1||_1 ||V^T||_1)), with ||R^-1||_1 by the
   /// real LU's estimate; the bracket bounds ||A^-1|| / ||R^-1|| since
   /// A^-1 = (I - i R^-1 U S^-1 V^T) R^-1. At least smallest_reciprocal_condition after a
@@ -106,7 +116,8 @@ class RealPlusLowRankLu {
   int rank_ = 0;
   double matrix_l1_norm_ = 0.0;
   double reciprocal_condition_ = 0.0;
-  std::vector<double> real_, rest_, left_, right_, inverse_left_, columns_;
+  std::vector<double> real_, rest_, left_, right_, inverse_left_, inverse_transposed_right_, columns_;
+  bool transposed_ready_ = false;  ///< inverse_transposed_right_ = R^-T V holds for this factorise()
   InPlaceRealLu real_lu_;
   Eigen::Matrix<std::complex<double>, Eigen::Dynamic, Eigen::Dynamic, 0, max_rank, max_rank> capacitance_inverse_;
 };
@@ -118,6 +129,9 @@ class InfluenceLu {
   /// Factorises `matrix`; it is overwritten only when the complex LU is taken.
   void factorise(Eigen::Map<Eigen::MatrixXcd> matrix);
   void solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
+  /// A^T X = B in place (the transpose, not the adjoint): the diffraction problems' outputs are
+  /// linear functionals of their solutions, c^T A^-1 b = (A^-T c)^T b (section_solver.cpp).
+  void solve_transposed_in_place(Eigen::Ref<Eigen::MatrixXcd> columns);
   /// The complex LU's reciprocal_condition_bound(), or the split's estimate (at least
   /// RealPlusLowRankLu::smallest_reciprocal_condition).
   [[nodiscard]] double reciprocal_condition() const;

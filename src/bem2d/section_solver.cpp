@@ -11,6 +11,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <utility>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/finite_depth_green_function.hpp"
@@ -577,6 +578,12 @@ struct SectionSolver::PointGeometry {
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
   GrowingMatrix system, potential_map, solution, diffraction_sigma;
+  /// Linear functionals of the full-contour diffraction source strengths, a row each: the far
+  /// fields' panel integrals towards port and starboard, then each free-surface point's influence.
+  GrowingMatrix output_functionals;
+  /// Their values per heading (a column each); and, on the adjoint path, the block's
+  /// diffraction data, its adjoint functionals A^-T c and their values.
+  GrowingMatrix diffraction_outputs, diffraction_data, adjoint, adjoint_values;
   detail::InfluenceLu lu;
   std::vector<NodeWaveTerms> terms, mirror_terms;
   std::vector<std::complex<double>> node_factor;
@@ -883,8 +890,8 @@ void SectionSolver::incident_samples(double wave_k, double wave_omega, double si
 }
 
 void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential,
-                                          const std::array<Eigen::VectorXcd, 3>& mode_sigma, const std::vector<std::complex<double>>& kochin_port,
-                                          const std::vector<std::complex<double>>& kochin_starboard, FrequencyResult& result) const {
+                                          const std::array<Eigen::VectorXcd, 3>& mode_sigma, Eigen::Ref<const Eigen::MatrixXcd> far_field_rows,
+                                          FrequencyResult& result) const {
   const double rho = options_.water_density;
   const double omega = result.omega;
   // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
@@ -900,9 +907,9 @@ void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>&
   ComplexVector3 port = ComplexVector3::Zero();
   ComplexVector3 starboard = ComplexVector3::Zero();
   for (int mode = 0; mode < 3; ++mode) {
-    for (std::size_t k = 0; k < kochin_port.size(); ++k) {
-      port(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_port[k];
-      starboard(mode) += mode_sigma[mode](static_cast<Eigen::Index>(k)) * kochin_starboard[k];
+    for (Eigen::Index k = 0; k < far_field_rows.cols(); ++k) {
+      port(mode) += mode_sigma[mode](k) * far_field_rows(0, k);
+      starboard(mode) += mode_sigma[mode](k) * far_field_rows(1, k);
     }
   }
   // Convert to e^{+i omega t} (complex conjugate) and to the reference point.
@@ -985,19 +992,10 @@ void SectionSolver::point_influence(const PointGeometry& geometry, Eigen::Index 
   }
 }
 
-void SectionSolver::add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
-                                                const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                                Eigen::Ref<const Eigen::MatrixXcd> diffraction_sigma, Workspace& workspace,
-                                                FrequencyResult& result) const {
-  const double omega = result.omega;
-  const double g = options_.gravity;
-  const auto transform = reference_transform();
+void SectionSolver::free_surface_point_influence(const std::vector<double>& points_y, double wave_number, Workspace& workspace,
+                                                 Eigen::Ref<Eigen::MatrixXcd> rows) const {
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
-  const auto n_headings = static_cast<std::size_t>(diffraction_sigma.cols());
   const std::size_t n_points = points_y.size();
-  result.radiated_elevation = Eigen::MatrixX3cd::Zero(static_cast<Eigen::Index>(n_points), 3);
-  const Eigen::MatrixXcd depth_influence =
-      finite_depth() && n_points > 0 ? finite_depth_point_influence(wave_number, points_y) : Eigen::MatrixXcd();
   if (n_points == 0) return;
   const auto& geometry = point_geometry(points_y, workspace);
   workspace.full_source_chords.resize(full_source_count);
@@ -1008,21 +1006,28 @@ void SectionSolver::add_free_surface_elevations(const std::vector<double>& point
   std::vector<complex> influence;
   for (std::size_t q = 0; q < n_points; ++q) {
     point_influence(geometry, static_cast<Eigen::Index>(q), wave_number, workspace, influence);
-    if (finite_depth()) {
-      for (std::size_t k = 0; k < full_source_count; ++k) influence[k] += depth_influence(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(k));
-    }
+    rows.row(static_cast<Eigen::Index>(q)) = Eigen::Map<const Eigen::RowVectorXcd>(influence.data(), static_cast<Eigen::Index>(full_source_count));
+  }
+  if (finite_depth()) rows += finite_depth_point_influence(wave_number, points_y);
+}
+
+void SectionSolver::add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+                                                Eigen::Ref<const Eigen::MatrixXcd> diffracted_point_potentials,
+                                                FrequencyResult& result) const {
+  const double omega = result.omega;
+  const double g = options_.gravity;
+  const auto transform = reference_transform();
+  const Eigen::Index n_points = point_rows.rows();
+  result.radiated_elevation = Eigen::MatrixX3cd::Zero(n_points, 3);
+  for (Eigen::Index q = 0; q < n_points; ++q) {
     ComplexVector3 radiated = ComplexVector3::Zero();
     for (int mode = 0; mode < 3; ++mode) {
-      complex phi = 0.0;
-      for (std::size_t k = 0; k < full_source_count; ++k) phi += mode_sigma[mode](static_cast<Eigen::Index>(k)) * influence[k];
-      radiated(mode) = (omega * omega / g) * phi;  // per unit motion amplitude
+      radiated(mode) = (omega * omega / g) * point_rows.row(q).transpose().cwiseProduct(mode_sigma[mode]).sum();  // per unit motion amplitude
     }
-    result.radiated_elevation.row(static_cast<Eigen::Index>(q)) =
-        (transform.cast<complex>() * radiated).conjugate().transpose();
-    for (std::size_t h = 0; h < n_headings; ++h) {
-      complex phi = 0.0;
-      for (std::size_t k = 0; k < full_source_count; ++k) phi += diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h)) * influence[k];
-      result.excitation[h].diffracted_elevation.push_back(std::conj(imaginary_unit * omega / g * phi));
+    result.radiated_elevation.row(q) = (transform.cast<complex>() * radiated).conjugate().transpose();
+    for (Eigen::Index h = 0; h < diffracted_point_potentials.cols(); ++h) {
+      result.excitation[static_cast<std::size_t>(h)].diffracted_elevation.push_back(
+          std::conj(imaginary_unit * omega / g * diffracted_point_potentials(q, h)));
     }
   }
 }
@@ -1083,13 +1088,18 @@ void SectionSolver::add_physics_warnings(FrequencyResult& result) const {
 
 // One mesh's solutions, expanded to the full contour: the modes' potentials on the hull panels
 // and source strengths on all sources; per heading the direct diffraction integral int phi_D n ds
-// and, when an output needs them, the hull potentials (the strengths are the workspace's
-// diffraction_sigma).
+// and, when an output needs them, the hull potentials (the strengths are then the workspace's
+// diffraction_sigma). The headings' far fields and point potentials are the workspace's
+// diffraction_outputs.
 struct SectionSolver::MeshSolution {
   std::array<Eigen::VectorXcd, 3> mode_potential, mode_sigma;
   std::vector<Eigen::VectorXcd> diffraction_potential;
   std::vector<ComplexVector3> diffraction_integral;
   bool need_diffraction_potentials = false;
+  /// The headings' outputs by the blocks' adjoint functionals, their source strengths never
+  /// formed: when no output needs the potentials and there are more headings than functionals.
+  bool adjoint_diffraction = false;
+  Eigen::Index output_count = 0;  ///< rows of the workspace's output_functionals: 2 far fields + the points
 };
 
 std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const {
@@ -1110,36 +1120,101 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   return incident_omega;
 }
 
-void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, double wave_number, std::size_t n_headings,
-                                       Workspace& workspace, MeshSolution& solution) const {
+void SectionSolver::fill_diffraction_data(const ParityBlock& block, std::size_t n_headings, Eigen::Ref<Eigen::MatrixXcd> data,
+                                          const Workspace& workspace) const {
   const int n_hull = static_cast<int>(hull_.size());
-  const int n = n_hull + static_cast<int>(lid_.size());
   const int parity = block.parity;
   const auto& incident = workspace.incident;
   // Through this lambda, not indexed inline: inline, the solve compiled 8 % slower on the S-175
   // RAO set (0.645 -> 0.705 s, alternating runs).
   const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    const auto column = static_cast<Eigen::Index>(h);
+    // -d(phi_I)/dn on the stored panel and, for symmetric sections, its symmetric or
+    // antisymmetric part with the mirror image, full-contour panel 2 n_hull - 1 - i.
+    for (int i = 0; i < n_hull; ++i) {
+      const complex here = incident_normal_velocity(static_cast<std::size_t>(i), h);
+      data(i, column) = parity == 0 ? -here
+                                    : -0.5 * (here + static_cast<double>(parity) *
+                                                         incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
+    }
+  }
+}
+
+namespace {
+
+// Copies (or adds) column `column` of the half-contour solution `values` onto the full contour
+// (the index lists' entries in turn), multiplying the mirrored entries by `mode_parity`.
+template <typename IndexList>
+void expand_to_full_contour(const Eigen::Ref<const Eigen::MatrixXcd>& values, Eigen::Index column, const IndexList& first,
+                            const IndexList& second, double mode_parity, Eigen::Ref<Eigen::VectorXcd> target, bool accumulate) {
+  Eigen::Index k = 0;
+  for (const auto* list : {&first, &second}) {
+    for (const auto& index : *list) {
+      const complex value = values(index.half_index, column) * (index.mirrored ? mode_parity : 1.0);
+      target(k) = accumulate ? target(k) + value : value;
+      ++k;
+    }
+  }
+}
+
+}  // namespace
+
+void SectionSolver::add_adjoint_diffraction_outputs(const ParityBlock& block, Eigen::Ref<const Eigen::MatrixXcd> weighted_map,
+                                                    std::size_t n_headings, Workspace& workspace, MeshSolution& solution) const {
+  // Every diffraction output is a functional c^T sigma_D of the block's source strengths, and
+  // c^T A^-1 b = (A^-T c)^T b: a transposed solve per functional (3 + 2 + points) replaces a
+  // solve per heading (a strip station's frequency node serves about 40), and the headings'
+  // strengths are never formed. The same discrete quantities, to rounding.
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const double mode_parity = block.parity == 0 ? 1.0 : static_cast<double>(block.parity);
+  const std::size_t hull_count = full_hull_.size();
+  const auto source_count = static_cast<Eigen::Index>(hull_count + full_lid_.size());
+  const Eigen::Index functionals = solution.output_count;
+  const auto full = std::as_const(workspace.output_functionals).view(functionals, source_count);
+  auto adjoint = workspace.adjoint.view(n, 3 + functionals);
+  adjoint.leftCols(3) = weighted_map.transpose();
+  adjoint.rightCols(functionals).setZero();
+  // The full-contour functionals folded onto the block: sigma(k) = sigma_block(i) (times the
+  // parity on the mirror image) is the expansion of expand_to_full_contour, transposed.
+  for (Eigen::Index k = 0; k < source_count; ++k) {
+    const auto u = static_cast<std::size_t>(k);
+    const FullContourIndex& index = u < hull_count ? full_hull_index_[u] : full_lid_index_[u - hull_count];
+    const double sign = index.mirrored ? mode_parity : 1.0;
+    for (Eigen::Index r = 0; r < functionals; ++r) adjoint(index.half_index, 3 + r) += sign * full(r, k);
+  }
+  workspace.lu.solve_transposed_in_place(adjoint);
+  // The data are zero on the lid rows: only the hull rows of A^-T c enter.
+  auto data = workspace.diffraction_data.view(n_hull, static_cast<Eigen::Index>(n_headings));
+  fill_diffraction_data(block, n_headings, data, workspace);
+  auto values = workspace.adjoint_values.view(3 + functionals, static_cast<Eigen::Index>(n_headings));
+  values.noalias() = adjoint.topRows(n_hull).transpose() * data;
+  for (std::size_t h = 0; h < n_headings; ++h) solution.diffraction_integral[h] += values.col(static_cast<Eigen::Index>(h)).head<3>();
+  workspace.diffraction_outputs.view(functionals, static_cast<Eigen::Index>(n_headings)) += values.bottomRows(functionals);
+}
+
+void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, double wave_number, std::size_t n_headings,
+                                       Workspace& workspace, MeshSolution& solution) const {
+  const int n_hull = static_cast<int>(hull_.size());
+  const int n = n_hull + static_cast<int>(lid_.size());
+  const int parity = block.parity;
   assemble_block_system(block, wave_number, workspace);
   auto system = workspace.system.view(n, n);
   const auto potential_map = workspace.potential_map.view(n_hull, n);
   const std::vector<int> modes = modes_of_block(parity);
-  const auto columns = static_cast<Eigen::Index>(modes.size() + n_headings);
-  // The right-hand sides, replaced by the source strengths when solved.
-  auto sigma = workspace.solution.view(n, columns);
+  const auto mode_columns = static_cast<Eigen::Index>(modes.size());
+  const bool adjoint = solution.adjoint_diffraction;
+  // The right-hand sides, replaced by the source strengths when solved: the modes' and, on the
+  // direct path, the headings'.
+  const auto heading_columns = adjoint ? Eigen::Index{0} : static_cast<Eigen::Index>(n_headings);
+  auto sigma = workspace.solution.view(n, mode_columns + heading_columns);
   sigma.setZero();
-  auto& rhs = sigma;
   for (int i = 0; i < n_hull; ++i) {
     const auto normal = generalised_normal(hull_[i]);
-    for (std::size_t c = 0; c < modes.size(); ++c) rhs(i, static_cast<Eigen::Index>(c)) = normal(modes[c]);
-    // Diffraction data -d(phi_I)/dn on the stored panel and, for symmetric sections, its
-    // symmetric or antisymmetric part with the mirror image, full-contour panel 2 n_hull - 1 - i.
-    for (std::size_t h = 0; h < n_headings; ++h) {
-      const complex here = incident_normal_velocity(static_cast<std::size_t>(i), h);
-      rhs(i, static_cast<Eigen::Index>(modes.size() + h)) =
-          parity == 0 ? -here
-                      : -0.5 * (here + static_cast<double>(parity) * incident_normal_velocity(static_cast<std::size_t>(2 * n_hull - 1 - i), h));
-    }
+    for (Eigen::Index c = 0; c < mode_columns; ++c) sigma(i, c) = normal(modes[static_cast<std::size_t>(c)]);
   }
+  if (!adjoint) fill_diffraction_data(block, n_headings, sigma.block(0, mode_columns, n_hull, heading_columns), workspace);
   workspace.lu.factorise(system);  // in place: `system` becomes its LU
   workspace.lu.solve_in_place(sigma);
   const double reciprocal_condition = workspace.lu.reciprocal_condition();
@@ -1149,55 +1224,52 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
         "check the section for overlapping or degenerate panels, or change --panels",
         omega, reciprocal_condition));
   }
-  // The modes' and the headings' potentials as separate products, so that the modes' bits do
-  // not depend on whether the headings' potentials are wanted.
-  const auto mode_columns = static_cast<Eigen::Index>(modes.size());
-  const auto heading_sigma = sigma.rightCols(columns - mode_columns);
   const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
-  const bool need_diffraction_potentials = solution.need_diffraction_potentials;
-  const Eigen::MatrixXcd heading_potential = need_diffraction_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
   const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
-  const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
-  for (std::size_t h = 0; h < n_headings; ++h) solution.diffraction_integral[h] += block_integrals.col(static_cast<Eigen::Index>(h));
-
-  const int mode_parity = parity == 0 ? 1 : parity;
-  // Copies (or adds) column `column` of the half-contour solution `values` onto the full
-  // contour, multiplying the mirrored entries by the block's parity.
-  const auto expand = [&](const Eigen::Ref<const Eigen::MatrixXcd>& values, const std::vector<FullContourIndex>& first,
-                          const std::vector<FullContourIndex>& second, Eigen::Ref<Eigen::VectorXcd> target,
-                          Eigen::Index column, bool accumulate) {
-    Eigen::Index k = 0;
-    for (const auto* list : {&first, &second}) {
-      for (const auto& index : *list) {
-        const complex value = values(index.half_index, column) * (index.mirrored ? mode_parity : 1.0);
-        target(k) = accumulate ? target(k) + value : value;
-        ++k;
-      }
-    }
-  };
+  const double mode_parity = parity == 0 ? 1.0 : static_cast<double>(parity);
   const std::vector<FullContourIndex> none;
-  const auto expand_potential = [&](const Eigen::MatrixXcd& values, Eigen::VectorXcd& target, Eigen::Index column, bool accumulate) {
-    expand(values, full_hull_index_, none, target, column, accumulate);
-  };
-  const auto expand_sigma = [&](Eigen::Ref<Eigen::VectorXcd> target, Eigen::Index column, bool accumulate) {
-    expand(sigma, full_hull_index_, full_lid_index_, target, column, accumulate);
-  };
+  for (Eigen::Index c = 0; c < mode_columns; ++c) {
+    const auto mode = static_cast<std::size_t>(modes[static_cast<std::size_t>(c)]);
+    expand_to_full_contour(potential, c, full_hull_index_, none, mode_parity, solution.mode_potential[mode], false);
+    expand_to_full_contour(sigma, c, full_hull_index_, full_lid_index_, mode_parity, solution.mode_sigma[mode], false);
+  }
+  if (adjoint) {
+    add_adjoint_diffraction_outputs(block, weighted_map, n_headings, workspace, solution);
+    return;
+  }
+  // Direct: the headings' source strengths, their force integrals and, when wanted, hull potentials.
+  const auto heading_sigma = sigma.rightCols(heading_columns);
+  const bool need_potentials = solution.need_diffraction_potentials;
+  const Eigen::MatrixXcd heading_potential = need_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
+  const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
   auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size()),
                                                             static_cast<Eigen::Index>(n_headings));
-  for (std::size_t c = 0; c < modes.size(); ++c) {
-    expand_potential(potential, solution.mode_potential[modes[c]], static_cast<Eigen::Index>(c), false);
-    expand_sigma(solution.mode_sigma[modes[c]], static_cast<Eigen::Index>(c), false);
-  }
   for (std::size_t h = 0; h < n_headings; ++h) {
-    const auto column = static_cast<Eigen::Index>(modes.size() + h);
-    if (need_diffraction_potentials) expand_potential(heading_potential, solution.diffraction_potential[h], static_cast<Eigen::Index>(h), true);
-    expand_sigma(diffraction_sigma.col(static_cast<Eigen::Index>(h)), column, true);
+    const auto column = static_cast<Eigen::Index>(h);
+    solution.diffraction_integral[h] += block_integrals.col(column);
+    if (need_potentials) expand_to_full_contour(heading_potential, column, full_hull_index_, none, mode_parity, solution.diffraction_potential[h], true);
+    expand_to_full_contour(heading_sigma, column, full_hull_index_, full_lid_index_, mode_parity, diffraction_sigma.col(column), true);
   }
+}
+
+Eigen::Index SectionSolver::prepare_output_functionals(const FrequencyRequest& request, double wave_number, double propagating,
+                                                       Workspace& workspace) const {
+  const auto source_count = static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size());
+  const auto n_points = static_cast<Eigen::Index>(request.elevation_points_y.size());
+  auto functionals = workspace.output_functionals.view(2 + n_points, source_count);
+  // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
+  // towards starboard, for the radiated and the scattered waves.
+  for (Eigen::Index k = 0; k < source_count; ++k) {
+    const Panel& source = full_source_panel(static_cast<std::size_t>(k));
+    functionals(0, k) = far_field_panel_integral(source, propagating, +1.0, options_.water_depth);
+    functionals(1, k) = far_field_panel_integral(source, propagating, -1.0, options_.water_depth);
+  }
+  free_surface_point_influence(request.elevation_points_y, wave_number, workspace, functionals.bottomRows(n_points));
+  return 2 + n_points;
 }
 
 WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
                                                  const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
-                                                 const std::vector<complex>& kochin_port, const std::vector<complex>& kochin_starboard,
                                                  const Workspace& workspace) const {
   const double omega = request.omega;
   const double rho = options_.water_density;
@@ -1205,9 +1277,7 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const auto& incident = workspace.incident;
   const auto incident_normal_velocity = [&](std::size_t k, std::size_t heading) { return incident[heading].normal_velocity[k]; };
   const std::size_t full_hull_count = full_hull_.size();
-  const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
-  const auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count),
-                                                                  static_cast<Eigen::Index>(request.headings_deg.size()));
+  const auto outputs = workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(request.headings_deg.size()));
   const auto transform = reference_transform();
   WaveExcitation excitation;
   excitation.heading_deg = request.headings_deg[h];
@@ -1230,12 +1300,8 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   excitation.total = excitation.froude_krylov + excitation.diffraction;
   excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
   // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
-  complex scattered_port = 0.0, scattered_starboard = 0.0;
-  for (std::size_t k = 0; k < full_source_count; ++k) {
-    const complex strength = diffraction_sigma(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(h));
-    scattered_port += strength * kochin_port[k];
-    scattered_starboard += strength * kochin_starboard[k];
-  }
+  const complex scattered_port = outputs(0, static_cast<Eigen::Index>(h));
+  const complex scattered_starboard = outputs(1, static_cast<Eigen::Index>(h));
   excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
   excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
   if (request.near_field_drift) {
@@ -1280,20 +1346,23 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   solution.diffraction_potential.assign(solution.need_diffraction_potentials ? n_headings : 0,
                                         Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
   solution.diffraction_integral.assign(n_headings, ComplexVector3::Zero());
-  // The headings' source strengths on the full contour, a column each, in the thread's workspace
-  // (a strip station's 25 headings had allocated a vector each, twice per Richardson pair).
-  workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings)).setZero();
-  for (const auto& block : blocks_) solve_parity_block(block, omega, wave_number, n_headings, workspace, solution);
-
-  // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
-  // towards starboard, for the radiated and the scattered waves.
-  std::vector<complex> kochin_port(full_source_count), kochin_starboard(full_source_count);
-  for (std::size_t k = 0; k < full_source_count; ++k) {
-    const Panel& source = full_source_panel(k);
-    kochin_port[k] = far_field_panel_integral(source, propagating, +1.0, depth);
-    kochin_starboard[k] = far_field_panel_integral(source, propagating, -1.0, depth);
+  solution.output_count = prepare_output_functionals(request, wave_number, propagating, workspace);
+  // A transposed solve per functional against a solve per heading: about even per column.
+  solution.adjoint_diffraction = !solution.need_diffraction_potentials && static_cast<Eigen::Index>(n_headings) > 3 + solution.output_count;
+  workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(n_headings)).setZero();
+  if (!solution.adjoint_diffraction) {
+    // The headings' source strengths on the full contour, a column each, in the thread's workspace
+    // (a strip station's 25 headings had allocated a vector each, twice per Richardson pair).
+    workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings)).setZero();
   }
-  add_radiation_results(solution.mode_potential, solution.mode_sigma, kochin_port, kochin_starboard, result);
+  for (const auto& block : blocks_) solve_parity_block(block, omega, wave_number, n_headings, workspace, solution);
+  const auto functionals = std::as_const(workspace.output_functionals).view(solution.output_count, static_cast<Eigen::Index>(full_source_count));
+  if (!solution.adjoint_diffraction) {
+    workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(n_headings)).noalias() =
+        functionals * std::as_const(workspace.diffraction_sigma).view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
+  }
+
+  add_radiation_results(solution.mode_potential, solution.mode_sigma, functionals.topRows(2), result);
   std::array<Eigen::VectorXcd, 3> mode_potential_length;  // phi_k L on each full-contour hull panel
   for (int mode = 0; mode < 3; ++mode) {
     mode_potential_length[mode] = solution.mode_potential[mode];
@@ -1301,15 +1370,16 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   result.excitation.reserve(n_headings);
   for (std::size_t h = 0; h < n_headings; ++h) {
-    result.excitation.push_back(
-        heading_excitation(request, h, incident_omega[h], solution, mode_potential_length, kochin_port, kochin_starboard, workspace));
+    result.excitation.push_back(heading_excitation(request, h, incident_omega[h], solution, mode_potential_length, workspace));
   }
   if (request.hull_pressures) {
     result.hull_pressures = single_mesh_hull_pressures(solution.mode_potential, solution.diffraction_potential,
                                                        {workspace.incident.data(), n_headings}, omega);
   }
-  const auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
-  add_free_surface_elevations(request.elevation_points_y, wave_number, solution.mode_sigma, diffraction_sigma, workspace, result);
+  const Eigen::Index n_points = solution.output_count - 2;
+  add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
+                              std::as_const(workspace.diffraction_outputs).view(solution.output_count, static_cast<Eigen::Index>(n_headings)).bottomRows(n_points),
+                              result);
   check_finite(result);
   add_physics_warnings(result);
   return result;

@@ -238,20 +238,23 @@ class SectionSolver {
   /// The deep-water potential at point q of `geometry` of unit source strength on each
   /// full-contour source panel (hull, then lid), the wave part's node terms computed once per
   /// node. Needs the workspace's node factors and full-contour chords of this frequency
-  /// (assemble_wave_influence, add_free_surface_elevations).
+  /// (assemble_wave_influence, free_surface_point_influence).
   void point_influence(const PointGeometry& geometry, Eigen::Index q, double wave_number, Workspace& workspace,
                        std::vector<std::complex<double>>& influence) const;
+  /// The potential at each free-surface point (y, 0) of unit source strength on each
+  /// full-contour source panel (finite depth included), into `rows` (points x sources). Needs the
+  /// node factors of this frequency (assemble_wave_influence).
+  void free_surface_point_influence(const std::vector<double>& points_y, double wave_number, Workspace& workspace,
+                                    Eigen::Ref<Eigen::MatrixXcd> rows) const;
   /// Added mass, damping and the radiated far-field wave amplitudes from the modes' hull
   /// potentials and source strengths, with the source panels' far-field integrals.
   void add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                             const std::vector<std::complex<double>>& kochin_port, const std::vector<std::complex<double>>& kochin_starboard,
-                             FrequencyResult& result) const;
-  /// Radiated (per unit motion) and diffracted wave elevations at the free-surface points
-  /// (y, 0), from the source strengths of the modes and of each heading's diffraction problem.
-  void add_free_surface_elevations(const std::vector<double>& points_y, double wave_number,
-                                   const std::array<Eigen::VectorXcd, 3>& mode_sigma,
-                                   Eigen::Ref<const Eigen::MatrixXcd> diffraction_sigma, Workspace& workspace,
-                                   FrequencyResult& result) const;
+                             Eigen::Ref<const Eigen::MatrixXcd> far_field_rows, FrequencyResult& result) const;
+  /// Radiated (per unit motion) and diffracted wave elevations at the free-surface points, from
+  /// the points' influence rows, the modes' source strengths and each heading's diffraction
+  /// outputs (MeshSolution).
+  void add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+                                   Eigen::Ref<const Eigen::MatrixXcd> diffracted_point_potentials, FrequencyResult& result) const;
   /// No non-finite value leaves the solver: throws NumericalError naming the first bad output,
   /// the frequency, the wavelength and the longest panel.
   void check_finite(const FrequencyResult& result) const;
@@ -267,16 +270,31 @@ class SectionSolver {
   /// The incident waves of the request's headings: their samples into the workspace; returns each
   /// heading's wave frequency omega_0 (its own at speed: `propagating` is the encounter's k0).
   std::vector<double> prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const;
+  /// The rows of the workspace's output_functionals for this request and frequency (the far
+  /// fields' panel integrals towards port and starboard, then the free-surface points'
+  /// influence); returns their count, 2 + the points.
+  Eigen::Index prepare_output_functionals(const FrequencyRequest& request, double wave_number, double propagating,
+                                          Workspace& workspace) const;
   /// One parity block's radiation and diffraction problems at wave number K: its system,
-  /// right-hand sides, LU and solutions, added to `solution` on the full contour.
+  /// right-hand sides, LU and solutions, added to `solution` on the full contour. Without the
+  /// diffraction potentials (solution.need_diffraction_potentials false) the headings' outputs
+  /// come from the block's adjoint functionals instead of their source strengths.
   void solve_parity_block(const ParityBlock& block, double omega, double wave_number, std::size_t n_headings, Workspace& workspace,
                           MeshSolution& solution) const;
+  /// The diffraction right-hand sides -d(phi_I)/dn of the block's stored hull panels (their
+  /// parity part on a symmetric section), a column per heading, rows n_hull.. (lid) zero.
+  void fill_diffraction_data(const ParityBlock& block, std::size_t n_headings, Eigen::Ref<Eigen::MatrixXcd> data,
+                             const Workspace& workspace) const;
+  /// The block's functionals of the headings' source strengths, c^T sigma_D = (A^-T c)^T b:
+  /// the force weights' hull integrals and the full-contour outputs folded onto the block, solved
+  /// with A^T, then applied to each heading's right-hand side.
+  void add_adjoint_diffraction_outputs(const ParityBlock& block, Eigen::Ref<const Eigen::MatrixXcd> weighted_map, std::size_t n_headings,
+                                       Workspace& workspace, MeshSolution& solution) const;
   /// Heading h's exciting forces (direct and Haskind), scattered far fields and, when asked, the
   /// fixed body's mean drift, from the mesh's solutions.
   [[nodiscard]] WaveExcitation heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
                                                   const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
-                                                  const std::vector<std::complex<double>>& kochin_port,
-                                                  const std::vector<std::complex<double>>& kochin_starboard, const Workspace& workspace) const;
+                                                  const Workspace& workspace) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric

@@ -97,9 +97,16 @@ TEST(HullPressures, IntegrateToTheSectionsRadiationAndExcitingForces) {
 // is the midpoint-rule integral of that mesh's diffraction pressures: the solver takes it from
 // the parity blocks' force weights (their mirrored panels and parities) without forming the
 // potentials, and forms them only for the pressures or the near-field drift. The two must agree
-// to rounding on symmetric and asymmetric sections, and the force must not change when the
-// pressures or the drift are asked for.
+// to rounding on symmetric and asymmetric sections.
+//
+// Without pressures or drift, and with more headings than functionals (3 force components, 2
+// far fields, the points), the solver forms no diffraction source strengths at all: each output
+// (the force, the scattered far fields, the diffracted elevations) is a functional c^T sigma_D,
+// taken as (A^-T c)^T b. Those must equal the direct solves' to rounding too: a fold of
+// the full-contour functionals onto a parity block with the wrong parity, or an adjoint solve
+// with A^H for A^T, fails them (checked).
 TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressures) {
+  const auto close = [](complex a, complex b, double scale) { return std::abs(a - b) <= 1e-12 * scale; };
   for (const auto& shape : seastrip::testing::four_test_sections()) {
     auto options = seastrip::testing::sea_water_solver_options(shape.panels);
     options.richardson_extrapolation = false;
@@ -107,7 +114,8 @@ TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressur
     for (double kt : {0.2, 1.0, 2.5}) {
       bem2d::FrequencyRequest request;
       request.omega = std::sqrt(g * kt / shape.draft);
-      request.headings_deg = {90.0, 150.0, 270.0};
+      request.headings_deg = {90.0, 150.0, 270.0, 0.0, 30.0, 60.0, 120.0, 210.0, 330.0};  // 9 > 3 + 2 + 2
+      request.elevation_points_y = {-3.0 * shape.draft, 6.0 * shape.draft};
       const auto plain = solver.solve(request);
       request.hull_pressures = true;
       const auto with_pressures = solver.solve(request);
@@ -116,13 +124,23 @@ TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressur
       const auto with_drift = solver.solve(request);
       for (std::size_t h = 0; h < request.headings_deg.size(); ++h) {
         const auto& e = with_pressures.excitation[h];
+        const auto& adjoint = plain.excitation[h];
         const Eigen::Vector3cd integral = pressure_force(solver.full_hull_panels(), with_pressures.hull_pressures.diffraction[h], {0.0, 0.0});
         const double scale = e.diffraction.cwiseAbs().maxCoeff();
         EXPECT_LT((integral - e.diffraction).cwiseAbs().maxCoeff(), 1e-12 * scale) << shape.name << " KT " << kt << " heading " << h;
-        EXPECT_EQ(plain.excitation[h].diffraction, e.diffraction) << shape.name;
+        EXPECT_LT((adjoint.diffraction - e.diffraction).cwiseAbs().maxCoeff(), 1e-12 * scale) << shape.name << " KT " << kt << " heading " << h;
         EXPECT_EQ(with_drift.excitation[h].diffraction, e.diffraction) << shape.name;
+        const double far_scale = std::max(std::abs(e.scattered_far_field_port), std::abs(e.scattered_far_field_starboard));
+        EXPECT_TRUE(close(adjoint.scattered_far_field_port, e.scattered_far_field_port, far_scale)) << shape.name << " KT " << kt;
+        EXPECT_TRUE(close(adjoint.scattered_far_field_starboard, e.scattered_far_field_starboard, far_scale)) << shape.name << " KT " << kt;
+        ASSERT_EQ(adjoint.diffracted_elevation.size(), 2u);
+        ASSERT_EQ(e.diffracted_elevation.size(), 2u);
+        for (std::size_t q = 0; q < 2; ++q) {
+          EXPECT_TRUE(close(adjoint.diffracted_elevation[q], e.diffracted_elevation[q], std::abs(e.diffracted_elevation[q])))
+              << shape.name << " KT " << kt << " point " << q;
+        }
       }
-      // After three headings, one: the thread's workspace keeps three headings' samples, and the
+      // After nine headings, one: the thread's workspace keeps nine headings' samples, and the
       // result must hold only the one asked for, with the same values (the diffraction to
       // rounding: a solve of one right-hand side sums in another order than one of several).
       request.headings_deg = {90.0};
@@ -132,8 +150,8 @@ TEST(HullPressures, TheDirectDiffractionForceIsTheIntegralOfTheSingleMeshPressur
       ASSERT_EQ(one.hull_pressures.incident.size(), 1u);
       ASSERT_EQ(one.hull_pressures.diffraction.size(), 1u);
       EXPECT_TRUE(one.hull_pressures.incident[0] == with_pressures.hull_pressures.incident[0]) << shape.name;
-      const auto& three = with_pressures.hull_pressures.diffraction[0];
-      EXPECT_LT((one.hull_pressures.diffraction[0] - three).cwiseAbs().maxCoeff(), 1e-12 * three.cwiseAbs().maxCoeff()) << shape.name;
+      const auto& nine = with_pressures.hull_pressures.diffraction[0];
+      EXPECT_LT((one.hull_pressures.diffraction[0] - nine).cwiseAbs().maxCoeff(), 1e-12 * nine.cwiseAbs().maxCoeff()) << shape.name;
     }
   }
 }

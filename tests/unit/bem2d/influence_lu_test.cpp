@@ -228,6 +228,42 @@ TEST(InfluenceLu, AnExactlySingularMatrixFailsTheCheckOnEitherPath) {
   }
 }
 
+// The transposed solves give the adjoint functionals of the section solver's diffraction outputs
+// (c^T A^-1 b = (A^-T c)^T b): A^T x = b to rounding on both paths, and the same x as a complex
+// LU of the explicit transpose. A transpose taken as the adjoint (conjugated) fails both.
+TEST(InfluenceLu, SolvesTheTransposedSystemOnEitherPath) {
+  for (const Eigen::Index n : {7, 31, 78}) {
+    for (const Eigen::Index rank : {Eigen::Index{1}, Eigen::Index{2}, Eigen::Index{4}, n}) {  // rank n: the split declines, the complex LU solves
+      MatrixXcd a = rank == n ? MatrixXcd(random_matrix(n, n, 95U) + static_cast<double>(n) * MatrixXcd::Identity(n, n))
+                              : real_plus_rank(n, rank, 96U + static_cast<unsigned>(n + rank));
+      const MatrixXcd original = a;
+      const MatrixXcd b = random_matrix(n, 6, 97U);
+      InfluenceLu lu;
+      lu.factorise(Eigen::Map<MatrixXcd>(a.data(), n, n));
+      EXPECT_EQ(lu.split(), rank < n) << "n = " << n << ", rank " << rank;
+      MatrixXcd forward = random_matrix(n, 2, 98U);  // as the solver does: its modes first
+      lu.solve_in_place(forward);
+      for (int repeat = 0; repeat < 2; ++repeat) {  // the split forms R^-T V once per factorise
+        MatrixXcd x = b;
+        lu.solve_transposed_in_place(x);
+        EXPECT_LT(relative_difference(original.transpose() * x, b), 1e-13) << "n = " << n << ", rank " << rank;
+        EXPECT_LT(relative_difference(x, Eigen::PartialPivLU<MatrixXcd>(original.transpose()).solve(b)), 1e-13);
+      }
+    }
+  }
+}
+
+TEST(InPlaceLu, SolvesTheTransposedRealSystem) {
+  const MatrixXd a = random_real(23, 23, 99U);
+  std::vector<double> storage(a.data(), a.data() + a.size());
+  seastrip::bem2d::detail::InPlaceRealLu lu;
+  lu.factorise(Eigen::Map<MatrixXd>(storage.data(), 23, 23));
+  MatrixXd x = random_real(23, 3, 100U);
+  const MatrixXd b = x;
+  lu.solve_transposed_in_place(x);
+  EXPECT_LT((a.transpose() * x - b).norm() / b.norm(), 1e-13);
+}
+
 TEST(InfluenceLu, ANanEntryIsNotHiddenBySplitting) {
   MatrixXcd a = real_plus_rank(12, 1, 91U);
   a(3, 5) = complex(std::nan(""), 0.0);
