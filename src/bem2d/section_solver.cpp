@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <atomic>
 #include <cmath>
@@ -575,6 +576,20 @@ struct SectionSolver::PointGeometry {
   Eigen::MatrixXcd logs, mirror_logs;  ///< node_log_geometry [point, node] (and mirrored node)
 };
 
+// An incident wave's samples depend on its wave number, its heading and the mesh only, not on
+// the frequency the section is solved at: a strip station's conditions each interpolate between
+// two frequency nodes, solved one after the other, and the second takes the first one's samples.
+struct SectionSolver::IncidentWaveKey {
+  double wave_number = 0.0;
+  double sin_heading = 0.0;
+  bool operator==(const IncidentWaveKey&) const = default;
+};
+struct SectionSolver::KeptIncidentWaves {
+  std::uint64_t solver = 0;  ///< SectionSolver::identity_
+  std::vector<IncidentWaveKey> keys;  ///< of samples[i]; NaN once its samples were taken
+  std::vector<IncidentSamples> samples;
+};
+
 struct SectionSolver::Workspace {
   GrowingMatrix wave_potential, wave_derivative, mirror_potential, mirror_derivative;
   GrowingMatrix system, potential_map, solution, diffraction_sigma;
@@ -595,6 +610,11 @@ struct SectionSolver::Workspace {
   /// between its two meshes.
   std::vector<PointGeometry> point_geometries;
   std::vector<IncidentSamples> incident;  ///< per heading (at least as many as the solve's)
+  std::vector<IncidentWaveKey> incident_keys;  ///< per heading of the solve: its wave's (k, sin beta)
+  /// The samples of the last solve of (at most) two solvers on this thread: a Richardson pair's
+  /// meshes alternate (replaced in turn when a third solver comes).
+  std::array<KeptIncidentWaves, 2> kept_incident;
+  std::size_t next_kept = 0;
 
   // Lends the calling thread a workspace for the duration of one solve. The Richardson pair
   // solves its meshes one after the other and shares one; a nested solve would take a second.
@@ -1102,6 +1122,17 @@ struct SectionSolver::MeshSolution {
   Eigen::Index output_count = 0;  ///< rows of the workspace's output_functionals: 2 far fields + the points
 };
 
+SectionSolver::KeptIncidentWaves& SectionSolver::kept_incident_waves(Workspace& workspace) const {
+  for (auto& kept : workspace.kept_incident) {
+    if (kept.solver == identity_) return kept;
+  }
+  auto& kept = workspace.kept_incident[workspace.next_kept];
+  workspace.next_kept = (workspace.next_kept + 1) % workspace.kept_incident.size();
+  kept.solver = identity_;
+  kept.keys.clear();
+  return kept;
+}
+
 std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const {
   // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
   // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
@@ -1111,13 +1142,34 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   std::vector<double> incident_omega(n_headings);
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
+  workspace.incident_keys.resize(n_headings);
+  KeptIncidentWaves& kept = kept_incident_waves(workspace);
+  std::size_t cursor = 0;  // the kept waves come in the order they are asked again
   for (std::size_t h = 0; h < n_headings; ++h) {
     const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
     const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
-    incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+    const IncidentWaveKey key{incident_k, sin_heading};
+    workspace.incident_keys[h] = key;
+    bool taken = false;
+    for (std::size_t step = 0; step < kept.keys.size() && !taken; ++step) {
+      const std::size_t i = (cursor + step) % kept.keys.size();
+      if (kept.keys[i] == key) {
+        std::swap(incident[h], kept.samples[i]);
+        kept.keys[i] = {std::numeric_limits<double>::quiet_NaN(), 0.0};
+        cursor = i + 1;
+        taken = true;
+      }
+    }
+    if (!taken) incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
   }
   return incident_omega;
+}
+
+void SectionSolver::keep_incident_waves(std::size_t n_headings, Workspace& workspace) const {
+  KeptIncidentWaves& kept = kept_incident_waves(workspace);
+  std::swap(kept.samples, workspace.incident);  // the workspace's vector becomes scratch
+  kept.keys.assign(workspace.incident_keys.begin(), workspace.incident_keys.begin() + static_cast<std::ptrdiff_t>(n_headings));
 }
 
 void SectionSolver::fill_diffraction_data(const ParityBlock& block, std::size_t n_headings, Eigen::Ref<Eigen::MatrixXcd> data,
@@ -1380,6 +1432,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
                               std::as_const(workspace.diffraction_outputs).view(solution.output_count, static_cast<Eigen::Index>(n_headings)).bottomRows(n_points),
                               result);
+  keep_incident_waves(n_headings, workspace);
   check_finite(result);
   add_physics_warnings(result);
   return result;

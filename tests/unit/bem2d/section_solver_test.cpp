@@ -225,6 +225,41 @@ TEST(SectionSolver, KeptPointGeometryServesOnlyItsSolverAndPoints) {
   EXPECT_FALSE(after_another.radiated_elevation == first.radiated_elevation);
 }
 
+// A strip station's next frequency node takes the incident waves' samples kept from its last
+// solve where the wave (k, heading) is the same. Every output must be the one a solver that kept
+// nothing gives, to the bit: for waves asked again in another order, for a wave asked twice, and
+// for new waves beside kept ones; on a Richardson pair (two meshes alternating) and in finite
+// depth. The same solves with the waves' wave numbers shifted by 1e-9 must differ (the
+// comparison sees a wrong sample).
+TEST(SectionSolver, IncidentWavesKeptFromTheLastSolveChangeNoResult) {
+  SolverOptions shallow_options = coarse(40);
+  shallow_options.water_depth = 1.5;
+  for (const auto& options : {coarse(24), shallow_options}) {
+    const auto section = geometry::Section::lewis(2.0, 0.8, 0.9);
+    const SectionSolver warm(section, options);
+    const SectionSolver cold(section, options);  // the same mesh; another identity keeps nothing of warm's
+    bem2d::FrequencyRequest first{2.1, {90.0, 40.0, 150.0, 10.0, 120.0}, {-3.0, 3.0}, {}};
+    first.incident_wave_numbers = {0.30, 0.41, 0.52, 0.63, 0.74};
+    bem2d::FrequencyRequest second{2.3, {150.0, 40.0, 40.0, 75.0, 120.0, 10.0}, {-3.0, 3.0}, {}};
+    second.incident_wave_numbers = {0.52, 0.41, 0.41, 0.55, 0.74, 0.63};
+    static_cast<void>(warm.solve(first));
+    const auto kept = warm.solve(second);
+    const auto fresh = cold.solve(second);
+    bem2d::FrequencyRequest shifted = second;
+    for (double& k : shifted.incident_wave_numbers) k += 1e-9;
+    const auto moved = cold.solve(shifted);
+    ASSERT_EQ(kept.excitation.size(), fresh.excitation.size());
+    for (std::size_t h = 0; h < kept.excitation.size(); ++h) {
+      const auto& a = kept.excitation[h];
+      const auto& b = fresh.excitation[h];
+      EXPECT_TRUE(a.froude_krylov == b.froude_krylov && a.diffraction == b.diffraction && a.diffraction_haskind == b.diffraction_haskind &&
+                  a.diffracted_elevation == b.diffracted_elevation && a.scattered_far_field_port == b.scattered_far_field_port)
+          << "heading " << h << ", depth " << options.water_depth;
+      EXPECT_FALSE(a.froude_krylov == moved.excitation[h].froude_krylov) << "heading " << h;
+    }
+  }
+}
+
 TEST(SectionSolver, IrregularFrequencyEstimateOfARectangle) {
   // B/T = 2: omega_1 sqrt(B/2g) = 1.3087 (numerics brief 2.1)
   const SectionSolver solver(geometry::Section::rectangle(2.0, 1.0), coarse(12));
