@@ -179,10 +179,13 @@ EddyCoefficient eddy_coefficient(const SectionParticulars& section) {
   return result;
 }
 
+double eddy_damping_with_coefficient(double eddy_coefficient, double draft, double roll_amplitude, double omega, double water_density) {
+  const double d = draft;
+  return 4.0 / (3.0 * pi) * water_density * d * d * d * d * omega * roll_amplitude * eddy_coefficient;
+}
+
 double eddy_damping(const SectionParticulars& section, double roll_amplitude, double omega, double water_density) {
-  const double d = section.draft;
-  return 4.0 / (3.0 * pi) * water_density * d * d * d * d * omega * roll_amplitude *
-         eddy_coefficient(section).coefficient;
+  return eddy_damping_with_coefficient(eddy_coefficient(section).coefficient, section.draft, roll_amplitude, omega, water_density);
 }
 
 BilgeKeelDamping bilge_keel_damping(const SectionParticulars& section, const BilgeKeels& keels,

@@ -132,11 +132,16 @@ ShipModel::ShipModel(geometry::Hull hull, geometry::LoadingCondition loading, Ma
     const double height = loading_.waterline_height(x_all[i], hull_.length());
     auto section = hull_.immersed_section(i, height, 2e-3 * draft);
     if (!section) continue;
-    StripStation station{i, x_all[i] - hull_.midship_x(), height - draft, weights[i], *section, nullptr, 0.0, {}, {}};
+    StripStation station{i, x_all[i] - hull_.midship_x(), height - draft, weights[i], *section, nullptr, 0.0, {}, {}, {}};
     station.full_contour = section->full_contour();
     // G in section coordinates (z = 0 on the local waterline).
     station.roll_particulars = roll::SectionParticulars::from_section(
         *section, {0.0, mass_.centre_of_gravity.z() - station.waterline_z});
+    try {
+      station.eddy_coefficient = roll::eddy_coefficient(station.roll_particulars).coefficient;
+    } catch (const InputError&) {
+      // Outside Ikeda's range (bulbous sections, sigma > 1, or no Lewis form): no eddy part.
+    }
     // Roll and moments about the ship's x axis (z = 0 at the midship waterline).
     solver_options.reference_point = {0.0, -station.waterline_z};
     station.solver = std::make_shared<const bem2d::SectionSolver>(*section, solver_options);

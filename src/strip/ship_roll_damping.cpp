@@ -63,11 +63,11 @@ ShipRollDamping ship_roll_damping(const ShipModel& ship, const ShipRollDampingMo
     const roll::SectionParticulars& particulars = st.roll_particulars;  // about G
     if (model.friction) result.friction += st.weight * roll::friction_damping(particulars, roll_amplitude, omega, rho, model.kinematic_viscosity);
     if (model.eddy) {
-      try {
-        result.eddy += st.weight * eddy_speed_factor * roll::eddy_damping(particulars, roll_amplitude, omega, rho);
-      } catch (const InputError&) {
-        // Outside Ikeda's range (bulbous sections, sigma > 1, or no Lewis form): no eddy part.
-        ++result.sections_without_eddy;
+      if (st.eddy_coefficient) {
+        result.eddy += st.weight * eddy_speed_factor *
+                       roll::eddy_damping_with_coefficient(*st.eddy_coefficient, particulars.draft, roll_amplitude, omega, rho);
+      } else {
+        ++result.sections_without_eddy;  // outside Ikeda's range (StripStation::eddy_coefficient)
       }
     }
     if (model.bilge_keels.breadth > 0.0) {

@@ -89,6 +89,12 @@ struct EddyCoefficient {
 [[nodiscard]] double eddy_damping(const SectionParticulars& section, double roll_amplitude, double omega,
                                   double water_density);
 
+/// The same from C_R = eddy_coefficient(section).coefficient and the draught d [m], for callers
+/// that keep C_R: it depends on the section's form and roll axis only, not on the amplitude or
+/// the frequency that a roll iteration changes.
+[[nodiscard]] double eddy_damping_with_coefficient(double eddy_coefficient, double draft, double roll_amplitude, double omega,
+                                                   double water_density);
+
 /// A pair of bilge keels (one each side) on the section.
 struct BilgeKeels {
   double breadth = 0.0;          ///< b_BK, breadth of each keel normal to the hull [m]

@@ -88,6 +88,10 @@ struct StripStation {
   std::vector<Point2> full_contour;   ///< immersed contour, starboard WL -> keel -> port WL
   /// Ikeda's section particulars about G (fixed for the ship), computed once.
   roll::SectionParticulars roll_particulars;
+  /// Ikeda's eddy coefficient C_R of those particulars, computed once (a roll iteration had
+  /// formed it, and thrown for each bulbous section, at every step: a tenth of an RAO set);
+  /// empty outside the formula's range (area coefficient > 1, or no Lewis form).
+  std::optional<double> eddy_coefficient;
 };
 
 /// The ship model shared by the frequency-domain and (later) time-domain strip methods.
