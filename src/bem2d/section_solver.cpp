@@ -1151,17 +1151,19 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
     const IncidentWaveKey key{incident_k, sin_heading};
     workspace.incident_keys[h] = key;
-    bool taken = false;
-    for (std::size_t step = 0; step < kept.keys.size() && !taken; ++step) {
-      const std::size_t i = (cursor + step) % kept.keys.size();
-      if (kept.keys[i] == key) {
-        std::swap(incident[h], kept.samples[i]);
-        kept.keys[i] = {std::numeric_limits<double>::quiet_NaN(), 0.0};
-        cursor = i + 1;
-        taken = true;
-      }
+    // From the cursor to the end, then from the start to the cursor (no modulo: a wave not kept
+    // is looked for in every entry).
+    const auto first = kept.keys.begin();
+    auto found = std::find(first + static_cast<std::ptrdiff_t>(cursor), kept.keys.end(), key);
+    if (found == kept.keys.end()) found = std::find(first, first + static_cast<std::ptrdiff_t>(cursor), key);
+    if (found != kept.keys.end() && *found == key) {
+      const auto i = static_cast<std::size_t>(found - first);
+      std::swap(incident[h], kept.samples[i]);
+      *found = {std::numeric_limits<double>::quiet_NaN(), 0.0};
+      cursor = i + 1;
+    } else {
+      incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
     }
-    if (!taken) incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
   }
   return incident_omega;
 }

@@ -98,6 +98,39 @@ double station_side_offset(const ShipModel& ship, std::size_t hull_index) {
   return 1.2 * half_width;
 }
 
+// Per station, the incident wave's phase e^{-i k x cos(beta)} and its surge Froude-Krylov area
+// integral depend on the wave (omega, heading) alone: formed once per distinct wave, not for each
+// speed that meets it (three speeds in the S-175 RAO set; the area integral's exponentials and
+// sines were a twentieth of its section hydrodynamics).
+struct StationWaveTerms {
+  std::vector<std::size_t> wave_of_condition;
+  std::vector<std::vector<complex>> phase, surge_area_integral;  ///< [wave][station]
+};
+
+static StationWaveTerms station_wave_terms(const ShipModel& ship, const std::vector<ConditionResult>& results) {
+  StationWaveTerms terms;
+  std::map<std::pair<double, double>, std::size_t> wave_index;
+  std::vector<std::size_t> representative;
+  for (std::size_t c = 0; c < results.size(); ++c) {
+    const auto [it, inserted] = wave_index.try_emplace({results[c].condition.omega, results[c].condition.heading_deg}, representative.size());
+    if (inserted) representative.push_back(c);
+    terms.wave_of_condition.push_back(it->second);
+  }
+  const auto& stations = ship.stations();
+  terms.phase.assign(representative.size(), std::vector<complex>(stations.size()));
+  terms.surge_area_integral = terms.phase;
+  parallel_for(representative.size(), [&](std::size_t w) {
+    const auto& r = results[representative[w]];
+    const double k = r.wave_number;
+    const double beta = r.condition.heading_deg * pi / 180.0;
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      terms.phase[w][s] = std::polar(1.0, -k * stations[s].x * std::cos(beta));
+      terms.surge_area_integral[w][s] = incident_area_integral(stations[s].full_contour, k, std::sin(beta));
+    }
+  });
+  return terms;
+}
+
 // compute_hydrodynamics without a store: the sections solved, the forces summed.
 static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
                                                         const std::function<void(std::size_t, std::size_t)>& progress,
@@ -204,9 +237,11 @@ static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, c
     }
   });
 
+  const StationWaveTerms wave_terms = station_wave_terms(ship, results);
   parallel_for(n_conditions, [&](std::size_t c) {
     auto& r = results[c];
     if (!r.valid) return;
+    const std::size_t wave = wave_terms.wave_of_condition[c];
     const double omega_e = r.encounter_frequency;
     const double speed = r.condition.speed;
     const double k = r.wave_number;
@@ -237,7 +272,7 @@ static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, c
     bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
     for (std::size_t s = 0; s < n_stations; ++s) {
       const auto& st = stations[s];
-      const complex phase = std::polar(1.0, -k * st.x * std::cos(beta));
+      const complex phase = wave_terms.phase[wave][s];
       // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
       // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
       const bem2d::ComplexVector3 f_fk = overtaking ? bem2d::ComplexVector3(sectional_fk[c][s].conjugate()) : sectional_fk[c][s];
@@ -256,7 +291,7 @@ static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, c
       haskind_sum += st.weight * phase * f_haskind;
       // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
       fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
-               incident_area_integral(st.full_contour, k, std::sin(beta));
+               wave_terms.surge_area_integral[wave][s];
     }
     // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
     const complex speed_factor = speed / (imaginary_unit * omega_e);
