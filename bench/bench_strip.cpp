@@ -63,6 +63,23 @@ void BM_S175FullRaoSet(benchmark::State& state) {
 }
 BENCHMARK(BM_S175FullRaoSet)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// Issue 15's set: 4 Froude numbers x 7 headings x 51 frequencies (1428 conditions), the same
+// ship and roll iteration, end to end (target 0.3 s on one core: OMP_NUM_THREADS=1).
+void BM_S175Issue15RaoSet(benchmark::State& state) {
+  std::vector<strip::WaveCondition> c;
+  for (double fn : {0.0, 0.1, 0.2, 0.3}) {
+    for (double heading : {180.0, 150.0, 120.0, 90.0, 60.0, 30.0, 0.0}) {
+      for (int i = 0; i < 51; ++i) c.push_back({fn * std::sqrt(9.81 * 175.0), heading, 0.2 + 1.1 * i / 50.0});
+    }
+  }
+  for (auto _ : state) {
+    const auto ship = build_s175();
+    benchmark::DoNotOptimize(strip::solve_conditions(ship, c, {}, linearisation()));
+  }
+  state.counters["conditions"] = static_cast<double>(c.size());
+}
+BENCHMARK(BM_S175Issue15RaoSet)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_S175SectionHydrodynamics(benchmark::State& state) {
   const auto ship = build_s175();
   const auto c = conditions();
