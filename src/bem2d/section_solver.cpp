@@ -1278,6 +1278,8 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
         "check the section for overlapping or degenerate panels, or change --panels",
         omega, reciprocal_condition));
   }
+  // The modes' and the headings' potentials as separate products, so that the modes' bits do
+  // not depend on the headings' path or count.
   const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
   const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
   const double mode_parity = parity == 0 ? 1.0 : static_cast<double>(parity);
