@@ -12,6 +12,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <unordered_map>
 #include <utility>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
@@ -552,7 +553,9 @@ namespace {
 class GrowingMatrix {
  public:
   Eigen::Map<Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) {
-    const auto size = static_cast<std::size_t>(rows * cols);
+    // At least one entry, so that a view of no columns (a solve without headings) has a data
+    // pointer that its blocks may offset (UBSan: an offset from null is undefined).
+    const auto size = std::max<std::size_t>(static_cast<std::size_t>(rows * cols), 1);
     if (storage_.size() < size) storage_.resize(size);
     return {storage_.data(), rows, cols};
   }
@@ -578,15 +581,27 @@ struct SectionSolver::PointGeometry {
 
 // An incident wave's samples depend on its wave number, its heading and the mesh only, not on
 // the frequency the section is solved at: a strip station's conditions each interpolate between
-// two frequency nodes, solved one after the other, and the second takes the first one's samples.
+// two frequency nodes, and the speeds of a ship's conditions meet the same waves at other nodes.
+// A solver keeps the samples of the waves it saw on the thread and copies them (a copy costs a
+// twentieth of the exponentials, sines and cosines it saves).
 struct SectionSolver::IncidentWaveKey {
   double wave_number = 0.0;
   double sin_heading = 0.0;
   bool operator==(const IncidentWaveKey&) const = default;
 };
+struct SectionSolver::IncidentWaveKeyHash {
+  std::size_t operator()(const IncidentWaveKey& key) const noexcept {
+    const std::size_t a = std::hash<double>()(key.wave_number);
+    return a ^ (std::hash<double>()(key.sin_heading) + 0x9e3779b97f4a7c15ULL + (a << 6U) + (a >> 2U));
+  }
+};
 struct SectionSolver::KeptIncidentWaves {
+  /// At most this many waves per solver (the S-175 RAO set's stations see 357 each): about
+  /// 2.3 kB a wave on a 24-panel section.
+  static constexpr std::size_t limit = 512;
   std::uint64_t solver = 0;  ///< SectionSolver::identity_
-  std::vector<IncidentWaveKey> keys;  ///< of samples[i]; NaN once its samples were taken
+  std::unordered_map<IncidentWaveKey, std::size_t, IncidentWaveKeyHash> index;  ///< into samples
+  /// The first index.size() entries hold the kept waves; the rest keep their capacity for the next solver.
   std::vector<IncidentSamples> samples;
 };
 
@@ -610,9 +625,8 @@ struct SectionSolver::Workspace {
   /// between its two meshes.
   std::vector<PointGeometry> point_geometries;
   std::vector<IncidentSamples> incident;  ///< per heading (at least as many as the solve's)
-  std::vector<IncidentWaveKey> incident_keys;  ///< per heading of the solve: its wave's (k, sin beta)
-  /// The samples of the last solve of (at most) two solvers on this thread: a Richardson pair's
-  /// meshes alternate (replaced in turn when a third solver comes).
+  /// The waves kept by (at most) two solvers on this thread: a Richardson pair's meshes alternate
+  /// (replaced in turn when a third solver comes).
   std::array<KeptIncidentWaves, 2> kept_incident;
   std::size_t next_kept = 0;
 
@@ -1129,7 +1143,7 @@ SectionSolver::KeptIncidentWaves& SectionSolver::kept_incident_waves(Workspace& 
   auto& kept = workspace.kept_incident[workspace.next_kept];
   workspace.next_kept = (workspace.next_kept + 1) % workspace.kept_incident.size();
   kept.solver = identity_;
-  kept.keys.clear();
+  kept.index.clear();
   return kept;
 }
 
@@ -1142,36 +1156,25 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   std::vector<double> incident_omega(n_headings);
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
-  workspace.incident_keys.resize(n_headings);
   KeptIncidentWaves& kept = kept_incident_waves(workspace);
-  std::size_t cursor = 0;  // the kept waves come in the order they are asked again
   for (std::size_t h = 0; h < n_headings; ++h) {
     const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
     const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
     const IncidentWaveKey key{incident_k, sin_heading};
-    workspace.incident_keys[h] = key;
-    // From the cursor to the end, then from the start to the cursor (no modulo: a wave not kept
-    // is looked for in every entry).
-    const auto first = kept.keys.begin();
-    auto found = std::find(first + static_cast<std::ptrdiff_t>(cursor), kept.keys.end(), key);
-    if (found == kept.keys.end()) found = std::find(first, first + static_cast<std::ptrdiff_t>(cursor), key);
-    if (found != kept.keys.end() && *found == key) {
-      const auto i = static_cast<std::size_t>(found - first);
-      std::swap(incident[h], kept.samples[i]);
-      *found = {std::numeric_limits<double>::quiet_NaN(), 0.0};
-      cursor = i + 1;
-    } else {
-      incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+    if (const auto found = kept.index.find(key); found != kept.index.end()) {
+      incident[h] = kept.samples[found->second];
+      continue;
+    }
+    incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+    if (kept.index.size() < KeptIncidentWaves::limit) {
+      const std::size_t slot = kept.index.size();
+      if (kept.samples.size() <= slot) kept.samples.emplace_back();
+      kept.samples[slot] = incident[h];
+      kept.index.emplace(key, slot);
     }
   }
   return incident_omega;
-}
-
-void SectionSolver::keep_incident_waves(std::size_t n_headings, Workspace& workspace) const {
-  KeptIncidentWaves& kept = kept_incident_waves(workspace);
-  std::swap(kept.samples, workspace.incident);  // the workspace's vector becomes scratch
-  kept.keys.assign(workspace.incident_keys.begin(), workspace.incident_keys.begin() + static_cast<std::ptrdiff_t>(n_headings));
 }
 
 void SectionSolver::fill_diffraction_data(const ParityBlock& block, std::size_t n_headings, Eigen::Ref<Eigen::MatrixXcd> data,
@@ -1436,7 +1439,6 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
                               std::as_const(workspace.diffraction_outputs).view(solution.output_count, static_cast<Eigen::Index>(n_headings)).bottomRows(n_points),
                               result);
-  keep_incident_waves(n_headings, workspace);
   check_finite(result);
   add_physics_warnings(result);
   return result;

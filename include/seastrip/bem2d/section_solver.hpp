@@ -267,16 +267,15 @@ class SectionSolver {
   void precompute_force_weights();
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
   struct MeshSolution;  ///< one mesh's solutions on the full contour (section_solver.cpp)
-  struct IncidentWaveKey;     ///< an incident wave's (k, sin beta) (section_solver.cpp)
-  struct KeptIncidentWaves;  ///< one solver's incident waves kept from its last solve (section_solver.cpp)
-  /// The incident waves of the request's headings: their samples into the workspace, taken from
-  /// this solver's previous solve on the thread where the wave is the same; returns each
+  struct IncidentWaveKey;      ///< an incident wave's (k, sin beta) (section_solver.cpp)
+  struct IncidentWaveKeyHash;
+  struct KeptIncidentWaves;    ///< the incident waves one solver saw on a thread (section_solver.cpp)
+  /// The incident waves of the request's headings: their samples into the workspace, copied
+  /// from those this solver kept on the thread where the wave is the same; returns each
   /// heading's wave frequency omega_0 (its own at speed: `propagating` is the encounter's k0).
   std::vector<double> prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const;
   /// This solver's kept incident waves in the workspace (a fresh entry the first time).
   KeptIncidentWaves& kept_incident_waves(Workspace& workspace) const;
-  /// Keeps the solve's incident samples for this solver's next solve on the thread.
-  void keep_incident_waves(std::size_t n_headings, Workspace& workspace) const;
   /// The rows of the workspace's output_functionals for this request and frequency (the far
   /// fields' panel integrals towards port and starboard, then the free-surface points'
   /// influence); returns their count, 2 + the points.

@@ -225,13 +225,15 @@ TEST(SectionSolver, KeptPointGeometryServesOnlyItsSolverAndPoints) {
   EXPECT_FALSE(after_another.radiated_elevation == first.radiated_elevation);
 }
 
-// A strip station's next frequency node takes the incident waves' samples kept from its last
-// solve where the wave (k, heading) is the same. Every output must be the one a solver that kept
-// nothing gives, to the bit: for waves asked again in another order, for a wave asked twice, and
-// for new waves beside kept ones; on a Richardson pair (two meshes alternating) and in finite
+// A solver keeps the incident waves' samples it saw on the thread and copies them where the
+// wave (k, heading) is asked again, at another frequency: a strip station's conditions each
+// interpolate between two frequency nodes, and its speeds meet the same waves at other nodes.
+// Every output must be the one a solver that kept nothing gives, to the bit: for waves asked
+// again in another order, for a wave asked twice, for new waves beside kept ones, and for waves
+// of the solve before the last; on a Richardson pair (two meshes alternating) and in finite
 // depth. The same solves with the waves' wave numbers shifted by 1e-9 must differ (the
-// comparison sees a wrong sample).
-TEST(SectionSolver, IncidentWavesKeptFromTheLastSolveChangeNoResult) {
+// comparison sees a wrong sample; copying another kept wave's samples fails it, checked).
+TEST(SectionSolver, KeptIncidentWavesChangeNoResult) {
   SolverOptions shallow_options = coarse(40);
   shallow_options.water_depth = 1.5;
   for (const auto& options : {coarse(24), shallow_options}) {
@@ -242,9 +244,19 @@ TEST(SectionSolver, IncidentWavesKeptFromTheLastSolveChangeNoResult) {
     first.incident_wave_numbers = {0.30, 0.41, 0.52, 0.63, 0.74};
     bem2d::FrequencyRequest second{2.3, {150.0, 40.0, 40.0, 75.0, 120.0, 10.0}, {-3.0, 3.0}, {}};
     second.incident_wave_numbers = {0.52, 0.41, 0.41, 0.55, 0.74, 0.63};
+    bem2d::FrequencyRequest third{1.9, {10.0, 90.0}, {-3.0, 3.0}, {}};
+    third.incident_wave_numbers = {0.63, 0.30};  // the first solve's, not the second's
     static_cast<void>(warm.solve(first));
     const auto kept = warm.solve(second);
     const auto fresh = cold.solve(second);
+    const auto kept_third = warm.solve(third);
+    const SectionSolver alone(section, options);
+    const auto fresh_third = alone.solve(third);
+    for (std::size_t h = 0; h < 2; ++h) {
+      EXPECT_TRUE(kept_third.excitation[h].froude_krylov == fresh_third.excitation[h].froude_krylov &&
+                  kept_third.excitation[h].diffraction == fresh_third.excitation[h].diffraction)
+          << "third solve, heading " << h;
+    }
     bem2d::FrequencyRequest shifted = second;
     for (double& k : shifted.incident_wave_numbers) k += 1e-9;
     const auto moved = cold.solve(shifted);
