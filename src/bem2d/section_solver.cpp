@@ -1246,7 +1246,9 @@ void SectionSolver::add_adjoint_diffraction_outputs(const ParityBlock& block, Ei
   auto data = workspace.diffraction_data.view(n_hull, static_cast<Eigen::Index>(n_headings));
   fill_diffraction_data(block, n_headings, data, workspace);
   auto values = workspace.adjoint_values.view(3 + functionals, static_cast<Eigen::Index>(n_headings));
-  values.noalias() = adjoint.topRows(n_hull).transpose() * data;
+  // Coefficient by coefficient: a few rows by a dozen, where the blocked product spent more on
+  // packing than on products (perf: 5.8 -> 4.3 % of the 1,428-condition RAO set).
+  values.noalias() = adjoint.topRows(n_hull).transpose().lazyProduct(data);
   for (std::size_t h = 0; h < n_headings; ++h) solution.diffraction_integral[h] += values.col(static_cast<Eigen::Index>(h)).head<3>();
   workspace.diffraction_outputs.view(functionals, static_cast<Eigen::Index>(n_headings)) += values.bottomRows(functionals);
 }
