@@ -1156,11 +1156,19 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   std::vector<double> incident_omega(n_headings);
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
+  // Only waves of their own wave number (a strip station's conditions) are kept: one of the
+  // solve's own, k0, comes again only at the same frequency, and keeping each new one cost a
+  // single-heading solve 4 %.
+  const bool keep = !request.incident_wave_numbers.empty();
   KeptIncidentWaves& kept = kept_incident_waves(workspace);
   for (std::size_t h = 0; h < n_headings; ++h) {
     const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
     const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
+    if (!keep) {
+      incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+      continue;
+    }
     const IncidentWaveKey key{incident_k, sin_heading};
     if (const auto found = kept.index.find(key); found != kept.index.end()) {
       incident[h] = kept.samples[found->second];
