@@ -12,7 +12,6 @@
 #include <exception>
 #include <limits>
 #include <memory>
-#include <unordered_map>
 #include <utility>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
@@ -589,20 +588,38 @@ struct SectionSolver::IncidentWaveKey {
   double sin_heading = 0.0;
   bool operator==(const IncidentWaveKey&) const = default;
 };
-struct SectionSolver::IncidentWaveKeyHash {
-  std::size_t operator()(const IncidentWaveKey& key) const noexcept {
-    const std::size_t a = std::hash<double>()(key.wave_number);
-    return a ^ (std::hash<double>()(key.sin_heading) + 0x9e3779b97f4a7c15ULL + (a << 6U) + (a >> 2U));
-  }
-};
 struct SectionSolver::KeptIncidentWaves {
   /// At most this many waves per solver (the S-175 RAO set's stations see 357 each): about
   /// 2.3 kB a wave on a 24-panel section.
   static constexpr std::size_t limit = 512;
+  /// Open addressing with linear probes, twice the limit in size, so that a solver's new waves
+  /// allocate nothing once a thread's first solver filled its slots.
+  static constexpr std::size_t table_size = 2 * limit;
   std::uint64_t solver = 0;  ///< SectionSolver::identity_
-  std::unordered_map<IncidentWaveKey, std::size_t, IncidentWaveKeyHash> index;  ///< into samples
-  /// The first index.size() entries hold the kept waves; the rest keep their capacity for the next solver.
+  struct Entry {
+    IncidentWaveKey key;
+    std::size_t slot = table_size;  ///< into samples; table_size: empty
+  };
+  std::vector<Entry> table = std::vector<Entry>(table_size);
+  std::size_t count = 0;  ///< waves kept: samples[0, count)
+  /// The kept waves' samples; entries past `count` keep their capacity for the next solver.
   std::vector<IncidentSamples> samples;
+
+  static std::size_t home(const IncidentWaveKey& key) noexcept {
+    const std::size_t a = std::hash<double>()(key.wave_number);
+    const std::size_t b = std::hash<double>()(key.sin_heading);
+    return (a ^ (b + 0x9e3779b97f4a7c15ULL + (a << 6U) + (a >> 2U))) & (table_size - 1);
+  }
+  /// The table entry of `key`: its own, or the empty one where it would go.
+  Entry& find(const IncidentWaveKey& key) noexcept {
+    for (std::size_t i = home(key);; i = (i + 1) & (table_size - 1)) {
+      if (table[i].slot == table_size || table[i].key == key) return table[i];
+    }
+  }
+  void clear() noexcept {
+    for (auto& entry : table) entry.slot = table_size;
+    count = 0;
+  }
 };
 
 struct SectionSolver::Workspace {
@@ -1143,7 +1160,7 @@ SectionSolver::KeptIncidentWaves& SectionSolver::kept_incident_waves(Workspace& 
   auto& kept = workspace.kept_incident[workspace.next_kept];
   workspace.next_kept = (workspace.next_kept + 1) % workspace.kept_incident.size();
   kept.solver = identity_;
-  kept.index.clear();
+  kept.clear();
   return kept;
 }
 
@@ -1170,16 +1187,16 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
       continue;
     }
     const IncidentWaveKey key{incident_k, sin_heading};
-    if (const auto found = kept.index.find(key); found != kept.index.end()) {
-      incident[h] = kept.samples[found->second];
+    auto& entry = kept.find(key);
+    if (entry.slot != KeptIncidentWaves::table_size) {
+      incident[h] = kept.samples[entry.slot];
       continue;
     }
     incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
-    if (kept.index.size() < KeptIncidentWaves::limit) {
-      const std::size_t slot = kept.index.size();
-      if (kept.samples.size() <= slot) kept.samples.emplace_back();
-      kept.samples[slot] = incident[h];
-      kept.index.emplace(key, slot);
+    if (kept.count < KeptIncidentWaves::limit) {
+      if (kept.samples.size() <= kept.count) kept.samples.emplace_back();
+      kept.samples[kept.count] = incident[h];
+      entry = {key, kept.count++};
     }
   }
   return incident_omega;

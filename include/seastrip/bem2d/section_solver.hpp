@@ -268,7 +268,6 @@ class SectionSolver {
   [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
   struct MeshSolution;  ///< one mesh's solutions on the full contour (section_solver.cpp)
   struct IncidentWaveKey;      ///< an incident wave's (k, sin beta) (section_solver.cpp)
-  struct IncidentWaveKeyHash;
   struct KeptIncidentWaves;    ///< the incident waves one solver saw on a thread (section_solver.cpp)
   /// The incident waves of the request's headings: their samples into the workspace, copied
   /// from those this solver kept on the thread where the wave is the same; returns each
