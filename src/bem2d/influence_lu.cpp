@@ -182,64 +182,58 @@ bool RealPlusLowRankLu::factorise(Eigen::Map<const Eigen::MatrixXcd> matrix) {
   return split(matrix) && factorise_real_part();
 }
 
-void RealPlusLowRankLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
-  const Eigen::Index n = size_;
+// Woodbury's correction in either direction, column by column: with `real_solutions` holding
+// R^-1 Re B then R^-1 Im B (R^-T for the transpose), x = R^-1 b - Z C (i W^T R^-1 b), where W
+// (`projection_basis`) is V and Z (`correction_basis`) R^-1 U, C = S^-1; for the transpose W is U,
+// Z is R^-T V and C = S^-T.
+template <typename Capacitance>
+void RealPlusLowRankLu::apply_correction(Eigen::Ref<Eigen::MatrixXcd> columns, Eigen::Map<const Eigen::MatrixXd> projection_basis,
+                                         Eigen::Map<const Eigen::MatrixXd> correction_basis, const Capacitance& capacitance) const {
   const Eigen::Index count = columns.cols();
-  columns_.resize(static_cast<std::size_t>(2 * n * count));
-  Eigen::Map<Eigen::MatrixXd> real_solutions(columns_.data(), n, 2 * count);  // R^-1 Re B, then R^-1 Im B
-  real_solutions.leftCols(count) = columns.real();
-  real_solutions.rightCols(count) = columns.imag();
-  real_lu_.solve_in_place(real_solutions);
-  const Eigen::Map<const Eigen::MatrixXd> right(right_.data(), n, rank_), inverse_left(inverse_left_.data(), n, rank_);
+  const Eigen::Map<const Eigen::MatrixXd> real_solutions(columns_.data(), size_, 2 * count);
   for (Eigen::Index k = 0; k < count; ++k) {
     const auto solution_real = real_solutions.col(k), solution_imag = real_solutions.col(count + k);
-    // T = S^-1 (i V^T R^-1 b), then x = R^-1 b - Z T.
     Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> projection(rank_);
-    for (int r = 0; r < rank_; ++r) projection(r) = {-right.col(r).dot(solution_imag), right.col(r).dot(solution_real)};
+    for (int r = 0; r < rank_; ++r) projection(r) = {-projection_basis.col(r).dot(solution_imag), projection_basis.col(r).dot(solution_real)};
     Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> correction(rank_);
-    correction.noalias() = capacitance_inverse_ * projection;
+    correction.noalias() = capacitance * projection;
     auto x_real = columns.col(k).real();
     auto x_imag = columns.col(k).imag();
     x_real = solution_real;
     x_imag = solution_imag;
     for (int r = 0; r < rank_; ++r) {
-      x_real -= correction(r).real() * inverse_left.col(r);
-      x_imag -= correction(r).imag() * inverse_left.col(r);
+      x_real -= correction(r).real() * correction_basis.col(r);
+      x_imag -= correction(r).imag() * correction_basis.col(r);
     }
   }
 }
 
+Eigen::Map<Eigen::MatrixXd> RealPlusLowRankLu::split_columns(Eigen::Ref<const Eigen::MatrixXcd> columns) {
+  const Eigen::Index count = columns.cols();
+  columns_.resize(static_cast<std::size_t>(2 * size_ * count));
+  Eigen::Map<Eigen::MatrixXd> real_columns(columns_.data(), size_, 2 * count);  // Re B, then Im B
+  real_columns.leftCols(count) = columns.real();
+  real_columns.rightCols(count) = columns.imag();
+  return real_columns;
+}
+
+void RealPlusLowRankLu::solve_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
+  const Eigen::Index n = size_;
+  real_lu_.solve_in_place(split_columns(columns));  // R^-1 Re B, R^-1 Im B
+  apply_correction(columns, Eigen::Map<const Eigen::MatrixXd>(right_.data(), n, rank_),
+                   Eigen::Map<const Eigen::MatrixXd>(inverse_left_.data(), n, rank_), capacitance_inverse_);
+}
+
 void RealPlusLowRankLu::solve_transposed_in_place(Eigen::Ref<Eigen::MatrixXcd> columns) {
   const Eigen::Index n = size_;
-  const Eigen::Index count = columns.cols();
   if (!transposed_ready_) {
     inverse_transposed_right_.assign(right_.begin(), right_.begin() + rank_ * n);
     real_lu_.solve_transposed_in_place(Eigen::Map<Eigen::MatrixXd>(inverse_transposed_right_.data(), n, rank_));  // Z' = R^-T V
     transposed_ready_ = true;
   }
-  columns_.resize(static_cast<std::size_t>(2 * n * count));
-  Eigen::Map<Eigen::MatrixXd> real_solutions(columns_.data(), n, 2 * count);  // R^-T Re B, then R^-T Im B
-  real_solutions.leftCols(count) = columns.real();
-  real_solutions.rightCols(count) = columns.imag();
-  real_lu_.solve_transposed_in_place(real_solutions);
-  const Eigen::Map<const Eigen::MatrixXd> left(left_.data(), n, rank_);
-  const Eigen::Map<const Eigen::MatrixXd> inverse_right(inverse_transposed_right_.data(), n, rank_);
-  for (Eigen::Index k = 0; k < count; ++k) {
-    const auto solution_real = real_solutions.col(k), solution_imag = real_solutions.col(count + k);
-    // T = S^-T (i U^T R^-T b), then x = R^-T b - Z' T.
-    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> projection(rank_);
-    for (int r = 0; r < rank_; ++r) projection(r) = {-left.col(r).dot(solution_imag), left.col(r).dot(solution_real)};
-    Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 1, 0, max_rank, 1> correction(rank_);
-    correction.noalias() = capacitance_inverse_.transpose() * projection;
-    auto x_real = columns.col(k).real();
-    auto x_imag = columns.col(k).imag();
-    x_real = solution_real;
-    x_imag = solution_imag;
-    for (int r = 0; r < rank_; ++r) {
-      x_real -= correction(r).real() * inverse_right.col(r);
-      x_imag -= correction(r).imag() * inverse_right.col(r);
-    }
-  }
+  real_lu_.solve_transposed_in_place(split_columns(columns));  // R^-T Re B, R^-T Im B
+  apply_correction(columns, Eigen::Map<const Eigen::MatrixXd>(left_.data(), n, rank_),
+                   Eigen::Map<const Eigen::MatrixXd>(inverse_transposed_right_.data(), n, rank_), capacitance_inverse_.transpose());
 }
 
 void InfluenceLu::factorise(Eigen::Map<Eigen::MatrixXcd> matrix) {

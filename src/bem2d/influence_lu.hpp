@@ -111,6 +111,11 @@ class RealPlusLowRankLu {
  private:
   [[nodiscard]] bool split(Eigen::Map<const Eigen::MatrixXcd> matrix);
   [[nodiscard]] bool factorise_real_part();
+  /// B's real and imaginary parts side by side in columns_ (n x 2 count).
+  Eigen::Map<Eigen::MatrixXd> split_columns(Eigen::Ref<const Eigen::MatrixXcd> columns);
+  template <typename Capacitance>
+  void apply_correction(Eigen::Ref<Eigen::MatrixXcd> columns, Eigen::Map<const Eigen::MatrixXd> projection_basis,
+                        Eigen::Map<const Eigen::MatrixXd> correction_basis, const Capacitance& capacitance) const;
 
   Eigen::Index size_ = 0;
   int rank_ = 0;
