@@ -76,6 +76,7 @@ struct PanelChord {
   complex delta;               // L K (sin alpha - i cos alpha): w2 - w1 on side s = +1; s = -1 has its conjugate
   double scale = 0.0;          // L / |delta|^2, the same on either side
   bool closed_form = false;    // |delta| >= 1/64 (linear_exponent_integral's choice)
+  complex series_factor;       // (e^delta - 1) / delta on side s = +1 where !closed_form; s = -1 has its conjugate
   complex integration_factor;  // -i e^{i alpha} / K
 };
 
@@ -88,12 +89,19 @@ inline PanelChord panel_chord(Point2 q1, Point2 q2, double wave_number) {
   const double modulus_squared = out.delta.real() * out.delta.real() + out.delta.imag() * out.delta.imag();
   out.scale = out.length / modulus_squared;
   out.closed_form = modulus_squared >= closed_form_modulus_squared;
+  // The series depends on the panel alone: formed per field point, its chain of seven dependent
+  // complex products was the panel integrals' largest cost (perf).
+  if (!out.closed_form) out.series_factor = linear_exponent_series_factor(out.delta);
   out.integration_factor = complex(0.0, -1.0) * out.direction / wave_number;
   return out;
 }
 
 // The chord's delta on side s: d w / ds = K (sin alpha - i s cos alpha) times L.
 inline complex chord_delta(const PanelChord& chord, double side) { return side > 0.0 ? chord.delta : std::conj(chord.delta); }
+// The chord's series factor on side s, the conjugate's being the conjugate to the bit (real coefficients).
+inline complex chord_series_factor(const PanelChord& chord, double side) {
+  return side > 0.0 ? chord.series_factor : std::conj(chord.series_factor);
+}
 
 inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Point2 q1, Point2 q2, const PanelChord& chord,
                                                const NodeWaveTerms& t1, const NodeWaveTerms& t2, double wave_number) {
@@ -118,7 +126,7 @@ inline PanelWaveIntegrals wave_panel_integrals(Point2 field, Point2 normal, Poin
   if (t1.side == t2.side) {
     const complex delta = chord_delta(chord, t1.side);
     const complex integral = chord.closed_form ? linear_exponent_closed_form(chord.scale, t1.exp_w, t2.exp_w, delta)
-                                               : linear_exponent_series(length, t1.exp_w, delta);
+                                               : linear_exponent_series_with_factor(length, t1.exp_w, chord_series_factor(chord, t1.side));
     result.radiating = integral;
     result.radiating_normal_derivative = radiating_normal_factor(t1.side) * integral;
   } else {
@@ -164,27 +172,22 @@ inline ComplexLanes times(const ComplexLanes& x, const ComplexLanes& y) {
   return {x.re * y.re - x.im * y.im, x.re * y.im + x.im * y.re};
 }
 
-// linear_exponent_integral for two panels, both in closed form (`series` false) or both by the
-// series.
-inline ComplexLanes linear_exponent_integral_lanes(lanes length, lanes scale, const ComplexLanes& exp_start, const ComplexLanes& exp_end,
-                                                   const ComplexLanes& delta, bool series) {
-  const lanes dr = delta.re, di = delta.im;
-  if (!series) {
+inline ComplexLanes complex_lanes(complex a, complex b) { return {lanes{a.real(), b.real()}, lanes{a.imag(), b.imag()}}; }
+
+// linear_exponent_integral for two panels seen from one side each, both in closed form or both
+// by the series (the chords' factors).
+inline ComplexLanes linear_exponent_integral_lanes(const PanelChord& chord_a, const PanelChord& chord_b, lanes side, const ComplexLanes& exp_start,
+                                                   const ComplexLanes& exp_end) {
+  if (chord_a.closed_form) {
+    const ComplexLanes delta = complex_lanes(chord_delta(chord_a, side[0]), chord_delta(chord_b, side[1]));
+    const lanes dr = delta.re, di = delta.im, scale = {chord_a.scale, chord_b.scale};
     const lanes difference_re = exp_end.re - exp_start.re, difference_im = exp_end.im - exp_start.im;
     return {scale * (difference_re * dr + difference_im * di), scale * (difference_im * dr - difference_re * di)};
   }
-  constexpr int terms = 7;  // as linear_exponent_series
-  lanes sr = {1.0, 1.0}, si = {0.0, 0.0};
-  for (int n = terms - 1; n >= 1; --n) {
-    const double inverse = 1.0 / static_cast<double>(n + 1);
-    const lanes r = 1.0 + inverse * (sr * dr - si * di);
-    si = inverse * (sr * di + si * dr);
-    sr = r;
-  }
-  return times({length * exp_start.re, length * exp_start.im}, {sr, si});
+  const lanes length = {chord_a.length, chord_b.length};
+  return times({length * exp_start.re, length * exp_start.im},
+               complex_lanes(chord_series_factor(chord_a, side[0]), chord_series_factor(chord_b, side[1])));
 }
-
-inline ComplexLanes complex_lanes(complex a, complex b) { return {lanes{a.real(), b.real()}, lanes{a.imag(), b.imag()}}; }
 
 // wave_panel_integrals for two panels seen from one field point (on a symmetric section a panel
 // and its mirror image), side by side where both lie on one side of the field point's vertical
@@ -198,12 +201,10 @@ inline void wave_panel_integrals_pair(Point2 field, Point2 normal, Point2 q1a, P
     b = detail::wave_panel_integrals(field, normal, q1b, q2b, chord_b, t1b, t2b, wave_number);
     return;
   }
-  const lanes length = {chord_a.length, chord_b.length};
   const ComplexLanes direction = complex_lanes(chord_a.direction, chord_b.direction);
   const lanes side = {t1a.side, t1b.side};
-  const ComplexLanes delta = complex_lanes(chord_delta(chord_a, t1a.side), chord_delta(chord_b, t1b.side));
-  const ComplexLanes integral = linear_exponent_integral_lanes(length, lanes{chord_a.scale, chord_b.scale}, complex_lanes(t1a.exp_w, t1b.exp_w),
-                                                               complex_lanes(t2a.exp_w, t2b.exp_w), delta, !chord_a.closed_form);
+  const ComplexLanes integral =
+      linear_exponent_integral_lanes(chord_a, chord_b, side, complex_lanes(t1a.exp_w, t1b.exp_w), complex_lanes(t2a.exp_w, t2b.exp_w));
   const ComplexLanes normal_factor = {wave_number * lanes{normal.z, normal.z}, wave_number * (side * normal.y)};
   const ComplexLanes radiating_normal_derivative = times(normal_factor, integral);
   // integral Re[e^w E1] ds = Re{ (-i e^{i alpha} / K) [F] },  d/dn = Re{ -N e^{i alpha} [e^w E1] }

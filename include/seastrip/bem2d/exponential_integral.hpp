@@ -69,8 +69,10 @@ struct ScaledE1AndAntiderivative {
   return {scale * (difference.real() * dr + difference.imag() * di), scale * (difference.imag() * dr - difference.real() * di)};
 }
 
-/// linear_exponent_integral's series form for |delta| < 1/64: L e^{w1} (e^delta - 1) / delta.
-[[nodiscard]] inline std::complex<double> linear_exponent_series(double length, std::complex<double> exp_start, std::complex<double> delta) {
+/// (e^delta - 1) / delta by its Taylor series, for |delta| < 1/64 (linear_exponent_series). It
+/// depends on the panel alone, not on the field point, so an assembly forms it once per panel.
+/// Its real coefficients make the value at conj(delta) the conjugate, to the bit.
+[[nodiscard]] inline std::complex<double> linear_exponent_series_factor(std::complex<double> delta) {
   // (e^d - 1)/d = sum_n d^n / (n + 1)! = 1 + (d/2)(1 + (d/3)(1 + ...)), in real arithmetic.
   constexpr int terms = 7;
   constexpr std::array<double, terms + 1> inverse = [] {
@@ -85,8 +87,19 @@ struct ScaledE1AndAntiderivative {
     si = inverse[n + 1] * (sr * di + si * dr);
     sr = r;
   }
-  const std::complex<double> relative(sr, si);
-  return length * exp_start * relative;
+  return {sr, si};
+}
+
+/// linear_exponent_integral's series form for |delta| < 1/64: L e^{w1} (e^delta - 1) / delta,
+/// with the factor (e^delta - 1) / delta given (linear_exponent_series_factor).
+[[nodiscard]] inline std::complex<double> linear_exponent_series_with_factor(double length, std::complex<double> exp_start,
+                                                                             std::complex<double> factor) {
+  return length * exp_start * factor;
+}
+
+/// linear_exponent_integral's series form for |delta| < 1/64: L e^{w1} (e^delta - 1) / delta.
+[[nodiscard]] inline std::complex<double> linear_exponent_series(double length, std::complex<double> exp_start, std::complex<double> delta) {
+  return linear_exponent_series_with_factor(length, exp_start, linear_exponent_series_factor(delta));
 }
 
 /// |delta|^2 from which linear_exponent_integral takes the closed form (|delta| >= 1/64).
