@@ -140,10 +140,17 @@ inline constexpr double near_zero_modulus_squared = 0.0025;  // |w| < 0.05
   return w.real() * w.real() + w.imag() * w.imag() < near_zero_modulus_squared ? expm1_near_zero(w) : exp_w - 1.0;
 }
 
+/// F (and e^w E1) from the table's g and e^w - 1 given: F = g - (e^w - 1) ln w.
+[[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part_with(std::complex<double> entire, std::complex<double> exp_w,
+                                                                     std::complex<double> exp_minus_one_w, std::complex<double> log_w,
+                                                                     bool need_scaled) {
+  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - exp_minus_one_w * log_w};
+}
+
 /// F (and e^w E1) of w from the table's g: F = g - (e^w - 1) ln w.
 [[nodiscard]] inline ScaledE1AndAntiderivative from_entire_part(std::complex<double> w, std::complex<double> entire, std::complex<double> exp_w,
                                                                 std::complex<double> log_w, bool need_scaled) {
-  return {need_scaled ? entire - exp_w * log_w : std::complex<double>(0.0), entire - exp_minus_one(w, exp_w) * log_w};
+  return from_entire_part_with(entire, exp_w, exp_minus_one(w, exp_w), log_w, need_scaled);
 }
 
 /// scaled_exponential_integral_and_antiderivative(w, exp_w, log_w, need_scaled), inline.

@@ -43,6 +43,37 @@ inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_numb
                          need_derivative);
 }
 
+// e^w - 1 as exp_minus_one gives it, for Count (2 or 4) nodes: by expm1_near_zero's Horner
+// scheme in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations in
+// its order, so each value to the bit as alone, where a pair of nodes has one near w = 0. That
+// series is a chain of eight dependent complex products: at low frequencies, where most of a
+// section's nodes lie that close, formed one node at a time it was the larger part of a ship's
+// node terms (perf).
+template <int Count>
+inline void exp_minus_one_group(const std::array<complex, Count>& w, const std::array<complex, Count>& exp_w, std::array<complex, Count>& out) {
+  using lanes = double __attribute__((vector_size(16)));
+  for (int v = 0; v < Count / 2; ++v) {
+    const complex w0 = w[2 * v], w1 = w[2 * v + 1];
+    const bool near0 = w0.real() * w0.real() + w0.imag() * w0.imag() < near_zero_modulus_squared;
+    const bool near1 = w1.real() * w1.real() + w1.imag() * w1.imag() < near_zero_modulus_squared;
+    out[2 * v] = exp_w[2 * v] - 1.0;
+    out[2 * v + 1] = exp_w[2 * v + 1] - 1.0;
+    if (!near0 && !near1) continue;
+    const lanes wr = {w0.real(), w1.real()}, wi = {w0.imag(), w1.imag()};
+    lanes sr = {1.0, 1.0}, si = {0.0, 0.0};
+    for (int k = 9; k >= 2; --k) {
+      const double inverse = 1.0 / k;
+      const lanes tr = wr * inverse, ti = wi * inverse;
+      const lanes r = 1.0 + (tr * sr - ti * si);
+      si = tr * si + ti * sr;
+      sr = r;
+    }
+    const lanes er = wr * sr - wi * si, ei = wr * si + wi * sr;
+    if (near0) out[2 * v] = {er[0], ei[0]};
+    if (near1) out[2 * v + 1] = {er[1], ei[1]};
+  }
+}
+
 // node_wave_terms for Count (2 or 4) nodes seen from one field point, the table's polynomials
 // evaluated side by side; each result to the bit as node_wave_terms gives it (one node off the
 // table sends the group one by one).
@@ -62,9 +93,11 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
     return;
   }
   entire_part_table().evaluate<Count / 2>(w.data(), g.data());
+  std::array<complex, Count> exp_minus_one_w;
+  exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
   for (int k = 0; k < Count; ++k) {
-    *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], from_entire_part(w[k], g[k], exp_w_hat[k], log_w_hat[k], need_derivative),
-                              need_derivative);
+    *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k],
+                              from_entire_part_with(g[k], exp_w_hat[k], exp_minus_one_w[k], log_w_hat[k], need_derivative), need_derivative);
   }
 }
 
