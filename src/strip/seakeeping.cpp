@@ -131,43 +131,46 @@ static StationWaveTerms station_wave_terms(const ShipModel& ship, const std::vec
   return terms;
 }
 
-// compute_hydrodynamics without a store: the sections solved, the forces summed.
-static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
-                                                        const std::function<void(std::size_t, std::size_t)>& progress,
-                                                        const SectionOutputs& outputs) {
-  const bool side_elevations = outputs.side_elevations;
+static void check_conditions(const std::vector<WaveCondition>& conditions) {
+  IssueList issues;
+  for (const auto& c : conditions) {
+    if (!(c.omega > 0.0) || !std::isfinite(c.omega)) {
+      issues.add({"conditions", 0, "omega", fmt::format("{}", c.omega), "wave frequencies must be > 0"});
+    }
+    if (!(c.speed >= 0.0) || !std::isfinite(c.speed)) {
+      issues.add({"conditions", 0, "speed", fmt::format("{}", c.speed), "speeds must be >= 0"});
+    }
+    if (!std::isfinite(c.heading_deg)) issues.add({"conditions", 0, "heading", "", "must be finite"});
+  }
+  issues.throw_if_any();
+}
+
+// Each condition's wave number and encounter frequency, with the rejection of those whose
+// encounter frequency is too low for strip theory; and the section frequencies' plan.
+struct ConditionPlan {
+  std::vector<ConditionResult> results;
+  std::vector<double> heading_eff;  ///< the heading the sections see [deg] (section_heading_deg)
+  detail::FrequencyPlan frequencies;
+};
+
+static ConditionPlan plan_conditions(const ShipModel& ship, const std::vector<WaveCondition>& conditions) {
   const auto& options = ship.options();
   const double g = options.gravity;
-  const double rho = options.water_density;
-  const auto& stations = ship.stations();
-  const std::size_t n_stations = stations.size();
   const std::size_t n_conditions = conditions.size();
-  {
-    IssueList issues;
-    for (const auto& c : conditions) {
-      if (!(c.omega > 0.0) || !std::isfinite(c.omega)) {
-        issues.add({"conditions", 0, "omega", fmt::format("{}", c.omega), "wave frequencies must be > 0"});
-      }
-      if (!(c.speed >= 0.0) || !std::isfinite(c.speed)) {
-        issues.add({"conditions", 0, "speed", fmt::format("{}", c.speed), "speeds must be >= 0"});
-      }
-      if (!std::isfinite(c.heading_deg)) issues.add({"conditions", 0, "heading", "", "must be finite"});
-    }
-    issues.throw_if_any();
-  }
-
-  std::vector<ConditionResult> results(n_conditions);
-  std::vector<double> encounter_abs(n_conditions, 0.0), heading_eff(n_conditions, 0.0);
+  ConditionPlan plan;
+  plan.results.resize(n_conditions);
+  plan.heading_eff.assign(n_conditions, 0.0);
+  std::vector<double> encounter_abs(n_conditions, 0.0);
   std::vector<bool> valid(n_conditions, true);
   const double min_encounter = options.min_encounter_fraction * std::sqrt(g / ship.length());
   for (std::size_t c = 0; c < n_conditions; ++c) {
-    auto& r = results[c];
+    auto& r = plan.results[c];
     r.condition = conditions[c];
     r.wave_number = waves::wave_number(conditions[c].omega, options.water_depth, g);
     r.encounter_frequency =
         encounter_frequency(conditions[c].omega, conditions[c].speed, conditions[c].heading_deg, g, options.water_depth);
     encounter_abs[c] = std::abs(r.encounter_frequency);
-    heading_eff[c] = section_heading_deg(r);
+    plan.heading_eff[c] = section_heading_deg(r);
     if (encounter_abs[c] < min_encounter) {
       r.valid = valid[c] = false;
       r.message = fmt::format(
@@ -177,147 +180,204 @@ static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, c
     }
   }
   // Frequencies at which the sections are solved, and each condition's interpolation weights.
-  const auto plan = detail::plan_section_frequencies(encounter_abs, valid, static_cast<std::size_t>(options.frequency_grid_count));
-  const auto& nodes = plan.nodes;
-  const auto& node_conditions = plan.node_conditions;
-  const auto& condition_nodes = plan.condition_nodes;
+  plan.frequencies = detail::plan_section_frequencies(encounter_abs, valid, static_cast<std::size_t>(options.frequency_grid_count));
+  return plan;
+}
 
-  // Section hydrodynamics, in parallel over stations.
-  std::vector<std::vector<bem2d::Matrix3>> node_added_mass(nodes.size(), std::vector<bem2d::Matrix3>(n_stations));
-  std::vector<std::vector<bem2d::Matrix3>> node_damping(nodes.size(), std::vector<bem2d::Matrix3>(n_stations));
-  // [condition][station]: sectional excitation at |omega_e| and the effective heading.
-  std::vector<std::vector<bem2d::ComplexVector3>> sectional_fk(n_conditions, std::vector<bem2d::ComplexVector3>(n_stations, bem2d::ComplexVector3::Zero()));
-  auto sectional_direct = sectional_fk;
-  auto sectional_haskind = sectional_fk;
-  // [condition][station]: diffracted elevation at the two sides (side_elevations only).
-  std::vector<std::vector<std::array<complex, 2>>> sectional_side(
-      side_elevations ? n_conditions : 0, std::vector<std::array<complex, 2>>(n_stations, {complex(0.0), complex(0.0)}));
-  std::vector<double> side_offset(n_stations, 0.0);
-  if (side_elevations) {
-    for (std::size_t s = 0; s < n_stations; ++s) side_offset[s] = station_side_offset(ship, stations[s].hull_index);
+// The sections' results: coefficients per frequency node, forces interpolated per condition.
+struct SectionResults {
+  std::vector<std::vector<bem2d::Matrix3>> node_added_mass, node_damping;  ///< [node][station]
+  /// [condition][station]: sectional excitation at |omega_e| and the effective heading.
+  std::vector<std::vector<bem2d::ComplexVector3>> froude_krylov, direct, haskind;
+  /// [condition][station]: diffracted elevation at the two sides (side_elevations only).
+  std::vector<std::vector<std::array<complex, 2>>> side;
+  /// [condition][station]: the sections' hull pressures (hull_pressures only).
+  std::vector<std::vector<SectionPressures>> pressures;
+  /// [station][node]: the first physics warning of the 2D solver (panel size vs wavelength, ...).
+  std::vector<std::vector<std::string>> node_warnings;
+};
+
+static SectionResults empty_section_results(std::size_t n_nodes, std::size_t n_stations, std::size_t n_conditions,
+                                            const SectionOutputs& outputs) {
+  SectionResults sections;
+  sections.node_added_mass.assign(n_nodes, std::vector<bem2d::Matrix3>(n_stations));
+  sections.node_damping = sections.node_added_mass;
+  sections.froude_krylov.assign(n_conditions, std::vector<bem2d::ComplexVector3>(n_stations, bem2d::ComplexVector3::Zero()));
+  sections.direct = sections.froude_krylov;
+  sections.haskind = sections.froude_krylov;
+  sections.side.assign(outputs.side_elevations ? n_conditions : 0,
+                       std::vector<std::array<complex, 2>>(n_stations, {complex(0.0), complex(0.0)}));
+  sections.pressures.assign(outputs.hull_pressures ? n_conditions : 0, std::vector<SectionPressures>(n_stations));
+  sections.node_warnings.assign(n_stations, std::vector<std::string>(n_nodes));
+  return sections;
+}
+
+// Station s solved at every frequency node, with the incident waves of the conditions each node
+// serves; their forces added to the conditions with the node's weight. One request is reused
+// across the nodes, so that its vectors keep their storage.
+static void solve_station(const ShipModel& ship, std::size_t s, const ConditionPlan& plan, const SectionOutputs& outputs,
+                          SectionResults& sections) {
+  const auto& station = ship.stations()[s];
+  const auto& nodes = plan.frequencies.nodes;
+  bem2d::FrequencyRequest request;
+  if (outputs.side_elevations) {
+    const double offset = station_side_offset(ship, station.hull_index);
+    request.elevation_points_y = {-offset, offset};
   }
-  // [condition][station]: the sections' hull pressures (outputs.hull_pressures only).
-  std::vector<std::vector<SectionPressures>> sectional_pressures(outputs.hull_pressures ? n_conditions : 0,
-                                                                 std::vector<SectionPressures>(n_stations));
-  // First physics warning of the 2D solver (panel size vs wavelength, ...) per station and node.
-  std::vector<std::vector<std::string>> node_warnings(n_stations, std::vector<std::string>(nodes.size()));
+  request.hull_pressures = outputs.hull_pressures;
+  for (std::size_t j = 0; j < nodes.size(); ++j) {
+    const auto& node_conditions = plan.frequencies.node_conditions[j];
+    request.omega = nodes[j];
+    request.headings_deg.clear();
+    request.incident_wave_numbers.clear();
+    for (const auto& nc : node_conditions) {
+      request.headings_deg.push_back(plan.heading_eff[nc.condition]);
+      request.incident_wave_numbers.push_back(plan.results[nc.condition].wave_number);
+    }
+    const auto solved = station.solver->solve(request);
+    sections.node_added_mass[j][s] = solved.added_mass;
+    sections.node_damping[j][s] = solved.damping;
+    if (!solved.warnings.empty()) {
+      sections.node_warnings[s][j] = fmt::format("station x = {:.4g} m: {}", station.x, solved.warnings.front());
+    }
+    for (std::size_t q = 0; q < node_conditions.size(); ++q) {
+      const auto [c, w] = node_conditions[q];
+      sections.froude_krylov[c][s] += w * solved.excitation[q].froude_krylov;
+      sections.direct[c][s] += w * solved.excitation[q].diffraction;
+      sections.haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
+      if (outputs.side_elevations) {
+        for (int side = 0; side < 2; ++side) sections.side[c][s][side] += w * solved.excitation[q].diffracted_elevation[side];
+      }
+      if (outputs.hull_pressures) add_weighted(sections.pressures[c][s], solved.hull_pressures, q, w);
+    }
+  }
+}
+
+// Section hydrodynamics, in parallel over stations.
+static SectionResults solve_sections(const ShipModel& ship, const ConditionPlan& plan, const SectionOutputs& outputs,
+                                     const std::function<void(std::size_t, std::size_t)>& progress) {
+  const std::size_t n_stations = ship.stations().size();
+  SectionResults sections = empty_section_results(plan.frequencies.nodes.size(), n_stations, plan.results.size(), outputs);
   std::size_t done = 0;
   parallel_for(n_stations, [&](std::size_t s) {
-    for (std::size_t j = 0; j < nodes.size(); ++j) {
-      bem2d::FrequencyRequest request;
-      request.omega = nodes[j];
-      request.headings_deg.clear();
-      for (const auto& nc : node_conditions[j]) {
-        request.headings_deg.push_back(heading_eff[nc.condition]);
-        request.incident_wave_numbers.push_back(results[nc.condition].wave_number);
-      }
-      if (side_elevations) request.elevation_points_y = {-side_offset[s], side_offset[s]};
-      request.hull_pressures = outputs.hull_pressures;
-      const auto solved = stations[s].solver->solve(request);
-      node_added_mass[j][s] = solved.added_mass;
-      node_damping[j][s] = solved.damping;
-      if (!solved.warnings.empty()) {
-        node_warnings[s][j] = fmt::format("station x = {:.4g} m: {}", stations[s].x, solved.warnings.front());
-      }
-      for (std::size_t q = 0; q < node_conditions[j].size(); ++q) {
-        const auto [c, w] = node_conditions[j][q];
-        sectional_fk[c][s] += w * solved.excitation[q].froude_krylov;
-        sectional_direct[c][s] += w * solved.excitation[q].diffraction;
-        sectional_haskind[c][s] += w * solved.excitation[q].diffraction_haskind;
-        if (side_elevations) {
-          for (int side = 0; side < 2; ++side) sectional_side[c][s][side] += w * solved.excitation[q].diffracted_elevation[side];
-        }
-        if (outputs.hull_pressures) add_weighted(sectional_pressures[c][s], solved.hull_pressures, q, w);
-      }
-    }
+    solve_station(ship, s, plan, outputs, sections);
 #pragma omp critical(strip_progress)
     {
       ++done;
       if (progress) progress(done, n_stations);
     }
   });
+  return sections;
+}
 
+// Condition c's sectional coefficients interpolated from the frequency nodes, its first physics
+// warning, and the ship's added mass and damping (STF 1970, strip_coefficients).
+static void add_coefficients(const ShipModel& ship, const SectionResults& sections,
+                             const std::vector<std::pair<std::size_t, double>>& condition_nodes, ConditionResult& r) {
+  const auto& options = ship.options();
+  const std::size_t n_stations = ship.stations().size();
+  std::vector<bem2d::Matrix3> a(n_stations, bem2d::Matrix3::Zero()), b(n_stations, bem2d::Matrix3::Zero());
+  for (const auto& [node, w] : condition_nodes) {
+    for (std::size_t s = 0; s < n_stations; ++s) {
+      a[s] += w * sections.node_added_mass[node][s];
+      b[s] += w * sections.node_damping[node][s];
+    }
+  }
+  for (const auto& [node, w] : condition_nodes) {
+    for (std::size_t s = 0; s < n_stations && r.message.empty(); ++s) {
+      if (w != 0.0 && !sections.node_warnings[s][node].empty()) r.message = sections.node_warnings[s][node];
+    }
+  }
+  const auto coefficients = strip_coefficients(ship, a, b, r.encounter_frequency, r.condition.speed);
+  r.section_added_mass = std::move(a);
+  r.section_damping = std::move(b);
+  r.added_mass = coefficients.added_mass;
+  r.damping = coefficients.damping;
+  if (options.include_surge) r.added_mass(0, 0) = options.surge_added_mass_fraction * ship.mass().mass;
+}
+
+// Condition c's exciting forces: STF (1970) eqs. 35-37 with the speed terms of the diffraction
+// part, and the sectional forces with the incident phase at each station.
+static void add_excitation(const ShipModel& ship, const SectionResults& sections, const StationWaveTerms& wave_terms, std::size_t c,
+                           const SectionOutputs& outputs, ConditionResult& r) {
+  const auto& options = ship.options();
+  const auto& stations = ship.stations();
+  const std::size_t n_stations = stations.size();
+  const double rho = options.water_density;
+  const double g = options.gravity;
+  const std::size_t wave = wave_terms.wave_of_condition[c];
+  const double omega_e = r.encounter_frequency;
+  const double speed = r.condition.speed;
+  const double k = r.wave_number;
+  const double beta = r.condition.heading_deg * pi / 180.0;
+  const bool overtaking = omega_e < 0.0;
+  const bool haskind_chosen = options.excitation == StripOptions::Excitation::haskind;
+  Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
+  bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
+  // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
+  // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
+  const auto pressure_term = [&](const bem2d::ComplexVector3& f) { return overtaking ? bem2d::ComplexVector3(f.conjugate()) : f; };
+  const auto velocity_term = [&](const bem2d::ComplexVector3& f) { return overtaking ? bem2d::ComplexVector3(-f.conjugate()) : f; };
+  for (std::size_t s = 0; s < n_stations; ++s) {
+    const auto& st = stations[s];
+    const complex phase = wave_terms.phase[wave][s];
+    const bem2d::ComplexVector3 f_fk = pressure_term(sections.froude_krylov[c][s]);
+    const bem2d::ComplexVector3 f_direct = velocity_term(sections.direct[c][s]);
+    const bem2d::ComplexVector3 f_haskind = velocity_term(sections.haskind[c][s]);
+    const Matrix36 p = section_motion_map(st.x);
+    fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
+    direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
+    haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
+    r.section_froude_krylov.push_back(phase * f_fk);
+    if (outputs.side_elevations && !overtaking) {
+      r.section_side_diffracted_elevation.push_back({phase * sections.side[c][s][0], phase * sections.side[c][s][1]});
+    }
+    r.section_diffraction.push_back(phase * (haskind_chosen ? f_haskind : f_direct));
+    direct_sum += st.weight * phase * f_direct;
+    haskind_sum += st.weight * phase * f_haskind;
+    // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
+    fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) * wave_terms.surge_area_integral[wave][s];
+  }
+  // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
+  const complex speed_factor = speed / (imaginary_unit * omega_e);
+  direct(4) -= speed_factor * direct_sum(1);
+  direct(5) += speed_factor * direct_sum(0);
+  haskind(4) -= speed_factor * haskind_sum(1);
+  haskind(5) += speed_factor * haskind_sum(0);
+  if (options.transom_terms) {
+    const auto& aft = stations.front();
+    const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
+    const Matrix36 p = section_motion_map(aft.x);
+    const auto transom = [&](const bem2d::ComplexVector3& eff) {
+      return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * velocity_term(eff)));
+    };
+    direct += transom(sections.direct[c].front());
+    haskind += transom(sections.haskind[c].front());
+  }
+  r.froude_krylov = fk;
+  r.diffraction = direct;
+  r.diffraction_haskind = haskind;
+  r.excitation = fk + (haskind_chosen ? haskind : direct);
+  if (!options.include_surge) r.excitation(0) = 0.0;
+}
+
+// compute_hydrodynamics without a store: the sections solved, the forces summed.
+static std::vector<ConditionResult> solve_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
+                                                        const std::function<void(std::size_t, std::size_t)>& progress,
+                                                        const SectionOutputs& outputs) {
+  check_conditions(conditions);
+  ConditionPlan plan = plan_conditions(ship, conditions);
+  SectionResults sections = solve_sections(ship, plan, outputs, progress);
+  auto& results = plan.results;
   const StationWaveTerms wave_terms = station_wave_terms(ship, results);
-  parallel_for(n_conditions, [&](std::size_t c) {
+  parallel_for(results.size(), [&](std::size_t c) {
     auto& r = results[c];
     if (!r.valid) return;
-    const std::size_t wave = wave_terms.wave_of_condition[c];
-    const double omega_e = r.encounter_frequency;
-    const double speed = r.condition.speed;
-    const double k = r.wave_number;
-    const double beta = r.condition.heading_deg * pi / 180.0;
-    std::vector<bem2d::Matrix3> a(n_stations, bem2d::Matrix3::Zero()), b(n_stations, bem2d::Matrix3::Zero());
-    for (const auto& [node, w] : condition_nodes[c]) {
-      for (std::size_t s = 0; s < n_stations; ++s) {
-        a[s] += w * node_added_mass[node][s];
-        b[s] += w * node_damping[node][s];
-      }
-    }
-    for (const auto& [node, w] : condition_nodes[c]) {
-      for (std::size_t s = 0; s < n_stations && r.message.empty(); ++s) {
-        if (w != 0.0 && !node_warnings[s][node].empty()) r.message = node_warnings[s][node];
-      }
-    }
-    r.section_added_mass = a;
-    r.section_damping = b;
-    if (outputs.hull_pressures) r.section_hull_pressures = std::move(sectional_pressures[c]);
-    const auto coefficients = strip_coefficients(ship, a, b, omega_e, speed);
-    r.added_mass = coefficients.added_mass;
-    r.damping = coefficients.damping;
-    if (options.include_surge) r.added_mass(0, 0) = options.surge_added_mass_fraction * ship.mass().mass;
-
-    // Exciting forces: STF (1970) eqs. 35-37 with the speed terms of the diffraction part.
-    const bool overtaking = omega_e < 0.0;
-    Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
-    bem2d::ComplexVector3 direct_sum = bem2d::ComplexVector3::Zero(), haskind_sum = bem2d::ComplexVector3::Zero();
-    for (std::size_t s = 0; s < n_stations; ++s) {
-      const auto& st = stations[s];
-      const complex phase = wave_terms.phase[wave][s];
-      // With omega_e < 0 the sections were solved at |omega_e| for the mirrored wave; back to
-      // e^{i omega_e t}: pressure terms conjugate, velocity (diffraction) terms change sign too.
-      const bem2d::ComplexVector3 f_fk = overtaking ? bem2d::ComplexVector3(sectional_fk[c][s].conjugate()) : sectional_fk[c][s];
-      const bem2d::ComplexVector3 f_direct = overtaking ? bem2d::ComplexVector3(-sectional_direct[c][s].conjugate()) : sectional_direct[c][s];
-      const bem2d::ComplexVector3 f_haskind = overtaking ? bem2d::ComplexVector3(-sectional_haskind[c][s].conjugate()) : sectional_haskind[c][s];
-      const Matrix36 p = section_motion_map(st.x);
-      fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
-      direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
-      haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
-      r.section_froude_krylov.push_back(phase * f_fk);
-      if (side_elevations && !overtaking) {
-        r.section_side_diffracted_elevation.push_back({phase * sectional_side[c][s][0], phase * sectional_side[c][s][1]});
-      }
-      r.section_diffraction.push_back(phase * (options.excitation == StripOptions::Excitation::haskind ? f_haskind : f_direct));
-      direct_sum += st.weight * phase * f_direct;
-      haskind_sum += st.weight * phase * f_haskind;
-      // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
-      fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) *
-               wave_terms.surge_area_integral[wave][s];
-    }
-    // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
-    const complex speed_factor = speed / (imaginary_unit * omega_e);
-    direct(4) -= speed_factor * direct_sum(1);
-    direct(5) += speed_factor * direct_sum(0);
-    haskind(4) -= speed_factor * haskind_sum(1);
-    haskind(5) += speed_factor * haskind_sum(0);
-    if (options.transom_terms) {
-      const auto& aft = stations.front();
-      const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
-      const Matrix36 p = section_motion_map(aft.x);
-      const auto transom = [&](const bem2d::ComplexVector3& eff) {
-        const bem2d::ComplexVector3 f = overtaking ? bem2d::ComplexVector3(-eff.conjugate()) : eff;
-        return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * f));
-      };
-      direct += transom(sectional_direct[c].front());
-      haskind += transom(sectional_haskind[c].front());
-    }
-    r.froude_krylov = fk;
-    r.diffraction = direct;
-    r.diffraction_haskind = haskind;
-    r.excitation = fk + (options.excitation == StripOptions::Excitation::haskind ? haskind : direct);
-    if (!options.include_surge) r.excitation(0) = 0.0;
-
+    add_coefficients(ship, sections, plan.frequencies.condition_nodes[c], r);
+    if (outputs.hull_pressures) r.section_hull_pressures = std::move(sections.pressures[c]);
+    add_excitation(ship, sections, wave_terms, c, outputs, r);
   });
-  return results;
+  return std::move(results);
 }
 
 std::vector<ConditionResult> compute_hydrodynamics(const ShipModel& ship, const std::vector<WaveCondition>& conditions,
