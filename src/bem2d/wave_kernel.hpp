@@ -45,32 +45,43 @@ inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_numb
 
 // e^w - 1 as exp_minus_one gives it, for Count (2 or 4) nodes: by expm1_near_zero's Horner
 // scheme in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations in
-// its order, so each value to the bit as alone, where a pair of nodes has one near w = 0. That
+// its order, so each value to the bit as alone, where the group has a node near w = 0. That
 // series is a chain of eight dependent complex products: at low frequencies, where most of a
 // section's nodes lie that close, formed one node at a time it was the larger part of a ship's
 // node terms (perf).
 template <int Count>
 inline void exp_minus_one_group(const std::array<complex, Count>& w, const std::array<complex, Count>& exp_w, std::array<complex, Count>& out) {
   using lanes = double __attribute__((vector_size(16)));
-  for (int v = 0; v < Count / 2; ++v) {
-    const complex w0 = w[2 * v], w1 = w[2 * v + 1];
-    const bool near0 = w0.real() * w0.real() + w0.imag() * w0.imag() < near_zero_modulus_squared;
-    const bool near1 = w1.real() * w1.real() + w1.imag() * w1.imag() < near_zero_modulus_squared;
-    out[2 * v] = exp_w[2 * v] - 1.0;
-    out[2 * v + 1] = exp_w[2 * v + 1] - 1.0;
-    if (!near0 && !near1) continue;
-    const lanes wr = {w0.real(), w1.real()}, wi = {w0.imag(), w1.imag()};
-    lanes sr = {1.0, 1.0}, si = {0.0, 0.0};
-    for (int k = 9; k >= 2; --k) {
-      const double inverse = 1.0 / k;
-      const lanes tr = wr * inverse, ti = wi * inverse;
-      const lanes r = 1.0 + (tr * sr - ti * si);
-      si = tr * si + ti * sr;
-      sr = r;
+  constexpr int vectors = Count / 2;
+  std::array<bool, Count> near;
+  bool any_near = false;
+  for (int k = 0; k < Count; ++k) {
+    near[k] = w[k].real() * w[k].real() + w[k].imag() * w[k].imag() < near_zero_modulus_squared;
+    any_near = any_near || near[k];
+    out[k] = exp_w[k] - 1.0;
+  }
+  if (!any_near) return;
+  // All the group's pairs at once: their chains are independent, and side by side the
+  // processor overlaps them (one chain is latency-bound).
+  lanes wr[vectors], wi[vectors], sr[vectors], si[vectors];
+  for (int v = 0; v < vectors; ++v) {
+    wr[v] = lanes{w[2 * v].real(), w[2 * v + 1].real()}, wi[v] = lanes{w[2 * v].imag(), w[2 * v + 1].imag()};
+    sr[v] = lanes{1.0, 1.0}, si[v] = lanes{0.0, 0.0};
+  }
+  for (int k = 9; k >= 2; --k) {
+    const double inverse = 1.0 / k;
+    for (int v = 0; v < vectors; ++v) {
+      const lanes tr = wr[v] * inverse, ti = wi[v] * inverse;
+      const lanes r = 1.0 + (tr * sr[v] - ti * si[v]);
+      si[v] = tr * si[v] + ti * sr[v];
+      sr[v] = r;
     }
-    const lanes er = wr * sr - wi * si, ei = wr * si + wi * sr;
-    if (near0) out[2 * v] = {er[0], ei[0]};
-    if (near1) out[2 * v + 1] = {er[1], ei[1]};
+  }
+  for (int v = 0; v < vectors; ++v) {
+    const lanes er = wr[v] * sr[v] - wi[v] * si[v], ei = wr[v] * si[v] + wi[v] * sr[v];
+    for (int l = 0; l < 2; ++l) {
+      if (near[2 * v + l]) out[2 * v + l] = {er[l], ei[l]};
+    }
   }
 }
 
