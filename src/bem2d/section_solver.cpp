@@ -603,7 +603,10 @@ struct SectionSolver::KeptIncidentWaves {
   std::vector<Entry> table = std::vector<Entry>(table_size);
   std::size_t count = 0;  ///< waves kept: samples[0, count)
   /// The kept waves' samples; entries past `count` keep their capacity for the next solver.
+  /// Reserved to the limit, so that a solve's pointers to them stay valid while it adds waves.
   std::vector<IncidentSamples> samples;
+
+  KeptIncidentWaves() { samples.reserve(limit); }
 
   static std::size_t home(const IncidentWaveKey& key) noexcept {
     const std::size_t a = std::hash<double>()(key.wave_number);
@@ -642,6 +645,9 @@ struct SectionSolver::Workspace {
   /// between its two meshes.
   std::vector<PointGeometry> point_geometries;
   std::vector<IncidentSamples> incident;  ///< per heading (at least as many as the solve's)
+  /// Per heading of the solve: its samples, in `incident` or a kept wave's (not copied: the
+  /// copies were a fortieth of the S-175 RAO set).
+  std::vector<const IncidentSamples*> heading_incident;
   /// The waves kept by (at most) two solvers on this thread: a Richardson pair's meshes alternate
   /// (replaced in turn when a third solver comes).
   std::array<KeptIncidentWaves, 2> kept_incident;
@@ -1173,6 +1179,8 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   std::vector<double> incident_omega(n_headings);
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
+  auto& heading_incident = workspace.heading_incident;
+  heading_incident.resize(n_headings);
   // Only waves of their own wave number (a strip station's conditions) are kept: one of the
   // solve's own, k0, comes again only at the same frequency, and keeping each new one cost a
   // single-heading solve 4 %.
@@ -1182,22 +1190,21 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
     const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
     const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
-    if (!keep) {
-      incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
-      continue;
-    }
     const IncidentWaveKey key{incident_k, sin_heading};
-    auto& entry = kept.find(key);
-    if (entry.slot != KeptIncidentWaves::table_size) {
-      incident[h] = kept.samples[entry.slot];
+    auto* entry = keep ? &kept.find(key) : nullptr;
+    if (entry != nullptr && entry->slot != KeptIncidentWaves::table_size) {
+      heading_incident[h] = &kept.samples[entry->slot];
       continue;
     }
-    incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
-    if (kept.count < KeptIncidentWaves::limit) {
-      if (kept.samples.size() <= kept.count) kept.samples.emplace_back();
-      kept.samples[kept.count] = incident[h];
-      entry = {key, kept.count++};
+    if (entry == nullptr || kept.count == KeptIncidentWaves::limit) {
+      incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
+      heading_incident[h] = &incident[h];
+      continue;
     }
+    if (kept.samples.size() <= kept.count) kept.samples.emplace_back();  // within the reserved limit
+    incident_samples(incident_k, incident_omega[h], sin_heading, kept.samples[kept.count]);
+    heading_incident[h] = &kept.samples[kept.count];
+    *entry = {key, kept.count++};
   }
   return incident_omega;
 }
@@ -1206,10 +1213,10 @@ void SectionSolver::fill_diffraction_data(const ParityBlock& block, std::size_t 
                                           const Workspace& workspace) const {
   const int n_hull = static_cast<int>(hull_.size());
   const int parity = block.parity;
-  const auto& incident = workspace.incident;
+  const auto& incident = workspace.heading_incident;
   // Through this lambda, not indexed inline: inline, the solve compiled 8 % slower on the S-175
   // RAO set (0.645 -> 0.705 s, alternating runs).
-  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h].normal_velocity[k]; };
+  const auto incident_normal_velocity = [&](std::size_t k, std::size_t h) { return incident[h]->normal_velocity[k]; };
   for (std::size_t h = 0; h < n_headings; ++h) {
     const auto column = static_cast<Eigen::Index>(h);
     // -d(phi_I)/dn on the stored panel and, for symmetric sections, its symmetric or
@@ -1360,20 +1367,20 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const double omega = request.omega;
   const double rho = options_.water_density;
   const double g = options_.gravity;
-  const auto& incident = workspace.incident;
-  const auto incident_normal_velocity = [&](std::size_t k, std::size_t heading) { return incident[heading].normal_velocity[k]; };
+  const auto& incident = *workspace.heading_incident[h];
+  const auto incident_normal_velocity = [&](std::size_t k) { return incident.normal_velocity[k]; };
   const std::size_t full_hull_count = full_hull_.size();
   const auto outputs = workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(request.headings_deg.size()));
   const auto transform = reference_transform();
   WaveExcitation excitation;
   excitation.heading_deg = request.headings_deg[h];
-  const ComplexVector3& froude_krylov = incident[h].froude_krylov;
+  const ComplexVector3& froude_krylov = incident.froude_krylov;
   // direct: F_D = -i omega rho int phi_D n_k ds
   const ComplexVector3 diffraction = -imaginary_unit * omega * rho * solution.diffraction_integral[h];
   // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
   ComplexVector3 haskind_integral = ComplexVector3::Zero();
   for (std::size_t k = 0; k < full_hull_count; ++k) {
-    const complex normal_velocity = incident_normal_velocity(k, h);
+    const complex normal_velocity = incident_normal_velocity(k);
     for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
   }
   const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
@@ -1393,7 +1400,7 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   if (request.near_field_drift) {
     Eigen::VectorXcd total_potential = solution.diffraction_potential[h];
     for (std::size_t k = 0; k < full_hull_count; ++k) {
-      total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega) * incident[h].midpoint[k];
+      total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega) * incident.midpoint[k];
     }
     excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
   }
@@ -1460,7 +1467,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
   if (request.hull_pressures) {
     result.hull_pressures = single_mesh_hull_pressures(solution.mode_potential, solution.diffraction_potential,
-                                                       {workspace.incident.data(), n_headings}, omega);
+                                                       workspace.heading_incident, omega);
   }
   const Eigen::Index n_points = solution.output_count - 2;
   add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
@@ -1473,7 +1480,7 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
 
 HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                        const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                       std::span<const IncidentSamples> incident_waves, double omega) const {
+                                                       std::span<const IncidentSamples* const> incident_waves, double omega) const {
   // Internal e^{-i omega t}: p = i omega rho phi. A mode potential per unit velocity (-i omega per
   // unit displacement) gives rho omega^2 phi_j per unit displacement. Public values as the forces:
   // complex conjugate, modes about the reference point (p_pub,j = sum_m p_m T_jm).
@@ -1491,7 +1498,7 @@ HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::
   for (std::size_t h = 0; h < incident_waves.size(); ++h) {
     Eigen::VectorXcd incident(count), diffraction(count);
     for (Eigen::Index k = 0; k < count; ++k) {
-      incident(k) = std::conj(rho_g * incident_waves[h].midpoint[static_cast<std::size_t>(k)]);
+      incident(k) = std::conj(rho_g * incident_waves[h]->midpoint[static_cast<std::size_t>(k)]);
       diffraction(k) = std::conj(imaginary_unit * omega * rho * diffraction_potential[h](k));
     }
     out.incident.push_back(std::move(incident));

@@ -326,7 +326,7 @@ class SectionSolver {
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
   [[nodiscard]] HullPressures single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
                                                          const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                         std::span<const IncidentSamples> incident_waves, double omega) const;
+                                                         std::span<const IncidentSamples* const> incident_waves, double omega) const;
 
   SolverOptions options_;
   geometry::SectionProperties properties_;
