@@ -63,24 +63,32 @@ GlobalCoefficients strip_coefficients(const ShipModel& ship, const std::vector<b
   // V = (i omega P - U P') eta, global force F = int P^T f dx (Salvesen, Tuck & Faltinsen 1970;
   // integrating the U d/dx term by parts gives their Table 1 and, from the aft end, the transom
   // terms). H = omega^2 A - i omega B is the force per unit motion.
+  // P and dP/dx are real and mostly zeros: their products with the complex matrices are taken
+  // as real-complex products (half the arithmetic of a complex one, a fortieth of the RAO set).
   const auto& stations = ship.stations();
   const Matrix36 slope = section_motion_slope();
+  const auto section_velocity = [&](const Matrix36& p) {  // i omega P - U P'
+    Matrix36c velocity;
+    velocity.real() = -speed * slope;
+    velocity.imag() = omega * p;
+    return velocity;
+  };
+  const auto sectional_mass = [&](std::size_t s) {  // a - i b / omega
+    Eigen::Matrix3cd m;
+    m.real() = sectional_added_mass[s];
+    m.imag() = -sectional_damping[s] / omega;
+    return m;
+  };
   Matrix6c h = Matrix6c::Zero();
   for (std::size_t s = 0; s < stations.size(); ++s) {
     const Matrix36 p = section_motion_map(stations[s].x);
-    const Eigen::Matrix3cd m = sectional_added_mass[s].cast<complex>() - imaginary_unit * sectional_damping[s].cast<complex>() / omega;
-    const Matrix36c velocity = imaginary_unit * omega * p.cast<complex>() - speed * slope.cast<complex>();
-    const Matrix36c momentum = m * velocity;
-    h += stations[s].weight * (-imaginary_unit * omega * p.transpose().cast<complex>() * momentum -
-                               speed * slope.transpose().cast<complex>() * momentum);
+    const Matrix36c momentum = sectional_mass(s) * section_velocity(p);
+    h += stations[s].weight * (-imaginary_unit * omega * (p.transpose() * momentum) - speed * (slope.transpose() * momentum));
   }
   if (ship.options().transom_terms && !stations.empty()) {
     const auto& aft = stations.front();
     const Matrix36 p = section_motion_map(aft.x);
-    const Eigen::Matrix3cd m = sectional_added_mass.front().cast<complex>() -
-                               imaginary_unit * sectional_damping.front().cast<complex>() / omega;
-    const Matrix36c velocity = imaginary_unit * omega * p.cast<complex>() - speed * slope.cast<complex>();
-    h -= speed * p.transpose().cast<complex>() * m * velocity;
+    h -= speed * (p.transpose() * (sectional_mass(0) * section_velocity(p)));
   }
   GlobalCoefficients result;
   result.added_mass = h.real() / (omega * omega);
@@ -325,9 +333,9 @@ static void add_excitation(const ShipModel& ship, const SectionResults& sections
     const bem2d::ComplexVector3 f_direct = velocity_term(sections.direct[c][s]);
     const bem2d::ComplexVector3 f_haskind = velocity_term(sections.haskind[c][s]);
     const Matrix36 p = section_motion_map(st.x);
-    fk += st.weight * phase * (p.transpose().cast<complex>() * f_fk);
-    direct += st.weight * phase * (p.transpose().cast<complex>() * f_direct);
-    haskind += st.weight * phase * (p.transpose().cast<complex>() * f_haskind);
+    fk += st.weight * phase * (p.transpose() * f_fk);
+    direct += st.weight * phase * (p.transpose() * f_direct);
+    haskind += st.weight * phase * (p.transpose() * f_haskind);
     r.section_froude_krylov.push_back(phase * f_fk);
     if (outputs.side_elevations && !overtaking) {
       r.section_side_diffracted_elevation.push_back({phase * sections.side[c][s][0], phase * sections.side[c][s][1]});
@@ -349,7 +357,7 @@ static void add_excitation(const ShipModel& ship, const SectionResults& sections
     const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
     const Matrix36 p = section_motion_map(aft.x);
     const auto transom = [&](const bem2d::ComplexVector3& eff) {
-      return Vector6c(speed_factor * phase * (p.transpose().cast<complex>() * velocity_term(eff)));
+      return Vector6c(speed_factor * phase * (p.transpose() * velocity_term(eff)));
     };
     direct += transom(sections.direct[c].front());
     haskind += transom(sections.haskind[c].front());
