@@ -1090,6 +1090,8 @@ void SectionSolver::add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXc
 }
 
 void SectionSolver::check_finite(const FrequencyResult& result) const {
+  // Both parts, not the modulus: std::abs is a hypot per value (a seventieth of the RAO set).
+  const auto finite = [](complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); };
   const double omega = result.omega;
   const double propagating = result.propagating_wave_number;
   const char* bad = nullptr;
@@ -1101,10 +1103,10 @@ void SectionSolver::check_finite(const FrequencyResult& result) const {
   for (const auto& e : result.excitation) {
     if (bad != nullptr) break;
     if (!e.froude_krylov.allFinite() || !e.diffraction.allFinite() || !e.diffraction_haskind.allFinite()) bad = "exciting force";
-    if (!std::isfinite(std::abs(e.scattered_far_field_port)) || !std::isfinite(std::abs(e.scattered_far_field_starboard))) bad = "scattered far field";
+    if (!finite(e.scattered_far_field_port) || !finite(e.scattered_far_field_starboard)) bad = "scattered far field";
     if (!e.mean_drift_fixed.allFinite()) bad = "mean drift force";
     for (const auto& z : e.diffracted_elevation) {
-      if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) bad = "diffracted elevation";
+      if (!finite(z)) bad = "diffracted elevation";
     }
   }
   for (const auto* p : {&result.hull_pressures.incident, &result.hull_pressures.diffraction}) {
@@ -1384,9 +1386,8 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
     for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
   }
   const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
-  const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 {
-    return (transform.cast<complex>() * v).conjugate();
-  };
+  // The transform is real: a real-complex product, half the arithmetic of a complex one.
+  const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 { return (transform * v).conjugate(); };
   excitation.froude_krylov = to_public(froude_krylov);
   excitation.diffraction = to_public(diffraction);
   excitation.diffraction_haskind = to_public(haskind);
