@@ -4,6 +4,9 @@
 #include <cstddef>
 #include <exception>
 #include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace seastrip::core {
 
@@ -25,6 +28,16 @@ void parallel_for(std::size_t count, Body&& body) {
   for (const auto& e : errors) {
     if (e) std::rethrow_exception(e);
   }
+}
+
+// The threads a parallel_for called here would run on: OpenMP's team size, or 1 inside another
+// parallel region (which runs it on the calling thread) and without OpenMP.
+inline std::size_t parallel_threads() {
+#ifdef _OPENMP
+  return omp_in_parallel() ? 1 : static_cast<std::size_t>(omp_get_max_threads());
+#else
+  return 1;
+#endif
 }
 
 }  // namespace seastrip::core

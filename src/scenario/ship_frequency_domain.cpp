@@ -14,10 +14,10 @@
 namespace seastrip::scenario {
 namespace {
 
-std::function<void(std::size_t, std::size_t)> station_progress(const Progress& progress, const char* stage) {
+std::function<void(std::size_t, std::size_t)> section_progress(const Progress& progress, const char* stage) {
   if (!progress) return {};
   return [progress, stage](std::size_t done, std::size_t total) {
-    progress({stage, static_cast<double>(done), static_cast<double>(total), "stations"});
+    progress({stage, static_cast<double>(done), static_cast<double>(total), "section solves"});
   };
 }
 
@@ -152,7 +152,7 @@ ShipRaoResult raos(const ShipScenario& scenario, const Progress& progress, const
   // Placed before the solve, so that a point off the hull is refused before the work.
   if (pressures) run.pressure_locations = strip::locate_pressure_points(ship, scenario.pressure_points, scenario.source);
   run.results = strip::solve_conditions(ship, conditions, scenario.roll_damping_model(), scenario.roll_linearisation(),
-                                        scenario.external, scenario.points, station_progress(progress, "section hydrodynamics"),
+                                        scenario.external, scenario.points, section_progress(progress, "section hydrodynamics"),
                                         {.hull_pressures = pressures}, options.hydrodynamics_store.get());
   run.case_source = scenario.source;
   run.hull_title = scenario.hull.offsets.title;
@@ -219,7 +219,7 @@ SeaStatisticsResult sea_statistics(const ShipScenario& scenario, const Progress&
                               detail::peak_encounter_frequency(scenario, seas[i].spectrum.peak_period, seas[i].speed), resolved);
   }
   const auto hydrodynamics = strip::compute_sea_hydrodynamics(*result.ship.model, seas, result.omegas,
-                                                              station_progress(progress, "section hydrodynamics"),
+                                                              section_progress(progress, "section hydrodynamics"),
                                                               options.hydrodynamics_store.get());
   result.results = strip::evaluate_sea_states(*result.ship.model, seas, hydrodynamics, scenario.roll_damping_model(), scenario.external,
                                               scenario.points);

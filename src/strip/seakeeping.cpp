@@ -220,11 +220,11 @@ static SectionResults empty_section_results(std::size_t n_nodes, std::size_t n_s
   return sections;
 }
 
-// Station s solved at every frequency node, with the incident waves of the conditions each node
-// serves; their forces added to the conditions with the node's weight. One request is reused
-// across the nodes, so that its vectors keep their storage.
-static void solve_station(const ShipModel& ship, std::size_t s, const ConditionPlan& plan, const SectionOutputs& outputs,
-                          SectionResults& sections) {
+// Station s solved at the frequency nodes [first_node, end_node), with the incident waves of the
+// conditions each node serves; their forces added to the conditions with the node's weight. One
+// request is reused across the nodes, so that its vectors keep their storage.
+static void solve_station_nodes(const ShipModel& ship, std::size_t s, std::size_t first_node, std::size_t end_node, const ConditionPlan& plan,
+                                const SectionOutputs& outputs, SectionResults& sections) {
   const auto& station = ship.stations()[s];
   const auto& nodes = plan.frequencies.nodes;
   bem2d::FrequencyRequest request;
@@ -233,7 +233,7 @@ static void solve_station(const ShipModel& ship, std::size_t s, const ConditionP
     request.elevation_points_y = {-offset, offset};
   }
   request.hull_pressures = outputs.hull_pressures;
-  for (std::size_t j = 0; j < nodes.size(); ++j) {
+  for (std::size_t j = first_node; j < end_node; ++j) {
     const auto& node_conditions = plan.frequencies.node_conditions[j];
     request.omega = nodes[j];
     request.headings_deg.clear();
@@ -261,20 +261,40 @@ static void solve_station(const ShipModel& ship, std::size_t s, const ConditionP
   }
 }
 
-// Section hydrodynamics, in parallel over stations.
+// Section hydrodynamics as one parallel batch over stations x frequency nodes: tasks of a station
+// and a run of its nodes, as many runs per station as give each thread about eight tasks (one on
+// 2 threads and 25 stations; on 64 threads, 21 runs of 3 nodes), so that the threads share the
+// work whatever the number of stations, while a run keeps its solver's incident waves (a
+// condition's wave comes again at the neighbouring node; shorter runs than needed lose that: 4
+// runs a station cost the S-175 RAO set 1 % on one core). A condition interpolates between two
+// neighbouring nodes, which may lie in two runs of one station: the even runs are solved first,
+// then the odd ones, so that no two tasks add to one condition and station at once. Such a sum
+// has two terms, and a + b = b + a exactly: the results are the same on any number of threads.
 static SectionResults solve_sections(const ShipModel& ship, const ConditionPlan& plan, const SectionOutputs& outputs,
                                      const std::function<void(std::size_t, std::size_t)>& progress) {
   const std::size_t n_stations = ship.stations().size();
-  SectionResults sections = empty_section_results(plan.frequencies.nodes.size(), n_stations, plan.results.size(), outputs);
+  const std::size_t n_nodes = plan.frequencies.nodes.size();
+  SectionResults sections = empty_section_results(n_nodes, n_stations, plan.results.size(), outputs);
+  if (n_nodes == 0 || n_stations == 0) return sections;
+  constexpr std::size_t tasks_per_thread = 8;
+  const std::size_t wanted_runs = std::clamp<std::size_t>((tasks_per_thread * core::parallel_threads() + n_stations - 1) / n_stations, 1, n_nodes);
+  const std::size_t nodes_per_run = (n_nodes + wanted_runs - 1) / wanted_runs;
+  const std::size_t runs = (n_nodes + nodes_per_run - 1) / nodes_per_run;
   std::size_t done = 0;
-  parallel_for(n_stations, [&](std::size_t s) {
-    solve_station(ship, s, plan, outputs, sections);
+  for (std::size_t parity = 0; parity < 2; ++parity) {
+    const std::size_t runs_of_parity = (runs + 1 - parity) / 2;  // runs parity, parity + 2, ...
+    parallel_for(n_stations * runs_of_parity, [&](std::size_t task) {
+      const std::size_t s = task / runs_of_parity;
+      const std::size_t first = (2 * (task % runs_of_parity) + parity) * nodes_per_run;
+      const std::size_t end = std::min(first + nodes_per_run, n_nodes);
+      solve_station_nodes(ship, s, first, end, plan, outputs, sections);
 #pragma omp critical(strip_progress)
-    {
-      ++done;
-      if (progress) progress(done, n_stations);
-    }
-  });
+      {
+        done += end - first;
+        if (progress) progress(done, n_stations * n_nodes);
+      }
+    });
+  }
   return sections;
 }
 

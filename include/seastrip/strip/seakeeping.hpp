@@ -112,7 +112,8 @@ struct ExternalTerms {
 };
 
 /// Solves the strip-theory problem for all `conditions`. Section hydrodynamics run in parallel
-/// (OpenMP) over stations; `progress(done, total)` is called as stations finish. Throws
+/// (OpenMP) over stations x frequency nodes; `progress(done, total)` is called as they finish,
+/// counted in section solves (one station at one frequency node). Throws
 /// NumericalError (naming the condition) if a system cannot be solved. `store` as in
 /// compute_hydrodynamics.
 [[nodiscard]] std::vector<ConditionResult> solve_conditions(

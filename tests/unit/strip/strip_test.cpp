@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "seastrip/core/error.hpp"
 #include "seastrip/io/hull_files.hpp"
@@ -473,5 +477,61 @@ TEST(StripTheory, SideDiffractedElevationIsTheSectionsOwnAndLargerOnTheWeatherSi
   // Without the flag nothing extra is computed.
   EXPECT_TRUE(compute_hydrodynamics(ship, {{0.0, 90.0, omega}})[0].section_side_diffracted_elevation.empty());
 }
+
+}  // namespace
+
+namespace {
+
+#ifdef _OPENMP
+// The sections are solved as one batch over stations x frequency nodes, cut into as many runs of
+// nodes per station as the thread count asks for, and a condition between two runs gets its two
+// nodes' terms in either order. Its results must not depend on the thread count: one thread (a
+// run per station) against sixteen (5 runs of 10 nodes on 31 stations), every sectional and
+// global output to the bit, with the side elevations and hull pressures.
+TEST(StripTheory, SectionResultsAreTheSameOnAnyNumberOfThreads) {
+  StripOptions options;
+  options.water_density = 1000.0;
+  options.panels = 12;
+  options.frequency_grid_count = 48;
+  const auto hull = geometry::Hull::wigley_model("III", 31, 25);
+  const geometry::LoadingCondition loading{0.1875, 0.0};
+  const ShipModel ship(hull, loading, ShipModel::default_mass_properties(hull, loading, 0.12, 1000.0), options);
+  std::vector<WaveCondition> conditions;
+  for (double speed : {0.0, 1.2}) {
+    for (double heading : {180.0, 135.0, 30.0}) {
+      for (int i = 0; i < 30; ++i) conditions.push_back({speed, heading, 2.0 + 0.17 * i});
+    }
+  }
+  const SectionOutputs outputs{true, true};
+  const int before = omp_get_max_threads();
+  std::vector<std::vector<ConditionResult>> runs;
+  for (int threads : {1, 16}) {
+    omp_set_num_threads(threads);
+    runs.push_back(compute_hydrodynamics(ship, conditions, {}, outputs));
+  }
+  omp_set_num_threads(before);
+  const auto same = [](const auto& a, const auto& b) { return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])) == 0; };
+  int compared = 0;
+  for (std::size_t c = 0; c < conditions.size(); ++c) {
+    const auto& one = runs[0][c];
+    const auto& many = runs[1][c];
+    ASSERT_EQ(one.valid, many.valid) << c;
+    if (!one.valid) continue;
+    EXPECT_TRUE((one.added_mass.array() == many.added_mass.array()).all()) << c;
+    EXPECT_TRUE((one.damping.array() == many.damping.array()).all()) << c;
+    EXPECT_TRUE((one.excitation.array() == many.excitation.array()).all()) << c;
+    EXPECT_TRUE((one.diffraction.array() == many.diffraction.array()).all()) << c;
+    EXPECT_TRUE(same(one.section_froude_krylov, many.section_froude_krylov)) << c;
+    EXPECT_TRUE(same(one.section_diffraction, many.section_diffraction)) << c;
+    EXPECT_TRUE(same(one.section_side_diffracted_elevation, many.section_side_diffracted_elevation)) << c;
+    ASSERT_EQ(one.section_hull_pressures.size(), many.section_hull_pressures.size());
+    for (std::size_t s = 0; s < one.section_hull_pressures.size(); ++s) {
+      EXPECT_TRUE((one.section_hull_pressures[s].diffraction.array() == many.section_hull_pressures[s].diffraction.array()).all()) << c;
+    }
+    ++compared;
+  }
+  EXPECT_GT(compared, 150);
+}
+#endif
 
 }  // namespace
