@@ -247,8 +247,6 @@ std::vector<double> automatic_frequency_grid(const bem2d::SectionSolver& solver,
   return omegas;
 }
 
-namespace {
-
 // The data's frequencies and the section's own figures, before any solve.
 RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
   RadiationData data;
@@ -261,8 +259,6 @@ RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std
   data.water_depth = solver.options().water_depth;
   return data;
 }
-
-}  // namespace
 
 RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
                                      double heading_deg, const std::function<void(std::size_t, std::size_t)>& progress) {

@@ -88,6 +88,61 @@ void StripMemoryOptions::validate(const std::string& source) const {
   issues.throw_if_any();
 }
 
+namespace {
+
+// Every station's radiation coefficients on its automatic frequency grid. With a cache, station
+// by station through it (a sweep's cases share it from their own threads; a station's solves then
+// run in parallel, or on one thread inside a parallel case). Without, as one parallel batch over
+// stations x frequencies: each solve its own task, so that the threads share the work whatever
+// the number of stations (each station in parallel with its frequencies in turn kept 24
+// stations from spreading over more than 24 cores). The solves are those of
+// compute_radiation_coefficients, the same to the bit on any number of threads.
+std::vector<std::shared_ptr<const RadiationData>> station_radiation_data(const strip::ShipModel& ship, const StripMemoryOptions& options,
+                                                                         const std::function<void(std::size_t, std::size_t)>& progress) {
+  const auto& stations = ship.stations();
+  std::vector<std::shared_ptr<const RadiationData>> data(stations.size());
+  std::vector<std::vector<double>> grids(stations.size());
+  for (std::size_t s = 0; s < stations.size(); ++s) grids[s] = automatic_frequency_grid(*stations[s].solver, options.frequencies);
+  std::size_t total = 0;
+  for (const auto& grid : grids) total += grid.size();
+  std::size_t done = 0;
+  const auto report = [&](std::size_t solved) {
+#pragma omp critical(strip_memory_progress)
+    {
+      done += solved;
+      if (progress) progress(done, total);
+    }
+  };
+  if (options.cache) {
+    for (std::size_t s = 0; s < stations.size(); ++s) {
+      data[s] = options.cache->get(*stations[s].solver, grids[s]);
+      report(grids[s].size());
+    }
+    return data;
+  }
+  std::vector<RadiationData> computed(stations.size());
+  std::vector<std::pair<std::size_t, std::size_t>> solves;  // (station, frequency)
+  core::parallel_for(stations.size(), [&](std::size_t s) {  // a_inf is a solve of its own
+    computed[s] = radiation_data_frame(*stations[s].solver, grids[s]);
+    computed[s].added_mass.resize(grids[s].size());
+    computed[s].damping.resize(grids[s].size());
+  });
+  for (std::size_t s = 0; s < stations.size(); ++s) {
+    for (std::size_t f = 0; f < grids[s].size(); ++f) solves.emplace_back(s, f);
+  }
+  core::parallel_for(solves.size(), [&](std::size_t i) {
+    const auto [s, f] = solves[i];
+    const auto solved = stations[s].solver->solve({grids[s][f], {}, {}, {}, false});  // as solve_all: no heading, no points
+    computed[s].added_mass[f] = solved.added_mass;
+    computed[s].damping[f] = solved.damping;
+    report(1);
+  });
+  for (std::size_t s = 0; s < stations.size(); ++s) data[s] = std::make_shared<const RadiationData>(std::move(computed[s]));
+  return data;
+}
+
+}  // namespace
+
 StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const StripMemoryOptions& options,
                          const std::function<void(std::size_t, std::size_t)>& progress)
     : speed_(speed) {
@@ -99,20 +154,14 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
   const auto& stations = ship.stations();
   RetardationOptions section_options;
   section_options.relative_cutoff = options.relative_cutoff;
-  // Each station's frequency solves, K(t) and Kramers-Kronig report, the stations in parallel
-  // (their solves then run on one thread each: a station's K(t) and report would otherwise
-  // keep one core and leave the others waiting). Every station's result is its own, so the
-  // memory is the same on any number of threads.
+  const auto station_data = station_radiation_data(ship, options, progress);
+  // Each station's K(t) and Kramers-Kronig report, the stations in parallel. Every station's
+  // result is its own, so the memory is the same on any number of threads.
   std::vector<RetardationFunctions> kernels(stations.size());
   std::vector<std::vector<std::pair<double, double>>> station_errors(stations.size());  // absolute heave errors (b, a)
   std::vector<double> station_a_scale(stations.size(), 0.0), station_b_scale(stations.size(), 0.0);
-  std::size_t done = 0;
   core::parallel_for(stations.size(), [&](std::size_t s) {
-    const auto& solver = *stations[s].solver;
-    const auto grid = automatic_frequency_grid(solver, options.frequencies);
-    const auto shared = options.cache ? options.cache->get(solver, grid) : nullptr;
-    const RadiationData computed = shared ? RadiationData{} : compute_radiation_coefficients(solver, grid);
-    const RadiationData& data = shared ? *shared : computed;
+    const RadiationData& data = *station_data[s];
     kernels[s] = RetardationFunctions(data, section_options);
     double peak = data.omegas.front(), peak_b = 0.0;
     for (std::size_t i = 0; i < data.omegas.size(); ++i) {
@@ -129,11 +178,6 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     }
     if (const auto e = kernels[s].kramers_kronig(data, 0.1 * peak, 1, 1)) {  // heave's
       station_errors[s].push_back({e->damping * station_b_scale[s], e->added_mass * station_a_scale[s]});
-    }
-#pragma omp critical(strip_memory_progress)
-    {
-      ++done;
-      if (progress) progress(done, stations.size());
     }
   });
   double longest = 0.0, largest_a = 0.0, largest_b = 0.0;

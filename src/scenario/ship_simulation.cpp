@@ -156,7 +156,7 @@ PreparedShipSimulation prepare_simulation(const ShipScenario& scenario, const Pr
                                    memory_options.time_step, limits::kernel_samples)}});
   }
   out.memory = std::make_unique<memory::StripMemory>(ship, out.speed, memory_options, [&](std::size_t done, std::size_t total) {
-    if (progress) progress({"radiation memory", static_cast<double>(done), static_cast<double>(total), "stations"});
+    if (progress) progress({"radiation memory", static_cast<double>(done), static_cast<double>(total), "section solves"});
   });
   fit_roll_damping(scenario, ship, omega_fit, out);
   add_course_keeping(scenario, ship, omega_fit, out);
