@@ -1363,6 +1363,29 @@ Eigen::Index SectionSolver::prepare_output_functionals(const FrequencyRequest& r
   return 2 + n_points;
 }
 
+namespace {
+
+// sum_k phi_m(k) v(k) for the three modes m, with each mode's real and imaginary sums in their own
+// local variables, each product and sum as the complex ones form them (to the bit). Summed into
+// an Eigen vector instead, each sum went through the stack in halves and was read back whole, a
+// stalled store-to-load forward per panel (perf: the larger part of heading_excitation).
+ComplexVector3 haskind_integrals(const std::array<Eigen::VectorXcd, 3>& mode_potential_length, const std::vector<std::complex<double>>& normal_velocity) {
+  double r0 = 0.0, i0 = 0.0, r1 = 0.0, i1 = 0.0, r2 = 0.0, i2 = 0.0;
+  const complex* p0 = mode_potential_length[0].data();
+  const complex* p1 = mode_potential_length[1].data();
+  const complex* p2 = mode_potential_length[2].data();
+  const std::size_t count = normal_velocity.size();
+  for (std::size_t k = 0; k < count; ++k) {
+    const double vr = normal_velocity[k].real(), vi = normal_velocity[k].imag();
+    r0 += p0[k].real() * vr - p0[k].imag() * vi, i0 += p0[k].real() * vi + p0[k].imag() * vr;
+    r1 += p1[k].real() * vr - p1[k].imag() * vi, i1 += p1[k].real() * vi + p1[k].imag() * vr;
+    r2 += p2[k].real() * vr - p2[k].imag() * vi, i2 += p2[k].real() * vi + p2[k].imag() * vr;
+  }
+  return {complex(r0, i0), complex(r1, i1), complex(r2, i2)};
+}
+
+}  // namespace
+
 WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
                                                  const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
                                                  const Workspace& workspace) const {
@@ -1370,7 +1393,6 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const double rho = options_.water_density;
   const double g = options_.gravity;
   const auto& incident = *workspace.heading_incident[h];
-  const auto incident_normal_velocity = [&](std::size_t k) { return incident.normal_velocity[k]; };
   const std::size_t full_hull_count = full_hull_.size();
   const auto outputs = workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(request.headings_deg.size()));
   const auto transform = reference_transform();
@@ -1379,12 +1401,8 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const ComplexVector3& froude_krylov = incident.froude_krylov;
   // direct: F_D = -i omega rho int phi_D n_k ds
   const ComplexVector3 diffraction = -imaginary_unit * omega * rho * solution.diffraction_integral[h];
-  // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds
-  ComplexVector3 haskind_integral = ComplexVector3::Zero();
-  for (std::size_t k = 0; k < full_hull_count; ++k) {
-    const complex normal_velocity = incident_normal_velocity(k);
-    for (int mode = 0; mode < 3; ++mode) haskind_integral(mode) += mode_potential_length[mode](static_cast<Eigen::Index>(k)) * normal_velocity;
-  }
+  // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds, the three modes' sums side by side.
+  const ComplexVector3 haskind_integral = haskind_integrals(mode_potential_length, incident.normal_velocity);
   const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
   // The transform is real: a real-complex product, half the arithmetic of a complex one.
   const auto to_public = [&](const ComplexVector3& v) -> ComplexVector3 { return (transform * v).conjugate(); };
