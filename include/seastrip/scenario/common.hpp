@@ -40,15 +40,16 @@ struct Environment {
 /// Regular waves (one component) or an irregular sea (components from a spectrum).
 enum class WaveKind { regular, irregular };
 
-/// A stage of a long computation: `done` of `total` (stations, frequencies, or seconds of
+/// A stage of a long computation: `done` of `total` (section solves, frequencies, or seconds of
 /// simulated time) finished. Reports arrive in order; the last one of a stage has done == total.
 struct ProgressReport {
   const char* stage = "";  ///< "section hydrodynamics", "radiation memory", "time stepping", ...
   double done = 0.0;
   double total = 0.0;
-  const char* unit = "";   ///< what done and total count: "stations", "frequencies", "s"
+  const char* unit = "";   ///< what done and total count: "section solves" (a station at a frequency), "frequencies", "s"
 };
-/// Called from the thread that runs the scenario (never concurrently); may be empty.
+/// Never called concurrently; during the parallel section solves, from whichever of their threads
+/// finished a task (a callback that needs its own thread must hand the report over). May be empty.
 using Progress = std::function<void(const ProgressReport&)>;
 
 /// Adds the issues of `check()` (an InputError) to `issues` with `prefix` in front of each
