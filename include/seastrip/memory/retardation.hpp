@@ -58,15 +58,16 @@ struct RadiationData {
                                                    double heading_deg = 90.0,
                                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
 
+/// The frequency-free part of a section's RadiationData for `omegas`: the frequencies, the side
+/// points, the length scale, a_inf and the water depth, with no coefficients yet (what
+/// compute_radiation_coefficients fills in, also for a batch that solves the frequencies itself).
+[[nodiscard]] RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
+
 /// The radiation coefficients alone: a_kj, b_kj and a_inf at every frequency of `omegas`, with
 /// compute_radiation_data's side_y, length scale and depth; the excitation and the elevations
 /// are left empty. What a ship's memory needs (its waves come from strip theory): the solves
 /// skip the diffraction problem, the incident wave and the free-surface points, and the
 /// coefficients are those of compute_radiation_data.
-/// The frequency-free part of a section's RadiationData for `omegas`: the frequencies, the side
-/// points, the length scale, a_inf and the water depth, with no coefficients yet (what
-/// compute_radiation_coefficients fills in, also for a batch that solves the frequencies itself).
-[[nodiscard]] RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
 [[nodiscard]] RadiationData compute_radiation_coefficients(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
                                                            const std::function<void(std::size_t, std::size_t)>& progress = {});
 
