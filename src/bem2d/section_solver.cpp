@@ -581,8 +581,8 @@ struct SectionSolver::PointGeometry {
 // An incident wave's samples depend on its wave number, its heading and the mesh only, not on
 // the frequency the section is solved at: a strip station's conditions each interpolate between
 // two frequency nodes, and the speeds of a ship's conditions meet the same waves at other nodes.
-// A solver keeps the samples of the waves it saw on the thread and copies them (a copy costs a
-// twentieth of the exponentials, sines and cosines it saves).
+// A solver keeps the samples of the waves it saw on the thread, and a solve reads a kept wave's
+// samples where they are.
 struct SectionSolver::IncidentWaveKey {
   double wave_number = 0.0;
   double sin_heading = 0.0;
@@ -1186,27 +1186,29 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
   // Only waves of their own wave number (a strip station's conditions) are kept: one of the
   // solve's own, k0, comes again only at the same frequency, and keeping each new one cost a
   // single-heading solve 4 %.
+  // A solve that keeps nothing leaves the thread's kept waves alone (taking a store for this
+  // solver would clear another solver's).
   const bool keep = !request.incident_wave_numbers.empty();
-  KeptIncidentWaves& kept = kept_incident_waves(workspace);
+  KeptIncidentWaves* kept = keep ? &kept_incident_waves(workspace) : nullptr;
   for (std::size_t h = 0; h < n_headings; ++h) {
     const double sin_heading = std::sin(request.headings_deg[h] * pi / 180.0);
     const double incident_k = request.incident_wave_numbers.empty() ? propagating : request.incident_wave_numbers[h];
     incident_omega[h] = waves::wave_frequency(incident_k, options_.water_depth, options_.gravity);
     const IncidentWaveKey key{incident_k, sin_heading};
-    auto* entry = keep ? &kept.find(key) : nullptr;
+    auto* entry = keep ? &kept->find(key) : nullptr;
     if (entry != nullptr && entry->slot != KeptIncidentWaves::table_size) {
-      heading_incident[h] = &kept.samples[entry->slot];
+      heading_incident[h] = &kept->samples[entry->slot];
       continue;
     }
-    if (entry == nullptr || kept.count == KeptIncidentWaves::limit) {
+    if (entry == nullptr || kept->count == KeptIncidentWaves::limit) {
       incident_samples(incident_k, incident_omega[h], sin_heading, incident[h]);
       heading_incident[h] = &incident[h];
       continue;
     }
-    if (kept.samples.size() <= kept.count) kept.samples.emplace_back();  // within the reserved limit
-    incident_samples(incident_k, incident_omega[h], sin_heading, kept.samples[kept.count]);
-    heading_incident[h] = &kept.samples[kept.count];
-    *entry = {key, kept.count++};
+    if (kept->samples.size() <= kept->count) kept->samples.emplace_back();  // within the reserved limit
+    incident_samples(incident_k, incident_omega[h], sin_heading, kept->samples[kept->count]);
+    heading_incident[h] = &kept->samples[kept->count];
+    *entry = {key, kept->count++};
   }
   return incident_omega;
 }
