@@ -131,9 +131,10 @@ static StationWaveTerms station_wave_terms(const ShipModel& ship, const std::vec
     const auto& r = results[representative[w]];
     const double k = r.wave_number;
     const double beta = r.condition.heading_deg * pi / 180.0;
+    const double cos_beta = std::cos(beta), sin_beta = std::sin(beta);
     for (std::size_t s = 0; s < stations.size(); ++s) {
-      terms.phase[w][s] = std::polar(1.0, -k * stations[s].x * std::cos(beta));
-      terms.surge_area_integral[w][s] = incident_area_integral(stations[s].full_contour, k, std::sin(beta));
+      terms.phase[w][s] = std::polar(1.0, -k * stations[s].x * cos_beta);
+      terms.surge_area_integral[w][s] = incident_area_integral(stations[s].full_contour, k, sin_beta);
     }
   });
   return terms;
@@ -337,7 +338,7 @@ static void add_excitation(const ShipModel& ship, const SectionResults& sections
   const double omega_e = r.encounter_frequency;
   const double speed = r.condition.speed;
   const double k = r.wave_number;
-  const double beta = r.condition.heading_deg * pi / 180.0;
+  const double cos_beta = std::cos(r.condition.heading_deg * pi / 180.0);
   const bool overtaking = omega_e < 0.0;
   const bool haskind_chosen = options.excitation == StripOptions::Excitation::haskind;
   Vector6c fk = Vector6c::Zero(), direct = Vector6c::Zero(), haskind = Vector6c::Zero();
@@ -364,7 +365,7 @@ static void add_excitation(const ShipModel& ship, const SectionResults& sections
     direct_sum += st.weight * phase * f_direct;
     haskind_sum += st.weight * phase * f_haskind;
     // Surge Froude-Krylov: F1 = -int grad_x p dV = i k cos(beta) int p dV.
-    fk(0) += st.weight * phase * rho * g * imaginary_unit * k * std::cos(beta) * wave_terms.surge_area_integral[wave][s];
+    fk(0) += st.weight * phase * rho * g * imaginary_unit * k * cos_beta * wave_terms.surge_area_integral[wave][s];
   }
   // Speed terms: F5 -= U/(i omega_e) int h3 dx, F6 += U/(i omega_e) int h2 dx (STF eq. 37).
   const complex speed_factor = speed / (imaginary_unit * omega_e);
@@ -374,7 +375,7 @@ static void add_excitation(const ShipModel& ship, const SectionResults& sections
   haskind(5) += speed_factor * haskind_sum(0);
   if (options.transom_terms) {
     const auto& aft = stations.front();
-    const complex phase = std::polar(1.0, -k * aft.x * std::cos(beta));
+    const complex phase = wave_terms.phase[wave].front();  // e^{-i k x cos(beta)} at the aft station
     const Matrix36 p = section_motion_map(aft.x);
     const auto transom = [&](const bem2d::ComplexVector3& eff) {
       return Vector6c(speed_factor * phase * (p.transpose() * velocity_term(eff)));
