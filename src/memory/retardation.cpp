@@ -12,6 +12,7 @@
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
+#include "../core/parallel_for.hpp"
 
 namespace seastrip::memory {
 namespace detail {
@@ -247,6 +248,8 @@ std::vector<double> automatic_frequency_grid(const bem2d::SectionSolver& solver,
   return omegas;
 }
 
+namespace {
+
 // The data's frequencies and the section's own figures, before any solve.
 RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
   RadiationData data;
@@ -259,6 +262,8 @@ RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std
   data.water_depth = solver.options().water_depth;
   return data;
 }
+
+}  // namespace
 
 RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
                                      double heading_deg, const std::function<void(std::size_t, std::size_t)>& progress) {
@@ -278,13 +283,31 @@ RadiationData compute_radiation_data(const bem2d::SectionSolver& solver, const s
   return data;
 }
 
+RadiationData radiation_coefficients_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas) {
+  RadiationData data = radiation_data_frame(solver, omegas);
+  data.added_mass.resize(omegas.size());
+  data.damping.resize(omegas.size());
+  return data;
+}
+
+void solve_radiation_coefficients(const bem2d::SectionSolver& solver, std::size_t f, RadiationData& data) {
+  const auto solved = solver.solve({data.omegas[f], {}, {}, {}, false});  // no heading, no points
+  data.added_mass[f] = solved.added_mass;
+  data.damping[f] = solved.damping;
+}
+
 RadiationData compute_radiation_coefficients(const bem2d::SectionSolver& solver, const std::vector<double>& omegas,
                                              const std::function<void(std::size_t, std::size_t)>& progress) {
-  RadiationData data = radiation_data_frame(solver, omegas);
-  for (const auto& r : solver.solve_all(omegas, {}, {}, progress)) {  // no heading, no points
-    data.added_mass.push_back(r.added_mass);
-    data.damping.push_back(r.damping);
-  }
+  RadiationData data = radiation_coefficients_frame(solver, omegas);
+  std::size_t done = 0;
+  core::parallel_for(omegas.size(), [&](std::size_t f) {
+    solve_radiation_coefficients(solver, f, data);
+#pragma omp critical(seastrip_progress)
+    {
+      ++done;
+      if (progress) progress(done, omegas.size());
+    }
+  });
   return data;
 }
 

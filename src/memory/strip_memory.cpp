@@ -95,8 +95,8 @@ namespace {
 // run in parallel, or on one thread inside a parallel case). Without, as one parallel batch over
 // stations x frequencies: each solve its own task, so that the threads share the work whatever
 // the number of stations (each station in parallel with its frequencies in turn kept 24
-// stations from spreading over more than 24 cores). The solves are those of
-// compute_radiation_coefficients, the same to the bit on any number of threads.
+// stations from spreading over more than 24 cores). compute_radiation_coefficients' own two
+// steps, so the same to the bit on any number of threads.
 std::vector<std::shared_ptr<const RadiationData>> station_radiation_data(const strip::ShipModel& ship, const StripMemoryOptions& options,
                                                                          const std::function<void(std::size_t, std::size_t)>& progress) {
   const auto& stations = ship.stations();
@@ -123,18 +123,14 @@ std::vector<std::shared_ptr<const RadiationData>> station_radiation_data(const s
   std::vector<RadiationData> computed(stations.size());
   std::vector<std::pair<std::size_t, std::size_t>> solves;  // (station, frequency)
   core::parallel_for(stations.size(), [&](std::size_t s) {  // a_inf is a solve of its own
-    computed[s] = radiation_data_frame(*stations[s].solver, grids[s]);
-    computed[s].added_mass.resize(grids[s].size());
-    computed[s].damping.resize(grids[s].size());
+    computed[s] = radiation_coefficients_frame(*stations[s].solver, grids[s]);
   });
   for (std::size_t s = 0; s < stations.size(); ++s) {
     for (std::size_t f = 0; f < grids[s].size(); ++f) solves.emplace_back(s, f);
   }
   core::parallel_for(solves.size(), [&](std::size_t i) {
     const auto [s, f] = solves[i];
-    const auto solved = stations[s].solver->solve({grids[s][f], {}, {}, {}, false});  // as solve_all: no heading, no points
-    computed[s].added_mass[f] = solved.added_mass;
-    computed[s].damping[f] = solved.damping;
+    solve_radiation_coefficients(*stations[s].solver, f, computed[s]);
     report(1);
   });
   for (std::size_t s = 0; s < stations.size(); ++s) data[s] = std::make_shared<const RadiationData>(std::move(computed[s]));

@@ -58,10 +58,13 @@ struct RadiationData {
                                                    double heading_deg = 90.0,
                                                    const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// The frequency-free part of a section's RadiationData for `omegas`: the frequencies, the side
-/// points, the length scale, a_inf and the water depth, with no coefficients yet (what
-/// compute_radiation_coefficients fills in, also for a batch that solves the frequencies itself).
-[[nodiscard]] RadiationData radiation_data_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
+/// compute_radiation_coefficients in two steps, for a batch that solves many sections'
+/// frequencies together: the frame (the frequencies, side points, length scale, a_inf and water
+/// depth, with a_kj and b_kj sized to `omegas` and zero), then the solve at omegas[f] into
+/// added_mass[f] and damping[f] (the radiation problems alone; frequencies in any order or
+/// in parallel, each its own).
+[[nodiscard]] RadiationData radiation_coefficients_frame(const bem2d::SectionSolver& solver, const std::vector<double>& omegas);
+void solve_radiation_coefficients(const bem2d::SectionSolver& solver, std::size_t f, RadiationData& data);
 
 /// The radiation coefficients alone: a_kj, b_kj and a_inf at every frequency of `omegas`, with
 /// compute_radiation_data's side_y, length scale and depth; the excitation and the elevations
