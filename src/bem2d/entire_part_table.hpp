@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <vector>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
@@ -23,6 +24,17 @@ namespace seastrip::bem2d::detail {
 // are Cauchy integrals of g on a circle of radius 1.5 about c, 32 points of the trapezoidal rule
 // (exact to rounding for an entire function), from the series / continued fraction / asymptotic
 // values (g = e^w E1(w) + e^w ln w is continuous across the cut, where both terms jump).
+template <int Width>
+struct DoubleLanes;
+template <>
+struct DoubleLanes<2> {
+  using type = double __attribute__((vector_size(16)));
+};
+template <>
+struct DoubleLanes<4> {
+  using type = double __attribute__((vector_size(32)));
+};
+
 class EntirePartTable {
  public:
   static constexpr int re_cells = 40, im_cells = 80, terms = 16;
@@ -51,46 +63,71 @@ class EntirePartTable {
     }
     return {er + tr * or_ - ti * oi, ei + tr * oi + ti * or_};
   }
-  /// g(w[k]) for 2 * Vectors points that covers(): operator()'s arithmetic for all of them at
-  /// once, in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations
-  /// in operator()'s order, so each value to the bit as alone. Several vectors give the
-  /// processor independent Horner chains (one is latency-bound). operator() keeps its own scalar
+  /// g(w[k]) for Width * Vectors points that covers(): operator()'s arithmetic for all of them
+  /// at once, in vectors of Width (2 or 4) lanes (GCC vector extensions: SSE2 on x86-64, AVX2
+  /// in the kernels' four-lane build, vector_lanes.hpp), each lane's operations in operator()'s
+  /// order, so each value to the bit as alone. Several vectors give the processor independent
+  /// Horner chains (one is latency-bound). operator() keeps its own scalar
   /// copy of the recurrence: taken as one lane of this, the scalar callers (points' influence,
   /// groups with a node off the table) cost 2 % more of the main example's preparation.
-  template <int Vectors>
+  template <int Vectors, int Width = 2>
   void evaluate(const std::complex<double>* w, std::complex<double>* g) const {
-    using lanes = double __attribute__((vector_size(16)));
-    const std::complex<double>* a[2 * Vectors];
+    using lanes = typename DoubleLanes<Width>::type;
+    const std::complex<double>* a[Width * Vectors];
     lanes tr[Vectors], ti[Vectors], ur[Vectors], ui[Vectors], er[Vectors], ei[Vectors], or_[Vectors], oi[Vectors];
-    const auto coefficient = [&](int v, int n, bool real) {
-      const auto& x = a[2 * v][n];
-      const auto& y = a[2 * v + 1][n];
-      return real ? lanes{x.real(), y.real()} : lanes{x.imag(), y.imag()};
+    // Lane l of vector v from x(l): the two- or four-lane initialiser (set one lane at a time,
+    // the lanes went through memory).
+    const auto gather = [&](int v, auto x, lanes& out) {
+      if constexpr (Width == 2) {
+        out = lanes{x(Width * v), x(Width * v + 1)};
+      } else {
+        out = lanes{x(Width * v), x(Width * v + 1), x(Width * v + 2), x(Width * v + 3)};
+      }
     };
+    // Coefficient n of vector v's cells, real and imaginary parts: each cell's complex number
+    // loaded whole and the lanes interleaved (unpack), not each part loaded into its lane.
+    using pair = typename DoubleLanes<2>::type;
+    const auto load = [&](int k, int n) {
+      pair p;
+      std::memcpy(&p, &a[k][n], sizeof p);
+      return p;
+    };
+    const auto coefficients = [&](int v, int n, lanes& re, lanes& im) {
+      if constexpr (Width == 2) {
+        const pair p0 = load(2 * v, n), p1 = load(2 * v + 1, n);
+        re = __builtin_shufflevector(p0, p1, 0, 2), im = __builtin_shufflevector(p0, p1, 1, 3);
+      } else {
+        const lanes low = __builtin_shufflevector(load(4 * v, n), load(4 * v + 2, n), 0, 1, 2, 3);
+        const lanes high = __builtin_shufflevector(load(4 * v + 1, n), load(4 * v + 3, n), 0, 1, 2, 3);
+        re = __builtin_shufflevector(low, high, 0, 4, 2, 6), im = __builtin_shufflevector(low, high, 1, 5, 3, 7);
+      }
+    };
+    std::complex<double> c[Width * Vectors];
+    for (int k = 0; k < Width * Vectors; ++k) a[k] = cell(w[k]), c[k] = centre_of(w[k]);
     for (int v = 0; v < Vectors; ++v) {
-      for (int l = 0; l < 2; ++l) a[2 * v + l] = cell(w[2 * v + l]);
-      const std::complex<double> c0 = centre_of(w[2 * v]), c1 = centre_of(w[2 * v + 1]);
-      tr[v] = lanes{w[2 * v].real() - c0.real(), w[2 * v + 1].real() - c1.real()};
-      ti[v] = lanes{w[2 * v].imag() - c0.imag(), w[2 * v + 1].imag() - c1.imag()};
+      gather(v, [&](int k) { return w[k].real() - c[k].real(); }, tr[v]);
+      gather(v, [&](int k) { return w[k].imag() - c[k].imag(); }, ti[v]);
       ur[v] = tr[v] * tr[v] - ti[v] * ti[v];
       ui[v] = 2.0 * tr[v] * ti[v];
-      er[v] = coefficient(v, terms - 2, true), ei[v] = coefficient(v, terms - 2, false);
-      or_[v] = coefficient(v, terms - 1, true), oi[v] = coefficient(v, terms - 1, false);
+      coefficients(v, terms - 2, er[v], ei[v]);
+      coefficients(v, terms - 1, or_[v], oi[v]);
     }
     for (int n = terms - 4; n >= 0; n -= 2) {
       for (int v = 0; v < Vectors; ++v) {
-        const lanes e_r = er[v] * ur[v] - ei[v] * ui[v] + coefficient(v, n, true);
-        ei[v] = er[v] * ui[v] + ei[v] * ur[v] + coefficient(v, n, false);
+        lanes even_re, even_im, odd_re, odd_im;
+        coefficients(v, n, even_re, even_im);
+        coefficients(v, n + 1, odd_re, odd_im);
+        const lanes e_r = er[v] * ur[v] - ei[v] * ui[v] + even_re;
+        ei[v] = er[v] * ui[v] + ei[v] * ur[v] + even_im;
         er[v] = e_r;
-        const lanes o_r = or_[v] * ur[v] - oi[v] * ui[v] + coefficient(v, n + 1, true);
-        oi[v] = or_[v] * ui[v] + oi[v] * ur[v] + coefficient(v, n + 1, false);
+        const lanes o_r = or_[v] * ur[v] - oi[v] * ui[v] + odd_re;
+        oi[v] = or_[v] * ui[v] + oi[v] * ur[v] + odd_im;
         or_[v] = o_r;
       }
     }
     for (int v = 0; v < Vectors; ++v) {
       const lanes re = er[v] + tr[v] * or_[v] - ti[v] * oi[v], im = ei[v] + tr[v] * oi[v] + ti[v] * or_[v];
-      g[2 * v] = {re[0], im[0]};
-      g[2 * v + 1] = {re[1], im[1]};
+      for (int l = 0; l < Width; ++l) g[Width * v + l] = {re[l], im[l]};
     }
   }
 

@@ -22,6 +22,7 @@
 #include "seastrip/waves/deep_water.hpp"
 #include "hull_pressure.hpp"
 #include "influence_lu.hpp"
+#include "vector_lanes.hpp"
 #include "wave_kernel.hpp"
 
 namespace seastrip::bem2d {
@@ -750,7 +751,49 @@ const Panel& SectionSolver::unknown_panel(int j) const {
   return j < n_hull ? hull_[j] : lid_[j - n_hull];
 }
 
+namespace detail {
+
+namespace {
+std::atomic<bool> four_lane_kernels_allowed{true};
+}  // namespace
+
+bool four_lane_kernels() {
+#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+  static const bool processor_has_avx2 = __builtin_cpu_supports("avx2");
+  return processor_has_avx2 && four_lane_kernels_allowed.load(std::memory_order_relaxed);
+#else
+  return false;
+#endif
+}
+
+void allow_four_lane_kernels(bool allowed) { four_lane_kernels_allowed.store(allowed, std::memory_order_relaxed); }
+
+}  // namespace detail
+
 void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspace) const {
+  if (detail::four_lane_kernels()) {
+    row_node_terms_in_four_lanes(i, wave_number, workspace);
+  } else {
+    row_node_terms_in_lanes<2>(i, wave_number, workspace);
+  }
+}
+
+// The four-lane build: the body below with everything it calls inlined (flatten), so that the
+// table's polynomials run in AVX2's four-lane vectors. Without FMA: a fused product would round
+// differently from the two-lane build's.
+#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+__attribute__((target("avx2"), flatten))
+#endif
+void SectionSolver::row_node_terms_in_four_lanes(int i, double wave_number, Workspace& workspace) const {
+  row_node_terms_in_lanes<4>(i, wave_number, workspace);
+}
+
+// The node terms seen from unknown i's collocation point, four at a time (the table's
+// polynomials side by side in vectors of Width lanes): on a symmetric section two nodes and their
+// mirror images, else consecutive nodes. (Eight at a time, in two four-lane vectors, was slower:
+// their Horner chains need more than AVX2's sixteen registers.)
+template <int Width>
+void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace& workspace) const {
   const Panel& target = unknown_panel(i);
   const bool hull_row = i < static_cast<int>(hull_.size());
   auto& terms = workspace.terms;
@@ -763,35 +806,28 @@ void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspa
     const complex geometric = logs(i, static_cast<Eigen::Index>(m));
     return complex(log_wave_number + geometric.real(), geometric.imag());
   };
-  // Four node terms at a time (E1's table polynomials side by side): on a symmetric section two
-  // nodes and their mirror images, else consecutive nodes.
-  const auto exp_w_hat = [&](std::size_t m) { return field_factor * node_factor[m]; };
-  const auto mirror_exp_w_hat = [&](std::size_t m) { return field_factor * std::conj(node_factor[m]); };
   const Point2 field = target.midpoint;
+  // Group of Count nodes from node m: m.. (and their mirror images on a symmetric section).
+  // (The arrays are built element by element from their initialisers: default-constructed, they
+  // were zeroed first, by string stores that cost a fifth of the four-lane build.)
+  const auto group = [&]<int Count, int GroupWidth, bool Symmetric>(std::size_t m) {
+    const auto image = [&](int k) { return Symmetric && k % 2 == 1; };
+    const auto node = [&](int k) { return m + static_cast<std::size_t>(Symmetric ? k / 2 : k); };
+    detail::node_wave_terms_group<Count, GroupWidth>(
+        field, detail::array_of<Count>([&](int k) { return image(k) ? mirror(nodes_[node(k)]) : nodes_[node(k)]; }), wave_number,
+        detail::array_of<Count>([&](int k) { return field_factor * (image(k) ? std::conj(node_factor[node(k)]) : node_factor[node(k)]); }),
+        detail::array_of<Count>([&](int k) { return log_w_hat(image(k) ? mirror_node_logs_ : node_logs_, node(k)); }), hull_row,
+        detail::array_of<Count>([&](int k) { return image(k) ? &mirror_terms[node(k)] : &terms[node(k)]; }));
+  };
   std::size_t m = 0;
   if (symmetric_) {
-    for (; m + 1 < nodes_.size(); m += 2) {
-      detail::node_wave_terms_group<4>(
-          field, {nodes_[m], mirror(nodes_[m]), nodes_[m + 1], mirror(nodes_[m + 1])}, wave_number,
-          {exp_w_hat(m), mirror_exp_w_hat(m), exp_w_hat(m + 1), mirror_exp_w_hat(m + 1)},
-          {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m + 1)},
-          hull_row, {&terms[m], &mirror_terms[m], &terms[m + 1], &mirror_terms[m + 1]});
-    }
-    if (m < nodes_.size()) {
-      detail::node_wave_terms_group<2>(field, {nodes_[m], mirror(nodes_[m])}, wave_number, {exp_w_hat(m), mirror_exp_w_hat(m)},
-                                       {log_w_hat(node_logs_, m), log_w_hat(mirror_node_logs_, m)}, hull_row, {&terms[m], &mirror_terms[m]});
-    }
+    for (; m + 1 < nodes_.size(); m += 2) group.template operator()<4, Width, true>(m);
+    if (m < nodes_.size()) group.template operator()<2, 2, true>(m);
     return;
   }
-  for (; m + 3 < nodes_.size(); m += 4) {
-    detail::node_wave_terms_group<4>(
-        field, {nodes_[m], nodes_[m + 1], nodes_[m + 2], nodes_[m + 3]}, wave_number,
-        {exp_w_hat(m), exp_w_hat(m + 1), exp_w_hat(m + 2), exp_w_hat(m + 3)},
-        {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(node_logs_, m + 2), log_w_hat(node_logs_, m + 3)}, hull_row,
-        {&terms[m], &terms[m + 1], &terms[m + 2], &terms[m + 3]});
-  }
+  for (; m + 3 < nodes_.size(); m += 4) group.template operator()<4, Width, false>(m);
   for (; m < nodes_.size(); ++m) {
-    terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, exp_w_hat(m), log_w_hat(node_logs_, m), hull_row);
+    terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
   }
 }
 

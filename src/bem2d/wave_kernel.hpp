@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <utility>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
 #include "seastrip/bem2d/green_function.hpp"
@@ -17,6 +18,14 @@
 namespace seastrip::bem2d::detail {
 
 using complex = std::complex<double>;
+
+// {f(0), ..., f(Count - 1)}, each element built from its initialiser.
+template <int Count, typename Function>
+inline auto array_of(Function f) {
+  return [&]<int... k>(std::integer_sequence<int, k...>) {
+    return std::array<decltype(f(0)), Count>{f(k)...};
+  }(std::make_integer_sequence<int, Count>{});
+}
 
 // w_hat = K(z + zeta) - i K(y - eta), with dy == 0 giving Im w_hat = -0.0 (the side eta < y).
 inline complex node_w_hat(Point2 field, Point2 node, double wave_number) {
@@ -43,7 +52,7 @@ inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_numb
                          need_derivative);
 }
 
-// e^w - 1 as exp_minus_one gives it, for Count (2 or 4) nodes: by expm1_near_zero's Horner
+// e^w - 1 as exp_minus_one gives it, for Count (2, 4 or 8) nodes: by expm1_near_zero's Horner
 // scheme in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations in
 // its order, so each value to the bit as alone, where the group has a node near w = 0. That
 // series is a chain of eight dependent complex products: at low frequencies, where most of a
@@ -85,14 +94,14 @@ inline void exp_minus_one_group(const std::array<complex, Count>& w, const std::
   }
 }
 
-// node_wave_terms for Count (2 or 4) nodes seen from one field point, the table's polynomials
-// evaluated side by side; each result to the bit as node_wave_terms gives it (one node off the
-// table sends the group one by one).
-template <int Count>
+// node_wave_terms for Count (2, 4 or 8) nodes seen from one field point, the table's polynomials
+// evaluated side by side in vectors of Width (2 or 4) lanes; each result to the bit as
+// node_wave_terms gives it (one node off the table sends the group one by one).
+template <int Count, int Width = 2>
 inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>& nodes, double wave_number,
                                   const std::array<complex, Count>& exp_w_hat, const std::array<complex, Count>& log_w_hat,
                                   bool need_derivative, const std::array<NodeWaveTerms*, Count>& out) {
-  static_assert(Count == 2 || Count == 4);
+  static_assert((Count == 2 || Count == 4 || Count == 8) && (Width == 2 || Width == 4) && Count % Width == 0);
   std::array<complex, Count> w, g;
   bool all_in_table = true;
   for (int k = 0; k < Count; ++k) {
@@ -103,7 +112,7 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
     for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  entire_part_table().evaluate<Count / 2>(w.data(), g.data());
+  entire_part_table().evaluate<Count / Width, Width>(w.data(), g.data());
   std::array<complex, Count> exp_minus_one_w;
   exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
   for (int k = 0; k < Count; ++k) {

@@ -306,8 +306,13 @@ class SectionSolver {
   /// sections, their mirror images) into the workspace's matrices.
   void assemble_wave_influence(double wave_number, Workspace& workspace) const;
   /// Its parts for one row i (collocation point of unknown i): the node terms into the
-  /// workspace, then the row of the wave-part matrices from them.
+  /// workspace, then the row of the wave-part matrices from them. The node terms come in two
+  /// builds of one body (section_solver.cpp): `Width` 4 compiled for AVX2 where the processor
+  /// has it, else 2 for any x86-64; each term the same to the bit in both.
   void row_node_terms(int i, double wave_number, Workspace& workspace) const;
+  template <int Width>
+  void row_node_terms_in_lanes(int i, double wave_number, Workspace& workspace) const;
+  void row_node_terms_in_four_lanes(int i, double wave_number, Workspace& workspace) const;
   void row_wave_influence(int i, double wave_number, Workspace& workspace) const;
   /// The panel of unknown j: hull panels, then lid panels.
   [[nodiscard]] const geometry::Panel& unknown_panel(int j) const;
