@@ -25,8 +25,10 @@ seastrip_test(unit_bem2d unit
   unit/bem2d/hull_pressure_test.cpp
   unit/bem2d/influence_lu_test.cpp
   unit/bem2d/wave_kernel_test.cpp
-  unit/bem2d/vector_lanes_test.cpp)
-# influence_lu_test, wave_kernel_test and vector_lanes_test check private parts of src/bem2d.
+  unit/bem2d/vector_lanes_test.cpp
+  unit/bem2d/real_lu_kernel_test.cpp)
+# influence_lu_test, wave_kernel_test, vector_lanes_test and real_lu_kernel_test check private
+# parts of src/bem2d.
 target_include_directories(unit_bem2d PRIVATE ${PROJECT_SOURCE_DIR}/src)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
+
+#include "real_lu_kernel.hpp"
 
 namespace seastrip::bem2d::detail {
 namespace {
@@ -27,8 +30,12 @@ void InPlaceLu<Scalar>::factorise(Eigen::Map<Matrix> matrix) {
   matrix_l1_norm_ = 0.0;
   for (Eigen::Index j = 0; j < matrix.cols(); ++j) matrix_l1_norm_ = std::max(matrix_l1_norm_, l1_norm(matrix.col(j)));
   row_transpositions_.resize(matrix.rows());
-  Eigen::Transpositions<Eigen::Dynamic>::StorageIndex transposition_count = 0;
-  Eigen::internal::partial_lu_inplace(matrix, row_transpositions_, transposition_count);
+  if constexpr (std::is_same_v<Scalar, double>) {
+    factorise_real_lu(matrix.data(), static_cast<int>(size_), row_transpositions_.indices().data());
+  } else {
+    Eigen::Transpositions<Eigen::Dynamic>::StorageIndex transposition_count = 0;
+    Eigen::internal::partial_lu_inplace(matrix, row_transpositions_, transposition_count);
+  }
   inverse_l1_norm_bound_ = 0.0;
   probed_ = false;
 }

@@ -751,25 +751,6 @@ const Panel& SectionSolver::unknown_panel(int j) const {
   return j < n_hull ? hull_[j] : lid_[j - n_hull];
 }
 
-namespace detail {
-
-namespace {
-std::atomic<bool> four_lane_kernels_allowed{true};
-}  // namespace
-
-bool four_lane_kernels() {
-#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
-  static const bool processor_has_avx2 = __builtin_cpu_supports("avx2");
-  return processor_has_avx2 && four_lane_kernels_allowed.load(std::memory_order_relaxed);
-#else
-  return false;
-#endif
-}
-
-void allow_four_lane_kernels(bool allowed) { four_lane_kernels_allowed.store(allowed, std::memory_order_relaxed); }
-
-}  // namespace detail
-
 void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspace) const {
   if (detail::four_lane_kernels()) {
     row_node_terms_in_four_lanes(i, wave_number, workspace);

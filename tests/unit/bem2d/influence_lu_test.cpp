@@ -1,5 +1,5 @@
-// The section solver's LU (src/bem2d/influence_lu.hpp): the in-place LU gives Eigen's solutions
-// to the bit, with a condition bound that still sees a singular matrix; the real-plus-low-rank
+// The section solver's LU (src/bem2d/influence_lu.hpp): the in-place complex LU gives Eigen's
+// solutions to the bit, with a condition bound that still sees a singular matrix; the real-plus-low-rank
 // split solves as the complex LU does, finds the rank of the Green function's imaginary part,
 // and declines where it would lose digits.
 #include "bem2d/influence_lu.hpp"

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+
+#include "seastrip/core/error.hpp"
 
 namespace {
 
@@ -91,11 +94,18 @@ TEST(SectionBody, UndampedHeaveResonanceIsAtSqrtOfStiffnessOverMass) {
     const auto hydro = solver.solve({omega, {90.0}, {}, {}});
     omega = std::sqrt(restoring(1, 1) / (body.mass + hydro.added_mass(1, 1)));
   }
-  // Without damping the heave response is unbounded there and finite 3 % away.
+  // Without damping the heave response is unbounded there and finite 3 % away. Where the
+  // iteration has met omega_n to the last bit, -omega^2 (m + a33) + c33 rounds to zero and the
+  // equations are reported singular: the response is then taken as infinite.
   const auto undamped = [&](double w) {
     const auto hydro = solver.solve({w, {90.0}, {}, {}});
-    return std::abs(motions2d::solve_response(hydro, 0, mass, restoring, -hydro.damping).motion(1));
+    try {
+      return std::abs(motions2d::solve_response(hydro, 0, mass, restoring, -hydro.damping).motion(1));
+    } catch (const NumericalError&) {
+      return std::numeric_limits<double>::infinity();
+    }
   };
+  EXPECT_TRUE(std::isfinite(undamped(1.03 * omega)) && std::isfinite(undamped(0.97 * omega)));
   EXPECT_GT(undamped(omega), 100.0 * undamped(1.03 * omega));
   EXPECT_GT(undamped(omega), 100.0 * undamped(0.97 * omega));
 }

@@ -1,0 +1,106 @@
+// The real LU kernel (src/bem2d/real_lu_kernel.hpp) that factorises the section solver's real
+// influence matrices: P A = L U to rounding, the pivots LAPACK and Eigen choose, solutions that
+// agree with Eigen's PartialPivLU to rounding, a singular matrix left singular, and the same
+// factors to the bit in its two builds (vector_lanes.hpp).
+#include "bem2d/real_lu_kernel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "bem2d/vector_lanes.hpp"
+
+namespace {
+
+using Eigen::MatrixXd;
+
+MatrixXd random_matrix(int n, unsigned seed) {
+  std::mt19937 engine(seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  MatrixXd m(n, n);
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) m(i, j) = normal(engine);
+  }
+  return m;
+}
+
+struct Factors {
+  MatrixXd lu;
+  std::vector<int> transpositions;
+};
+
+Factors factorise(const MatrixXd& a) {
+  Factors f{a, std::vector<int>(static_cast<std::size_t>(a.rows()))};
+  seastrip::bem2d::detail::factorise_real_lu(f.lu.data(), static_cast<int>(a.rows()), f.transpositions.data());
+  return f;
+}
+
+// P A with P from the transpositions (row k exchanged with row t[k], k = 0, 1, ...).
+MatrixXd permuted(MatrixXd a, const std::vector<int>& transpositions) {
+  for (std::size_t k = 0; k < transpositions.size(); ++k) a.row(static_cast<Eigen::Index>(k)).swap(a.row(transpositions[k]));
+  return a;
+}
+
+// Odd and even sizes (the kernel takes two pivot steps per sweep), from 1 to a full contour's.
+TEST(RealLuKernel, ReproducesThePermutedMatrixWithLargestPivots) {
+  for (int n : {1, 2, 3, 7, 30, 39, 78, 161}) {
+    const MatrixXd a = random_matrix(n, 40U + static_cast<unsigned>(n));
+    const Factors f = factorise(a);
+    const MatrixXd lower = f.lu.triangularView<Eigen::UnitLower>();
+    const MatrixXd upper = f.lu.triangularView<Eigen::Upper>();
+    // Backward stability of partial pivoting: ||P A - L U|| is a small multiple of n eps ||A||.
+    EXPECT_LT((permuted(a, f.transpositions) - lower * upper).norm() / a.norm(), 4.0 * n * 2.2e-16) << "n = " << n;
+    // Partial pivoting: every multiplier |l_ik| <= 1, and each transposition points at or below k.
+    EXPECT_LE(f.lu.triangularView<Eigen::StrictlyLower>().toDenseMatrix().cwiseAbs().maxCoeff(), 1.0) << "n = " << n;
+    for (int k = 0; k < n; ++k) EXPECT_GE(f.transpositions[k], k);
+  }
+}
+
+TEST(RealLuKernel, SolvesAsEigensPartialPivLu) {
+  for (int n : {5, 39, 78}) {
+    const MatrixXd a = random_matrix(n, 70U + static_cast<unsigned>(n));
+    const MatrixXd b = random_matrix(n, 7U).leftCols(3);
+    const Factors f = factorise(a);
+    MatrixXd x = permuted(b, f.transpositions);
+    f.lu.triangularView<Eigen::UnitLower>().solveInPlace(x);
+    f.lu.triangularView<Eigen::Upper>().solveInPlace(x);
+    const MatrixXd expected = Eigen::PartialPivLU<MatrixXd>(a).solve(b);
+    // Both are backward stable; the solutions differ by the condition number times rounding.
+    const double condition = a.norm() * a.inverse().norm();
+    EXPECT_LT((x - expected).norm() / expected.norm(), condition * n * 2.2e-16) << "n = " << n;
+    // The same pivots as Eigen's (the first entry of largest magnitude).
+    Eigen::PartialPivLU<MatrixXd> eigen(a);
+    const MatrixXd eigen_permutation = eigen.permutationP().toDenseMatrix().cast<double>();
+    EXPECT_TRUE(permuted(MatrixXd::Identity(n, n), f.transpositions) == eigen_permutation) << "n = " << n;
+  }
+}
+
+TEST(RealLuKernel, LeavesASingularMatrixSingular) {
+  MatrixXd a = random_matrix(12, 5U);
+  a.col(7) = 2.0 * a.col(3) - a.col(1);  // rank 11
+  a.col(9).setZero();                     // an exactly zero column: a zero pivot
+  const Factors f = factorise(a);
+  EXPECT_TRUE(f.lu.allFinite());  // no division by the zero pivot
+  double smallest_pivot = INFINITY;
+  for (int k = 0; k < 12; ++k) smallest_pivot = std::min(smallest_pivot, std::abs(f.lu(k, k)));
+  EXPECT_LT(smallest_pivot, 1e-14 * f.lu.cwiseAbs().maxCoeff());
+}
+
+TEST(RealLuKernel, GivesTheSameFactorsToTheBitInBothBuilds) {
+  if (!seastrip::bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  for (int n : {3, 30, 39, 78, 161}) {
+    const MatrixXd a = random_matrix(n, 90U + static_cast<unsigned>(n));
+    seastrip::bem2d::detail::allow_four_lane_kernels(false);
+    const Factors two_lanes = factorise(a);
+    seastrip::bem2d::detail::allow_four_lane_kernels(true);
+    const Factors four_lanes = factorise(a);
+    EXPECT_EQ(std::memcmp(two_lanes.lu.data(), four_lanes.lu.data(), sizeof(double) * static_cast<std::size_t>(n * n)), 0) << "n = " << n;
+    EXPECT_EQ(two_lanes.transpositions, four_lanes.transpositions) << "n = " << n;
+  }
+}
+
+}  // namespace
