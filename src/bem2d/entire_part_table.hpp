@@ -73,6 +73,16 @@ class EntirePartTable {
   template <int Vectors, int Width = 2>
   void evaluate(const std::complex<double>* w, std::complex<double>* g) const {
     using lanes = typename DoubleLanes<Width>::type;
+    lanes re[Vectors], im[Vectors];
+    evaluate_in_lanes<Vectors, Width>(w, re, im);
+    for (int v = 0; v < Vectors; ++v) {
+      for (int l = 0; l < Width; ++l) g[Width * v + l] = {re[v][l], im[v][l]};
+    }
+  }
+  /// evaluate()'s values left in the lanes: g(w[Width v + l]) = re[v][l] + i im[v][l].
+  template <int Vectors, int Width>
+  void evaluate_in_lanes(const std::complex<double>* w, typename DoubleLanes<Width>::type* g_re, typename DoubleLanes<Width>::type* g_im) const {
+    using lanes = typename DoubleLanes<Width>::type;
     const std::complex<double>* a[Width * Vectors];
     lanes tr[Vectors], ti[Vectors], ur[Vectors], ui[Vectors], er[Vectors], ei[Vectors], or_[Vectors], oi[Vectors];
     // Lane l of vector v from x(l): the two- or four-lane initialiser (set one lane at a time,
@@ -126,8 +136,7 @@ class EntirePartTable {
       }
     }
     for (int v = 0; v < Vectors; ++v) {
-      const lanes re = er[v] + tr[v] * or_[v] - ti[v] * oi[v], im = ei[v] + tr[v] * oi[v] + ti[v] * or_[v];
-      for (int l = 0; l < Width; ++l) g[Width * v + l] = {re[l], im[l]};
+      g_re[v] = er[v] + tr[v] * or_[v] - ti[v] * oi[v], g_im[v] = ei[v] + tr[v] * oi[v] + ti[v] * or_[v];
     }
   }
 

@@ -112,8 +112,35 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
     for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  entire_part_table().evaluate<Count / Width, Width>(w.data(), g.data());
   std::array<complex, Count> exp_minus_one_w;
+  if constexpr (Width == 4 && Count == 4) {
+    // F and e^w E1 formed in the lanes too, from g left there: with g stored and each node's
+    // products formed one by one, as the two-lane build does, the half-section's solve took 2 %
+    // longer (measured).
+    using lanes = typename DoubleLanes<4>::type;
+    lanes g_re, g_im;
+    entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
+    exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
+    const auto split = [](const std::array<complex, 4>& z, lanes& re, lanes& im) {
+      re = lanes{z[0].real(), z[1].real(), z[2].real(), z[3].real()}, im = lanes{z[0].imag(), z[1].imag(), z[2].imag(), z[3].imag()};
+    };
+    lanes log_re, log_im, em1_re, em1_im;
+    split(log_w_hat, log_re, log_im);
+    split(exp_minus_one_w, em1_re, em1_im);
+    // from_entire_part_with: F = g - (e^w - 1) ln w, e^w E1 = g - e^w ln w (Fortran-rule products).
+    const lanes f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
+    lanes s_re{}, s_im{};
+    if (need_derivative) {
+      lanes exp_re, exp_im;
+      split(exp_w_hat, exp_re, exp_im);
+      s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
+    }
+    for (int k = 0; k < Count; ++k) {
+      *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], {complex(s_re[k], s_im[k]), complex(f_re[k], f_im[k])}, need_derivative);
+    }
+    return;
+  }
+  entire_part_table().evaluate<Count / Width, Width>(w.data(), g.data());
   exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
   for (int k = 0; k < Count; ++k) {
     *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k],
