@@ -802,6 +802,14 @@ void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace
   };
   std::size_t m = 0;
   if (symmetric_) {
+    if constexpr (Width == 4) {
+      for (; m + 1 < nodes_.size(); m += 2) {
+        detail::symmetric_node_pair_terms_in_four_lanes(
+            field, nodes_[m], nodes_[m + 1], wave_number, field_factor, node_factor[m], node_factor[m + 1],
+            {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m), log_w_hat(mirror_node_logs_, m + 1)},
+            hull_row, {&terms[m], &terms[m + 1], &mirror_terms[m], &mirror_terms[m + 1]});
+      }
+    }
     for (; m + 1 < nodes_.size(); m += 2) group.template operator()<4, Width, true>(m);
     if (m < nodes_.size()) group.template operator()<2, 2, true>(m);
     return;

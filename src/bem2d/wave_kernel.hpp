@@ -148,6 +148,66 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
   }
 }
 
+// node_wave_terms_group for two nodes a, b of a symmetric section and their mirror images
+// (-eta, zeta), seen from one field point, in the four lanes {a, b, image of a, image of b}
+// throughout: w, the table's check, e^w from the nodes' factors (the images' are their
+// conjugates), F, e^w E1 and the terms' side, so that no per-node value goes through memory
+// between the steps (built node by node as arrays, they did). Each result to the bit as
+// node_wave_terms gives it; one node off the table sends all four through it.
+inline void symmetric_node_pair_terms_in_four_lanes(Point2 field, Point2 node_a, Point2 node_b, double wave_number, complex field_factor,
+                                                    complex factor_a, complex factor_b, const std::array<complex, 4>& log_w_hat,
+                                                    bool need_derivative, const std::array<NodeWaveTerms*, 4>& out) {
+  using lanes = typename DoubleLanes<4>::type;
+  const lanes node_y = {node_a.y, node_b.y, -node_a.y, -node_b.y};
+  const lanes node_z = {node_a.z, node_b.z, node_a.z, node_b.z};
+  // node_w_hat: w_hat = K(z + zeta) - i K(y - eta), Im w_hat = -0.0 where y == eta.
+  const lanes dy = field.y - node_y;
+  const lanes w_re = wave_number * (field.z + node_z);
+  const lanes w_im = dy == 0.0 ? lanes{-0.0, -0.0, -0.0, -0.0} : -wave_number * dy;
+  // table_covers, lane by lane.
+  const lanes modulus_squared = w_re * w_re + w_im * w_im;
+  const auto covered = (w_re != 0.0 || w_im != 0.0) && modulus_squared < 1600.0 && w_re <= 0.0 &&
+                       w_re > -static_cast<double>(EntirePartTable::re_cells) && (w_im < 0.5 * EntirePartTable::im_cells) &&
+                       (w_im > -0.5 * EntirePartTable::im_cells);
+  // e^{w_hat} = field factor x node factor (x its conjugate for an image), as a complex product.
+  const lanes factor_re = {factor_a.real(), factor_b.real(), factor_a.real(), factor_b.real()};
+  const lanes factor_im = {factor_a.imag(), factor_b.imag(), -factor_a.imag(), -factor_b.imag()};
+  const lanes exp_re = field_factor.real() * factor_re - field_factor.imag() * factor_im;
+  const lanes exp_im = field_factor.real() * factor_im + field_factor.imag() * factor_re;
+  const std::array<complex, 4> w = {complex(w_re[0], w_im[0]), complex(w_re[1], w_im[1]), complex(w_re[2], w_im[2]), complex(w_re[3], w_im[3])};
+  const std::array<complex, 4> exp_w_hat = {complex(exp_re[0], exp_im[0]), complex(exp_re[1], exp_im[1]), complex(exp_re[2], exp_im[2]),
+                                            complex(exp_re[3], exp_im[3])};
+  if (!(covered[0] && covered[1] && covered[2] && covered[3])) {
+    const std::array<Point2, 4> nodes = {node_a, node_b, Point2{-node_a.y, node_a.z}, Point2{-node_b.y, node_b.z}};
+    for (int k = 0; k < 4; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
+    return;
+  }
+  lanes g_re, g_im;
+  entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
+  // e^w - 1: the difference, or the series near w = 0 (exp_minus_one_group).
+  std::array<complex, 4> exp_minus_one_w;
+  exp_minus_one_group<4>(w, exp_w_hat, exp_minus_one_w);
+  const lanes em1_re = {exp_minus_one_w[0].real(), exp_minus_one_w[1].real(), exp_minus_one_w[2].real(), exp_minus_one_w[3].real()};
+  const lanes em1_im = {exp_minus_one_w[0].imag(), exp_minus_one_w[1].imag(), exp_minus_one_w[2].imag(), exp_minus_one_w[3].imag()};
+  const lanes log_re = {log_w_hat[0].real(), log_w_hat[1].real(), log_w_hat[2].real(), log_w_hat[3].real()};
+  const lanes log_im = {log_w_hat[0].imag(), log_w_hat[1].imag(), log_w_hat[2].imag(), log_w_hat[3].imag()};
+  // from_entire_part_with: F = g - (e^w - 1) ln w, e^w E1 = g - e^w ln w (Fortran-rule products).
+  const lanes f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
+  lanes s_re{}, s_im{};
+  if (need_derivative) s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
+  // node_terms_from: the side sgn(y - eta) (0 counted +1), and e^w = conj(e^{w_hat}) on side +1.
+  const auto positive = dy >= 0.0;
+  const lanes side = positive ? lanes{1.0, 1.0, 1.0, 1.0} : lanes{-1.0, -1.0, -1.0, -1.0};
+  const lanes exp_w_im = positive ? -exp_im : exp_im;
+  for (int k = 0; k < 4; ++k) {
+    NodeWaveTerms& terms = *out[k];
+    terms.side = side[k];
+    terms.antiderivative = {f_re[k], f_im[k]};
+    terms.scaled_e1 = need_derivative ? complex(s_re[k], s_im[k]) : complex(0.0);
+    terms.exp_w = {exp_re[k], exp_w_im[k]};
+  }
+}
+
 // What the wave integrals need of a source panel alone at wave number K, formed once per panel
 // and frequency: per field point it had cost a square root and five divisions.
 struct PanelChord {

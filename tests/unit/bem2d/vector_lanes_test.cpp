@@ -62,8 +62,8 @@ void expect_same_bits(const bem2d::FrequencyResult& a, const bem2d::FrequencyRes
 }
 
 // Symmetric half-sections (parity blocks) and a full contour, in deep and finite depth, from low
-// frequencies (most nodes near w = 0, the series of e^w - 1) to short waves, with headings,
-// free-surface points, the near-field drift and hull pressures.
+// frequencies (most nodes near w = 0, the series of e^w - 1) to short waves (nodes off the
+// table), with headings, free-surface points, the near-field drift and hull pressures.
 TEST(VectorLanes, FourLaneBuildGivesEveryOutputToTheBit) {
   if (!bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
   geometry::SectionInput full;
@@ -78,7 +78,8 @@ TEST(VectorLanes, FourLaneBuildGivesEveryOutputToTheBit) {
       bem2d::SolverOptions options;
       options.water_depth = depth;
       const bem2d::SectionSolver solver(section, options);
-      for (double omega : {0.15, 0.6, 1.4, 2.6}) {
+      // 0.15 rad/s: most nodes near w = 0; 4 rad/s: |w| >= 40 for the farther nodes, off the table.
+      for (double omega : {0.15, 0.6, 1.4, 2.6, 4.0}) {
         bem2d::FrequencyRequest request{omega, {90.0, 150.0, 30.0}, {-30.0, 25.0}, {}};
         request.near_field_drift = true;
         request.hull_pressures = true;
@@ -92,7 +93,7 @@ TEST(VectorLanes, FourLaneBuildGivesEveryOutputToTheBit) {
       }
     }
   }
-  EXPECT_EQ(compared, 24);
+  EXPECT_EQ(compared, 30);
 }
 
 }  // namespace
