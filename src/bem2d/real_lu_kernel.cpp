@@ -1,6 +1,7 @@
 #include "real_lu_kernel.hpp"
 
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 #include "vector_lanes.hpp"
@@ -11,7 +12,7 @@ namespace {
 // Column k, brought up to date by the previous steps: its pivot, the row exchange across the
 // whole matrix, and the multipliers l_ik = a_ik / a_kk.
 inline void pivot_column(double* a, int n, int k, int* transpositions) {
-  double* column = a + static_cast<long>(k) * n;
+  double* column = a + static_cast<std::ptrdiff_t>(k) * n;
   int pivot_row = k;
   double largest = std::abs(column[k]);
   for (int i = k + 1; i < n; ++i) {
@@ -19,7 +20,7 @@ inline void pivot_column(double* a, int n, int k, int* transpositions) {
   }
   transpositions[k] = pivot_row;
   if (pivot_row != k) {
-    for (int j = 0; j < n; ++j) std::swap(a[static_cast<long>(j) * n + k], a[static_cast<long>(j) * n + pivot_row]);
+    for (int j = 0; j < n; ++j) std::swap(a[static_cast<std::ptrdiff_t>(j) * n + k], a[static_cast<std::ptrdiff_t>(j) * n + pivot_row]);
   }
   const double pivot = column[k];
   if (pivot == 0.0) return;
@@ -38,13 +39,13 @@ inline void pivot_column(double* a, int n, int k, int* transpositions) {
   int k = 0;
   for (; k + 1 < n; k += 2) {
     pivot_column(a, n, k, transpositions);
-    const double* first = a + static_cast<long>(k) * n;
-    double* second = a + static_cast<long>(k + 1) * n;
+    const double* first = a + static_cast<std::ptrdiff_t>(k) * n;
+    double* second = a + static_cast<std::ptrdiff_t>(k + 1) * n;
     const double second_u = second[k];
     for (int i = k + 1; i < n; ++i) second[i] -= first[i] * second_u;
     pivot_column(a, n, k + 1, transpositions);
     for (int j = k + 2; j < n; ++j) {
-      double* column = a + static_cast<long>(j) * n;
+      double* column = a + static_cast<std::ptrdiff_t>(j) * n;
       const double u_first = column[k];
       column[k + 1] -= first[k + 1] * u_first;
       const double u_second = column[k + 1];

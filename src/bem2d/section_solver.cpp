@@ -771,8 +771,9 @@ void SectionSolver::row_node_terms_in_four_lanes(int i, double wave_number, Work
 
 // The node terms seen from unknown i's collocation point, four at a time (the table's
 // polynomials side by side in vectors of Width lanes): on a symmetric section two nodes and their
-// mirror images, else consecutive nodes. (Eight at a time, in two four-lane vectors, was slower:
-// their Horner chains need more than AVX2's sixteen registers.)
+// mirror images (in four lanes throughout: symmetric_node_pair_terms_in_four_lanes), else
+// consecutive nodes. (Eight at a time, in two four-lane vectors, was slower: their Horner chains
+// need more than AVX2's sixteen registers.)
 template <int Width>
 void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace& workspace) const {
   const Panel& target = unknown_panel(i);
@@ -788,9 +789,10 @@ void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace
     return complex(log_wave_number + geometric.real(), geometric.imag());
   };
   const Point2 field = target.midpoint;
-  // Group of Count nodes from node m: m.. (and their mirror images on a symmetric section).
-  // (The arrays are built element by element from their initialisers: default-constructed, they
-  // were zeroed first, by string stores that cost a fifth of the four-lane build.)
+  // Group of Count nodes from node m: m.. (and their mirror images on a symmetric section). The
+  // arrays are built from their elements' initialisers (array_of): default-constructed, they were
+  // zeroed first, by string stores that took a fifth of the node terms in a trial with groups of
+  // eight.
   const auto group = [&]<int Count, int GroupWidth, bool Symmetric>(std::size_t m) {
     const auto image = [&](int k) { return Symmetric && k % 2 == 1; };
     const auto node = [&](int k) { return m + static_cast<std::size_t>(Symmetric ? k / 2 : k); };
