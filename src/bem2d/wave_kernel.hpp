@@ -94,6 +94,35 @@ inline void exp_minus_one_group(const std::array<complex, Count>& w, const std::
   }
 }
 
+using FourLanes = DoubleLanes<4>::type;
+
+inline void split_into_lanes(const std::array<complex, 4>& z, FourLanes& re, FourLanes& im) {
+  re = FourLanes{z[0].real(), z[1].real(), z[2].real(), z[3].real()}, im = FourLanes{z[0].imag(), z[1].imag(), z[2].imag(), z[3].imag()};
+}
+
+// from_entire_part_with for four nodes in four lanes, with the table's g evaluated and left in
+// them: F = g - (e^w - 1) ln w and, where asked, e^w E1 = g - e^w ln w (Fortran-rule products,
+// as the scalar code forms them). With g stored and each node's products formed one by one, as
+// the two-lane build does, the half-section's solve took 2 % longer (measured).
+inline void entire_part_terms_in_four_lanes(const std::array<complex, 4>& w, const std::array<complex, 4>& exp_w_hat,
+                                            const std::array<complex, 4>& log_w_hat, bool need_scaled, FourLanes& f_re, FourLanes& f_im,
+                                            FourLanes& s_re, FourLanes& s_im) {
+  FourLanes g_re, g_im;
+  entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
+  std::array<complex, 4> exp_minus_one_w;
+  exp_minus_one_group<4>(w, exp_w_hat, exp_minus_one_w);
+  FourLanes log_re, log_im, em1_re, em1_im;
+  split_into_lanes(log_w_hat, log_re, log_im);
+  split_into_lanes(exp_minus_one_w, em1_re, em1_im);
+  f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
+  s_re = FourLanes{}, s_im = FourLanes{};
+  if (need_scaled) {
+    FourLanes exp_re, exp_im;
+    split_into_lanes(exp_w_hat, exp_re, exp_im);
+    s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
+  }
+}
+
 // node_wave_terms for Count (2, 4 or 8) nodes seen from one field point, the table's polynomials
 // evaluated side by side in vectors of Width (2 or 4) lanes; each result to the bit as
 // node_wave_terms gives it (one node off the table sends the group one by one).
@@ -112,35 +141,16 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
     for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  std::array<complex, Count> exp_minus_one_w;
   if constexpr (Width == 4 && Count == 4) {
-    // F and e^w E1 formed in the lanes too, from g left there: with g stored and each node's
-    // products formed one by one, as the two-lane build does, the half-section's solve took 2 %
-    // longer (measured).
-    using lanes = typename DoubleLanes<4>::type;
-    lanes g_re, g_im;
-    entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
-    exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
-    const auto split = [](const std::array<complex, 4>& z, lanes& re, lanes& im) {
-      re = lanes{z[0].real(), z[1].real(), z[2].real(), z[3].real()}, im = lanes{z[0].imag(), z[1].imag(), z[2].imag(), z[3].imag()};
-    };
-    lanes log_re, log_im, em1_re, em1_im;
-    split(log_w_hat, log_re, log_im);
-    split(exp_minus_one_w, em1_re, em1_im);
-    // from_entire_part_with: F = g - (e^w - 1) ln w, e^w E1 = g - e^w ln w (Fortran-rule products).
-    const lanes f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
-    lanes s_re{}, s_im{};
-    if (need_derivative) {
-      lanes exp_re, exp_im;
-      split(exp_w_hat, exp_re, exp_im);
-      s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
-    }
+    FourLanes f_re, f_im, s_re, s_im;
+    entire_part_terms_in_four_lanes(w, exp_w_hat, log_w_hat, need_derivative, f_re, f_im, s_re, s_im);
     for (int k = 0; k < Count; ++k) {
       *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], {complex(s_re[k], s_im[k]), complex(f_re[k], f_im[k])}, need_derivative);
     }
     return;
   }
   entire_part_table().evaluate<Count / Width, Width>(w.data(), g.data());
+  std::array<complex, Count> exp_minus_one_w;
   exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
   for (int k = 0; k < Count; ++k) {
     *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k],
@@ -182,19 +192,8 @@ inline void symmetric_node_pair_terms_in_four_lanes(Point2 field, Point2 node_a,
     for (int k = 0; k < 4; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  lanes g_re, g_im;
-  entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
-  // e^w - 1: the difference, or the series near w = 0 (exp_minus_one_group).
-  std::array<complex, 4> exp_minus_one_w;
-  exp_minus_one_group<4>(w, exp_w_hat, exp_minus_one_w);
-  const lanes em1_re = {exp_minus_one_w[0].real(), exp_minus_one_w[1].real(), exp_minus_one_w[2].real(), exp_minus_one_w[3].real()};
-  const lanes em1_im = {exp_minus_one_w[0].imag(), exp_minus_one_w[1].imag(), exp_minus_one_w[2].imag(), exp_minus_one_w[3].imag()};
-  const lanes log_re = {log_w_hat[0].real(), log_w_hat[1].real(), log_w_hat[2].real(), log_w_hat[3].real()};
-  const lanes log_im = {log_w_hat[0].imag(), log_w_hat[1].imag(), log_w_hat[2].imag(), log_w_hat[3].imag()};
-  // from_entire_part_with: F = g - (e^w - 1) ln w, e^w E1 = g - e^w ln w (Fortran-rule products).
-  const lanes f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
-  lanes s_re{}, s_im{};
-  if (need_derivative) s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
+  lanes f_re, f_im, s_re, s_im;
+  entire_part_terms_in_four_lanes(w, exp_w_hat, log_w_hat, need_derivative, f_re, f_im, s_re, s_im);
   // node_terms_from: the side sgn(y - eta) (0 counted +1), and e^w = conj(e^{w_hat}) on side +1.
   const auto positive = dy >= 0.0;
   const lanes side = positive ? lanes{1.0, 1.0, 1.0, 1.0} : lanes{-1.0, -1.0, -1.0, -1.0};
