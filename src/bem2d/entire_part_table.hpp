@@ -14,16 +14,8 @@
 
 namespace seastrip::bem2d::detail {
 
-// g(w) = e^w (-gamma - sum_{k>=1} (-w)^k / (k k!)) (DLMF 6.6.2) is entire, and
-// e^w E1(w) = g(w) - e^w ln w, F(w) = g(w) - (e^w - 1) ln w. The power series needs about
-// e |w| terms (120 at |w| = 40 near the negative real axis, where it is the stable choice), so g
-// is tabulated as Taylor polynomials of 16 terms about the centres c of unit cells covering
-// -40 < Re w <= 0, |Im w| < 40, the region the free-surface Green function evaluates
-// (w = K(z + zeta) - i K(y - eta) with the field point and the node in the fluid): |w - c| <=
-// 0.71 leaves a truncation below 1e-15 (|g^(n)| <= |g| + sum_{m<n} 1/(m+1)). The coefficients
-// are Cauchy integrals of g on a circle of radius 1.5 about c, 32 points of the trapezoidal rule
-// (exact to rounding for an entire function), from the series / continued fraction / asymptotic
-// values (g = e^w E1(w) + e^w ln w is continuous across the cut, where both terms jump).
+// Vectors of Width doubles (GCC vector extensions): 2 lanes are SSE2's, 4 AVX2's (in an SSE2
+// function, two halves). An alias template cannot carry the attribute of a dependent size.
 template <int Width>
 struct DoubleLanes;
 template <>
@@ -35,6 +27,16 @@ struct DoubleLanes<4> {
   using type = double __attribute__((vector_size(32)));
 };
 
+// g(w) = e^w (-gamma - sum_{k>=1} (-w)^k / (k k!)) (DLMF 6.6.2) is entire, and
+// e^w E1(w) = g(w) - e^w ln w, F(w) = g(w) - (e^w - 1) ln w. The power series needs about
+// e |w| terms (120 at |w| = 40 near the negative real axis, where it is the stable choice), so g
+// is tabulated as Taylor polynomials of 16 terms about the centres c of unit cells covering
+// -40 < Re w <= 0, |Im w| < 40, the region the free-surface Green function evaluates
+// (w = K(z + zeta) - i K(y - eta) with the field point and the node in the fluid): |w - c| <=
+// 0.71 leaves a truncation below 1e-15 (|g^(n)| <= |g| + sum_{m<n} 1/(m+1)). The coefficients
+// are Cauchy integrals of g on a circle of radius 1.5 about c, 32 points of the trapezoidal rule
+// (exact to rounding for an entire function), from the series / continued fraction / asymptotic
+// values (g = e^w E1(w) + e^w ln w is continuous across the cut, where both terms jump).
 class EntirePartTable {
  public:
   static constexpr int re_cells = 40, im_cells = 80, terms = 16;
