@@ -769,11 +769,11 @@ void SectionSolver::row_node_terms_in_four_lanes(int i, double wave_number, Work
   row_node_terms_in_lanes<4>(i, wave_number, workspace);
 }
 
-// The node terms seen from unknown i's collocation point, four at a time (the table's
-// polynomials side by side in vectors of Width lanes): on a symmetric section two nodes and their
-// mirror images (in four lanes throughout: symmetric_node_pair_terms_in_four_lanes), else
-// consecutive nodes. (Eight at a time, in two four-lane vectors, was slower: their Horner chains
-// need more than AVX2's sixteen registers.)
+// The node terms seen from unknown i's collocation point, four at a time: on a symmetric section
+// two nodes and their mirror images, else consecutive nodes. In the four-lane build they are in
+// four lanes throughout (node_terms_in_four_lanes); in the two-lane build the table's
+// polynomials run in two two-lane vectors (node_wave_terms_group). (Eight at a time, in two
+// four-lane vectors, was slower: their Horner chains need more than AVX2's sixteen registers.)
 template <int Width>
 void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace& workspace) const {
   const Panel& target = unknown_panel(i);
@@ -793,10 +793,10 @@ void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace
   // arrays are built from their elements' initialisers (array_of): default-constructed, they were
   // zeroed first, by string stores that took a fifth of the node terms in a trial with groups of
   // eight.
-  const auto group = [&]<int Count, int GroupWidth, bool Symmetric>(std::size_t m) {
+  const auto group = [&]<int Count, bool Symmetric>(std::size_t m) {
     const auto image = [&](int k) { return Symmetric && k % 2 == 1; };
     const auto node = [&](int k) { return m + static_cast<std::size_t>(Symmetric ? k / 2 : k); };
-    detail::node_wave_terms_group<Count, GroupWidth>(
+    detail::node_wave_terms_group<Count>(
         field, detail::array_of<Count>([&](int k) { return image(k) ? mirror(nodes_[node(k)]) : nodes_[node(k)]; }), wave_number,
         detail::array_of<Count>([&](int k) { return field_factor * (image(k) ? std::conj(node_factor[node(k)]) : node_factor[node(k)]); }),
         detail::array_of<Count>([&](int k) { return log_w_hat(image(k) ? mirror_node_logs_ : node_logs_, node(k)); }), hull_row,
@@ -804,19 +804,29 @@ void SectionSolver::row_node_terms_in_lanes(int i, double wave_number, Workspace
   };
   std::size_t m = 0;
   if (symmetric_) {
-    if constexpr (Width == 4) {
-      for (; m + 1 < nodes_.size(); m += 2) {
-        detail::symmetric_node_pair_terms_in_four_lanes(
-            field, nodes_[m], nodes_[m + 1], wave_number, field_factor, node_factor[m], node_factor[m + 1],
+    for (; m + 1 < nodes_.size(); m += 2) {
+      if constexpr (Width == 4) {
+        detail::node_terms_in_four_lanes<true>(
+            field, &nodes_[m], &node_factor[m], wave_number, field_factor,
             {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(mirror_node_logs_, m), log_w_hat(mirror_node_logs_, m + 1)},
             hull_row, {&terms[m], &terms[m + 1], &mirror_terms[m], &mirror_terms[m + 1]});
+      } else {
+        group.template operator()<4, true>(m);
       }
     }
-    for (; m + 1 < nodes_.size(); m += 2) group.template operator()<4, Width, true>(m);
-    if (m < nodes_.size()) group.template operator()<2, 2, true>(m);
+    if (m < nodes_.size()) group.template operator()<2, true>(m);
     return;
   }
-  for (; m + 3 < nodes_.size(); m += 4) group.template operator()<4, Width, false>(m);
+  for (; m + 3 < nodes_.size(); m += 4) {
+    if constexpr (Width == 4) {
+      detail::node_terms_in_four_lanes<false>(
+          field, &nodes_[m], &node_factor[m], wave_number, field_factor,
+          {log_w_hat(node_logs_, m), log_w_hat(node_logs_, m + 1), log_w_hat(node_logs_, m + 2), log_w_hat(node_logs_, m + 3)}, hull_row,
+          {&terms[m], &terms[m + 1], &terms[m + 2], &terms[m + 3]});
+    } else {
+      group.template operator()<4, false>(m);
+    }
+  }
   for (; m < nodes_.size(); ++m) {
     terms[m] = detail::node_wave_terms(field, nodes_[m], wave_number, field_factor * node_factor[m], log_w_hat(node_logs_, m), hull_row);
   }

@@ -52,7 +52,7 @@ inline NodeWaveTerms node_wave_terms(Point2 field, Point2 node, double wave_numb
                          need_derivative);
 }
 
-// e^w - 1 as exp_minus_one gives it, for Count (2, 4 or 8) nodes: by expm1_near_zero's Horner
+// e^w - 1 as exp_minus_one gives it, for Count (2 or 4) nodes: by expm1_near_zero's Horner
 // scheme in two-lane vectors (GCC vector extensions: SSE2 on x86-64), each lane's operations in
 // its order, so each value to the bit as alone, where the group has a node near w = 0. That
 // series is a chain of eight dependent complex products: at low frequencies, where most of a
@@ -123,14 +123,15 @@ inline void entire_part_terms_in_four_lanes(const std::array<complex, 4>& w, con
   }
 }
 
-// node_wave_terms for Count (2, 4 or 8) nodes seen from one field point, the table's polynomials
-// evaluated side by side in vectors of Width (2 or 4) lanes; each result to the bit as
-// node_wave_terms gives it (one node off the table sends the group one by one).
-template <int Count, int Width = 2>
+// node_wave_terms for Count (2 or 4) nodes seen from one field point, the table's polynomials
+// evaluated side by side in two-lane vectors; each result to the bit as node_wave_terms gives it
+// (one node off the table sends the group one by one). The four-lane build's counterpart is
+// node_terms_in_four_lanes.
+template <int Count>
 inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>& nodes, double wave_number,
                                   const std::array<complex, Count>& exp_w_hat, const std::array<complex, Count>& log_w_hat,
                                   bool need_derivative, const std::array<NodeWaveTerms*, Count>& out) {
-  static_assert((Count == 2 || Count == 4 || Count == 8) && (Width == 2 || Width == 4) && Count % Width == 0);
+  static_assert(Count == 2 || Count == 4);
   std::array<complex, Count> w, g;
   bool all_in_table = true;
   for (int k = 0; k < Count; ++k) {
@@ -141,15 +142,7 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
     for (int k = 0; k < Count; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
-  if constexpr (Width == 4 && Count == 4) {
-    FourLanes f_re, f_im, s_re, s_im;
-    entire_part_terms_in_four_lanes(w, exp_w_hat, log_w_hat, need_derivative, f_re, f_im, s_re, s_im);
-    for (int k = 0; k < Count; ++k) {
-      *out[k] = node_terms_from(field, nodes[k], w[k], exp_w_hat[k], {complex(s_re[k], s_im[k]), complex(f_re[k], f_im[k])}, need_derivative);
-    }
-    return;
-  }
-  entire_part_table().evaluate<Count / Width, Width>(w.data(), g.data());
+  entire_part_table().evaluate<Count / 2>(w.data(), g.data());
   std::array<complex, Count> exp_minus_one_w;
   exp_minus_one_group<Count>(w, exp_w_hat, exp_minus_one_w);
   for (int k = 0; k < Count; ++k) {
@@ -158,18 +151,25 @@ inline void node_wave_terms_group(Point2 field, const std::array<Point2, Count>&
   }
 }
 
-// node_wave_terms_group for two nodes a, b of a symmetric section and their mirror images
-// (-eta, zeta), seen from one field point, in the four lanes {a, b, image of a, image of b}
-// throughout: w, the table's check, e^w from the nodes' factors (the images' are their
-// conjugates), F, e^w E1 and the terms' side, so that no per-node value goes through memory
-// between the steps (built node by node as arrays, they did). Each result to the bit as
-// node_wave_terms gives it; one node off the table sends all four through it.
-inline void symmetric_node_pair_terms_in_four_lanes(Point2 field, Point2 node_a, Point2 node_b, double wave_number, complex field_factor,
-                                                    complex factor_a, complex factor_b, const std::array<complex, 4>& log_w_hat,
-                                                    bool need_derivative, const std::array<NodeWaveTerms*, 4>& out) {
+// node_wave_terms_group for four nodes seen from one field point, in four lanes throughout: w,
+// the table's check, e^w from the nodes' factors, F, e^w E1 and the terms' side, so that no
+// per-node value goes through memory between the steps (built node by node as arrays, they did).
+// Symmetric: nodes a = nodes[0], b = nodes[1] of a symmetric section and their mirror images
+// (-eta, zeta), whose factors are the conjugates, in the lanes {a, b, image of a, image of b};
+// else the four consecutive nodes nodes[0..3]. `nodes` and `factors` point into the solver's
+// arrays and are read in place. Each result to the bit as node_wave_terms gives it; one node off
+// the table sends all four through it.
+template <bool Symmetric>
+inline void node_terms_in_four_lanes(Point2 field, const Point2* nodes, const complex* factors, double wave_number, complex field_factor,
+                                     const std::array<complex, 4>& log_w_hat, bool need_derivative, const std::array<NodeWaveTerms*, 4>& out) {
   using lanes = typename DoubleLanes<4>::type;
-  const lanes node_y = {node_a.y, node_b.y, -node_a.y, -node_b.y};
-  const lanes node_z = {node_a.z, node_b.z, node_a.z, node_b.z};
+  // Lane k's node and whether it is a mirror image.
+  constexpr std::array<int, 4> node_of = Symmetric ? std::array<int, 4>{0, 1, 0, 1} : std::array<int, 4>{0, 1, 2, 3};
+  constexpr std::array<bool, 4> image = {false, false, Symmetric, Symmetric};
+  const auto lane_node = [&](int k) { return image[k] ? Point2{-nodes[node_of[k]].y, nodes[node_of[k]].z} : nodes[node_of[k]]; };
+  const auto lane_factor = [&](int k) { return image[k] ? std::conj(factors[node_of[k]]) : factors[node_of[k]]; };
+  const lanes node_y = {lane_node(0).y, lane_node(1).y, lane_node(2).y, lane_node(3).y};
+  const lanes node_z = {lane_node(0).z, lane_node(1).z, lane_node(2).z, lane_node(3).z};
   // node_w_hat: w_hat = K(z + zeta) - i K(y - eta), Im w_hat = -0.0 where y == eta.
   const lanes dy = field.y - node_y;
   const lanes w_re = wave_number * (field.z + node_z);
@@ -180,16 +180,15 @@ inline void symmetric_node_pair_terms_in_four_lanes(Point2 field, Point2 node_a,
                        w_re > -static_cast<double>(EntirePartTable::re_cells) && (w_im < 0.5 * EntirePartTable::im_cells) &&
                        (w_im > -0.5 * EntirePartTable::im_cells);
   // e^{w_hat} = field factor x node factor (x its conjugate for an image), as a complex product.
-  const lanes factor_re = {factor_a.real(), factor_b.real(), factor_a.real(), factor_b.real()};
-  const lanes factor_im = {factor_a.imag(), factor_b.imag(), -factor_a.imag(), -factor_b.imag()};
+  const lanes factor_re = {lane_factor(0).real(), lane_factor(1).real(), lane_factor(2).real(), lane_factor(3).real()};
+  const lanes factor_im = {lane_factor(0).imag(), lane_factor(1).imag(), lane_factor(2).imag(), lane_factor(3).imag()};
   const lanes exp_re = field_factor.real() * factor_re - field_factor.imag() * factor_im;
   const lanes exp_im = field_factor.real() * factor_im + field_factor.imag() * factor_re;
   const std::array<complex, 4> w = {complex(w_re[0], w_im[0]), complex(w_re[1], w_im[1]), complex(w_re[2], w_im[2]), complex(w_re[3], w_im[3])};
   const std::array<complex, 4> exp_w_hat = {complex(exp_re[0], exp_im[0]), complex(exp_re[1], exp_im[1]), complex(exp_re[2], exp_im[2]),
                                             complex(exp_re[3], exp_im[3])};
   if (!(covered[0] && covered[1] && covered[2] && covered[3])) {
-    const std::array<Point2, 4> nodes = {node_a, node_b, Point2{-node_a.y, node_a.z}, Point2{-node_b.y, node_b.z}};
-    for (int k = 0; k < 4; ++k) *out[k] = node_wave_terms(field, nodes[k], wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
+    for (int k = 0; k < 4; ++k) *out[k] = node_wave_terms(field, lane_node(k), wave_number, exp_w_hat[k], log_w_hat[k], need_derivative);
     return;
   }
   lanes f_re, f_im, s_re, s_im;
