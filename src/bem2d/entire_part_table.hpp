@@ -177,10 +177,13 @@ inline constexpr double near_zero_modulus_squared = 0.0025;  // |w| < 0.05
   return w * sum;
 }
 
+/// |w|^2 below which the kernel takes the table (|w| < 40; beyond, the asymptotic form).
+inline constexpr double table_modulus_squared_limit = 1600.0;
+
 /// Whether the table covers w for the kernel: w != 0 and |w| < 40 in the table's cells.
 [[nodiscard]] inline bool table_covers(std::complex<double> w) {
   const double modulus_squared = w.real() * w.real() + w.imag() * w.imag();
-  return w != 0.0 && modulus_squared < 1600.0 && EntirePartTable::covers(w);
+  return w != 0.0 && modulus_squared < table_modulus_squared_limit && EntirePartTable::covers(w);
 }
 
 /// e^w - 1 as F needs it: by expm1_near_zero for |w| < 0.05, else from e^w.

@@ -102,11 +102,12 @@ inline void split_into_lanes(const std::array<complex, 4>& z, FourLanes& re, Fou
 
 // from_entire_part_with for four nodes in four lanes, with the table's g evaluated and left in
 // them: F = g - (e^w - 1) ln w and, where asked, e^w E1 = g - e^w ln w (Fortran-rule products,
-// as the scalar code forms them). With g stored and each node's products formed one by one, as
-// the two-lane build does, the half-section's solve took 2 % longer (measured).
-inline void entire_part_terms_in_four_lanes(const std::array<complex, 4>& w, const std::array<complex, 4>& exp_w_hat,
-                                            const std::array<complex, 4>& log_w_hat, bool need_scaled, FourLanes& f_re, FourLanes& f_im,
-                                            FourLanes& s_re, FourLanes& s_im) {
+// as the scalar code forms them), with e^{w_hat} given both in the lanes and as numbers (the
+// series of e^w - 1 near w = 0 takes the numbers). With g stored and each node's products formed
+// one by one, as the two-lane build does, the half-section's solve took 2 % longer (measured).
+inline void entire_part_terms_in_four_lanes(const std::array<complex, 4>& w, const std::array<complex, 4>& exp_w_hat, const FourLanes& exp_re,
+                                            const FourLanes& exp_im, const std::array<complex, 4>& log_w_hat, bool need_scaled,
+                                            FourLanes& f_re, FourLanes& f_im, FourLanes& s_re, FourLanes& s_im) {
   FourLanes g_re, g_im;
   entire_part_table().evaluate_in_lanes<1, 4>(w.data(), &g_re, &g_im);
   std::array<complex, 4> exp_minus_one_w;
@@ -116,11 +117,7 @@ inline void entire_part_terms_in_four_lanes(const std::array<complex, 4>& w, con
   split_into_lanes(exp_minus_one_w, em1_re, em1_im);
   f_re = g_re - (em1_re * log_re - em1_im * log_im), f_im = g_im - (em1_re * log_im + em1_im * log_re);
   s_re = FourLanes{}, s_im = FourLanes{};
-  if (need_scaled) {
-    FourLanes exp_re, exp_im;
-    split_into_lanes(exp_w_hat, exp_re, exp_im);
-    s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
-  }
+  if (need_scaled) s_re = g_re - (exp_re * log_re - exp_im * log_im), s_im = g_im - (exp_re * log_im + exp_im * log_re);
 }
 
 // node_wave_terms for Count (2 or 4) nodes seen from one field point, the table's polynomials
@@ -174,9 +171,9 @@ inline void node_terms_in_four_lanes(Point2 field, const Point2* nodes, const co
   const lanes dy = field.y - node_y;
   const lanes w_re = wave_number * (field.z + node_z);
   const lanes w_im = dy == 0.0 ? lanes{-0.0, -0.0, -0.0, -0.0} : -wave_number * dy;
-  // table_covers, lane by lane.
+  // table_covers (and EntirePartTable::covers), lane by lane.
   const lanes modulus_squared = w_re * w_re + w_im * w_im;
-  const auto covered = (w_re != 0.0 || w_im != 0.0) && modulus_squared < 1600.0 && w_re <= 0.0 &&
+  const auto covered = (w_re != 0.0 || w_im != 0.0) && modulus_squared < table_modulus_squared_limit && w_re <= 0.0 &&
                        w_re > -static_cast<double>(EntirePartTable::re_cells) && (w_im < 0.5 * EntirePartTable::im_cells) &&
                        (w_im > -0.5 * EntirePartTable::im_cells);
   // e^{w_hat} = field factor x node factor (x its conjugate for an image), as a complex product.
@@ -192,7 +189,7 @@ inline void node_terms_in_four_lanes(Point2 field, const Point2* nodes, const co
     return;
   }
   lanes f_re, f_im, s_re, s_im;
-  entire_part_terms_in_four_lanes(w, exp_w_hat, log_w_hat, need_derivative, f_re, f_im, s_re, s_im);
+  entire_part_terms_in_four_lanes(w, exp_w_hat, exp_re, exp_im, log_w_hat, need_derivative, f_re, f_im, s_re, s_im);
   // node_terms_from: the side sgn(y - eta) (0 counted +1), and e^w = conj(e^{w_hat}) on side +1.
   const auto positive = dy >= 0.0;
   const lanes side = positive ? lanes{1.0, 1.0, 1.0, 1.0} : lanes{-1.0, -1.0, -1.0, -1.0};
