@@ -29,12 +29,18 @@ void InPlaceLu<Scalar>::factorise(Eigen::Map<Matrix> matrix) {
   size_ = matrix.rows();
   matrix_l1_norm_ = 0.0;
   for (Eigen::Index j = 0; j < matrix.cols(); ++j) matrix_l1_norm_ = std::max(matrix_l1_norm_, l1_norm(matrix.col(j)));
-  row_transpositions_.resize(matrix.rows());
+  // At least one entry, so that the map's pointer is never null (UBSan: no offset from null).
+  if (row_pivots_.size() < static_cast<std::size_t>(size_) + 1) row_pivots_.resize(static_cast<std::size_t>(size_) + 1);
   if constexpr (std::is_same_v<Scalar, double>) {
-    factorise_real_lu(matrix.data(), static_cast<int>(size_), row_transpositions_.indices().data());
+    factorise_real_lu(matrix.data(), static_cast<int>(size_), row_pivots_.data());
   } else {
-    Eigen::Transpositions<Eigen::Dynamic>::StorageIndex transposition_count = 0;
-    Eigen::internal::partial_lu_inplace(matrix, row_transpositions_, transposition_count);
+    // partial_lu_inplace's kernel, called directly: that function takes an owning Transpositions.
+    using StorageIndex = Eigen::Transpositions<Eigen::Dynamic>::StorageIndex;
+    StorageIndex transposition_count = 0;
+    if (size_ > 0) {
+      Eigen::internal::partial_lu_impl<Scalar, Eigen::ColMajor, StorageIndex>::blocked_lu(size_, size_, matrix.data(), matrix.outerStride(),
+                                                                                        row_pivots_.data(), transposition_count);
+    }
   }
   inverse_l1_norm_bound_ = 0.0;
   probed_ = false;
@@ -42,7 +48,7 @@ void InPlaceLu<Scalar>::factorise(Eigen::Map<Matrix> matrix) {
 
 template <typename Scalar>
 void InPlaceLu<Scalar>::solve_columns(Eigen::Ref<Matrix> columns) const {
-  columns = row_transpositions_ * columns;  // as PartialPivLU: P b, then L, then U
+  columns = row_transpositions() * columns;  // as PartialPivLU: P b, then L, then U
   lu().template triangularView<Eigen::UnitLower>().solveInPlace(columns);
   lu().template triangularView<Eigen::Upper>().solveInPlace(columns);
 }
@@ -65,7 +71,7 @@ void InPlaceLu<Scalar>::solve_transposed_in_place(Eigen::Ref<Matrix> columns) co
   // A^T = U^T L^T P: solve U^T w = b, then L^T y = w, then x = P^T y.
   lu().transpose().template triangularView<Eigen::Lower>().solveInPlace(columns);
   lu().transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(columns);
-  columns = row_transpositions_.transpose() * columns;
+  columns = row_transpositions().transpose() * columns;
 }
 
 // One step of Hager's method in Higham's (1988, Algorithm 4.1) complex form, started from the
@@ -90,7 +96,7 @@ void InPlaceLu<Scalar>::probe_inverse() {
   // A^H = U^H L^H P: solve U^H w = s, then L^H y = w, then z = P^T y.
   lu().template triangularView<Eigen::Upper>().adjoint().solveInPlace(probe);
   lu().template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(probe);
-  probe = row_transpositions_.transpose() * probe;
+  probe = row_transpositions().transpose() * probe;
   Eigen::Index largest = 0;
   probe.cwiseAbs2().maxCoeff(&largest);
   probe.setZero();

@@ -49,13 +49,16 @@ class InPlaceLu {
 
  private:
   [[nodiscard]] Eigen::Map<const Matrix> lu() const { return {lu_data_, size_, size_}; }
+  [[nodiscard]] Eigen::Map<Eigen::Transpositions<Eigen::Dynamic>> row_transpositions() const { return {row_pivots_.data(), size_}; }
   void solve_columns(Eigen::Ref<Matrix> columns) const;
   void probe_inverse();
   void raise_inverse_bound(double rhs_norm, double solution_norm);
 
   const Scalar* lu_data_ = nullptr;
   Eigen::Index size_ = 0;
-  Eigen::Transpositions<Eigen::Dynamic> row_transpositions_;
+  /// The row interchanges' indices (LAPACK's ipiv, from 0). Only grown: a Richardson pair's two
+  /// meshes take turns on one workspace, and a vector resized to each in turn reallocated.
+  std::vector<Eigen::Transpositions<Eigen::Dynamic>::StorageIndex> row_pivots_;
   double matrix_l1_norm_ = 0.0;
   double inverse_l1_norm_bound_ = 0.0;
   bool probed_ = false;
