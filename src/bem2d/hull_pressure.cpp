@@ -8,18 +8,15 @@
 #include "seastrip/core/error.hpp"
 
 namespace seastrip::bem2d::detail {
-namespace {
 
 using geometry::Panel;
 
-// One interpolation per fine panel: value = (1 - w) p_c + w p_neighbour (w = 0 without neighbour).
-struct CoarseStencil {
-  Eigen::Index centre = 0, neighbour = 0;
-  double weight = 0.0;
-};
+bool smooth_between(const Panel& a, const Panel& b) { return a.normal.y * b.normal.y + a.normal.z * b.normal.z >= std::cos(pi / 6.0); }
 
-std::vector<CoarseStencil> coarse_stencils(const std::vector<Panel>& fine, const std::vector<Panel>& coarse) {
-  std::vector<CoarseStencil> stencils(fine.size());
+HullPressureExtrapolation::HullPressureExtrapolation(const std::vector<Panel>& fine, const std::vector<Panel>& coarse)
+    : fine_count_(static_cast<Eigen::Index>(fine.size())), coarse_count_(static_cast<Eigen::Index>(coarse.size())) {
+  if (fine.size() != 2 * coarse.size()) return;  // apply() says so
+  stencils_.resize(fine.size());
   const auto last = static_cast<Eigen::Index>(coarse.size()) - 1;
   for (std::size_t k = 0; k < fine.size(); ++k) {
     const auto c = static_cast<Eigen::Index>(k / 2);
@@ -39,40 +36,32 @@ std::vector<CoarseStencil> coarse_stencils(const std::vector<Panel>& fine, const
       const double gap = 0.5 * (p.length + coarse[static_cast<std::size_t>(c + 1)].length);
       s = {c, c + 1, d / gap};
     }
-    stencils[k] = s;
+    stencils_[k] = s;
   }
-  return stencils;
 }
 
-Eigen::VectorXcd extrapolate(const Eigen::VectorXcd& fine, const Eigen::VectorXcd& coarse, const std::vector<CoarseStencil>& stencils) {
-  Eigen::VectorXcd out(fine.size());
+void HullPressureExtrapolation::extrapolate(Eigen::Ref<const Eigen::VectorXcd> coarse, Eigen::Ref<Eigen::VectorXcd> fine) const {
+  // In place: fine value k enters only its own result.
   for (Eigen::Index k = 0; k < fine.size(); ++k) {
-    const auto& s = stencils[static_cast<std::size_t>(k)];
+    const auto& s = stencils_[static_cast<std::size_t>(k)];
     const auto interpolated = (1.0 - s.weight) * coarse(s.centre) + s.weight * coarse(s.neighbour);
-    out(k) = 2.0 * fine(k) - interpolated;
+    fine(k) = 2.0 * fine(k) - interpolated;
   }
-  return out;
 }
 
-}  // namespace
-
-bool smooth_between(const Panel& a, const Panel& b) { return a.normal.y * b.normal.y + a.normal.z * b.normal.z >= std::cos(pi / 6.0); }
-
-HullPressures extrapolated_hull_pressures(const std::vector<Panel>& fine_panels, const HullPressures& fine,
-                                          const std::vector<Panel>& coarse_panels, const HullPressures& coarse) {
-  if (fine_panels.size() != 2 * coarse_panels.size() || fine.incident.size() != coarse.incident.size()) {
+void HullPressureExtrapolation::apply(const HullPressures& coarse, HullPressures& fine) const {
+  if (fine_count_ != 2 * coarse_count_) {
     throw NumericalError(fmt::format("bem2d: the Richardson meshes of the hull pressures do not nest ({} fine, {} coarse panels)",
-                                     fine_panels.size(), coarse_panels.size()));
+                                     fine_count_, coarse_count_));
   }
-  const auto stencils = coarse_stencils(fine_panels, coarse_panels);
-  HullPressures out;
-  out.radiation.resize(fine.radiation.rows(), 3);
-  for (int mode = 0; mode < 3; ++mode) out.radiation.col(mode) = extrapolate(fine.radiation.col(mode), coarse.radiation.col(mode), stencils);
-  for (std::size_t h = 0; h < fine.incident.size(); ++h) {
-    out.incident.push_back(fine.incident[h]);  // exact at the fine midpoints: nothing to extrapolate
-    out.diffraction.push_back(extrapolate(fine.diffraction[h], coarse.diffraction[h], stencils));
+  if (fine.radiation.rows() != fine_count_ || coarse.radiation.rows() != coarse_count_ || fine.incident.size() != coarse.incident.size() ||
+      fine.diffraction.size() != coarse.diffraction.size()) {
+    throw NumericalError(fmt::format("bem2d: the hull pressures of the Richardson pair do not match its meshes ({} fine, {} coarse panels)",
+                                     fine_count_, coarse_count_));
   }
-  return out;
+  // The incident pressure is exact at the fine midpoints: nothing to extrapolate.
+  for (int mode = 0; mode < 3; ++mode) extrapolate(coarse.radiation.col(mode), fine.radiation.col(mode));
+  for (std::size_t h = 0; h < fine.diffraction.size(); ++h) extrapolate(coarse.diffraction[h], fine.diffraction[h]);
 }
 
 }  // namespace seastrip::bem2d::detail

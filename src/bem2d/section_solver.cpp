@@ -12,6 +12,7 @@
 #include <exception>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "seastrip/bem2d/exponential_integral.hpp"
@@ -66,22 +67,26 @@ constexpr double gauss_weights[3] = {5.0 / 18.0, 8.0 / 18.0, 5.0 / 18.0};
 
 // Modes solved in each block: all three without symmetry, heave in the symmetric block, sway
 // and roll in the antisymmetric one.
-std::vector<int> modes_of_block(int parity) {
-  if (parity == 1) return {heave};
-  if (parity == -1) return {sway, roll};
-  return {sway, heave, roll};
+std::span<const int> modes_of_block(int parity) {
+  static constexpr int symmetric[] = {heave};
+  static constexpr int antisymmetric[] = {sway, roll};
+  static constexpr int all[] = {sway, heave, roll};
+  if (parity == 1) return symmetric;
+  if (parity == -1) return antisymmetric;
+  return all;
 }
 
-// Integral over the full contour of phi_j n_k ds for the three modes (k row, j column).
-template <typename Vector>
-Eigen::Matrix<typename Vector::Scalar, 3, 3> contour_integrals(const std::vector<Panel>& panels,
-                                                                const std::array<Vector, 3>& potential) {
-  Eigen::Matrix<typename Vector::Scalar, 3, 3> integral = Eigen::Matrix<typename Vector::Scalar, 3, 3>::Zero();
+// Integral over the full contour of phi_j n_k ds for the three modes (k row, j column), from the
+// modes' potentials on the contour's panels (a column per mode).
+template <typename Derived>
+Eigen::Matrix<typename Derived::Scalar, 3, 3> contour_integrals(const std::vector<Panel>& panels,
+                                                                 const Eigen::MatrixBase<Derived>& potential) {
+  Eigen::Matrix<typename Derived::Scalar, 3, 3> integral = Eigen::Matrix<typename Derived::Scalar, 3, 3>::Zero();
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const auto normal = generalised_normal(panels[k]);
     for (int row = 0; row < 3; ++row) {
       for (int col = 0; col < 3; ++col) {
-        integral(row, col) += potential[col](static_cast<Eigen::Index>(k)) * normal(row) * panels[k].length;
+        integral(row, col) += potential(static_cast<Eigen::Index>(k), col) * normal(row) * panels[k].length;
       }
     }
   }
@@ -295,6 +300,9 @@ SectionSolver::SectionSolver(const geometry::Section& section, const SolverOptio
     }
   }
   build(section);
+  if (coarse_) {
+    pressure_extrapolation_ = std::make_shared<const detail::HullPressureExtrapolation>(full_hull_, coarse_->full_hull_);
+  }
 }
 
 void SectionSolver::build(const geometry::Section& section) {
@@ -452,8 +460,8 @@ Matrix3 SectionSolver::infinite_frequency_added_mass() const {
 }
 
 namespace {
-// Richardson extrapolation 2 fine - coarse of every linear result.
-FrequencyResult extrapolate(FrequencyResult fine, const FrequencyResult& coarse) {
+// Richardson extrapolation 2 fine - coarse of every linear result, into `fine`.
+void extrapolate(FrequencyResult& fine, const FrequencyResult& coarse) {
   fine.added_mass = 2.0 * fine.added_mass - coarse.added_mass;
   fine.damping = 2.0 * fine.damping - coarse.damping;
   fine.far_field_port = 2.0 * fine.far_field_port - coarse.far_field_port;
@@ -474,31 +482,13 @@ FrequencyResult extrapolate(FrequencyResult fine, const FrequencyResult& coarse)
       f.diffracted_elevation[q] = 2.0 * f.diffracted_elevation[q] - c.diffracted_elevation[q];
     }
   }
-  return fine;
 }
 }  // namespace
-
-FrequencyResult SectionSolver::solve(const FrequencyRequest& request) const {
-  FrequencyResult fine = solve_single_mesh(request);
-  if (!coarse_) return fine;
-  const FrequencyResult coarse = coarse_->solve_single_mesh(request);
-  FrequencyResult result = extrapolate(std::move(fine), coarse);
-  if (request.hull_pressures) {
-    result.hull_pressures = detail::extrapolated_hull_pressures(full_hull_, result.hull_pressures, coarse_->full_hull_, coarse.hull_pressures);
-  }
-  for (const auto& warning : coarse.warnings) {
-    if (warning.find("longest panel") != std::string::npos) {
-      result.warnings.push_back(warning + " (coarse mesh of the Richardson pair)");
-    }
-  }
-  return result;
-}
 
 Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
   const int n_hull = static_cast<int>(hull_.size());
   // Potentials of the three unit-velocity modes on the full contour.
-  std::array<Eigen::VectorXd, 3> mode_potential;
-  for (auto& v : mode_potential) v = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(full_hull_.size()));
+  Eigen::MatrixX3d mode_potential = Eigen::MatrixX3d::Zero(static_cast<Eigen::Index>(full_hull_.size()), 3);
   // Finite depth: the bottom's terms of the infinite-frequency Green function (phi = 0 on z = 0).
   Eigen::MatrixXcd depth_potential, depth_derivative, depth_mirror_potential, depth_mirror_derivative;
   if (finite_depth()) {
@@ -519,7 +509,7 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
       rankine_potential += (depth_potential + parity * depth_mirror_potential).real().topLeftCorner(n_hull, n_hull);
     }
     system.diagonal().array() += pi;
-    const std::vector<int> modes = modes_of_block(block.parity);
+    const auto modes = modes_of_block(block.parity);
     Eigen::MatrixXd rhs(n_hull, static_cast<Eigen::Index>(modes.size()));
     for (int i = 0; i < n_hull; ++i) {
       const auto normal = generalised_normal(hull_[i]);
@@ -532,7 +522,7 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
       const int parity = block.parity == 0 ? 1 : block.parity;
       for (std::size_t k = 0; k < full_hull_.size(); ++k) {
         const auto& index = full_hull_index_[k];
-        mode_potential[modes[c]](static_cast<Eigen::Index>(k)) =
+        mode_potential(static_cast<Eigen::Index>(k), modes[c]) =
             potential(index.half_index, static_cast<Eigen::Index>(c)) * (index.mirrored ? parity : 1);
       }
     }
@@ -552,7 +542,10 @@ namespace {
 // hold about 6 (n_hull + n_lid)^2 complex numbers, 0.6 MB for the 60-panel half-section.
 class GrowingMatrix {
  public:
-  Eigen::Map<Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) {
+  /// `Rows` fixes the row count at compile time (3 for a matrix of the three modes' values), so
+  /// that products with the view take the paths those of such a matrix take.
+  template <int Rows = Eigen::Dynamic>
+  Eigen::Map<Eigen::Matrix<std::complex<double>, Rows, Eigen::Dynamic>> view(Eigen::Index rows, Eigen::Index cols) {
     // At least one entry, so that a view of no columns (a solve without headings) has a data
     // pointer that its blocks may offset (UBSan: an offset from null is undefined).
     const auto size = std::max<std::size_t>(static_cast<std::size_t>(rows * cols), 1);
@@ -560,7 +553,8 @@ class GrowingMatrix {
     return {storage_.data(), rows, cols};
   }
   /// What a view of this shape wrote earlier (the storage is at least that large).
-  [[nodiscard]] Eigen::Map<const Eigen::MatrixXcd> view(Eigen::Index rows, Eigen::Index cols) const {
+  template <int Rows = Eigen::Dynamic>
+  [[nodiscard]] Eigen::Map<const Eigen::Matrix<std::complex<double>, Rows, Eigen::Dynamic>> view(Eigen::Index rows, Eigen::Index cols) const {
     assert(storage_.size() >= static_cast<std::size_t>(rows * cols));
     return {storage_.data(), rows, cols};
   }
@@ -653,6 +647,17 @@ struct SectionSolver::Workspace {
   /// (replaced in turn when a third solver comes).
   std::array<KeptIncidentWaves, 2> kept_incident;
   std::size_t next_kept = 0;
+  std::vector<double> incident_omega;  ///< per heading of the solve: its wave's frequency omega_0
+  /// MeshSolution's storage: the modes' hull potentials, those times the panels' lengths, and
+  /// their source strengths (a column per mode); per heading (a column each) the hull potentials
+  /// and the direct diffraction integral.
+  GrowingMatrix mode_potential, mode_potential_length, mode_sigma, diffraction_potential, diffraction_integral;
+  /// A parity block's products (solve_parity_block): its modes' and headings' hull potentials,
+  /// its force weights' map of the source strengths and the headings' integrals by it.
+  GrowingMatrix block_potential, heading_potential, weighted_map, block_integrals;
+  std::vector<std::complex<double>> point_influence;  ///< one free-surface point's influence row
+  /// The coarse mesh's result of a Richardson pair (the fine mesh's is the caller's).
+  FrequencyResult coarse_result;
 
   // Lends the calling thread a workspace for the duration of one solve. The Richardson pair
   // solves its meshes one after the other and shares one; a nested solve would take a second.
@@ -983,9 +988,8 @@ void SectionSolver::incident_samples(double wave_k, double wave_omega, double si
   }
 }
 
-void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential,
-                                          const std::array<Eigen::VectorXcd, 3>& mode_sigma, Eigen::Ref<const Eigen::MatrixXcd> far_field_rows,
-                                          FrequencyResult& result) const {
+void SectionSolver::add_radiation_results(Eigen::Ref<const Eigen::MatrixXcd> mode_potential, Eigen::Ref<const Eigen::MatrixXcd> mode_sigma,
+                                          Eigen::Ref<const Eigen::MatrixXcd> far_field_rows, FrequencyResult& result) const {
   const double rho = options_.water_density;
   const double omega = result.omega;
   // Radiation coefficients (e^{-i omega t}): a_kj = -rho Re(int phi_j n_k), b_kj = -rho omega Im.
@@ -1002,8 +1006,8 @@ void SectionSolver::add_radiation_results(const std::array<Eigen::VectorXcd, 3>&
   ComplexVector3 starboard = ComplexVector3::Zero();
   for (int mode = 0; mode < 3; ++mode) {
     for (Eigen::Index k = 0; k < far_field_rows.cols(); ++k) {
-      port(mode) += mode_sigma[mode](k) * far_field_rows(0, k);
-      starboard(mode) += mode_sigma[mode](k) * far_field_rows(1, k);
+      port(mode) += mode_sigma(k, mode) * far_field_rows(0, k);
+      starboard(mode) += mode_sigma(k, mode) * far_field_rows(1, k);
     }
   }
   // Convert to e^{+i omega t} (complex conjugate) and to the reference point.
@@ -1097,7 +1101,7 @@ void SectionSolver::free_surface_point_influence(const std::vector<double>& poin
     const Panel& source = full_source_panel(k);
     workspace.full_source_chords[k] = detail::panel_chord(source.start, source.end, wave_number);
   }
-  std::vector<complex> influence;
+  auto& influence = workspace.point_influence;
   for (std::size_t q = 0; q < n_points; ++q) {
     point_influence(geometry, static_cast<Eigen::Index>(q), wave_number, workspace, influence);
     rows.row(static_cast<Eigen::Index>(q)) = Eigen::Map<const Eigen::RowVectorXcd>(influence.data(), static_cast<Eigen::Index>(full_source_count));
@@ -1105,23 +1109,24 @@ void SectionSolver::free_surface_point_influence(const std::vector<double>& poin
   if (finite_depth()) rows += finite_depth_point_influence(wave_number, points_y);
 }
 
-void SectionSolver::add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+void SectionSolver::add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, Eigen::Ref<const Eigen::MatrixXcd> mode_sigma,
                                                 Eigen::Ref<const Eigen::MatrixXcd> diffracted_point_potentials,
                                                 FrequencyResult& result) const {
   const double omega = result.omega;
   const double g = options_.gravity;
   const auto transform = reference_transform();
   const Eigen::Index n_points = point_rows.rows();
-  result.radiated_elevation = Eigen::MatrixX3cd::Zero(n_points, 3);
+  result.radiated_elevation.setZero(n_points, 3);  // the storage kept when the size is the same
+  for (auto& excitation : result.excitation) excitation.diffracted_elevation.resize(static_cast<std::size_t>(n_points));
   for (Eigen::Index q = 0; q < n_points; ++q) {
     ComplexVector3 radiated = ComplexVector3::Zero();
     for (int mode = 0; mode < 3; ++mode) {
-      radiated(mode) = (omega * omega / g) * point_rows.row(q).transpose().cwiseProduct(mode_sigma[mode]).sum();  // per unit motion amplitude
+      radiated(mode) = (omega * omega / g) * point_rows.row(q).transpose().cwiseProduct(mode_sigma.col(mode)).sum();  // per unit motion amplitude
     }
     result.radiated_elevation.row(q) = (transform.cast<complex>() * radiated).conjugate().transpose();
     for (Eigen::Index h = 0; h < diffracted_point_potentials.cols(); ++h) {
-      result.excitation[static_cast<std::size_t>(h)].diffracted_elevation.push_back(
-          std::conj(imaginary_unit * omega / g * diffracted_point_potentials(q, h)));
+      result.excitation[static_cast<std::size_t>(h)].diffracted_elevation[static_cast<std::size_t>(q)] =
+          std::conj(imaginary_unit * omega / g * diffracted_point_potentials(q, h));
     }
   }
 }
@@ -1188,9 +1193,12 @@ void SectionSolver::add_physics_warnings(FrequencyResult& result) const {
 // diffraction_sigma). The headings' far fields and point potentials are the workspace's
 // diffraction_outputs.
 struct SectionSolver::MeshSolution {
-  std::array<Eigen::VectorXcd, 3> mode_potential, mode_sigma;
-  std::vector<Eigen::VectorXcd> diffraction_potential;
-  std::vector<ComplexVector3> diffraction_integral;
+  /// A column per mode (sway, heave, roll): the hull panels' potentials and all sources' strengths.
+  Eigen::Map<Eigen::MatrixXcd> mode_potential, mode_sigma;
+  /// A column per heading: the hull potentials (no columns when no output needs them) and
+  /// int phi_D n ds.
+  Eigen::Map<Eigen::MatrixXcd> diffraction_potential;
+  Eigen::Map<Eigen::Matrix<complex, 3, Eigen::Dynamic>> diffraction_integral;
   bool need_diffraction_potentials = false;
   /// The headings' outputs by the blocks' adjoint functionals, their source strengths never
   /// formed: when no output needs the potentials and there are more headings than functionals.
@@ -1209,13 +1217,14 @@ SectionSolver::KeptIncidentWaves& SectionSolver::kept_incident_waves(Workspace& 
   return kept;
 }
 
-std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const {
+void SectionSolver::prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const {
   // Incident wave (internal e^{-i omega t}): phi_I = -(i g/omega) Z(z) e^{i k y sin(beta)} with
   // Z = e^{kz} in deep water, cosh k(z + h) / cosh(kh) in depth h (waves/finite_depth.hpp).
   // With forward speed (strip theory) the incident wave has its own wave number k and frequency
   // omega0 = sqrt(g k tanh kh), while the potentials oscillate at the encounter frequency `omega`.
   const std::size_t n_headings = request.headings_deg.size();
-  std::vector<double> incident_omega(n_headings);
+  auto& incident_omega = workspace.incident_omega;
+  incident_omega.resize(n_headings);
   auto& incident = workspace.incident;  // grows to the most headings a solve on this thread had
   if (incident.size() < n_headings) incident.resize(n_headings);
   auto& heading_incident = workspace.heading_incident;
@@ -1247,7 +1256,6 @@ std::vector<double> SectionSolver::prepare_incident_waves(const FrequencyRequest
     heading_incident[h] = &kept->samples[kept->count];
     *entry = {key, kept->count++};
   }
-  return incident_omega;
 }
 
 void SectionSolver::fill_diffraction_data(const ParityBlock& block, std::size_t n_headings, Eigen::Ref<Eigen::MatrixXcd> data,
@@ -1322,7 +1330,10 @@ void SectionSolver::add_adjoint_diffraction_outputs(const ParityBlock& block, Ei
   // Coefficient by coefficient: a few rows by a dozen, where the blocked product spent more on
   // packing than on products (perf: 5.8 -> 4.3 % of the 1,428-condition RAO set).
   values.noalias() = adjoint.topRows(n_hull).transpose().lazyProduct(data);
-  for (std::size_t h = 0; h < n_headings; ++h) solution.diffraction_integral[h] += values.col(static_cast<Eigen::Index>(h)).head<3>();
+  for (std::size_t h = 0; h < n_headings; ++h) {
+    const auto column = static_cast<Eigen::Index>(h);
+    solution.diffraction_integral.col(column) += values.col(column).head<3>();
+  }
   workspace.diffraction_outputs.view(functionals, static_cast<Eigen::Index>(n_headings)) += values.bottomRows(functionals);
 }
 
@@ -1334,7 +1345,7 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
   assemble_block_system(block, wave_number, workspace);
   auto system = workspace.system.view(n, n);
   const auto potential_map = workspace.potential_map.view(n_hull, n);
-  const std::vector<int> modes = modes_of_block(parity);
+  const auto modes = modes_of_block(parity);
   const auto mode_columns = static_cast<Eigen::Index>(modes.size());
   const bool adjoint = solution.adjoint_diffraction;
   // The right-hand sides, replaced by the source strengths when solved: the modes' and, on the
@@ -1358,14 +1369,16 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
   }
   // The modes' and the headings' potentials as separate products, so that the modes' bits do
   // not depend on the headings' path or count.
-  const Eigen::MatrixXcd potential = potential_map * sigma.leftCols(mode_columns);
-  const Eigen::Matrix<complex, 3, Eigen::Dynamic> weighted_map = block.force_weights.transpose() * potential_map;
+  auto potential = workspace.block_potential.view(n_hull, mode_columns);
+  potential.noalias() = potential_map * sigma.leftCols(mode_columns);
+  auto weighted_map = workspace.weighted_map.view<3>(3, n);
+  weighted_map.noalias() = block.force_weights.transpose() * potential_map;
   const double mode_parity = parity == 0 ? 1.0 : static_cast<double>(parity);
   const std::vector<FullContourIndex> none;
   for (Eigen::Index c = 0; c < mode_columns; ++c) {
     const auto mode = static_cast<std::size_t>(modes[static_cast<std::size_t>(c)]);
-    expand_to_full_contour(potential, c, full_hull_index_, none, mode_parity, solution.mode_potential[mode], false);
-    expand_to_full_contour(sigma, c, full_hull_index_, full_lid_index_, mode_parity, solution.mode_sigma[mode], false);
+    expand_to_full_contour(potential, c, full_hull_index_, none, mode_parity, solution.mode_potential.col(mode), false);
+    expand_to_full_contour(sigma, c, full_hull_index_, full_lid_index_, mode_parity, solution.mode_sigma.col(mode), false);
   }
   if (adjoint) {
     add_adjoint_diffraction_outputs(block, weighted_map, n_headings, workspace, solution);
@@ -1374,14 +1387,18 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
   // Direct: the headings' source strengths, their force integrals and, when wanted, hull potentials.
   const auto heading_sigma = sigma.rightCols(heading_columns);
   const bool need_potentials = solution.need_diffraction_potentials;
-  const Eigen::MatrixXcd heading_potential = need_potentials ? Eigen::MatrixXcd(potential_map * heading_sigma) : Eigen::MatrixXcd();
-  const Eigen::Matrix<complex, 3, Eigen::Dynamic> block_integrals = weighted_map * heading_sigma;
+  auto heading_potential = workspace.heading_potential.view(n_hull, need_potentials ? heading_columns : 0);
+  if (need_potentials) heading_potential.noalias() = potential_map * heading_sigma;
+  auto block_integrals = workspace.block_integrals.view<3>(3, heading_columns);
+  block_integrals.noalias() = weighted_map * heading_sigma;
   auto diffraction_sigma = workspace.diffraction_sigma.view(static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size()),
                                                             static_cast<Eigen::Index>(n_headings));
   for (std::size_t h = 0; h < n_headings; ++h) {
     const auto column = static_cast<Eigen::Index>(h);
-    solution.diffraction_integral[h] += block_integrals.col(column);
-    if (need_potentials) expand_to_full_contour(heading_potential, column, full_hull_index_, none, mode_parity, solution.diffraction_potential[h], true);
+    solution.diffraction_integral.col(column) += block_integrals.col(column);
+    if (need_potentials) {
+      expand_to_full_contour(heading_potential, column, full_hull_index_, none, mode_parity, solution.diffraction_potential.col(column), true);
+    }
     expand_to_full_contour(heading_sigma, column, full_hull_index_, full_lid_index_, mode_parity, diffraction_sigma.col(column), true);
   }
 }
@@ -1408,11 +1425,11 @@ namespace {
 // local variables, each product and sum as the complex ones form them (to the bit). Summed into
 // an Eigen vector instead, each sum went through the stack in halves and was read back whole, a
 // stalled store-to-load forward per panel (perf: the larger part of heading_excitation).
-ComplexVector3 haskind_integrals(const std::array<Eigen::VectorXcd, 3>& mode_potential_length, const std::vector<std::complex<double>>& normal_velocity) {
+ComplexVector3 haskind_integrals(Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, const std::vector<std::complex<double>>& normal_velocity) {
   double r0 = 0.0, i0 = 0.0, r1 = 0.0, i1 = 0.0, r2 = 0.0, i2 = 0.0;
-  const complex* p0 = mode_potential_length[0].data();
-  const complex* p1 = mode_potential_length[1].data();
-  const complex* p2 = mode_potential_length[2].data();
+  const complex* p0 = mode_potential_length.col(0).data();
+  const complex* p1 = mode_potential_length.col(1).data();
+  const complex* p2 = mode_potential_length.col(2).data();
   const std::size_t count = normal_velocity.size();
   for (std::size_t k = 0; k < count; ++k) {
     const double vr = normal_velocity[k].real(), vi = normal_velocity[k].imag();
@@ -1425,9 +1442,9 @@ ComplexVector3 haskind_integrals(const std::array<Eigen::VectorXcd, 3>& mode_pot
 
 }  // namespace
 
-WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
-                                                 const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
-                                                 const Workspace& workspace) const {
+void SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, const MeshSolution& solution,
+                                       Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, const Workspace& workspace,
+                                       WaveExcitation& excitation) const {
   const double omega = request.omega;
   const double rho = options_.water_density;
   const double g = options_.gravity;
@@ -1435,11 +1452,10 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const std::size_t full_hull_count = full_hull_.size();
   const auto outputs = workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(request.headings_deg.size()));
   const auto transform = reference_transform();
-  WaveExcitation excitation;
   excitation.heading_deg = request.headings_deg[h];
   const ComplexVector3& froude_krylov = incident.froude_krylov;
   // direct: F_D = -i omega rho int phi_D n_k ds
-  const ComplexVector3 diffraction = -imaginary_unit * omega * rho * solution.diffraction_integral[h];
+  const ComplexVector3 diffraction = -imaginary_unit * omega * rho * solution.diffraction_integral.col(static_cast<Eigen::Index>(h));
   // Haskind: F_D = i omega rho int phi_k d(phi_I)/dn ds, the three modes' sums side by side.
   const ComplexVector3 haskind_integral = haskind_integrals(mode_potential_length, incident.normal_velocity);
   const ComplexVector3 haskind = imaginary_unit * omega * rho * haskind_integral;
@@ -1455,48 +1471,76 @@ WaveExcitation SectionSolver::heading_excitation(const FrequencyRequest& request
   const complex scattered_starboard = outputs(1, static_cast<Eigen::Index>(h));
   excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
   excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
+  excitation.mean_drift_fixed.setZero();
   if (request.near_field_drift) {
-    Eigen::VectorXcd total_potential = solution.diffraction_potential[h];
+    const double incident_omega = workspace.incident_omega[h];
+    Eigen::VectorXcd total_potential = solution.diffraction_potential.col(static_cast<Eigen::Index>(h));
     for (std::size_t k = 0; k < full_hull_count; ++k) {
       total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega) * incident.midpoint[k];
     }
     excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
   }
-  return excitation;
 }
 
-FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request) const {
+FrequencyResult SectionSolver::solve(const FrequencyRequest& request) const {
+  FrequencyResult result;
+  solve(request, result);
+  return result;
+}
+
+void SectionSolver::solve(const FrequencyRequest& request, FrequencyResult& result) const {
+  // One workspace for both meshes of the pair, which solve one after the other.
+  const Workspace::Lease lease;
+  Workspace& workspace = *lease;
+  solve_single_mesh(request, workspace, result);
+  if (!coarse_) return;
+  FrequencyResult& coarse = workspace.coarse_result;
+  coarse_->solve_single_mesh(request, workspace, coarse);
+  extrapolate(result, coarse);
+  if (request.hull_pressures) pressure_extrapolation_->apply(coarse.hull_pressures, result.hull_pressures);
+  for (const auto& warning : coarse.warnings) {
+    if (warning.find("longest panel") != std::string::npos) {
+      result.warnings.push_back(warning + " (coarse mesh of the Richardson pair)");
+    }
+  }
+}
+
+SectionSolver::MeshSolution SectionSolver::start_mesh_solution(const FrequencyRequest& request, Workspace& workspace) const {
+  const auto full_hull_count = static_cast<Eigen::Index>(full_hull_.size());
+  const auto full_source_count = static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size());
+  const auto n_headings = static_cast<Eigen::Index>(request.headings_deg.size());
+  // The diffraction potentials on the hull only when an output needs them; the direct
+  // diffraction force comes from the blocks' force weights: int phi_D n ds = w^T M sigma_D.
+  const bool need_potentials = request.near_field_drift || request.hull_pressures;
+  MeshSolution solution{workspace.mode_potential.view(full_hull_count, 3), workspace.mode_sigma.view(full_source_count, 3),
+                        workspace.diffraction_potential.view(full_hull_count, need_potentials ? n_headings : 0),
+                        workspace.diffraction_integral.view<3>(3, n_headings)};
+  solution.mode_potential.setZero();
+  solution.mode_sigma.setZero();
+  solution.diffraction_potential.setZero();
+  solution.diffraction_integral.setZero();
+  solution.need_diffraction_potentials = need_potentials;
+  return solution;
+}
+
+void SectionSolver::solve_single_mesh(const FrequencyRequest& request, Workspace& workspace, FrequencyResult& result) const {
   check_request(request);
   const double omega = request.omega;
   const double wave_number = waves::deep_water_wave_number(omega, options_.gravity);
   const double depth = options_.water_depth;
   const double propagating = waves::propagating_wave_number(wave_number, depth);  // k0
   const std::size_t n_headings = request.headings_deg.size();
-
-  FrequencyResult result;
   result.omega = omega;
   result.wave_number = wave_number;
   result.propagating_wave_number = propagating;
   result.water_depth = depth;
+  result.warnings.clear();
 
-  const Workspace::Lease lease;
-  Workspace& workspace = *lease;
   assemble_wave_influence(wave_number, workspace);
-  const std::vector<double> incident_omega = prepare_incident_waves(request, propagating, workspace);
-
+  prepare_incident_waves(request, propagating, workspace);
   const std::size_t full_hull_count = full_hull_.size();
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
-  MeshSolution solution;
-  for (int k = 0; k < 3; ++k) {
-    solution.mode_potential[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count));
-    solution.mode_sigma[k] = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_source_count));
-  }
-  // The diffraction potentials on the hull only when an output needs them; the direct
-  // diffraction force comes from the blocks' force weights: int phi_D n ds = w^T M sigma_D.
-  solution.need_diffraction_potentials = request.near_field_drift || request.hull_pressures;
-  solution.diffraction_potential.assign(solution.need_diffraction_potentials ? n_headings : 0,
-                                        Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(full_hull_count)));
-  solution.diffraction_integral.assign(n_headings, ComplexVector3::Zero());
+  MeshSolution solution = start_mesh_solution(request, workspace);
   solution.output_count = prepare_output_functionals(request, wave_number, propagating, workspace);
   // A transposed solve per functional against a solve per heading: about even per column.
   solution.adjoint_diffraction = !solution.need_diffraction_potentials && static_cast<Eigen::Index>(n_headings) > 3 + solution.output_count;
@@ -1514,18 +1558,17 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
   }
 
   add_radiation_results(solution.mode_potential, solution.mode_sigma, functionals.topRows(2), result);
-  std::array<Eigen::VectorXcd, 3> mode_potential_length;  // phi_k L on each full-contour hull panel
+  auto mode_potential_length = workspace.mode_potential_length.view(static_cast<Eigen::Index>(full_hull_count), 3);  // phi_k L on each hull panel
   for (int mode = 0; mode < 3; ++mode) {
-    mode_potential_length[mode] = solution.mode_potential[mode];
-    for (std::size_t k = 0; k < full_hull_count; ++k) mode_potential_length[mode](static_cast<Eigen::Index>(k)) *= full_hull_[k].length;
+    mode_potential_length.col(mode) = solution.mode_potential.col(mode);
+    for (std::size_t k = 0; k < full_hull_count; ++k) mode_potential_length(static_cast<Eigen::Index>(k), mode) *= full_hull_[k].length;
   }
-  result.excitation.reserve(n_headings);
-  for (std::size_t h = 0; h < n_headings; ++h) {
-    result.excitation.push_back(heading_excitation(request, h, incident_omega[h], solution, mode_potential_length, workspace));
-  }
+  result.excitation.resize(n_headings);
+  for (std::size_t h = 0; h < n_headings; ++h) heading_excitation(request, h, solution, mode_potential_length, workspace, result.excitation[h]);
   if (request.hull_pressures) {
-    result.hull_pressures = single_mesh_hull_pressures(solution.mode_potential, solution.diffraction_potential,
-                                                       workspace.heading_incident, omega);
+    single_mesh_hull_pressures(solution.mode_potential, solution.diffraction_potential, workspace.heading_incident, omega, result.hull_pressures);
+  } else {
+    result.hull_pressures = {};
   }
   const Eigen::Index n_points = solution.output_count - 2;
   add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
@@ -1533,12 +1576,10 @@ FrequencyResult SectionSolver::solve_single_mesh(const FrequencyRequest& request
                               result);
   check_finite(result);
   add_physics_warnings(result);
-  return result;
 }
 
-HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
-                                                       const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                       std::span<const IncidentSamples* const> incident_waves, double omega) const {
+void SectionSolver::single_mesh_hull_pressures(Eigen::Ref<const Eigen::MatrixXcd> mode_potential, Eigen::Ref<const Eigen::MatrixXcd> diffraction_potential,
+                                               std::span<const IncidentSamples* const> incident_waves, double omega, HullPressures& out) const {
   // Internal e^{-i omega t}: p = i omega rho phi. A mode potential per unit velocity (-i omega per
   // unit displacement) gives rho omega^2 phi_j per unit displacement. Public values as the forces:
   // complex conjugate, modes about the reference point (p_pub,j = sum_m p_m T_jm).
@@ -1546,23 +1587,24 @@ HullPressures SectionSolver::single_mesh_hull_pressures(const std::array<Eigen::
   const double rho_g = rho * options_.gravity;
   const auto count = static_cast<Eigen::Index>(full_hull_.size());
   const Eigen::Matrix3cd transform = reference_transform().cast<complex>();
-  HullPressures out;
-  out.radiation.resize(count, 3);
+  out.radiation.resize(count, 3);  // Eigen keeps the storage when the size is the same
   for (Eigen::Index k = 0; k < count; ++k) {
     Eigen::Vector3cd internal;
-    for (int m = 0; m < 3; ++m) internal(m) = rho * omega * omega * mode_potential[static_cast<std::size_t>(m)](k);
+    for (int m = 0; m < 3; ++m) internal(m) = rho * omega * omega * mode_potential(k, m);
     out.radiation.row(k) = (transform * internal).conjugate().transpose();
   }
+  out.incident.resize(incident_waves.size());
+  out.diffraction.resize(incident_waves.size());
   for (std::size_t h = 0; h < incident_waves.size(); ++h) {
-    Eigen::VectorXcd incident(count), diffraction(count);
+    auto& incident = out.incident[h];
+    auto& diffraction = out.diffraction[h];
+    incident.resize(count);
+    diffraction.resize(count);
     for (Eigen::Index k = 0; k < count; ++k) {
       incident(k) = std::conj(rho_g * incident_waves[h]->midpoint[static_cast<std::size_t>(k)]);
-      diffraction(k) = std::conj(imaginary_unit * omega * rho * diffraction_potential[h](k));
+      diffraction(k) = std::conj(imaginary_unit * omega * rho * diffraction_potential(k, static_cast<Eigen::Index>(h)));
     }
-    out.incident.push_back(std::move(incident));
-    out.diffraction.push_back(std::move(diffraction));
   }
-  return out;
 }
 
 std::vector<FrequencyResult> SectionSolver::solve_all(
@@ -1573,18 +1615,26 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
   std::vector<std::exception_ptr> errors(omegas.size());
   std::size_t done = 0;
   const auto count = static_cast<long>(omegas.size());
-#pragma omp parallel for schedule(dynamic)
-  for (long f = 0; f < count; ++f) {
-    const auto index = static_cast<std::size_t>(f);
-    try {
-      results[index] = solve({omegas[index], headings_deg, elevation_points_y, {}, near_field_drift});
-    } catch (...) {
-      errors[index] = std::current_exception();  // rethrown below, outside the parallel region
-    }
+#pragma omp parallel
+  {
+    // One request per thread, its vectors copied once (inside the try: no exception may leave
+    // the parallel region).
+    std::optional<FrequencyRequest> request;
+#pragma omp for schedule(dynamic)
+    for (long f = 0; f < count; ++f) {
+      const auto index = static_cast<std::size_t>(f);
+      try {
+        if (!request) request = FrequencyRequest{0.0, headings_deg, elevation_points_y, {}, near_field_drift};
+        request->omega = omegas[index];
+        solve(*request, results[index]);
+      } catch (...) {
+        errors[index] = std::current_exception();  // rethrown below, outside the parallel region
+      }
 #pragma omp critical(seastrip_progress)
-    {
-      ++done;
-      if (progress) progress(done, omegas.size());
+      {
+        ++done;
+        if (progress) progress(done, omegas.size());
+      }
     }
   }
   for (const auto& error : errors) {

@@ -223,7 +223,8 @@ static SectionResults empty_section_results(std::size_t n_nodes, std::size_t n_s
 
 // Station s solved at the frequency nodes [first_node, end_node), with the incident waves of the
 // conditions each node serves; their forces added to the conditions with the node's weight. One
-// request is reused across the nodes, so that its vectors keep their storage.
+// request and one result are reused across the nodes, so that their vectors keep their storage
+// and a warm solve allocates nothing.
 static void solve_station_nodes(const ShipModel& ship, std::size_t s, std::size_t first_node, std::size_t end_node, const ConditionPlan& plan,
                                 const SectionOutputs& outputs, SectionResults& sections) {
   const auto& station = ship.stations()[s];
@@ -234,6 +235,7 @@ static void solve_station_nodes(const ShipModel& ship, std::size_t s, std::size_
     request.elevation_points_y = {-offset, offset};
   }
   request.hull_pressures = outputs.hull_pressures;
+  bem2d::FrequencyResult solved;
   for (std::size_t j = first_node; j < end_node; ++j) {
     const auto& node_conditions = plan.frequencies.node_conditions[j];
     request.omega = nodes[j];
@@ -243,7 +245,7 @@ static void solve_station_nodes(const ShipModel& ship, std::size_t s, std::size_
       request.headings_deg.push_back(plan.heading_eff[nc.condition]);
       request.incident_wave_numbers.push_back(plan.results[nc.condition].wave_number);
     }
-    const auto solved = station.solver->solve(request);
+    station.solver->solve(request, solved);
     sections.node_added_mass[j][s] = solved.added_mass;
     sections.node_damping[j][s] = solved.damping;
     if (!solved.warnings.empty()) {
@@ -590,11 +592,12 @@ std::vector<GlobalCoefficients> radiation_coefficients(const ShipModel& ship, co
   std::vector<std::vector<bem2d::Matrix3>> a(n_omega, std::vector<bem2d::Matrix3>(stations.size()));
   auto b = a;
   parallel_for(stations.size(), [&](std::size_t s) {
+    bem2d::FrequencyRequest request;
+    request.headings_deg.clear();  // radiation only
+    bem2d::FrequencyResult r;
     for (std::size_t i = 0; i < n_omega; ++i) {
-      bem2d::FrequencyRequest request;
       request.omega = encounter_frequencies[i];
-      request.headings_deg.clear();
-      const auto r = stations[s].solver->solve(request);
+      stations[s].solver->solve(request, r);
       a[i][s] = r.added_mass;
       b[i][s] = r.damping;
     }

@@ -30,6 +30,10 @@
 
 namespace seastrip::bem2d {
 
+namespace detail {
+class HullPressureExtrapolation;  ///< src/bem2d/hull_pressure.hpp
+}  // namespace detail
+
 /// Index of each mode in the 3-vectors and 3x3 matrices.
 enum Mode : int { sway = 0, heave = 1, roll = 2 };
 
@@ -160,6 +164,14 @@ class SectionSolver {
   /// Radiation, diffraction and excitation at one frequency. Throws NumericalError if the
   /// system is singular (names the frequency).
   [[nodiscard]] FrequencyResult solve(const FrequencyRequest& request) const;
+  /// The same into `result`, reusing its storage: a loop over frequencies that keeps one result
+  /// (one per thread) allocates nothing once each thread has solved a request of the shape
+  /// (heading and point counts, outputs asked) on a solver of these panel counts and seen the
+  /// request's incident waves (bem2d's scratch is per thread and only grows). Deep water and
+  /// the outputs besides `near_field_drift` (whose pressure integration allocates its own
+  /// vectors); finite depth allocates its bottom terms' matrices. After an exception `result`
+  /// holds no meaningful values.
+  void solve(const FrequencyRequest& request, FrequencyResult& result) const;
 
   /// Solves many frequencies in parallel (OpenMP). `progress(done, total)` is called after each.
   /// `near_field_drift` as in FrequencyRequest.
@@ -248,12 +260,12 @@ class SectionSolver {
                                     Eigen::Ref<Eigen::MatrixXcd> rows) const;
   /// Added mass, damping and the radiated far-field wave amplitudes from the modes' hull
   /// potentials and source strengths, with the source panels' far-field integrals.
-  void add_radiation_results(const std::array<Eigen::VectorXcd, 3>& mode_potential, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+  void add_radiation_results(Eigen::Ref<const Eigen::MatrixXcd> mode_potential, Eigen::Ref<const Eigen::MatrixXcd> mode_sigma,
                              Eigen::Ref<const Eigen::MatrixXcd> far_field_rows, FrequencyResult& result) const;
   /// Radiated (per unit motion) and diffracted wave elevations at the free-surface points, from
   /// the points' influence rows, the modes' source strengths and each heading's diffraction
   /// outputs (MeshSolution).
-  void add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, const std::array<Eigen::VectorXcd, 3>& mode_sigma,
+  void add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, Eigen::Ref<const Eigen::MatrixXcd> mode_sigma,
                                    Eigen::Ref<const Eigen::MatrixXcd> diffracted_point_potentials, FrequencyResult& result) const;
   /// No non-finite value leaves the solver: throws NumericalError naming the first bad output,
   /// the frequency, the wavelength and the longest panel.
@@ -265,14 +277,17 @@ class SectionSolver {
   void precompute_rankine();
   void precompute_node_logs();
   void precompute_force_weights();
-  [[nodiscard]] FrequencyResult solve_single_mesh(const FrequencyRequest& request) const;
+  /// One mesh's solve into `result` (the pair's shared workspace).
+  void solve_single_mesh(const FrequencyRequest& request, Workspace& workspace, FrequencyResult& result) const;
   struct MeshSolution;  ///< one mesh's solutions on the full contour (section_solver.cpp)
+  /// Views of the workspace for the request's mesh solution, zeroed.
+  MeshSolution start_mesh_solution(const FrequencyRequest& request, Workspace& workspace) const;
   struct IncidentWaveKey;      ///< an incident wave's (k, sin beta) (section_solver.cpp)
   struct KeptIncidentWaves;    ///< the incident waves one solver saw on a thread (section_solver.cpp)
   /// The incident waves of the request's headings: their samples into the workspace, copied
-  /// from those this solver kept on the thread where the wave is the same; returns each
-  /// heading's wave frequency omega_0 (its own at speed: `propagating` is the encounter's k0).
-  std::vector<double> prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const;
+  /// from those this solver kept on the thread where the wave is the same, and each heading's
+  /// wave frequency omega_0 (its own at speed: `propagating` is the encounter's k0).
+  void prepare_incident_waves(const FrequencyRequest& request, double propagating, Workspace& workspace) const;
   /// This solver's kept incident waves in the workspace (a fresh entry the first time).
   KeptIncidentWaves& kept_incident_waves(Workspace& workspace) const;
   /// The rows of the workspace's output_functionals for this request and frequency (the far
@@ -296,10 +311,10 @@ class SectionSolver {
   void add_adjoint_diffraction_outputs(const ParityBlock& block, Eigen::Ref<const Eigen::MatrixXcd> weighted_map, std::size_t n_headings,
                                        Workspace& workspace, MeshSolution& solution) const;
   /// Heading h's exciting forces (direct and Haskind), scattered far fields and, when asked, the
-  /// fixed body's mean drift, from the mesh's solutions.
-  [[nodiscard]] WaveExcitation heading_excitation(const FrequencyRequest& request, std::size_t h, double incident_omega,
-                                                  const MeshSolution& solution, const std::array<Eigen::VectorXcd, 3>& mode_potential_length,
-                                                  const Workspace& workspace) const;
+  /// fixed body's mean drift, from the mesh's solutions, into `excitation` (its free-surface
+  /// elevations are add_free_surface_elevations').
+  void heading_excitation(const FrequencyRequest& request, std::size_t h, const MeshSolution& solution,
+                          Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, const Workspace& workspace, WaveExcitation& excitation) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
@@ -329,9 +344,10 @@ class SectionSolver {
   [[nodiscard]] Eigen::MatrixXcd finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const;
   [[nodiscard]] Matrix3 infinite_frequency_added_mass_single_mesh() const;
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
-  [[nodiscard]] HullPressures single_mesh_hull_pressures(const std::array<Eigen::VectorXcd, 3>& mode_potential,
-                                                         const std::vector<Eigen::VectorXcd>& diffraction_potential,
-                                                         std::span<const IncidentSamples* const> incident_waves, double omega) const;
+  /// One mesh's hull pressures into `out` from the modes' and the headings' hull potentials (a
+  /// column each).
+  void single_mesh_hull_pressures(Eigen::Ref<const Eigen::MatrixXcd> mode_potential, Eigen::Ref<const Eigen::MatrixXcd> diffraction_potential,
+                                  std::span<const IncidentSamples* const> incident_waves, double omega, HullPressures& out) const;
 
   SolverOptions options_;
   geometry::SectionProperties properties_;
@@ -354,6 +370,8 @@ class SectionSolver {
   double max_panel_length_ = 0.0;
   std::uint64_t identity_ = 0;  ///< distinct per constructed solver (copies share it): the workspaces' key
   std::shared_ptr<const SectionSolver> coarse_;  ///< mesh of N/2 for Richardson extrapolation
+  /// The hull pressures' extrapolation from the pair's meshes (with coarse_).
+  std::shared_ptr<const detail::HullPressureExtrapolation> pressure_extrapolation_;
 };
 
 }  // namespace seastrip::bem2d
