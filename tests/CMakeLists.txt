@@ -30,6 +30,9 @@ seastrip_test(unit_bem2d unit
 # influence_lu_test, wave_kernel_test, vector_lanes_test and real_lu_kernel_test check private
 # parts of src/bem2d.
 target_include_directories(unit_bem2d PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Warm solves allocate nothing: counted by replacing malloc in this executable alone (not in the
+# AddressSanitizer build, which replaces it itself).
+seastrip_test(unit_allocation unit unit/bem2d/solve_allocation_test.cpp support/allocation_counter.cpp)
 seastrip_test(unit_roll unit unit/roll/ikeda_test.cpp)
 seastrip_test(unit_memory unit unit/memory/retardation_test.cpp unit/memory/ship_memory_test.cpp unit/memory/database_memory_test.cpp
   unit/memory/strip_memory_cache_test.cpp)
