@@ -999,6 +999,9 @@ void SectionSolver::add_radiation_results(Eigen::Ref<const Eigen::MatrixXcd> mod
   result.added_mass = transform * (-rho * pressure_integral.real()) * transform.transpose();
   result.damping = transform * (-rho * omega * pressure_integral.imag()) * transform.transpose();
 
+  result.far_field_port.setZero();
+  result.far_field_starboard.setZero();
+  if (far_field_rows.rows() == 0) return;  // not asked (FrequencyRequest::far_fields)
   // Far field: phi ~ -2 pi i e^{K z} e^{i K |y|} H(+-) (finite depth: k0 and the depth
   // eigenfunction in H, far_field_panel_integral); elevation per unit motion (omega^2/g) phi.
   const complex far_field_factor = (omega * omega / options_.gravity) * complex(0.0, -2.0 * pi);
@@ -1203,7 +1206,8 @@ struct SectionSolver::MeshSolution {
   /// The headings' outputs by the blocks' adjoint functionals, their source strengths never
   /// formed: when no output needs the potentials and there are more headings than functionals.
   bool adjoint_diffraction = false;
-  Eigen::Index output_count = 0;  ///< rows of the workspace's output_functionals: 2 far fields + the points
+  Eigen::Index output_count = 0;  ///< rows of the workspace's output_functionals: the far fields' (far_field_rows) + the points'
+  Eigen::Index far_field_rows = 0;  ///< 2 (port, starboard) when the request asks for far fields, else 0
 };
 
 SectionSolver::KeptIncidentWaves& SectionSolver::kept_incident_waves(Workspace& workspace) const {
@@ -1407,16 +1411,17 @@ Eigen::Index SectionSolver::prepare_output_functionals(const FrequencyRequest& r
                                                        Workspace& workspace) const {
   const auto source_count = static_cast<Eigen::Index>(full_hull_.size() + full_lid_.size());
   const auto n_points = static_cast<Eigen::Index>(request.elevation_points_y.size());
-  auto functionals = workspace.output_functionals.view(2 + n_points, source_count);
+  const Eigen::Index far_field_rows = request.far_fields ? 2 : 0;
+  auto functionals = workspace.output_functionals.view(far_field_rows + n_points, source_count);
   // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
   // towards starboard, for the radiated and the scattered waves.
-  for (Eigen::Index k = 0; k < source_count; ++k) {
+  for (Eigen::Index k = 0; k < source_count && request.far_fields; ++k) {
     const Panel& source = full_source_panel(static_cast<std::size_t>(k));
     functionals(0, k) = far_field_panel_integral(source, propagating, +1.0, options_.water_depth);
     functionals(1, k) = far_field_panel_integral(source, propagating, -1.0, options_.water_depth);
   }
   free_surface_point_influence(request.elevation_points_y, wave_number, workspace, functionals.bottomRows(n_points));
-  return 2 + n_points;
+  return far_field_rows + n_points;
 }
 
 namespace {
@@ -1467,10 +1472,13 @@ void SectionSolver::heading_excitation(const FrequencyRequest& request, std::siz
   excitation.total = excitation.froude_krylov + excitation.diffraction;
   excitation.total_haskind = excitation.froude_krylov + excitation.diffraction_haskind;
   // Scattered far field: phi_D ~ -2 pi i e^{Kz} e^{iK|y|} H_D, elevation (i omega / g) phi_D.
-  const complex scattered_port = outputs(0, static_cast<Eigen::Index>(h));
-  const complex scattered_starboard = outputs(1, static_cast<Eigen::Index>(h));
-  excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
-  excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
+  excitation.scattered_far_field_port = excitation.scattered_far_field_starboard = 0.0;
+  if (solution.far_field_rows > 0) {
+    const complex scattered_port = outputs(0, static_cast<Eigen::Index>(h));
+    const complex scattered_starboard = outputs(1, static_cast<Eigen::Index>(h));
+    excitation.scattered_far_field_port = std::conj(2.0 * pi * omega / g * scattered_port);
+    excitation.scattered_far_field_starboard = std::conj(2.0 * pi * omega / g * scattered_starboard);
+  }
   excitation.mean_drift_fixed.setZero();
   if (request.near_field_drift) {
     const double incident_omega = workspace.incident_omega[h];
@@ -1542,6 +1550,7 @@ void SectionSolver::solve_single_mesh(const FrequencyRequest& request, Workspace
   const std::size_t full_source_count = full_hull_.size() + full_lid_.size();
   MeshSolution solution = start_mesh_solution(request, workspace);
   solution.output_count = prepare_output_functionals(request, wave_number, propagating, workspace);
+  solution.far_field_rows = request.far_fields ? 2 : 0;
   // A transposed solve per functional against a solve per heading: about even per column.
   solution.adjoint_diffraction = !solution.need_diffraction_potentials && static_cast<Eigen::Index>(n_headings) > 3 + solution.output_count;
   workspace.diffraction_outputs.view(solution.output_count, static_cast<Eigen::Index>(n_headings)).setZero();
@@ -1557,7 +1566,7 @@ void SectionSolver::solve_single_mesh(const FrequencyRequest& request, Workspace
         functionals * std::as_const(workspace.diffraction_sigma).view(static_cast<Eigen::Index>(full_source_count), static_cast<Eigen::Index>(n_headings));
   }
 
-  add_radiation_results(solution.mode_potential, solution.mode_sigma, functionals.topRows(2), result);
+  add_radiation_results(solution.mode_potential, solution.mode_sigma, functionals.topRows(solution.far_field_rows), result);
   auto mode_potential_length = workspace.mode_potential_length.view(static_cast<Eigen::Index>(full_hull_count), 3);  // phi_k L on each hull panel
   for (int mode = 0; mode < 3; ++mode) {
     mode_potential_length.col(mode) = solution.mode_potential.col(mode);
@@ -1570,7 +1579,7 @@ void SectionSolver::solve_single_mesh(const FrequencyRequest& request, Workspace
   } else {
     result.hull_pressures = {};
   }
-  const Eigen::Index n_points = solution.output_count - 2;
+  const Eigen::Index n_points = solution.output_count - solution.far_field_rows;
   add_free_surface_elevations(functionals.bottomRows(n_points), solution.mode_sigma,
                               std::as_const(workspace.diffraction_outputs).view(solution.output_count, static_cast<Eigen::Index>(n_headings)).bottomRows(n_points),
                               result);

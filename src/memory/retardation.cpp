@@ -291,7 +291,9 @@ RadiationData radiation_coefficients_frame(const bem2d::SectionSolver& solver, c
 }
 
 void solve_radiation_coefficients(const bem2d::SectionSolver& solver, std::size_t f, RadiationData& data) {
-  const auto solved = solver.solve({data.omegas[f], {}, {}, {}, false});  // no heading, no points
+  bem2d::FrequencyRequest request{data.omegas[f], {}, {}, {}, false};  // no heading, no points
+  request.far_fields = false;  // K(t) needs a and b alone
+  const auto solved = solver.solve(request);
   data.added_mass[f] = solved.added_mass;
   data.damping[f] = solved.damping;
 }

@@ -235,6 +235,7 @@ static void solve_station_nodes(const ShipModel& ship, std::size_t s, std::size_
     request.elevation_points_y = {-offset, offset};
   }
   request.hull_pressures = outputs.hull_pressures;
+  request.far_fields = false;  // strip theory uses the sections' forces, not their far fields
   bem2d::FrequencyResult solved;
   for (std::size_t j = first_node; j < end_node; ++j) {
     const auto& node_conditions = plan.frequencies.node_conditions[j];
@@ -594,6 +595,7 @@ std::vector<GlobalCoefficients> radiation_coefficients(const ShipModel& ship, co
   parallel_for(stations.size(), [&](std::size_t s) {
     bem2d::FrequencyRequest request;
     request.headings_deg.clear();  // radiation only
+    request.far_fields = false;
     bem2d::FrequencyResult r;
     for (std::size_t i = 0; i < n_omega; ++i) {
       request.omega = encounter_frequencies[i];

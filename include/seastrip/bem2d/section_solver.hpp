@@ -80,7 +80,8 @@ struct WaveExcitation {
   /// Far-field amplitude of the scattered (diffracted) wave per unit incident amplitude on the
   /// port (y -> +inf) and starboard (y -> -inf) side: elevation ~ A e^{i(omega t - K|y|)}, the
   /// incident wave's crest at the origin at t = 0 (the reflected and transmitted waves of a fixed
-  /// section in beam seas, bem2d/drift.hpp). Zero speed (incident k0 = K) only.
+  /// section in beam seas, bem2d/drift.hpp). Zero speed (incident k0 = K) only; zero when the
+  /// request's `far_fields` is off.
   std::complex<double> scattered_far_field_port = 0.0, scattered_far_field_starboard = 0.0;
   /// Mean (second-order) force (F_y, F_z) on the fixed section per unit length and squared
   /// incident amplitude [N/m per m^2] (FrequencyRequest::near_field_drift), by direct pressure integration (Pinkster 1980 near field:
@@ -121,7 +122,8 @@ struct FrequencyResult {
   Matrix3 added_mass = Matrix3::Zero();  ///< a_kj [kg/m, kg m/m, kg m^2/m]
   Matrix3 damping = Matrix3::Zero();     ///< b_kj [kg/(m s), ...]
   /// Radiated far-field wave amplitude per unit motion amplitude (A-bar) on the port side
-  /// (y -> +inf) and starboard side (y -> -inf): elevation ~ A e^{i(omega t - K|y|)}.
+  /// (y -> +inf) and starboard side (y -> -inf): elevation ~ A e^{i(omega t - K|y|)}. Zero
+  /// when the request's `far_fields` is off.
   ComplexVector3 far_field_port = ComplexVector3::Zero();
   ComplexVector3 far_field_starboard = ComplexVector3::Zero();
   /// Radiated-wave elevation per unit motion amplitude, one row per requested point, column = mode.
@@ -149,6 +151,11 @@ struct FrequencyRequest {
   bool near_field_drift = false;
   /// Compute FrequencyResult::hull_pressures (off by default: the forces do not need them).
   bool hull_pressures = false;
+  /// Compute the radiated and scattered far-field amplitudes (FrequencyResult::far_field_port
+  /// and _starboard, WaveExcitation::scattered_far_field_*; on by default). Off, they are zero
+  /// and the solve skips their panel integrals and, on the adjoint path, two transposed solves
+  /// per block: the strip's stations and the radiation memory need neither.
+  bool far_fields = true;
 };
 
 /// Solves the 2D radiation-diffraction problem of one section. Construction panels the section
@@ -291,8 +298,8 @@ class SectionSolver {
   /// This solver's kept incident waves in the workspace (a fresh entry the first time).
   KeptIncidentWaves& kept_incident_waves(Workspace& workspace) const;
   /// The rows of the workspace's output_functionals for this request and frequency (the far
-  /// fields' panel integrals towards port and starboard, then the free-surface points'
-  /// influence); returns their count, 2 + the points.
+  /// fields' panel integrals towards port and starboard when the request asks for far fields,
+  /// then the free-surface points' influence); returns their count.
   Eigen::Index prepare_output_functionals(const FrequencyRequest& request, double wave_number, double propagating,
                                           Workspace& workspace) const;
   /// One parity block's radiation and diffraction problems at wave number K: its system,
