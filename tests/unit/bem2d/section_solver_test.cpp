@@ -195,6 +195,77 @@ TEST(SectionSolver, ReusedWorkspacesChangeNoResult) {
   }
 }
 
+// Every output of two results, compared exactly (the bits).
+bool identical(const bem2d::FrequencyResult& a, const bem2d::FrequencyResult& b) {
+  bool equal = a.omega == b.omega && a.added_mass == b.added_mass && a.damping == b.damping && a.far_field_port == b.far_field_port &&
+               a.far_field_starboard == b.far_field_starboard && a.radiated_elevation == b.radiated_elevation &&
+               a.excitation.size() == b.excitation.size() && a.warnings == b.warnings &&
+               a.hull_pressures.radiation == b.hull_pressures.radiation && a.hull_pressures.incident == b.hull_pressures.incident &&
+               a.hull_pressures.diffraction == b.hull_pressures.diffraction;
+  for (std::size_t h = 0; equal && h < a.excitation.size(); ++h) {
+    const auto &x = a.excitation[h], &y = b.excitation[h];
+    equal = x.heading_deg == y.heading_deg && x.froude_krylov == y.froude_krylov && x.diffraction == y.diffraction &&
+            x.diffraction_haskind == y.diffraction_haskind && x.total == y.total && x.total_haskind == y.total_haskind &&
+            x.diffracted_elevation == y.diffracted_elevation && x.scattered_far_field_port == y.scattered_far_field_port &&
+            x.scattered_far_field_starboard == y.scattered_far_field_starboard && x.mean_drift_fixed == y.mean_drift_fixed;
+  }
+  return equal;
+}
+
+// solve(request, result) reuses the result's storage: whatever the result held before (more
+// headings, points, hull pressures, the drift), it must end up holding exactly what a fresh
+// result gets, on the direct and the adjoint diffraction paths and radiation alone.
+TEST(SectionSolver, AReusedResultHoldsWhatAFreshOneGets) {
+  const SectionSolver solver(geometry::Section::lewis(2.0, 0.8, 0.9), coarse(24));
+  bem2d::FrequencyRequest everything{1.9, {90.0, 120.0, 170.0}, {-3.0, 3.0}, {}, true};
+  everything.hull_pressures = true;
+  bem2d::FrequencyRequest one_heading{1.2, {150.0}, {}, {}};
+  bem2d::FrequencyRequest station{0.9, {}, {}, {}};  // 25 headings at their own wave numbers: the adjoint path
+  for (int h = 0; h < 25; ++h) {
+    station.headings_deg.push_back(90.0 + 3.75 * h);
+    station.incident_wave_numbers.push_back(0.05 + 0.02 * h);
+  }
+  station.far_fields = false;
+  bem2d::FrequencyRequest radiation{2.4, {}, {}, {}};
+  radiation.headings_deg.clear();
+  bem2d::FrequencyResult reused;
+  for (const auto* request : {&everything, &one_heading, &station, &everything, &radiation, &station, &one_heading}) {
+    solver.solve(*request, reused);
+    EXPECT_TRUE(identical(reused, solver.solve(*request))) << "omega " << request->omega << ", " << request->headings_deg.size() << " headings";
+  }
+  const auto fresh = solver.solve(everything);
+  auto other = fresh;
+  other.excitation[2].mean_drift_fixed.x() += 1e-9;
+  EXPECT_FALSE(identical(fresh, other));  // the comparison sees the drift too
+}
+
+// Without far fields (the strip's and the memory's requests) the coefficients are the same to
+// the bit, the forces to rounding (the adjoint path then solves two functionals fewer), and
+// the far fields are zero.
+TEST(SectionSolver, FarFieldsOffChangeNoOtherOutput) {
+  const SectionSolver solver(asymmetric_chine(), coarse(40));
+  for (const std::size_t n_headings : {std::size_t{2}, std::size_t{12}}) {  // direct, adjoint
+    bem2d::FrequencyRequest with{1.4, {}, {-3.0}, {}};
+    for (std::size_t h = 0; h < n_headings; ++h) with.headings_deg.push_back(90.0 + 7.5 * static_cast<double>(h));
+    bem2d::FrequencyRequest without = with;
+    without.far_fields = false;
+    const auto a = solver.solve(with);
+    const auto b = solver.solve(without);
+    EXPECT_EQ(a.added_mass, b.added_mass);
+    EXPECT_EQ(a.damping, b.damping);
+    EXPECT_GT(a.far_field_port.norm(), 0.0);
+    EXPECT_EQ(b.far_field_port.norm() + b.far_field_starboard.norm(), 0.0);
+    double scale = 0.0;
+    for (const auto& e : a.excitation) scale = std::max(scale, e.total.norm());
+    for (std::size_t h = 0; h < n_headings; ++h) {
+      EXPECT_LE((a.excitation[h].total - b.excitation[h].total).norm(), 1e-14 * scale) << n_headings << " headings, heading " << h;
+      EXPECT_LE(std::abs(a.excitation[h].diffracted_elevation[0] - b.excitation[h].diffracted_elevation[0]), 1e-14);
+      EXPECT_EQ(b.excitation[h].scattered_far_field_port, 0.0);
+      EXPECT_GT(std::abs(a.excitation[h].scattered_far_field_port), 0.0);
+    }
+  }
+}
+
 // Each thread keeps the frequency-free part of the free-surface points' influence for the
 // solvers and point lists it saw. An entry must serve only its own solver and points: the
 // same point asked in another list, or by another solver built where a destroyed one stood,
