@@ -48,9 +48,15 @@ void InPlaceLu<Scalar>::factorise(Eigen::Map<Matrix> matrix) {
 
 template <typename Scalar>
 void InPlaceLu<Scalar>::solve_columns(Eigen::Ref<Matrix> columns) const {
-  columns = row_transpositions() * columns;  // as PartialPivLU: P b, then L, then U
-  lu().template triangularView<Eigen::UnitLower>().solveInPlace(columns);
-  lu().template triangularView<Eigen::Upper>().solveInPlace(columns);
+  if constexpr (std::is_same_v<Scalar, double>) {
+    // The solver's few right-hand sides of a few dozen unknowns: Eigen's blocked triangular
+    // solves spent more on packing than on products there (real_lu_kernel.hpp).
+    solve_real_lu(lu_data_, static_cast<int>(size_), row_pivots_.data(), columns.data(), static_cast<int>(columns.cols()), columns.outerStride());
+  } else {
+    columns = row_transpositions() * columns;  // as PartialPivLU: P b, then L, then U
+    lu().template triangularView<Eigen::UnitLower>().solveInPlace(columns);
+    lu().template triangularView<Eigen::Upper>().solveInPlace(columns);
+  }
 }
 
 template <typename Scalar>
@@ -69,9 +75,14 @@ template <typename Scalar>
 void InPlaceLu<Scalar>::solve_transposed_in_place(Eigen::Ref<Matrix> columns) const {
   if (columns.cols() == 0) return;
   // A^T = U^T L^T P: solve U^T w = b, then L^T y = w, then x = P^T y.
-  lu().transpose().template triangularView<Eigen::Lower>().solveInPlace(columns);
-  lu().transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(columns);
-  columns = row_transpositions().transpose() * columns;
+  if constexpr (std::is_same_v<Scalar, double>) {
+    solve_transposed_real_lu(lu_data_, static_cast<int>(size_), row_pivots_.data(), columns.data(), static_cast<int>(columns.cols()),
+                             columns.outerStride());
+  } else {
+    lu().transpose().template triangularView<Eigen::Lower>().solveInPlace(columns);
+    lu().transpose().template triangularView<Eigen::UnitUpper>().solveInPlace(columns);
+    columns = row_transpositions().transpose() * columns;
+  }
 }
 
 // One step of Hager's method in Higham's (1988, Algorithm 4.1) complex form, started from the
@@ -93,10 +104,14 @@ void InPlaceLu<Scalar>::probe_inverse() {
     const double magnitude = std::sqrt(std::norm(probe(i)));
     probe(i) = magnitude > 0.0 ? Scalar(probe(i) / magnitude) : Scalar(1.0);
   }
-  // A^H = U^H L^H P: solve U^H w = s, then L^H y = w, then z = P^T y.
-  lu().template triangularView<Eigen::Upper>().adjoint().solveInPlace(probe);
-  lu().template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(probe);
-  probe = row_transpositions().transpose() * probe;
+  // A^H = U^H L^H P: solve U^H w = s, then L^H y = w, then z = P^T y (for a real A, A^T).
+  if constexpr (std::is_same_v<Scalar, double>) {
+    solve_transposed_in_place(probe);
+  } else {
+    lu().template triangularView<Eigen::Upper>().adjoint().solveInPlace(probe);
+    lu().template triangularView<Eigen::UnitLower>().adjoint().solveInPlace(probe);
+    probe = row_transpositions().transpose() * probe;
+  }
   Eigen::Index largest = 0;
   probe.cwiseAbs2().maxCoeff(&largest);
   probe.setZero();

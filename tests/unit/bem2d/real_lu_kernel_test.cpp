@@ -1,7 +1,8 @@
 // The real LU kernel (src/bem2d/real_lu_kernel.hpp) that factorises the section solver's real
 // influence matrices: P A = L U to rounding, the pivots LAPACK and Eigen choose, solutions that
-// agree with Eigen's PartialPivLU to rounding, a singular matrix left singular, and the same
-// factors to the bit in its two builds (vector_lanes.hpp).
+// agree with Eigen's PartialPivLU to rounding, a singular matrix left singular, its own solves of
+// A X = B and A^T X = B backward stable, and the same factors and solutions to the bit in its two
+// builds (vector_lanes.hpp).
 #include "bem2d/real_lu_kernel.hpp"
 
 #include <gtest/gtest.h>
@@ -100,6 +101,52 @@ TEST(RealLuKernel, GivesTheSameFactorsToTheBitInBothBuilds) {
     const Factors four_lanes = factorise(a);
     EXPECT_EQ(std::memcmp(two_lanes.lu.data(), four_lanes.lu.data(), sizeof(double) * static_cast<std::size_t>(n * n)), 0) << "n = " << n;
     EXPECT_EQ(two_lanes.transpositions, four_lanes.transpositions) << "n = " << n;
+  }
+}
+
+// Its solves, forward and transposed, of 1, 2 and 5 right-hand sides (pairs, then one alone)
+// path) in a matrix of larger leading dimension: backward stable, ||A x - b|| a small multiple
+// of n eps ||A|| ||x||, and the rows past n untouched.
+TEST(RealLuKernel, SolvesForwardAndTransposedBackwardStably) {
+  for (int n : {1, 2, 7, 28, 39, 78}) {
+    const MatrixXd a = random_matrix(n, 110U + static_cast<unsigned>(n));
+    const Factors f = factorise(a);
+    for (int count : {1, 2, 5}) {
+      const MatrixXd b = random_matrix(std::max(n, count), 11U).topLeftCorner(n, count);
+      for (bool transposed : {false, true}) {
+        MatrixXd storage = MatrixXd::Constant(n + 3, count, 7.0);  // leading dimension n + 3
+        storage.topRows(n) = b;
+        if (transposed) {
+          seastrip::bem2d::detail::solve_transposed_real_lu(f.lu.data(), n, f.transpositions.data(), storage.data(), count, n + 3);
+        } else {
+          seastrip::bem2d::detail::solve_real_lu(f.lu.data(), n, f.transpositions.data(), storage.data(), count, n + 3);
+        }
+        const MatrixXd x = storage.topRows(n);
+        const MatrixXd residual = (transposed ? MatrixXd(a.transpose() * x) : MatrixXd(a * x)) - b;
+        EXPECT_LT(residual.norm(), 4.0 * n * 2.2e-16 * a.norm() * x.norm()) << "n = " << n << ", " << count << " columns, transposed " << transposed;
+        EXPECT_TRUE((storage.bottomRows(3).array() == 7.0).all());
+      }
+    }
+  }
+}
+
+TEST(RealLuKernel, GivesTheSameSolutionsToTheBitInBothBuilds) {
+  if (!seastrip::bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  for (int n : {3, 28, 39, 78}) {
+    const MatrixXd a = random_matrix(n, 130U + static_cast<unsigned>(n));
+    const Factors f = factorise(a);
+    for (bool transposed : {false, true}) {
+      MatrixXd solutions[2];
+      for (int build = 0; build < 2; ++build) {
+        seastrip::bem2d::detail::allow_four_lane_kernels(build == 1);
+        solutions[build] = random_matrix(n, 13U).leftCols(std::min(n, 3));
+        const auto solve = transposed ? seastrip::bem2d::detail::solve_transposed_real_lu : seastrip::bem2d::detail::solve_real_lu;
+        solve(f.lu.data(), n, f.transpositions.data(), solutions[build].data(), static_cast<int>(solutions[build].cols()), n);
+      }
+      seastrip::bem2d::detail::allow_four_lane_kernels(true);
+      EXPECT_EQ(std::memcmp(solutions[0].data(), solutions[1].data(), sizeof(double) * static_cast<std::size_t>(solutions[0].size())), 0)
+          << "n = " << n << ", transposed " << transposed;
+    }
   }
 }
 
