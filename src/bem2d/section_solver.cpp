@@ -1415,10 +1415,12 @@ Eigen::Index SectionSolver::prepare_output_functionals(const FrequencyRequest& r
   auto functionals = workspace.output_functionals.view(far_field_rows + n_points, source_count);
   // Far-field panel integrals (Kochin functions' parts) of every source panel, towards port and
   // towards starboard, for the radiated and the scattered waves.
-  for (Eigen::Index k = 0; k < source_count && request.far_fields; ++k) {
-    const Panel& source = full_source_panel(static_cast<std::size_t>(k));
-    functionals(0, k) = far_field_panel_integral(source, propagating, +1.0, options_.water_depth);
-    functionals(1, k) = far_field_panel_integral(source, propagating, -1.0, options_.water_depth);
+  if (request.far_fields) {
+    for (Eigen::Index k = 0; k < source_count; ++k) {
+      const Panel& source = full_source_panel(static_cast<std::size_t>(k));
+      functionals(0, k) = far_field_panel_integral(source, propagating, +1.0, options_.water_depth);
+      functionals(1, k) = far_field_panel_integral(source, propagating, -1.0, options_.water_depth);
+    }
   }
   free_surface_point_influence(request.elevation_points_y, wave_number, workspace, functionals.bottomRows(n_points));
   return far_field_rows + n_points;

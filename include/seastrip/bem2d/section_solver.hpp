@@ -174,9 +174,9 @@ class SectionSolver {
   /// The same into `result`, reusing its storage: a loop over frequencies that keeps one result
   /// (one per thread) allocates nothing once each thread has solved a request of the shape
   /// (heading and point counts, outputs asked) on a solver of these panel counts and seen the
-  /// request's incident waves (bem2d's scratch is per thread and only grows). Deep water and
-  /// the outputs besides `near_field_drift` (whose pressure integration allocates its own
-  /// vectors); finite depth allocates its bottom terms' matrices. After an exception `result`
+  /// request's incident waves (bem2d's scratch is per thread and only grows). That holds in deep
+  /// water for every output but `near_field_drift`, whose pressure integration allocates its
+  /// own vectors; finite depth allocates its bottom terms' matrices. After an exception `result`
   /// holds no meaningful values.
   void solve(const FrequencyRequest& request, FrequencyResult& result) const;
 
