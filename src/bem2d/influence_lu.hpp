@@ -8,12 +8,12 @@
 
 namespace seastrip::bem2d::detail {
 
-/// P A = L U of a square real or complex matrix, factorised in place and solved by the
-/// permutation and triangular solves `Eigen::PartialPivLU` runs. A complex matrix is factorised
-/// by Eigen's partial-pivoting kernel (`Eigen::internal::partial_lu_inplace`), so its solutions
-/// are PartialPivLU's to the bit; a real one by real_lu_kernel.hpp's, which picks the same
-/// pivots and is faster on the solver's sizes (its solutions agree with PartialPivLU's to
-/// rounding).
+/// P A = L U of a square real or complex matrix, factorised in place. A complex matrix is
+/// factorised by Eigen's partial-pivoting kernel (`Eigen::internal::partial_lu_inplace`) and
+/// solved by the permutation and triangular solves `Eigen::PartialPivLU` runs, so its solutions
+/// are PartialPivLU's to the bit; a real one is factorised and solved by real_lu_kernel.hpp's,
+/// which picks the same pivots and is faster on the solver's sizes (its solutions agree with
+/// PartialPivLU's to rounding).
 ///
 /// Why not PartialPivLU itself: it takes the matrix's L1 norm by std::abs, a hypot per entry, and
 /// its rcond() runs up to ten further solves with allocations. On the 24-panel sections of the
