@@ -72,20 +72,24 @@ void factorise_in_four_lanes(double* a, int n, int* transpositions) {
   for (int k = 0; k < n; ++k) {
     const double* __restrict l = lu + static_cast<std::ptrdiff_t>(k) * n;
     const double x = first[k];
-    for (int i = k + 1; i < n; ++i) first[i] -= l[i] * x;
-    if (second == nullptr) continue;
+    if (second == nullptr) {
+      for (int i = k + 1; i < n; ++i) first[i] -= l[i] * x;
+      continue;
+    }
     const double y = second[k];
-    for (int i = k + 1; i < n; ++i) second[i] -= l[i] * y;
+    for (int i = k + 1; i < n; ++i) first[i] -= l[i] * x, second[i] -= l[i] * y;
   }
   for (int k = n - 1; k >= 0; --k) {
     const double* __restrict u = lu + static_cast<std::ptrdiff_t>(k) * n;
     first[k] /= u[k];
     const double x = first[k];
-    for (int i = 0; i < k; ++i) first[i] -= u[i] * x;
-    if (second == nullptr) continue;
+    if (second == nullptr) {
+      for (int i = 0; i < k; ++i) first[i] -= u[i] * x;
+      continue;
+    }
     second[k] /= u[k];
     const double y = second[k];
-    for (int i = 0; i < k; ++i) second[i] -= u[i] * y;
+    for (int i = 0; i < k; ++i) first[i] -= u[i] * x, second[i] -= u[i] * y;
   }
 }
 
