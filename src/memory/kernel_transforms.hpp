@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <utility>
 #include <vector>
 
@@ -18,6 +19,9 @@ namespace seastrip::memory::detail {
 [[nodiscard]] double tail_cosine_integral(const Tail& tail, double scale, double t);
 /// Re E_n(-i x) for x > 0, the tail's shape: tail_cosine_integral = scale * tail_shape(n, omega_N t).
 [[nodiscard]] double tail_shape(int n, double x);
+/// The same with e^{i x} given: tabulate_kernels has it from its recurrence (a complex
+/// exponential per sample was about a third of the tails' cost, perf).
+[[nodiscard]] double tail_shape(int n, double x, std::complex<double> exp_ix);
 
 /// int_0^inf f(omega) cos(omega t) d omega for f linear between ascending frequencies, linear from
 /// (0, f_zero) to the first one, plus the analytic tail; cos_table/sin_table hold cos, sin(omega_i t).
@@ -74,8 +78,11 @@ class CosineTransformAtTimes {
 };
 
 /// cos(omega_i n dt), sin(omega_i n dt) for n = 0, 1, ...: one complex product per frequency and
-/// step (e^{i omega (n + 1) dt} = e^{i omega n dt} e^{i omega dt}), recomputed exactly every 128
-/// steps so that rounding cannot accumulate (below 1e-12).
+/// step (e^{i omega (n + 1) dt} = e^{i omega n dt} e^{i omega dt}), recomputed exactly every 512
+/// steps so that rounding cannot accumulate. Its drift over 512 steps stays below the rounding
+/// of the argument omega n dt itself: KernelTransforms.TrigRecurrenceStaysOnTheExactValues finds
+/// at most 5.6e-13 from std::cos at 41 rad/s over 5,000 steps, and 6.9e-13 when recomputed
+/// every 128 steps.
 class TrigRecurrence {
  public:
   TrigRecurrence(const std::vector<double>& omegas, double dt);
@@ -95,8 +102,8 @@ class TrigRecurrence {
 /// (same length, sampled every dt) at every omega_i, into cosine(e, i) and sine(e, i): fourier_of_samples
 /// for all of them at once. For piecewise-linear f the sum over the samples is
 /// (2 - 2 cos(omega dt)) / (omega^2 dt) sum_n f_n e^{i omega t_n} plus end terms, so the work is
-/// one matrix product of the series with blocks of cos / sin(omega_i t_n); omega dt < 1e-3 takes
-/// fourier_of_samples itself.
+/// one sum of f_n cos / sin(omega_i t_n) per series and frequency, the trigonometric values from
+/// TrigRecurrence; omega dt < 1e-3 takes fourier_of_samples itself.
 void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& series, double dt, const std::vector<double>& omegas,
                               Eigen::MatrixXd& cosine, Eigen::MatrixXd& sine);
 
@@ -182,7 +189,14 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
       for (std::size_t e = 0; e < entries.size(); ++e) {
         if (!transforms[e].telescopes_at(t)) continue;
         if (!shapes_formed) {
-          for (std::size_t g = 0; g < tail_groups.size(); ++g) group_shape[g] = tail_shape(tail_groups[g].first, tail_groups[g].second * t);
+          // e^{i omega_N t} from the recurrence where the tail starts at the last frequency (as
+          // fit_tail's do): the tail's leading term, -f_N sin(omega_N t) / t, then cancels the
+          // telescoped sum's f_N sin(omega_N t) / t with the very same sine.
+          const std::complex<double> exp_last(cosines(count - 1, static_cast<Eigen::Index>(m)), last_sine[m]);
+          for (std::size_t g = 0; g < tail_groups.size(); ++g) {
+            const auto [exponent, tail_start] = tail_groups[g];
+            group_shape[g] = tail_start == omegas.back() ? tail_shape(exponent, tail_start * t, exp_last) : tail_shape(exponent, tail_start * t);
+          }
           shapes_formed = true;
         }
         const double shape = tail_group[e] < 0 ? 0.0 : group_shape[static_cast<std::size_t>(tail_group[e])];

@@ -38,9 +38,13 @@ double cosine_transform(const std::vector<double>& omegas, const std::vector<dou
     const double h = w1 - w0;
     if (h > 0.0) {
       if (t * h < 0.05) {
-        // Simpson on the segment: exact for t = 0, error O((t h)^4) otherwise.
-        const double wm = 0.5 * (w0 + w1);
-        sum += h / 6.0 * (f0 * c0 + 2.0 * (f0 + f1) * std::cos(wm * t) + f1 * c1);
+        // Simpson on the segment: exact for t = 0, error O((t h)^4) otherwise. The midpoint's
+        // cosine from the ends' (a cosine per segment was most of the early times' cost):
+        // cos a + cos b = 2 cos((a + b) / 2) cos((b - a) / 2), with b - a = t h < 0.05 and
+        // cos(x / 2) = 1 - x^2/8 + x^4/384 - x^6/46080 + ..., whose next term is below 4e-18.
+        const double x2 = t * h * t * h;
+        const double half_cosine = 1.0 - x2 * (1.0 / 8.0 - x2 * (1.0 / 384.0 - x2 / 46080.0));
+        sum += h / 6.0 * (f0 * c0 + (f0 + f1) * (c0 + c1) / half_cosine + f1 * c1);
       } else {
         // int (f0 + s (w - w0)) cos(w t) dw = [f sin(w t)/t + s cos(w t)/t^2]
         const double slope = (f1 - f0) / h;
@@ -158,7 +162,7 @@ TrigRecurrence::TrigRecurrence(const std::vector<double>& omegas, double dt)
 
 void TrigRecurrence::next() {
   ++n_;
-  if (n_ % 128 == 0) {
+  if (n_ % 512 == 0) {
     trig_tables(omegas_, static_cast<double>(n_) * dt_, cos_, sin_);
     return;
   }
@@ -178,24 +182,19 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
   if (entries == 0 || count == 0) return;
   const std::size_t samples = series.front()->size();
   if (samples < 2) return;
-  // sum_n f_n {cos, sin}(omega_i t_n) by blocks of samples: [entries x block] * [block x omegas].
-  constexpr std::size_t block = 128;
-  // The blocks hold one sample's cosines per column, so that filling them is a contiguous copy.
-  Eigen::MatrixXd values(entries, static_cast<Eigen::Index>(block));
-  Eigen::MatrixXd cos_block(count, static_cast<Eigen::Index>(block)), sin_block(count, static_cast<Eigen::Index>(block));
-  Eigen::MatrixXd cos_sum = Eigen::MatrixXd::Zero(entries, count), sin_sum = Eigen::MatrixXd::Zero(entries, count);
+  // sum_n f_n {cos, sin}(omega_i t_n), each sample's terms added as the recurrence gives its
+  // cosines and sines: a report's one or few series made the matrix product of blocks of them
+  // (the earlier form) spend more on packing and copying than on products (perf).
+  Eigen::MatrixXd cos_sum = Eigen::MatrixXd::Zero(count, entries), sin_sum = Eigen::MatrixXd::Zero(count, entries);
   TrigRecurrence trig(omegas, dt);
-  for (std::size_t start = 0; start < samples; start += block) {
-    const std::size_t size = std::min(block, samples - start);
-    for (std::size_t m = 0; m < size; ++m) {
-      trig.next();
-      cos_block.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.cosines().data(), count);
-      sin_block.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.sines().data(), count);
-      for (Eigen::Index e = 0; e < entries; ++e) values(e, static_cast<Eigen::Index>(m)) = (*series[e])[start + m];
+  for (std::size_t n = 0; n < samples; ++n) {
+    trig.next();
+    const Eigen::Map<const Eigen::VectorXd> cosines(trig.cosines().data(), count), sines(trig.sines().data(), count);
+    for (Eigen::Index e = 0; e < entries; ++e) {
+      const double value = (*series[static_cast<std::size_t>(e)])[n];
+      cos_sum.col(e) += value * cosines;
+      sin_sum.col(e) += value * sines;
     }
-    const auto columns = static_cast<Eigen::Index>(size);
-    cos_sum.noalias() += values.leftCols(columns) * cos_block.leftCols(columns).transpose();
-    sin_sum.noalias() += values.leftCols(columns) * sin_block.leftCols(columns).transpose();
   }
   // Filon's weights with the end corrections (derivation in the header), term by term as
   // fourier_of_samples integrates each segment: interior samples weigh (2 - 2 cos(w dt)) / (w^2 dt);
@@ -219,7 +218,7 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
     const complex minus_i_over_omega(0.0, -1.0 / omega);
     for (Eigen::Index e = 0; e < entries; ++e) {
       const double f_first = series[e]->front(), f_last = series[e]->back();
-      const complex total = interior * complex(cos_sum(e, i), sin_sum(e, i)) + f_first * first_weight +
+      const complex total = interior * complex(cos_sum(i, e), sin_sum(i, e)) + f_first * first_weight +
                             f_last * end_phase * last_weight + (f_last * end_phase - f_first) * minus_i_over_omega;
       cosine(e, i) = total.real();
       sine(e, i) = total.imag();
@@ -353,9 +352,11 @@ double detail::tail_cosine_integral(const Tail& tail, double scale, double t) {
   return scale * tail_shape(tail.exponent, tail.start * t);
 }
 
-double detail::tail_shape(int n, double x) {
+double detail::tail_shape(int n, double x) { return tail_shape(n, x, std::exp(complex(0.0, x))); }
+
+double detail::tail_shape(int n, double x, complex exp_ix) {
   const complex z(0.0, -x);  // E_n(-i x): int_1^inf e^{i x s} s^-n ds
-  const complex e_minus_z = std::exp(-z);
+  const complex e_minus_z = exp_ix;
   complex e_n;
   if (x <= 2.0 * n + 2.0) {
     // Upward from E1 (stable while |z| is below about n): E_{m+1} = (e^{-z} - z E_m) / m.
