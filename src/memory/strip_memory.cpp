@@ -189,38 +189,57 @@ StripMemory::StripMemory(const strip::ShipModel& ship, double speed, const Strip
     }
   }
   kernels_.infinite = strip::infinite_frequency_terms(ship, speed);
-  const double dt_ = kernels_.time_step;
   const double window = options.window > 0.0 ? options.window : 3.0 * longest;
-  const auto count = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
-  auto& velocity_kernel_ = kernels_.velocity;
-  auto& displacement_kernel_ = kernels_.displacement;
-  velocity_kernel_.assign(count, strip::Matrix6::Zero());
-  displacement_kernel_.assign(count, strip::Matrix6::Zero());
-  const strip::Matrix36 slope = strip::section_motion_slope();
-  const double u = speed;
+  const auto count = static_cast<std::size_t>(std::ceil(window / kernels_.time_step)) + 1;
+  assemble_ship_kernels(ship, kernels, count);
+}
+
+// The ship's kernels from its sections' (STF's strip sums at speed U, as in
+// strip::strip_coefficients): K_v = sum_s w_s (P^T K P + U S^T Lambda P) and
+// K_d = -sum_s w_s (U P^T K S + U^2 S^T Lambda S), Lambda = int_0^t K, with P = P_0 + x S the
+// section's motion map (strip::section_motion_map) and S its slope. Expanded in x, the sums need
+// only the sections' moments sum_s w_s x_s^m K_s (m = 0, 1, 2) and sum_s w_s x_s^m Lambda_s
+// (m = 0, 1) at each time: the 6 x 6 products once per sample instead of once per section and
+// sample, which had been a twentieth of the S-175's memory on one core (perf).
+void StripMemory::assemble_ship_kernels(const strip::ShipModel& ship, const std::vector<RetardationFunctions>& kernels, std::size_t count) {
+  const auto& stations = ship.stations();
+  const double dt = kernels_.time_step;
+  const double u = speed_;
+  const strip::Matrix36 slope = strip::section_motion_slope(), at_origin = strip::section_motion_map(0.0);
+  kernels_.velocity.assign(count, strip::Matrix6::Zero());
+  kernels_.displacement.assign(count, strip::Matrix6::Zero());
+  std::vector<Eigen::Matrix3d> lambda(stations.size(), Eigen::Matrix3d::Zero()), previous(stations.size());
   for (std::size_t s = 0; s < stations.size(); ++s) {
-    const strip::Matrix36 p = strip::section_motion_map(stations[s].x);
-    const double w = stations[s].weight;
-    const bool transom = ship.options().transom_terms && s == 0;
-    Eigen::Matrix3d lambda = Eigen::Matrix3d::Zero();
-    Eigen::Matrix3d previous = kernels[s](0.0);
-    SectionMemory section{stations[s].x, stations[s].hull_index, {}, {}, stations[s].solver->infinite_frequency_added_mass()};
-    for (std::size_t n = 0; n < count; ++n) {
-      const double t = static_cast<double>(n) * dt_;
+    previous[s] = kernels[s](0.0);
+    sections_.push_back({stations[s].x, stations[s].hull_index, {}, {}, stations[s].solver->infinite_frequency_added_mass()});
+    sections_.back().kernel.reserve(count);
+    sections_.back().integrated_kernel.reserve(count);
+  }
+  for (std::size_t n = 0; n < count; ++n) {
+    const double t = static_cast<double>(n) * dt;
+    std::array<Eigen::Matrix3d, 3> k_moment{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+    std::array<Eigen::Matrix3d, 2> lambda_moment{Eigen::Matrix3d::Zero(), Eigen::Matrix3d::Zero()};
+    for (std::size_t s = 0; s < stations.size(); ++s) {
       const Eigen::Matrix3d k = kernels[s](t);
-      if (n > 0) lambda += 0.5 * dt_ * (previous + k);  // Lambda(t) = int_0^t K
-      previous = k;
-      section.kernel.push_back(k);
-      section.integrated_kernel.push_back(lambda);
-      velocity_kernel_[n] += w * (p.transpose() * k * p + u * slope.transpose() * lambda * p);
-      displacement_kernel_[n] -= w * (u * p.transpose() * k * slope + u * u * slope.transpose() * lambda * slope);
-      if (transom) {
-        // Boundary term -U P_A^T (Lambda * V_A) of the integration by parts at the aft end.
-        velocity_kernel_[n] += u * p.transpose() * lambda * p;
-        displacement_kernel_[n] -= u * u * p.transpose() * lambda * slope;
-      }
+      if (n > 0) lambda[s] += 0.5 * dt * (previous[s] + k);  // Lambda(t) = int_0^t K
+      previous[s] = k;
+      sections_[s].kernel.push_back(k);
+      sections_[s].integrated_kernel.push_back(lambda[s]);
+      const double w = stations[s].weight, x = stations[s].x;
+      k_moment[0] += w * k, k_moment[1] += (w * x) * k, k_moment[2] += (w * x * x) * k;
+      lambda_moment[0] += w * lambda[s], lambda_moment[1] += (w * x) * lambda[s];
     }
-    sections_.push_back(std::move(section));
+    const auto& [k0, k1, k2] = k_moment;
+    const auto& [l0, l1] = lambda_moment;
+    kernels_.velocity[n] = at_origin.transpose() * k0 * at_origin + at_origin.transpose() * k1 * slope + slope.transpose() * k1 * at_origin +
+                           slope.transpose() * k2 * slope + u * (slope.transpose() * l0 * at_origin + slope.transpose() * l1 * slope);
+    kernels_.displacement[n] = -(u * (at_origin.transpose() * k0 * slope + slope.transpose() * k1 * slope) + u * u * slope.transpose() * l0 * slope);
+    if (ship.options().transom_terms && !stations.empty()) {
+      // Boundary term -U P_A^T (Lambda * V_A) of the integration by parts at the aft end.
+      const strip::Matrix36 p = strip::section_motion_map(stations[0].x);
+      kernels_.velocity[n] += u * p.transpose() * lambda[0] * p;
+      kernels_.displacement[n] -= u * u * p.transpose() * lambda[0] * slope;
+    }
   }
 }
 

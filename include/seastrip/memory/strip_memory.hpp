@@ -131,6 +131,8 @@ class StripMemory {
     Eigen::Matrix3d added_mass_infinite = Eigen::Matrix3d::Zero();
   };
   std::vector<SectionMemory> sections_;
+  /// K_v, K_d and sections_ from the sections' K(t), `count` samples (strip_memory.cpp).
+  void assemble_ship_kernels(const strip::ShipModel& ship, const std::vector<RetardationFunctions>& kernels, std::size_t count);
   double section_kk_damping_ = 0.0, section_kk_added_mass_ = 0.0;
 };
 
