@@ -61,6 +61,27 @@ void InPlaceLu<Scalar>::solve_columns(Eigen::Ref<Matrix> columns) const {
 
 template <typename Scalar>
 void InPlaceLu<Scalar>::solve_in_place(Eigen::Ref<Matrix> columns) {
+  const bool probe = !probed_ && size_ >= 2;
+  // A single column and the probe's first solve as one pair: the real kernel solves two
+  // right-hand sides in one pass, and on the solver's few dozen unknowns a pass costs about as
+  // much for two as for one (the Woodbury split solves its rank-one basis alone, then probes).
+  // Each column's operations are the same as alone, so are its bits (not so for Eigen's complex
+  // triangular solves, whose several-column kernel sums in another order: real only).
+  if (std::is_same_v<Scalar, double> && probe && columns.cols() == 1) {
+    const Eigen::Index n = size_;
+    paired_.resize(static_cast<std::size_t>(2 * n));
+    probe_.resize(static_cast<std::size_t>(n));
+    Eigen::Map<Matrix> pair(paired_.data(), n, 2);
+    pair.col(0) = columns.col(0);
+    const double probe_norm = fill_probe(pair.col(1));
+    const double first_norm = l1_norm(pair.col(0));
+    solve_columns(pair);
+    columns.col(0) = pair.col(0);
+    raise_inverse_bound(first_norm, l1_norm(pair.col(0)));
+    Eigen::Map<Vector>(probe_.data(), n) = pair.col(1);
+    finish_probe(probe_norm);
+    return;
+  }
   // The first column's solution bounds ||A^-1||_1 too, for the price of two norms; the others
   // would cost a square root per entry each (a strip station solves 25 headings at once).
   if (columns.cols() > 0) {  // none: only the probe (an empty map's row swaps would touch null)
@@ -68,7 +89,7 @@ void InPlaceLu<Scalar>::solve_in_place(Eigen::Ref<Matrix> columns) {
     solve_columns(columns);
     raise_inverse_bound(first_norm, l1_norm(columns.col(0)));
   }
-  if (!probed_ && size_ >= 2) probe_inverse();
+  if (probe) probe_inverse();
 }
 
 template <typename Scalar>
@@ -94,15 +115,33 @@ void InPlaceLu<Scalar>::probe_inverse() {
   const Eigen::Index n = size_;
   probe_.resize(static_cast<std::size_t>(n));
   Eigen::Map<Vector> probe(probe_.data(), n);
+  const double probe_norm = fill_probe(probe);
+  solve_columns(probe);
+  finish_probe(probe_norm);
+}
+
+template <typename Scalar>
+double InPlaceLu<Scalar>::fill_probe(Eigen::Ref<Vector> probe) {
+  const Eigen::Index n = size_;
   for (Eigen::Index i = 0; i < n; ++i) {
     probe(i) = (i % 2 == 0 ? 1.0 : -1.0) * (1.0 + static_cast<double>(i) / static_cast<double>(n - 1));
   }
-  const double probe_norm = l1_norm(probe);
-  solve_columns(probe);
+  return l1_norm(probe);
+}
+
+template <typename Scalar>
+void InPlaceLu<Scalar>::finish_probe(double probe_norm) {
+  const Eigen::Index n = size_;
+  Eigen::Map<Vector> probe(probe_.data(), n);
   raise_inverse_bound(probe_norm, l1_norm(probe));
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double magnitude = std::sqrt(std::norm(probe(i)));
-    probe(i) = magnitude > 0.0 ? Scalar(probe(i) / magnitude) : Scalar(1.0);
+    if constexpr (std::is_same_v<Scalar, double>) {
+      // sign(x): x / sqrt(x^2) is that exactly, without the square root; 0 and NaN give 1.
+      probe(i) = probe(i) > 0.0 ? 1.0 : (probe(i) < 0.0 ? -1.0 : 1.0);
+    } else {
+      const double magnitude = std::sqrt(std::norm(probe(i)));
+      probe(i) = magnitude > 0.0 ? Scalar(probe(i) / magnitude) : Scalar(1.0);
+    }
   }
   // A^H = U^H L^H P: solve U^H w = s, then L^H y = w, then z = P^T y (for a real A, A^T).
   if constexpr (std::is_same_v<Scalar, double>) {

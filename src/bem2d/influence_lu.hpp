@@ -52,6 +52,10 @@ class InPlaceLu {
   [[nodiscard]] Eigen::Map<Eigen::Transpositions<Eigen::Dynamic>> row_transpositions() const { return {row_pivots_.data(), size_}; }
   void solve_columns(Eigen::Ref<Matrix> columns) const;
   void probe_inverse();
+  /// The probe's start, Higham's alternating vector, into `probe` (n entries); returns its L1 norm.
+  double fill_probe(Eigen::Ref<Vector> probe);
+  /// The probe from its first solution, in probe_: the bound, then A^-H sign(x) and A^-1 e_j.
+  void finish_probe(double probe_norm);
   void raise_inverse_bound(double rhs_norm, double solution_norm);
 
   const Scalar* lu_data_ = nullptr;
@@ -63,6 +67,7 @@ class InPlaceLu {
   double inverse_l1_norm_bound_ = 0.0;
   bool probed_ = false;
   std::vector<Scalar> probe_;
+  std::vector<Scalar> paired_;  ///< a single column and the probe's start, solved as one pair
 };
 
 using InPlaceComplexLu = InPlaceLu<std::complex<double>>;
