@@ -24,7 +24,7 @@ execute_process(COMMAND ${version_command})
 add_custom_target(seastrip_version COMMAND ${version_command} BYPRODUCTS ${version_source}
                   COMMENT "Version: git describe" VERBATIM)
 
-seastrip_module(core SOURCES core/error.cpp core/limits.cpp core/quadrature.cpp ${version_source} DEPENDS fmt::fmt)
+seastrip_module(core SOURCES core/error.cpp core/limits.cpp core/vector_lanes.cpp core/quadrature.cpp ${version_source} DEPENDS fmt::fmt)
 add_dependencies(seastrip_core seastrip_version)
 
 add_library(seastrip_waves INTERFACE)
@@ -41,7 +41,7 @@ seastrip_module(hydrodb SOURCES hydrodb/database.cpp DEPENDS seastrip::core Eige
 seastrip_module(geometry SOURCES geometry/section.cpp geometry/hull.cpp geometry/hydrostatics.cpp DEPENDS seastrip::core)
 
 seastrip_module(bem2d
-  SOURCES bem2d/exponential_integral.cpp bem2d/green_function.cpp bem2d/finite_depth_green_function.cpp bem2d/section_solver.cpp bem2d/influence_lu.cpp bem2d/real_lu_kernel.cpp bem2d/vector_lanes.cpp bem2d/drift.cpp bem2d/hull_pressure.cpp
+  SOURCES bem2d/exponential_integral.cpp bem2d/green_function.cpp bem2d/finite_depth_green_function.cpp bem2d/section_solver.cpp bem2d/influence_lu.cpp bem2d/real_lu_kernel.cpp bem2d/drift.cpp bem2d/hull_pressure.cpp
   DEPENDS seastrip::geometry seastrip::waves Eigen3::Eigen Boost::headers)
 if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_bem2d PUBLIC OpenMP::OpenMP_CXX)

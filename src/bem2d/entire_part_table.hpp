@@ -67,7 +67,7 @@ class EntirePartTable {
   }
   /// g(w[k]) for Width * Vectors points that covers(): operator()'s arithmetic for all of them
   /// at once, in vectors of Width (2 or 4) lanes (GCC vector extensions: SSE2 on x86-64, AVX2
-  /// in the kernels' four-lane build, vector_lanes.hpp), each lane's operations in operator()'s
+  /// in the kernels' four-lane build, core/vector_lanes.hpp), each lane's operations in operator()'s
   /// order, so each value to the bit as alone. Several vectors give the processor independent
   /// Horner chains (one is latency-bound). operator() keeps its own scalar
   /// copy of the recurrence: taken as one lane of this, the scalar callers (points' influence,

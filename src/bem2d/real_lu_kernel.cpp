@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <utility>
 
-#include "vector_lanes.hpp"
+#include "../core/vector_lanes.hpp"
 
 namespace seastrip::bem2d::detail {
 namespace {
@@ -58,7 +58,7 @@ inline void pivot_column(double* a, int n, int k, int* transpositions) {
 
 void factorise_in_two_lanes(double* a, int n, int* transpositions) { factorise_two_steps_per_sweep(a, n, transpositions); }
 
-#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+#if SEASTRIP_FOUR_LANE_BUILD
 __attribute__((target("avx2"), flatten))  // no FMA: a fused product would round otherwise
 #endif
 void factorise_in_four_lanes(double* a, int n, int* transpositions) {
@@ -161,14 +161,14 @@ void solve_transposed_in_two_lanes(const double* lu, int n, const int* transposi
   solve_transposed_by_columns(lu, n, transpositions, columns, count, stride);
 }
 
-#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+#if SEASTRIP_FOUR_LANE_BUILD
 __attribute__((target("avx2"), flatten))  // no FMA
 #endif
 void solve_in_four_lanes(const double* lu, int n, const int* transpositions, double* columns, int count, std::ptrdiff_t stride) {
   solve_by_columns(lu, n, transpositions, columns, count, stride);
 }
 
-#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+#if SEASTRIP_FOUR_LANE_BUILD
 __attribute__((target("avx2"), flatten))  // no FMA
 #endif
 void solve_transposed_in_four_lanes(const double* lu, int n, const int* transpositions, double* columns, int count, std::ptrdiff_t stride) {
@@ -178,7 +178,7 @@ void solve_transposed_in_four_lanes(const double* lu, int n, const int* transpos
 }  // namespace
 
 void solve_real_lu(const double* lu, int n, const int* transpositions, double* columns, int count, std::ptrdiff_t stride) {
-  if (four_lane_kernels()) {
+  if (core::detail::four_lane_kernels()) {
     solve_in_four_lanes(lu, n, transpositions, columns, count, stride);
   } else {
     solve_in_two_lanes(lu, n, transpositions, columns, count, stride);
@@ -186,7 +186,7 @@ void solve_real_lu(const double* lu, int n, const int* transpositions, double* c
 }
 
 void solve_transposed_real_lu(const double* lu, int n, const int* transpositions, double* columns, int count, std::ptrdiff_t stride) {
-  if (four_lane_kernels()) {
+  if (core::detail::four_lane_kernels()) {
     solve_transposed_in_four_lanes(lu, n, transpositions, columns, count, stride);
   } else {
     solve_transposed_in_two_lanes(lu, n, transpositions, columns, count, stride);
@@ -194,7 +194,7 @@ void solve_transposed_real_lu(const double* lu, int n, const int* transpositions
 }
 
 void factorise_real_lu(double* a, int n, int* transpositions) {
-  if (four_lane_kernels()) {
+  if (core::detail::four_lane_kernels()) {
     factorise_in_four_lanes(a, n, transpositions);
   } else {
     factorise_in_two_lanes(a, n, transpositions);

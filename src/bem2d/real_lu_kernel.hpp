@@ -1,7 +1,7 @@
 #pragma once
 // Private to bem2d: the LU factorisation with partial pivoting of a small dense real matrix (the
 // section solver's influence matrices, tens to a few hundred unknowns) and its solves of a few
-// right-hand sides, in two builds (vector_lanes.hpp) that give the same factors and solutions to
+// right-hand sides, in two builds (core/vector_lanes.hpp) that give the same factors and solutions to
 // the bit. (Eigen's blocked triangular solves spent more on packing than on products at these
 // sizes: with these, the 60-panel half-section 0.465 -> 0.444 ms, the S-175 memory 630 -> 612 ms.)
 

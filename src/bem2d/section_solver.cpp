@@ -23,7 +23,7 @@
 #include "seastrip/waves/deep_water.hpp"
 #include "hull_pressure.hpp"
 #include "influence_lu.hpp"
-#include "vector_lanes.hpp"
+#include "../core/vector_lanes.hpp"
 #include "wave_kernel.hpp"
 
 namespace seastrip::bem2d {
@@ -757,7 +757,7 @@ const Panel& SectionSolver::unknown_panel(int j) const {
 }
 
 void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspace) const {
-  if (detail::four_lane_kernels()) {
+  if (core::detail::four_lane_kernels()) {
     row_node_terms_in_four_lanes(i, wave_number, workspace);
   } else {
     row_node_terms_in_lanes<2>(i, wave_number, workspace);
@@ -767,7 +767,7 @@ void SectionSolver::row_node_terms(int i, double wave_number, Workspace& workspa
 // The four-lane build: the body below with everything it calls inlined (flatten), so that the
 // table's polynomials run in AVX2's four-lane vectors. Without FMA: a fused product would round
 // differently from the two-lane build's.
-#if SEASTRIP_BEM2D_FOUR_LANE_BUILD
+#if SEASTRIP_FOUR_LANE_BUILD
 __attribute__((target("avx2"), flatten))
 #endif
 void SectionSolver::row_node_terms_in_four_lanes(int i, double wave_number, Workspace& workspace) const {

@@ -2,7 +2,7 @@
 // influence matrices: P A = L U to rounding, the pivots LAPACK and Eigen choose, solutions that
 // agree with Eigen's PartialPivLU to rounding, a singular matrix left singular, its own solves of
 // A X = B and A^T X = B backward stable, and the same factors and solutions to the bit in its two
-// builds (vector_lanes.hpp).
+// builds (core/vector_lanes.hpp).
 #include "bem2d/real_lu_kernel.hpp"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-#include "bem2d/vector_lanes.hpp"
+#include "core/vector_lanes.hpp"
 
 namespace {
 
@@ -92,12 +92,12 @@ TEST(RealLuKernel, LeavesASingularMatrixSingular) {
 }
 
 TEST(RealLuKernel, GivesTheSameFactorsToTheBitInBothBuilds) {
-  if (!seastrip::bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  if (!seastrip::core::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
   for (int n : {3, 30, 39, 78, 161}) {
     const MatrixXd a = random_matrix(n, 90U + static_cast<unsigned>(n));
-    seastrip::bem2d::detail::allow_four_lane_kernels(false);
+    seastrip::core::detail::allow_four_lane_kernels(false);
     const Factors two_lanes = factorise(a);
-    seastrip::bem2d::detail::allow_four_lane_kernels(true);
+    seastrip::core::detail::allow_four_lane_kernels(true);
     const Factors four_lanes = factorise(a);
     EXPECT_EQ(std::memcmp(two_lanes.lu.data(), four_lanes.lu.data(), sizeof(double) * static_cast<std::size_t>(n * n)), 0) << "n = " << n;
     EXPECT_EQ(two_lanes.transpositions, four_lanes.transpositions) << "n = " << n;
@@ -131,19 +131,19 @@ TEST(RealLuKernel, SolvesForwardAndTransposedBackwardStably) {
 }
 
 TEST(RealLuKernel, GivesTheSameSolutionsToTheBitInBothBuilds) {
-  if (!seastrip::bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  if (!seastrip::core::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
   for (int n : {3, 28, 39, 78}) {
     const MatrixXd a = random_matrix(n, 130U + static_cast<unsigned>(n));
     const Factors f = factorise(a);
     for (bool transposed : {false, true}) {
       MatrixXd solutions[2];
       for (int build = 0; build < 2; ++build) {
-        seastrip::bem2d::detail::allow_four_lane_kernels(build == 1);
+        seastrip::core::detail::allow_four_lane_kernels(build == 1);
         solutions[build] = random_matrix(n, 13U).leftCols(std::min(n, 3));
         const auto solve = transposed ? seastrip::bem2d::detail::solve_transposed_real_lu : seastrip::bem2d::detail::solve_real_lu;
         solve(f.lu.data(), n, f.transpositions.data(), solutions[build].data(), static_cast<int>(solutions[build].cols()), n);
       }
-      seastrip::bem2d::detail::allow_four_lane_kernels(true);
+      seastrip::core::detail::allow_four_lane_kernels(true);
       EXPECT_EQ(std::memcmp(solutions[0].data(), solutions[1].data(), sizeof(double) * static_cast<std::size_t>(solutions[0].size())), 0)
           << "n = " << n << ", transposed " << transposed;
     }

@@ -1,4 +1,4 @@
-// The section solver's kernels in their two builds (src/bem2d/vector_lanes.hpp): the four-lane
+// The section solver's kernels in their two builds (src/core/vector_lanes.hpp): the four-lane
 // AVX2 build and the two-lane build for any x86-64 processor give every output to the bit, so
 // that a result does not depend on the machine that computed it.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "bem2d/vector_lanes.hpp"
+#include "core/vector_lanes.hpp"
 #include "seastrip/bem2d/section_solver.hpp"
 #include "seastrip/geometry/section.hpp"
 #include "seastrip/waves/deep_water.hpp"
@@ -65,7 +65,7 @@ void expect_same_bits(const bem2d::FrequencyResult& a, const bem2d::FrequencyRes
 // frequencies (most nodes near w = 0, the series of e^w - 1) to short waves (nodes off the
 // table), with headings, free-surface points, the near-field drift and hull pressures.
 TEST(VectorLanes, FourLaneBuildGivesEveryOutputToTheBit) {
-  if (!bem2d::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  if (!core::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
   geometry::SectionInput full;
   full.points = geometry::Section::lewis(20.0, 8.0, 0.95).full_contour();
   full.source = "Lewis form, full contour";
@@ -83,9 +83,9 @@ TEST(VectorLanes, FourLaneBuildGivesEveryOutputToTheBit) {
         bem2d::FrequencyRequest request{omega, {90.0, 150.0, 30.0}, {-30.0, 25.0}, {}};
         request.near_field_drift = true;
         request.hull_pressures = true;
-        bem2d::detail::allow_four_lane_kernels(false);
+        core::detail::allow_four_lane_kernels(false);
         const auto two_lanes = solver.solve(request);
-        bem2d::detail::allow_four_lane_kernels(true);
+        core::detail::allow_four_lane_kernels(true);
         const auto four_lanes = solver.solve(request);
         expect_same_bits(two_lanes, four_lanes,
                          "section " + std::to_string(s) + ", depth " + std::to_string(depth) + " m, omega " + std::to_string(omega) + " rad/s");
