@@ -60,7 +60,7 @@ if(SEASTRIP_OPENMP)
   target_link_libraries(seastrip_strip PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-seastrip_module(memory SOURCES memory/radiation_kernels.cpp memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp memory/database_memory.cpp
+seastrip_module(memory SOURCES memory/radiation_kernels.cpp memory/retardation.cpp memory/state_space.cpp memory/ship_memory.cpp memory/strip_memory.cpp memory/database_memory.cpp memory/trig_lanes.cpp
   DEPENDS seastrip::bem2d seastrip::strip seastrip::hydrodb)
 
 seastrip_module(timedomain

@@ -9,6 +9,7 @@
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/memory/retardation.hpp"
+#include "trig_lanes.hpp"
 
 namespace seastrip::memory::detail {
 
@@ -109,7 +110,9 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
 
 /// Tabulates K_kj(n dt) = (2/pi) int_0^inf b_kj cos(omega n dt) d omega for n < total, for every
 /// active entry (b linear from `at_zero[kj]` at omega = 0 to the first frequency, 0 when
-/// `at_zero` is empty; analytic tails), into `kernels` (resized to total).
+/// `at_zero` is empty; analytic tails), into `kernels`: the active entries resized to total, the
+/// others emptied (they are zero; a section's four couplings zero by symmetry had been stored as
+/// zeros, and zeroing and faulting in their pages was a fiftieth of a ship's memory).
 ///
 /// With `relative_cutoff` > 0 the caller keeps only cutoff_samples(kernels, active,
 /// relative_cutoff), and the tabulation may stop early, after the block past which no active
@@ -121,7 +124,7 @@ template <class Kernels, class Values, class Tails, class Active>
 void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const Tails& tails, const Active& active,
                       double dt, std::size_t total, Kernels& kernels, const std::vector<double>& at_zero = {},
                       double relative_cutoff = 0.0) {
-  for (auto& kernel : kernels) kernel.assign(total, 0.0);
+  for (std::size_t kj = 0; kj < kernels.size(); ++kj) kernels[kj].assign(active[kj] ? total : 0, 0.0);
   std::vector<CosineTransformAtTimes> transforms;
   std::vector<std::size_t> entries;
   for (std::size_t kj = 0; kj < kernels.size(); ++kj) {
@@ -130,19 +133,20 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     entries.push_back(kj);
   }
   if (entries.empty() || omegas.empty()) return;
-  // Where the sums telescope, every entry's dot product with the cosines of a block of times is
-  // one matrix product, [entries x omegas] * [omegas x block]; the other times (t below the
-  // threshold, or a grid with repeated frequencies) take operator() at once.
-  const auto count = static_cast<Eigen::Index>(omegas.size());
-  const auto rows = static_cast<Eigen::Index>(entries.size());
+  // Where the sums telescope, every entry's dot product with each time's cosines as the
+  // recurrence gives them (weighted_sums, in four fixed partial sums); the other times (t below
+  // the threshold, or a grid with repeated frequencies) take operator() at once. Blocks of times
+  // for the early stop's test.
+  const std::size_t count = omegas.size();
+  const std::size_t rows = entries.size();
   const bool telescoping = !transforms.front().telescope_weights().empty();
-  Eigen::MatrixXd weights(rows, telescoping ? count : 0);
-  for (Eigen::Index e = 0; e < rows && telescoping; ++e) {
-    weights.row(e) = Eigen::Map<const Eigen::RowVectorXd>(transforms[static_cast<std::size_t>(e)].telescope_weights().data(), count);
+  std::vector<double> weights(telescoping ? rows * count : 0);  // entry by entry
+  for (std::size_t e = 0; e < rows && telescoping; ++e) {
+    std::copy(transforms[e].telescope_weights().begin(), transforms[e].telescope_weights().end(), weights.begin() + static_cast<std::ptrdiff_t>(e * count));
   }
   constexpr std::size_t block = 128;
-  Eigen::MatrixXd cosines(count, static_cast<Eigen::Index>(block)), dots(rows, static_cast<Eigen::Index>(block));
-  std::vector<double> last_sine(block);
+  std::vector<double> dots(rows * block);  // sample by sample
+  std::vector<double> last_cosine(block), last_sine(block);
   std::vector<double> largest(entries.size(), 0.0);
   // Entries whose tails have one exponent and start share tail_shape at each t (a ship's
   // sections often have n = 2 in every entry): one continued fraction per group and sample.
@@ -175,14 +179,14 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
     for (std::size_t m = 0; m < size; ++m) {
       trig.next();
       const double t = static_cast<double>(start + m) * dt;
-      cosines.col(static_cast<Eigen::Index>(m)) = Eigen::Map<const Eigen::VectorXd>(trig.cosines().data(), count);
+      last_cosine[m] = trig.cosines().back();
       last_sine[m] = trig.sines().back();
+      if (telescoping) weighted_sums(weights.data(), rows, trig.cosines().data(), count, dots.data() + m * rows);
       for (std::size_t e = 0; e < entries.size(); ++e) {
         if (!transforms[e].telescopes_at(t)) kernels[entries[e]][start + m] = 2.0 / pi * transforms[e](t, trig.cosines(), trig.sines());
       }
     }
     if (!telescoping) continue;
-    dots.leftCols(static_cast<Eigen::Index>(size)).noalias() = weights * cosines.leftCols(static_cast<Eigen::Index>(size));
     for (std::size_t m = 0; m < size; ++m) {
       const double t = static_cast<double>(start + m) * dt;
       bool shapes_formed = false;  // only at times that telescope (the others took operator() above)
@@ -192,7 +196,7 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
           // e^{i omega_N t} from the recurrence where the tail starts at the last frequency (as
           // fit_tail's do): the tail's leading term, -f_N sin(omega_N t) / t, then cancels the
           // telescoped sum's f_N sin(omega_N t) / t with the very same sine.
-          const std::complex<double> exp_last(cosines(count - 1, static_cast<Eigen::Index>(m)), last_sine[m]);
+          const std::complex<double> exp_last(last_cosine[m], last_sine[m]);
           for (std::size_t g = 0; g < tail_groups.size(); ++g) {
             const auto [exponent, tail_start] = tail_groups[g];
             group_shape[g] = tail_start == omegas.back() ? tail_shape(exponent, tail_start * t, exp_last) : tail_shape(exponent, tail_start * t);
@@ -201,7 +205,7 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
         }
         const double shape = tail_group[e] < 0 ? 0.0 : group_shape[static_cast<std::size_t>(tail_group[e])];
         kernels[entries[e]][start + m] =
-            2.0 / pi * transforms[e].telescoped(t, dots(static_cast<Eigen::Index>(e), static_cast<Eigen::Index>(m)), last_sine[m], shape);
+            2.0 / pi * transforms[e].telescoped(t, dots[m * rows + e], last_sine[m], shape);
       }
     }
     if (relative_cutoff > 0.0 && start + size < total && nothing_kept_after(start + size)) {
@@ -212,14 +216,17 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
 }
 
 /// Samples of the kernels to keep: up to one past the last time any active kernel exceeds
-/// `relative_cutoff` of its own maximum (at least 2, at most all).
+/// `relative_cutoff` of its own maximum (at least 2, at most all the active ones have; 2 when none
+/// is active).
 template <class Kernels, class Active>
 std::size_t cutoff_samples(const Kernels& kernels, const Active& active, double relative_cutoff) {
   std::size_t last = 1;
   std::size_t total = 0;
+  bool any_active = false;
   for (std::size_t kj = 0; kj < kernels.size(); ++kj) {
-    total = std::max(total, kernels[kj].size());
     if (!active[kj]) continue;
+    any_active = true;
+    total = std::max(total, kernels[kj].size());
     double maximum = 0.0;
     for (double v : kernels[kj]) maximum = std::max(maximum, std::abs(v));
     for (std::size_t n = kernels[kj].size(); n-- > 0;) {
@@ -229,7 +236,7 @@ std::size_t cutoff_samples(const Kernels& kernels, const Active& active, double 
       }
     }
   }
-  return std::min(total, last + 1);
+  return any_active ? std::min(total, last + 1) : 2;
 }
 
 /// max |model(i) - reference(i)| / max |reference(i)| over the frequencies >= minimum_omega

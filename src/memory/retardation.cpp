@@ -1,6 +1,7 @@
 #include "seastrip/memory/retardation.hpp"
 
 #include "kernel_transforms.hpp"
+#include "trig_lanes.hpp"
 
 #include <fmt/format.h>
 
@@ -166,11 +167,7 @@ void TrigRecurrence::next() {
     trig_tables(omegas_, static_cast<double>(n_) * dt_, cos_, sin_);
     return;
   }
-  for (std::size_t i = 0; i < cos_.size(); ++i) {
-    const double c = cos_[i] * step_cos_[i] - sin_[i] * step_sin_[i];
-    sin_[i] = sin_[i] * step_cos_[i] + cos_[i] * step_sin_[i];
-    cos_[i] = c;
-  }
+  rotate_phases(cos_.data(), sin_.data(), step_cos_.data(), step_sin_.data(), cos_.size());
 }
 
 void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& series, double dt, const std::vector<double>& omegas,
@@ -187,14 +184,12 @@ void fourier_of_samples_batch(const std::vector<const std::vector<double>*>& ser
   // (the earlier form) spend more on packing and copying than on products (perf).
   Eigen::MatrixXd cos_sum = Eigen::MatrixXd::Zero(count, entries), sin_sum = Eigen::MatrixXd::Zero(count, entries);
   TrigRecurrence trig(omegas, dt);
+  std::vector<double> values(static_cast<std::size_t>(entries));
   for (std::size_t n = 0; n < samples; ++n) {
     trig.next();
-    const Eigen::Map<const Eigen::VectorXd> cosines(trig.cosines().data(), count), sines(trig.sines().data(), count);
-    for (Eigen::Index e = 0; e < entries; ++e) {
-      const double value = (*series[static_cast<std::size_t>(e)])[n];
-      cos_sum.col(e) += value * cosines;
-      sin_sum.col(e) += value * sines;
-    }
+    for (std::size_t e = 0; e < values.size(); ++e) values[e] = (*series[e])[n];
+    add_scaled(values.data(), values.size(), trig.cosines().data(), omegas.size(), cos_sum.data());
+    add_scaled(values.data(), values.size(), trig.sines().data(), omegas.size(), sin_sum.data());
   }
   // Filon's weights with the end corrections (derivation in the header), term by term as
   // fourier_of_samples integrates each segment: interior samples weigh (2 - 2 cos(w dt)) / (w^2 dt);
@@ -462,7 +457,9 @@ RetardationFunctions::RetardationFunctions(const RadiationData& data, const Reta
   detail::tabulate_kernels(data.omegas, b, tails_, active_, dt_, total, kernels_, at_zero, options.relative_cutoff);
   // Cut-off: the last time any active |K_kj| exceeds relative_cutoff of its own maximum.
   samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
-  for (auto& kernel : kernels_) kernel.resize(samples_);
+  for (int kj = 0; kj < 9; ++kj) {
+    if (active_[kj]) kernels_[kj].resize(samples_);  // the others are zero and stay empty
+  }
 }
 
 Eigen::Matrix3d RetardationFunctions::operator()(double t) const {
@@ -473,7 +470,7 @@ Eigen::Matrix3d RetardationFunctions::operator()(double t) const {
   if (n + 1 >= samples_) return k;
   const double fraction = position - static_cast<double>(n);
   for (int kj = 0; kj < 9; ++kj) {
-    k(kj / 3, kj % 3) = (1.0 - fraction) * kernels_[kj][n] + fraction * kernels_[kj][n + 1];
+    if (active_[kj]) k(kj / 3, kj % 3) = (1.0 - fraction) * kernels_[kj][n] + fraction * kernels_[kj][n + 1];
   }
   return k;
 }

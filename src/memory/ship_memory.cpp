@@ -98,7 +98,9 @@ ShipRetardation::ShipRetardation(const ShipRadiationData& data, const Retardatio
   const auto total = static_cast<std::size_t>(std::ceil(window / dt_)) + 1;
   detail::tabulate_kernels(data.omegas, b, tails, active_, dt_, total, kernels_, {}, options.relative_cutoff);
   samples_ = detail::cutoff_samples(kernels_, active_, options.relative_cutoff);
-  for (auto& kernel : kernels_) kernel.resize(samples_);
+  for (std::size_t kj = 0; kj < kernels_.size(); ++kj) {
+    if (active_[kj]) kernels_[kj].resize(samples_);  // the others are zero and stay empty
+  }
 }
 
 strip::Matrix6 ShipRetardation::rebuilt_added_mass(double omega) const {

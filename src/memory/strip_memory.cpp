@@ -212,8 +212,6 @@ void StripMemory::assemble_ship_kernels(const strip::ShipModel& ship, const std:
   for (std::size_t s = 0; s < stations.size(); ++s) {
     previous[s] = kernels[s](0.0);
     sections_.push_back({stations[s].x, stations[s].hull_index, {}, {}, stations[s].solver->infinite_frequency_added_mass()});
-    sections_.back().kernel.reserve(count);
-    sections_.back().integrated_kernel.reserve(count);
   }
   for (std::size_t n = 0; n < count; ++n) {
     const double t = static_cast<double>(n) * dt;

@@ -113,8 +113,8 @@ class RetardationFunctions {
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] double cutoff_time() const noexcept { return dt_ * static_cast<double>(samples_ - 1); }
   [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
-  /// K_kj at sample n (t = n dt), 0 <= n < samples().
-  [[nodiscard]] double sample(int k, int j, std::size_t n) const { return kernels_[k * 3 + j][n]; }
+  /// K_kj at sample n (t = n dt), 0 <= n < samples(); 0 for an entry that is not active.
+  [[nodiscard]] double sample(int k, int j, std::size_t n) const { return active_[k * 3 + j] ? kernels_[k * 3 + j][n] : 0.0; }
   /// K(t) by linear interpolation, 0 beyond the cut-off.
   [[nodiscard]] Eigen::Matrix3d operator()(double t) const;
   [[nodiscard]] const Eigen::Matrix3d& added_mass_infinite() const noexcept { return added_mass_infinite_; }

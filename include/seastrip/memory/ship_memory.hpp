@@ -59,7 +59,11 @@ class ShipRetardation {
   [[nodiscard]] double time_step() const noexcept { return dt_; }
   [[nodiscard]] std::size_t samples() const noexcept { return samples_; }
   [[nodiscard]] double cutoff_time() const noexcept { return dt_ * static_cast<double>(samples_ - 1); }
-  [[nodiscard]] double sample(int k, int j, std::size_t n) const { return kernels_[static_cast<std::size_t>(k * 6 + j)][n]; }
+  /// K_kj at sample n (t = n dt), 0 <= n < samples(); 0 for an entry that is not active.
+  [[nodiscard]] double sample(int k, int j, std::size_t n) const {
+    const auto kj = static_cast<std::size_t>(k * 6 + j);
+    return active_[kj] ? kernels_[kj][n] : 0.0;
+  }
   [[nodiscard]] bool active(int k, int j) const { return active_[static_cast<std::size_t>(k * 6 + j)]; }
   [[nodiscard]] const strip::InfiniteFrequencyTerms& infinite() const noexcept { return infinite_; }
 

@@ -3,12 +3,14 @@
 // the radiation coefficients alone against the full radiation data.
 #include "seastrip/memory/retardation.hpp"
 
+#include "../../../src/core/vector_lanes.hpp"
 #include "../../../src/memory/kernel_transforms.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "seastrip/core/constants.hpp"
 #include "seastrip/core/error.hpp"
@@ -108,9 +110,9 @@ TEST(KernelTransforms, TabulationStoppedAtTheBoundKeepsTheSameKernels) {
 }
 
 // Entries whose tails share exponent and start share one tail shape per sample: tabulated
-// together, each kernel is the one tabulated alone, also beside an entry with another exponent
-// (to rounding: the cosine sums are one matrix product, whose order depends on its row count;
-// a shape taken from the wrong exponent would be off by the tail's share, 1e-4 and more).
+// together, each kernel is the one tabulated alone, to the bit (each entry's cosine sum is its
+// own, whatever the number of entries), also beside an entry with another exponent (a shape
+// taken from the wrong exponent would be off by the tail's share, 1e-4 and more).
 TEST(KernelTransforms, EntriesSharingATailShapeGiveTheirOwnKernels) {
   std::vector<double> omegas;
   for (int i = 0; i < 200; ++i) omegas.push_back(0.2 + 0.02 * i);
@@ -129,10 +131,38 @@ TEST(KernelTransforms, EntriesSharingATailShapeGiveTheirOwnKernels) {
     std::array<std::vector<double>, 3> alone;
     memory::detail::tabulate_kernels(omegas, b, tails, only, 0.02, 3000, alone);
     ASSERT_EQ(alone[e].size(), together[e].size());
-    double largest = 0.0;
-    for (double v : alone[e]) largest = std::max(largest, std::abs(v));
-    for (std::size_t n = 0; n < alone[e].size(); ++n) ASSERT_NEAR(alone[e][n], together[e][n], 1e-13 * largest) << "entry " << e << " sample " << n;
+    for (std::size_t n = 0; n < alone[e].size(); ++n) ASSERT_EQ(alone[e][n], together[e][n]) << "entry " << e << " sample " << n;
   }
+}
+
+// The loops over the frequencies at every sample (trig_lanes.hpp) have two builds, the
+// four-lane one for AVX2: the kernels, with tails and early times, and the Kramers-Kronig sums
+// of several series must be the same to the bit in both.
+TEST(KernelTransforms, FourLaneBuildGivesTheSameKernelsAndSumsToTheBit) {
+  if (!core::detail::four_lane_kernels()) GTEST_SKIP() << "this processor runs the two-lane build only";
+  std::vector<double> omegas;
+  for (int i = 0; i < 203; ++i) omegas.push_back(0.05 + 0.0213 * i);  // not a multiple of four
+  std::array<std::vector<double>, 3> b{damping_like(omegas), damping_like(omegas), {}};
+  for (double& v : b[1]) v *= -0.37;
+  for (double w : omegas) b[2].push_back(w * w / (1.0 + std::pow(w / 1.1, 7.0)));
+  std::array<memory::Tail, 3> tails;
+  for (int e = 0; e < 3; ++e) tails[e] = memory::fit_tail(omegas, b[e]);
+  const std::array<bool, 3> active{true, true, true};
+  std::array<std::array<std::vector<double>, 3>, 2> kernels;
+  std::array<Eigen::MatrixXd, 2> cosine, sine;
+  for (int build = 0; build < 2; ++build) {
+    core::detail::allow_four_lane_kernels(build == 1);
+    memory::detail::tabulate_kernels(omegas, b, tails, active, 0.021, 5000, kernels[build]);
+    memory::detail::fourier_of_samples_batch({&kernels[build][0], &kernels[build][1], &kernels[build][2]}, 0.021, omegas,
+                                             cosine[build], sine[build]);
+  }
+  core::detail::allow_four_lane_kernels(true);
+  for (int e = 0; e < 3; ++e) {
+    ASSERT_EQ(kernels[0][e].size(), kernels[1][e].size());
+    EXPECT_EQ(std::memcmp(kernels[0][e].data(), kernels[1][e].data(), sizeof(double) * kernels[0][e].size()), 0) << "entry " << e;
+  }
+  EXPECT_EQ(std::memcmp(cosine[0].data(), cosine[1].data(), sizeof(double) * static_cast<std::size_t>(cosine[0].size())), 0);
+  EXPECT_EQ(std::memcmp(sine[0].data(), sine[1].data(), sizeof(double) * static_cast<std::size_t>(sine[0].size())), 0);
 }
 
 TEST(KernelTransforms, TrigRecurrenceStaysOnTheExactValues) {
