@@ -349,10 +349,36 @@ double detail::tail_cosine_integral(const Tail& tail, double scale, double t) {
 
 double detail::tail_shape(int n, double x) { return tail_shape(n, x, std::exp(complex(0.0, x))); }
 
+namespace {
+// Where tail_shape takes the asymptotic series instead of the continued fraction.
+constexpr double asymptotic_tail_from = 100.0;
+}  // namespace
+
 double detail::tail_shape(int n, double x, complex exp_ix) {
   const complex z(0.0, -x);  // E_n(-i x): int_1^inf e^{i x s} s^-n ds
   const complex e_minus_z = exp_ix;
   complex e_n;
+  if (x >= asymptotic_tail_from) {
+    // The asymptotic series (DLMF 8.20.2): E_n(z) ~ (e^{-z} / z) sum_k (-1)^k (n)_k z^-k, here
+    // with 1/z = i/x, so its terms u_{k+1} = -u_k (n + k) i / x are real and imaginary in turn:
+    // no complex division (the continued fraction took two per step). With x >= 100 and
+    // n <= 12 (fit_tail's range) the terms fall below 1e-17 of the sum long before they would
+    // grow again; Re E_n = (-B cos x - A sin x) / x for the sum A + iB.
+    const double inverse_x = 1.0 / x;
+    double term_re = 1.0, term_im = 0.0, sum_re = 1.0, sum_im = 0.0;
+    for (int k = 0; k < 80; ++k) {
+      const double factor = -static_cast<double>(n + k) * inverse_x;
+      const double next_re = -term_im * factor;
+      term_im = term_re * factor;
+      term_re = next_re;
+      sum_re += term_re;
+      sum_im += term_im;
+      if (std::abs(term_re) + std::abs(term_im) < 1e-17 * (std::abs(sum_re) + std::abs(sum_im))) {
+        return (-sum_im * exp_ix.real() - sum_re * exp_ix.imag()) * inverse_x;
+      }
+    }
+    // Not converged (an exponent far beyond fit_tail's): the continued fraction below.
+  }
   if (x <= 2.0 * n + 2.0) {
     // Upward from E1 (stable while |z| is below about n): E_{m+1} = (e^{-z} - z E_m) / m.
     e_n = bem2d::exponential_integral(z);

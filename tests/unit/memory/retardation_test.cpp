@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <complex>
 #include <cstring>
 
 #include "seastrip/core/constants.hpp"
@@ -31,6 +32,33 @@ TEST(Tail, CosineIntegralMatchesQuadrature) {
       for (double w = 3.0 + 0.5 * h; w < 4003.0; w += h) sum += 2.5 * std::pow(w, -n) * std::cos(w * t) * h;
       const double remainder_bound = 2.5 * std::pow(4003.0, 1.0 - n) / (n - 1.0);
       EXPECT_NEAR(memory::tail_cosine_integral(tail, t), sum, 2e-7 + 1.2 * remainder_bound) << "n " << n << " t " << t;
+    }
+  }
+}
+
+// Re E_n(-i x) at large x, where tail_shape sums the asymptotic series, against the continued
+// fraction of DLMF 8.19.17 evaluated here in long double (modified Lentz), for fit_tail's
+// exponents: agreement to 1e-15 of |E_n| ~ 1/x, from the switch at x = 100 to 2e4.
+TEST(Tail, ShapeAtLargeArgumentsMatchesTheContinuedFraction) {
+  using long_complex = std::complex<long double>;
+  const auto continued_fraction = [](int n, long double x) {
+    const long_complex z(0.0L, -x);
+    long_complex b = z + static_cast<long double>(n), c = 1e300L, d = 1.0L / b, h = d;
+    for (int i = 1; i < 1000; ++i) {
+      const long double a = -static_cast<long double>(i) * static_cast<long double>(n - 1 + i);
+      b += 2.0L;
+      d = 1.0L / (a * d + b);
+      c = b + a / c;
+      const long_complex delta = c * d;
+      h *= delta;
+      if (std::abs(delta - 1.0L) < 1e-19L) break;
+    }
+    return (h * std::exp(-z)).real();
+  };
+  for (int n : {2, 3, 5, 8, 12}) {
+    for (double x : {100.0, 100.5, 137.0, 250.0, 999.0, 4321.0, 20000.0}) {
+      const double reference = static_cast<double>(continued_fraction(n, x));
+      EXPECT_NEAR(memory::detail::tail_shape(n, x), reference, 1e-15 / x) << "n " << n << " x " << x;
     }
   }
 }
