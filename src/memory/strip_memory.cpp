@@ -221,8 +221,8 @@ void StripMemory::assemble_ship_kernels(const strip::ShipModel& ship, const std:
       const Eigen::Matrix3d k = kernels[s](t);
       if (n > 0) lambda[s] += 0.5 * dt * (previous[s] + k);  // Lambda(t) = int_0^t K
       previous[s] = k;
-      sections_[s].kernel.push_back(k);
-      sections_[s].integrated_kernel.push_back(lambda[s]);
+      sections_[s].heave_kernel.push_back(k.row(1));
+      sections_[s].heave_integrated_kernel.push_back(lambda[s].row(1));
       const double w = stations[s].weight, x = stations[s].x;
       k_moment[0] += w * k, k_moment[1] += (w * x) * k, k_moment[2] += (w * x * x) * k;
       lambda_moment[0] += w * lambda[s], lambda_moment[1] += (w * x) * lambda[s];
@@ -265,8 +265,8 @@ LoadRadiation StripMemory::vertical_load_radiation(const strip::VerticalLoadMode
         c.damping.row(row) += -u * cd * a * slope + u * cu * a * p;
         c.stiffness.row(row) += -u * u * cu * a * slope;
         for (std::size_t n = 0; n < c.velocity_kernel.size(); ++n) {
-          const Eigen::RowVector3d k = section.kernel[n].row(1);
-          const Eigen::RowVector3d lambda = section.integrated_kernel[n].row(1);
+          const Eigen::RowVector3d& k = section.heave_kernel[n];
+          const Eigen::RowVector3d& lambda = section.heave_integrated_kernel[n];
           c.velocity_kernel[n].row(row) += cd * k * p + u * cu * lambda * p;
           c.displacement_kernel[n].row(row) += -u * cd * k * slope - u * u * cu * lambda * slope;
         }

@@ -123,11 +123,13 @@ class StripMemory {
  private:
   double speed_ = 0.0;
   RadiationKernels kernels_;
-  /// Per immersed station: x [m from midship], hull index, K_2D(n dt) and Lambda(n dt) (3x3), a_inf.
+  /// Per immersed station: x [m from midship], hull index, the heave rows of K_2D(n dt) and Lambda(n dt), a_inf.
   struct SectionMemory {
     double x = 0.0;
     std::size_t hull_index = 0;
-    std::vector<Eigen::Matrix3d> kernel, integrated_kernel;
+    /// The heave force's row of K(t) and of Lambda(t) = int_0^t K at the ship's samples: all
+    /// vertical_load_radiation uses (whole matrices had been three times the memory to fault in).
+    std::vector<Eigen::RowVector3d> heave_kernel, heave_integrated_kernel;
     Eigen::Matrix3d added_mass_infinite = Eigen::Matrix3d::Zero();
   };
   std::vector<SectionMemory> sections_;
