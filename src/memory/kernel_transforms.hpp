@@ -149,7 +149,7 @@ void tabulate_kernels(const std::vector<double>& omegas, const Values& b, const 
   std::vector<double> last_cosine(block), last_sine(block);
   std::vector<double> largest(entries.size(), 0.0);
   // Entries whose tails have one exponent and start share tail_shape at each t (a ship's
-  // sections often have n = 2 in every entry): one continued fraction per group and sample.
+  // sections often have n = 2 in every entry): one tail shape per group and sample.
   std::vector<std::pair<int, double>> tail_groups;    // (n, omega_N)
   std::vector<int> tail_group(entries.size(), -1);  // -1: no tail
   for (std::size_t e = 0; e < entries.size(); ++e) {
