@@ -1376,8 +1376,8 @@ void SectionSolver::solve_parity_block(const ParityBlock& block, double omega, d
   auto potential = workspace.block_potential.view(n_hull, mode_columns);
   potential.noalias() = potential_map * sigma.leftCols(mode_columns);
   // The force functionals of the hull potentials, for the headings alone (none in the
-  // radiation-only solves of a ship's memory).
-  auto weighted_map = workspace.weighted_map.view<3>(3, n_headings > 0 ? n : 0);
+  // radiation-only solves of a ship's memory, whose products below have no columns).
+  auto weighted_map = workspace.weighted_map.view<3>(3, n);
   if (n_headings > 0) weighted_map.noalias() = block.force_weights.transpose() * potential_map;
   const double mode_parity = parity == 0 ? 1.0 : static_cast<double>(parity);
   const std::vector<FullContourIndex> none;
