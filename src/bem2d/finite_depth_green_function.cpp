@@ -46,8 +46,15 @@ constexpr double decay_exponent = 36.0;
 }  // namespace
 
 FiniteDepthGreenFunction::FiniteDepthGreenFunction(double wave_number, double depth, double horizontal_span,
-                                                   double vertical_span)
-    : wave_number_(wave_number), depth_(depth) {
+                                                   double vertical_span) {
+  rebuild(wave_number, depth, horizontal_span, vertical_span);
+}
+
+void FiniteDepthGreenFunction::rebuild(double wave_number, double depth, double horizontal_span, double vertical_span) {
+  wave_number_ = wave_number;
+  depth_ = depth;
+  poles_.clear();
+  nodes_.clear();
   infinite_frequency_ = !std::isfinite(wave_number);
   propagating_ = infinite_frequency_ ? wave_number : waves::propagating_wave_number(wave_number, depth);
   if (!infinite_frequency_) {
@@ -73,7 +80,8 @@ void FiniteDepthGreenFunction::build_nodes(double horizontal_span, double vertic
   // A break at each pole keeps every node at least ~1 % of a piece away from it (a close pair,
   // K and k0 in deep water, gets one break between them: nodes between two poles a rounding
   // error apart would measure s - p with no correct digit).
-  std::vector<double> breaks{0.0, s_max};
+  auto& breaks = breaks_;
+  breaks.assign({0.0, s_max});
   for (const auto& pole : poles_) {
     if (pole.s < s_max) breaks.push_back(pole.s);
   }
@@ -243,6 +251,12 @@ GreenValue FiniteDepthGreenFunction::value(Point2 field, Point2 source) const {
 
 std::vector<FiniteDepthGreenFunction::Term> FiniteDepthGreenFunction::terms() const {
   std::vector<Term> list;
+  terms(list);
+  return list;
+}
+
+void FiniteDepthGreenFunction::terms(std::vector<Term>& list) const {
+  list.clear();
   list.reserve(nodes_.size() + poles_.size());
   for (const auto& node : nodes_) list.push_back({node.s, node.weight, node.alpha, node.beta, node.gamma});
   for (const auto& pole : poles_) {
@@ -251,7 +265,6 @@ std::vector<FiniteDepthGreenFunction::Term> FiniteDepthGreenFunction::terms() co
     const double e = std::exp(-2.0 * pole.s * depth_);
     list.push_back({pole.s, complex(-pole.window_sum, pi), pole.a, pole.b * e, pole.c * e * e});
   }
-  return list;
 }
 
 double FiniteDepthGreenFunction::constant_term() const {
@@ -295,9 +308,9 @@ Exponentials exponentials(const FiniteDepthGreenFunction::Term& term, double z) 
 
 // Source features per panel and term: Gauss sums of (e^{s zeta} cos s eta, e^{s zeta} sin s eta,
 // e^{-s zeta} cos s eta, e^{-s zeta} sin s eta) times the panel length.
-Eigen::MatrixXd source_features(const std::vector<FiniteDepthGreenFunction::Term>& terms,
-                                std::span<const SourcePanel> sources) {
-  Eigen::MatrixXd features = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(sources.size()), 4 * static_cast<Eigen::Index>(terms.size()));
+void source_features(const std::vector<FiniteDepthGreenFunction::Term>& terms, std::span<const SourcePanel> sources,
+                     Eigen::Map<Eigen::MatrixXd> features) {
+  features.setZero();
   for (std::size_t j = 0; j < sources.size(); ++j) {
     const SourcePanel& panel = sources[j];
     const double length = norm(panel.end - panel.start);
@@ -317,7 +330,6 @@ Eigen::MatrixXd source_features(const std::vector<FiniteDepthGreenFunction::Term
       }
     }
   }
-  return features;
 }
 
 // Field features of the potential and of the normal derivative for the source features above
@@ -325,18 +337,11 @@ Eigen::MatrixXd source_features(const std::vector<FiniteDepthGreenFunction::Term
 // written as sums of products). Real and imaginary parts apart: only the poles' weights (the
 // last terms) are complex, so `imaginary` holds their columns only.
 struct FieldFeatures {
-  Eigen::MatrixXd real, imaginary;
+  Eigen::Map<Eigen::MatrixXd> real, imaginary;
 };
 void field_features(const std::vector<FiniteDepthGreenFunction::Term>& terms, std::size_t pole_count,
                     std::span<const Point2> fields, std::span<const Point2> normals, FieldFeatures& potential,
                     FieldFeatures& derivative) {
-  const auto rows = static_cast<Eigen::Index>(fields.size());
-  const auto columns = 4 * static_cast<Eigen::Index>(terms.size());
-  const auto pole_columns = 4 * static_cast<Eigen::Index>(pole_count);
-  for (auto* f : {&potential, &derivative}) {
-    f->real.resize(rows, columns);
-    f->imaginary.resize(rows, pole_columns);
-  }
   const std::size_t first_pole = terms.size() - pole_count;
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const Point2 p = fields[i], n = normals[i];
@@ -366,27 +371,61 @@ void field_features(const std::vector<FiniteDepthGreenFunction::Term>& terms, st
   }
 }
 
+// out = a b^T by Eigen's blocked product in slices of the shared dimension small enough for its
+// packing buffers to fit its stack allocation (EIGEN_STACK_ALLOCATION_LIMIT): one product over
+// the few hundred quadrature terms took them from the heap at every frequency.
+void multiply_by_transpose(Eigen::Ref<const Eigen::MatrixXd> a, Eigen::Ref<const Eigen::MatrixXd> b, Eigen::Map<Eigen::MatrixXd> out) {
+  constexpr auto stack_doubles = static_cast<Eigen::Index>(EIGEN_STACK_ALLOCATION_LIMIT / sizeof(double));
+  const Eigen::Index slice = std::max<Eigen::Index>(1, stack_doubles / std::max<Eigen::Index>({a.rows(), b.rows(), 1}) / 2);
+  out.setZero();
+  for (Eigen::Index k = 0; k < a.cols(); k += slice) {
+    const Eigen::Index width = std::min(slice, a.cols() - k);
+    out.noalias() += a.middleCols(k, width) * b.middleCols(k, width).transpose();
+  }
+}
+
 }  // namespace
 
 FiniteDepthInfluence finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields,
                                             std::span<const Point2> normals, std::span<const SourcePanel> sources) {
+  FiniteDepthScratch scratch;
+  finite_depth_influence(wave_number, depth, fields, normals, sources, scratch);
+  return {scratch.potential(), scratch.normal_derivative()};
+}
+
+void finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields, std::span<const Point2> normals,
+                            std::span<const SourcePanel> sources, FiniteDepthScratch& scratch) {
   const Span span = span_of(fields, sources);
-  const FiniteDepthGreenFunction green(wave_number, depth, span.horizontal, span.vertical);
-  const auto terms = green.terms();
+  auto& green = scratch.green_;
+  green.rebuild(wave_number, depth, span.horizontal, span.vertical);
+  auto& terms = scratch.terms_;
+  green.terms(terms);
   const std::size_t pole_count = terms.size() - green.quadrature_nodes();
-  FieldFeatures field_potential, field_derivative;
-  field_features(terms, pole_count, fields, normals, field_potential, field_derivative);
-  const Eigen::MatrixXd source = source_features(terms, sources);
+  const auto rows = static_cast<Eigen::Index>(fields.size()), columns = static_cast<Eigen::Index>(sources.size());
+  const auto feature_columns = 4 * static_cast<Eigen::Index>(terms.size());
   const auto pole_columns = 4 * static_cast<Eigen::Index>(pole_count);
-  const auto product = [&](const FieldFeatures& field) -> Eigen::MatrixXcd {
-    Eigen::MatrixXcd result(field.real.rows(), source.rows());
-    result.real().noalias() = field.real * source.transpose();
-    result.imag().noalias() = field.imaginary * source.rightCols(pole_columns).transpose();
-    return result;
+  using Scratch = FiniteDepthScratch;
+  FieldFeatures field_potential{Scratch::view(scratch.field_potential_real_, rows, feature_columns),
+                                Scratch::view(scratch.field_potential_imaginary_, rows, pole_columns)};
+  FieldFeatures field_derivative{Scratch::view(scratch.field_derivative_real_, rows, feature_columns),
+                                 Scratch::view(scratch.field_derivative_imaginary_, rows, pole_columns)};
+  field_features(terms, pole_count, fields, normals, field_potential, field_derivative);
+  const auto source = Scratch::view(scratch.source_features_, columns, feature_columns);
+  source_features(terms, sources, source);
+  scratch.rows_ = rows;
+  scratch.columns_ = columns;
+  auto product_real = Scratch::view(scratch.product_real_, rows, columns);
+  auto product_imaginary = Scratch::view(scratch.product_imaginary_, rows, columns);
+  const auto product = [&](const FieldFeatures& field, Eigen::Map<Eigen::MatrixXcd> result) {
+    multiply_by_transpose(field.real, source, product_real);
+    multiply_by_transpose(field.imaginary, source.rightCols(pole_columns), product_imaginary);
+    result.real() = product_real;
+    result.imag() = product_imaginary;
   };
-  FiniteDepthInfluence influence;
-  influence.potential = product(field_potential);
-  influence.normal_derivative = product(field_derivative);
+  auto potential = Scratch::view(scratch.potential_, rows, columns);
+  auto derivative = Scratch::view(scratch.derivative_, rows, columns);
+  product(field_potential, potential);
+  product(field_derivative, derivative);
   // The source-independent constant of R, and the bottom image ln(r3 / 2h) analytically.
   const double constant = green.constant_term();
   for (std::size_t j = 0; j < sources.size(); ++j) {
@@ -395,12 +434,10 @@ FiniteDepthInfluence finite_depth_influence(double wave_number, double depth, st
     const double length = norm(sources[j].end - sources[j].start);
     for (std::size_t i = 0; i < fields.size(); ++i) {
       const auto row = static_cast<Eigen::Index>(i), col = static_cast<Eigen::Index>(j);
-      influence.potential(row, col) +=
-          length * (constant - std::log(2.0 * depth)) + log_distance_panel_integral(fields[i], image1, image2);
-      influence.normal_derivative(row, col) += log_distance_panel_normal_derivative(fields[i], normals[i], image1, image2);
+      potential(row, col) += length * (constant - std::log(2.0 * depth)) + log_distance_panel_integral(fields[i], image1, image2);
+      derivative(row, col) += log_distance_panel_normal_derivative(fields[i], normals[i], image1, image2);
     }
   }
-  return influence;
 }
 
 }  // namespace seastrip::bem2d

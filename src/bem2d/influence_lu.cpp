@@ -191,6 +191,10 @@ bool RealPlusLowRankLu::split(Eigen::Map<const Eigen::MatrixXcd> matrix) {
   rest_.resize(entries);
   left_.resize(static_cast<std::size_t>(n * max_rank));
   right_.resize(static_cast<std::size_t>(n * max_rank));
+  // Room for the largest rank, so that a frequency whose rank is higher than the earlier ones'
+  // (finite depth's propagating mode adds one) allocates nothing either.
+  inverse_left_.reserve(static_cast<std::size_t>(n * max_rank));
+  inverse_transposed_right_.reserve(static_cast<std::size_t>(n * max_rank));
   Eigen::Map<Eigen::MatrixXd> real(real_.data(), n, n), rest(rest_.data(), n, n);
   matrix_l1_norm_ = 0.0;
   double largest = 0.0;

@@ -107,12 +107,11 @@ void zero_symmetry_couplings(Matrix& matrix) {
 // three-point formula of unequal steps within each smooth run of panels (one-sided at its ends):
 // second order in the panel size. A corner (normals turning by more than 30 degrees) ends a run,
 // so that no stencil differences across it, where the velocity is singular.
-Eigen::VectorXcd tangential_derivative(const std::vector<Panel>& contour, const Eigen::VectorXcd& phi) {
+void tangential_derivative(const std::vector<Panel>& contour, Eigen::Ref<const Eigen::VectorXcd> phi, Eigen::Ref<Eigen::VectorXcd> d) {
   const auto n = static_cast<Eigen::Index>(contour.size());
   const auto corner_after = [&](Eigen::Index k) {
     return !detail::smooth_between(contour[static_cast<std::size_t>(k)], contour[static_cast<std::size_t>(k + 1)]);
   };
-  Eigen::VectorXcd d(n);
   const auto gap = [&](Eigen::Index k) { return 0.5 * (contour[k].length + contour[k + 1].length); };  // midpoint k to k+1
   Eigen::Index run_start = 0;
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -132,7 +131,6 @@ Eigen::VectorXcd tangential_derivative(const std::vector<Panel>& contour, const 
     const double x = k < c ? -h1 : (k > c ? h2 : 0.0);
     d(k) = slope + curvature * x;
   }
-  return d;
 }
 
 // The exponent nu = pi / alpha of the corner between panels k and k + 1 (alpha the fluid's angle
@@ -179,11 +177,20 @@ double corner_face_velocity_integral(const std::array<double, 3>& s, const std::
 // zeta = (i omega / g) phi at the two waterline points wetting a strip between z = 0 and zeta:
 // F = (rho / 4) int |phi_s|^2 n ds - (rho g / 4) sum |zeta|^2 n / |n_y| (n into the fluid; the
 // strip's length is dz / |n_y|). Returns (F_y, F_z) [N/m per m^2].
-Eigen::Vector2d fixed_section_mean_force(const std::vector<Panel>& contour, const Eigen::VectorXcd& phi, double omega, double rho, double g) {
-  const auto slope = tangential_derivative(contour, phi);
+// The corner exponents of a contour (corner_exponent) between panels k and k + 1, 0 after the
+// last panel: geometry alone, formed once per solver.
+std::vector<double> corner_exponents(const std::vector<Panel>& contour) {
+  std::vector<double> exponent_after(contour.size(), 0.0);
+  for (std::size_t k = 0; k + 1 < contour.size(); ++k) exponent_after[k] = corner_exponent(contour, k);
+  return exponent_after;
+}
+
+// `exponent_after` from corner_exponents(contour); `slope` is scratch of the contour's size.
+Eigen::Vector2d fixed_section_mean_force(const std::vector<Panel>& contour, const std::vector<double>& exponent_after,
+                                         Eigen::Ref<const Eigen::VectorXcd> phi, Eigen::Ref<Eigen::VectorXcd> slope, double omega, double rho,
+                                         double g) {
+  tangential_derivative(contour, phi, slope);
   const std::size_t count = contour.size();
-  std::vector<double> exponent_after(count, 0.0);  // of the corner between k and k + 1
-  for (std::size_t k = 0; k + 1 < count; ++k) exponent_after[k] = corner_exponent(contour, k);
   // Panels 0 and 1 of a face leaving a corner (at panel k's start, step +1 along the contour, or
   // at its end, step -1), by the corner expansion; -1 when k is not one or the face is too short.
   const auto corner_panel = [&](std::size_t k, int step) {
@@ -367,6 +374,28 @@ void SectionSolver::build(const geometry::Section& section) {
   precompute_rankine();
   precompute_node_logs();
   precompute_force_weights();
+  precompute_finite_depth_geometry();
+  full_hull_corner_exponents_ = corner_exponents(full_hull_);
+}
+
+void SectionSolver::precompute_finite_depth_geometry() {
+  depth_fields_.clear(), depth_normals_.clear(), depth_sources_.clear(), depth_point_sources_.clear();
+  if (!finite_depth()) return;
+  for (const auto* list : {&hull_, &lid_}) {
+    for (const auto& p : *list) {
+      depth_fields_.push_back(p.midpoint);
+      depth_normals_.push_back(p.normal);
+      depth_sources_.push_back({p.start, p.end});
+    }
+  }
+  if (symmetric_) {
+    for (const auto* list : {&hull_, &lid_}) {
+      for (const auto& p : *list) depth_sources_.push_back({mirror(p.start), mirror(p.end)});
+    }
+  }
+  for (const auto* list : {&full_hull_, &full_lid_}) {
+    for (const auto& p : *list) depth_point_sources_.push_back({p.start, p.end});
+  }
 }
 
 void SectionSolver::precompute_force_weights() {
@@ -497,8 +526,9 @@ Matrix3 SectionSolver::infinite_frequency_added_mass_single_mesh() const {
     depth_derivative = Eigen::MatrixXcd::Zero(n_hull, n);
     depth_mirror_potential = depth_potential;
     depth_mirror_derivative = depth_derivative;
+    FiniteDepthScratch scratch;
     add_finite_depth_influence(std::numeric_limits<double>::infinity(), depth_potential, depth_derivative,
-                               depth_mirror_potential, depth_mirror_derivative);
+                               depth_mirror_potential, depth_mirror_derivative, scratch);
   }
   for (const auto& block : blocks_) {
     Eigen::MatrixXd system = block.rankine_derivative.leftCols(n_hull);
@@ -656,6 +686,9 @@ struct SectionSolver::Workspace {
   /// its force weights' map of the source strengths and the headings' integrals by it.
   GrowingMatrix block_potential, heading_potential, weighted_map, block_integrals;
   std::vector<std::complex<double>> point_influence;  ///< one free-surface point's influence row
+  FiniteDepthScratch finite_depth;                     ///< the bottom's terms (finite depth)
+  GrowingMatrix drift_potential, drift_slope;          ///< the near-field drift's total potential and its slope along the hull
+  std::vector<Point2> depth_point_fields, depth_point_normals;  ///< free-surface points as the bottom's terms take them
   /// The coarse mesh's result of a Richardson pair (the fine mesh's is the caller's).
   FrequencyResult coarse_result;
 
@@ -747,7 +780,7 @@ void SectionSolver::assemble_wave_influence(double wave_number, Workspace& works
   if (finite_depth()) {
     add_finite_depth_influence(wave_number, workspace.wave_potential.view(n, n), workspace.wave_derivative.view(n_hull, n),
                                workspace.mirror_potential.view(symmetric_ ? n : 0, n),
-                               workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n));
+                               workspace.mirror_derivative.view(symmetric_ ? n_hull : 0, n), workspace.finite_depth);
   }
 }
 
@@ -1109,7 +1142,7 @@ void SectionSolver::free_surface_point_influence(const std::vector<double>& poin
     point_influence(geometry, static_cast<Eigen::Index>(q), wave_number, workspace, influence);
     rows.row(static_cast<Eigen::Index>(q)) = Eigen::Map<const Eigen::RowVectorXcd>(influence.data(), static_cast<Eigen::Index>(full_source_count));
   }
-  if (finite_depth()) rows += finite_depth_point_influence(wave_number, points_y);
+  if (finite_depth()) add_finite_depth_point_influence(wave_number, points_y, workspace, rows);
 }
 
 void SectionSolver::add_free_surface_elevations(Eigen::Ref<const Eigen::MatrixXcd> point_rows, Eigen::Ref<const Eigen::MatrixXcd> mode_sigma,
@@ -1452,7 +1485,7 @@ ComplexVector3 haskind_integrals(Eigen::Ref<const Eigen::MatrixXcd> mode_potenti
 }  // namespace
 
 void SectionSolver::heading_excitation(const FrequencyRequest& request, std::size_t h, const MeshSolution& solution,
-                                       Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, const Workspace& workspace,
+                                       Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, Workspace& workspace,
                                        WaveExcitation& excitation) const {
   const double omega = request.omega;
   const double rho = options_.water_density;
@@ -1486,11 +1519,15 @@ void SectionSolver::heading_excitation(const FrequencyRequest& request, std::siz
   excitation.mean_drift_fixed.setZero();
   if (request.near_field_drift) {
     const double incident_omega = workspace.incident_omega[h];
-    Eigen::VectorXcd total_potential = solution.diffraction_potential.col(static_cast<Eigen::Index>(h));
+    const auto hull_count = static_cast<Eigen::Index>(full_hull_count);
+    auto potential_view = workspace.drift_potential.view(hull_count, 1);
+    auto total_potential = potential_view.col(0);
+    total_potential = solution.diffraction_potential.col(static_cast<Eigen::Index>(h));
     for (std::size_t k = 0; k < full_hull_count; ++k) {
       total_potential(static_cast<Eigen::Index>(k)) += -imaginary_unit * (g / incident_omega) * incident.midpoint[k];
     }
-    excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, total_potential, omega, rho, g);
+    excitation.mean_drift_fixed = fixed_section_mean_force(full_hull_, full_hull_corner_exponents_, total_potential,
+                                                           workspace.drift_slope.view(hull_count, 1).col(0), omega, rho, g);
   }
 }
 
@@ -1657,41 +1694,32 @@ std::vector<FrequencyResult> SectionSolver::solve_all(
 }
 
 void SectionSolver::add_finite_depth_influence(double wave_number, Eigen::Ref<Eigen::MatrixXcd> potential, Eigen::Ref<Eigen::MatrixXcd> derivative,
-                                               Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative) const {
-  std::vector<Panel> panels = hull_;
-  panels.insert(panels.end(), lid_.begin(), lid_.end());
-  const auto n = static_cast<Eigen::Index>(panels.size());
+                                               Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative,
+                                               FiniteDepthScratch& scratch) const {
+  const auto n = static_cast<Eigen::Index>(hull_.size() + lid_.size());
   const auto n_hull = static_cast<Eigen::Index>(hull_.size());
-  std::vector<Point2> fields, normals;
-  std::vector<SourcePanel> sources;
-  for (const auto& p : panels) {
-    fields.push_back(p.midpoint);
-    normals.push_back(p.normal);
-    sources.push_back({p.start, p.end});
-  }
+  finite_depth_influence(wave_number, options_.water_depth, depth_fields_, depth_normals_, depth_sources_, scratch);
+  const auto influence_potential = scratch.potential();
+  const auto influence_derivative = scratch.normal_derivative();
+  potential += influence_potential.leftCols(n);
+  derivative += influence_derivative.topLeftCorner(n_hull, n);
   if (symmetric_) {
-    for (const auto& p : panels) sources.push_back({mirror(p.start), mirror(p.end)});
-  }
-  const auto influence = finite_depth_influence(wave_number, options_.water_depth, fields, normals, sources);
-  potential += influence.potential.leftCols(n);
-  derivative += influence.normal_derivative.topLeftCorner(n_hull, n);
-  if (symmetric_) {
-    mirror_potential += influence.potential.rightCols(n);
-    mirror_derivative += influence.normal_derivative.topRightCorner(n_hull, n);
+    mirror_potential += influence_potential.rightCols(n);
+    mirror_derivative += influence_derivative.topRightCorner(n_hull, n);
   }
 }
 
-Eigen::MatrixXcd SectionSolver::finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const {
-  std::vector<Point2> fields, normals;
+void SectionSolver::add_finite_depth_point_influence(double wave_number, const std::vector<double>& points_y, Workspace& workspace,
+                                                     Eigen::Ref<Eigen::MatrixXcd> rows) const {
+  auto& fields = workspace.depth_point_fields;
+  auto& normals = workspace.depth_point_normals;
+  fields.clear(), normals.clear();
   for (double y : points_y) {
     fields.push_back({y, 0.0});
     normals.push_back({0.0, 1.0});
   }
-  std::vector<SourcePanel> sources;
-  for (const auto* list : {&full_hull_, &full_lid_}) {
-    for (const auto& p : *list) sources.push_back({p.start, p.end});
-  }
-  return finite_depth_influence(wave_number, options_.water_depth, fields, normals, sources).potential;
+  finite_depth_influence(wave_number, options_.water_depth, fields, normals, depth_point_sources_, workspace.finite_depth);
+  rows += workspace.finite_depth.potential();
 }
 
 void SectionSolver::append_identity(std::string& key) const {

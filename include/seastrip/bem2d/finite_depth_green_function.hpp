@@ -32,6 +32,8 @@
 /// beta = -E / (1 + E), gamma = -E^2 / (1 + E).
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <complex>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -47,6 +49,11 @@ class FiniteDepthGreenFunction {
   /// finite), and the largest |y - eta| and |z - zeta| [m] of the pairs to be evaluated, which
   /// set the quadrature (accuracy about 1e-10 of the value within them).
   FiniteDepthGreenFunction(double wave_number, double depth, double horizontal_span, double vertical_span);
+  /// Not usable before rebuild(): for storage that is rebuilt at each frequency.
+  FiniteDepthGreenFunction() = default;
+  /// The same as constructing anew with these arguments, reusing this one's storage (it only
+  /// grows): a section solver rebuilds one per thread at every frequency.
+  void rebuild(double wave_number, double depth, double horizontal_span, double vertical_span);
 
   [[nodiscard]] double wave_number() const noexcept { return wave_number_; }
   [[nodiscard]] double depth() const noexcept { return depth_; }
@@ -86,6 +93,8 @@ class FiniteDepthGreenFunction {
     double alpha = 0.0, beta = 0.0, gamma = 0.0;
   };
   [[nodiscard]] std::vector<Term> terms() const;
+  /// The same into `out` (cleared first; its storage reused).
+  void terms(std::vector<Term>& out) const;
   [[nodiscard]] double constant_term() const;
 
  private:
@@ -112,6 +121,7 @@ class FiniteDepthGreenFunction {
   bool infinite_frequency_ = false;
   std::vector<Node> nodes_;
   std::vector<Pole> poles_;
+  std::vector<double> breaks_;  ///< build_nodes' scratch
 };
 
 /// A straight source panel q1 -> q2.
@@ -133,5 +143,38 @@ struct FiniteDepthInfluence {
 [[nodiscard]] FiniteDepthInfluence finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields,
                                                           std::span<const Point2> normals,
                                                           std::span<const SourcePanel> sources);
+
+/// What finite_depth_influence needs at each call, kept for the next: the Green function, its
+/// terms, the feature matrices and the products, in buffers that only grow, so that calls of
+/// the sizes met before allocate nothing (a section solver keeps one per thread).
+class FiniteDepthScratch {
+ public:
+  /// potential(i, j) and normal_derivative(i, j) of the last call (fields x sources).
+  [[nodiscard]] Eigen::Map<const Eigen::MatrixXcd> potential() const { return {potential_.data(), rows_, columns_}; }
+  [[nodiscard]] Eigen::Map<const Eigen::MatrixXcd> normal_derivative() const { return {derivative_.data(), rows_, columns_}; }
+
+ private:
+  friend void finite_depth_influence(double, double, std::span<const Point2>, std::span<const Point2>, std::span<const SourcePanel>,
+                                     FiniteDepthScratch&);
+  /// A rows x columns view of `buffer`, grown if needed.
+  template <typename Scalar>
+  static Eigen::Map<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> view(std::vector<Scalar>& buffer, Eigen::Index rows,
+                                                                                 Eigen::Index columns) {
+    const auto size = static_cast<std::size_t>(std::max<Eigen::Index>(rows * columns, 1));
+    if (buffer.size() < size) buffer.resize(size);
+    return {buffer.data(), rows, columns};
+  }
+  FiniteDepthGreenFunction green_;
+  std::vector<FiniteDepthGreenFunction::Term> terms_;
+  std::vector<double> field_potential_real_, field_potential_imaginary_, field_derivative_real_, field_derivative_imaginary_;
+  std::vector<double> source_features_, product_real_, product_imaginary_;
+  std::vector<std::complex<double>> potential_, derivative_;
+  Eigen::Index rows_ = 0, columns_ = 0;
+};
+
+/// finite_depth_influence into `scratch` (its potential() and normal_derivative()), the same to
+/// the bit as the returning form.
+void finite_depth_influence(double wave_number, double depth, std::span<const Point2> fields, std::span<const Point2> normals,
+                            std::span<const SourcePanel> sources, FiniteDepthScratch& scratch);
 
 }  // namespace seastrip::bem2d

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "seastrip/bem2d/finite_depth_green_function.hpp"
 #include "seastrip/core/constants.hpp"
 #include "seastrip/geometry/section.hpp"
 #include "seastrip/waves/finite_depth.hpp"
@@ -174,10 +175,9 @@ class SectionSolver {
   /// The same into `result`, reusing its storage: a loop over frequencies that keeps one result
   /// (one per thread) allocates nothing once each thread has solved a request of the shape
   /// (heading and point counts, outputs asked) on a solver of these panel counts and seen the
-  /// request's incident waves (bem2d's scratch is per thread and only grows). That holds in deep
-  /// water for every output but `near_field_drift`, whose pressure integration allocates its
-  /// own vectors; finite depth allocates its bottom terms' matrices. After an exception `result`
-  /// holds no meaningful values.
+  /// request's incident waves (bem2d's scratch is per thread and only grows), for every output
+  /// and in finite depth too (the bottom's terms and the near-field drift have their scratch
+  /// there). After an exception `result` holds no meaningful values.
   void solve(const FrequencyRequest& request, FrequencyResult& result) const;
 
   /// Solves many frequencies in parallel (OpenMP). `progress(done, total)` is called after each.
@@ -321,7 +321,7 @@ class SectionSolver {
   /// fixed body's mean drift, from the mesh's solutions, into `excitation` (its free-surface
   /// elevations are add_free_surface_elevations').
   void heading_excitation(const FrequencyRequest& request, std::size_t h, const MeshSolution& solution,
-                          Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, const Workspace& workspace, WaveExcitation& excitation) const;
+                          Eigen::Ref<const Eigen::MatrixXcd> mode_potential_length, Workspace& workspace, WaveExcitation& excitation) const;
   /// Refuses a request whose wave numbers or elevation points are invalid (all errors at once).
   void check_request(const FrequencyRequest& request) const;
   /// Wave part of the influence coefficients at wave number K (direct panels and, for symmetric
@@ -345,10 +345,19 @@ class SectionSolver {
   /// Adds the finite-depth terms ln(r3 / 2h) + R of every panel pair (rows: hull then lid
   /// collocation points; derivative rows: hull only) to the wave-part influence matrices, and
   /// those of the mirrored panels for symmetric sections. K = +inf: the infinite-frequency limit.
+  /// `scratch` holds the terms' working storage (the thread's, so that a warm solve allocates
+  /// nothing).
   void add_finite_depth_influence(double wave_number, Eigen::Ref<Eigen::MatrixXcd> potential, Eigen::Ref<Eigen::MatrixXcd> derivative,
-                                  Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative) const;
-  /// The same terms from every full-contour source panel at free-surface points (y, 0).
-  [[nodiscard]] Eigen::MatrixXcd finite_depth_point_influence(double wave_number, const std::vector<double>& points_y) const;
+                                  Eigen::Ref<Eigen::MatrixXcd> mirror_potential, Eigen::Ref<Eigen::MatrixXcd> mirror_derivative,
+                                  FiniteDepthScratch& scratch) const;
+  /// The same terms from every full-contour source panel at free-surface points (y, 0), added to
+  /// `rows` (a row per point).
+  void add_finite_depth_point_influence(double wave_number, const std::vector<double>& points_y, Workspace& workspace,
+                                        Eigen::Ref<Eigen::MatrixXcd> rows) const;
+  /// The finite-depth terms' field points (collocation points, hull then lid), their normals and
+  /// source panels (the unknowns' panels, then on a symmetric section their mirror images), and
+  /// the full contour's source panels for free-surface points: frequency-free, built once.
+  void precompute_finite_depth_geometry();
   [[nodiscard]] Matrix3 infinite_frequency_added_mass_single_mesh() const;
   [[nodiscard]] Eigen::Matrix3d reference_transform() const;
   /// One mesh's hull pressures into `out` from the modes' and the headings' hull potentials (a
@@ -374,6 +383,9 @@ class SectionSolver {
   /// the mirrored nodes for symmetric sections: the frequency-free part of Log(w_hat).
   Eigen::MatrixXcd node_logs_, mirror_node_logs_;
   std::vector<ParityBlock> blocks_;
+  std::vector<Point2> depth_fields_, depth_normals_;  ///< precompute_finite_depth_geometry
+  std::vector<SourcePanel> depth_sources_, depth_point_sources_;
+  std::vector<double> full_hull_corner_exponents_;  ///< the near-field drift's corner exponents along full_hull_
   double max_panel_length_ = 0.0;
   std::uint64_t identity_ = 0;  ///< distinct per constructed solver (copies share it): the workspaces' key
   std::shared_ptr<const SectionSolver> coarse_;  ///< mesh of N/2 for Richardson extrapolation

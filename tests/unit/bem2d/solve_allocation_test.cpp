@@ -109,5 +109,51 @@ TEST(SolveAllocation, WarmFullContourSolveWithPointsAndPressuresAllocatesNothing
   EXPECT_EQ(result.excitation[1].diffracted_elevation.size(), 2U);
 }
 
+// Finite depth adds the bottom's terms at every frequency (finite_depth_influence's quadrature
+// nodes, feature matrices and products): a strip station's request and a full contour's with
+// free-surface points, in water 1.5 drafts deep, must reuse the thread's scratch as in deep water.
+TEST(SolveAllocation, WarmFiniteDepthSolvesAllocateNothing) {
+  if (!AllocationCounter::available()) GTEST_SKIP() << "AddressSanitizer replaces malloc itself";
+  auto options = testing::sea_water_solver_options(24);
+  options.water_depth = 1.5 * 9.5;
+  const bem2d::SectionSolver station(geometry::Section::lewis(25.0, 9.5, 0.97), options);
+  bem2d::FrequencyResult result;
+  station.solve(station_request(0.6), result);
+  EXPECT_EQ(solve_allocations(station, station_request(0.65), result), 0U);
+  geometry::SectionInput input;
+  input.points = {{-9.0, 0.0}, {-9.0, -4.0}, {-6.0, -6.0}, {0.0, -6.5}, {8.0, -4.0}, {9.5, 0.0}};
+  input.source = "asymmetric test section";
+  options.water_depth = 10.0;
+  const bem2d::SectionSolver solver{geometry::Section(input), options};
+  bem2d::FrequencyRequest request;
+  request.headings_deg = {90.0, 135.0, 180.0};
+  request.elevation_points_y = {-20.0, 25.0};
+  request.omega = 0.8;
+  solver.solve(request, result);
+  request.omega = 1.1;
+  EXPECT_EQ(solve_allocations(solver, request, result), 0U);
+  EXPECT_EQ(result.excitation[1].diffracted_elevation.size(), 2U);
+}
+
+// The near-field drift integrates the hull pressures' squares (the tangential velocity, the
+// corners' expansions): warm, in deep water and in finite depth, it allocates nothing either.
+TEST(SolveAllocation, WarmNearFieldDriftAllocatesNothing) {
+  if (!AllocationCounter::available()) GTEST_SKIP() << "AddressSanitizer replaces malloc itself";
+  for (double depth : {bem2d::SolverOptions{}.water_depth, 12.0}) {
+    auto options = testing::sea_water_solver_options(40);
+    options.water_depth = depth;
+    const bem2d::SectionSolver solver{geometry::Section::lewis(20.0, 8.0, 0.9), options};
+    bem2d::FrequencyRequest request;
+    request.headings_deg = {90.0, 270.0};
+    request.near_field_drift = true;
+    bem2d::FrequencyResult result;
+    request.omega = 0.9;
+    solver.solve(request, result);
+    request.omega = 1.2;
+    EXPECT_EQ(solve_allocations(solver, request, result), 0U) << "depth " << depth;
+    EXPECT_GT(result.excitation[0].mean_drift_fixed(0), 0.0) << "depth " << depth;  // pushed the way the waves travel
+  }
+}
+
 }  // namespace
 }  // namespace seastrip
