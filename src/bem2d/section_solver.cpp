@@ -171,12 +171,6 @@ double corner_face_velocity_integral(const std::array<double, 3>& s, const std::
   return integral;
 }
 
-// Mean second-order force on the fixed section per unit length and squared incident amplitude
-// (Pinkster 1980, near field, body at rest): p2 = -rho <|grad Phi|^2> / 2 = -rho |grad phi|^2 / 4
-// on the mean wetted contour (phi_n = 0 there: |grad phi| = |phi_s|), and the relative elevation
-// zeta = (i omega / g) phi at the two waterline points wetting a strip between z = 0 and zeta:
-// F = (rho / 4) int |phi_s|^2 n ds - (rho g / 4) sum |zeta|^2 n / |n_y| (n into the fluid; the
-// strip's length is dz / |n_y|). Returns (F_y, F_z) [N/m per m^2].
 // The corner exponents of a contour (corner_exponent) between panels k and k + 1, 0 after the
 // last panel: geometry alone, formed once per solver.
 std::vector<double> corner_exponents(const std::vector<Panel>& contour) {
@@ -185,7 +179,13 @@ std::vector<double> corner_exponents(const std::vector<Panel>& contour) {
   return exponent_after;
 }
 
-// `exponent_after` from corner_exponents(contour); `slope` is scratch of the contour's size.
+// Mean second-order force on the fixed section per unit length and squared incident amplitude
+// (Pinkster 1980, near field, body at rest): p2 = -rho <|grad Phi|^2> / 2 = -rho |grad phi|^2 / 4
+// on the mean wetted contour (phi_n = 0 there: |grad phi| = |phi_s|), and the relative elevation
+// zeta = (i omega / g) phi at the two waterline points wetting a strip between z = 0 and zeta:
+// F = (rho / 4) int |phi_s|^2 n ds - (rho g / 4) sum |zeta|^2 n / |n_y| (n into the fluid; the
+// strip's length is dz / |n_y|). Returns (F_y, F_z) [N/m per m^2].
+// `exponent_after` is corner_exponents(contour); `slope` is scratch of the contour's size.
 Eigen::Vector2d fixed_section_mean_force(const std::vector<Panel>& contour, const std::vector<double>& exponent_after,
                                          Eigen::Ref<const Eigen::VectorXcd> phi, Eigen::Ref<Eigen::VectorXcd> slope, double omega, double rho,
                                          double g) {
