@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "../core/four_partial_sums.hpp"
 #include "../core/vector_lanes.hpp"
 
 namespace seastrip::bem2d::detail {
@@ -104,40 +105,19 @@ void factorise_in_four_lanes(double* a, int n, int* transpositions) {
   if (c < count) substitute_by_columns(lu, n, columns + c * stride, nullptr);
 }
 
-// sum_i a_i x_i and sum_i a_i y_i over [0, count) (y may be null), each in four partial sums
-// added as (s0 + s1) + (s2 + s3): the same order in any vector width; a's entries loaded once for
-// both.
-struct TwoDots {
-  double x = 0.0, y = 0.0;
-};
-[[gnu::always_inline]] inline TwoDots dots_in_four_sums(const double* __restrict a, const double* __restrict x, const double* __restrict y,
-                                                        int count) {
-  double x0 = 0.0, x1 = 0.0, x2 = 0.0, x3 = 0.0, y0 = 0.0, y1 = 0.0, y2 = 0.0, y3 = 0.0;
-  int i = 0;
-  for (; i + 3 < count; i += 4) {
-    x0 += a[i] * x[i], x1 += a[i + 1] * x[i + 1], x2 += a[i + 2] * x[i + 2], x3 += a[i + 3] * x[i + 3];
-    if (y != nullptr) y0 += a[i] * y[i], y1 += a[i + 1] * y[i + 1], y2 += a[i + 2] * y[i + 2], y3 += a[i + 3] * y[i + 3];
-  }
-  for (; i < count; ++i) {
-    x0 += a[i] * x[i];
-    if (y != nullptr) y0 += a[i] * y[i];
-  }
-  return {(x0 + x1) + (x2 + x3), (y0 + y1) + (y2 + y3)};
-}
-
 // U^T w = b: w_k = (b_k - sum_{i<k} u_ik w_i) / u_kk, u_ik down column k of U; then L^T y = w:
 // y_k = w_k - sum_{i>k} l_ik y_i, l_ik down column k of L; then P^T y. Two right-hand sides at
 // once (`second` may be null).
 [[gnu::always_inline]] inline void substitute_transposed(const double* lu, int n, const int* transpositions, double* first, double* second) {
   for (int k = 0; k < n; ++k) {
     const double* u = lu + static_cast<std::ptrdiff_t>(k) * n;
-    const TwoDots d = dots_in_four_sums(u, first, second, k);
+    const core::detail::TwoDots d = core::detail::dots_in_four_sums(u, first, second, k);
     first[k] = (first[k] - d.x) / u[k];
     if (second != nullptr) second[k] = (second[k] - d.y) / u[k];
   }
   for (int k = n - 2; k >= 0; --k) {
     const double* l = lu + static_cast<std::ptrdiff_t>(k) * n + k + 1;
-    const TwoDots d = dots_in_four_sums(l, first + k + 1, second == nullptr ? nullptr : second + k + 1, n - 1 - k);
+    const core::detail::TwoDots d = core::detail::dots_in_four_sums(l, first + k + 1, second == nullptr ? nullptr : second + k + 1, n - 1 - k);
     first[k] -= d.x;
     if (second != nullptr) second[k] -= d.y;
   }

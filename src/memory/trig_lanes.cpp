@@ -1,5 +1,6 @@
 #include "trig_lanes.hpp"
 
+#include "../core/four_partial_sums.hpp"
 #include "../core/vector_lanes.hpp"
 
 namespace seastrip::memory::detail {
@@ -16,14 +17,7 @@ namespace {
 
 [[gnu::always_inline]] inline void weighted_sums_body(const double* __restrict weights, std::size_t rows, const double* __restrict x,
                                                       std::size_t count, double* __restrict out) {
-  for (std::size_t e = 0; e < rows; ++e) {
-    const double* __restrict w = weights + e * count;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-    std::size_t i = 0;
-    for (; i + 3 < count; i += 4) s0 += w[i] * x[i], s1 += w[i + 1] * x[i + 1], s2 += w[i + 2] * x[i + 2], s3 += w[i + 3] * x[i + 3];
-    for (; i < count; ++i) s0 += w[i] * x[i];
-    out[e] = (s0 + s1) + (s2 + s3);
-  }
+  for (std::size_t e = 0; e < rows; ++e) out[e] = core::detail::dots_in_four_sums(weights + e * count, x, nullptr, static_cast<int>(count)).x;
 }
 
 [[gnu::always_inline]] inline void add_scaled_body(const double* __restrict values, std::size_t rows, const double* __restrict x, std::size_t count,
